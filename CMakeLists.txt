@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(fbsched VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FBSCHED_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FBSCHED_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
+pkg_check_modules(HEALPIX REQUIRED IMPORTED_TARGET healpix_cxx)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# The compiled-in default configuration: config/defaults.yaml becomes a string constant.
+file(READ ${CMAKE_SOURCE_DIR}/config/defaults.yaml FBSCHED_DEFAULTS_YAML)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/config/defaults.yaml)
+configure_file(${CMAKE_SOURCE_DIR}/src/io/defaults.cpp.in ${CMAKE_BINARY_DIR}/generated/defaults.cpp @ONLY)
+
+file(GLOB_RECURSE FBSCHED_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+add_library(fbsched ${FBSCHED_SOURCES} ${CMAKE_BINARY_DIR}/generated/defaults.cpp)
+add_library(fbsched::fbsched ALIAS fbsched)
+target_include_directories(fbsched PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_compile_definitions(fbsched PUBLIC FBSCHED_VERSION="${PROJECT_VERSION}")
+# healpix_cxx's pkg-config adds -fopenmp; we do not use OpenMP, so take only its include dir and library.
+target_include_directories(fbsched SYSTEM PUBLIC ${HEALPIX_INCLUDE_DIRS})
+target_link_libraries(fbsched PUBLIC PkgConfig::ERFA ${HEALPIX_LINK_LIBRARIES} yaml-cpp fmt::fmt
+                      nlohmann_json::nlohmann_json)
+
+add_executable(fbsched_cli ${CMAKE_SOURCE_DIR}/apps/fbsched/main.cpp)
+file(GLOB FBSCHED_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/fbsched/cmd_*.cpp)
+target_sources(fbsched_cli PRIVATE ${FBSCHED_APP_SOURCES})
+set_target_properties(fbsched_cli PROPERTIES OUTPUT_NAME fbsched RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_link_libraries(fbsched_cli PRIVATE fbsched::fbsched CLI11::CLI11)
+
+if(FBSCHED_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FBSCHED_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

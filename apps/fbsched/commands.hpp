@@ -1,0 +1,17 @@
+#pragma once
+// Sub-commands of the fbsched tool. Each registers its options on the CLI11 app and runs when chosen.
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace fbsched::app {
+
+struct GlobalOptions {
+  std::string config_path;  // --config FILE
+};
+
+void add_config_command(CLI::App& app, const GlobalOptions& global);
+void add_ephem_command(CLI::App& app, const GlobalOptions& global);
+void add_sky_command(CLI::App& app, const GlobalOptions& global);
+
+}  // namespace fbsched::app

@@ -1,0 +1,152 @@
+# fbsched default configuration: every model parameter, with its source.
+# A config file given with --config may override any subset of these keys; an unknown key or a value of the
+# wrong type is an error. References are to ../shared/REFERENCE.md sections and the sources named there.
+
+site:
+  # Rubin Observatory, Cerro Pachon (rubin_scheduler utils/site.py). Longitude east positive.
+  name: LSST
+  latitude_deg: -30.244628
+  longitude_deg: -70.74941
+  height_m: 2650.0
+  # Site weather for refraction (same source); refraction is not applied to alt/az output.
+  temperature_c: 11.5
+  pressure_hpa: 750.0
+  humidity: 0.4
+
+time:
+  # UT1 - UTC in seconds. No IERS table ships with fbsched, so UT1 = UTC + dut1 with dut1 = 0 by default
+  # (|dut1| < 0.9 s by definition of UTC: at most 0.004 deg of hour angle).
+  dut1_s: 0.0
+
+survey:
+  # Default survey start 2025-11-01T12:00 UTC = MJD 60980.5 (rubin_scheduler utils/constants.py).
+  start: "2025-11-01T12:00:00"
+  # A night runs from the Sun at -12 deg in the evening to -12 deg in the morning (rubin ModelObservatory).
+  night_sun_alt_deg: -12.0
+  # Astronomical twilight, used for twilight-aware behaviour.
+  twilight_sun_alt_deg: -18.0
+  # Sunrise/sunset and moonrise/moonset: the centre of the disc 50 arcmin below the geometric horizon
+  # (34' standard refraction + 16' semi-diameter), the almanac convention (Meeus 1998, ch. 15).
+  rise_set_alt_deg: -0.8333
+
+sky_grid:
+  # healpix: a HEALPix RING grid of the given nside (16, 32, 64 or 128); fields: a CSV of id,ra_deg,dec_deg.
+  type: healpix
+  nside: 32
+  fields_csv: ""
+  # LSST field of view 3.5 deg diameter (9.6 deg^2): radius 1.75 deg (REFERENCE.md section 3).
+  fov_radius_deg: 1.75
+
+bands:
+  # Per band: flat-SED m5 coefficients Cm, dCm_inf, k_atm, zenith dark sky m_dark (mag/arcsec^2) and effective
+  # wavelength (rubin_scheduler utils/m5_flat_sed.py, sys_eng_vals.py; REFERENCE.md section 4); the default
+  # exposure (2 x 15 s, the paper); the moonlight colour factor c_b (REFERENCE.md section 5, 1 to start); the
+  # twilight fit [r12, a, b, c] (rubin_sim skybrightness/twilight_func.py; i is the mean of Canon R and z).
+  u: {cm: 22.967681, dcm_inf: 0.543325, k_atm: 0.470116, m_dark: 23.051983, lambda_eff_nm: 372.35,
+      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [16.0, 22.962, 0.2859, 0.2999]}
+  g: {cm: 24.582309, dcm_inf: 0.088310, k_atm: 0.212949, m_dark: 22.253839, lambda_eff_nm: 480.69,
+      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.3856, 22.931, 0.2977, 0.3164]}
+  r: {cm: 24.602134, dcm_inf: 0.043438, k_atm: 0.126369, m_dark: 21.197579, lambda_eff_nm: 622.15,
+      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [1.7550, 22.201, 0.2986, 0.3289]}
+  i: {cm: 24.541152, dcm_inf: 0.027510, k_atm: 0.095764, m_dark: 20.462795, lambda_eff_nm: 755.90,
+      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.02250, 23.1405, 0.2993, 0.31445]}
+  z: {cm: 24.371077, dcm_inf: 0.018530, k_atm: 0.068417, m_dark: 19.606305, lambda_eff_nm: 867.97,
+      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.29, 24.08, 0.3, 0.3]}
+  y: {cm: 23.840175, dcm_inf: 0.016283, k_atm: 0.171009, m_dark: 18.601512, lambda_eff_nm: 975.34,
+      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.0, 24.08, 0.3, 0.3]}
+
+seeing:
+  # lognormal: a seeded, time-correlated log-normal FWHM_500 series; csv: replay a file of mjd,fwhm500.
+  model: lognormal
+  # Median FWHM_500 at Cerro Pachon ~0.65-0.7 arcsec, close to log-normal (Ivezic et al. 2019).
+  median_fwhm500_arcsec: 0.65
+  # Scatter of ln(FWHM_500) (approx.: gives a 10-90 percent range of about 0.45-0.95 arcsec).
+  sigma_ln: 0.28
+  # Correlation time of the AR(1) process in ln(FWHM_500): ~1-2 h (REFERENCE.md section 4, approx.).
+  correlation_time_h: 1.5
+  # Sampling step of the series; values in between are interpolated linearly.
+  step_min: 5.0
+  csv: ""
+  # Image quality (rubin_scheduler utils/sys_eng_vals.py, site_models/seeing_model.py):
+  # FWHM_sys = sys_zenith * X^0.6 (telescope 0.25, optics 0.08, camera 0.30 in quadrature),
+  # FWHMeff = eff_scale * sqrt(FWHM_sys^2 + atm_scale * FWHM_atm^2), FWHMgeom = geom_slope * FWHMeff + geom_offset.
+  fwhm_sys_zenith_arcsec: 0.3986
+  airmass_exponent: 0.6
+  wavelength_exponent: 0.3
+  eff_scale: 1.16
+  atm_scale: 1.04
+  geom_slope: 0.822
+  geom_offset_arcsec: 0.052
+
+clouds:
+  # markov: seeded two-state (clear/cloudy) Markov blocks with a seasonal clear fraction; csv: replay mjd,cloud.
+  model: markov
+  # Long-run fraction of time that is usable (cloud below close_fraction): ~70 percent at Cerro Pachon.
+  usable_fraction: 0.70
+  # Seasonal modulation of the usable fraction, peak to mean; winter (May-July) is cloudier (approx.).
+  seasonal_amplitude: 0.08
+  # Day of year of the cloudiest time (southern winter).
+  cloudiest_day_of_year: 180.0
+  # Mean length of a cloudy block; the mean clear block follows from the usable fraction.
+  mean_cloudy_block_h: 18.0
+  # The dome closes when the cloud fraction is >= this (rubin ModelObservatory).
+  close_fraction: 0.3
+  # Depth loss: m5 -= extinction_mag_per_unit * cloud (the 1.1 tau_cloud term of REFERENCE.md section 4,
+  # with tau_cloud taken as the cloud fraction).
+  extinction_mag_per_unit: 1.1
+  # In a clear block the cloud fraction is 0 with this probability, else uniform below close_fraction.
+  clear_block_photometric_probability: 0.7
+  csv: ""
+
+downtime:
+  # Unscheduled downtime (rubin): each night starts an outage of the given length with its probability.
+  unscheduled:
+    - {nights: 1, probability: 0.0137}
+    - {nights: 3, probability: 0.00548}
+    - {nights: 7, probability: 0.00137}
+    - {nights: 14, probability: 0.000274}
+  # Scheduled maintenance: a list of {night: N, nights: D} (night index from the survey start).
+  scheduled: []
+
+sky_brightness:
+  # Dark sky away from zenith: van Rhijn airglow factor [1 - coeff sin^2 z]^(-1/2) (layer at ~90 km).
+  van_rhijn_coeff: 0.972
+  # Krisciunas & Schaefer (1991, PASP 103, 1033) moonlight in V (REFERENCE.md section 5).
+  ks_zenith_coeff: 0.96
+  ks_phase_c0: 3.84
+  ks_phase_c1: 0.026
+  ks_phase_c4: 4.0e-9
+  ks_rayleigh_log: 5.36
+  ks_rayleigh_c: 1.06
+  ks_mie_log: 6.15
+  ks_mie_scale_deg: 40.0
+  ks_near_coeff: 6.2e7
+  ks_near_sep_deg: 10.0
+  # Dark zenith sky in V, nanoLambert (V = 21.587): the moon-to-dark flux ratio is B_moon / this.
+  dark_zenith_nl: 79.0
+  # Twilight fits are valid for Sun altitude -20 to +15 deg and X <= 3: below -20 twilight is zero and the
+  # airmass is clipped at 3.
+  twilight_min_sun_alt_deg: -20.0
+  twilight_max_airmass: 3.0
+
+footprint:
+  # The paper's regions (REFERENCE.md section 7). A cell belongs to the first region whose rule it meets:
+  # dec_min_deg <= dec < dec_max_deg, |galactic b| < abs_gal_lat_max_deg, |ecliptic beta| < abs_ecl_lat_max_deg.
+  # Relative visit weights per band u g r i z y (rubin scheduler/utils/sky_area.py).
+  regions:
+    - {name: SCP, dec_min_deg: -90.0, dec_max_deg: -62.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
+       weights: [0.1, 0.175, 0.1, 0.135, 0.046, 0.047]}
+    - {name: GP, dec_min_deg: -90.0, dec_max_deg: 10.0, abs_gal_lat_max_deg: 10.0, abs_ecl_lat_max_deg: 90.0,
+       weights: [0.093, 0.26, 0.26, 0.26, 0.26, 0.093]}
+    - {name: WFD, dec_min_deg: -62.0, dec_max_deg: 2.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
+       weights: [0.35, 0.4, 1.0, 1.0, 0.9, 0.9]}
+    - {name: NES, dec_min_deg: 2.0, dec_max_deg: 90.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 10.0,
+       weights: [0.0, 0.255, 0.33, 0.33, 0.23, 0.0]}
+  # Deep drilling fields (RA, Dec in deg); cells within the field of view of a centre are flagged DD.
+  dd_fields:
+    - {name: ELAISS1, ra_deg: 9.45, dec_deg: -44.025}
+    - {name: XMM_LSS, ra_deg: 35.575, dec_deg: -4.8167}
+    - {name: ECDFS, ra_deg: 52.979, dec_deg: -28.1167}
+    - {name: COSMOS, ra_deg: 150.108, dec_deg: 2.2336}
+    - {name: EDFS_a, ra_deg: 58.90, dec_deg: -49.32}
+    - {name: EDFS_b, ra_deg: 63.60, dec_deg: -47.60}

@@ -1,0 +1,25 @@
+#pragma once
+// Builds the read-only models from a Config, with range checks that name the key and file line.
+#include "fbsched/astro/almanac.hpp"
+#include "fbsched/astro/site.hpp"
+#include "fbsched/io/config.hpp"
+#include "fbsched/sky/conditions.hpp"
+#include "fbsched/sky/footprint.hpp"
+#include "fbsched/sky/grid.hpp"
+#include "fbsched/weather/weather.hpp"
+
+namespace fbsched::io {
+
+astro::Site site_from(const Config& c);
+astro::AlmanacOptions almanac_options_from(const Config& c);
+double survey_start_from(const Config& c);
+sky::BandTable bands_from(const Config& c);
+sky::SeeingParams seeing_params_from(const Config& c);
+sky::SkyBrightnessParams sky_brightness_from(const Config& c);
+sky::ConditionsParams conditions_params_from(const Config& c);
+sky::SkyGrid grid_from(const Config& c);
+sky::FootprintSpec footprint_from(const Config& c);
+double fov_radius_deg_from(const Config& c);
+weather::WeatherParams weather_params_from(const Config& c);
+
+}  // namespace fbsched::io

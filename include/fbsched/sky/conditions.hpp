@@ -1,0 +1,65 @@
+#pragma once
+// Conditions at time t for every cell of the grid and every band: the scheduler's view of the sky
+// (DESIGN.md data flow). Structure of arrays, float where the precision allows.
+#include <array>
+#include <vector>
+
+#include "fbsched/astro/ephemeris.hpp"
+#include "fbsched/astro/frame.hpp"
+#include "fbsched/sky/brightness.hpp"
+#include "fbsched/sky/depth.hpp"
+#include "fbsched/sky/grid.hpp"
+
+namespace fbsched::sky {
+
+struct Conditions {
+  double mjd = 0.0;
+  astro::Frame frame;
+  astro::SunMoon sun_moon;
+  double fwhm500_arcsec = 0.0;
+  double cloud = 0.0;
+  // Per cell. Below the horizon airmass is +inf, sky_mag NaN and m5 -inf.
+  std::vector<float> alt_rad, az_rad, airmass, ha_rad, moon_sep_rad;
+  // Per band, per cell.
+  std::array<std::vector<float>, kNumBands> sky_mag, m5;
+  int size() const { return static_cast<int>(alt_rad.size()); }
+};
+
+// Conditions at one direction, with every band's seeing and depth (for `fbsched sky` and visit records).
+struct PointConditions {
+  double mjd = 0.0, ra_rad = 0.0, dec_rad = 0.0;
+  double alt_rad = 0.0, az_rad = 0.0, airmass = 0.0, ha_rad = 0.0, moon_sep_rad = 0.0, parallactic_rad = 0.0;
+  double fwhm500_arcsec = 0.0, cloud = 0.0;
+  astro::SunMoon sun_moon;
+  std::array<double, kNumBands> sky_mag{}, fwhm_eff_arcsec{}, fwhm_geom_arcsec{}, m5{};
+};
+
+struct ConditionsParams {
+  astro::Site site;
+  double dut1_s = 0.0;
+  BandTable bands{};
+  SeeingParams seeing;
+  SkyBrightnessParams sky;
+  double cloud_extinction_mag_per_unit = 1.1;  // m5 loses this times the cloud fraction
+};
+
+class ConditionsModel {
+ public:
+  ConditionsModel(const SkyGrid& grid, ConditionsParams params);
+
+  // Fills out for time mjd, seeing FWHM_500 and cloud fraction (reuses out's storage).
+  void compute(double mjd, double fwhm500_arcsec, double cloud, Conditions& out) const;
+  PointConditions at(double mjd, double ra_rad, double dec_rad, double fwhm500_arcsec, double cloud) const;
+
+  const ConditionsParams& params() const { return params_; }
+  const SkyBrightnessModel& sky_model() const { return sky_; }
+  const SkyGrid& grid() const { return *grid_; }
+
+ private:
+  const SkyGrid* grid_;
+  ConditionsParams params_;
+  SkyBrightnessModel sky_;
+  std::vector<float> x_, y_, z_;  // cell unit vectors, ICRS
+};
+
+}  // namespace fbsched::sky

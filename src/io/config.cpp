@@ -1,0 +1,302 @@
+#include "fbsched/io/config.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fbsched::io {
+namespace {
+
+enum class Kind { kMap, kList, kNumber, kFlag, kText, kNull };
+
+bool parse_number(const std::string& s, double* out) {
+  if (s.empty()) return false;
+  if (s == ".inf" || s == "+.inf") {
+    *out = INFINITY;
+    return true;
+  }
+  if (s == "-.inf") {
+    *out = -INFINITY;
+    return true;
+  }
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size()) return false;
+  *out = v;
+  return true;
+}
+
+bool parse_flag(const std::string& s, bool* out) {
+  if (s == "true" || s == "True" || s == "yes" || s == "on") {
+    *out = true;
+    return true;
+  }
+  if (s == "false" || s == "False" || s == "no" || s == "off") {
+    *out = false;
+    return true;
+  }
+  return false;
+}
+
+Kind kind_of(const YAML::Node& n) {
+  if (n.IsMap()) return Kind::kMap;
+  if (n.IsSequence()) return Kind::kList;
+  if (!n.IsDefined() || n.IsNull()) return Kind::kNull;
+  const std::string s = n.Scalar();
+  double d;
+  bool b;
+  if (parse_flag(s, &b)) return Kind::kFlag;
+  if (parse_number(s, &d)) return Kind::kNumber;
+  return Kind::kText;
+}
+
+const char* kind_name(Kind k) {
+  switch (k) {
+    case Kind::kMap: return "a mapping";
+    case Kind::kList: return "a list";
+    case Kind::kNumber: return "a number";
+    case Kind::kFlag: return "true or false";
+    case Kind::kText: return "text";
+    case Kind::kNull: return "empty";
+  }
+  return "?";
+}
+
+std::string where(const std::string& source, const YAML::Node& n) {
+  return fmt::format("{}:{}", source, n.Mark().line + 1);
+}
+
+std::string join_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+// Checks user against the schema given by the default node def, and returns the merged node.
+// origins records "file:line" for every path the user set.
+YAML::Node merge_node(const YAML::Node& def, const YAML::Node& user, const std::string& path,
+                      const std::string& source, std::map<std::string, std::string>& origins) {
+  origins[path] = where(source, user);
+  const Kind want = kind_of(def);
+  const Kind got = kind_of(user);
+  auto mismatch = [&]() {
+    throw Error(fmt::format("config key '{}' ({}): expected {}, got {}", path, where(source, user),
+                            kind_name(want), kind_name(got)));
+  };
+  switch (want) {
+    case Kind::kMap: {
+      if (got != Kind::kMap) mismatch();
+      YAML::Node merged = YAML::Clone(def);
+      for (const auto& kv : user) {
+        const std::string key = kv.first.as<std::string>();
+        const std::string sub = join_path(path, key);
+        if (!def[key]) {
+          throw Error(fmt::format("unknown config key '{}' ({})", sub, where(source, kv.first)));
+        }
+        merged[key] = merge_node(def[key], kv.second, sub, source, origins);
+      }
+      return merged;
+    }
+    case Kind::kList: {
+      if (got != Kind::kList) mismatch();
+      if (def.size() == 0) return YAML::Clone(user);  // no element schema: checked when read
+      const YAML::Node schema = def[0];
+      YAML::Node merged(YAML::NodeType::Sequence);
+      for (std::size_t i = 0; i < user.size(); ++i) {
+        const std::string sub = fmt::format("{}[{}]", path, i);
+        const YAML::Node element = user[i];
+        if (schema.IsMap() && element.IsMap()) {
+          for (const auto& kv : schema) {
+            const std::string key = kv.first.as<std::string>();
+            if (!element[key]) {
+              throw Error(fmt::format("config key '{}.{}' ({}): missing", sub, key, where(source, element)));
+            }
+          }
+        }
+        merged.push_back(merge_node(schema, element, sub, source, origins));
+      }
+      return merged;
+    }
+    case Kind::kNumber:
+    case Kind::kFlag:
+      if (got != want) mismatch();
+      return YAML::Clone(user);
+    case Kind::kText:
+      if (got == Kind::kMap || got == Kind::kList) mismatch();
+      return YAML::Clone(user);
+    case Kind::kNull:
+      return YAML::Clone(user);
+  }
+  return user;
+}
+
+void flatten_into(const YAML::Node& n, const std::string& path,
+                  std::vector<std::pair<std::string, std::string>>& out) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) flatten_into(kv.second, join_path(path, kv.first.as<std::string>()), out);
+  } else if (n.IsSequence()) {
+    YAML::Emitter e;
+    e << YAML::Flow << n;
+    out.emplace_back(path, e.c_str());
+  } else {
+    out.emplace_back(path, n.IsNull() ? "" : n.Scalar());
+  }
+}
+
+}  // namespace
+
+Config::Config() {
+  try {
+    tree_ = YAML::Load(std::string(default_config_text()));
+  } catch (const YAML::Exception& e) {
+    throw Error(fmt::format("built-in default configuration is not valid YAML: {}", e.what()));
+  }
+}
+
+Config Config::from_text(const std::string& text, const std::string& source) {
+  Config c;
+  YAML::Node user;
+  try {
+    user = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(fmt::format("config file {}:{}: invalid YAML: {}", source, e.mark.line + 1, e.msg));
+  }
+  if (user.IsNull()) return c;  // an empty file overrides nothing
+  c.merge(user, source);
+  return c;
+}
+
+Config Config::from_file(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("config file '{}' not found", path));
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (!in.good() && !in.eof()) throw Error(fmt::format("config file '{}' cannot be read", path));
+  return from_text(ss.str(), path);
+}
+
+void Config::merge(const YAML::Node& user, const std::string& source) {
+  if (!user.IsMap()) throw Error(fmt::format("config file {}: the top level must be a mapping", source));
+  tree_ = merge_node(tree_, user, "", source, origin_);
+  origin_.erase("");
+}
+
+ConfigView Config::root() const { return ConfigView(this, tree_, ""); }
+ConfigView Config::operator[](const std::string& key) const { return root()[key]; }
+
+std::string Config::dump() const {
+  if (origin_.empty()) return std::string(default_config_text());
+  YAML::Emitter e;
+  e << tree_;
+  return std::string(e.c_str()) + "\n";
+}
+
+std::vector<std::pair<std::string, std::string>> Config::flatten() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  flatten_into(tree_, "", out);
+  return out;
+}
+
+std::string Config::origin(const std::string& path) const {
+  auto it = origin_.find(path);
+  return it == origin_.end() ? std::string() : it->second;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+std::string ConfigView::child_path(const std::string& key) const { return join_path(path_, key); }
+
+void ConfigView::fail(const std::string& key, const std::string& message) const {
+  const std::string p = key.empty() ? path_ : child_path(key);
+  const std::string at = config_ ? config_->origin(p) : std::string();
+  if (at.empty()) throw Error(fmt::format("config key '{}': {}", p, message));
+  throw Error(fmt::format("config key '{}' ({}): {}", p, at, message));
+}
+
+YAML::Node ConfigView::child(const std::string& key) const {
+  if (!node_.IsMap() || !node_[key]) fail(key, "missing");
+  return node_[key];
+}
+
+bool ConfigView::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+
+ConfigView ConfigView::operator[](const std::string& key) const {
+  YAML::Node n = child(key);
+  if (!n.IsMap()) fail(key, "expected a mapping");
+  return ConfigView(config_, n, child_path(key));
+}
+
+std::vector<std::string> ConfigView::keys() const {
+  std::vector<std::string> out;
+  if (node_.IsMap())
+    for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+double ConfigView::number(const std::string& key) const {
+  const YAML::Node n = child(key);
+  double v;
+  if (!n.IsScalar() || !parse_number(n.Scalar(), &v)) fail(key, "expected a number");
+  if (std::isnan(v)) fail(key, "is not a number");
+  return v;
+}
+
+double ConfigView::number(const std::string& key, double lo, double hi) const {
+  const double v = number(key);
+  if (!(v >= lo && v <= hi)) fail(key, fmt::format("{} is out of range [{}, {}]", v, lo, hi));
+  return v;
+}
+
+int ConfigView::integer(const std::string& key, int lo, int hi) const {
+  const double v = number(key, lo, hi);
+  if (v != std::floor(v)) fail(key, fmt::format("{} is not an integer", v));
+  return static_cast<int>(v);
+}
+
+bool ConfigView::flag(const std::string& key) const {
+  const YAML::Node n = child(key);
+  bool b;
+  if (!n.IsScalar() || !parse_flag(n.Scalar(), &b)) fail(key, "expected true or false");
+  return b;
+}
+
+std::string ConfigView::text(const std::string& key) const {
+  const YAML::Node n = child(key);
+  if (n.IsNull()) return "";
+  if (!n.IsScalar()) fail(key, "expected text");
+  return n.Scalar();
+}
+
+std::string ConfigView::choice(const std::string& key, const std::vector<std::string>& choices) const {
+  const std::string v = text(key);
+  for (const auto& c : choices)
+    if (c == v) return v;
+  fail(key, fmt::format("'{}' is not one of: {}", v, fmt::join(choices, ", ")));
+}
+
+std::vector<double> ConfigView::numbers(const std::string& key, std::size_t count) const {
+  const YAML::Node n = child(key);
+  if (!n.IsSequence()) fail(key, "expected a list of numbers");
+  if (count != 0 && n.size() != count) fail(key, fmt::format("expected {} numbers, got {}", count, n.size()));
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    double v;
+    if (!n[i].IsScalar() || !parse_number(n[i].Scalar(), &v)) fail(key, fmt::format("item {} is not a number", i));
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<ConfigView> ConfigView::items(const std::string& key) const {
+  const YAML::Node n = child(key);
+  if (!n.IsSequence()) fail(key, "expected a list");
+  std::vector<ConfigView> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsMap()) fail(key, fmt::format("item {} is not a mapping", i));
+    out.emplace_back(config_, n[i], fmt::format("{}[{}]", child_path(key), i));
+  }
+  return out;
+}
+
+}  // namespace fbsched::io

@@ -1,0 +1,183 @@
+#include "fbsched/io/model_config.hpp"
+
+#include <fmt/format.h>
+
+#include "fbsched/astro/time.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::io {
+
+astro::Site site_from(const Config& c) {
+  const ConfigView s = c["site"];
+  astro::Site site;
+  site.name = s.text("name");
+  site.latitude_deg = s.number("latitude_deg", -90.0, 90.0);
+  site.longitude_deg = s.number("longitude_deg", -180.0, 360.0);
+  site.height_m = s.number("height_m", -500.0, 10000.0);
+  site.temperature_c = s.number("temperature_c", -80.0, 60.0);
+  site.pressure_hpa = s.number("pressure_hpa", 0.0, 1200.0);
+  site.humidity = s.number("humidity", 0.0, 1.0);
+  site.validate();
+  return site;
+}
+
+astro::AlmanacOptions almanac_options_from(const Config& c) {
+  const ConfigView s = c["survey"];
+  astro::AlmanacOptions o;
+  o.night_sun_alt_deg = s.number("night_sun_alt_deg", -30.0, 0.0);
+  o.twilight_sun_alt_deg = s.number("twilight_sun_alt_deg", -30.0, 0.0);
+  o.rise_set_alt_deg = s.number("rise_set_alt_deg", -5.0, 5.0);
+  o.dut1_s = c["time"].number("dut1_s", -0.9, 0.9);
+  return o;
+}
+
+double survey_start_from(const Config& c) {
+  const ConfigView s = c["survey"];
+  try {
+    return astro::parse_time_mjd(s.text("start"));
+  } catch (const Error& e) {
+    s.fail("start", e.what());
+  }
+}
+
+sky::BandTable bands_from(const Config& c) {
+  const ConfigView bands = c["bands"];
+  sky::BandTable t{};
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    const ConfigView v = bands[std::string(1, sky::kBandNames[b])];
+    sky::BandParams& p = t[b];
+    p.cm = v.number("cm", 10.0, 40.0);
+    p.dcm_inf = v.number("dcm_inf", 0.0, 5.0);
+    p.k_atm = v.number("k_atm", 0.0, 5.0);
+    p.m_dark = v.number("m_dark", 10.0, 30.0);
+    p.lambda_eff_nm = v.number("lambda_eff_nm", 100.0, 3000.0);
+    p.exposure_s = v.number("exposure_s", 0.1, 3600.0);
+    p.nexp = v.integer("nexp", 1, 100);
+    p.moon_colour = v.number("moon_colour", 0.0, 100.0);
+    const auto tw = v.numbers("twilight", 4);
+    for (int k = 0; k < 4; ++k) p.twilight[k] = tw[k];
+  }
+  return t;
+}
+
+sky::SeeingParams seeing_params_from(const Config& c) {
+  const ConfigView s = c["seeing"];
+  sky::SeeingParams p;
+  p.fwhm_sys_zenith_arcsec = s.number("fwhm_sys_zenith_arcsec", 0.0, 10.0);
+  p.airmass_exponent = s.number("airmass_exponent", 0.0, 2.0);
+  p.wavelength_exponent = s.number("wavelength_exponent", 0.0, 2.0);
+  p.eff_scale = s.number("eff_scale", 0.01, 10.0);
+  p.atm_scale = s.number("atm_scale", 0.01, 10.0);
+  p.geom_slope = s.number("geom_slope", 0.01, 10.0);
+  p.geom_offset_arcsec = s.number("geom_offset_arcsec", -5.0, 5.0);
+  return p;
+}
+
+sky::SkyBrightnessParams sky_brightness_from(const Config& c) {
+  const ConfigView s = c["sky_brightness"];
+  sky::SkyBrightnessParams p;
+  p.van_rhijn_coeff = s.number("van_rhijn_coeff", 0.0, 0.999);
+  p.ks_zenith_coeff = s.number("ks_zenith_coeff", 0.0, 0.999);
+  p.ks_phase_c0 = s.number("ks_phase_c0", -100.0, 100.0);
+  p.ks_phase_c1 = s.number("ks_phase_c1", -10.0, 10.0);
+  p.ks_phase_c4 = s.number("ks_phase_c4", -1.0, 1.0);
+  p.ks_rayleigh_log = s.number("ks_rayleigh_log", -20.0, 20.0);
+  p.ks_rayleigh_c = s.number("ks_rayleigh_c", 0.0, 100.0);
+  p.ks_mie_log = s.number("ks_mie_log", -20.0, 20.0);
+  p.ks_mie_scale_deg = s.number("ks_mie_scale_deg", 0.1, 1000.0);
+  p.ks_near_coeff = s.number("ks_near_coeff", 0.0, 1e12);
+  p.ks_near_sep_deg = s.number("ks_near_sep_deg", 0.1, 90.0);
+  p.dark_zenith_nl = s.number("dark_zenith_nl", 1e-3, 1e6);
+  p.twilight_min_sun_alt_deg = s.number("twilight_min_sun_alt_deg", -90.0, 0.0);
+  p.twilight_max_airmass = s.number("twilight_max_airmass", 1.0, 40.0);
+  return p;
+}
+
+double fov_radius_deg_from(const Config& c) { return c["sky_grid"].number("fov_radius_deg", 0.01, 45.0); }
+
+sky::ConditionsParams conditions_params_from(const Config& c) {
+  sky::ConditionsParams p;
+  p.site = site_from(c);
+  p.dut1_s = c["time"].number("dut1_s", -0.9, 0.9);
+  p.bands = bands_from(c);
+  p.seeing = seeing_params_from(c);
+  p.sky = sky_brightness_from(c);
+  p.cloud_extinction_mag_per_unit = c["clouds"].number("extinction_mag_per_unit", 0.0, 20.0);
+  return p;
+}
+
+sky::SkyGrid grid_from(const Config& c) {
+  const ConfigView g = c["sky_grid"];
+  const std::string type = g.choice("type", {"healpix", "fields"});
+  if (type == "healpix") {
+    const int nside = g.integer("nside", 1, 8192);
+    if ((nside & (nside - 1)) != 0) g.fail("nside", fmt::format("{} is not a power of two", nside));
+    return sky::SkyGrid::healpix(nside);
+  }
+  const std::string path = g.text("fields_csv");
+  if (path.empty()) g.fail("fields_csv", "type is fields but no CSV file is named");
+  return sky::SkyGrid::fields_from_csv(path);
+}
+
+sky::FootprintSpec footprint_from(const Config& c) {
+  const ConfigView f = c["footprint"];
+  sky::FootprintSpec spec;
+  for (const ConfigView& r : f.items("regions")) {
+    sky::RegionRule rule;
+    rule.name = r.text("name");
+    rule.dec_min_deg = r.number("dec_min_deg", -90.0, 90.0);
+    rule.dec_max_deg = r.number("dec_max_deg", -90.0, 90.0);
+    rule.abs_gal_lat_max_deg = r.number("abs_gal_lat_max_deg", 0.0, 90.0);
+    rule.abs_ecl_lat_max_deg = r.number("abs_ecl_lat_max_deg", 0.0, 90.0);
+    const auto w = r.numbers("weights", sky::kNumBands);
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      if (w[b] < 0.0) r.fail("weights", "weights must not be negative");
+      rule.weights[b] = w[b];
+    }
+    if (rule.dec_min_deg >= rule.dec_max_deg) r.fail("dec_max_deg", "must be above dec_min_deg");
+    // An upper limit of 90 on the pole means "up to and including the pole".
+    if (rule.dec_max_deg >= 90.0) rule.dec_max_deg = 90.0 + 1e-9;
+    spec.regions.push_back(rule);
+  }
+  for (const ConfigView& d : f.items("dd_fields")) {
+    spec.dd_fields.push_back({d.text("name"), d.number("ra_deg", -360.0, 360.0), d.number("dec_deg", -90.0, 90.0)});
+  }
+  spec.fov_radius_deg = fov_radius_deg_from(c);
+  spec.validate();
+  return spec;
+}
+
+weather::WeatherParams weather_params_from(const Config& c) {
+  weather::WeatherParams p;
+  const ConfigView s = c["seeing"];
+  p.seeing.model = s.text("model");
+  p.seeing.median_fwhm500_arcsec = s.number("median_fwhm500_arcsec", 0.05, 10.0);
+  p.seeing.sigma_ln = s.number("sigma_ln", 0.0, 2.0);
+  p.seeing.correlation_time_h = s.number("correlation_time_h", 0.01, 1000.0);
+  p.seeing.step_min = s.number("step_min", 0.1, 120.0);
+  p.seeing.csv = s.text("csv");
+  const ConfigView k = c["clouds"];
+  p.clouds.model = k.text("model");
+  p.clouds.usable_fraction = k.number("usable_fraction", 0.001, 0.999);
+  p.clouds.seasonal_amplitude = k.number("seasonal_amplitude", 0.0, 0.5);
+  p.clouds.cloudiest_day_of_year = k.number("cloudiest_day_of_year", 0.0, 366.0);
+  p.clouds.mean_cloudy_block_h = k.number("mean_cloudy_block_h", 0.01, 10000.0);
+  p.clouds.close_fraction = k.number("close_fraction", 0.001, 1.0);
+  p.clouds.clear_block_photometric_probability = k.number("clear_block_photometric_probability", 0.0, 1.0);
+  p.clouds.csv = k.text("csv");
+  const ConfigView d = c["downtime"];
+  for (const ConfigView& r : d.items("unscheduled"))
+    p.downtime.unscheduled.push_back({r.integer("nights", 1, 366), r.number("probability", 0.0, 1.0)});
+  for (const ConfigView& r : d.items("scheduled"))
+    p.downtime.scheduled.push_back({r.integer("night", 0, 1000000), r.integer("nights", 1, 10000)});
+  try {
+    p.seeing.validate();
+    p.clouds.validate();
+    p.downtime.validate();
+  } catch (const Error& e) {
+    throw Error(std::string("config: ") + e.what());
+  }
+  return p;
+}
+
+}  // namespace fbsched::io

@@ -1,0 +1,167 @@
+#include "fbsched/sky/conditions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fbsched::sky {
+namespace {
+
+// Per-band constants of the m5 formula that do not depend on the cell (REFERENCE.md section 4).
+struct M5Constants {
+  float base;        // Cm + 0.5 (m_dark - 21) + 2.5 log10(0.7) - 2.5 log10(FWHMeff at X = 1) + exposure terms + k
+  float readnoise;   // 10^(0.8 dCm_inf) - 1
+  float t_over_30;   // exposure / 30 s
+  float k_atm;
+  float dcm_inf;
+  float airmass_log_slope;  // FWHMeff ~ X^0.6, so 2.5 log10(0.7/FWHMeff) = const - 2.5 * 0.6 log10(X)
+};
+
+M5Constants m5_constants(const BandParams& b, const SeeingParams& s, double fwhm500, double cloud_mag) {
+  M5Constants c;
+  const double fwhm_zenith = fwhm_eff_arcsec(s, fwhm500, b.lambda_eff_nm, 1.0);
+  const double t = b.exposure_s;
+  double base = b.cm + 0.5 * (b.m_dark - 21.0) + 2.5 * std::log10(0.7 / fwhm_zenith) + 1.25 * std::log10(t / 30.0) -
+                cloud_mag + b.k_atm;
+  if (b.nexp > 1) base += 1.25 * std::log10(static_cast<double>(b.nexp));
+  c.base = static_cast<float>(base);
+  c.readnoise = static_cast<float>(std::pow(10.0, 0.8 * b.dcm_inf) - 1.0);
+  c.t_over_30 = static_cast<float>(t / 30.0);
+  c.k_atm = static_cast<float>(b.k_atm);
+  c.dcm_inf = static_cast<float>(b.dcm_inf);
+  c.airmass_log_slope = static_cast<float>(2.5 * s.airmass_exponent);
+  return c;
+}
+
+}  // namespace
+
+ConditionsModel::ConditionsModel(const SkyGrid& grid, ConditionsParams params)
+    : grid_(&grid), params_(std::move(params)), sky_(params_.sky, params_.bands) {
+  params_.site.validate();
+  params_.seeing.validate();
+  const int n = grid.size();
+  x_.resize(n);
+  y_.resize(n);
+  z_.resize(n);
+  for (int c = 0; c < n; ++c) {
+    x_[c] = static_cast<float>(grid.unit(c)[0]);
+    y_[c] = static_cast<float>(grid.unit(c)[1]);
+    z_[c] = static_cast<float>(grid.unit(c)[2]);
+  }
+}
+
+void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditions& out) const {
+  const int n = grid_->size();
+  out.mjd = mjd;
+  out.frame = astro::make_frame(params_.site, mjd, params_.dut1_s);
+  out.sun_moon = astro::sun_moon(out.frame);
+  out.fwhm500_arcsec = fwhm500;
+  out.cloud = cloud;
+  for (auto* v : {&out.alt_rad, &out.az_rad, &out.airmass, &out.ha_rad, &out.moon_sep_rad}) v->resize(n);
+  for (int b = 0; b < kNumBands; ++b) {
+    out.sky_mag[b].resize(n);
+    out.m5[b].resize(n);
+  }
+  thread_local std::vector<float> sin_alt, cos_moon, cos_az_sun, log_x;
+  thread_local std::array<std::vector<float>, kNumBands> ratio;
+  sin_alt.resize(n);
+  cos_moon.resize(n);
+  cos_az_sun.resize(n);
+  log_x.resize(n);
+
+  // Horizon components from the frame's matrix: one 3x3 product per cell, then the angles.
+  const auto& H = out.frame.icrs_to_horizon;
+  const auto& E = out.frame.icrs_to_hadec;
+  float h[3][3], e[2][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) h[i][j] = static_cast<float>(H[i][j]);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 3; ++j) e[i][j] = static_cast<float>(E[i][j]);
+  const astro::Vec3& mu = out.sun_moon.moon.icrs_unit;
+  const float mx = static_cast<float>(mu[0]), my = static_cast<float>(mu[1]), mz = static_cast<float>(mu[2]);
+  const float csa = static_cast<float>(std::cos(out.sun_moon.sun.az_rad));
+  const float ssa = static_cast<float>(std::sin(out.sun_moon.sun.az_rad));
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int c = 0; c < n; ++c) {
+    const float x = x_[c], y = y_[c], z = z_[c];
+    const float north = h[0][0] * x + h[0][1] * y + h[0][2] * z;
+    const float east = h[1][0] * x + h[1][1] * y + h[1][2] * z;
+    const float up = std::clamp(h[2][0] * x + h[2][1] * y + h[2][2] * z, -1.0f, 1.0f);
+    const float horiz = std::sqrt(std::max(north * north + east * east, 1e-30f));
+    sin_alt[c] = up;
+    out.alt_rad[c] = std::asin(up);
+    float az = std::atan2(east, north);
+    out.az_rad[c] = az < 0.0f ? az + static_cast<float>(astro::kTwoPi) : az;
+    out.airmass[c] = up > 0.0f ? 1.0f / up : inf;
+    log_x[c] = up > 0.0f ? -std::log10(up) : 0.0f;
+    // Hour angle from the (cos h cos d, -sin h cos d) components.
+    out.ha_rad[c] = std::atan2(-(e[1][0] * x + e[1][1] * y + e[1][2] * z), e[0][0] * x + e[0][1] * y + e[0][2] * z);
+    const float cm = std::clamp(mx * x + my * y + mz * z, -1.0f, 1.0f);
+    cos_moon[c] = cm;
+    out.moon_sep_rad[c] = std::acos(cm);
+    // cos(az - az_sun) from the horizontal direction, without another atan2.
+    cos_az_sun[c] = (north * csa + east * ssa) / horiz;
+  }
+
+  std::array<float*, kNumBands> mag_ptr{}, ratio_ptr{};
+  for (int b = 0; b < kNumBands; ++b) {
+    ratio[b].resize(n);
+    mag_ptr[b] = out.sky_mag[b].data();
+    ratio_ptr[b] = ratio[b].data();
+  }
+  sky_.evaluate(out.sun_moon, SkyPoints{static_cast<std::size_t>(n), sin_alt.data(), cos_moon.data(), cos_az_sun.data()},
+                mag_ptr, &ratio_ptr);
+
+  const double cloud_mag = params_.cloud_extinction_mag_per_unit * cloud;
+  for (int b = 0; b < kNumBands; ++b) {
+    const M5Constants k = m5_constants(params_.bands[b], params_.seeing, fwhm500, cloud_mag);
+    const float* mag = out.sky_mag[b].data();
+    const float* rat = ratio[b].data();
+    float* m5 = out.m5[b].data();
+    const float* am = out.airmass.data();
+    const float ninf = -inf;
+    for (int c = 0; c < n; ++c) {
+      // tscale = (t/30) 10^(-0.4 (m_sky - m_dark)) = (t/30) x (sky flux / dark zenith flux).
+      const float tscale = k.t_over_30 * rat[c];
+      const float dcm = k.dcm_inf - 1.25f * std::log10(1.0f + k.readnoise / tscale);
+      const float v = k.base + dcm + 0.5f * (mag[c] - static_cast<float>(params_.bands[b].m_dark)) -
+                      k.airmass_log_slope * log_x[c] - k.k_atm * am[c];
+      m5[c] = sin_alt[c] > 0.0f ? v : ninf;
+    }
+  }
+}
+
+PointConditions ConditionsModel::at(double mjd, double ra_rad, double dec_rad, double fwhm500, double cloud) const {
+  PointConditions p;
+  p.mjd = mjd;
+  p.ra_rad = ra_rad;
+  p.dec_rad = dec_rad;
+  p.fwhm500_arcsec = fwhm500;
+  p.cloud = cloud;
+  const astro::Frame f = astro::make_frame(params_.site, mjd, params_.dut1_s);
+  p.sun_moon = astro::sun_moon(f);
+  const astro::AltAz aa = astro::altaz_from_icrs(f, ra_rad, dec_rad);
+  p.alt_rad = aa.alt_rad;
+  p.az_rad = aa.az_rad;
+  p.airmass = astro::airmass_plane_parallel(aa.alt_rad);
+  p.ha_rad = astro::hadec_from_icrs(f, ra_rad, dec_rad).ha_rad;
+  p.parallactic_rad = astro::parallactic_angle(f, ra_rad, dec_rad);
+  p.moon_sep_rad = astro::separation(astro::unit_vector(ra_rad, dec_rad), p.sun_moon.moon.icrs_unit);
+  const double cloud_mag = params_.cloud_extinction_mag_per_unit * cloud;
+  for (int b = 0; b < kNumBands; ++b) {
+    const Band band = static_cast<Band>(b);
+    const BandParams& bp = params_.bands[b];
+    p.sky_mag[b] = sky_.sky_mag(band, p.sun_moon, aa.alt_rad, p.moon_sep_rad, aa.az_rad - p.sun_moon.sun.az_rad);
+    if (aa.alt_rad > 0.0) {
+      p.fwhm_eff_arcsec[b] = fwhm_eff_arcsec(params_.seeing, fwhm500, bp.lambda_eff_nm, p.airmass);
+      p.fwhm_geom_arcsec[b] = fwhm_geom_arcsec(params_.seeing, p.fwhm_eff_arcsec[b]);
+      p.m5[b] = m5_flat_sed(bp, p.sky_mag[b], p.fwhm_eff_arcsec[b], p.airmass, bp.exposure_s, bp.nexp, cloud_mag);
+    } else {
+      p.fwhm_eff_arcsec[b] = p.fwhm_geom_arcsec[b] = std::numeric_limits<double>::quiet_NaN();
+      p.m5[b] = -std::numeric_limits<double>::infinity();
+    }
+  }
+  return p;
+}
+
+}  // namespace fbsched::sky

@@ -1,0 +1,42 @@
+#include "fbsched/sky/depth.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::sky {
+
+void SeeingParams::validate() const {
+  if (!(fwhm_sys_zenith_arcsec >= 0.0 && eff_scale > 0.0 && atm_scale > 0.0 && geom_slope > 0.0))
+    throw Error("seeing: image-quality coefficients must be positive");
+}
+
+double fwhm_eff_arcsec(const SeeingParams& p, double fwhm500_arcsec, double lambda_eff_nm, double airmass) {
+  const double xf = std::pow(airmass, p.airmass_exponent);
+  const double sys = p.fwhm_sys_zenith_arcsec * xf;
+  const double atm = fwhm500_arcsec * std::pow(500.0 / lambda_eff_nm, p.wavelength_exponent) * xf;
+  return p.eff_scale * std::sqrt(sys * sys + p.atm_scale * atm * atm);
+}
+
+double fwhm_geom_arcsec(const SeeingParams& p, double fwhm_eff) { return p.geom_slope * fwhm_eff + p.geom_offset_arcsec; }
+
+double m5_flat_sed(const BandParams& b, double sky_mag, double fwhm_eff, double airmass, double exposure_s, int nexp,
+                   double cloud_extinction_mag) {
+  const double tscale = exposure_s / 30.0 * std::pow(10.0, -0.4 * (sky_mag - b.m_dark));
+  const double dcm = b.dcm_inf - 1.25 * std::log10(1.0 + (std::pow(10.0, 0.8 * b.dcm_inf) - 1.0) / tscale);
+  double m5 = b.cm + dcm + 0.50 * (sky_mag - 21.0) + 2.5 * std::log10(0.7 / fwhm_eff) +
+              1.25 * std::log10(exposure_s / 30.0) - b.k_atm * (airmass - 1.0) - cloud_extinction_mag;
+  if (nexp > 1) m5 += 1.25 * std::log10(static_cast<double>(nexp));
+  return m5;
+}
+
+double coadd_m5(std::span<const double> m5) {
+  double flux = 0.0;
+  for (double m : m5) flux += std::pow(10.0, 0.8 * m);
+  return flux > 0.0 ? 1.25 * std::log10(flux) : -std::numeric_limits<double>::infinity();
+}
+
+}  // namespace fbsched::sky

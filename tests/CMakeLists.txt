@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# One test executable per module folder, one test file per source file.
+foreach(module astro sky weather io apps)
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(TEST_SOURCES)
+    add_executable(test_${module} ${TEST_SOURCES})
+    target_link_libraries(test_${module} PRIVATE fbsched::fbsched GTest::gtest GTest::gtest_main)
+    target_compile_definitions(test_${module} PRIVATE FBSCHED_CLI="$<TARGET_FILE:fbsched_cli>"
+                               FBSCHED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    add_dependencies(test_${module} fbsched_cli)
+    gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()
