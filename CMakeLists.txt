@@ -50,3 +50,7 @@ endif()
 if(FBSCHED_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The per-time-step kernels: no errno from math functions so sqrt and friends inline and vectorise.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/sky/brightness.cpp ${CMAKE_SOURCE_DIR}/src/sky/conditions.cpp
+                            PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-fopenmp-simd")

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fbsched/util/error.hpp"
+#include "fbsched/util/fastmath.hpp"
 
 namespace fbsched::sky {
 
@@ -30,7 +31,8 @@ void SkyBrightnessModel::evaluate(const astro::SunMoon& sm, const SkyPoints& pts
                                   const std::array<float*, kNumBands>* ratio_out) const {
   const SkyBrightnessParams& p = params_;
   const std::size_t n = pts.n;
-  const float ln10 = static_cast<float>(std::log(10.0));
+  // Powers of ten go through fast_exp2: 10^y = 2^(y log2 10).
+  const float log2_10 = static_cast<float>(std::log2(10.0));
   const float nan = std::numeric_limits<float>::quiet_NaN();
 
   // Time-dependent terms shared by all points.
@@ -46,19 +48,26 @@ void SkyBrightnessModel::evaluate(const astro::SunMoon& sm, const SkyPoints& pts
   const float twi_sun_term = static_cast<float>(deg2rad(sun_alt_deg + 12.0));
 
   // Per-point, band-independent scratch.
-  thread_local std::vector<float> xm1, vr, xz, scatter;
-  xm1.resize(n);
-  vr.resize(n);
-  xz.resize(n);
-  scatter.resize(n);
+  thread_local std::vector<float> xm1_buf, vr_buf, xz_buf, scatter_buf;
+  xm1_buf.resize(n);
+  vr_buf.resize(n);
+  xz_buf.resize(n);
+  scatter_buf.resize(n);
+  // Raw pointers: a thread_local's every access checks its initialisation, which blocks vectorisation.
+  float* xm1 = xm1_buf.data();
+  float* vr = vr_buf.data();
+  float* xz = xz_buf.data();
+  float* scatter = scatter_buf.data();
   const float vr_c = static_cast<float>(p.van_rhijn_coeff), ks_c = static_cast<float>(p.ks_zenith_coeff);
+#pragma omp simd
   for (std::size_t i = 0; i < n; ++i) {
-    const float s = std::max(pts.sin_alt[i], 1e-3f);
+    const float s = util::max_f(pts.sin_alt[i], 1e-3f);
     const float sin2z = 1.0f - s * s;
     xm1[i] = 1.0f / s - 1.0f;
     vr[i] = 1.0f / std::sqrt(1.0f - vr_c * sin2z);
     xz[i] = 1.0f / std::sqrt(1.0f - ks_c * sin2z);
   }
+  if (!moon_up) std::fill(scatter, scatter + n, 0.0f);
   if (moon_up) {
     // K&S scattering function f(rho) = 10^5.36 (1.06 + cos^2 rho) + 10^(6.15 - rho/40) (rho > 10 deg),
     // 6.2e7 / rho^2 closer in; times I*, divided by the dark zenith sky so it becomes a flux ratio.
@@ -66,41 +75,57 @@ void SkyBrightnessModel::evaluate(const astro::SunMoon& sm, const SkyPoints& pts
     const float mie = static_cast<float>(std::pow(10.0, p.ks_mie_log) * istar / p.dark_zenith_nl);
     const float near = static_cast<float>(p.ks_near_coeff * istar / p.dark_zenith_nl);
     const float ray_c = static_cast<float>(p.ks_rayleigh_c);
-    const float mie_k = static_cast<float>(-ln10 / p.ks_mie_scale_deg);
+    const float mie_k = static_cast<float>(-log2_10 / p.ks_mie_scale_deg);
     const float near_sep = static_cast<float>(p.ks_near_sep_deg);
     const float r2d = static_cast<float>(astro::kRadToDeg);
+    const float* cos_sep = pts.cos_moon_sep;
+    thread_local std::vector<float> sep_buf;
+    const float* sep_rad = pts.moon_sep_rad;
+    if (!sep_rad) {
+      sep_buf.resize(n);
+      for (std::size_t i = 0; i < n; ++i) sep_buf[i] = util::fast_acos(util::clamp_f(cos_sep[i], -1.0f, 1.0f));
+      sep_rad = sep_buf.data();
+    }
+#pragma omp simd
     for (std::size_t i = 0; i < n; ++i) {
-      const float c = std::clamp(pts.cos_moon_sep[i], -1.0f, 1.0f);
-      const float rho = std::max(std::acos(c) * r2d, 0.25f);  // the Moon's own disc: cap the singularity
-      const float far = rayleigh * (ray_c + c * c) + mie * std::exp(mie_k * rho);
+      const float c = util::clamp_f(cos_sep[i], -1.0f, 1.0f);
+      const float rho = util::max_f(sep_rad[i] * r2d, 0.25f);  // the Moon's own disc: cap the singularity
+      const float far = rayleigh * (ray_c + c * c) + mie * util::fast_exp2(mie_k * rho);
       scatter[i] = rho > near_sep ? far : near / (rho * rho);
     }
   }
 
+  thread_local std::vector<float> ratio_buf;
+  if (!ratio_out) ratio_buf.resize(n);
   for (int b = 0; b < kNumBands; ++b) {
     const BandParams& bp = bands_[b];
     float* out = mag_out[b];
-    float* ratio = ratio_out ? (*ratio_out)[b] : nullptr;
-    const float ext = static_cast<float>(-0.4 * ln10 * bp.k_atm);  // ln of 10^(-0.4 k) per airmass
+    float* ratio = ratio_out ? (*ratio_out)[b] : ratio_buf.data();
+    const float ext = static_cast<float>(-0.4 * log2_10 * bp.k_atm);  // log2 of 10^(-0.4 k) per airmass
     const float m_dark = static_cast<float>(bp.m_dark);
     // Moonlight: f(rho) I* 10^(-0.4 k X(Zm)) [1 - 10^(-0.4 k X(Z))], scaled by the colour factor.
-    const float moon_scale = moon_up ? static_cast<float>(bp.moon_colour * std::exp(ext * x_moon)) : 0.0f;
+    const float moon_scale = moon_up ? static_cast<float>(bp.moon_colour * std::exp2(ext * x_moon)) : 0.0f;
     const float r12 = static_cast<float>(bp.twilight[0]);
-    const float ta = static_cast<float>(bp.twilight[1] * ln10), tb = static_cast<float>(bp.twilight[2] * ln10),
-                tc = static_cast<float>(bp.twilight[3] * ln10);
-    const float twi_base = twilight ? r12 * std::exp(ta * twi_sun_term) : 0.0f;
+    const float ta = static_cast<float>(bp.twilight[1] * log2_10), tb = static_cast<float>(bp.twilight[2] * log2_10),
+                tc = static_cast<float>(bp.twilight[3] * log2_10);
+    const float twi_base = twilight ? r12 * std::exp2(ta * twi_sun_term) : 0.0f;
     const float xcap_m1 = static_cast<float>(p.twilight_max_airmass - 1.0);
+    // Branch-free so that it vectorises: with the Moon down scatter is 0, out of twilight twi_base is 0.
+    const float* sin_alt = pts.sin_alt;
+    const float* cos_az_sun = pts.cos_az_sun;
+#pragma omp simd
     for (std::size_t i = 0; i < n; ++i) {
-      float total = vr[i] * std::exp(ext * xm1[i]);  // dark sky, relative to the zenith dark sky
-      if (moon_up) total += moon_scale * scatter[i] * (1.0f - std::exp(ext * xz[i]));
-      if (twilight) {
-        const float xt = std::min(xm1[i], xcap_m1);
-        const float toward = std::max(pts.cos_az_sun[i], 0.0f);  // brighter on the half of the sky facing the Sun
-        total += twi_base * std::exp((tb + tc * toward) * xt);
-      }
-      const bool up = pts.sin_alt[i] > 0.0f;
-      out[i] = up ? m_dark - 2.5f * std::log10(total) : nan;
-      if (ratio) ratio[i] = up ? total : nan;
+      float total = vr[i] * util::fast_exp2(ext * xm1[i]);  // dark sky, relative to the zenith dark sky
+      total += moon_scale * scatter[i] * (1.0f - util::fast_exp2(ext * xz[i]));
+      const float xt = util::min_f(xm1[i], xcap_m1);
+      const float toward = util::max_f(cos_az_sun[i], 0.0f);  // brighter on the half of the sky facing the Sun
+      total += twi_base * util::fast_exp2((tb + tc * toward) * xt);
+      out[i] = m_dark - 2.5f * util::fast_log10(total);
+      ratio[i] = total;
+    }
+    // Below the horizon: NaN, in a loop of its own (selects in the loop above stop it vectorising).
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(sin_alt[i] > 0.0f)) out[i] = ratio[i] = nan;
     }
   }
 }
@@ -113,7 +138,7 @@ double SkyBrightnessModel::sky_mag(Band band, const astro::SunMoon& sm, double a
   std::array<float, kNumBands> mags{};
   std::array<float*, kNumBands> outs{};
   for (int b = 0; b < kNumBands; ++b) outs[b] = &mags[b];
-  evaluate(sm, SkyPoints{1, &s, &cm, &ca}, outs);
+  evaluate(sm, SkyPoints{1, &s, &cm, nullptr, &ca}, outs);
   return mags[band_index(band)];
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "fbsched/util/fastmath.hpp"
+
 namespace fbsched::sky {
 namespace {
 
@@ -82,26 +84,51 @@ void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditio
   const float csa = static_cast<float>(std::cos(out.sun_moon.sun.az_rad));
   const float ssa = static_cast<float>(std::sin(out.sun_moon.sun.az_rad));
   const float inf = std::numeric_limits<float>::infinity();
+  const float* xs = x_.data();
+  const float* ys = y_.data();
+  const float* zs = z_.data();
+  float* alt = out.alt_rad.data();
+  float* azs = out.az_rad.data();
+  float* airmass = out.airmass.data();
+  float* ha = out.ha_rad.data();
+  float* msep = out.moon_sep_rad.data();
+  float* sa = sin_alt.data();
+  float* lx = log_x.data();
+  float* cmo = cos_moon.data();
+  float* cas = cos_az_sun.data();
+#pragma omp simd
   for (int c = 0; c < n; ++c) {
-    const float x = x_[c], y = y_[c], z = z_[c];
+    const float x = xs[c], y = ys[c], z = zs[c];
     const float north = h[0][0] * x + h[0][1] * y + h[0][2] * z;
     const float east = h[1][0] * x + h[1][1] * y + h[1][2] * z;
-    const float up = std::clamp(h[2][0] * x + h[2][1] * y + h[2][2] * z, -1.0f, 1.0f);
-    const float horiz = std::sqrt(std::max(north * north + east * east, 1e-30f));
-    sin_alt[c] = up;
-    out.alt_rad[c] = std::asin(up);
-    float az = std::atan2(east, north);
-    out.az_rad[c] = az < 0.0f ? az + static_cast<float>(astro::kTwoPi) : az;
-    out.airmass[c] = up > 0.0f ? 1.0f / up : inf;
-    log_x[c] = up > 0.0f ? -std::log10(up) : 0.0f;
-    // Hour angle from the (cos h cos d, -sin h cos d) components.
-    out.ha_rad[c] = std::atan2(-(e[1][0] * x + e[1][1] * y + e[1][2] * z), e[0][0] * x + e[0][1] * y + e[0][2] * z);
-    const float cm = std::clamp(mx * x + my * y + mz * z, -1.0f, 1.0f);
-    cos_moon[c] = cm;
-    out.moon_sep_rad[c] = std::acos(cm);
+    const float up = util::clamp_f(h[2][0] * x + h[2][1] * y + h[2][2] * z, -1.0f, 1.0f);
+    const float horiz = std::sqrt(util::max_f(north * north + east * east, 1e-30f));
+    sa[c] = up;
+    alt[c] = util::fast_atan2(up, horiz);
+    const float az = util::fast_atan2(east, north);
+    azs[c] = az < 0.0f ? az + static_cast<float>(astro::kTwoPi) : az;
+    const float up_pos = util::max_f(up, 1e-6f);
+    airmass[c] = 1.0f / up_pos;  // +inf below the horizon is set after the loop
+    lx[c] = -util::fast_log10(up_pos);
     // cos(az - az_sun) from the horizontal direction, without another atan2.
-    cos_az_sun[c] = (north * csa + east * ssa) / horiz;
+    cas[c] = (north * csa + east * ssa) / horiz;
   }
+  // Further passes: one loop with four atan2s is too much for GCC's if-conversion, and then nothing vectorises.
+#pragma omp simd
+  for (int c = 0; c < n; ++c) {
+    const float x = xs[c], y = ys[c], z = zs[c];
+    // Hour angle from the (cos h cos d, -sin h cos d) components.
+    ha[c] = util::fast_atan2(-(e[1][0] * x + e[1][1] * y + e[1][2] * z), e[0][0] * x + e[0][1] * y + e[0][2] * z);
+  }
+#pragma omp simd
+  for (int c = 0; c < n; ++c) {
+    const float x = xs[c], y = ys[c], z = zs[c];
+    const float cm = util::clamp_f(mx * x + my * y + mz * z, -1.0f, 1.0f);
+    cmo[c] = cm;
+    msep[c] = util::fast_acos(cm);
+  }
+  for (int c = 0; c < n; ++c)
+    if (!(sa[c] > 0.0f)) airmass[c] = inf;
 
   std::array<float*, kNumBands> mag_ptr{}, ratio_ptr{};
   for (int b = 0; b < kNumBands; ++b) {
@@ -109,7 +136,7 @@ void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditio
     mag_ptr[b] = out.sky_mag[b].data();
     ratio_ptr[b] = ratio[b].data();
   }
-  sky_.evaluate(out.sun_moon, SkyPoints{static_cast<std::size_t>(n), sin_alt.data(), cos_moon.data(), cos_az_sun.data()},
+  sky_.evaluate(out.sun_moon, SkyPoints{static_cast<std::size_t>(n), sin_alt.data(), cos_moon.data(), out.moon_sep_rad.data(), cos_az_sun.data()},
                 mag_ptr, &ratio_ptr);
 
   const double cloud_mag = params_.cloud_extinction_mag_per_unit * cloud;
@@ -120,14 +147,19 @@ void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditio
     float* m5 = out.m5[b].data();
     const float* am = out.airmass.data();
     const float ninf = -inf;
+    const float* sal = sin_alt.data();
+    const float* lxs = log_x.data();
+    const float m_dark = static_cast<float>(params_.bands[b].m_dark);
+#pragma omp simd
     for (int c = 0; c < n; ++c) {
       // tscale = (t/30) 10^(-0.4 (m_sky - m_dark)) = (t/30) x (sky flux / dark zenith flux).
       const float tscale = k.t_over_30 * rat[c];
-      const float dcm = k.dcm_inf - 1.25f * std::log10(1.0f + k.readnoise / tscale);
-      const float v = k.base + dcm + 0.5f * (mag[c] - static_cast<float>(params_.bands[b].m_dark)) -
-                      k.airmass_log_slope * log_x[c] - k.k_atm * am[c];
-      m5[c] = sin_alt[c] > 0.0f ? v : ninf;
+      const float dcm = k.dcm_inf - 1.25f * util::fast_log10(1.0f + k.readnoise / tscale);
+      const float v = k.base + dcm + 0.5f * (mag[c] - m_dark) - k.airmass_log_slope * lxs[c] - k.k_atm * am[c];
+      m5[c] = v;
     }
+    for (int c = 0; c < n; ++c)
+      if (!(sal[c] > 0.0f)) m5[c] = ninf;
   }
 }
 

@@ -33,6 +33,7 @@ struct SkyPoints {
   std::size_t n = 0;
   const float* sin_alt = nullptr;       // sine of the target altitude
   const float* cos_moon_sep = nullptr;  // cosine of the Moon-target separation
+  const float* moon_sep_rad = nullptr;  // the separation itself (optional: derived from the cosine if null)
   const float* cos_az_sun = nullptr;    // cosine of the target azimuth relative to the Sun's
 };
 
