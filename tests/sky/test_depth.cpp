@@ -1,0 +1,80 @@
+#include "fbsched/sky/depth.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "fbsched/io/model_config.hpp"
+#include "fbsched/sky/conditions.hpp"
+
+namespace fbsched::sky {
+namespace {
+
+TEST(Depth, RBandSanityValue) {
+  // REFERENCE.md section 4: r, dark sky, FWHMeff 0.7, X = 1, 1 x 30 s gives m5 = 24.70.
+  const BandTable bands = io::bands_from(io::Config());
+  const BandParams& r = bands[band_index(Band::r)];
+  EXPECT_NEAR(m5_flat_sed(r, r.m_dark, 0.7, 1.0, 30.0, 1), 24.70, 0.01);
+}
+
+TEST(Depth, DependsOnEachTermTheRightWay) {
+  const BandParams r = io::bands_from(io::Config())[band_index(Band::r)];
+  const double base = m5_flat_sed(r, r.m_dark, 0.7, 1.0, 30.0, 1);
+  EXPECT_LT(m5_flat_sed(r, r.m_dark - 1.0, 0.7, 1.0, 30.0, 1), base);  // brighter sky
+  EXPECT_LT(m5_flat_sed(r, r.m_dark, 1.0, 1.0, 30.0, 1), base);        // worse seeing
+  EXPECT_NEAR(m5_flat_sed(r, r.m_dark, 0.7, 1.5, 30.0, 1), base - 0.5 * r.k_atm, 1e-12);
+  EXPECT_NEAR(m5_flat_sed(r, r.m_dark, 0.7, 1.0, 30.0, 1, 0.3), base - 0.3, 1e-12);
+  // Two 15 s exposures: 1.25 log10(2) deeper than one, less the readout-noise penalty of short exposures.
+  const double one15 = m5_flat_sed(r, r.m_dark, 0.7, 1.0, 15.0, 1);
+  EXPECT_NEAR(m5_flat_sed(r, r.m_dark, 0.7, 1.0, 15.0, 2), one15 + 1.25 * std::log10(2.0), 1e-12);
+  EXPECT_LT(m5_flat_sed(r, r.m_dark, 0.7, 1.0, 15.0, 2), base);
+}
+
+TEST(Depth, CoaddOfEqualVisits) {
+  const std::vector<double> m5(4, 24.0);
+  EXPECT_NEAR(coadd_m5(m5), 24.0 + 1.25 * std::log10(4.0), 1e-12);
+  EXPECT_TRUE(std::isinf(coadd_m5({})));
+}
+
+TEST(Seeing, FwhmEffAndGeom) {
+  const SeeingParams p;
+  // At X = 1 and 500 nm: 1.16 sqrt(0.3986^2 + 1.04 x 0.65^2).
+  EXPECT_NEAR(fwhm_eff_arcsec(p, 0.65, 500.0, 1.0), 1.16 * std::sqrt(0.3986 * 0.3986 + 1.04 * 0.65 * 0.65), 1e-12);
+  EXPECT_NEAR(fwhm_eff_arcsec(p, 0.65, 500.0, 2.0), fwhm_eff_arcsec(p, 0.65, 500.0, 1.0) * std::pow(2.0, 0.6), 1e-12);
+  EXPECT_LT(fwhm_eff_arcsec(p, 0.65, 900.0, 1.0), fwhm_eff_arcsec(p, 0.65, 400.0, 1.0));
+  EXPECT_NEAR(fwhm_geom_arcsec(p, 1.0), 0.874, 1e-12);
+}
+
+TEST(Conditions, BulkAgreesWithThePointComputation) {
+  const io::Config config;
+  const SkyGrid grid = SkyGrid::healpix(16);
+  const ConditionsModel model(grid, io::conditions_params_from(config));
+  Conditions c;
+  std::mt19937_64 g(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double mjd : {60981.05, 60990.2, 61001.0}) {  // moonlit, dark, and twilight/day
+    model.compute(mjd, 0.7, 0.1, c);
+    for (int k = 0; k < 200; ++k) {
+      const int cell = static_cast<int>(u(g) * grid.size());
+      const PointConditions p = model.at(mjd, grid.ra_rad(cell), grid.dec_rad(cell), 0.7, 0.1);
+      EXPECT_NEAR(c.alt_rad[cell], p.alt_rad, 2e-6);
+      if (p.alt_rad <= 0.0) {
+        EXPECT_TRUE(std::isinf(c.airmass[cell]));
+        EXPECT_TRUE(std::isinf(c.m5[2][cell]) && c.m5[2][cell] < 0);
+        continue;
+      }
+      EXPECT_LT(std::fabs(astro::wrap_pi(c.az_rad[cell] - p.az_rad)) * std::cos(p.alt_rad), 2e-6);
+      EXPECT_NEAR(c.airmass[cell], p.airmass, 1e-4 * p.airmass * p.airmass);
+      EXPECT_NEAR(c.ha_rad[cell], p.ha_rad, 2e-6);
+      EXPECT_NEAR(c.moon_sep_rad[cell], p.moon_sep_rad, 1e-4);
+      for (int b = 0; b < kNumBands; ++b) {
+        EXPECT_NEAR(c.sky_mag[b][cell], p.sky_mag[b], 2e-3) << b;
+        EXPECT_NEAR(c.m5[b][cell], p.m5[b], 2e-3) << b;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fbsched::sky
