@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "fbsched/astro/time.hpp"
 #include "fbsched/util/error.hpp"
 
@@ -165,6 +167,20 @@ weather::WeatherParams weather_params_from(const Config& c) {
   p.clouds.close_fraction = k.number("close_fraction", 0.001, 1.0);
   p.clouds.clear_block_photometric_probability = k.number("clear_block_photometric_probability", 0.0, 1.0);
   p.clouds.csv = k.text("csv");
+  {
+    // Night length (between the night_sun_alt_deg twilights) at the solstices, from the almanac.
+    const astro::Almanac almanac(site_from(c), almanac_options_from(c));
+    auto length = [&](double mjd) {
+      const astro::NightTimes n = almanac.night_containing(mjd);
+      return std::isnan(n.evening_night_mjd) || std::isnan(n.morning_night_mjd) ? 0.0
+                                                                              : n.morning_night_mjd - n.evening_night_mjd;
+    };
+    const double june = length(61212.0), december = length(61396.0);  // 2026 June 21 and December 24
+    if (june + december > 0.0) {
+      p.clouds.night_length_amplitude = std::fabs(june - december) / (june + december);
+      p.clouds.longest_night_day_of_year = june >= december ? 172.0 : 355.0;
+    }
+  }
   const ConfigView d = c["downtime"];
   for (const ConfigView& r : d.items("unscheduled"))
     p.downtime.unscheduled.push_back({r.integer("nights", 1, 366), r.number("probability", 0.0, 1.0)});

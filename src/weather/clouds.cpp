@@ -26,7 +26,13 @@ void CloudModelParams::validate() const {
 double CloudModelParams::clear_probability(double mjd) const {
   // Day of year from the J2000 epoch (MJD 51544.5 = 2000 January 1.5): good to a day, ample for a season.
   const double doy = std::fmod(mjd - 51544.5, 365.25) + 1.0;
-  return usable_fraction - seasonal_amplitude * std::cos(6.283185307179586 * (doy - cloudiest_day_of_year) / 365.25);
+  constexpr double kYear = 365.25, kTwoPi = 6.283185307179586;
+  // Mean of cos(x - c) weighted by 1 + a cos(x - l) over a year: (a / 2) cos(c - l).
+  const double night_mean = 0.5 * night_length_amplitude *
+                            std::cos(kTwoPi * (cloudiest_day_of_year - longest_night_day_of_year) / kYear);
+  const double p = usable_fraction -
+                   seasonal_amplitude * (std::cos(kTwoPi * (doy - cloudiest_day_of_year) / kYear) - night_mean);
+  return std::clamp(p, 0.001, 0.999);
 }
 
 MarkovClouds::MarkovClouds(const CloudModelParams& params, std::uint64_t seed) : params_(params), seed_(seed) {

@@ -16,8 +16,14 @@ struct CloudModelParams {
   double close_fraction = 0.3;
   double clear_block_photometric_probability = 0.7;
   std::string csv;
+  // Relative night-length modulation of the site, (L_max - L_min)/(L_max + L_min), and the day of year of the
+  // longest night. usable_fraction is a fraction of night time: the seasonal term is offset so that its
+  // night-length-weighted mean is usable_fraction (long winter nights are the cloudy ones at Cerro Pachon).
+  double night_length_amplitude = 0.0;
+  double longest_night_day_of_year = 172.0;
   void validate() const;
-  // The clear (usable) probability at time mjd: usable - amplitude cos(2 pi (doy - cloudiest) / 365.25).
+  // The clear (usable) probability at time mjd:
+  // usable - amplitude [cos(2 pi (doy - cloudiest) / 365.25) - (night_amp / 2) cos(2 pi (cloudiest - longest) / 365.25)].
   double clear_probability(double mjd) const;
 };
 

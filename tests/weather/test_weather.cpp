@@ -1,0 +1,135 @@
+#include "fbsched/weather/weather.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <random>
+#include <vector>
+
+#include "fbsched/astro/almanac.hpp"
+#include "fbsched/io/model_config.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::weather {
+namespace {
+
+WeatherParams defaults() { return io::weather_params_from(io::Config()); }
+const double kNoon = astro::Site{}.local_noon_day_fraction();
+
+TEST(Weather, ValueAtTDependsOnlyOnSeedAndT) {
+  Weather a(defaults(), 42, kNoon), b(defaults(), 42, kNoon), c(defaults(), 43, kNoon);
+  std::vector<double> times;
+  for (int k = 0; k < 400; ++k) times.push_back(60980.0 + 0.37 * k);
+  std::vector<double> forward_seeing, forward_cloud;
+  for (double t : times) {
+    forward_seeing.push_back(a.fwhm500_arcsec(t));
+    forward_cloud.push_back(a.cloud_fraction(t));
+  }
+  // Asked in a shuffled order, with repeats, another instance gives identical values.
+  std::vector<int> order(times.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::shuffle(order.begin(), order.end(), std::mt19937(1));
+  int differ = 0;
+  for (int i : order) {
+    EXPECT_EQ(b.fwhm500_arcsec(times[i]), forward_seeing[i]);
+    EXPECT_EQ(b.cloud_fraction(times[i]), forward_cloud[i]);
+    differ += c.fwhm500_arcsec(times[i]) != forward_seeing[i];
+  }
+  EXPECT_GT(differ, 390);  // another seed, another series
+  for (int n = 0; n < 500; ++n) EXPECT_EQ(a.downtime(n), b.downtime(n));
+}
+
+TEST(Seeing, LogNormalMedianScatterAndCorrelation) {
+  LogNormalSeeing s(defaults().seeing, 7, kNoon);
+  std::vector<double> v;
+  for (int k = 0; k < 200000; ++k) v.push_back(s.fwhm500_arcsec(60980.0 + k * 0.013));
+  std::vector<double> sorted = v;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  EXPECT_NEAR(sorted[sorted.size() / 2], 0.65, 0.01);
+  // Neighbouring samples 5 minutes apart are nearly equal; samples a day apart are not correlated.
+  LogNormalSeeing t(defaults().seeing, 7, kNoon);
+  double near = 0.0, far = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const double m = 60980.0 + k * 1.1;
+    near += std::fabs(std::log(t.fwhm500_arcsec(m)) - std::log(t.fwhm500_arcsec(m + 5.0 / 1440.0)));
+    far += std::fabs(std::log(t.fwhm500_arcsec(m)) - std::log(t.fwhm500_arcsec(m + 3.0)));
+  }
+  EXPECT_LT(near, 0.3 * far);
+  EXPECT_GT(far / 2000.0, 0.2);
+}
+
+TEST(Clouds, LongRunUsableNightFractionMatchesSetting) {
+  // Ten years of nights, sampled every 15 minutes between the -12 deg twilights.
+  const astro::Almanac almanac{astro::Site{}};
+  for (double target : {0.70, 0.55}) {
+    WeatherParams p = defaults();
+    p.clouds.usable_fraction = target;
+    MarkovClouds clouds(p.clouds, 2024);
+    long usable = 0, total = 0;
+    for (int night = 0; night < 3653; night += 1) {
+      // The night's -12 deg window, from the almanac every 10th night (it changes slowly).
+      static astro::NightTimes n;
+      if (night % 10 == 0) n = almanac.night_containing(60981.0 + night);
+      for (double t = n.evening_night_mjd; t < n.morning_night_mjd; t += 15.0 / 1440.0) {
+        const double tt = t + (night % 10);
+        usable += clouds.cloud_fraction(tt) < p.clouds.close_fraction;
+        ++total;
+      }
+    }
+    EXPECT_NEAR(static_cast<double>(usable) / total, target, 0.02) << target;
+  }
+}
+
+TEST(Clouds, ReplayAndErrors) {
+  const std::string path = ::testing::TempDir() + "clouds.csv";
+  {
+    std::ofstream f(path);
+    f << "mjd,cloud\n60980.0,0.1\n60980.5,0.8\n";
+  }
+  ReplayClouds r(path);
+  EXPECT_DOUBLE_EQ(r.cloud_fraction(60980.2), 0.1);
+  EXPECT_DOUBLE_EQ(r.cloud_fraction(60981.0), 0.8);
+  EXPECT_THROW(r.cloud_fraction(60979.0), Error);
+  {
+    std::ofstream f(path);
+    f << "mjd,cloud\n60980.0,1.5\n";
+  }
+  EXPECT_THROW(ReplayClouds{path}, Error);
+  EXPECT_THROW(ReplayClouds{"/nonexistent/clouds.csv"}, Error);
+  {
+    std::ofstream f(path);
+    f << "mjd,fwhm500\n60980.0,0.6\n60981.0,0.8\n";
+  }
+  ReplaySeeing s(path);
+  EXPECT_NEAR(s.fwhm500_arcsec(60980.5), 0.7, 1e-12);
+  EXPECT_THROW(s.fwhm500_arcsec(60982.0), Error);
+  WeatherParams p = defaults();
+  p.clouds.model = "sunny";
+  EXPECT_THROW(Weather(p, 1, kNoon), Error);
+}
+
+TEST(Downtime, UnscheduledRatesAndScheduledList) {
+  WeatherParams p = defaults();
+  p.downtime.scheduled.push_back({100, 7});
+  const DowntimeModel d(p.downtime, 9);
+  for (int n = 100; n < 107; ++n) EXPECT_EQ(d.at_night(n), DowntimeReason::kScheduled);
+  // Expected nights lost per night: sum of nights x probability (0.04357 for rubin's table).
+  double expected = 0.0;
+  for (const auto& r : p.downtime.unscheduled) expected += r.nights * r.probability;
+  long down = 0;
+  const int nights = 200000;
+  for (int n = 1000; n < 1000 + nights; ++n) down += d.at_night(n) == DowntimeReason::kUnscheduled;
+  EXPECT_NEAR(static_cast<double>(down) / nights, expected, 0.15 * expected);
+  // An outage that starts covers the following nights of its length.
+  for (int n = 1000; n < 1000 + nights; ++n) {
+    const int len = d.outage_started(n);
+    for (int k = 0; k < len; ++k) EXPECT_TRUE(d.is_down(n + k));
+  }
+  DowntimeParams bad;
+  bad.unscheduled.push_back({0, 0.1});
+  EXPECT_THROW(DowntimeModel(bad, 1), Error);
+}
+
+}  // namespace
+}  // namespace fbsched::weather
