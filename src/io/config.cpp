@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 
@@ -74,6 +75,16 @@ std::string join_path(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
+void record_origins(const YAML::Node& n, const std::string& path, const std::string& source,
+                    std::map<std::string, std::string>& origins) {
+  origins[path] = where(source, n);
+  if (n.IsMap()) {
+    for (const auto& kv : n) record_origins(kv.second, join_path(path, kv.first.as<std::string>()), source, origins);
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) record_origins(n[i], fmt::format("{}[{}]", path, i), source, origins);
+  }
+}
+
 // Checks user against the schema given by the default node def, and returns the merged node.
 // origins records "file:line" for every path the user set.
 YAML::Node merge_node(const YAML::Node& def, const YAML::Node& user, const std::string& path,
@@ -101,7 +112,10 @@ YAML::Node merge_node(const YAML::Node& def, const YAML::Node& user, const std::
     }
     case Kind::kList: {
       if (got != Kind::kList) mismatch();
-      if (def.size() == 0) return YAML::Clone(user);  // no element schema: checked when read
+      if (def.size() == 0) {  // no element schema: checked when read
+        record_origins(user, path, source, origins);
+        return YAML::Clone(user);
+      }
       const YAML::Node schema = def[0];
       YAML::Node merged(YAML::NodeType::Sequence);
       for (std::size_t i = 0; i < user.size(); ++i) {
@@ -137,8 +151,17 @@ void flatten_into(const YAML::Node& n, const std::string& path,
   if (n.IsMap()) {
     for (const auto& kv : n) flatten_into(kv.second, join_path(path, kv.first.as<std::string>()), out);
   } else if (n.IsSequence()) {
+    // One line per list, whatever style the source used.
+    YAML::Node copy = YAML::Clone(n);
+    std::function<void(YAML::Node)> flow = [&](YAML::Node x) {
+      if (x.IsMap() || x.IsSequence()) {
+        x.SetStyle(YAML::EmitterStyle::Flow);
+        for (auto it = x.begin(); it != x.end(); ++it) flow(x.IsMap() ? it->second : *it);
+      }
+    };
+    flow(copy);
     YAML::Emitter e;
-    e << YAML::Flow << n;
+    e << copy;
     out.emplace_back(path, e.c_str());
   } else {
     out.emplace_back(path, n.IsNull() ? "" : n.Scalar());
