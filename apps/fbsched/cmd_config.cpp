@@ -11,7 +11,8 @@ void add_config_command(CLI::App& app, const GlobalOptions& global) {
   auto dump = std::make_shared<bool>(false);
   cmd->add_flag("--dump", *dump, "Print the complete effective configuration (YAML)");
   cmd->callback([&global, dump] {
-    const io::Config config = global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
+    const io::Config config =
+        global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
     // Build every model once so that range errors surface here too.
     io::site_from(config);
     io::almanac_options_from(config);
@@ -22,7 +23,8 @@ void add_config_command(CLI::App& app, const GlobalOptions& global) {
     if (*dump) {
       fmt::print("{}", config.dump());
     } else {
-      fmt::print("configuration OK{}\n", global.config_path.empty() ? " (built-in defaults)" : ": " + global.config_path);
+      fmt::print("configuration OK{}\n",
+                 global.config_path.empty() ? " (built-in defaults)" : ": " + global.config_path);
     }
   });
 }

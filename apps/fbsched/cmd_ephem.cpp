@@ -12,7 +12,9 @@
 namespace fbsched::app {
 namespace {
 
-double deg(double rad) { return astro::rad2deg(rad); }
+double deg(double rad) {
+  return astro::rad2deg(rad);
+}
 
 std::string when(double mjd) {
   if (std::isnan(mjd)) return "-";
@@ -20,7 +22,8 @@ std::string when(double mjd) {
 }
 
 void run_ephem(const GlobalOptions& global, const std::string& time_text, bool json) {
-  const io::Config config = global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
+  const io::Config config =
+      global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
   const astro::Site site = io::site_from(config);
   const astro::AlmanacOptions opts = io::almanac_options_from(config);
   const double mjd = time_text.empty() ? io::survey_start_from(config) : astro::parse_time_mjd(time_text);
@@ -32,8 +35,11 @@ void run_ephem(const GlobalOptions& global, const std::string& time_text, bool j
 
   if (json) {
     auto body = [](const astro::Body& b) {
-      return nlohmann::json{{"ra_deg", deg(b.ra_rad)}, {"dec_deg", deg(b.dec_rad)}, {"alt_deg", deg(b.alt_rad)},
-                            {"az_deg", deg(b.az_rad)}, {"distance_au", b.distance_au}};
+      return nlohmann::json{{"ra_deg", deg(b.ra_rad)},
+                            {"dec_deg", deg(b.dec_rad)},
+                            {"alt_deg", deg(b.alt_rad)},
+                            {"az_deg", deg(b.az_rad)},
+                            {"distance_au", b.distance_au}};
     };
     nlohmann::json j;
     j["mjd"] = mjd;
@@ -59,15 +65,15 @@ void run_ephem(const GlobalOptions& global, const std::string& time_text, bool j
     fmt::print("{}\n", j.dump(2));
     return;
   }
-  fmt::print("Site {}  lat {:.6f}  lon {:.6f}  height {:.0f} m\n", site.name, site.latitude_deg, site.longitude_deg,
-             site.height_m);
-  fmt::print("Time {}  (MJD {:.6f})   LST {:.4f} deg ({:.4f} h)\n\n", astro::format_iso(mjd, 1), mjd, deg(frame.last_rad),
-             deg(frame.last_rad) / 15.0);
+  fmt::print("Site {}  lat {:.6f}  lon {:.6f}  height {:.0f} m\n", site.name, site.latitude_deg,
+             site.longitude_deg, site.height_m);
+  fmt::print("Time {}  (MJD {:.6f})   LST {:.4f} deg ({:.4f} h)\n\n", astro::format_iso(mjd, 1), mjd,
+             deg(frame.last_rad), deg(frame.last_rad) / 15.0);
   fmt::print("{:<6} {:>11} {:>11} {:>10} {:>10}\n", "body", "RA (deg)", "Dec (deg)", "alt (deg)", "az (deg)");
-  fmt::print("{:<6} {:>11.5f} {:>11.5f} {:>10.4f} {:>10.4f}\n", "Sun", deg(sm.sun.ra_rad), deg(sm.sun.dec_rad),
-             deg(sm.sun.alt_rad), deg(sm.sun.az_rad));
-  fmt::print("{:<6} {:>11.5f} {:>11.5f} {:>10.4f} {:>10.4f}\n", "Moon", deg(sm.moon.ra_rad), deg(sm.moon.dec_rad),
-             deg(sm.moon.alt_rad), deg(sm.moon.az_rad));
+  fmt::print("{:<6} {:>11.5f} {:>11.5f} {:>10.4f} {:>10.4f}\n", "Sun", deg(sm.sun.ra_rad),
+             deg(sm.sun.dec_rad), deg(sm.sun.alt_rad), deg(sm.sun.az_rad));
+  fmt::print("{:<6} {:>11.5f} {:>11.5f} {:>10.4f} {:>10.4f}\n", "Moon", deg(sm.moon.ra_rad),
+             deg(sm.moon.dec_rad), deg(sm.moon.alt_rad), deg(sm.moon.az_rad));
   fmt::print("Moon illumination {:.1f}%  phase angle {:.2f} deg  Sun-Moon elongation {:.2f} deg\n\n",
              100.0 * sm.illumination, deg(sm.phase_angle_rad), deg(sm.elongation_rad));
   fmt::print("Night {} (local noon {} to {})\n", clock.night_index(mjd), astro::format_iso(n.noon_start_mjd),

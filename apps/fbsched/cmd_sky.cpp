@@ -12,7 +12,9 @@
 namespace fbsched::app {
 namespace {
 
-double deg(double rad) { return astro::rad2deg(rad); }
+double deg(double rad) {
+  return astro::rad2deg(rad);
+}
 
 struct SkyArgs {
   std::string time_text;
@@ -24,9 +26,11 @@ struct SkyArgs {
 };
 
 void run_sky(const GlobalOptions& global, const SkyArgs& a) {
-  const io::Config config = global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
+  const io::Config config =
+      global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
   const double mjd = astro::parse_time_mjd(a.time_text);
-  if (!(a.dec_deg >= -90.0 && a.dec_deg <= 90.0)) throw Error(fmt::format("--dec {} is out of range [-90, 90]", a.dec_deg));
+  if (!(a.dec_deg >= -90.0 && a.dec_deg <= 90.0))
+    throw Error(fmt::format("--dec {} is out of range [-90, 90]", a.dec_deg));
   if (!std::isfinite(a.ra_deg)) throw Error("--ra must be a finite number of degrees");
   const sky::ConditionsParams params = io::conditions_params_from(config);
   // A one-cell grid: conditions at the requested point only.
@@ -35,7 +39,8 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
   weather::Weather wx(io::weather_params_from(config), a.seed, params.site.local_noon_day_fraction());
   double fwhm500 = a.fwhm500;
   if (std::isnan(fwhm500)) fwhm500 = wx.fwhm500_arcsec(mjd);
-  if (!(fwhm500 > 0.0 && fwhm500 < 10.0)) throw Error(fmt::format("--fwhm500 {} is out of range (0, 10)", fwhm500));
+  if (!(fwhm500 > 0.0 && fwhm500 < 10.0))
+    throw Error(fmt::format("--fwhm500 {} is out of range (0, 10)", fwhm500));
   const double cloud = wx.cloud_fraction(mjd);
   const sky::PointConditions p =
       model.at(mjd, astro::deg2rad(a.ra_deg), astro::deg2rad(a.dec_deg), fwhm500, cloud);
@@ -60,9 +65,9 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
     for (int b = 0; b < sky::kNumBands; ++b) {
       auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
       j["bands"][std::string(1, sky::kBandNames[b])] = {{"sky_mag", num(p.sky_mag[b])},
-                                                         {"fwhm_eff_arcsec", num(p.fwhm_eff_arcsec[b])},
-                                                         {"fwhm_geom_arcsec", num(p.fwhm_geom_arcsec[b])},
-                                                         {"m5", num(p.m5[b])}};
+                                                        {"fwhm_eff_arcsec", num(p.fwhm_eff_arcsec[b])},
+                                                        {"fwhm_geom_arcsec", num(p.fwhm_geom_arcsec[b])},
+                                                        {"m5", num(p.m5[b])}};
     }
     fmt::print("{}\n", j.dump(2));
     return;
@@ -72,12 +77,14 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
   fmt::print("  alt {:.3f} deg  az {:.3f} deg  airmass {}  hour angle {:+.3f} h  parallactic {:.2f} deg\n",
              deg(p.alt_rad), deg(p.az_rad), std::isfinite(p.airmass) ? fmt::format("{:.4f}", p.airmass) : "-",
              deg(p.ha_rad) / 15.0, deg(p.parallactic_rad));
-  fmt::print("  Sun alt {:.2f} deg   Moon alt {:.2f} deg, {:.1f}% lit, {:.2f} deg away\n", deg(p.sun_moon.sun.alt_rad),
-             deg(p.sun_moon.moon.alt_rad), 100.0 * p.sun_moon.illumination, deg(p.moon_sep_rad));
+  fmt::print("  Sun alt {:.2f} deg   Moon alt {:.2f} deg, {:.1f}% lit, {:.2f} deg away\n",
+             deg(p.sun_moon.sun.alt_rad), deg(p.sun_moon.moon.alt_rad), 100.0 * p.sun_moon.illumination,
+             deg(p.moon_sep_rad));
   fmt::print("  seeing FWHM500 {:.3f} arcsec{}   cloud {:.2f} ({})\n\n", fwhm500,
              std::isnan(a.fwhm500) ? " (seeded model)" : "", cloud,
              cloud < wx.params().clouds.close_fraction ? "dome open" : "dome closed");
-  fmt::print("{:<5} {:>12} {:>14} {:>15} {:>8}\n", "band", "sky (mag/\")", "FWHMeff (\")", "FWHMgeom (\")", "m5");
+  fmt::print("{:<5} {:>12} {:>14} {:>15} {:>8}\n", "band", "sky (mag/\")", "FWHMeff (\")", "FWHMgeom (\")",
+             "m5");
   for (int b = 0; b < sky::kNumBands; ++b) {
     if (!(p.alt_rad > 0.0)) {
       fmt::print("{:<5} {:>12} {:>14} {:>15} {:>8}\n", sky::kBandNames[b], "-", "-", "-", "-");
@@ -92,7 +99,8 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
 }  // namespace
 
 void add_sky_command(CLI::App& app, const GlobalOptions& global) {
-  auto* cmd = app.add_subcommand("sky", "Conditions at one point: alt, az, airmass, sky, seeing and m5 per band");
+  auto* cmd =
+      app.add_subcommand("sky", "Conditions at one point: alt, az, airmass, sky, seeing and m5 per band");
   auto a = std::make_shared<SkyArgs>();
   cmd->add_option("--mjd,--date", a->time_text, "MJD (UTC) or ISO date")->required();
   cmd->add_option("--ra", a->ra_deg, "Right ascension (ICRS), degrees")->required();

@@ -1,7 +1,6 @@
 #pragma once
 // Sub-commands of the fbsched tool. Each registers its options on the CLI11 app and runs when chosen.
 #include <CLI/CLI.hpp>
-
 #include <string>
 
 namespace fbsched::app {

@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", FBSCHED_VERSION);
   app.require_subcommand(1);
   fbsched::app::GlobalOptions global;
-  app.add_option("--config", global.config_path, "YAML file overriding any subset of the default configuration")
+  app.add_option("--config", global.config_path,
+                 "YAML file overriding any subset of the default configuration")
       ->check(CLI::ExistingFile);
   fbsched::app::add_config_command(app, global);
   fbsched::app::add_ephem_command(app, global);

@@ -12,7 +12,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
-double find_root(const std::function<double(double)>& f, double a, double b, double fa, double fb, double tol) {
+double find_root(const std::function<double(double)>& f, double a, double b, double fa, double fb,
+                 double tol) {
   int side = 0;
   for (int iter = 0; iter < 100 && (b - a) > tol; ++iter) {
     const double c = (fa * b - fb * a) / (fa - fb);

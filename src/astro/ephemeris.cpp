@@ -64,7 +64,8 @@ SunMoon sun_moon(const Frame& f) {
   SunMoon out;
   out.sun = sun_position(f);
   out.moon = moon_position(f);
-  out.elongation_rad = separation(out.sun.geo_ra_rad, out.sun.geo_dec_rad, out.moon.geo_ra_rad, out.moon.geo_dec_rad);
+  out.elongation_rad =
+      separation(out.sun.geo_ra_rad, out.sun.geo_dec_rad, out.moon.geo_ra_rad, out.moon.geo_dec_rad);
   const double rs = out.sun.geo_distance_au, rm = out.moon.geo_distance_au;
   const double psi = out.elongation_rad;
   out.phase_angle_rad = std::atan2(rs * std::sin(psi), rm - rs * std::cos(psi));

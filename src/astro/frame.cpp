@@ -32,7 +32,8 @@ Frame make_frame(const Site& site, double mjd_utc, double dut1_s) {
   const Mat3 rz = {{{cl, sl, 0.0}, {-sl, cl, 0.0}, {0.0, 0.0, 1.0}}};
   f.icrs_to_hadec = mul(rz, f.icrs_to_tod);
   const double sp = std::sin(f.latitude_rad), cp = std::cos(f.latitude_rad);
-  // Same components as ERFA eraHd2ae: north = -sin(phi) x + cos(phi) z, east = y, up = cos(phi) x + sin(phi) z.
+  // Same components as ERFA eraHd2ae: north = -sin(phi) x + cos(phi) z, east = y, up = cos(phi) x + sin(phi)
+  // z.
   const Mat3 hor = {{{-sp, 0.0, cp}, {0.0, 1.0, 0.0}, {cp, 0.0, sp}}};
   f.icrs_to_horizon = mul(hor, f.icrs_to_hadec);
 

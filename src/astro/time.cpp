@@ -19,11 +19,13 @@ double parse_time_mjd(const std::string& text) {
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
     if (!text.empty() && end == text.c_str() + text.size()) {
-      if (!std::isfinite(v) || v < -100000 || v > 200000) throw Error(fmt::format("MJD {} is out of range", text));
+      if (!std::isfinite(v) || v < -100000 || v > 200000)
+        throw Error(fmt::format("MJD {} is out of range", text));
       return v;
     }
   }
-  static const std::regex iso(R"(^(\d{4})-(\d{2})-(\d{2})(?:[T ](\d{2}):(\d{2})(?::(\d{2}(?:\.\d+)?))?)?Z?$)");
+  static const std::regex iso(
+      R"(^(\d{4})-(\d{2})-(\d{2})(?:[T ](\d{2}):(\d{2})(?::(\d{2}(?:\.\d+)?))?)?Z?$)");
   std::smatch m;
   if (!std::regex_match(text, m, iso)) {
     throw Error(fmt::format("malformed date '{}': expected an MJD or YYYY-MM-DD[THH:MM[:SS]]", text));
@@ -48,17 +50,21 @@ std::string format_iso(double mjd_utc, int decimals) {
   if (eraD2dtf("UTC", decimals, jd.d1, jd.d2, &iy, &im, &id, ymdf) < 0) {
     return fmt::format("MJD {:.6f}", mjd_utc);
   }
-  std::string out = fmt::format("{:04d}-{:02d}-{:02d}T{:02d}:{:02d}:{:02d}", iy, im, id, ymdf[0], ymdf[1], ymdf[2]);
+  std::string out =
+      fmt::format("{:04d}-{:02d}-{:02d}T{:02d}:{:02d}:{:02d}", iy, im, id, ymdf[0], ymdf[1], ymdf[2]);
   if (decimals > 0) out += fmt::format(".{:0{}d}", ymdf[3], decimals);
   return out;
 }
 
-JulianDate utc_jd(double mjd_utc) { return {kMjdZeroJd, mjd_utc}; }
+JulianDate utc_jd(double mjd_utc) {
+  return {kMjdZeroJd, mjd_utc};
+}
 
 JulianDate tai_jd(double mjd_utc) {
   JulianDate out;
   // eraUtctai handles leap seconds; dates outside its table give a warning status, which is acceptable here.
-  if (eraUtctai(kMjdZeroJd, mjd_utc, &out.d1, &out.d2) < 0) throw Error(fmt::format("MJD {} is not a valid UTC", mjd_utc));
+  if (eraUtctai(kMjdZeroJd, mjd_utc, &out.d1, &out.d2) < 0)
+    throw Error(fmt::format("MJD {} is not a valid UTC", mjd_utc));
   return out;
 }
 

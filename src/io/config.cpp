@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace fbsched::io {
@@ -57,12 +57,18 @@ Kind kind_of(const YAML::Node& n) {
 
 const char* kind_name(Kind k) {
   switch (k) {
-    case Kind::kMap: return "a mapping";
-    case Kind::kList: return "a list";
-    case Kind::kNumber: return "a number";
-    case Kind::kFlag: return "true or false";
-    case Kind::kText: return "text";
-    case Kind::kNull: return "empty";
+    case Kind::kMap:
+      return "a mapping";
+    case Kind::kList:
+      return "a list";
+    case Kind::kNumber:
+      return "a number";
+    case Kind::kFlag:
+      return "true or false";
+    case Kind::kText:
+      return "text";
+    case Kind::kNull:
+      return "empty";
   }
   return "?";
 }
@@ -79,9 +85,11 @@ void record_origins(const YAML::Node& n, const std::string& path, const std::str
                     std::map<std::string, std::string>& origins) {
   origins[path] = where(source, n);
   if (n.IsMap()) {
-    for (const auto& kv : n) record_origins(kv.second, join_path(path, kv.first.as<std::string>()), source, origins);
+    for (const auto& kv : n)
+      record_origins(kv.second, join_path(path, kv.first.as<std::string>()), source, origins);
   } else if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) record_origins(n[i], fmt::format("{}[{}]", path, i), source, origins);
+    for (std::size_t i = 0; i < n.size(); ++i)
+      record_origins(n[i], fmt::format("{}[{}]", path, i), source, origins);
   }
 }
 
@@ -206,8 +214,12 @@ void Config::merge(const YAML::Node& user, const std::string& source) {
   origin_.erase("");
 }
 
-ConfigView Config::root() const { return ConfigView(this, tree_, ""); }
-ConfigView Config::operator[](const std::string& key) const { return root()[key]; }
+ConfigView Config::root() const {
+  return ConfigView(this, tree_, "");
+}
+ConfigView Config::operator[](const std::string& key) const {
+  return root()[key];
+}
 
 std::string Config::dump() const {
   if (origin_.empty()) return std::string(default_config_text());
@@ -228,7 +240,9 @@ std::string Config::origin(const std::string& path) const {
 }
 
 // ---------------------------------------------------------------------------------------------------------
-std::string ConfigView::child_path(const std::string& key) const { return join_path(path_, key); }
+std::string ConfigView::child_path(const std::string& key) const {
+  return join_path(path_, key);
+}
 
 void ConfigView::fail(const std::string& key, const std::string& message) const {
   const std::string p = key.empty() ? path_ : child_path(key);
@@ -242,7 +256,9 @@ YAML::Node ConfigView::child(const std::string& key) const {
   return node_[key];
 }
 
-bool ConfigView::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+bool ConfigView::has(const std::string& key) const {
+  return node_.IsMap() && node_[key];
+}
 
 ConfigView ConfigView::operator[](const std::string& key) const {
   YAML::Node n = child(key);
@@ -305,7 +321,8 @@ std::vector<double> ConfigView::numbers(const std::string& key, std::size_t coun
   std::vector<double> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     double v;
-    if (!n[i].IsScalar() || !parse_number(n[i].Scalar(), &v)) fail(key, fmt::format("item {} is not a number", i));
+    if (!n[i].IsScalar() || !parse_number(n[i].Scalar(), &v))
+      fail(key, fmt::format("item {} is not a number", i));
     out.push_back(v);
   }
   return out;

@@ -95,7 +95,9 @@ sky::SkyBrightnessParams sky_brightness_from(const Config& c) {
   return p;
 }
 
-double fov_radius_deg_from(const Config& c) { return c["sky_grid"].number("fov_radius_deg", 0.01, 45.0); }
+double fov_radius_deg_from(const Config& c) {
+  return c["sky_grid"].number("fov_radius_deg", 0.01, 45.0);
+}
 
 sky::ConditionsParams conditions_params_from(const Config& c) {
   sky::ConditionsParams p;
@@ -142,7 +144,8 @@ sky::FootprintSpec footprint_from(const Config& c) {
     spec.regions.push_back(rule);
   }
   for (const ConfigView& d : f.items("dd_fields")) {
-    spec.dd_fields.push_back({d.text("name"), d.number("ra_deg", -360.0, 360.0), d.number("dec_deg", -90.0, 90.0)});
+    spec.dd_fields.push_back(
+        {d.text("name"), d.number("ra_deg", -360.0, 360.0), d.number("dec_deg", -90.0, 90.0)});
   }
   spec.fov_radius_deg = fov_radius_deg_from(c);
   spec.validate();
@@ -172,8 +175,9 @@ weather::WeatherParams weather_params_from(const Config& c) {
     const astro::Almanac almanac(site_from(c), almanac_options_from(c));
     auto length = [&](double mjd) {
       const astro::NightTimes n = almanac.night_containing(mjd);
-      return std::isnan(n.evening_night_mjd) || std::isnan(n.morning_night_mjd) ? 0.0
-                                                                              : n.morning_night_mjd - n.evening_night_mjd;
+      return std::isnan(n.evening_night_mjd) || std::isnan(n.morning_night_mjd)
+                 ? 0.0
+                 : n.morning_night_mjd - n.evening_night_mjd;
     };
     const double june = length(61212.0), december = length(61396.0);  // 2026 June 21 and December 24
     if (june + december > 0.0) {

@@ -14,8 +14,10 @@ using astro::deg2rad;
 using astro::rad2deg;
 
 void SkyBrightnessParams::validate() const {
-  if (!(van_rhijn_coeff >= 0.0 && van_rhijn_coeff < 1.0)) throw Error("sky_brightness.van_rhijn_coeff must be in [0, 1)");
-  if (!(ks_zenith_coeff >= 0.0 && ks_zenith_coeff < 1.0)) throw Error("sky_brightness.ks_zenith_coeff must be in [0, 1)");
+  if (!(van_rhijn_coeff >= 0.0 && van_rhijn_coeff < 1.0))
+    throw Error("sky_brightness.van_rhijn_coeff must be in [0, 1)");
+  if (!(ks_zenith_coeff >= 0.0 && ks_zenith_coeff < 1.0))
+    throw Error("sky_brightness.ks_zenith_coeff must be in [0, 1)");
   if (!(dark_zenith_nl > 0.0)) throw Error("sky_brightness.dark_zenith_nl must be positive");
   if (!(ks_near_sep_deg > 0.0)) throw Error("sky_brightness.ks_near_sep_deg must be positive");
   if (!(twilight_max_airmass >= 1.0)) throw Error("sky_brightness.twilight_max_airmass must be >= 1");
@@ -83,7 +85,8 @@ void SkyBrightnessModel::evaluate(const astro::SunMoon& sm, const SkyPoints& pts
     const float* sep_rad = pts.moon_sep_rad;
     if (!sep_rad) {
       sep_buf.resize(n);
-      for (std::size_t i = 0; i < n; ++i) sep_buf[i] = util::fast_acos(util::clamp_f(cos_sep[i], -1.0f, 1.0f));
+      for (std::size_t i = 0; i < n; ++i)
+        sep_buf[i] = util::fast_acos(util::clamp_f(cos_sep[i], -1.0f, 1.0f));
       sep_rad = sep_buf.data();
     }
 #pragma omp simd
@@ -106,7 +109,8 @@ void SkyBrightnessModel::evaluate(const astro::SunMoon& sm, const SkyPoints& pts
     // Moonlight: f(rho) I* 10^(-0.4 k X(Zm)) [1 - 10^(-0.4 k X(Z))], scaled by the colour factor.
     const float moon_scale = moon_up ? static_cast<float>(bp.moon_colour * std::exp2(ext * x_moon)) : 0.0f;
     const float r12 = static_cast<float>(bp.twilight[0]);
-    const float ta = static_cast<float>(bp.twilight[1] * log2_10), tb = static_cast<float>(bp.twilight[2] * log2_10),
+    const float ta = static_cast<float>(bp.twilight[1] * log2_10),
+                tb = static_cast<float>(bp.twilight[2] * log2_10),
                 tc = static_cast<float>(bp.twilight[3] * log2_10);
     const float twi_base = twilight ? r12 * std::exp2(ta * twi_sun_term) : 0.0f;
     const float xcap_m1 = static_cast<float>(p.twilight_max_airmass - 1.0);
@@ -118,7 +122,8 @@ void SkyBrightnessModel::evaluate(const astro::SunMoon& sm, const SkyPoints& pts
       float total = vr[i] * util::fast_exp2(ext * xm1[i]);  // dark sky, relative to the zenith dark sky
       total += moon_scale * scatter[i] * (1.0f - util::fast_exp2(ext * xz[i]));
       const float xt = util::min_f(xm1[i], xcap_m1);
-      const float toward = util::max_f(cos_az_sun[i], 0.0f);  // brighter on the half of the sky facing the Sun
+      const float toward =
+          util::max_f(cos_az_sun[i], 0.0f);  // brighter on the half of the sky facing the Sun
       total += twi_base * util::fast_exp2((tb + tc * toward) * xt);
       out[i] = m_dark - 2.5f * util::fast_log10(total);
       ratio[i] = total;

@@ -11,9 +11,9 @@ namespace {
 
 // Per-band constants of the m5 formula that do not depend on the cell (REFERENCE.md section 4).
 struct M5Constants {
-  float base;        // Cm + 0.5 (m_dark - 21) + 2.5 log10(0.7) - 2.5 log10(FWHMeff at X = 1) + exposure terms + k
-  float readnoise;   // 10^(0.8 dCm_inf) - 1
-  float t_over_30;   // exposure / 30 s
+  float base;  // Cm + 0.5 (m_dark - 21) + 2.5 log10(0.7) - 2.5 log10(FWHMeff at X = 1) + exposure terms + k
+  float readnoise;  // 10^(0.8 dCm_inf) - 1
+  float t_over_30;  // exposure / 30 s
   float k_atm;
   float dcm_inf;
   float airmass_log_slope;  // FWHMeff ~ X^0.6, so 2.5 log10(0.7/FWHMeff) = const - 2.5 * 0.6 log10(X)
@@ -23,8 +23,8 @@ M5Constants m5_constants(const BandParams& b, const SeeingParams& s, double fwhm
   M5Constants c;
   const double fwhm_zenith = fwhm_eff_arcsec(s, fwhm500, b.lambda_eff_nm, 1.0);
   const double t = b.exposure_s;
-  double base = b.cm + 0.5 * (b.m_dark - 21.0) + 2.5 * std::log10(0.7 / fwhm_zenith) + 1.25 * std::log10(t / 30.0) -
-                cloud_mag + b.k_atm;
+  double base = b.cm + 0.5 * (b.m_dark - 21.0) + 2.5 * std::log10(0.7 / fwhm_zenith) +
+                1.25 * std::log10(t / 30.0) - cloud_mag + b.k_atm;
   if (b.nexp > 1) base += 1.25 * std::log10(static_cast<double>(b.nexp));
   c.base = static_cast<float>(base);
   c.readnoise = static_cast<float>(std::pow(10.0, 0.8 * b.dcm_inf) - 1.0);
@@ -113,12 +113,14 @@ void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditio
     // cos(az - az_sun) from the horizontal direction, without another atan2.
     cas[c] = (north * csa + east * ssa) / horiz;
   }
-  // Further passes: one loop with four atan2s is too much for GCC's if-conversion, and then nothing vectorises.
+  // Further passes: one loop with four atan2s is too much for GCC's if-conversion, and then nothing
+  // vectorises.
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
     const float x = xs[c], y = ys[c], z = zs[c];
     // Hour angle from the (cos h cos d, -sin h cos d) components.
-    ha[c] = util::fast_atan2(-(e[1][0] * x + e[1][1] * y + e[1][2] * z), e[0][0] * x + e[0][1] * y + e[0][2] * z);
+    ha[c] =
+        util::fast_atan2(-(e[1][0] * x + e[1][1] * y + e[1][2] * z), e[0][0] * x + e[0][1] * y + e[0][2] * z);
   }
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
@@ -136,7 +138,9 @@ void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditio
     mag_ptr[b] = out.sky_mag[b].data();
     ratio_ptr[b] = ratio[b].data();
   }
-  sky_.evaluate(out.sun_moon, SkyPoints{static_cast<std::size_t>(n), sin_alt.data(), cos_moon.data(), out.moon_sep_rad.data(), cos_az_sun.data()},
+  sky_.evaluate(out.sun_moon,
+                SkyPoints{static_cast<std::size_t>(n), sin_alt.data(), cos_moon.data(),
+                          out.moon_sep_rad.data(), cos_az_sun.data()},
                 mag_ptr, &ratio_ptr);
 
   const double cloud_mag = params_.cloud_extinction_mag_per_unit * cloud;
@@ -155,7 +159,8 @@ void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditio
       // tscale = (t/30) 10^(-0.4 (m_sky - m_dark)) = (t/30) x (sky flux / dark zenith flux).
       const float tscale = k.t_over_30 * rat[c];
       const float dcm = k.dcm_inf - 1.25f * util::fast_log10(1.0f + k.readnoise / tscale);
-      const float v = k.base + dcm + 0.5f * (mag[c] - m_dark) - k.airmass_log_slope * lxs[c] - k.k_atm * am[c];
+      const float v =
+          k.base + dcm + 0.5f * (mag[c] - m_dark) - k.airmass_log_slope * lxs[c] - k.k_atm * am[c];
       m5[c] = v;
     }
     for (int c = 0; c < n; ++c)
@@ -163,7 +168,8 @@ void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditio
   }
 }
 
-PointConditions ConditionsModel::at(double mjd, double ra_rad, double dec_rad, double fwhm500, double cloud) const {
+PointConditions ConditionsModel::at(double mjd, double ra_rad, double dec_rad, double fwhm500,
+                                    double cloud) const {
   PointConditions p;
   p.mjd = mjd;
   p.ra_rad = ra_rad;
@@ -183,11 +189,13 @@ PointConditions ConditionsModel::at(double mjd, double ra_rad, double dec_rad, d
   for (int b = 0; b < kNumBands; ++b) {
     const Band band = static_cast<Band>(b);
     const BandParams& bp = params_.bands[b];
-    p.sky_mag[b] = sky_.sky_mag(band, p.sun_moon, aa.alt_rad, p.moon_sep_rad, aa.az_rad - p.sun_moon.sun.az_rad);
+    p.sky_mag[b] =
+        sky_.sky_mag(band, p.sun_moon, aa.alt_rad, p.moon_sep_rad, aa.az_rad - p.sun_moon.sun.az_rad);
     if (aa.alt_rad > 0.0) {
       p.fwhm_eff_arcsec[b] = fwhm_eff_arcsec(params_.seeing, fwhm500, bp.lambda_eff_nm, p.airmass);
       p.fwhm_geom_arcsec[b] = fwhm_geom_arcsec(params_.seeing, p.fwhm_eff_arcsec[b]);
-      p.m5[b] = m5_flat_sed(bp, p.sky_mag[b], p.fwhm_eff_arcsec[b], p.airmass, bp.exposure_s, bp.nexp, cloud_mag);
+      p.m5[b] =
+          m5_flat_sed(bp, p.sky_mag[b], p.fwhm_eff_arcsec[b], p.airmass, bp.exposure_s, bp.nexp, cloud_mag);
     } else {
       p.fwhm_eff_arcsec[b] = p.fwhm_geom_arcsec[b] = std::numeric_limits<double>::quiet_NaN();
       p.m5[b] = -std::numeric_limits<double>::infinity();

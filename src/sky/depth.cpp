@@ -21,10 +21,12 @@ double fwhm_eff_arcsec(const SeeingParams& p, double fwhm500_arcsec, double lamb
   return p.eff_scale * std::sqrt(sys * sys + p.atm_scale * atm * atm);
 }
 
-double fwhm_geom_arcsec(const SeeingParams& p, double fwhm_eff) { return p.geom_slope * fwhm_eff + p.geom_offset_arcsec; }
+double fwhm_geom_arcsec(const SeeingParams& p, double fwhm_eff) {
+  return p.geom_slope * fwhm_eff + p.geom_offset_arcsec;
+}
 
-double m5_flat_sed(const BandParams& b, double sky_mag, double fwhm_eff, double airmass, double exposure_s, int nexp,
-                   double cloud_extinction_mag) {
+double m5_flat_sed(const BandParams& b, double sky_mag, double fwhm_eff, double airmass, double exposure_s,
+                   int nexp, double cloud_extinction_mag) {
   const double tscale = exposure_s / 30.0 * std::pow(10.0, -0.4 * (sky_mag - b.m_dark));
   const double dcm = b.dcm_inf - 1.25 * std::log10(1.0 + (std::pow(10.0, 0.8 * b.dcm_inf) - 1.0) / tscale);
   double m5 = b.cm + dcm + 0.50 * (sky_mag - 21.0) + 2.5 * std::log10(0.7 / fwhm_eff) +

@@ -37,7 +37,8 @@ SkyGrid SkyGrid::healpix(int nside) {
 SkyGrid SkyGrid::fields(std::vector<std::int64_t> ids, const std::vector<double>& ra_deg,
                         const std::vector<double>& dec_deg) {
   if (ids.empty()) throw Error("field list is empty");
-  if (ids.size() != ra_deg.size() || ids.size() != dec_deg.size()) throw Error("field list columns differ in length");
+  if (ids.size() != ra_deg.size() || ids.size() != dec_deg.size())
+    throw Error("field list columns differ in length");
   SkyGrid g;
   g.ids_ = std::move(ids);
   for (std::size_t i = 0; i < ra_deg.size(); ++i) {
@@ -61,7 +62,8 @@ SkyGrid SkyGrid::fields_from_csv(const std::string& path) {
     ids.push_back(static_cast<std::int64_t>(t.number(r, cid)));
     ra.push_back(t.number(r, cra));
     dec.push_back(t.number(r, cdec));
-    if (!(dec.back() >= -90.0 && dec.back() <= 90.0)) t.fail_row(r, fmt::format("dec {} is out of range", dec.back()));
+    if (!(dec.back() >= -90.0 && dec.back() <= 90.0))
+      t.fail_row(r, fmt::format("dec {} is out of range", dec.back()));
   }
   if (ids.empty()) throw Error(fmt::format("{}: no fields", path));
   return fields(std::move(ids), ra, dec);

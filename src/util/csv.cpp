@@ -71,7 +71,8 @@ CsvTable parse_csv(const std::string& text, const std::string& name) {
       continue;
     }
     if (cells.size() != t.header.size()) {
-      throw Error(fmt::format("{}:{}: expected {} cells, got {}", name, line_no, t.header.size(), cells.size()));
+      throw Error(
+          fmt::format("{}:{}: expected {} cells, got {}", name, line_no, t.header.size(), cells.size()));
     }
     t.rows.push_back(std::move(cells));
     t.row_lines.push_back(line_no);

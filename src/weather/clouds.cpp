@@ -16,9 +16,11 @@ void CloudModelParams::validate() const {
     throw Error(fmt::format("clouds.usable_fraction {} is out of range (0, 1)", usable_fraction));
   if (!(seasonal_amplitude >= 0.0 && usable_fraction - seasonal_amplitude > 0.0 &&
         usable_fraction + seasonal_amplitude < 1.0))
-    throw Error(fmt::format("clouds.seasonal_amplitude {} takes the usable fraction outside (0, 1)", seasonal_amplitude));
+    throw Error(fmt::format("clouds.seasonal_amplitude {} takes the usable fraction outside (0, 1)",
+                            seasonal_amplitude));
   if (!(mean_cloudy_block_h > 0.0)) throw Error("clouds.mean_cloudy_block_h must be positive");
-  if (!(close_fraction > 0.0 && close_fraction <= 1.0)) throw Error("clouds.close_fraction must be in (0, 1]");
+  if (!(close_fraction > 0.0 && close_fraction <= 1.0))
+    throw Error("clouds.close_fraction must be in (0, 1]");
   if (!(clear_block_photometric_probability >= 0.0 && clear_block_photometric_probability <= 1.0))
     throw Error("clouds.clear_block_photometric_probability must be in [0, 1]");
 }
@@ -30,12 +32,14 @@ double CloudModelParams::clear_probability(double mjd) const {
   // Mean of cos(x - c) weighted by 1 + a cos(x - l) over a year: (a / 2) cos(c - l).
   const double night_mean = 0.5 * night_length_amplitude *
                             std::cos(kTwoPi * (cloudiest_day_of_year - longest_night_day_of_year) / kYear);
-  const double p = usable_fraction -
-                   seasonal_amplitude * (std::cos(kTwoPi * (doy - cloudiest_day_of_year) / kYear) - night_mean);
+  const double p =
+      usable_fraction -
+      seasonal_amplitude * (std::cos(kTwoPi * (doy - cloudiest_day_of_year) / kYear) - night_mean);
   return std::clamp(p, 0.001, 0.999);
 }
 
-MarkovClouds::MarkovClouds(const CloudModelParams& params, std::uint64_t seed) : params_(params), seed_(seed) {
+MarkovClouds::MarkovClouds(const CloudModelParams& params, std::uint64_t seed)
+    : params_(params), seed_(seed) {
   params_.validate();
 }
 
@@ -53,8 +57,9 @@ void MarkovClouds::fill_epoch(long epoch) {
     const double mean_h = clear ? cloudy_h * p / (1.0 - p) : cloudy_h;
     double cloud;
     if (clear) {
-      cloud = uniform01(g) < params_.clear_block_photometric_probability ? 0.0
-                                                                         : uniform01(g) * params_.close_fraction * 0.999;
+      cloud = uniform01(g) < params_.clear_block_photometric_probability
+                  ? 0.0
+                  : uniform01(g) * params_.close_fraction * 0.999;
     } else {
       cloud = params_.close_fraction + uniform01(g) * (1.0 - params_.close_fraction);
     }
@@ -88,7 +93,8 @@ ReplayClouds::ReplayClouds(const std::string& csv_path) : path_(csv_path) {
 }
 
 double ReplayClouds::cloud_fraction(double mjd) {
-  if (mjd < mjd_.front()) throw Error(fmt::format("cloud series {} starts at MJD {}, after {}", path_, mjd_.front(), mjd));
+  if (mjd < mjd_.front())
+    throw Error(fmt::format("cloud series {} starts at MJD {}, after {}", path_, mjd_.front(), mjd));
   const auto it = std::upper_bound(mjd_.begin(), mjd_.end(), mjd);
   return value_[static_cast<std::size_t>(it - mjd_.begin()) - 1];
 }

@@ -12,7 +12,8 @@ namespace fbsched::weather {
 void DowntimeParams::validate() const {
   double total = 0.0;
   for (const auto& r : unscheduled) {
-    if (r.nights < 1 || r.nights > 366) throw Error(fmt::format("downtime.unscheduled: nights {} out of range [1, 366]", r.nights));
+    if (r.nights < 1 || r.nights > 366)
+      throw Error(fmt::format("downtime.unscheduled: nights {} out of range [1, 366]", r.nights));
     if (!(r.probability >= 0.0 && r.probability <= 1.0))
       throw Error(fmt::format("downtime.unscheduled: probability {} out of range [0, 1]", r.probability));
     total += r.probability;
@@ -26,14 +27,18 @@ void DowntimeParams::validate() const {
 
 const char* to_string(DowntimeReason r) {
   switch (r) {
-    case DowntimeReason::kNone: return "none";
-    case DowntimeReason::kScheduled: return "scheduled";
-    case DowntimeReason::kUnscheduled: return "unscheduled";
+    case DowntimeReason::kNone:
+      return "none";
+    case DowntimeReason::kScheduled:
+      return "scheduled";
+    case DowntimeReason::kUnscheduled:
+      return "unscheduled";
   }
   return "?";
 }
 
-DowntimeModel::DowntimeModel(DowntimeParams params, std::uint64_t seed) : params_(std::move(params)), seed_(seed) {
+DowntimeModel::DowntimeModel(DowntimeParams params, std::uint64_t seed)
+    : params_(std::move(params)), seed_(seed) {
   params_.validate();
   for (const auto& r : params_.unscheduled) longest_ = std::max(longest_, r.nights);
 }

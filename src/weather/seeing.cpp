@@ -13,13 +13,16 @@ namespace fbsched::weather {
 
 void SeeingModelParams::validate() const {
   if (!(median_fwhm500_arcsec > 0.0 && median_fwhm500_arcsec < 10.0))
-    throw Error(fmt::format("seeing.median_fwhm500_arcsec {} is out of range (0, 10)", median_fwhm500_arcsec));
-  if (!(sigma_ln >= 0.0 && sigma_ln < 3.0)) throw Error(fmt::format("seeing.sigma_ln {} is out of range [0, 3)", sigma_ln));
+    throw Error(
+        fmt::format("seeing.median_fwhm500_arcsec {} is out of range (0, 10)", median_fwhm500_arcsec));
+  if (!(sigma_ln >= 0.0 && sigma_ln < 3.0))
+    throw Error(fmt::format("seeing.sigma_ln {} is out of range [0, 3)", sigma_ln));
   if (!(correlation_time_h > 0.0)) throw Error("seeing.correlation_time_h must be positive");
   if (!(step_min > 0.0 && step_min <= 120.0)) throw Error("seeing.step_min must be in (0, 120]");
 }
 
-LogNormalSeeing::LogNormalSeeing(const SeeingModelParams& params, std::uint64_t seed, double noon_day_fraction)
+LogNormalSeeing::LogNormalSeeing(const SeeingModelParams& params, std::uint64_t seed,
+                                 double noon_day_fraction)
     : params_(params), seed_(seed), noon_(noon_day_fraction) {
   params_.validate();
 }
@@ -66,7 +69,8 @@ ReplaySeeing::ReplaySeeing(const std::string& csv_path) : path_(csv_path) {
 
 double ReplaySeeing::fwhm500_arcsec(double mjd) {
   if (mjd < mjd_.front() || mjd > mjd_.back())
-    throw Error(fmt::format("seeing series {} covers MJD {} to {}, not {}", path_, mjd_.front(), mjd_.back(), mjd));
+    throw Error(
+        fmt::format("seeing series {} covers MJD {} to {}, not {}", path_, mjd_.front(), mjd_.back(), mjd));
   const auto it = std::upper_bound(mjd_.begin(), mjd_.end(), mjd);
   const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(it - mjd_.begin()), mjd_.size() - 1);
   const std::size_t j = k - 1;

@@ -72,7 +72,8 @@ void register_cloud_model(const std::string& name, CloudFactory factory) {
   reg.factories[name] = std::move(factory);
 }
 
-std::unique_ptr<SeeingSource> make_seeing(const SeeingModelParams& p, std::uint64_t seed, double noon_fraction) {
+std::unique_ptr<SeeingSource> make_seeing(const SeeingModelParams& p, std::uint64_t seed,
+                                          double noon_fraction) {
   return lookup(seeing_registry(), "seeing", p.model)(p, seed, noon_fraction);
 }
 

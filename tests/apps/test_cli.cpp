@@ -52,7 +52,8 @@ TEST(Cli, SkyJsonContract) {
                         "moon_separation_deg", "cloud"})
     EXPECT_TRUE(j[k].is_number()) << k;
   for (const char* b : {"u", "g", "r", "i", "z", "y"})
-    for (const char* k : {"sky_mag", "fwhm_eff_arcsec", "fwhm_geom_arcsec", "m5"}) EXPECT_TRUE(j["bands"][b][k].is_number());
+    for (const char* k : {"sky_mag", "fwhm_eff_arcsec", "fwhm_geom_arcsec", "m5"})
+      EXPECT_TRUE(j["bands"][b][k].is_number());
   EXPECT_NEAR(j["airmass"].get<double>(), 1.0 / std::sin(j["alt_deg"].get<double>() * M_PI / 180), 1e-6);
   // Same seed, same answer; the text form is a table.
   EXPECT_EQ(run("sky --mjd 60981.125 --ra 0 --dec -30 --json").out,
@@ -76,9 +77,10 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
   std::ofstream(path) << "site:\n  latitude_deg: 95\n";
   const std::string unknown = ::testing::TempDir() + "unknown.yaml";
   std::ofstream(unknown) << "site:\n  colour: blue\n";
-  for (const std::string& args : {std::string("ephem --mjd 2025-13-45"), std::string("sky --mjd soon --ra 0 --dec 0"),
-                                  std::string("sky --mjd 60981 --ra 0 --dec 100"), "--config " + path + " ephem",
-                                  "--config " + unknown + " config"}) {
+  for (const std::string& args :
+       {std::string("ephem --mjd 2025-13-45"), std::string("sky --mjd soon --ra 0 --dec 0"),
+        std::string("sky --mjd 60981 --ra 0 --dec 100"), "--config " + path + " ephem",
+        "--config " + unknown + " config"}) {
     const CliRun r = run(args);
     EXPECT_NE(r.status, 0) << args;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << ": " << r.out;

@@ -1,10 +1,10 @@
-#include "fbsched/astro/almanac.hpp"
-#include "fbsched/astro/angles.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+
+#include "fbsched/astro/almanac.hpp"
+#include "fbsched/astro/angles.hpp"
 
 namespace fbsched::astro {
 namespace {

@@ -1,5 +1,3 @@
-#include "fbsched/astro/frame.hpp"
-
 #include <erfa.h>
 #include <erfam.h>
 #include <gtest/gtest.h>
@@ -7,6 +5,7 @@
 #include <random>
 
 #include "fbsched/astro/ephemeris.hpp"
+#include "fbsched/astro/frame.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::astro {
@@ -86,8 +85,9 @@ TEST(Site, ValidatesRanges) {
 }
 
 TEST(Ephemeris, MeeusWorkedExamples) {
-  // Meeus (1998) Example 47.a: Moon on 1992 April 12, 0h TD, apparent alpha = 134.688470, delta = 13.768368 deg;
-  // Example 48.a: illuminated fraction 0.6786. Geocentric, so compare the geocentric place; TT - UTC = 59.184 s.
+  // Meeus (1998) Example 47.a: Moon on 1992 April 12, 0h TD, apparent alpha = 134.688470, delta = 13.768368
+  // deg; Example 48.a: illuminated fraction 0.6786. Geocentric, so compare the geocentric place; TT - UTC
+  // = 59.184 s.
   const double mjd_utc = 48724.0 - 59.184 / 86400.0;
   const SunMoon sm = sun_moon(make_frame(Site{}, mjd_utc));
   EXPECT_NEAR(rad2deg(sm.moon.geo_ra_rad), 134.688470, 0.01);

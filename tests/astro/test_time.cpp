@@ -1,7 +1,6 @@
-#include "fbsched/astro/time.hpp"
-
 #include <gtest/gtest.h>
 
+#include "fbsched/astro/time.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::astro {
@@ -39,8 +38,7 @@ TEST(Time, TimeScales) {
 TEST(Time, FormatsIso) {
   EXPECT_EQ(format_iso(60980.5), "2025-11-01T12:00:00");
   EXPECT_EQ(format_iso(60980.125, 1), "2025-11-01T03:00:00.0");
-  for (double m : {51544.5, 60980.0, 61234.567891})
-    EXPECT_NEAR(parse_time_mjd(format_iso(m, 3)), m, 1e-8);
+  for (double m : {51544.5, 60980.0, 61234.567891}) EXPECT_NEAR(parse_time_mjd(format_iso(m, 3)), m, 1e-8);
 }
 
 }  // namespace

@@ -1,9 +1,8 @@
-#include "fbsched/io/config.hpp"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
 
+#include "fbsched/io/config.hpp"
 #include "fbsched/io/model_config.hpp"
 
 namespace fbsched::io {
@@ -52,7 +51,8 @@ TEST(Config, ErrorsNameTheKeyAndTheLine) {
   EXPECT_EQ(error_of("site: 3\n"), "config key 'site' (my.yaml:1): expected a mapping, got a number");
   EXPECT_EQ(error_of("\n\nsite:\n  latitude_deg: 95\n"),
             "config key 'site.latitude_deg' (my.yaml:4): 95 is out of range [-90, 90]");
-  EXPECT_EQ(error_of("sky_grid:\n  nside: 33\n"), "config key 'sky_grid.nside' (my.yaml:2): 33 is not a power of two");
+  EXPECT_EQ(error_of("sky_grid:\n  nside: 33\n"),
+            "config key 'sky_grid.nside' (my.yaml:2): 33 is not a power of two");
   EXPECT_EQ(error_of("survey:\n  start: 2025-02-30\n"),
             "config key 'survey.start' (my.yaml:2): impossible date '2025-02-30'");
   EXPECT_EQ(error_of("footprint:\n  regions:\n    - {name: A, dec_min_deg: 0}\n"),
@@ -66,7 +66,8 @@ TEST(Config, DumpIsCompleteAndRoundTrips) {
   const Config defaults;
   EXPECT_NE(defaults.dump().find("latitude_deg: -30.244628"), std::string::npos);
   // The dump of an overridden configuration loads back to the same effective values.
-  const Config c = Config::from_text("site: {height_m: 100}\nbands: {r: {exposure_s: 30, nexp: 1}}\n", "a.yaml");
+  const Config c =
+      Config::from_text("site: {height_m: 100}\nbands: {r: {exposure_s: 30, nexp: 1}}\n", "a.yaml");
   const Config again = Config::from_text(c.dump(), "dump.yaml");
   EXPECT_EQ(again.flatten(), c.flatten());
   EXPECT_DOUBLE_EQ(site_from(again).height_m, 100.0);

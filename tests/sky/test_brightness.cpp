@@ -1,8 +1,7 @@
-#include "fbsched/sky/brightness.hpp"
-
 #include <gtest/gtest.h>
 
 #include "fbsched/io/model_config.hpp"
+#include "fbsched/sky/brightness.hpp"
 
 namespace fbsched::sky {
 namespace {
@@ -24,7 +23,8 @@ class Brightness : public ::testing::Test {
  protected:
   io::Config config;
   SkyBrightnessModel model{io::sky_brightness_from(config), io::bands_from(config)};
-  double mag(Band b, const astro::SunMoon& sm, double alt_deg, double moon_sep_deg, double az_from_sun_deg) const {
+  double mag(Band b, const astro::SunMoon& sm, double alt_deg, double moon_sep_deg,
+             double az_from_sun_deg) const {
     return model.sky_mag(b, sm, deg2rad(alt_deg), deg2rad(moon_sep_deg), deg2rad(az_from_sun_deg));
   }
 };

@@ -1,5 +1,3 @@
-#include "fbsched/sky/depth.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
@@ -7,6 +5,7 @@
 
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/sky/conditions.hpp"
+#include "fbsched/sky/depth.hpp"
 
 namespace fbsched::sky {
 namespace {
@@ -40,8 +39,10 @@ TEST(Depth, CoaddOfEqualVisits) {
 TEST(Seeing, FwhmEffAndGeom) {
   const SeeingParams p;
   // At X = 1 and 500 nm: 1.16 sqrt(0.3986^2 + 1.04 x 0.65^2).
-  EXPECT_NEAR(fwhm_eff_arcsec(p, 0.65, 500.0, 1.0), 1.16 * std::sqrt(0.3986 * 0.3986 + 1.04 * 0.65 * 0.65), 1e-12);
-  EXPECT_NEAR(fwhm_eff_arcsec(p, 0.65, 500.0, 2.0), fwhm_eff_arcsec(p, 0.65, 500.0, 1.0) * std::pow(2.0, 0.6), 1e-12);
+  EXPECT_NEAR(fwhm_eff_arcsec(p, 0.65, 500.0, 1.0), 1.16 * std::sqrt(0.3986 * 0.3986 + 1.04 * 0.65 * 0.65),
+              1e-12);
+  EXPECT_NEAR(fwhm_eff_arcsec(p, 0.65, 500.0, 2.0), fwhm_eff_arcsec(p, 0.65, 500.0, 1.0) * std::pow(2.0, 0.6),
+              1e-12);
   EXPECT_LT(fwhm_eff_arcsec(p, 0.65, 900.0, 1.0), fwhm_eff_arcsec(p, 0.65, 400.0, 1.0));
   EXPECT_NEAR(fwhm_geom_arcsec(p, 1.0), 0.874, 1e-12);
 }

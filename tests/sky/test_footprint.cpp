@@ -1,8 +1,7 @@
-#include "fbsched/sky/footprint.hpp"
-
 #include <gtest/gtest.h>
 
 #include "fbsched/io/model_config.hpp"
+#include "fbsched/sky/footprint.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::sky {
@@ -21,12 +20,12 @@ class DefaultFootprint : public ::testing::Test {
 };
 
 TEST_F(DefaultFootprint, PaperRegions) {
-  EXPECT_EQ(region_at(0.0, -30.0), "WFD");      // far from the plane
-  EXPECT_EQ(region_at(0.0, -80.0), "SCP");      // dec < -62
-  EXPECT_EQ(region_at(266.4, -28.9), "GP");     // galactic centre
-  EXPECT_EQ(region_at(30.0, 12.0), "NES");      // ecliptic near dec +12 at RA 30 (beta ~ -0.3)
-  EXPECT_EQ(region_at(180.0, 60.0), "none");    // far north, off the ecliptic
-  EXPECT_EQ(region_at(120.0, 50.0), "none");    // north, 28 deg off the ecliptic
+  EXPECT_EQ(region_at(0.0, -30.0), "WFD");    // far from the plane
+  EXPECT_EQ(region_at(0.0, -80.0), "SCP");    // dec < -62
+  EXPECT_EQ(region_at(266.4, -28.9), "GP");   // galactic centre
+  EXPECT_EQ(region_at(30.0, 12.0), "NES");    // ecliptic near dec +12 at RA 30 (beta ~ -0.3)
+  EXPECT_EQ(region_at(180.0, 60.0), "none");  // far north, off the ecliptic
+  EXPECT_EQ(region_at(120.0, 50.0), "none");  // north, 28 deg off the ecliptic
   // Every region has cells and the weights come from the configuration.
   for (int r = 0; r < fp.num_regions(); ++r) EXPECT_GT(fp.num_cells_in(r), 50) << fp.region(r).name;
   const int wfd_cell = grid.cell_at(0.0, deg2rad(-30.0));

@@ -1,5 +1,3 @@
-#include "fbsched/sky/grid.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +5,7 @@
 #include <fstream>
 #include <random>
 
+#include "fbsched/sky/grid.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::sky {
@@ -50,8 +49,10 @@ TEST(SkyGrid, CircleQueryEqualsBruteForce) {
 }
 
 TEST(SkyGrid, GalacticAndEclipticCoordinates) {
-  const SkyGrid g = SkyGrid::fields({1, 2, 3}, {266.40499, 192.85948, 270.0}, {-28.93617, 27.12825, 66.56071});
-  // Sgr A* region: the galactic centre (l, b) ~ (0, 0); the north galactic pole b = 90 (ICRS 192.859, 27.128).
+  const SkyGrid g =
+      SkyGrid::fields({1, 2, 3}, {266.40499, 192.85948, 270.0}, {-28.93617, 27.12825, 66.56071});
+  // Sgr A* region: the galactic centre (l, b) ~ (0, 0); the north galactic pole b = 90 (ICRS
+  // 192.859, 27.128).
   EXPECT_NEAR(std::remainder(astro::rad2deg(g.gal_l_rad(0)), 360.0), 0.0, 0.01);
   EXPECT_NEAR(astro::rad2deg(g.gal_b_rad(0)), 0.0, 0.01);
   EXPECT_NEAR(astro::rad2deg(g.gal_b_rad(1)), 90.0, 0.01);

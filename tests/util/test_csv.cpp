@@ -1,7 +1,6 @@
-#include "fbsched/util/csv.hpp"
-
 #include <gtest/gtest.h>
 
+#include "fbsched/util/csv.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::util {

@@ -1,10 +1,10 @@
 // The vectorisable approximations against the C library over random inputs.
-#include "fbsched/util/fastmath.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+
+#include "fbsched/util/fastmath.hpp"
 
 namespace fbsched::util {
 namespace {
@@ -36,7 +36,8 @@ TEST(FastMath, Atan2AsinAcos) {
   std::uniform_real_distribution<float> d(-1.0f, 1.0f);
   for (int i = 0; i < 100000; ++i) {
     const float y = d(g), x = d(g);
-    EXPECT_NEAR(fast_atan2(y, x), std::atan2(static_cast<double>(y), static_cast<double>(x)), 5e-7) << y << " " << x;
+    EXPECT_NEAR(fast_atan2(y, x), std::atan2(static_cast<double>(y), static_cast<double>(x)), 5e-7)
+        << y << " " << x;
     EXPECT_NEAR(fast_asin(y), std::asin(static_cast<double>(y)), 2e-6);
     EXPECT_NEAR(fast_acos(x), std::acos(static_cast<double>(x)), 2e-6);
   }

@@ -1,5 +1,3 @@
-#include "fbsched/weather/weather.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,11 +8,14 @@
 #include "fbsched/astro/almanac.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/util/error.hpp"
+#include "fbsched/weather/weather.hpp"
 
 namespace fbsched::weather {
 namespace {
 
-WeatherParams defaults() { return io::weather_params_from(io::Config()); }
+WeatherParams defaults() {
+  return io::weather_params_from(io::Config());
+}
 const double kNoon = astro::Site{}.local_noon_day_fraction();
 
 TEST(Weather, ValueAtTDependsOnlyOnSeedAndT) {

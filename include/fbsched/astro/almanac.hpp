@@ -22,9 +22,9 @@ struct NightTimes {
   double noon_end_mjd = 0.0;
   // Events inside the window (NaN when the event does not happen in it, e.g. a polar day).
   double sunset_mjd, sunrise_mjd;
-  double evening_night_mjd, morning_night_mjd;        // Sun at night_sun_alt_deg (-12)
+  double evening_night_mjd, morning_night_mjd;            // Sun at night_sun_alt_deg (-12)
   double evening_twilight18_mjd, morning_twilight18_mjd;  // Sun at twilight_sun_alt_deg (-18)
-  double moonrise_mjd, moonset_mjd;                   // first rise and first set in the window
+  double moonrise_mjd, moonset_mjd;                       // first rise and first set in the window
 };
 
 class Almanac {
@@ -46,7 +46,8 @@ class Almanac {
 };
 
 // Finds t in [a, b] with f(t) = 0 given f(a), f(b) of opposite signs (Illinois false position), to tol.
-double find_root(const std::function<double(double)>& f, double a, double b, double fa, double fb, double tol);
+double find_root(const std::function<double(double)>& f, double a, double b, double fa, double fb,
+                 double tol);
 
 // Night indices relative to a survey start: night 0 is the first night whose sunset is after the start.
 class NightClock {

@@ -14,8 +14,12 @@ inline constexpr double kSecondsPerDay = 86400.0;
 // Modified Julian Date zero point as a Julian Date.
 inline constexpr double kMjdZeroJd = 2400000.5;
 
-inline constexpr double deg2rad(double deg) { return deg * kDegToRad; }
-inline constexpr double rad2deg(double rad) { return rad * kRadToDeg; }
+inline constexpr double deg2rad(double deg) {
+  return deg * kDegToRad;
+}
+inline constexpr double rad2deg(double rad) {
+  return rad * kRadToDeg;
+}
 
 // Wraps an angle into [0, 2 pi).
 inline double wrap_2pi(double a) {
@@ -23,7 +27,9 @@ inline double wrap_2pi(double a) {
   return a < 0 ? a + kTwoPi : a;
 }
 // Wraps an angle into [-pi, pi).
-inline double wrap_pi(double a) { return wrap_2pi(a + kPi) - kPi; }
+inline double wrap_pi(double a) {
+  return wrap_2pi(a + kPi) - kPi;
+}
 
 using Vec3 = std::array<double, 3>;
 using Mat3 = std::array<std::array<double, 3>, 3>;
@@ -32,8 +38,12 @@ inline Vec3 unit_vector(double lon_rad, double lat_rad) {
   const double c = std::cos(lat_rad);
   return {c * std::cos(lon_rad), c * std::sin(lon_rad), std::sin(lat_rad)};
 }
-inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+inline double dot(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline double norm(const Vec3& a) {
+  return std::sqrt(dot(a, a));
+}
 inline Vec3 mul(const Mat3& m, const Vec3& v) {
   return {dot(m[0], v), dot(m[1], v), dot(m[2], v)};
 }

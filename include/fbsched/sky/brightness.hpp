@@ -43,7 +43,8 @@ class SkyBrightnessModel {
 
   // Sky surface brightness (mag/arcsec^2) of every point in every band; NaN below the horizon.
   // ratio_out, when given, receives the total sky flux relative to the band's dark zenith sky.
-  void evaluate(const astro::SunMoon& sm, const SkyPoints& points, const std::array<float*, kNumBands>& mag_out,
+  void evaluate(const astro::SunMoon& sm, const SkyPoints& points,
+                const std::array<float*, kNumBands>& mag_out,
                 const std::array<float*, kNumBands>* ratio_out = nullptr) const;
   // One point in one band (the same computation as evaluate).
   double sky_mag(Band band, const astro::SunMoon& sm, double alt_rad, double moon_sep_rad,

@@ -25,11 +25,11 @@ double fwhm_eff_arcsec(const SeeingParams& p, double fwhm500_arcsec, double lamb
 double fwhm_geom_arcsec(const SeeingParams& p, double fwhm_eff_arcsec);
 
 // Five-sigma point-source depth of one visit of nexp exposures of exposure_s each (flat SED):
-//   tscale = (t/30) 10^(-0.4 (m_sky - m_dark)),  dCm = dCm_inf - 1.25 log10(1 + (10^(0.8 dCm_inf) - 1)/tscale),
-//   m5 = Cm + dCm + 0.5 (m_sky - 21) + 2.5 log10(0.7/FWHMeff) + 1.25 log10(t/30) - k (X - 1) - cloud_mag,
-//   then m5 + 1.25 log10(nexp) for nexp exposures.
-double m5_flat_sed(const BandParams& band, double sky_mag, double fwhm_eff_arcsec, double airmass, double exposure_s,
-                   int nexp, double cloud_extinction_mag = 0.0);
+//   tscale = (t/30) 10^(-0.4 (m_sky - m_dark)),  dCm = dCm_inf - 1.25 log10(1 + (10^(0.8 dCm_inf) -
+//   1)/tscale), m5 = Cm + dCm + 0.5 (m_sky - 21) + 2.5 log10(0.7/FWHMeff) + 1.25 log10(t/30) - k (X - 1) -
+//   cloud_mag, then m5 + 1.25 log10(nexp) for nexp exposures.
+double m5_flat_sed(const BandParams& band, double sky_mag, double fwhm_eff_arcsec, double airmass,
+                   double exposure_s, int nexp, double cloud_extinction_mag = 0.0);
 // Co-added depth 1.25 log10(sum 10^(0.8 m5_i)); -infinity for no visits.
 double coadd_m5(std::span<const double> m5);
 

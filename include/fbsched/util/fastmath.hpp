@@ -2,8 +2,8 @@
 // Branch-free float approximations of exp2, log2 and atan2 that the compiler can vectorise (glibc's scalar
 // expf/logf/atan2f calls cannot be, without -ffast-math). Used by the per-time-step kernels over all cells,
 // where they are what keeps the conditions of 12,288 cells x 6 bands within the 2 ms budget.
-// Accuracy (tested in tests/util): relative 3e-7 for exp2/log2, absolute 2e-7 rad for atan2: far below what the
-// models need (1e-6 mag, 0.05 arcsec).
+// Accuracy (tested in tests/util): relative 3e-7 for exp2/log2, absolute 2e-7 rad for atan2: far below what
+// the models need (1e-6 mag, 0.05 arcsec).
 #include <bit>
 #include <cstdint>
 
@@ -11,9 +11,15 @@ namespace fbsched::util {
 
 // Value-returning min/max/clamp: std::max's reference return keeps GCC 12 from if-converting, so loops
 // that use it do not vectorise.
-inline float max_f(float a, float b) { return a > b ? a : b; }
-inline float min_f(float a, float b) { return a < b ? a : b; }
-inline float clamp_f(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
+inline float max_f(float a, float b) {
+  return a > b ? a : b;
+}
+inline float min_f(float a, float b) {
+  return a < b ? a : b;
+}
+inline float clamp_f(float v, float lo, float hi) {
+  return v < lo ? lo : (v > hi ? hi : v);
+}
 
 // 2^x for x in about [-125, 125] (clamped outside).
 inline float fast_exp2(float x) {
@@ -23,7 +29,8 @@ inline float fast_exp2(float x) {
   const float n = (x + 12582912.0f) - 12582912.0f;
   const float f = (x - n) * 0.693147180559945f;
   const float p =
-      1.0f + f * (1.0f + f * (0.5f + f * (1.0f / 6 + f * (1.0f / 24 + f * (1.0f / 120 + f * (1.0f / 720 + f / 5040))))));
+      1.0f + f * (1.0f + f * (0.5f + f * (1.0f / 6 +
+                                          f * (1.0f / 24 + f * (1.0f / 120 + f * (1.0f / 720 + f / 5040))))));
   const std::int32_t bits = (static_cast<std::int32_t>(n) + 127) << 23;
   return p * std::bit_cast<float>(bits);
 }
@@ -44,8 +51,12 @@ inline float fast_log2(float x) {
   return static_cast<float>(e) + ln_m * 1.44269504088896f;
 }
 
-inline float fast_exp10(float x) { return fast_exp2(x * 3.32192809488736f); }
-inline float fast_log10(float x) { return fast_log2(x) * 0.301029995663981f; }
+inline float fast_exp10(float x) {
+  return fast_exp2(x * 3.32192809488736f);
+}
+inline float fast_log10(float x) {
+  return fast_log2(x) * 0.301029995663981f;
+}
 
 // atan2(y, x) in (-pi, pi]; atan2(0, 0) = 0.
 inline float fast_atan2(float y, float x) {
@@ -57,8 +68,13 @@ inline float fast_atan2(float y, float x) {
   const bool big = z > 0.41421356f;
   z = big ? (z - 1.0f) / (z + 1.0f) : z;
   const float z2 = z * z;
-  float a = z * (1.0f + z2 * (-1.0f / 3 + z2 * (1.0f / 5 + z2 * (-1.0f / 7 + z2 * (1.0f / 9 + z2 * (-1.0f / 11 +
-                 z2 * (1.0f / 13 + z2 * (-1.0f / 15 + z2 / 17))))))));
+  float a =
+      z *
+      (1.0f + z2 * (-1.0f / 3 +
+                    z2 * (1.0f / 5 +
+                          z2 * (-1.0f / 7 +
+                                z2 * (1.0f / 9 +
+                                      z2 * (-1.0f / 11 + z2 * (1.0f / 13 + z2 * (-1.0f / 15 + z2 / 17))))))));
   a = big ? a + 0.785398163397448f : a;
   a = swap ? 1.57079632679490f - a : a;
   a = x < 0.0f ? 3.14159265358979f - a : a;

@@ -23,7 +23,8 @@ struct CloudModelParams {
   double longest_night_day_of_year = 172.0;
   void validate() const;
   // The clear (usable) probability at time mjd:
-  // usable - amplitude [cos(2 pi (doy - cloudiest) / 365.25) - (night_amp / 2) cos(2 pi (cloudiest - longest) / 365.25)].
+  // usable - amplitude [cos(2 pi (doy - cloudiest) / 365.25) - (night_amp / 2) cos(2 pi (cloudiest - longest)
+  // / 365.25)].
   double clear_probability(double mjd) const;
 };
 
@@ -34,10 +35,10 @@ class CloudSource {
   virtual double cloud_fraction(double mjd) = 0;
 };
 
-// Alternating clear and cloudy blocks with exponential lengths: cloudy blocks average mean_cloudy_block_h, clear
-// ones mean_cloudy * p / (1 - p) for the clear probability p of the season, so the long-run clear fraction is p.
-// The chain restarts every kEpochDays from its stationary state, seeded by the epoch index: the cloud at t is
-// a function of (seed, t) alone.
+// Alternating clear and cloudy blocks with exponential lengths: cloudy blocks average mean_cloudy_block_h,
+// clear ones mean_cloudy * p / (1 - p) for the clear probability p of the season, so the long-run clear
+// fraction is p. The chain restarts every kEpochDays from its stationary state, seeded by the epoch index:
+// the cloud at t is a function of (seed, t) alone.
 class MarkovClouds final : public CloudSource {
  public:
   static constexpr double kEpochDays = 30.0;

@@ -1,6 +1,7 @@
 #pragma once
-// Downtime: scheduled maintenance (a configured list) and unscheduled outages (REFERENCE.md section 6, rubin's
-// probabilities), drawn per night from a seeded stream so that night n's state depends only on the seed.
+// Downtime: scheduled maintenance (a configured list) and unscheduled outages (REFERENCE.md section 6,
+// rubin's probabilities), drawn per night from a seeded stream so that night n's state depends only on the
+// seed.
 #include <cstdint>
 #include <vector>
 

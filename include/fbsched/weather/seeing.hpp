@@ -1,6 +1,6 @@
 #pragma once
-// Seeing: FWHM_500 at zenith as a function of time. A seeded, time-correlated log-normal series or a replay of
-// a CSV file (mjd, fwhm500). Other models plug in by name (weather/registry.hpp).
+// Seeing: FWHM_500 at zenith as a function of time. A seeded, time-correlated log-normal series or a replay
+// of a CSV file (mjd, fwhm500). Other models plug in by name (weather/registry.hpp).
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -26,8 +26,8 @@ class SeeingSource {
 };
 
 // ln FWHM_500 = ln(median) + sigma x, with x a unit-variance AR(1) process sampled every step_min and
-// correlated over correlation_time_h. Each local noon-to-noon day is one independent block (seeded by the day),
-// so the value at t is a function of (seed, t) only, and the seams fall in daytime.
+// correlated over correlation_time_h. Each local noon-to-noon day is one independent block (seeded by the
+// day), so the value at t is a function of (seed, t) only, and the seams fall in daytime.
 class LogNormalSeeing final : public SeeingSource {
  public:
   LogNormalSeeing(const SeeingModelParams& params, std::uint64_t seed, double noon_day_fraction);
