@@ -54,3 +54,6 @@ endif()
 # The per-time-step kernels: no errno from math functions so sqrt and friends inline and vectorise.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/sky/brightness.cpp ${CMAKE_SOURCE_DIR}/src/sky/conditions.cpp
                             PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
+# The slew kernel also has an AVX2 clone; no FMA contraction so that it and the scalar path agree bit for bit.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/observatory/observatory.cpp PROPERTIES COMPILE_OPTIONS
+                            "-O3;-fno-math-errno;-fno-trapping-math;-fopenmp-simd;-ffp-contract=off")

@@ -55,6 +55,51 @@ bands:
   y: {cm: 23.840175, dcm_inf: 0.016283, k_atm: 0.171009, m_dark: 18.601512, lambda_eff_nm: 975.34,
       exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.0, 24.08, 0.3, 0.3]}
 
+observatory:
+  # Telescope and camera kinematics (REFERENCE.md section 3: rubin_scheduler model_observatory/kinem_model.py
+  # class defaults). Every value here describes the LSST; another telescope is described by changing them.
+  # Mount axes move rest to rest with a jerk-limited (S-curve) profile; the slower axis sets the time.
+  altitude_axis: {speed_deg_s: 3.5, accel_deg_s2: 3.5, jerk_deg_s3: 14.0}
+  azimuth_axis: {speed_deg_s: 7.0, accel_deg_s2: 7.0, jerk_deg_s3: 28.0}
+  # Percent of the axis figures above (speed, acceleration and jerk all scale, as rubin's tma_movement()).
+  # Rubin's baseline runs the TMA at 40 percent of its full performance (az 10 deg/s, 10 deg/s^2, 40 deg/s^3;
+  # alt 5, 5, 20): set the axes to those and this to 40 to reproduce it.
+  speed_scale_percent: 100.0
+  # Pointing limits: altitude 20 to 86.5 deg; cumulative azimuth (cable wrap) -250 to +250 deg.
+  altitude_min_deg: 20.0
+  altitude_max_deg: 86.5
+  cumulative_azimuth_min_deg: -250.0
+  cumulative_azimuth_max_deg: 250.0
+  # Mount settle after any motion.
+  settle_s: 3.0
+  # Dome: lax (no motion while the target stays inside the field of view; speeds only) or full
+  # (speed, acceleration and settle on both axes).
+  dome_model: lax
+  dome_altitude: {speed_deg_s: 1.75, accel_deg_s2: 0.875}
+  dome_azimuth: {speed_deg_s: 1.5, accel_deg_s2: 0.75}
+  dome_settle_s: 1.0
+  # Camera rotator: limits and an S-curve axis; a requested angle outside the limits is folded by 180 deg.
+  rotator: {min_deg: -90.0, max_deg: 90.0, speed_deg_s: 3.5, accel_deg_s2: 1.0, jerk_deg_s3: 4.0}
+  # Filter change, in series with the slew.
+  filter_change_s: 120.0
+  # Optics closed loop: extra time after a move of at least closed_loop_min_dalt_deg in altitude (rubin class
+  # default 36 s; Rubin's v5.3 simulations set it to 0).
+  closed_loop_s: 36.0
+  closed_loop_min_dalt_deg: 9.0
+  # Per exposure: shutter open/close time, and readout between exposures (paper era 2.0 s; current 3.07 s).
+  # Visit time = nexp * exposure_s + nexp * shutter_s + (nexp - 1) * readout_s (exposures: the bands section).
+  shutter_s: 1.0
+  readout_s: 2.0
+  # Park position.
+  park_altitude_deg: 86.5
+  park_azimuth_deg: 0.0
+  # The camera holds filter_slots of the six filters. The loaded set is chosen in daytime from the Moon's
+  # illumination at the coming sunset (rubin baseline: g r i z y above 40 percent, else u g r i z).
+  filter_slots: 5
+  swap_illumination: 0.4
+  bright_moon_filters: [g, r, i, z, y]
+  dark_moon_filters: [u, g, r, i, z]
+
 seeing:
   # lognormal: a seeded, time-correlated log-normal FWHM_500 series; csv: replay a file of mjd,fwhm500.
   model: lognormal

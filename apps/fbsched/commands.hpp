@@ -12,5 +12,6 @@ struct GlobalOptions {
 void add_config_command(CLI::App& app, const GlobalOptions& global);
 void add_ephem_command(CLI::App& app, const GlobalOptions& global);
 void add_sky_command(CLI::App& app, const GlobalOptions& global);
+void add_slew_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace fbsched::app

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   fbsched::app::add_config_command(app, global);
   fbsched::app::add_ephem_command(app, global);
   fbsched::app::add_sky_command(app, global);
+  fbsched::app::add_slew_command(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

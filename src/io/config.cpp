@@ -328,6 +328,17 @@ std::vector<double> ConfigView::numbers(const std::string& key, std::size_t coun
   return out;
 }
 
+std::vector<std::string> ConfigView::texts(const std::string& key) const {
+  const YAML::Node n = child(key);
+  if (!n.IsSequence()) fail(key, "expected a list of text values");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsScalar()) fail(key, fmt::format("item {} is not a text value", i));
+    out.push_back(n[i].Scalar());
+  }
+  return out;
+}
+
 std::vector<ConfigView> ConfigView::items(const std::string& key) const {
   const YAML::Node n = child(key);
   if (!n.IsSequence()) fail(key, "expected a list");

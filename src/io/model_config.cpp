@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <bit>
 #include <cmath>
 
 #include "fbsched/astro/time.hpp"
@@ -197,6 +198,90 @@ weather::WeatherParams weather_params_from(const Config& c) {
   } catch (const Error& e) {
     throw Error(std::string("config: ") + e.what());
   }
+  return p;
+}
+
+namespace {
+
+observatory::AxisLimits axis_from(const ConfigView& v, bool jerk) {
+  observatory::AxisLimits a;
+  a.speed_deg_s = v.number("speed_deg_s", 1e-6, 1000.0);
+  a.accel_deg_s2 = v.number("accel_deg_s2", 1e-6, 1000.0);
+  if (jerk) a.jerk_deg_s3 = v.number("jerk_deg_s3", 1e-6, 10000.0);
+  return a;
+}
+
+observatory::BandMask band_set_from(const ConfigView& v, const std::string& key) {
+  observatory::BandMask m = 0;
+  for (const std::string& name : v.texts(key)) {
+    int b = -1;
+    try {
+      b = sky::band_index(sky::band_from_name(name));
+    } catch (const Error& e) {
+      v.fail(key, e.what());
+    }
+    if (observatory::has_band(m, b)) v.fail(key, fmt::format("band {} is listed twice", name));
+    m |= static_cast<observatory::BandMask>(1u << b);
+  }
+  if (m == 0) v.fail(key, "the filter set is empty");
+  return m;
+}
+
+}  // namespace
+
+observatory::ObservatoryParams observatory_params_from(const Config& c) {
+  const ConfigView o = c["observatory"];
+  observatory::ObservatoryParams p;
+  p.altitude_axis = axis_from(o["altitude_axis"], true);
+  p.azimuth_axis = axis_from(o["azimuth_axis"], true);
+  p.speed_scale_percent = o.number("speed_scale_percent", 1.0, 1000.0);
+  p.altitude_min_deg = o.number("altitude_min_deg", 0.0, 90.0);
+  p.altitude_max_deg = o.number("altitude_max_deg", 0.0, 90.0);
+  if (p.altitude_max_deg <= p.altitude_min_deg) o.fail("altitude_max_deg", "must be above altitude_min_deg");
+  p.cumaz_min_deg = o.number("cumulative_azimuth_min_deg", -720.0, 0.0);
+  p.cumaz_max_deg = o.number("cumulative_azimuth_max_deg", 0.0, 720.0);
+  if (p.cumaz_max_deg - p.cumaz_min_deg >= 720.0)
+    o.fail("cumulative_azimuth_max_deg", "the cable wrap must be narrower than 720 deg");
+  p.settle_s = o.number("settle_s", 0.0, 600.0);
+  p.dome_model = o.choice("dome_model", {"lax", "full"}) == "full" ? observatory::DomeModel::full
+                                                                   : observatory::DomeModel::lax;
+  const observatory::AxisLimits dalt = axis_from(o["dome_altitude"], false);
+  const observatory::AxisLimits daz = axis_from(o["dome_azimuth"], false);
+  p.dome_alt_speed_deg_s = dalt.speed_deg_s;
+  p.dome_alt_accel_deg_s2 = dalt.accel_deg_s2;
+  p.dome_az_speed_deg_s = daz.speed_deg_s;
+  p.dome_az_accel_deg_s2 = daz.accel_deg_s2;
+  p.dome_settle_s = o.number("dome_settle_s", 0.0, 600.0);
+  const ConfigView rot = o["rotator"];
+  p.rotator_min_deg = rot.number("min_deg", -360.0, 0.0);
+  p.rotator_max_deg = rot.number("max_deg", 0.0, 360.0);
+  if (p.rotator_max_deg - p.rotator_min_deg < 180.0)
+    rot.fail("max_deg", "the rotator must span at least 180 deg");
+  p.rotator_axis = axis_from(rot, true);
+  p.filter_change_s = o.number("filter_change_s", 0.0, 3600.0);
+  p.closed_loop_s = o.number("closed_loop_s", 0.0, 3600.0);
+  p.closed_loop_min_dalt_deg = o.number("closed_loop_min_dalt_deg", 0.0, 180.0);
+  p.shutter_s = o.number("shutter_s", 0.0, 60.0);
+  p.readout_s = o.number("readout_s", 0.0, 600.0);
+  p.park_alt_deg = o.number("park_altitude_deg", p.altitude_min_deg, p.altitude_max_deg);
+  p.park_az_deg = o.number("park_azimuth_deg", p.cumaz_min_deg, p.cumaz_max_deg);
+  p.filter_slots = o.integer("filter_slots", 1, sky::kNumBands);
+  p.swap_illumination = o.number("swap_illumination", 0.0, 1.0);
+  p.bright_moon_filters = band_set_from(o, "bright_moon_filters");
+  p.dark_moon_filters = band_set_from(o, "dark_moon_filters");
+  for (const char* key : {"bright_moon_filters", "dark_moon_filters"}) {
+    const auto m = key[0] == 'b' ? p.bright_moon_filters : p.dark_moon_filters;
+    if (std::popcount(static_cast<unsigned>(m)) > p.filter_slots)
+      o.fail(key, fmt::format("{} filters do not fit the {} slots", std::popcount(static_cast<unsigned>(m)),
+                              p.filter_slots));
+  }
+  p.fov_radius_deg = fov_radius_deg_from(c);
+  const sky::BandTable bands = bands_from(c);
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    p.exposure_s[b] = bands[b].exposure_s;
+    p.nexp[b] = bands[b].nexp;
+  }
+  p.validate();
   return p;
 }
 

@@ -48,3 +48,21 @@ TEST(FastMath, Atan2AsinAcos) {
 
 }  // namespace
 }  // namespace fbsched::util
+
+namespace fbsched::util {
+namespace {
+
+TEST(FastMath, CbrtRelativeError) {
+  double worst = 0.0;
+  for (double x = 1e-30; x < 1e30; x *= 1.0137) {
+    const float xf = static_cast<float>(x);
+    const double ref = std::cbrt(static_cast<double>(xf));
+    worst = std::max(worst, std::fabs(fast_cbrt(xf) - ref) / ref);
+  }
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_NEAR(fast_cbrt(27.0f), 3.0f, 3e-6f);
+  EXPECT_FLOAT_EQ(fast_cbrt(1.0f), 1.0f);
+}
+
+}  // namespace
+}  // namespace fbsched::util

@@ -64,6 +64,8 @@ class ConfigView {
   // A text value that must be one of choices.
   std::string choice(const std::string& key, const std::vector<std::string>& choices) const;
   std::vector<double> numbers(const std::string& key, std::size_t count) const;
+  // A list of text values (e.g. band names).
+  std::vector<std::string> texts(const std::string& key) const;
   std::vector<ConfigView> items(const std::string& key) const;
   std::vector<std::string> keys() const;
 

@@ -3,6 +3,7 @@
 #include "fbsched/astro/almanac.hpp"
 #include "fbsched/astro/site.hpp"
 #include "fbsched/io/config.hpp"
+#include "fbsched/observatory/params.hpp"
 #include "fbsched/sky/conditions.hpp"
 #include "fbsched/sky/footprint.hpp"
 #include "fbsched/sky/grid.hpp"
@@ -21,5 +22,7 @@ sky::SkyGrid grid_from(const Config& c);
 sky::FootprintSpec footprint_from(const Config& c);
 double fov_radius_deg_from(const Config& c);
 weather::WeatherParams weather_params_from(const Config& c);
+// The observatory section, with the field of view from sky_grid and the exposures from bands.
+observatory::ObservatoryParams observatory_params_from(const Config& c);
 
 }  // namespace fbsched::io

@@ -29,8 +29,9 @@ inline float fast_exp2(float x) {
   const float n = (x + 12582912.0f) - 12582912.0f;
   const float f = (x - n) * 0.693147180559945f;
   const float p =
-      1.0f + f * (1.0f + f * (0.5f + f * (1.0f / 6 +
-                                          f * (1.0f / 24 + f * (1.0f / 120 + f * (1.0f / 720 + f / 5040))))));
+      1.0f +
+      f * (1.0f + f * (0.5f + f * (1.0f / 6 + f * (1.0f / 24 + f * (1.0f / 120 +
+                                                                    f * (1.0f / 720 + f * (1.0f / 5040)))))));
   const std::int32_t bits = (static_cast<std::int32_t>(n) + 127) << 23;
   return p * std::bit_cast<float>(bits);
 }
@@ -47,8 +48,24 @@ inline float fast_log2(float x) {
   const float t = (m - 1.0f) / (m + 1.0f);
   const float t2 = t * t;
   const float ln_m =
-      2.0f * t * (1.0f + t2 * (1.0f / 3 + t2 * (1.0f / 5 + t2 * (1.0f / 7 + t2 * (1.0f / 9 + t2 / 11)))));
+      2.0f * t *
+      (1.0f + t2 * (1.0f / 3 + t2 * (1.0f / 5 + t2 * (1.0f / 7 + t2 * (1.0f / 9 + t2 * (1.0f / 11))))));
   return static_cast<float>(e) + ln_m * 1.44269504088896f;
+}
+
+// Cube root of a positive, finite, normal x with no division: r = x^(-1/3) from the bit pattern (its exponent
+// divided by -3, done in float arithmetic, which vectorises where 32-bit integer division does not), then
+// three Newton steps r <- r (4 - x r^3) / 3, each squaring the relative error (3e-2 -> 4e-3 -> 4e-5 -> float
+// rounding); cbrt(x) = x r^2.
+inline float fast_cbrt(float x) {
+  const float bits = static_cast<float>(std::bit_cast<std::int32_t>(x));
+  // Near (4/3) x bits of 1.0f (the map that fixes 1 and divides the exponent by -3), tuned for the smallest
+  // worst-case error of the guess, 3.4 percent.
+  float r = std::bit_cast<float>(static_cast<std::int32_t>(1419916000.0f - bits * (1.0f / 3.0f)));
+  r = r * (4.0f - x * r * r * r) * (1.0f / 3.0f);
+  r = r * (4.0f - x * r * r * r) * (1.0f / 3.0f);
+  r = r * (4.0f - x * r * r * r) * (1.0f / 3.0f);
+  return x * r * r;
 }
 
 inline float fast_exp10(float x) {
