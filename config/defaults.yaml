@@ -195,3 +195,56 @@ footprint:
     - {name: COSMOS, ra_deg: 150.108, dec_deg: 2.2336}
     - {name: EDFS_a, ra_deg: 58.90, dec_deg: -49.32}
     - {name: EDFS_b, ra_deg: 63.60, dec_deg: -47.60}
+
+scheduler:
+  # The linear policy (paper eq. 9): basis functions by name, in the order of theta. slew = Phi1, revisit = Phi2
+  # (pair-aware in regions that take pairs), coverage = Phi3, quality = Phi4, meridian = Phi5 (paper Table 3).
+  basis_functions: [slew, revisit, coverage, quality, meridian]
+  # The paper's eDE result for U2 = number of visits over 10 nights, theta1 fixed at 1 (REFERENCE.md section 9).
+  theta: [1.00, 0.84, 0.99, 1.34, 3.04]
+  # Feasibility (paper Table 4, numbered there 1-9), applied in this order, cheap masks first; a pair is recorded
+  # as excluded by the first that rules it out. clouds: the dome is open; loaded_filter; footprint: the pair has a
+  # target weight; airmass_horizon (1); moon_avoidance (2); night_cap (3); not_last_field (5);
+  # first_visit_window (6); pair_window (7); pair_no_uy (8); no_uy (9); quality (4); mount_limits: altitude and
+  # cable-wrap limits, from the slew map.
+  constraints: [clouds, loaded_filter, footprint, airmass_horizon, moon_avoidance, night_cap, not_last_field,
+                first_visit_window, pair_window, pair_no_uy, no_uy, quality, mount_limits]
+  # Phi1 = s1 f1 with f1 in minutes (paper: s1 = 0.43).
+  slew_scale_per_min: 0.43
+  # The pair window [W1, W2] (the authors' prototype: 15 and 60 minutes).
+  pair_window_min: [15.0, 60.0]
+  # The scheduler's airmass horizon (REFERENCE.md section 2: 1.5; the paper's prototype used 1.4).
+  airmass_max: 1.5
+  # Moon avoidance radius from the Moon's centre while it is up (REFERENCE.md section 2).
+  moon_avoidance_deg: 30.0
+  # Constraint 4: m5 at most this much shallower than the band's reference m5 (zenith, dark, median seeing).
+  quality_margin_mag: 1.5
+  # Per-region rules (REFERENCE.md section 8): nightly caps 3 in WFD and NES, 1 in GP and SCP; pairs in WFD and
+  # NES; no u/y second visits in WFD; no u/y in NES.
+  regions:
+    - {region: WFD, nightly_cap: 3, pairs: true, no_uy: false, no_uy_second_visit: true}
+    - {region: NES, nightly_cap: 3, pairs: true, no_uy: true, no_uy_second_visit: false}
+    - {region: GP, nightly_cap: 1, pairs: false, no_uy: false, no_uy_second_visit: false}
+    - {region: SCP, nightly_cap: 1, pairs: false, no_uy: false, no_uy_second_visit: false}
+  # Modified scheduler options (paper section 6): pairs in every region (caps raised to at least 2), seeded
+  # random dithering of the pointing within the field of view (rubin's translational dither radius 0.7 deg), and
+  # second visits scheduled by their own process once the first is pair_tracking_gap_min old (rubin aims for 33).
+  pairs_in_all_regions: false
+  dither: true
+  dither_radius_deg: 0.7
+  pair_tracking: false
+  pair_tracking_gap_min: 33.0
+
+deep_drilling:
+  # DD fields (footprint.dd_fields) as interruptions (paper section 4.2): a scripted sequence, due when the
+  # previous one began at least cadence_nights ago and the field is well placed; it pre-empts the policy until
+  # done (steps whose filter is not loaded are skipped), then the policy resumes.
+  enabled: true
+  cadence_nights: 3
+  airmass_max: 1.4
+  moon_avoidance_deg: 30.0
+  sequence:
+    - {band: g, visits: 2}
+    - {band: r, visits: 4}
+    - {band: i, visits: 4}
+    - {band: z, visits: 4}

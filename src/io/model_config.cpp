@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
 #include "fbsched/astro/time.hpp"
+#include "fbsched/scheduler/plugins.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::io {
@@ -280,6 +282,69 @@ observatory::ObservatoryParams observatory_params_from(const Config& c) {
   for (int b = 0; b < sky::kNumBands; ++b) {
     p.exposure_s[b] = bands[b].exposure_s;
     p.nexp[b] = bands[b].nexp;
+  }
+  p.validate();
+  return p;
+}
+
+scheduler::SchedulerParams scheduler_params_from(const Config& c) {
+  const ConfigView s = c["scheduler"];
+  scheduler::SchedulerParams p;
+  auto check_names = [&](const std::string& key, const std::vector<std::string>& names,
+                         const std::vector<std::string>& known) {
+    for (const std::string& n : names)
+      if (std::find(known.begin(), known.end(), n) == known.end())
+        s.fail(key, fmt::format("unknown name '{}' (known: {})", n, fmt::join(known, ", ")));
+  };
+  p.basis_functions = s.texts("basis_functions");
+  check_names("basis_functions", p.basis_functions, scheduler::basis_function_names());
+  p.theta = s.numbers("theta", 0);
+  if (p.theta.size() != p.basis_functions.size())
+    s.fail("theta", fmt::format("{} values for {} basis functions", p.theta.size(), p.basis_functions.size()));
+  p.constraints = s.texts("constraints");
+  check_names("constraints", p.constraints, scheduler::constraint_names());
+  p.slew_scale_per_min = s.number("slew_scale_per_min", 0.0, 100.0);
+  const auto w = s.numbers("pair_window_min", 2);
+  if (!(w[0] >= 0.0 && w[1] > w[0] && w[1] <= 720.0)) s.fail("pair_window_min", "must be [W1, W2] with 0 <= W1 < W2 <= 720");
+  p.w1_min = w[0];
+  p.w2_min = w[1];
+  p.airmass_max = s.number("airmass_max", 1.0, 10.0);
+  p.moon_avoidance_deg = s.number("moon_avoidance_deg", 0.0, 180.0);
+  p.quality_margin_mag = s.number("quality_margin_mag", 0.0, 20.0);
+  const sky::FootprintSpec fp = footprint_from(c);
+  for (const ConfigView& r : s.items("regions")) {
+    scheduler::RegionRules rules;
+    rules.region = r.text("region");
+    if (std::none_of(fp.regions.begin(), fp.regions.end(), [&](const sky::RegionRule& x) { return x.name == rules.region; }))
+      r.fail("region", fmt::format("'{}' is not a footprint region", rules.region));
+    rules.nightly_cap = r.integer("nightly_cap", 1, 100);
+    rules.pairs = r.flag("pairs");
+    rules.no_uy = r.flag("no_uy");
+    rules.no_uy_second_visit = r.flag("no_uy_second_visit");
+    p.regions.push_back(rules);
+  }
+  p.pairs_in_all_regions = s.flag("pairs_in_all_regions");
+  p.dither = s.flag("dither");
+  p.dither_radius_deg = s.number("dither_radius_deg", 0.0, 10.0);
+  p.pair_tracking = s.flag("pair_tracking");
+  p.pair_tracking_gap_min = s.number("pair_tracking_gap_min", 0.0, 720.0);
+
+  const ConfigView d = c["deep_drilling"];
+  p.deep_drilling.enabled = d.flag("enabled");
+  p.deep_drilling.cadence_nights = d.integer("cadence_nights", 1, 3650);
+  p.deep_drilling.airmass_max = d.number("airmass_max", 1.0, 10.0);
+  p.deep_drilling.moon_avoidance_deg = d.number("moon_avoidance_deg", 0.0, 180.0);
+  for (const ConfigView& st : d.items("sequence")) {
+    scheduler::DDStep step;
+    try {
+      step.band = sky::band_index(sky::band_from_name(st.text("band")));
+    } catch (const Error& e) {
+      st.fail("band", e.what());
+    }
+    step.visits = st.integer("visits", 1, 1000);
+    for (const auto& other : p.deep_drilling.sequence)
+      if (other.band == step.band) st.fail("band", "appears twice in the sequence");
+    p.deep_drilling.sequence.push_back(step);
   }
   p.validate();
   return p;

@@ -4,6 +4,7 @@
 #include "fbsched/astro/site.hpp"
 #include "fbsched/io/config.hpp"
 #include "fbsched/observatory/params.hpp"
+#include "fbsched/scheduler/params.hpp"
 #include "fbsched/sky/conditions.hpp"
 #include "fbsched/sky/footprint.hpp"
 #include "fbsched/sky/grid.hpp"
@@ -24,5 +25,7 @@ double fov_radius_deg_from(const Config& c);
 weather::WeatherParams weather_params_from(const Config& c);
 // The observatory section, with the field of view from sky_grid and the exposures from bands.
 observatory::ObservatoryParams observatory_params_from(const Config& c);
+// The scheduler and deep_drilling sections; plug-in names are checked against the registry.
+scheduler::SchedulerParams scheduler_params_from(const Config& c);
 
 }  // namespace fbsched::io

@@ -1,0 +1,64 @@
+#pragma once
+// What features, basis functions and constraints read at a decision: the model (grid, footprint, observatory,
+// parameters), the conditions, the feature state, the telescope, and the per-decision features that are
+// computed once and shared (paper Table 2). Pairs are indexed band * num_cells + cell, as Conditions::m5.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "fbsched/observatory/observatory.hpp"
+#include "fbsched/scheduler/feature_state.hpp"
+#include "fbsched/scheduler/params.hpp"
+#include "fbsched/sky/conditions.hpp"
+#include "fbsched/sky/footprint.hpp"
+#include "fbsched/sky/grid.hpp"
+
+namespace fbsched::scheduler {
+
+inline constexpr int kNumFeatures = 7;
+
+// The read-only model a scheduler is built on, with what depends only on it precomputed.
+struct SchedulerModel {
+  const sky::SkyGrid* grid = nullptr;
+  const sky::Footprint* footprint = nullptr;
+  const observatory::Observatory* observatory = nullptr;
+  SchedulerParams params;
+  double latitude_rad = 0.0;
+  std::array<double, sky::kNumBands> m5_best{};  // zenith, dark sky, median seeing: the quality reference
+  // Per cell: the index into params.regions of its region's rules (-1: no rules), its target weights per band
+  // (0 outside every region), and the hour angle at which it sets below the airmass horizon (pi: never sets,
+  // negative: never rises).
+  std::vector<int> rules_of_cell;
+  std::array<std::vector<float>, sky::kNumBands> weight;
+  std::vector<float> ha_set_rad;
+  // The rules a cell follows (nullptr for none), with pairs_in_all_regions applied.
+  const RegionRules* rules(int cell) const {
+    const int r = rules_of_cell[cell];
+    return r < 0 ? nullptr : &params.regions[r];
+  }
+};
+
+struct DecisionContext {
+  const SchedulerModel* model = nullptr;
+  const sky::Conditions* cond = nullptr;
+  const FeatureState* state = nullptr;
+  observatory::TelescopeState telescope;
+  double mjd = 0.0;
+  double night_end_mjd = 0.0;
+  bool dome_open = true;
+  std::uint64_t seed = 0;
+
+  // Features computed once per decision and shared by the plug-ins.
+  std::vector<float> time_to_set_min;       // f4 per cell: minutes until invisible (0 if invisible now)
+  std::vector<float> since_last_tonight_min;  // per cell: minutes since its last visit tonight (inf if none)
+  std::vector<float> slew_s;                // f1 per pair, valid for pairs that reached the slew stage
+  std::vector<std::uint8_t> slew_reason;    // observatory::Unreachable per pair (same validity)
+
+  int num_cells() const { return state->num_cells(); }
+  int cell_of(int pair) const { return pair % num_cells(); }
+  int band_of(int pair) const { return pair / num_cells(); }
+  // Features f1..f7 of one pair (f1 s, f2 count, f3 min, f4 min, f5 reference visits, f6 mag, f7 h).
+  std::array<float, kNumFeatures> features(int pair) const;
+};
+
+}  // namespace fbsched::scheduler

@@ -1,0 +1,81 @@
+#pragma once
+// The scheduler's memory of the survey, reduced to what the features need (paper section 4.1): for every
+// (cell, band) pair the visits tonight, the time of the last visit tonight and before tonight, the number of
+// visits and the co-added depth. It is a function of the visit history alone, so a survey resumes from its
+// database by replaying the visits (the scheduler itself is memoryless). A visit updates every cell inside its
+// field of view, not only its centre cell.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "fbsched/sky/bands.hpp"
+
+namespace fbsched::scheduler {
+
+class FeatureState {
+ public:
+  static constexpr double kNever = -std::numeric_limits<double>::infinity();
+
+  // m5_ref: per band, the m5 of a reference visit (zenith, dark sky, median seeing); co-added depth is kept in
+  // units of reference visits, sum 10^(0.8 (m5 - m5_ref)) (REFERENCE.md section 8). num_dd: deep drilling fields.
+  FeatureState(int num_cells, const std::array<double, sky::kNumBands>& m5_ref, int num_dd = 0);
+
+  // A new night begins: tonight's counts reset, and "before tonight" takes the last visits so far.
+  void start_night(int night_index, double night_start_mjd);
+
+  // A visit at mjd in band with depth m5, covering cells (its field of view, centre included); centre is the
+  // decision cell (constraint 5) and dd the deep drilling field it belongs to (or -1).
+  void add_visit(double mjd, int band, double m5, std::span<const int> cells, int centre, int dd = -1);
+
+  int num_cells() const { return num_cells_; }
+  int night_index() const { return night_index_; }
+  double night_start_mjd() const { return night_start_mjd_; }
+  // Incremented by every visit: lets basis functions cache what depends only on the state.
+  std::uint64_t version() const { return version_; }
+  std::int64_t total_visits() const { return total_visits_; }
+  int last_cell() const { return last_cell_; }
+  double last_visit_mjd() const { return last_mjd_; }
+
+  // Per pair, index band * num_cells + cell.
+  int pair(int cell, int band) const { return band * num_cells_ + cell; }
+  int visits_tonight(int cell, int band) const { return tonight_[pair(cell, band)]; }
+  int visits(int cell, int band) const { return visits_[pair(cell, band)]; }
+  double last_visit_mjd(int cell, int band) const { return last_[pair(cell, band)]; }
+  double last_before_tonight_mjd(int cell, int band) const { return before_tonight_[pair(cell, band)]; }
+  float coadd(int cell, int band) const { return coadd_[pair(cell, band)]; }
+  const std::vector<float>& coadd() const { return coadd_; }
+
+  // Per cell, all bands.
+  int cell_visits_tonight(int cell) const { return cell_tonight_[cell]; }
+  double cell_last_tonight_mjd(int cell) const { return cell_last_tonight_[cell]; }  // kNever if none
+  const std::vector<std::uint8_t>& cell_visits_tonight() const { return cell_tonight_; }
+  const std::vector<double>& cell_last_tonight_mjd() const { return cell_last_tonight_; }
+
+  // Deep drilling: the night the last sequence of field dd began (INT32_MIN if never), visits tonight per band.
+  int dd_last_night(int dd) const { return dd_last_night_[dd]; }
+  int dd_visits_tonight(int dd, int band) const { return dd_tonight_[dd][band]; }
+  int dd_total_tonight(int dd) const;
+
+ private:
+  int num_cells_;
+  std::array<double, sky::kNumBands> m5_ref_;
+  int night_index_ = -1;
+  double night_start_mjd_ = kNever;
+  std::uint64_t version_ = 0;
+  std::int64_t total_visits_ = 0;
+  int last_cell_ = -1;
+  double last_mjd_ = kNever;
+  std::vector<std::uint8_t> tonight_;
+  std::vector<std::uint32_t> visits_;
+  std::vector<double> last_, before_tonight_;
+  std::vector<float> coadd_;
+  std::vector<std::uint8_t> cell_tonight_;
+  std::vector<double> cell_last_tonight_;
+  std::vector<int> touched_;  // pairs visited tonight, for a cheap reset
+  std::vector<int> dd_last_night_;
+  std::vector<std::array<int, sky::kNumBands>> dd_tonight_;
+};
+
+}  // namespace fbsched::scheduler

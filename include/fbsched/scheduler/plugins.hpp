@@ -1,0 +1,52 @@
+#pragma once
+// The scheduler's extension points (DESIGN.md): basis functions and feasibility constraints are named plug-ins
+// created from a registry, so a user adds one by registering a factory, without touching the core.
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fbsched/scheduler/context.hpp"
+
+namespace fbsched::scheduler {
+
+// Phi_k(features): a cost per pair; the policy minimises sum_k theta_k Phi_k over the feasible pairs.
+class BasisFunction {
+ public:
+  virtual ~BasisFunction() = default;
+  virtual std::string name() const = 0;
+  // out[i] = Phi(pairs[i]) for the feasible pairs of this decision.
+  virtual void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) = 0;
+};
+
+// A feasibility rule (paper Table 4). apply() sets excluded[p] = code for every pair it rules out among those
+// still feasible (excluded[p] == 0); the first constraint to exclude a pair is the one recorded for it.
+class Constraint {
+ public:
+  virtual ~Constraint() = default;
+  virtual std::string name() const = 0;
+  // Constraints that read f1 (the slew map) run after it is computed for the cells the others leave.
+  virtual bool needs_slew() const { return false; }
+  virtual void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& excluded) const = 0;
+  // A phrase for "no feasible pair" messages, e.g. "above the airmass horizon X = 1.5".
+  virtual std::string describe(const DecisionContext& ctx) const = 0;
+};
+
+using BasisFunctionFactory = std::function<std::unique_ptr<BasisFunction>(const SchedulerModel&)>;
+using ConstraintFactory = std::function<std::unique_ptr<Constraint>(const SchedulerModel&)>;
+
+// Registration (a name already taken is replaced). The built-ins are registered on first use.
+void register_basis_function(const std::string& name, BasisFunctionFactory factory);
+void register_constraint(const std::string& name, ConstraintFactory factory);
+// Throws Error naming the unknown plug-in and the registered ones.
+std::unique_ptr<BasisFunction> make_basis_function(const std::string& name, const SchedulerModel& model);
+std::unique_ptr<Constraint> make_constraint(const std::string& name, const SchedulerModel& model);
+std::vector<std::string> basis_function_names();
+std::vector<std::string> constraint_names();
+
+// Used by the registry to add the built-ins (basis_functions.cpp, constraints.cpp).
+void register_builtin_basis_functions();
+void register_builtin_constraints();
+
+}  // namespace fbsched::scheduler

@@ -1,0 +1,97 @@
+#pragma once
+// The Feature-Based scheduler (paper sections 2-4): before each visit, features of every (cell, band) pair,
+// feasibility by named constraints, basis functions of the feasible pairs, and the linear policy
+// argmin sum_k theta_k Phi_k. Deep drilling sequences and (optionally) tracked pairs interrupt it; afterwards
+// the memoryless policy simply resumes. Every decision carries its explanation.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fbsched/astro/site.hpp"
+#include "fbsched/scheduler/context.hpp"
+#include "fbsched/scheduler/plugins.hpp"
+#include "fbsched/sky/conditions.hpp"
+
+namespace fbsched::scheduler {
+
+struct Candidate {
+  int cell = -1, band = -1;
+  std::array<float, kNumFeatures> features{};
+  std::vector<float> phi;
+  double cost = 0.0;  // sum theta_k phi_k
+};
+
+struct Explanation {
+  Candidate chosen;
+  std::vector<Candidate> candidates;  // the next best, best first (SchedulerParams::explain_top_k of them)
+  std::vector<int> excluded;          // pairs excluded by each constraint, in the order of constraint_names()
+  int feasible = 0;
+};
+
+enum class DecisionKind : std::uint8_t { none, survey, pair, deep_drilling };
+const char* kind_name(DecisionKind kind);
+
+struct Decision {
+  DecisionKind kind = DecisionKind::none;
+  bool ok() const { return kind != DecisionKind::none; }
+  int cell = -1, band = -1;
+  double ra_rad = 0.0, dec_rad = 0.0;  // the pointing (the cell centre, dithered if configured)
+  int dd_field = -1;
+  std::string note;      // e.g. "DD:COSMOS" or "pair"
+  std::string why_none;  // with no feasible pair: which constraints excluded what
+  Explanation explanation;
+};
+
+struct DecisionInput {
+  const sky::Conditions* conditions = nullptr;
+  const FeatureState* state = nullptr;
+  observatory::TelescopeState telescope;
+  double mjd = 0.0;
+  double night_end_mjd = 0.0;
+  bool dome_open = true;
+};
+
+// Per band, the m5 of a reference visit: zenith, dark sky, median seeing (the quality threshold's and f5's
+// reference; REFERENCE.md sections 8-9).
+std::array<double, sky::kNumBands> reference_m5(const sky::ConditionsParams& params, double median_fwhm500_arcsec);
+
+class Scheduler {
+ public:
+  // grid, footprint and observatory must outlive the scheduler. seed drives the dithering.
+  Scheduler(const sky::SkyGrid& grid, const sky::Footprint& footprint, const observatory::Observatory& observatory,
+            SchedulerParams params, double latitude_deg, const std::array<double, sky::kNumBands>& m5_best,
+            std::uint64_t seed);
+
+  Decision decide(const DecisionInput& in);
+
+  const SchedulerModel& model() const { return model_; }
+  const SchedulerParams& params() const { return model_.params; }
+  const std::vector<std::string>& basis_function_names() const { return bf_names_; }
+  const std::vector<std::string>& constraint_names() const { return constraint_names_; }
+
+ private:
+  void prepare(const DecisionInput& in);
+  void compute_slews(const std::vector<int>& cells);
+  bool deep_drilling(const DecisionInput& in, Decision& out);
+  Candidate candidate(int pair);
+  void dither(int cell, Decision& d) const;
+
+  SchedulerModel model_;
+  std::uint64_t seed_;
+  std::vector<std::unique_ptr<BasisFunction>> bfs_;
+  std::vector<std::unique_ptr<Constraint>> constraints_;
+  std::vector<std::string> bf_names_, constraint_names_;
+  std::vector<float> theta_;
+  std::vector<int> dd_cells_;  // the decision cell of each DD field's centre
+
+  // Scratch reused across decisions.
+  DecisionContext ctx_;
+  std::vector<std::uint8_t> excluded_;
+  std::vector<int> cells_, pairs_;
+  std::vector<float> alt_, az_, phi_, cost_;
+  observatory::SlewMap slew_map_;
+};
+
+}  // namespace fbsched::scheduler

@@ -1,0 +1,178 @@
+// The paper's basis functions Phi1..Phi5 (Table 3) and the pair-aware Phi2 of WFD/NES (the equation after it),
+// with the corrections of REFERENCE.md section 8. Each is a cost: lower is better.
+#include <algorithm>
+#include <cmath>
+
+#include "fbsched/scheduler/plugins.hpp"
+
+namespace fbsched::scheduler {
+namespace {
+
+// Phi1 = s1 f1, f1 in minutes (s1 = 0.43: 80 percent of visited values in [0, 1]).
+class SlewCost final : public BasisFunction {
+ public:
+  explicit SlewCost(const SchedulerModel& m) : s1_per_s_(static_cast<float>(m.params.slew_scale_per_min / 60.0)) {}
+  std::string name() const override { return "slew"; }
+  void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
+    for (std::size_t i = 0; i < pairs.size(); ++i) out[i] = s1_per_s_ * ctx.slew_s[pairs[i]];
+  }
+
+ private:
+  float s1_per_s_;
+};
+
+// Phi2 by the cell's visits tonight (all bands): 0.5 if none, 1 if two, 0 otherwise. In regions that take
+// pairs, a cell visited once costs Phi_pair(f3) I[f4 > W2], with Phi_pair = exp(-f3/W2) if f3 < W2/2 else 0 and
+// f3 the minutes since its last visit tonight: a fresh first visit is not revisited at once, a due one is
+// preferred, and so is one about to set.
+class Revisit final : public BasisFunction {
+ public:
+  explicit Revisit(const SchedulerModel& m) : w2_min_(static_cast<float>(m.params.w2_min)) {}
+  std::string name() const override { return "revisit"; }
+  void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
+    const SchedulerModel& m = *ctx.model;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const int c = ctx.cell_of(pairs[i]);
+      const int n = ctx.state->cell_visits_tonight(c);
+      const RegionRules* rules = m.rules(c);
+      if (rules != nullptr && rules->pairs && n == 1) {
+        const float f3 = ctx.since_last_tonight_min[c];
+        const float phi_pair = f3 < 0.5f * w2_min_ ? std::exp(-f3 / w2_min_) : 0.0f;
+        out[i] = ctx.time_to_set_min[c] > w2_min_ ? phi_pair : 0.0f;
+      } else {
+        out[i] = n == 0 ? 0.5f : (n == 2 ? 1.0f : 0.0f);
+      }
+    }
+  }
+
+ private:
+  float w2_min_;
+};
+
+// Phi3 = 1 - (f5 / w) / max over pairs of (f5 / w): the long-term priority, chasing the coverage furthest behind
+// its region's per-band target weight w (with equal weights, the paper's Phi3). 1 everywhere before any visit.
+class Coverage final : public BasisFunction {
+ public:
+  explicit Coverage(const SchedulerModel&) {}
+  std::string name() const override { return "coverage"; }
+  void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
+    const SchedulerModel& m = *ctx.model;
+    const int n = ctx.num_cells();
+    if (ctx.state->version() != version_ || ctx.state != state_) {  // the maximum changes only with a visit
+      float mx = 0.0f;
+      for (int b = 0; b < sky::kNumBands; ++b) {
+        const float* w = m.weight[b].data();
+        const float* f5 = ctx.state->coadd().data() + static_cast<std::size_t>(b) * n;
+        for (int c = 0; c < n; ++c) mx = w[c] > 0.0f ? std::max(mx, f5[c] / w[c]) : mx;
+      }
+      inv_max_ = mx > 0.0f ? 1.0f / mx : 0.0f;
+      version_ = ctx.state->version();
+      state_ = ctx.state;
+    }
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const int p = pairs[i];
+      const float w = m.weight[ctx.band_of(p)][ctx.cell_of(p)];
+      out[i] = w > 0.0f ? 1.0f - ctx.state->coadd()[p] / w * inv_max_ : 1.0f;
+    }
+  }
+
+ private:
+  std::uint64_t version_ = ~0ull;
+  const FeatureState* state_ = nullptr;
+  float inv_max_ = 0.0f;
+};
+
+// Phi4 = 1 - Pr(f6' <= f6): the share of the visible pairs (above the airmass horizon, filter loaded) with a
+// deeper m5 than this pair's now: the relative quality of the visit. Computed from a fine histogram (4096 bins
+// over the range of m5 at this time), so pairs closer than 1/4096 of the range count as equal; rebuilt only
+// when the conditions or the loaded filters change.
+class Quality final : public BasisFunction {
+ public:
+  explicit Quality(const SchedulerModel& m) : airmass_max_(static_cast<float>(m.params.airmass_max)) {}
+  std::string name() const override { return "quality"; }
+  void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
+    if (ctx.cond != cond_ || ctx.cond->mjd != mjd_ || ctx.telescope.loaded != loaded_) rebuild(ctx);
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const int p = pairs[i];
+      const float v = ctx.cond->m5[ctx.band_of(p)][ctx.cell_of(p)];
+      out[i] = deeper_than_bin_[bin(v)];
+    }
+  }
+
+ private:
+  static constexpr int kBins = 4096;
+  int bin(float v) const {
+    const int k = static_cast<int>((v - lo_) * scale_);
+    return k < 0 ? 0 : (k >= kBins ? kBins - 1 : k);
+  }
+  void rebuild(const DecisionContext& ctx) {
+    const sky::Conditions& cond = *ctx.cond;
+    const int n = cond.size();
+    lo_ = INFINITY;
+    float hi = -INFINITY;
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      if (!observatory::has_band(ctx.telescope.loaded, b)) continue;
+      for (int c = 0; c < n; ++c)
+        if (cond.airmass[c] <= airmass_max_ && std::isfinite(cond.m5[b][c])) {
+          lo_ = std::min(lo_, cond.m5[b][c]);
+          hi = std::max(hi, cond.m5[b][c]);
+        }
+    }
+    if (!(hi > lo_)) hi = lo_ + 1.0f;
+    scale_ = kBins / (hi - lo_) * (1.0f - 1e-6f);
+    std::vector<int> count(kBins, 0);
+    int total = 0;
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      if (!observatory::has_band(ctx.telescope.loaded, b)) continue;
+      for (int c = 0; c < n; ++c)
+        if (cond.airmass[c] <= airmass_max_ && std::isfinite(cond.m5[b][c])) {
+          ++count[bin(cond.m5[b][c])];
+          ++total;
+        }
+    }
+    deeper_than_bin_.assign(kBins, 0.0f);
+    int deeper = 0;
+    for (int k = kBins - 1; k >= 0; --k) {
+      deeper_than_bin_[k] = total > 0 ? static_cast<float>(deeper) / total : 0.0f;
+      deeper += count[k];
+    }
+    cond_ = ctx.cond;
+    mjd_ = cond.mjd;
+    loaded_ = ctx.telescope.loaded;
+  }
+
+  float airmass_max_;
+  const sky::Conditions* cond_ = nullptr;
+  double mjd_ = NAN;
+  observatory::BandMask loaded_ = 0;
+  float lo_ = 0.0f, scale_ = 1.0f;
+  std::vector<float> deeper_than_bin_;
+};
+
+// Phi5 = |HA| / 12 h: prefer fields near the meridian.
+class Meridian final : public BasisFunction {
+ public:
+  explicit Meridian(const SchedulerModel&) {}
+  std::string name() const override { return "meridian"; }
+  void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
+    constexpr float kPerRad = static_cast<float>(12.0 / 3.14159265358979323846 / 12.0);  // |HA| h / 12
+    for (std::size_t i = 0; i < pairs.size(); ++i) out[i] = std::fabs(ctx.cond->ha_rad[ctx.cell_of(pairs[i])]) * kPerRad;
+  }
+};
+
+template <typename T>
+BasisFunctionFactory factory() {
+  return [](const SchedulerModel& m) { return std::make_unique<T>(m); };
+}
+
+}  // namespace
+
+void register_builtin_basis_functions() {
+  register_basis_function("slew", factory<SlewCost>());
+  register_basis_function("revisit", factory<Revisit>());
+  register_basis_function("coverage", factory<Coverage>());
+  register_basis_function("quality", factory<Quality>());
+  register_basis_function("meridian", factory<Meridian>());
+}
+
+}  // namespace fbsched::scheduler

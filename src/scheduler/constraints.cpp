@@ -1,0 +1,280 @@
+// The feasibility constraints of paper Table 4 (with REFERENCE.md section 8's corrections), plus the masks the
+// paper leaves implicit: dome open, filter loaded, inside the footprint, and reachable by the mount.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "fbsched/astro/angles.hpp"
+#include "fbsched/scheduler/plugins.hpp"
+
+namespace fbsched::scheduler {
+namespace {
+
+constexpr int kU = 0, kY = 5;
+
+// Applies a per-cell exclusion to every band of the cell.
+template <typename Pred>
+void exclude_cells(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex, Pred excluded_cell) {
+  const int n = ctx.num_cells();
+  for (int c = 0; c < n; ++c) {
+    if (!excluded_cell(c)) continue;
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      std::uint8_t& e = ex[static_cast<std::size_t>(b) * n + c];
+      e = e == 0 ? code : e;
+    }
+  }
+}
+
+template <typename Pred>
+void exclude_pairs(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex, Pred excluded_pair) {
+  const int n = ctx.num_cells();
+  for (int b = 0; b < sky::kNumBands; ++b)
+    for (int c = 0; c < n; ++c) {
+      std::uint8_t& e = ex[static_cast<std::size_t>(b) * n + c];
+      if (e == 0 && excluded_pair(c, b)) e = code;
+    }
+}
+
+// The dome is closed (clouds, wind or downtime): nothing is feasible.
+class DomeOpen final : public Constraint {
+ public:
+  explicit DomeOpen(const SchedulerModel&) {}
+  std::string name() const override { return "clouds"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    if (ctx.dome_open) return;
+    for (auto& e : ex) e = e == 0 ? code : e;
+  }
+  std::string describe(const DecisionContext&) const override { return "dome closed"; }
+};
+
+class LoadedFilter final : public Constraint {
+ public:
+  explicit LoadedFilter(const SchedulerModel&) {}
+  std::string name() const override { return "loaded_filter"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    const int n = ctx.num_cells();
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      if (observatory::has_band(ctx.telescope.loaded, b)) continue;
+      for (int c = 0; c < n; ++c) {
+        std::uint8_t& e = ex[static_cast<std::size_t>(b) * n + c];
+        e = e == 0 ? code : e;
+      }
+    }
+  }
+  std::string describe(const DecisionContext& ctx) const override {
+    return fmt::format("filter not loaded (loaded: {})", observatory::band_mask_text(ctx.telescope.loaded));
+  }
+};
+
+// The pair's target weight is zero: outside every region, or a band its region does not take.
+class Footprint final : public Constraint {
+ public:
+  explicit Footprint(const SchedulerModel&) {}
+  std::string name() const override { return "footprint"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    const SchedulerModel& m = *ctx.model;
+    exclude_pairs(ctx, code, ex, [&](int c, int b) { return !(m.weight[b][c] > 0.0f); });
+  }
+  std::string describe(const DecisionContext&) const override { return "outside the survey footprint"; }
+};
+
+// Table 4 (1): above the airmass horizon.
+class AirmassHorizon final : public Constraint {
+ public:
+  explicit AirmassHorizon(const SchedulerModel& m) : x_max_(static_cast<float>(m.params.airmass_max)) {}
+  std::string name() const override { return "airmass_horizon"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    const float* x = ctx.cond->airmass.data();
+    exclude_cells(ctx, code, ex, [&](int c) { return !(x[c] <= x_max_); });
+  }
+  std::string describe(const DecisionContext&) const override {
+    return fmt::format("below the airmass horizon X = {:g}", x_max_);
+  }
+
+ private:
+  float x_max_;
+};
+
+// Table 4 (2): not temporarily masked, here by the Moon (its centre closer than the avoidance radius while it is
+// up); clouds close the dome instead (constraint "clouds").
+class MoonAvoidance final : public Constraint {
+ public:
+  explicit MoonAvoidance(const SchedulerModel& m)
+      : min_sep_rad_(static_cast<float>(astro::deg2rad(m.params.moon_avoidance_deg))), deg_(m.params.moon_avoidance_deg) {}
+  std::string name() const override { return "moon_avoidance"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    if (ctx.cond->sun_moon.moon.alt_rad < 0.0) return;
+    const float* sep = ctx.cond->moon_sep_rad.data();
+    exclude_cells(ctx, code, ex, [&](int c) { return sep[c] < min_sep_rad_; });
+  }
+  std::string describe(const DecisionContext&) const override {
+    return fmt::format("within {:g} deg of the Moon", deg_);
+  }
+
+ private:
+  float min_sep_rad_;
+  double deg_;
+};
+
+// Table 4 (3): at most N visits of a cell a night (N = 3 in WFD and NES, 1 in GP and SCP).
+class NightCap final : public Constraint {
+ public:
+  explicit NightCap(const SchedulerModel&) {}
+  std::string name() const override { return "night_cap"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    const SchedulerModel& m = *ctx.model;
+    exclude_cells(ctx, code, ex, [&](int c) {
+      const RegionRules* r = m.rules(c);
+      return r != nullptr && ctx.state->cell_visits_tonight(c) >= r->nightly_cap;
+    });
+  }
+  std::string describe(const DecisionContext&) const override { return "visited as often as allowed tonight"; }
+};
+
+// Table 4 (4): the expected quality is above the threshold: m5 no shallower than margin below the band's best.
+class QualityThreshold final : public Constraint {
+ public:
+  explicit QualityThreshold(const SchedulerModel& m) : margin_(m.params.quality_margin_mag) {
+    for (int b = 0; b < sky::kNumBands; ++b) min_m5_[b] = static_cast<float>(m.m5_best[b] - margin_);
+  }
+  std::string name() const override { return "quality"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    exclude_pairs(ctx, code, ex, [&](int c, int b) { return !(ctx.cond->m5[b][c] >= min_m5_[b]); });
+  }
+  std::string describe(const DecisionContext&) const override {
+    return fmt::format("m5 more than {:g} mag shallower than the band's best", margin_);
+  }
+
+ private:
+  double margin_;
+  std::array<float, sky::kNumBands> min_m5_{};
+};
+
+// Table 4 (5): not the field just visited.
+class NotLastField final : public Constraint {
+ public:
+  explicit NotLastField(const SchedulerModel&) {}
+  std::string name() const override { return "not_last_field"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    const int last = ctx.state->last_cell();
+    if (last < 0) return;
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      std::uint8_t& e = ex[static_cast<std::size_t>(b) * ctx.num_cells() + last];
+      e = e == 0 ? code : e;
+    }
+  }
+  std::string describe(const DecisionContext&) const override { return "the field just visited"; }
+};
+
+// Table 4 (6), pair regions: a first visit needs (W1 + W2)/2 before the field becomes invisible.
+class FirstVisitWindow final : public Constraint {
+ public:
+  explicit FirstVisitWindow(const SchedulerModel& m) : need_min_(static_cast<float>(0.5 * (m.params.w1_min + m.params.w2_min))) {}
+  std::string name() const override { return "first_visit_window"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    const SchedulerModel& m = *ctx.model;
+    exclude_cells(ctx, code, ex, [&](int c) {
+      const RegionRules* r = m.rules(c);
+      return r != nullptr && r->pairs && ctx.state->cell_visits_tonight(c) == 0 && !(ctx.time_to_set_min[c] > need_min_);
+    });
+  }
+  std::string describe(const DecisionContext&) const override {
+    return fmt::format("too close to setting for a pair ({:g} min needed)", need_min_);
+  }
+
+ private:
+  float need_min_;
+};
+
+// Table 4 (7), pair regions: once visited tonight, the next visit falls in [W1, W2] after the last one.
+class PairWindow final : public Constraint {
+ public:
+  explicit PairWindow(const SchedulerModel& m)
+      : w1_(static_cast<float>(m.params.w1_min)), w2_(static_cast<float>(m.params.w2_min)) {}
+  std::string name() const override { return "pair_window"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    const SchedulerModel& m = *ctx.model;
+    exclude_cells(ctx, code, ex, [&](int c) {
+      const RegionRules* r = m.rules(c);
+      if (r == nullptr || !r->pairs || ctx.state->cell_visits_tonight(c) == 0) return false;
+      const float dt = ctx.since_last_tonight_min[c];
+      return !(dt >= w1_ && dt <= w2_);
+    });
+  }
+  std::string describe(const DecisionContext&) const override {
+    return fmt::format("revisit outside the pair window [{:g}, {:g}] min", w1_, w2_);
+  }
+
+ private:
+  float w1_, w2_;
+};
+
+// Table 4 (8), WFD: no u or y for a second visit tonight.
+class PairNoUY final : public Constraint {
+ public:
+  explicit PairNoUY(const SchedulerModel&) {}
+  std::string name() const override { return "pair_no_uy"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    const SchedulerModel& m = *ctx.model;
+    exclude_pairs(ctx, code, ex, [&](int c, int b) {
+      if (b != kU && b != kY) return false;
+      const RegionRules* r = m.rules(c);
+      return r != nullptr && r->no_uy_second_visit && ctx.state->cell_visits_tonight(c) > 0;
+    });
+  }
+  std::string describe(const DecisionContext&) const override { return "u or y for a second visit"; }
+};
+
+// Table 4 (9), NES: no u or y at all.
+class NoUY final : public Constraint {
+ public:
+  explicit NoUY(const SchedulerModel&) {}
+  std::string name() const override { return "no_uy"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    const SchedulerModel& m = *ctx.model;
+    exclude_pairs(ctx, code, ex, [&](int c, int b) {
+      if (b != kU && b != kY) return false;
+      const RegionRules* r = m.rules(c);
+      return r != nullptr && r->no_uy;
+    });
+  }
+  std::string describe(const DecisionContext&) const override { return "u or y in a region without them"; }
+};
+
+// Visibility by the mount: altitude limits and cable wrap (from f1's slew map).
+class MountLimits final : public Constraint {
+ public:
+  explicit MountLimits(const SchedulerModel&) {}
+  std::string name() const override { return "mount_limits"; }
+  bool needs_slew() const override { return true; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    for (std::size_t p = 0; p < ex.size(); ++p)
+      if (ex[p] == 0 && ctx.slew_reason[p] != 0) ex[p] = code;
+  }
+  std::string describe(const DecisionContext&) const override { return "outside the mount's altitude or cable-wrap limits"; }
+};
+
+template <typename T>
+ConstraintFactory factory() {
+  return [](const SchedulerModel& m) { return std::make_unique<T>(m); };
+}
+
+}  // namespace
+
+void register_builtin_constraints() {
+  register_constraint("clouds", factory<DomeOpen>());
+  register_constraint("loaded_filter", factory<LoadedFilter>());
+  register_constraint("footprint", factory<Footprint>());
+  register_constraint("airmass_horizon", factory<AirmassHorizon>());
+  register_constraint("moon_avoidance", factory<MoonAvoidance>());
+  register_constraint("night_cap", factory<NightCap>());
+  register_constraint("quality", factory<QualityThreshold>());
+  register_constraint("not_last_field", factory<NotLastField>());
+  register_constraint("first_visit_window", factory<FirstVisitWindow>());
+  register_constraint("pair_window", factory<PairWindow>());
+  register_constraint("pair_no_uy", factory<PairNoUY>());
+  register_constraint("no_uy", factory<NoUY>());
+  register_constraint("mount_limits", factory<MountLimits>());
+}
+
+}  // namespace fbsched::scheduler

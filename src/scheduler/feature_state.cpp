@@ -1,0 +1,68 @@
+#include "fbsched/scheduler/feature_state.hpp"
+
+#include <climits>
+#include <cmath>
+
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::scheduler {
+
+FeatureState::FeatureState(int num_cells, const std::array<double, sky::kNumBands>& m5_ref, int num_dd)
+    : num_cells_(num_cells),
+      m5_ref_(m5_ref),
+      tonight_(static_cast<std::size_t>(num_cells) * sky::kNumBands, 0),
+      visits_(tonight_.size(), 0),
+      last_(tonight_.size(), kNever),
+      before_tonight_(tonight_.size(), kNever),
+      coadd_(tonight_.size(), 0.0f),
+      cell_tonight_(num_cells, 0),
+      cell_last_tonight_(num_cells, kNever),
+      dd_last_night_(num_dd, INT_MIN),
+      dd_tonight_(num_dd, std::array<int, sky::kNumBands>{}) {}
+
+void FeatureState::start_night(int night_index, double night_start_mjd) {
+  for (int p : touched_) {
+    tonight_[p] = 0;
+    cell_tonight_[p % num_cells_] = 0;
+    cell_last_tonight_[p % num_cells_] = kNever;
+  }
+  touched_.clear();
+  // "Before tonight" is the last visit before this night began: everything so far.
+  before_tonight_ = last_;
+  for (auto& d : dd_tonight_) d.fill(0);
+  night_index_ = night_index;
+  night_start_mjd_ = night_start_mjd;
+  ++version_;
+}
+
+void FeatureState::add_visit(double mjd, int band, double m5, std::span<const int> cells, int centre, int dd) {
+  if (band < 0 || band >= sky::kNumBands) throw Error("feature state: band out of range");
+  // A reference-quality visit adds 1; flux units so that ratios of co-added depths mean something.
+  const float gain = std::isfinite(m5) ? static_cast<float>(std::pow(10.0, 0.8 * (m5 - m5_ref_[band]))) : 0.0f;
+  for (int c : cells) {
+    const int p = pair(c, band);
+    if (tonight_[p] == 0) touched_.push_back(p);
+    if (tonight_[p] < 255) ++tonight_[p];
+    if (cell_tonight_[c] < 255) ++cell_tonight_[c];
+    ++visits_[p];
+    last_[p] = mjd;
+    cell_last_tonight_[c] = mjd;
+    coadd_[p] += gain;
+  }
+  if (dd >= 0 && dd < static_cast<int>(dd_tonight_.size())) {
+    if (dd_total_tonight(dd) == 0) dd_last_night_[dd] = night_index_;
+    ++dd_tonight_[dd][band];
+  }
+  last_cell_ = centre;
+  last_mjd_ = mjd;
+  ++total_visits_;
+  ++version_;
+}
+
+int FeatureState::dd_total_tonight(int dd) const {
+  int n = 0;
+  for (int v : dd_tonight_[dd]) n += v;
+  return n;
+}
+
+}  // namespace fbsched::scheduler

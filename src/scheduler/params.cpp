@@ -1,0 +1,34 @@
+#include "fbsched/scheduler/params.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <set>
+
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::scheduler {
+
+void SchedulerParams::validate() const {
+  auto fail = [](const std::string& m) { throw Error("scheduler: " + m); };
+  if (basis_functions.empty()) fail("no basis functions");
+  if (theta.size() != basis_functions.size())
+    fail(fmt::format("{} theta values for {} basis functions", theta.size(), basis_functions.size()));
+  for (double t : theta)
+    if (!std::isfinite(t)) fail("theta values must be finite");
+  if (!(w1_min >= 0.0 && w2_min > w1_min)) fail("pair window must satisfy 0 <= W1 < W2");
+  if (!(airmass_max >= 1.0)) fail("airmass horizon must be at least 1");
+  std::set<std::string> seen;
+  for (const RegionRules& r : regions) {
+    if (!seen.insert(r.region).second) fail(fmt::format("region '{}' has two sets of rules", r.region));
+    if (r.nightly_cap < 1) fail(fmt::format("region '{}': nightly cap must be at least 1", r.region));
+  }
+  if (deep_drilling.cadence_nights < 1) fail("deep drilling cadence must be at least one night");
+  std::set<int> bands;
+  for (const DDStep& s : deep_drilling.sequence) {
+    if (s.visits < 1) fail("deep drilling steps need at least one visit");
+    if (!bands.insert(s.band).second) fail("a band appears twice in the deep drilling sequence");
+  }
+}
+
+}  // namespace fbsched::scheduler

@@ -1,0 +1,390 @@
+#include "fbsched/scheduler/scheduler.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "fbsched/astro/angles.hpp"
+#include "fbsched/sky/depth.hpp"
+#include "fbsched/util/error.hpp"
+#include "fbsched/weather/random.hpp"
+
+namespace fbsched::scheduler {
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+// Sidereal hours per solar hour: the rate at which hour angles advance.
+constexpr double kSiderealPerSolar = 1.00273790935;
+
+}  // namespace
+
+const char* kind_name(DecisionKind kind) {
+  switch (kind) {
+    case DecisionKind::none: return "none";
+    case DecisionKind::survey: return "survey";
+    case DecisionKind::pair: return "pair";
+    case DecisionKind::deep_drilling: return "deep_drilling";
+  }
+  return "";
+}
+
+std::array<double, sky::kNumBands> reference_m5(const sky::ConditionsParams& p, double median_fwhm500_arcsec) {
+  std::array<double, sky::kNumBands> out{};
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    const sky::BandParams& band = p.bands[b];
+    const double fwhm = sky::fwhm_eff_arcsec(p.seeing, median_fwhm500_arcsec, band.lambda_eff_nm, 1.0);
+    out[b] = sky::m5_flat_sed(band, band.m_dark, fwhm, 1.0, band.exposure_s, band.nexp);
+  }
+  return out;
+}
+
+std::array<float, kNumFeatures> DecisionContext::features(int p) const {
+  const int c = cell_of(p), b = band_of(p);
+  const double last = state->last_visit_mjd(c, b);
+  const bool tonight = state->visits_tonight(c, b) > 0;
+  return {slew_s[p],
+          static_cast<float>(state->visits_tonight(c, b)),
+          tonight ? static_cast<float>((mjd - last) * 1440.0) : 0.0f,
+          time_to_set_min[c],
+          state->coadd(c, b),
+          cond->m5[b][c],
+          static_cast<float>(astro::rad2deg(cond->ha_rad[c]) / 15.0)};
+}
+
+Scheduler::Scheduler(const sky::SkyGrid& grid, const sky::Footprint& footprint,
+                     const observatory::Observatory& observatory, SchedulerParams params, double latitude_deg,
+                     const std::array<double, sky::kNumBands>& m5_best, std::uint64_t seed)
+    : seed_(seed) {
+  params.validate();
+  // The Modified scheduler's "pairs in all regions": every region takes pairs, so needs at least two visits.
+  if (params.pairs_in_all_regions)
+    for (RegionRules& r : params.regions) {
+      r.pairs = true;
+      r.nightly_cap = std::max(r.nightly_cap, 2);
+    }
+  model_.grid = &grid;
+  model_.footprint = &footprint;
+  model_.observatory = &observatory;
+  model_.params = std::move(params);
+  model_.latitude_rad = astro::deg2rad(latitude_deg);
+  model_.m5_best = m5_best;
+  const int n = grid.size();
+  model_.rules_of_cell.assign(n, -1);
+  std::vector<int> rules_of_region(footprint.num_regions(), -1);
+  for (std::size_t i = 0; i < model_.params.regions.size(); ++i) {
+    const int r = footprint.region_index(model_.params.regions[i].region);
+    if (r == sky::Footprint::kNone)
+      throw Error(fmt::format("scheduler: region rules for '{}', which is not a footprint region",
+                              model_.params.regions[i].region));
+    rules_of_region[r] = static_cast<int>(i);
+  }
+  const double alt_min = std::asin(1.0 / model_.params.airmass_max);
+  model_.ha_set_rad.resize(n);
+  for (int b = 0; b < sky::kNumBands; ++b) model_.weight[b].resize(n);
+  for (int c = 0; c < n; ++c) {
+    const int r = footprint.region_of(c);
+    model_.rules_of_cell[c] = r == sky::Footprint::kNone ? -1 : rules_of_region[r];
+    for (int b = 0; b < sky::kNumBands; ++b)
+      model_.weight[b][c] = static_cast<float>(footprint.weight(c, static_cast<sky::Band>(b)));
+    // Hour angle where the cell reaches the airmass horizon: cos H = (sin a - sin phi sin d) / (cos phi cos d).
+    const double phi = model_.latitude_rad, d = grid.dec_rad(c);
+    const double cos_h = (std::sin(alt_min) - std::sin(phi) * std::sin(d)) / (std::cos(phi) * std::cos(d));
+    model_.ha_set_rad[c] = static_cast<float>(cos_h <= -1.0 ? astro::kPi : (cos_h >= 1.0 ? -1.0 : std::acos(cos_h)));
+  }
+  const SchedulerParams& p = model_.params;
+  for (const std::string& name : p.basis_functions) {
+    bfs_.push_back(make_basis_function(name, model_));
+    bf_names_.push_back(name);
+  }
+  for (double t : p.theta) theta_.push_back(static_cast<float>(t));
+  if (p.constraints.size() > 250) throw Error("scheduler: at most 250 constraints");
+  for (const std::string& name : p.constraints) {
+    constraints_.push_back(make_constraint(name, model_));
+    constraint_names_.push_back(name);
+  }
+  for (int d = 0; d < footprint.num_dd_fields(); ++d) {
+    const sky::DDField& f = footprint.dd_field(d);
+    dd_cells_.push_back(grid.cell_at(astro::deg2rad(f.ra_deg), astro::deg2rad(f.dec_deg)));
+  }
+  ctx_.model = &model_;
+  ctx_.seed = seed;
+}
+
+void Scheduler::prepare(const DecisionInput& in) {
+  if (in.conditions == nullptr || in.state == nullptr) throw Error("scheduler: decision without conditions or state");
+  const int n = model_.grid->size();
+  if (in.conditions->size() != n || in.state->num_cells() != n)
+    throw Error("scheduler: conditions or feature state do not match the grid");
+  ctx_.cond = in.conditions;
+  ctx_.state = in.state;
+  ctx_.telescope = in.telescope;
+  ctx_.mjd = in.mjd;
+  ctx_.night_end_mjd = in.night_end_mjd;
+  ctx_.dome_open = in.dome_open;
+  ctx_.time_to_set_min.resize(n);
+  ctx_.since_last_tonight_min.resize(n);
+  const sky::Conditions& cond = *in.conditions;
+  const float night_left_min = static_cast<float>(std::max(0.0, (in.night_end_mjd - in.mjd) * 1440.0));
+  const bool moon_up = cond.sun_moon.moon.alt_rad > 0.0;
+  const float moon_min = static_cast<float>(astro::deg2rad(model_.params.moon_avoidance_deg));
+  const float x_max = static_cast<float>(model_.params.airmass_max);
+  // Minutes per radian of hour angle.
+  const float min_per_rad = static_cast<float>(12.0 / astro::kPi * 60.0 / kSiderealPerSolar);
+  const double* last = in.state->cell_last_tonight_mjd().data();
+  for (int c = 0; c < n; ++c) {
+    // f4: until the cell sets below the airmass horizon or the night ends; 0 when invisible or masked now.
+    const float ha = cond.ha_rad[c], hs = model_.ha_set_rad[c];
+    const bool visible = cond.airmass[c] <= x_max && !(moon_up && cond.moon_sep_rad[c] < moon_min);
+    const float to_set = hs >= static_cast<float>(astro::kPi) ? night_left_min : (hs - ha) * min_per_rad;
+    ctx_.time_to_set_min[c] = visible ? std::max(0.0f, std::min(to_set, night_left_min)) : 0.0f;
+    ctx_.since_last_tonight_min[c] =
+        last[c] == FeatureState::kNever ? kInf : static_cast<float>((in.mjd - last[c]) * 1440.0);
+  }
+  const std::size_t np = static_cast<std::size_t>(n) * sky::kNumBands;
+  ctx_.slew_s.assign(np, NAN);
+  ctx_.slew_reason.assign(np, 0);
+}
+
+void Scheduler::compute_slews(const std::vector<int>& cells) {
+  const int n = model_.grid->size();
+  const int m = static_cast<int>(cells.size());
+  alt_.resize(m);
+  az_.resize(m);
+  for (int i = 0; i < m; ++i) {
+    alt_[i] = ctx_.cond->alt_rad[cells[i]];
+    az_[i] = ctx_.cond->az_rad[cells[i]];
+  }
+  model_.observatory->slew_map(ctx_.telescope, alt_.data(), az_.data(), m, slew_map_);
+  for (int b = 0; b < sky::kNumBands; ++b)
+    for (int i = 0; i < m; ++i) {
+      const std::size_t p = static_cast<std::size_t>(b) * n + cells[i];
+      ctx_.slew_s[p] = slew_map_.slew_s[b][i];
+      ctx_.slew_reason[p] = static_cast<std::uint8_t>(slew_map_.reason(b, i));
+    }
+}
+
+Candidate Scheduler::candidate(int p) {
+  Candidate c;
+  c.cell = ctx_.cell_of(p);
+  c.band = ctx_.band_of(p);
+  c.features = ctx_.features(p);
+  const int one[1] = {p};
+  c.phi.resize(bfs_.size());
+  for (std::size_t k = 0; k < bfs_.size(); ++k) bfs_[k]->evaluate(ctx_, one, &c.phi[k]);
+  c.cost = 0.0;
+  for (std::size_t k = 0; k < bfs_.size(); ++k) c.cost += static_cast<double>(theta_[k]) * c.phi[k];
+  return c;
+}
+
+void Scheduler::dither(int cell, Decision& d) const {
+  d.ra_rad = model_.grid->ra_rad(cell);
+  d.dec_rad = model_.grid->dec_rad(cell);
+  if (!model_.params.dither) return;
+  // Uniform over a disc of the dither radius, keyed by the visit count: reproducible and memoryless.
+  const std::int64_t index = ctx_.state->total_visits();
+  const double u = weather::key_uniform(weather::stream_key(seed_, weather::Stream::kDither, 2 * index));
+  const double v = weather::key_uniform(weather::stream_key(seed_, weather::Stream::kDither, 2 * index + 1));
+  const double r = astro::deg2rad(model_.params.dither_radius_deg) * std::sqrt(u);
+  const double pa = 2.0 * astro::kPi * v;
+  const double sd = std::sin(d.dec_rad), cd = std::cos(d.dec_rad);
+  const double dec2 = std::asin(std::clamp(sd * std::cos(r) + cd * std::sin(r) * std::cos(pa), -1.0, 1.0));
+  const double ra2 = d.ra_rad + std::atan2(std::sin(pa) * std::sin(r) * cd, std::cos(r) - sd * std::sin(dec2));
+  d.ra_rad = astro::wrap_2pi(ra2);
+  d.dec_rad = dec2;
+}
+
+bool Scheduler::deep_drilling(const DecisionInput& in, Decision& out) {
+  const DeepDrillingParams& dd = model_.params.deep_drilling;
+  if (!dd.enabled || !in.dome_open || dd_cells_.empty()) return false;
+  const sky::Conditions& cond = *in.conditions;
+  const FeatureState& st = *in.state;
+  const bool moon_up = cond.sun_moon.moon.alt_rad > 0.0;
+  const double moon_min = astro::deg2rad(dd.moon_avoidance_deg);
+  const double night_left_s = (in.night_end_mjd - in.mjd) * 86400.0;
+  int best = -1, best_band = -1;
+  bool best_in_progress = false;
+  float best_airmass = kInf;
+  for (int d = 0; d < static_cast<int>(dd_cells_.size()); ++d) {
+    const int c = dd_cells_[d];
+    if (c == st.last_cell() && st.dd_total_tonight(d) == 0) continue;
+    if (!(cond.airmass[c] <= dd.airmass_max)) continue;
+    if (moon_up && cond.moon_sep_rad[c] < moon_min) continue;
+    // The next step of the sequence with its filter loaded, and the time the rest of it takes.
+    int next = -1;
+    double rest_s = 0.0;
+    for (const DDStep& s : dd.sequence) {
+      if (!observatory::has_band(in.telescope.loaded, s.band)) continue;
+      const int left = s.visits - st.dd_visits_tonight(d, s.band);
+      if (left <= 0) continue;
+      if (next < 0) next = s.band;
+      rest_s += left * model_.observatory->visit_time_s(s.band) + model_.observatory->params().filter_change_s;
+    }
+    if (next < 0) continue;  // done tonight
+    const bool in_progress = st.dd_total_tonight(d) > 0;
+    const bool due = st.dd_last_night(d) == std::numeric_limits<int>::min() ||
+                     st.night_index() - st.dd_last_night(d) >= dd.cadence_nights;
+    if (!in_progress && (!due || rest_s > night_left_s)) continue;
+    const observatory::Slew s = model_.observatory->slew(in.telescope, cond.alt_rad[c], cond.az_rad[c], next);
+    if (!s.reachable()) continue;
+    // A sequence under way is finished first; otherwise the best placed field starts.
+    if (best < 0 || (in_progress && !best_in_progress) ||
+        (in_progress == best_in_progress && cond.airmass[c] < best_airmass)) {
+      best = d;
+      best_band = next;
+      best_in_progress = in_progress;
+      best_airmass = cond.airmass[c];
+    }
+  }
+  if (best < 0) return false;
+  const int c = dd_cells_[best];
+  const int n = model_.grid->size();
+  compute_slews({c});
+  out.kind = DecisionKind::deep_drilling;
+  out.cell = c;
+  out.band = best_band;
+  out.dd_field = best;
+  const sky::DDField& f = model_.footprint->dd_field(best);
+  out.ra_rad = astro::deg2rad(f.ra_deg);
+  out.dec_rad = astro::deg2rad(f.dec_deg);
+  out.note = "DD:" + f.name;
+  out.explanation.chosen = candidate(best_band * n + c);
+  out.explanation.excluded.assign(constraints_.size(), 0);
+  return true;
+}
+
+Decision Scheduler::decide(const DecisionInput& in) {
+  prepare(in);
+  Decision out;
+  if (deep_drilling(in, out)) return out;
+
+  const int n = model_.grid->size();
+  const std::size_t np = static_cast<std::size_t>(n) * sky::kNumBands;
+  excluded_.assign(np, 0);
+  // Cheap masks first; the slew map only for the cells they leave; then the constraints that read f1.
+  bool slews_done = false;
+  for (std::size_t k = 0; k < constraints_.size(); ++k) {
+    if (constraints_[k]->needs_slew() && !slews_done) {
+      cells_.clear();
+      for (int c = 0; c < n; ++c)
+        for (int b = 0; b < sky::kNumBands; ++b)
+          if (excluded_[static_cast<std::size_t>(b) * n + c] == 0) {
+            cells_.push_back(c);
+            break;
+          }
+      compute_slews(cells_);
+      slews_done = true;
+    }
+    constraints_[k]->apply(ctx_, static_cast<std::uint8_t>(k + 1), excluded_);
+  }
+  pairs_.clear();
+  for (std::size_t p = 0; p < np; ++p)
+    if (excluded_[p] == 0) pairs_.push_back(static_cast<int>(p));
+  if (!slews_done && !pairs_.empty()) {
+    cells_.clear();
+    for (int p : pairs_) cells_.push_back(p % n);
+    std::sort(cells_.begin(), cells_.end());
+    cells_.erase(std::unique(cells_.begin(), cells_.end()), cells_.end());
+    compute_slews(cells_);
+    // Without a mount-limit constraint configured, unreachable pairs are still dropped.
+    std::erase_if(pairs_, [&](int p) { return ctx_.slew_reason[p] != 0; });
+  }
+
+  Explanation& ex = out.explanation;
+  ex.excluded.assign(constraints_.size(), 0);
+  for (std::size_t p = 0; p < np; ++p)
+    if (excluded_[p] != 0) ++ex.excluded[excluded_[p] - 1];
+
+  // The separate pair-tracking process: a first visit old enough gets its second now, if feasible.
+  if (model_.params.pair_tracking && !pairs_.empty()) {
+    int due_cell = -1;
+    const float gap = static_cast<float>(model_.params.pair_tracking_gap_min);
+    float oldest = 0.0f;
+    for (int p : pairs_) {
+      const int c = p % n;
+      const RegionRules* r = model_.rules(c);
+      if (r == nullptr || !r->pairs || in.state->cell_visits_tonight(c) != 1) continue;
+      const float age = ctx_.since_last_tonight_min[c];
+      if (age >= gap && (due_cell < 0 || age > oldest)) {
+        due_cell = c;
+        oldest = age;
+      }
+    }
+    if (due_cell >= 0) {
+      std::erase_if(pairs_, [&](int p) { return p % n != due_cell; });
+      out.kind = DecisionKind::pair;
+      out.note = "pair";
+    }
+  }
+
+  ex.feasible = static_cast<int>(pairs_.size());
+  if (pairs_.empty()) {
+    out.kind = DecisionKind::none;
+    std::vector<int> order(constraints_.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return ex.excluded[a] > ex.excluded[b]; });
+    std::string why = "no feasible pair:";
+    int shown = 0;
+    for (int k : order) {
+      if (ex.excluded[k] == 0 || shown == 3) break;
+      why += fmt::format("{} {} ({} pairs)", shown ? ";" : "", constraints_[k]->describe(ctx_), ex.excluded[k]);
+      ++shown;
+    }
+    if (static_cast<std::size_t>(ex.excluded[order.empty() ? 0 : order[0]]) == np && !order.empty())
+      why = fmt::format("no feasible pair: {}", constraints_[order[0]]->describe(ctx_));
+    out.why_none = why;
+    return out;
+  }
+
+  // The linear policy over the feasible pairs.
+  const std::size_t m = pairs_.size(), nb = bfs_.size();
+  phi_.resize(m * nb);
+  cost_.assign(m, 0.0f);
+  for (std::size_t k = 0; k < nb; ++k) {
+    float* phi = phi_.data() + k * m;
+    bfs_[k]->evaluate(ctx_, pairs_, phi);
+    const float t = theta_[k];
+    for (std::size_t i = 0; i < m; ++i) cost_[i] += t * phi[i];
+  }
+  // argmin, ties to the lowest pair index (band-major): deterministic.
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < m; ++i)
+    if (cost_[i] < cost_[best]) best = i;
+  const int p = pairs_[best];
+  if (out.kind == DecisionKind::none) out.kind = DecisionKind::survey;
+  out.cell = p % n;
+  out.band = p / n;
+  dither(out.cell, out);
+
+  auto fill = [&](std::size_t i) {
+    Candidate c;
+    c.cell = pairs_[i] % n;
+    c.band = pairs_[i] / n;
+    c.features = ctx_.features(pairs_[i]);
+    c.phi.resize(nb);
+    double cost = 0.0;
+    for (std::size_t k = 0; k < nb; ++k) {
+      c.phi[k] = phi_[k * m + i];
+      cost += static_cast<double>(theta_[k]) * c.phi[k];
+    }
+    c.cost = cost;
+    return c;
+  };
+  ex.chosen = fill(best);
+  const int k = std::min<int>(model_.params.explain_top_k, static_cast<int>(m) - 1);
+  if (k > 0) {
+    std::vector<std::size_t> idx(m);
+    std::iota(idx.begin(), idx.end(), 0);
+    auto less = [&](std::size_t a, std::size_t b) { return cost_[a] < cost_[b] || (cost_[a] == cost_[b] && a < b); };
+    std::partial_sort(idx.begin(), idx.begin() + k + 1, idx.end(), less);
+    for (int j = 0; j <= k; ++j)
+      if (idx[j] != best) ex.candidates.push_back(fill(idx[j]));
+    if (static_cast<int>(ex.candidates.size()) > k) ex.candidates.resize(k);
+  }
+  return out;
+}
+
+}  // namespace fbsched::scheduler

@@ -1,0 +1,159 @@
+// The feasibility constraints of paper Table 4 (and the implicit masks), each on a hand-built state; every
+// excluded pair is recorded against the first constraint that excludes it.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "fixture.hpp"
+
+namespace fbsched::scheduler {
+namespace {
+
+using namespace fbsched::test;
+
+// The feasible (cell, band) pairs under the given constraints (all candidates kept in the explanation).
+std::set<std::pair<int, int>> feasible(Fixture& f, std::vector<std::string> constraints, Decision* out = nullptr) {
+  f.params.constraints = std::move(constraints);
+  f.params.explain_top_k = 100;
+  const Decision d = f.scheduler()->decide(f.input());
+  std::set<std::pair<int, int>> s;
+  if (d.ok()) {
+    s.insert({d.explanation.chosen.cell, d.explanation.chosen.band});
+    for (const Candidate& c : d.explanation.candidates) s.insert({c.cell, c.band});
+  }
+  if (out) *out = d;
+  return s;
+}
+
+bool has(const std::set<std::pair<int, int>>& s, int cell, int band) {
+  return s.count({cell, band}) > 0;
+}
+
+TEST(Constraints, LoadedFilterAndFootprint) {
+  Fixture f;
+  const auto s = feasible(f, {"loaded_filter", "footprint"});
+  EXPECT_FALSE(has(s, 0, kY));   // y is not loaded (ugriz)
+  EXPECT_TRUE(has(s, 0, kU));
+  EXPECT_FALSE(has(s, 7, kR));   // outside every region
+  EXPECT_FALSE(has(s, 5, kU));   // NES has no u weight
+  EXPECT_TRUE(has(s, 5, kG));
+}
+
+TEST(Constraints, AirmassHorizonAndMoon) {
+  Fixture f;
+  f.cond.airmass[1] = 1.51f;
+  f.cond.airmass[2] = INFINITY;  // below the horizon
+  f.cond.sun_moon.moon.alt_rad = deg2rad(30);
+  f.cond.moon_sep_rad[3] = static_cast<float>(deg2rad(29.9));
+  Decision d;
+  const auto s = feasible(f, {"loaded_filter", "airmass_horizon", "moon_avoidance"}, &d);
+  EXPECT_FALSE(has(s, 1, kR));
+  EXPECT_FALSE(has(s, 2, kR));
+  EXPECT_FALSE(has(s, 3, kR));
+  EXPECT_TRUE(has(s, 0, kR));
+  // Counts per constraint: y for all 8 fields; then 2 fields x 5 bands; then 1 x 5.
+  EXPECT_EQ(d.explanation.excluded, (std::vector<int>{8, 10, 5}));
+  // The Moon masks nothing while it is down.
+  f.cond.sun_moon.moon.alt_rad = deg2rad(-1);
+  EXPECT_TRUE(has(feasible(f, {"moon_avoidance"}), 3, kR));
+}
+
+TEST(Constraints, NightCapsGpAndScpTakeOneVisitANight) {
+  Fixture f;
+  f.visit(4, kR, f.mjd - 0.05);  // SCP
+  f.visit(6, kR, f.mjd - 0.04);  // GP
+  for (int k = 0; k < 3; ++k) f.visit(0, kR, f.mjd - 0.03 + 0.001 * k);  // WFD cap 3
+  f.visit(1, kR, f.mjd - 0.02);
+  f.visit(1, kG, f.mjd - 0.015);  // WFD, two: still allowed
+  const auto s = feasible(f, {"night_cap"});
+  EXPECT_FALSE(has(s, 4, kG));
+  EXPECT_FALSE(has(s, 6, kI));
+  EXPECT_FALSE(has(s, 0, kI));
+  EXPECT_TRUE(has(s, 1, kI));
+}
+
+TEST(Constraints, QualityThreshold) {
+  Fixture f;
+  f.cond.m5[kR][0] = static_cast<float>(f.m5_best[kR] - 1.49);
+  f.cond.m5[kR][1] = static_cast<float>(f.m5_best[kR] - 1.51);
+  f.cond.m5[kR][2] = -INFINITY;
+  const auto s = feasible(f, {"quality"});
+  EXPECT_TRUE(has(s, 0, kR));
+  EXPECT_FALSE(has(s, 1, kR));
+  EXPECT_FALSE(has(s, 2, kR));
+}
+
+TEST(Constraints, NotTheFieldJustVisited) {
+  Fixture f;
+  f.visit(2, kR, f.mjd - 0.01);
+  const auto s = feasible(f, {"not_last_field"});
+  for (int b = 0; b < sky::kNumBands; ++b) EXPECT_FALSE(has(s, 2, b));
+  EXPECT_TRUE(has(s, 3, kR));
+}
+
+TEST(Constraints, FirstVisitNeedsTimeForThePair) {
+  Fixture f;
+  f.night_end = f.mjd + 37.0 / 1440;  // (15 + 60) / 2 = 37.5 min needed
+  EXPECT_FALSE(has(feasible(f, {"first_visit_window"}), 0, kR));
+  EXPECT_TRUE(has(feasible(f, {"first_visit_window"}), 4, kR));  // SCP takes no pairs
+  f.night_end = f.mjd + 38.0 / 1440;
+  EXPECT_TRUE(has(feasible(f, {"first_visit_window"}), 0, kR));
+}
+
+TEST(Constraints, SecondVisitOnlyInsideThePairWindow) {
+  for (double age : {10.0, 14.9, 15.1, 59.9, 60.1, 90.0}) {
+    Fixture f;
+    f.visit(0, kR, f.mjd - age / 1440);
+    f.visit(7, kR, f.mjd - 1.0 / 1440);
+    const bool inside = age >= 15.0 && age <= 60.0;
+    EXPECT_EQ(has(feasible(f, {"pair_window"}), 0, kG), inside) << age;
+    EXPECT_TRUE(has(feasible(f, {"pair_window"}), 4, kG));  // SCP: no pair rules
+  }
+}
+
+TEST(Constraints, NoUOrYSecondVisitsInWfdAndNoneInNes) {
+  Fixture f;
+  f.visit(0, kG, f.mjd - 30.0 / 1440);
+  const auto s = feasible(f, {"pair_no_uy", "no_uy"});
+  EXPECT_FALSE(has(s, 0, kU));
+  EXPECT_TRUE(has(s, 0, kR));
+  EXPECT_TRUE(has(s, 1, kU));   // first visit: u allowed in WFD
+  EXPECT_FALSE(has(s, 5, kU));  // NES: never u
+  EXPECT_TRUE(has(s, 5, kG));
+}
+
+TEST(Constraints, MountLimits) {
+  Fixture f;
+  f.cond.alt_rad[3] = static_cast<float>(deg2rad(87.0));  // zenith avoidance
+  const auto s = feasible(f, {"mount_limits"});
+  EXPECT_FALSE(has(s, 3, kR));
+  EXPECT_TRUE(has(s, 2, kR));
+}
+
+TEST(Constraints, DomeClosedAndEmptySkiesSayWhy) {
+  Fixture f;
+  f.params.constraints = io::scheduler_params_from(io::Config()).constraints;
+  auto in = f.input();
+  in.dome_open = false;
+  Decision d = f.scheduler()->decide(in);
+  EXPECT_FALSE(d.ok());
+  EXPECT_EQ(d.why_none, "no feasible pair: dome closed");
+  f.cond.airmass.assign(8, INFINITY);
+  d = f.scheduler()->decide(f.input());
+  EXPECT_FALSE(d.ok());
+  EXPECT_NE(d.why_none.find("below the airmass horizon X = 1.5"), std::string::npos) << d.why_none;
+}
+
+TEST(Constraints, UnknownNamesAreErrors) {
+  EXPECT_THROW(io::scheduler_params_from(io::Config::from_text("scheduler:\n  constraints: [clouds, sunshine]\n", "t")),
+               Error);
+  try {
+    io::scheduler_params_from(io::Config::from_text("scheduler:\n  theta: [1, 2]\n", "t.yaml"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("scheduler.theta"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace fbsched::scheduler

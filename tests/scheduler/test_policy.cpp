@@ -1,0 +1,211 @@
+// The linear policy: argmin of sum theta_k Phi_k, homogeneity in theta, pairs, tie-breaking, determinism,
+// explanations, deep drilling interruptions, dithering and pair tracking.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "fbsched/io/survey_model.hpp"
+#include "fixture.hpp"
+
+namespace fbsched::scheduler {
+namespace {
+
+using namespace fbsched::test;
+
+TEST(Policy, ChoosesTheArgminAndExplainsIt) {
+  Fixture f;
+  f.params.explain_top_k = 100;
+  const Decision d = f.scheduler()->decide(f.input());
+  ASSERT_TRUE(d.ok());
+  const Explanation& e = d.explanation;
+  ASSERT_GT(e.candidates.size(), 5u);
+  EXPECT_EQ(e.feasible, static_cast<int>(e.candidates.size()) + 1);
+  double cost = 0.0;
+  for (std::size_t k = 0; k < f.params.theta.size(); ++k) cost += f.params.theta[k] * e.chosen.phi[k];
+  EXPECT_NEAR(e.chosen.cost, cost, 1e-6);  // theta is applied in float
+  for (const Candidate& c : e.candidates) EXPECT_GE(c.cost, e.chosen.cost);
+  for (std::size_t i = 1; i < e.candidates.size(); ++i) EXPECT_GE(e.candidates[i].cost, e.candidates[i - 1].cost);
+  EXPECT_EQ(d.cell, e.chosen.cell);
+  EXPECT_EQ(d.band, e.chosen.band);
+  EXPECT_EQ(d.kind, DecisionKind::survey);
+  // The excluded counts and the feasible pairs account for every pair.
+  int total = e.feasible;
+  for (int x : e.excluded) total += x;
+  EXPECT_EQ(total, 8 * sky::kNumBands);
+}
+
+TEST(Policy, ScalingThetaChangesNoDecision) {
+  auto model = io::SurveyModel::build(io::Config());
+  for (double scale : {0.1, 3.0, 1000.0}) {
+    SchedulerParams p = model->scheduler;
+    p.dither = false;
+    SchedulerParams q = p;
+    for (double& t : q.theta) t *= scale;
+    Scheduler a(model->grid, model->footprint, model->observatory, p, model->site.latitude_deg, model->m5_ref, 1);
+    Scheduler b(model->grid, model->footprint, model->observatory, q, model->site.latitude_deg, model->m5_ref, 1);
+    sky::Conditions cond;
+    FeatureState fs(model->grid.size(), model->m5_ref, model->footprint.num_dd_fields());
+    const double start = 60981.05;
+    fs.start_night(0, start);
+    observatory::TelescopeState tel = model->observatory.park(0x1F, kR);
+    std::vector<int> fov;
+    double t = start;
+    for (int i = 0; i < 60; ++i) {
+      model->conditions.compute(t, 0.7, 0.0, cond);
+      const DecisionInput in{&cond, &fs, tel, t, start + 0.35, true};
+      const Decision da = a.decide(in), db = b.decide(in);
+      ASSERT_EQ(da.ok(), db.ok());
+      if (!da.ok()) break;
+      ASSERT_EQ(da.cell, db.cell) << "decision " << i << " scale " << scale;
+      ASSERT_EQ(da.band, db.band);
+      const observatory::Slew s = model->observatory.slew(tel, cond.alt_rad[da.cell], cond.az_rad[da.cell], da.band);
+      tel = model->observatory.arrive(tel, s, cond.alt_rad[da.cell], cond.az_rad[da.cell], da.band);
+      model->grid.query_disc(da.ra_rad, da.dec_rad, astro::deg2rad(1.75), fov);
+      fs.add_visit(t, da.band, cond.m5[da.band][da.cell], fov, da.cell);
+      fov.clear();
+      t += (s.slew_s + model->observatory.visit_time_s(da.band)) / 86400.0;
+    }
+  }
+}
+
+TEST(Policy, SecondVisitPreferredInsideTheWindow) {
+  // Two WFD fields identical but for their history: field 0 visited 30 min ago (inside [15, 60]), field 1 never.
+  Fixture f;
+  f.cond.ha_rad.assign(8, 0.0f);
+  f.cond.az_rad[0] = f.cond.az_rad[1];
+  f.visit(0, kR, f.mjd - 30.0 / 1440);
+  f.visit(7, kG, f.mjd - 1.0 / 1440);
+  f.params.constraints = io::scheduler_params_from(io::Config()).constraints;
+  f.params.explain_top_k = 100;
+  const Decision d = f.scheduler()->decide(f.input());
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d.cell, 0);
+  // ... and it is infeasible outside the window.
+  Fixture g;
+  g.visit(0, kR, g.mjd - 70.0 / 1440);
+  g.visit(7, kG, g.mjd - 1.0 / 1440);
+  g.params.constraints = io::scheduler_params_from(io::Config()).constraints;
+  const Decision e = g.scheduler()->decide(g.input());
+  EXPECT_NE(e.cell, 0);
+}
+
+TEST(Policy, TiesGoToTheLowestPairIndex) {
+  Fixture f;
+  f.params.basis_functions = {"meridian"};
+  f.params.theta = {1.0};
+  f.cond.ha_rad.assign(8, 0.0f);
+  f.params.constraints = {"loaded_filter"};
+  const Decision d = f.scheduler()->decide(f.input());
+  EXPECT_EQ(d.cell, 0);
+  EXPECT_EQ(d.band, kU);
+}
+
+TEST(Policy, Deterministic) {
+  auto run = [] {
+    Fixture f;
+    f.params.dither = true;
+    auto s = f.scheduler(42);
+    std::vector<std::tuple<int, int, double, double>> seq;
+    for (int i = 0; i < 20; ++i) {
+      const Decision d = s->decide(f.input());
+      if (!d.ok()) break;
+      seq.emplace_back(d.cell, d.band, d.ra_rad, d.dec_rad);
+      f.visit(d.cell, d.band, f.mjd);
+      f.mjd += 40.0 / 86400;
+    }
+    return seq;
+  };
+  const auto a = run();
+  EXPECT_GT(a.size(), 5u);
+  EXPECT_EQ(a, run());
+}
+
+TEST(Policy, DitherStaysInsideItsRadius) {
+  Fixture f;
+  f.params.dither = true;
+  f.params.dither_radius_deg = 0.7;
+  f.params.constraints = {"loaded_filter", "not_last_field"};
+  auto s = f.scheduler(7);
+  double largest = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    const Decision d = s->decide(f.input());
+    ASSERT_TRUE(d.ok());
+    const double sep = astro::separation(d.ra_rad, d.dec_rad, f.grid.ra_rad(d.cell), f.grid.dec_rad(d.cell));
+    EXPECT_LE(sep, deg2rad(0.7) + 1e-9);
+    largest = std::max(largest, sep);
+    f.visit(d.cell, d.band, f.mjd);
+    f.mjd += 40.0 / 86400;
+  }
+  EXPECT_GT(largest, deg2rad(0.2));  // the offsets are real
+}
+
+TEST(Policy, PairTrackingSchedulesTheDueSecondVisit) {
+  Fixture f;
+  f.params.pair_tracking = true;
+  f.params.pair_tracking_gap_min = 33.0;
+  f.params.basis_functions = {"meridian"};  // left to itself the policy would take field 0 (HA 0)
+  f.params.theta = {1.0};
+  f.visit(3, kR, f.mjd - 35.0 / 1440);
+  f.visit(2, kR, f.mjd - 20.0 / 1440);  // not yet due
+  f.visit(7, kG, f.mjd - 1.0 / 1440);
+  const Decision d = f.scheduler()->decide(f.input());
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d.kind, DecisionKind::pair);
+  EXPECT_EQ(d.cell, 3);
+  f.params.pair_tracking = false;
+  EXPECT_EQ(f.scheduler()->decide(f.input()).cell, 0);
+}
+
+TEST(Policy, DeepDrillingInterruptsThenThePolicyResumes) {
+  Fixture f;
+  sky::FootprintSpec spec = f.footprint->spec();
+  spec.dd_fields = {{"TEST", 30.0, -30.0}};  // field 2's centre
+  f.footprint = std::make_unique<sky::Footprint>(f.grid, spec);
+  f.state = std::make_unique<FeatureState>(8, f.m5_best, 1);
+  f.state->start_night(5, f.night_start);
+  f.params.deep_drilling.enabled = true;
+  f.params.deep_drilling.sequence = {{kG, 2}, {kR, 1}, {kY, 3}};  // y is not loaded: skipped
+  auto s = f.scheduler();
+  std::vector<std::pair<int, int>> seq;
+  for (int i = 0; i < 4; ++i) {
+    const Decision d = s->decide(f.input());
+    ASSERT_TRUE(d.ok());
+    seq.emplace_back(d.kind == DecisionKind::deep_drilling ? d.dd_field : -1, d.band);
+    const int cells[1] = {d.cell};
+    f.state->add_visit(f.mjd, d.band, f.m5_best[d.band], cells, d.cell, d.kind == DecisionKind::deep_drilling ? d.dd_field : -1);
+    f.mjd += 40.0 / 86400;
+  }
+  EXPECT_EQ(seq[0], std::make_pair(0, kG));
+  EXPECT_EQ(seq[1], std::make_pair(0, kG));
+  EXPECT_EQ(seq[2], std::make_pair(0, kR));
+  EXPECT_EQ(seq[3].first, -1);  // done: the policy resumes
+  // Not due again until the cadence has passed.
+  f.state->start_night(6, f.night_start + 1);
+  f.params.deep_drilling.cadence_nights = 3;
+  EXPECT_NE(f.scheduler()->decide(f.input()).kind, DecisionKind::deep_drilling);
+  f.state->start_night(8, f.night_start + 3);
+  EXPECT_EQ(f.scheduler()->decide(f.input()).kind, DecisionKind::deep_drilling);
+  // Badly placed (airmass above the DD limit): no interruption.
+  f.cond.airmass[2] = 1.45f;
+  EXPECT_NE(f.scheduler()->decide(f.input()).kind, DecisionKind::deep_drilling);
+}
+
+TEST(Policy, PairsInAllRegionsOption) {
+  Fixture f;
+  f.visit(4, kR, f.mjd - 30.0 / 1440);  // SCP, visited once
+  f.visit(7, kG, f.mjd - 1.0 / 1440);
+  f.params.constraints = {"night_cap", "pair_window"};
+  f.params.explain_top_k = 100;
+  auto feasible_scp = [&] {
+    const Decision d = f.scheduler()->decide(f.input());
+    bool found = d.explanation.chosen.cell == 4;
+    for (const Candidate& c : d.explanation.candidates) found |= c.cell == 4;
+    return found;
+  };
+  EXPECT_FALSE(feasible_scp());  // cap 1
+  f.params.pairs_in_all_regions = true;
+  EXPECT_TRUE(feasible_scp());   // cap raised to 2, and 30 min is inside the window
+}
+
+}  // namespace
+}  // namespace fbsched::scheduler
