@@ -248,3 +248,11 @@ deep_drilling:
     - {band: r, visits: 4}
     - {band: i, visits: 4}
     - {band: z, visits: 4}
+
+sim:
+  # Conditions (alt/az, sky brightness, m5 of every cell) are refreshed when this much time has passed; the
+  # chosen visit's own record is always computed exactly at its start.
+  conditions_step_min: 5.0
+  # With the dome closed or nothing feasible, time advances by this much before looking again (the cloud and
+  # seeing models change on 5-minute or longer scales).
+  idle_step_min: 5.0

@@ -13,5 +13,7 @@ void add_config_command(CLI::App& app, const GlobalOptions& global);
 void add_ephem_command(CLI::App& app, const GlobalOptions& global);
 void add_sky_command(CLI::App& app, const GlobalOptions& global);
 void add_slew_command(CLI::App& app, const GlobalOptions& global);
+void add_simulate_command(CLI::App& app, const GlobalOptions& global);
+void add_explain_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace fbsched::app

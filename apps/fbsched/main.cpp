@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   fbsched::app::add_ephem_command(app, global);
   fbsched::app::add_sky_command(app, global);
   fbsched::app::add_slew_command(app, global);
+  fbsched::app::add_simulate_command(app, global);
+  fbsched::app::add_explain_command(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

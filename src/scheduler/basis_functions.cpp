@@ -58,15 +58,24 @@ class Coverage final : public BasisFunction {
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
     const SchedulerModel& m = *ctx.model;
     const int n = ctx.num_cells();
-    if (ctx.state->version() != version_ || ctx.state != state_) {  // the maximum changes only with a visit
+    if (valid_ && ctx.state == state_ && ctx.state->coadd_version() == version_ + 1) {
+      // One visit since: co-added depth only grows, so the maximum moves only where that visit landed.
+      const int b = ctx.state->last_visit_band();
+      for (int c : ctx.state->last_visit_cells())
+        if (m.weight[b][c] > 0.0f) max_ = std::max(max_, ctx.state->coadd(c, b) / m.weight[b][c]);
+      inv_max_ = max_ > 0.0f ? 1.0f / max_ : 0.0f;
+      version_ = ctx.state->coadd_version();
+    } else if (!valid_ || ctx.state->coadd_version() != version_ || ctx.state != state_) {
       float mx = 0.0f;
       for (int b = 0; b < sky::kNumBands; ++b) {
         const float* w = m.weight[b].data();
         const float* f5 = ctx.state->coadd().data() + static_cast<std::size_t>(b) * n;
         for (int c = 0; c < n; ++c) mx = w[c] > 0.0f ? std::max(mx, f5[c] / w[c]) : mx;
       }
+      max_ = mx;
+      valid_ = true;
       inv_max_ = mx > 0.0f ? 1.0f / mx : 0.0f;
-      version_ = ctx.state->version();
+      version_ = ctx.state->coadd_version();
       state_ = ctx.state;
     }
     for (std::size_t i = 0; i < pairs.size(); ++i) {
@@ -77,15 +86,18 @@ class Coverage final : public BasisFunction {
   }
 
  private:
-  std::uint64_t version_ = ~0ull;
+  bool valid_ = false;
+  std::uint64_t version_ = 0;
   const FeatureState* state_ = nullptr;
-  float inv_max_ = 0.0f;
+  float max_ = 0.0f, inv_max_ = 0.0f;
 };
 
-// Phi4 = 1 - Pr(f6' <= f6): the share of the visible pairs (above the airmass horizon, filter loaded) with a
-// deeper m5 than this pair's now: the relative quality of the visit. Computed from a fine histogram (4096 bins
-// over the range of m5 at this time), so pairs closer than 1/4096 of the range count as equal; rebuilt only
-// when the conditions or the loaded filters change.
+// Phi4 = 1 - Pr(f6' <= f6): the share of the visible pairs (above the airmass horizon, filter loaded) *of the same
+// band* with a deeper m5 than this pair's now: the relative quality of the visit. The paper compares across all
+// pairs; bands differ in m5 by construction (u is ~1.5 mag shallower than r at any quality), so across bands the
+// ECDF ranks filters rather than conditions and starves u, g and y; within a band it ranks the sky. Computed
+// from a fine histogram (4096 bins over the band's m5 range at this time), so pairs closer than 1/4096 of the
+// range count as equal; rebuilt only when the conditions or the loaded filters change.
 class Quality final : public BasisFunction {
  public:
   explicit Quality(const SchedulerModel& m) : airmass_max_(static_cast<float>(m.params.airmass_max)) {}
@@ -94,47 +106,51 @@ class Quality final : public BasisFunction {
     if (ctx.cond != cond_ || ctx.cond->mjd != mjd_ || ctx.telescope.loaded != loaded_) rebuild(ctx);
     for (std::size_t i = 0; i < pairs.size(); ++i) {
       const int p = pairs[i];
-      const float v = ctx.cond->m5[ctx.band_of(p)][ctx.cell_of(p)];
-      out[i] = deeper_than_bin_[bin(v)];
+      const int b = ctx.band_of(p);
+      const float v = ctx.cond->m5[b][ctx.cell_of(p)];
+      out[i] = band_[b].deeper_than_bin[band_[b].bin(v)];
     }
   }
 
  private:
   static constexpr int kBins = 4096;
-  int bin(float v) const {
-    const int k = static_cast<int>((v - lo_) * scale_);
-    return k < 0 ? 0 : (k >= kBins ? kBins - 1 : k);
-  }
+  struct BandCdf {
+    float lo = 0.0f, scale = 1.0f;
+    std::vector<float> deeper_than_bin = std::vector<float>(kBins, 0.0f);
+    int bin(float v) const {
+      const int k = static_cast<int>((v - lo) * scale);
+      return k < 0 ? 0 : (k >= kBins ? kBins - 1 : k);
+    }
+  };
   void rebuild(const DecisionContext& ctx) {
     const sky::Conditions& cond = *ctx.cond;
     const int n = cond.size();
-    lo_ = INFINITY;
-    float hi = -INFINITY;
     for (int b = 0; b < sky::kNumBands; ++b) {
+      BandCdf& h = band_[b];
+      std::fill(h.deeper_than_bin.begin(), h.deeper_than_bin.end(), 0.0f);
       if (!observatory::has_band(ctx.telescope.loaded, b)) continue;
+      const float* m5 = cond.m5[b].data();
+      float lo = INFINITY, hi = -INFINITY;
       for (int c = 0; c < n; ++c)
-        if (cond.airmass[c] <= airmass_max_ && std::isfinite(cond.m5[b][c])) {
-          lo_ = std::min(lo_, cond.m5[b][c]);
-          hi = std::max(hi, cond.m5[b][c]);
+        if (cond.airmass[c] <= airmass_max_ && std::isfinite(m5[c])) {
+          lo = std::min(lo, m5[c]);
+          hi = std::max(hi, m5[c]);
         }
-    }
-    if (!(hi > lo_)) hi = lo_ + 1.0f;
-    scale_ = kBins / (hi - lo_) * (1.0f - 1e-6f);
-    std::vector<int> count(kBins, 0);
-    int total = 0;
-    for (int b = 0; b < sky::kNumBands; ++b) {
-      if (!observatory::has_band(ctx.telescope.loaded, b)) continue;
+      if (!(hi > lo)) hi = lo + 1.0f;
+      h.lo = lo;
+      h.scale = kBins / (hi - lo) * (1.0f - 1e-6f);
+      std::vector<int> count(kBins, 0);
+      int total = 0;
       for (int c = 0; c < n; ++c)
-        if (cond.airmass[c] <= airmass_max_ && std::isfinite(cond.m5[b][c])) {
-          ++count[bin(cond.m5[b][c])];
+        if (cond.airmass[c] <= airmass_max_ && std::isfinite(m5[c])) {
+          ++count[h.bin(m5[c])];
           ++total;
         }
-    }
-    deeper_than_bin_.assign(kBins, 0.0f);
-    int deeper = 0;
-    for (int k = kBins - 1; k >= 0; --k) {
-      deeper_than_bin_[k] = total > 0 ? static_cast<float>(deeper) / total : 0.0f;
-      deeper += count[k];
+      int deeper = 0;
+      for (int k = kBins - 1; k >= 0; --k) {
+        h.deeper_than_bin[k] = total > 0 ? static_cast<float>(deeper) / total : 0.0f;
+        deeper += count[k];
+      }
     }
     cond_ = ctx.cond;
     mjd_ = cond.mjd;
@@ -145,8 +161,7 @@ class Quality final : public BasisFunction {
   const sky::Conditions* cond_ = nullptr;
   double mjd_ = NAN;
   observatory::BandMask loaded_ = 0;
-  float lo_ = 0.0f, scale_ = 1.0f;
-  std::vector<float> deeper_than_bin_;
+  std::array<BandCdf, sky::kNumBands> band_;
 };
 
 // Phi5 = |HA| / 12 h: prefer fields near the meridian.

@@ -55,6 +55,9 @@ void FeatureState::add_visit(double mjd, int band, double m5, std::span<const in
   }
   last_cell_ = centre;
   last_mjd_ = mjd;
+  last_band_ = band;
+  last_cells_.assign(cells.begin(), cells.end());
+  ++coadd_version_;
   ++total_visits_;
   ++version_;
 }

@@ -79,17 +79,21 @@ TEST(BasisFunctions, Phi3IsCoverageBehindTarget) {
   EXPECT_NEAR(e.at(2, kG).phi[kCoverage], 1.0, 1e-6);
 }
 
-TEST(BasisFunctions, Phi4IsTheComplementaryCdfOfDepth) {
+TEST(BasisFunctions, Phi4IsTheComplementaryCdfOfDepthWithinTheBand) {
   Fixture f;
-  // 8 fields x 5 loaded bands = 40 visible pairs, all at the same m5 but field 3 in r deeper than all and
-  // field 5 in g shallower than all.
+  // 8 visible fields per loaded band, all at the same m5 but field 3 in r deeper than the other r pairs and
+  // field 5 in g shallower than the other g pairs; i is 1 mag shallower everywhere (which must not matter).
   for (int b = 0; b < sky::kNumBands; ++b) f.cond.m5[b].assign(8, 24.0f);
+  f.cond.m5[kI].assign(8, 23.0f);
   f.cond.m5[kR][3] = 25.0f;
+  f.cond.m5[kR][4] = 24.5f;
   f.cond.m5[kG][5] = 23.0f;
   const Evaluated e = evaluate(f);
-  EXPECT_FLOAT_EQ(e.at(3, kR).phi[kQuality], 0.0f);               // nothing deeper
-  EXPECT_NEAR(e.at(0, kI).phi[kQuality], 1.0 / 40.0, 1e-6);       // only (3, r) is deeper
-  EXPECT_NEAR(e.at(5, kG).phi[kQuality], 39.0 / 40.0, 1e-6);      // all but itself
+  EXPECT_FLOAT_EQ(e.at(3, kR).phi[kQuality], 0.0f);          // nothing deeper
+  EXPECT_NEAR(e.at(4, kR).phi[kQuality], 1.0 / 8.0, 1e-6);   // (3, r) is deeper
+  EXPECT_NEAR(e.at(0, kR).phi[kQuality], 2.0 / 8.0, 1e-6);   // (3, r) and (4, r)
+  EXPECT_NEAR(e.at(5, kG).phi[kQuality], 7.0 / 8.0, 1e-6);   // all other g pairs
+  EXPECT_FLOAT_EQ(e.at(0, kI).phi[kQuality], 0.0f);          // i only against i
 }
 
 TEST(BasisFunctions, Phi5IsHourAngleOverTwelve) {

@@ -34,6 +34,10 @@ class FeatureState {
   double night_start_mjd() const { return night_start_mjd_; }
   // Incremented by every visit: lets basis functions cache what depends only on the state.
   std::uint64_t version() const { return version_; }
+  // Incremented by every visit only (co-added depths change), with the last visit's band and cells.
+  std::uint64_t coadd_version() const { return coadd_version_; }
+  int last_visit_band() const { return last_band_; }
+  const std::vector<int>& last_visit_cells() const { return last_cells_; }
   std::int64_t total_visits() const { return total_visits_; }
   int last_cell() const { return last_cell_; }
   double last_visit_mjd() const { return last_mjd_; }
@@ -63,7 +67,9 @@ class FeatureState {
   std::array<double, sky::kNumBands> m5_ref_;
   int night_index_ = -1;
   double night_start_mjd_ = kNever;
-  std::uint64_t version_ = 0;
+  std::uint64_t version_ = 0, coadd_version_ = 0;
+  int last_band_ = -1;
+  std::vector<int> last_cells_;
   std::int64_t total_visits_ = 0;
   int last_cell_ = -1;
   double last_mjd_ = kNever;

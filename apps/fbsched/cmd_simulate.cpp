@@ -1,0 +1,151 @@
+// `fbsched simulate`: run a survey into an OpSim database, night by night, resumable (issue 5).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <optional>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "fbsched/astro/time.hpp"
+#include "fbsched/io/opsim_db.hpp"
+#include "fbsched/io/survey_model.hpp"
+#include "fbsched/sim/simulator.hpp"
+#include "fbsched/sim/summary.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::app {
+namespace {
+
+struct SimArgs {
+  std::string out, start;
+  int nights = 0;
+  double years = 0.0;
+  std::uint64_t seed = 1;
+  int explain = 0;
+  bool resume = false, force = false, quiet = false;
+};
+
+std::vector<std::pair<std::string, std::string>> run_info(const io::Config& config, const SimArgs& a, double start_mjd,
+                                                          const scheduler::Scheduler& s) {
+  std::vector<std::pair<std::string, std::string>> info;
+  for (const auto& [k, v] : config.flatten()) info.emplace_back("config." + k, v);
+  info.emplace_back("seed", std::to_string(a.seed));
+  info.emplace_back("start_mjd", fmt::format("{:.9f}", start_mjd));
+  info.emplace_back("fbsched_version", FBSCHED_VERSION);
+  info.emplace_back("basis_functions", nlohmann::json(s.basis_function_names()).dump());
+  info.emplace_back("theta", nlohmann::json(s.params().theta).dump());
+  info.emplace_back("constraints", nlohmann::json(s.constraint_names()).dump());
+  return info;
+}
+
+void run_simulate(const GlobalOptions& global, const SimArgs& a) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  io::Config config = global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
+  auto model = io::SurveyModel::build(config);
+  if (!a.start.empty()) model->start_mjd = astro::parse_time_mjd(a.start);
+  if (a.nights < 0 || a.years < 0) throw Error("--nights and --years must be positive");
+  if (a.nights > 0 && a.years > 0) throw Error("give --nights or --years, not both");
+  const int nights = a.nights > 0 ? a.nights : (a.years > 0 ? static_cast<int>(std::lround(a.years * 365.25)) : 365);
+  if (nights < 1 || nights > 36525) throw Error(fmt::format("survey length {} nights is out of range [1, 36525]", nights));
+  if (a.explain < 0 || a.explain > 1000) throw Error("--explain must be in [0, 1000]");
+  if (a.out.empty()) throw Error("--out is required");
+
+  sim::SimParams sp = sim::sim_params_from(config);
+  sp.explain_top_k = a.explain;
+  sim::Simulator sim(*model, a.seed, sp);
+  const auto info = run_info(config, a, model->start_mjd, sim.scheduler());
+
+  std::optional<io::OpsimDb> db;
+  int first = 0;
+  if (a.resume) {
+    db.emplace(io::OpsimDb::open(a.out, true));
+    // Everything but the survey length must match.
+    std::vector<std::string> differ;
+    std::map<std::string, std::string> old;
+    for (auto& [k, v] : db->read_info()) old[k] = v;
+    for (const auto& [k, v] : info) {
+      if (k == "fbsched_version") continue;
+      auto it = old.find(k);
+      if (it == old.end() || it->second != v) differ.push_back(k);
+    }
+    for (const auto& [k, v] : old)
+      if (k.rfind("config.", 0) == 0 && std::none_of(info.begin(), info.end(), [&](const auto& p) { return p.first == k; }))
+        differ.push_back(k);
+    if (!differ.empty())
+      throw Error(fmt::format("cannot resume {}: it was made with a different configuration ({})", a.out,
+                              fmt::join(differ, ", ")));
+    first = db->last_night() + 1;
+    db->truncate_after(first - 1);
+    sim.replay(db->visits(), db->explanations());
+  } else {
+    if (std::filesystem::exists(a.out)) {
+      if (!a.force) throw Error(fmt::format("{} exists (use --force to overwrite or --resume to continue)", a.out));
+      for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(a.out + ext);
+    }
+    db.emplace(io::OpsimDb::create(a.out));
+    db->write_info(info);
+  }
+  db->set_info("survey_nights", std::to_string(nights));
+
+  const bool tty = isatty(STDERR_FILENO);
+  const int every = std::max(1, (nights - first) / 20);
+  std::int64_t visits = 0;
+  for (int n = first; n < nights; ++n) {
+    const sim::NightResult r = sim.run_night(n);
+    db->begin();
+    try {
+      for (const auto& v : r.visits) db->add_visit(v);
+      for (const auto& e : r.explanations) db->add_explanation(e);
+      db->add_night(r.row);
+      db->commit();
+    } catch (...) {
+      db->rollback();
+      throw;
+    }
+    visits += static_cast<std::int64_t>(r.visits.size());
+    if (!a.quiet) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      const int done = n - first + 1, total = nights - first;
+      const double eta = el / done * (total - done);
+      if (tty) {
+        const int width = 30, fill = width * done / total;
+        fmt::print(stderr, "\r[{}{}] night {}/{}  {} visits  {:.0f}/night  ETA {:.0f} s   ", std::string(fill, '#'),
+                   std::string(width - fill, '.'), n + 1, nights, visits, static_cast<double>(visits) / done, eta);
+        if (n + 1 == nights) fmt::print(stderr, "\n");
+      } else if (done % every == 0 || n + 1 == nights) {
+        fmt::print(stderr, "night {}/{}: {} visits, {:.0f} per night, {:.0f} s elapsed, ETA {:.0f} s\n", n + 1, nights,
+                   visits, static_cast<double>(visits) / done, el, eta);
+      }
+    }
+  }
+  const sim::Summary s = sim::summarize(*db, *model);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (!a.quiet) {
+    fmt::print("{}", sim::format_summary(s));
+    fmt::print("wall time              {:.1f} s\n", wall);
+  }
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<SimArgs>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Simulate a survey into an OpSim SQLite database");
+  cmd->add_option("--out", args->out, "Output database")->required();
+  cmd->add_option("--start", args->start, "Survey start (MJD or ISO date; default: the configuration's)");
+  cmd->add_option("--nights", args->nights, "Survey length in nights (default 365)");
+  cmd->add_option("--years", args->years, "Survey length in years");
+  cmd->add_option("--seed", args->seed, "Random seed (weather, dithering)");
+  cmd->add_option("--explain", args->explain, "Keep the top K candidates of every decision");
+  cmd->add_flag("--resume", args->resume, "Continue the run in --out from its last completed night");
+  cmd->add_flag("--force", args->force, "Overwrite an existing --out");
+  cmd->add_flag("--quiet", args->quiet, "No progress or summary");
+  cmd->callback([&global, args] { run_simulate(global, *args); });
+}
+
+}  // namespace fbsched::app

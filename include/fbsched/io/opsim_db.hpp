@@ -1,0 +1,88 @@
+#pragma once
+// The OpSim-format output database (REFERENCE.md section 11; the rubin_scheduler `observations` table that
+// rubin_sim MAF reads), plus `info` (Parameter, Value), `nights` (one row per completed night) and
+// `explanations` (one row per visit: why it was chosen). SQLite in WAL mode, one transaction per night, so a
+// killed run leaves every completed night and never half of one.
+#include <sqlite3.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fbsched::io {
+
+struct VisitRow {
+  std::int64_t id = 0;
+  double ra_deg = 0, dec_deg = 0, mjd = 0, exposure_s = 0;
+  char band = 'r';
+  double rot_sky_deg = 0;
+  int nexp = 2;
+  double airmass = 0, fwhm500 = 0, fwhm_eff = 0, fwhm_geom = 0, sky_mag = 0;
+  int night = 0;
+  double slew_s = 0, visit_s = 0, slew_distance_deg = 0, m5 = 0, alt_deg = 0, az_deg = 0, pa_deg = 0, cloud = 0;
+  double moon_alt = 0, sun_alt = 0, moon_az = 0, sun_az = 0, moon_ra = 0, moon_dec = 0, sun_ra = 0, sun_dec = 0;
+  double moon_distance = 0, solar_elong = 0, moon_phase = 0, lst_deg = 0, cum_tel_az_deg = 0, rot_tel_deg = 0;
+  std::string note, target_name, reason, program;
+};
+
+struct ExplanationRow {
+  std::int64_t id = 0;
+  std::string kind;
+  int cell = -1;
+  int dd_field = -1;
+  double cost = 0;
+  std::string phi, features, excluded, candidates;  // JSON arrays ("" for candidates when not kept)
+};
+
+struct NightRow {
+  int night = 0;
+  double start_mjd = 0, end_mjd = 0;
+  std::string status;  // observed, cloudy, downtime
+  int visits = 0;
+  double open_s = 0;   // night time with the dome open
+};
+
+class OpsimDb {
+ public:
+  // Creates a new database at path (which must not exist) or opens an existing one for resuming or reading.
+  static OpsimDb create(const std::string& path);
+  static OpsimDb open(const std::string& path, bool writable);
+  OpsimDb(OpsimDb&& other) noexcept;
+  OpsimDb& operator=(OpsimDb&&) = delete;
+  ~OpsimDb();
+
+  void write_info(const std::vector<std::pair<std::string, std::string>>& rows);
+  std::vector<std::pair<std::string, std::string>> read_info() const;
+  std::optional<std::string> info(const std::string& parameter) const;
+  void set_info(const std::string& parameter, const std::string& value);
+
+  void begin();
+  void commit();
+  void rollback();
+  void add_visit(const VisitRow& v);
+  void add_explanation(const ExplanationRow& e);
+  void add_night(const NightRow& n);
+
+  std::vector<VisitRow> visits() const;  // in observationId order
+  std::vector<ExplanationRow> explanations() const;
+  std::optional<ExplanationRow> explanation(std::int64_t id) const;
+  std::vector<NightRow> nights() const;
+  // The last completed night, or -1.
+  int last_night() const;
+  // Deletes visits, explanations and night rows after night (used when resuming past a partial state).
+  void truncate_after(int night);
+
+  const std::string& path() const { return path_; }
+
+ private:
+  OpsimDb(sqlite3* db, std::string path);
+  void exec(const char* sql) const;
+  sqlite3* db_ = nullptr;
+  std::string path_;
+  sqlite3_stmt* visit_stmt_ = nullptr;
+  sqlite3_stmt* expl_stmt_ = nullptr;
+};
+
+}  // namespace fbsched::io

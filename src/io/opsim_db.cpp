@@ -1,0 +1,296 @@
+#include "fbsched/io/opsim_db.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::io {
+namespace {
+
+// The observations table (REFERENCE.md section 11), in the column order of rubin_scheduler's output.
+constexpr const char* kObservationsSchema = R"(CREATE TABLE observations (
+  observationId INTEGER PRIMARY KEY, fieldRA REAL, fieldDec REAL, observationStartMJD REAL,
+  visitExposureTime REAL, band TEXT, filter TEXT, rotSkyPos REAL, numExposures INTEGER, airmass REAL,
+  seeingFwhm500 REAL, seeingFwhmEff REAL, seeingFwhmGeom REAL, skyBrightness REAL, night INTEGER,
+  slewTime REAL, visitTime REAL, slewDistance REAL, fiveSigmaDepth REAL, altitude REAL, azimuth REAL,
+  paraAngle REAL, cloud REAL, moonAlt REAL, sunAlt REAL, moonAz REAL, sunAz REAL, moonRA REAL, moonDec REAL,
+  sunRA REAL, sunDec REAL, moonDistance REAL, solarElong REAL, moonPhase REAL, observationStartLST REAL,
+  cummTelAz REAL, rotTelPos REAL, scheduler_note TEXT, target_name TEXT, observation_reason TEXT,
+  science_program TEXT))";
+
+constexpr int kVisitColumns = 41;
+
+void check(int rc, sqlite3* db, const std::string& what) {
+  if (rc != SQLITE_OK && rc != SQLITE_DONE && rc != SQLITE_ROW)
+    throw Error(fmt::format("database: {}: {}", what, db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
+}
+
+struct Stmt {
+  sqlite3_stmt* s = nullptr;
+  Stmt(sqlite3* db, const char* sql) { check(sqlite3_prepare_v2(db, sql, -1, &s, nullptr), db, sql); }
+  ~Stmt() { sqlite3_finalize(s); }
+  bool step(sqlite3* db) {
+    const int rc = sqlite3_step(s);
+    check(rc, db, "query");
+    return rc == SQLITE_ROW;
+  }
+  double d(int i) const { return sqlite3_column_double(s, i); }
+  int i(int k) const { return sqlite3_column_int(s, k); }
+  std::int64_t l(int k) const { return sqlite3_column_int64(s, k); }
+  std::string t(int k) const {
+    const unsigned char* p = sqlite3_column_text(s, k);
+    return p ? reinterpret_cast<const char*>(p) : "";
+  }
+};
+
+}  // namespace
+
+OpsimDb::OpsimDb(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
+
+OpsimDb::OpsimDb(OpsimDb&& o) noexcept
+    : db_(o.db_), path_(std::move(o.path_)), visit_stmt_(o.visit_stmt_), expl_stmt_(o.expl_stmt_) {
+  o.db_ = nullptr;
+  o.visit_stmt_ = o.expl_stmt_ = nullptr;
+}
+
+OpsimDb::~OpsimDb() {
+  sqlite3_finalize(visit_stmt_);
+  sqlite3_finalize(expl_stmt_);
+  if (db_) sqlite3_close(db_);
+}
+
+void OpsimDb::exec(const char* sql) const {
+  char* err = nullptr;
+  const int rc = sqlite3_exec(db_, sql, nullptr, nullptr, &err);
+  if (rc != SQLITE_OK) {
+    const std::string msg = err ? err : sqlite3_errstr(rc);
+    sqlite3_free(err);
+    throw Error(fmt::format("database {}: {}", path_, msg));
+  }
+}
+
+OpsimDb OpsimDb::create(const std::string& path) {
+  if (std::filesystem::exists(path)) throw Error(fmt::format("{} already exists", path));
+  sqlite3* db = nullptr;
+  const int rc = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
+  if (rc != SQLITE_OK) {
+    sqlite3_close(db);
+    throw Error(fmt::format("cannot create database {}: {}", path, sqlite3_errstr(rc)));
+  }
+  OpsimDb out(db, path);
+  out.exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+  out.exec("BEGIN");
+  out.exec(kObservationsSchema);
+  out.exec("CREATE TABLE info (Parameter TEXT PRIMARY KEY, Value TEXT)");
+  out.exec(
+      "CREATE TABLE nights (night INTEGER PRIMARY KEY, start_mjd REAL, end_mjd REAL, status TEXT, visits "
+      "INTEGER, open_s REAL)");
+  out.exec(
+      "CREATE TABLE explanations (observationId INTEGER PRIMARY KEY, kind TEXT, cell INTEGER, dd_field INTEGER, "
+      "cost REAL, phi TEXT, features TEXT, excluded TEXT, candidates TEXT)");
+  out.exec("COMMIT");
+  return out;
+}
+
+OpsimDb OpsimDb::open(const std::string& path, bool writable) {
+  if (!std::filesystem::exists(path)) throw Error(fmt::format("{}: no such database", path));
+  sqlite3* db = nullptr;
+  const int rc = sqlite3_open_v2(path.c_str(), &db, writable ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY, nullptr);
+  if (rc != SQLITE_OK) {
+    sqlite3_close(db);
+    throw Error(fmt::format("cannot open database {}: {}", path, sqlite3_errstr(rc)));
+  }
+  OpsimDb out(db, path);
+  try {
+    Stmt s(db, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='observations'");
+    s.step(db);
+    if (s.i(0) != 1) throw Error("no observations table");
+  } catch (const Error& e) {
+    throw Error(fmt::format("{} is not an OpSim database ({})", path, e.what()));
+  }
+  return out;
+}
+
+void OpsimDb::write_info(const std::vector<std::pair<std::string, std::string>>& rows) {
+  Stmt s(db_, "INSERT OR REPLACE INTO info (Parameter, Value) VALUES (?, ?)");
+  exec("BEGIN");
+  for (const auto& [k, v] : rows) {
+    sqlite3_bind_text(s.s, 1, k.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_text(s.s, 2, v.c_str(), -1, SQLITE_TRANSIENT);
+    s.step(db_);
+    sqlite3_reset(s.s);
+  }
+  exec("COMMIT");
+}
+
+void OpsimDb::set_info(const std::string& k, const std::string& v) {
+  write_info({{k, v}});
+}
+
+std::vector<std::pair<std::string, std::string>> OpsimDb::read_info() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  Stmt s(db_, "SELECT Parameter, Value FROM info ORDER BY Parameter");
+  while (s.step(db_)) out.emplace_back(s.t(0), s.t(1));
+  return out;
+}
+
+std::optional<std::string> OpsimDb::info(const std::string& parameter) const {
+  Stmt s(db_, "SELECT Value FROM info WHERE Parameter = ?");
+  sqlite3_bind_text(s.s, 1, parameter.c_str(), -1, SQLITE_TRANSIENT);
+  if (s.step(db_)) return s.t(0);
+  return std::nullopt;
+}
+
+void OpsimDb::begin() {
+  exec("BEGIN");
+}
+void OpsimDb::commit() {
+  exec("COMMIT");
+}
+void OpsimDb::rollback() {
+  exec("ROLLBACK");
+}
+
+void OpsimDb::add_visit(const VisitRow& v) {
+  if (!visit_stmt_) {
+    std::string sql = "INSERT INTO observations VALUES (?";
+    for (int k = 1; k < kVisitColumns; ++k) sql += ",?";
+    sql += ")";
+    check(sqlite3_prepare_v2(db_, sql.c_str(), -1, &visit_stmt_, nullptr), db_, "prepare insert");
+  }
+  sqlite3_stmt* s = visit_stmt_;
+  int k = 1;
+  auto d = [&](double x) { sqlite3_bind_double(s, k++, x); };
+  auto t = [&](const std::string& x) { sqlite3_bind_text(s, k++, x.c_str(), -1, SQLITE_TRANSIENT); };
+  sqlite3_bind_int64(s, k++, v.id);
+  d(v.ra_deg), d(v.dec_deg), d(v.mjd), d(v.exposure_s);
+  t(std::string(1, v.band)), t(std::string(1, v.band));
+  d(v.rot_sky_deg);
+  sqlite3_bind_int(s, k++, v.nexp);
+  d(v.airmass), d(v.fwhm500), d(v.fwhm_eff), d(v.fwhm_geom), d(v.sky_mag);
+  sqlite3_bind_int(s, k++, v.night);
+  d(v.slew_s), d(v.visit_s), d(v.slew_distance_deg), d(v.m5), d(v.alt_deg), d(v.az_deg), d(v.pa_deg), d(v.cloud);
+  d(v.moon_alt), d(v.sun_alt), d(v.moon_az), d(v.sun_az), d(v.moon_ra), d(v.moon_dec), d(v.sun_ra), d(v.sun_dec);
+  d(v.moon_distance), d(v.solar_elong), d(v.moon_phase), d(v.lst_deg), d(v.cum_tel_az_deg), d(v.rot_tel_deg);
+  t(v.note), t(v.target_name), t(v.reason), t(v.program);
+  check(sqlite3_step(s), db_, "insert visit");
+  sqlite3_reset(s);
+}
+
+void OpsimDb::add_explanation(const ExplanationRow& e) {
+  if (!expl_stmt_)
+    check(sqlite3_prepare_v2(db_, "INSERT INTO explanations VALUES (?,?,?,?,?,?,?,?,?)", -1, &expl_stmt_, nullptr),
+          db_, "prepare insert");
+  sqlite3_stmt* s = expl_stmt_;
+  sqlite3_bind_int64(s, 1, e.id);
+  sqlite3_bind_text(s, 2, e.kind.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_int(s, 3, e.cell);
+  sqlite3_bind_int(s, 4, e.dd_field);
+  sqlite3_bind_double(s, 5, e.cost);
+  sqlite3_bind_text(s, 6, e.phi.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 7, e.features.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 8, e.excluded.c_str(), -1, SQLITE_TRANSIENT);
+  if (e.candidates.empty())
+    sqlite3_bind_null(s, 9);
+  else
+    sqlite3_bind_text(s, 9, e.candidates.c_str(), -1, SQLITE_TRANSIENT);
+  check(sqlite3_step(s), db_, "insert explanation");
+  sqlite3_reset(s);
+}
+
+void OpsimDb::add_night(const NightRow& n) {
+  Stmt s(db_, "INSERT INTO nights VALUES (?,?,?,?,?,?)");
+  sqlite3_bind_int(s.s, 1, n.night);
+  sqlite3_bind_double(s.s, 2, n.start_mjd);
+  sqlite3_bind_double(s.s, 3, n.end_mjd);
+  sqlite3_bind_text(s.s, 4, n.status.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_int(s.s, 5, n.visits);
+  sqlite3_bind_double(s.s, 6, n.open_s);
+  s.step(db_);
+}
+
+std::vector<VisitRow> OpsimDb::visits() const {
+  std::vector<VisitRow> out;
+  Stmt s(db_, "SELECT * FROM observations ORDER BY observationId");
+  while (s.step(db_)) {
+    VisitRow v;
+    int k = 0;
+    v.id = s.l(k++);
+    v.ra_deg = s.d(k++), v.dec_deg = s.d(k++), v.mjd = s.d(k++), v.exposure_s = s.d(k++);
+    const std::string band = s.t(k++);
+    v.band = band.empty() ? '?' : band[0];
+    ++k;  // filter
+    v.rot_sky_deg = s.d(k++);
+    v.nexp = s.i(k++);
+    v.airmass = s.d(k++), v.fwhm500 = s.d(k++), v.fwhm_eff = s.d(k++), v.fwhm_geom = s.d(k++), v.sky_mag = s.d(k++);
+    v.night = s.i(k++);
+    v.slew_s = s.d(k++), v.visit_s = s.d(k++), v.slew_distance_deg = s.d(k++), v.m5 = s.d(k++);
+    v.alt_deg = s.d(k++), v.az_deg = s.d(k++), v.pa_deg = s.d(k++), v.cloud = s.d(k++);
+    v.moon_alt = s.d(k++), v.sun_alt = s.d(k++), v.moon_az = s.d(k++), v.sun_az = s.d(k++);
+    v.moon_ra = s.d(k++), v.moon_dec = s.d(k++), v.sun_ra = s.d(k++), v.sun_dec = s.d(k++);
+    v.moon_distance = s.d(k++), v.solar_elong = s.d(k++), v.moon_phase = s.d(k++), v.lst_deg = s.d(k++);
+    v.cum_tel_az_deg = s.d(k++), v.rot_tel_deg = s.d(k++);
+    v.note = s.t(k++), v.target_name = s.t(k++), v.reason = s.t(k++), v.program = s.t(k++);
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+namespace {
+ExplanationRow read_expl(const Stmt& s) {
+  ExplanationRow e;
+  e.id = s.l(0);
+  e.kind = s.t(1);
+  e.cell = s.i(2);
+  e.dd_field = s.i(3);
+  e.cost = s.d(4);
+  e.phi = s.t(5);
+  e.features = s.t(6);
+  e.excluded = s.t(7);
+  e.candidates = s.t(8);
+  return e;
+}
+}  // namespace
+
+std::vector<ExplanationRow> OpsimDb::explanations() const {
+  std::vector<ExplanationRow> out;
+  Stmt s(db_, "SELECT * FROM explanations ORDER BY observationId");
+  while (s.step(db_)) out.push_back(read_expl(s));
+  return out;
+}
+
+std::optional<ExplanationRow> OpsimDb::explanation(std::int64_t id) const {
+  Stmt s(db_, "SELECT * FROM explanations WHERE observationId = ?");
+  sqlite3_bind_int64(s.s, 1, id);
+  if (s.step(db_)) return read_expl(s);
+  return std::nullopt;
+}
+
+std::vector<NightRow> OpsimDb::nights() const {
+  std::vector<NightRow> out;
+  Stmt s(db_, "SELECT * FROM nights ORDER BY night");
+  while (s.step(db_)) out.push_back({s.i(0), s.d(1), s.d(2), s.t(3), s.i(4), s.d(5)});
+  return out;
+}
+
+int OpsimDb::last_night() const {
+  Stmt s(db_, "SELECT coalesce(max(night), -1) FROM nights");
+  s.step(db_);
+  return s.i(0);
+}
+
+void OpsimDb::truncate_after(int night) {
+  Stmt a(db_, "DELETE FROM explanations WHERE observationId IN (SELECT observationId FROM observations WHERE night > ?)");
+  sqlite3_bind_int(a.s, 1, night);
+  a.step(db_);
+  Stmt b(db_, "DELETE FROM observations WHERE night > ?");
+  sqlite3_bind_int(b.s, 1, night);
+  b.step(db_);
+  Stmt c(db_, "DELETE FROM nights WHERE night > ?");
+  sqlite3_bind_int(c.s, 1, night);
+  c.step(db_);
+}
+
+}  // namespace fbsched::io
