@@ -23,8 +23,8 @@ namespace {
 
 struct SimArgs {
   std::string out, start;
-  int nights = 0;
-  double years = 0.0;
+  int nights = -1;    // -1: not given
+  double years = NAN;  // NaN: not given
   std::uint64_t seed = 1;
   int explain = 0;
   bool resume = false, force = false, quiet = false;
@@ -48,9 +48,11 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
   io::Config config = global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
   auto model = io::SurveyModel::build(config);
   if (!a.start.empty()) model->start_mjd = astro::parse_time_mjd(a.start);
-  if (a.nights < 0 || a.years < 0) throw Error("--nights and --years must be positive");
-  if (a.nights > 0 && a.years > 0) throw Error("give --nights or --years, not both");
-  const int nights = a.nights > 0 ? a.nights : (a.years > 0 ? static_cast<int>(std::lround(a.years * 365.25)) : 365);
+  if (a.nights != -1 && !std::isnan(a.years)) throw Error("give --nights or --years, not both");
+  if (a.nights != -1 && a.nights < 1) throw Error(fmt::format("--nights {} must be at least 1", a.nights));
+  if (!std::isnan(a.years) && !(a.years > 0.0)) throw Error(fmt::format("--years {} must be positive", a.years));
+  const int nights =
+      a.nights != -1 ? a.nights : (!std::isnan(a.years) ? static_cast<int>(std::lround(a.years * 365.25)) : 365);
   if (nights < 1 || nights > 36525) throw Error(fmt::format("survey length {} nights is out of range [1, 36525]", nights));
   if (a.explain < 0 || a.explain > 1000) throw Error("--explain must be in [0, 1000]");
   if (a.out.empty()) throw Error("--out is required");

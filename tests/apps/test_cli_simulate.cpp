@@ -1,0 +1,183 @@
+// `fbsched simulate` and `fbsched explain` end to end: the OpSim database's columns and physical sanity,
+// determinism, resume and kill/resume equivalence, overwrite and configuration guards, explain's JSON.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli_run.hpp"
+#include "fbsched/io/config.hpp"
+#include "fbsched/io/model_config.hpp"
+#include "fbsched/sky/depth.hpp"
+
+namespace {
+
+using fbsched::test::run;
+using fbsched::test::write_temp;
+
+std::string tmp(const std::string& name) {
+  const std::string p = ::testing::TempDir() + name;
+  for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(p + ext);
+  return p;
+}
+
+// Rows of a query, each as a '|'-joined line: for comparing tables.
+std::vector<std::string> rows(const std::string& db, const std::string& sql) {
+  sqlite3* h = nullptr;
+  EXPECT_EQ(sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  EXPECT_EQ(sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sqlite3_errmsg(h);
+  std::vector<std::string> out;
+  while (sqlite3_step(s) == SQLITE_ROW) {
+    std::string line;
+    for (int k = 0; k < sqlite3_column_count(s); ++k) {
+      const unsigned char* t = sqlite3_column_text(s, k);
+      line += (k ? "|" : "") + std::string(t ? reinterpret_cast<const char*>(t) : "NULL");
+    }
+    out.push_back(line);
+  }
+  sqlite3_finalize(s);
+  sqlite3_close(h);
+  return out;
+}
+
+std::vector<double> column(const std::string& db, const std::string& col) {
+  std::vector<double> v;
+  for (const auto& r : rows(db, "SELECT " + col + " FROM observations ORDER BY observationId")) v.push_back(std::stod(r));
+  return v;
+}
+
+const char* kColumns[] = {
+    "observationId", "fieldRA", "fieldDec", "observationStartMJD", "visitExposureTime", "band", "filter",
+    "rotSkyPos", "numExposures", "airmass", "seeingFwhm500", "seeingFwhmEff", "seeingFwhmGeom", "skyBrightness",
+    "night", "slewTime", "visitTime", "slewDistance", "fiveSigmaDepth", "altitude", "azimuth", "paraAngle", "cloud",
+    "moonAlt", "sunAlt", "moonAz", "sunAz", "moonRA", "moonDec", "sunRA", "sunDec", "moonDistance", "solarElong",
+    "moonPhase", "observationStartLST", "cummTelAz", "scheduler_note", "target_name", "observation_reason",
+    "science_program"};
+
+TEST(CliSimulate, DatabaseHasEveryColumnAndSaneValues) {
+  const std::string db = tmp("sane.db");
+  const auto r = run("simulate --nights 2 --seed 3 --explain 3 --out " + db);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("open-shutter fraction"), std::string::npos) << r.out;
+  const auto cols = rows(db, "SELECT name FROM pragma_table_info('observations')");
+  for (const char* c : kColumns) EXPECT_NE(std::find(cols.begin(), cols.end(), c), cols.end()) << c;
+  const auto n = rows(db, "SELECT count(*) FROM observations");
+  ASSERT_GT(std::stoi(n[0]), 500);
+  for (double x : column(db, "airmass")) {
+    EXPECT_GE(x, 1.0);
+    EXPECT_LE(x, 1.0 / std::sin(20.0 * M_PI / 180) + 1e-9);
+  }
+  for (double a : column(db, "sunAlt")) EXPECT_LT(a, -11.9);  // no visit in daylight or bright twilight
+  for (double s : column(db, "slewTime")) EXPECT_GE(s, 0.0);
+  const auto mjd = column(db, "observationStartMJD"), vt = column(db, "visitTime");
+  for (std::size_t i = 1; i < mjd.size(); ++i) EXPECT_GE(mjd[i], mjd[i - 1] + vt[i - 1] / 86400.0 - 1e-9) << i;
+  EXPECT_EQ(rows(db, "SELECT count(*) FROM observations WHERE band != filter")[0], "0");
+  // m5 agrees with the recorded sky, seeing, airmass and cloud through the depth formula.
+  const fbsched::io::Config config;
+  const auto bands = fbsched::io::bands_from(config);
+  const double ext = config["clouds"].number("extinction_mag_per_unit");
+  for (const auto& line : rows(db, "SELECT band, skyBrightness, seeingFwhmEff, airmass, cloud, fiveSigmaDepth FROM observations LIMIT 200")) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, '|');) f.push_back(x);
+    const auto& bp = bands[fbsched::sky::band_index(fbsched::sky::band_from_name(f[0]))];
+    const double m5 = fbsched::sky::m5_flat_sed(bp, std::stod(f[1]), std::stod(f[2]), std::stod(f[3]), bp.exposure_s,
+                                                bp.nexp, ext * std::stod(f[4]));
+    EXPECT_NEAR(m5, std::stod(f[5]), 1e-6) << line;
+  }
+  // Explanations: one per visit; explain gives the contract's JSON.
+  EXPECT_EQ(rows(db, "SELECT count(*) FROM explanations")[0], n[0]);
+  const auto e = run("explain " + db + " --visit 5 --json");
+  ASSERT_EQ(e.status, 0) << e.out;
+  const auto j = nlohmann::json::parse(e.out);
+  EXPECT_EQ(j["visit"], 5);
+  EXPECT_EQ(j["theta"].size(), 5u);
+  EXPECT_EQ(j["chosen"]["phi"].size(), 5u);
+  double cost = 0;
+  for (int k = 0; k < 5; ++k) cost += j["theta"][k].get<double>() * j["chosen"]["phi"][k].get<double>();
+  EXPECT_NEAR(j["chosen"]["cost"].get<double>(), cost, 1e-5);
+  EXPECT_TRUE(j["chosen"]["cell"].is_number());
+  EXPECT_TRUE(j["chosen"]["band"].is_string());
+  EXPECT_LE(j["candidates"].size(), 3u);
+  EXPECT_TRUE(j["excluded"].contains("airmass_horizon"));
+  EXPECT_EQ(run("explain " + db + " --visit 999999").status, 1);
+}
+
+TEST(CliSimulate, SameSeedSameVisits) {
+  const std::string a = tmp("a.db"), b = tmp("b.db"), c = tmp("c.db");
+  ASSERT_EQ(run("simulate --nights 2 --seed 5 --quiet --out " + a).status, 0);
+  ASSERT_EQ(run("simulate --nights 2 --seed 5 --quiet --out " + b).status, 0);
+  ASSERT_EQ(run("simulate --nights 2 --seed 6 --quiet --out " + c).status, 0);
+  const std::string q = "SELECT * FROM observations ORDER BY observationId";
+  EXPECT_EQ(rows(a, q), rows(b, q));
+  EXPECT_NE(rows(a, q), rows(c, q));
+}
+
+TEST(CliSimulate, ResumeEqualsAnUninterruptedRun) {
+  const std::string part = tmp("part.db"), full = tmp("full.db");
+  ASSERT_EQ(run("simulate --nights 3 --seed 2 --quiet --out " + part).status, 0);
+  ASSERT_EQ(run("simulate --nights 6 --seed 2 --quiet --resume --out " + part).status, 0);
+  ASSERT_EQ(run("simulate --nights 6 --seed 2 --quiet --out " + full).status, 0);
+  const std::string q = "SELECT * FROM observations ORDER BY observationId";
+  EXPECT_EQ(rows(part, q), rows(full, q));
+  EXPECT_EQ(rows(part, "SELECT * FROM nights"), rows(full, "SELECT * FROM nights"));
+}
+
+TEST(CliSimulate, KilledRunResumesToTheSameSurvey) {
+  const std::string killed = tmp("killed.db"), full = tmp("whole.db");
+  const std::string args = " simulate --nights 8 --seed 4 --quiet --out ";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(FBSCHED_CLI, FBSCHED_CLI, "simulate", "--nights", "8", "--seed", "4", "--quiet", "--out", killed.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill it part-way through (a night takes ~0.5 s here).
+  std::this_thread::sleep_for(std::chrono::milliseconds(1800));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const auto done = rows(killed, "SELECT count(*) FROM nights");
+  ASSERT_FALSE(done.empty());
+  EXPECT_LT(std::stoi(done[0]), 8) << "the run finished before it was killed";
+  // Only whole nights are in the database.
+  EXPECT_EQ(rows(killed, "SELECT count(*) FROM observations WHERE night NOT IN (SELECT night FROM nights)")[0], "0");
+  ASSERT_EQ(run(args + killed + " --resume").status, 0);
+  ASSERT_EQ(run(args + full).status, 0);
+  const std::string q = "SELECT * FROM observations ORDER BY observationId";
+  EXPECT_EQ(rows(killed, q), rows(full, q));
+}
+
+TEST(CliSimulate, GuardsOutputAndConfiguration) {
+  const std::string db = tmp("guard.db");
+  ASSERT_EQ(run("simulate --nights 1 --quiet --out " + db).status, 0);
+  auto r = run("simulate --nights 1 --quiet --out " + db);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("exists"), std::string::npos) << r.out;
+  EXPECT_EQ(run("simulate --nights 1 --quiet --force --out " + db).status, 0);
+  const std::string cfg = write_temp("theta.yaml", "scheduler:\n  theta: [1, 1, 1, 1, 1]\n");
+  r = run("--config " + cfg + " simulate --nights 2 --quiet --resume --out " + db);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("config.scheduler.theta"), std::string::npos) << r.out;
+  r = run("simulate --nights 2 --seed 9 --quiet --resume --out " + db);
+  EXPECT_NE(r.out.find("seed"), std::string::npos) << r.out;
+  // Bad input makes no file.
+  const std::string none = tmp("none.db");
+  EXPECT_EQ(run("simulate --nights 0 --out " + none).status, 1);
+  EXPECT_EQ(run("simulate --start 2025-02-30 --out " + none).status, 1);
+  EXPECT_FALSE(std::filesystem::exists(none));
+  EXPECT_EQ(run("explain /nonexistent.db --visit 1").status, 1);
+}
+
+}  // namespace
