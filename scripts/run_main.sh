@@ -4,6 +4,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-build/fbsched ephem --mjd 2025-11-02T03:00:00
-echo
-build/fbsched sky --mjd 2025-11-02T03:00:00 --ra 53.0 --dec -28.1
+# The default survey: the LSST configuration, one year from 2025-11-01, seed 1; prints its summary.
+build/fbsched simulate --force --out default_survey.db

@@ -16,7 +16,7 @@ constexpr int kU = 0, kY = 5;
 template <typename Pred>
 void exclude_cells(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex, Pred excluded_cell) {
   const int n = ctx.num_cells();
-  for (int c = 0; c < n; ++c) {
+  for (int c : ctx.alive_cells) {
     if (!excluded_cell(c)) continue;
     for (int b = 0; b < sky::kNumBands; ++b) {
       std::uint8_t& e = ex[static_cast<std::size_t>(b) * n + c];
@@ -29,7 +29,7 @@ template <typename Pred>
 void exclude_pairs(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex, Pred excluded_pair) {
   const int n = ctx.num_cells();
   for (int b = 0; b < sky::kNumBands; ++b)
-    for (int c = 0; c < n; ++c) {
+    for (int c : ctx.alive_cells) {
       std::uint8_t& e = ex[static_cast<std::size_t>(b) * n + c];
       if (e == 0 && excluded_pair(c, b)) e = code;
     }
@@ -42,7 +42,7 @@ class DomeOpen final : public Constraint {
   std::string name() const override { return "clouds"; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     if (ctx.dome_open) return;
-    for (auto& e : ex) e = e == 0 ? code : e;
+    exclude_cells(ctx, code, ex, [](int) { return true; });
   }
   std::string describe(const DecisionContext&) const override { return "dome closed"; }
 };
@@ -55,7 +55,7 @@ class LoadedFilter final : public Constraint {
     const int n = ctx.num_cells();
     for (int b = 0; b < sky::kNumBands; ++b) {
       if (observatory::has_band(ctx.telescope.loaded, b)) continue;
-      for (int c = 0; c < n; ++c) {
+      for (int c : ctx.alive_cells) {
         std::uint8_t& e = ex[static_cast<std::size_t>(b) * n + c];
         e = e == 0 ? code : e;
       }
@@ -248,8 +248,7 @@ class MountLimits final : public Constraint {
   std::string name() const override { return "mount_limits"; }
   bool needs_slew() const override { return true; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
-    for (std::size_t p = 0; p < ex.size(); ++p)
-      if (ex[p] == 0 && ctx.slew_reason[p] != 0) ex[p] = code;
+    exclude_pairs(ctx, code, ex, [&](int c, int b) { return ctx.slew_reason[static_cast<std::size_t>(b) * ctx.num_cells() + c] != 0; });
   }
   std::string describe(const DecisionContext&) const override { return "outside the mount's altitude or cable-wrap limits"; }
 };

@@ -264,31 +264,34 @@ Decision Scheduler::decide(const DecisionInput& in) {
   const int n = model_.grid->size();
   const std::size_t np = static_cast<std::size_t>(n) * sky::kNumBands;
   excluded_.assign(np, 0);
+  ctx_.alive_cells.resize(n);
+  std::iota(ctx_.alive_cells.begin(), ctx_.alive_cells.end(), 0);
+  // Drops the cells whose every pair is excluded, looking only at the cells alive before.
+  auto refresh_alive = [&] {
+    std::size_t w = 0;
+    for (int c : ctx_.alive_cells) {
+      bool any = false;
+      for (int b = 0; b < sky::kNumBands && !any; ++b) any = excluded_[static_cast<std::size_t>(b) * n + c] == 0;
+      if (any) ctx_.alive_cells[w++] = c;
+    }
+    ctx_.alive_cells.resize(w);
+  };
   // Cheap masks first; the slew map only for the cells they leave; then the constraints that read f1.
   bool slews_done = false;
   for (std::size_t k = 0; k < constraints_.size(); ++k) {
     if (constraints_[k]->needs_slew() && !slews_done) {
-      cells_.clear();
-      for (int c = 0; c < n; ++c)
-        for (int b = 0; b < sky::kNumBands; ++b)
-          if (excluded_[static_cast<std::size_t>(b) * n + c] == 0) {
-            cells_.push_back(c);
-            break;
-          }
-      compute_slews(cells_);
+      compute_slews(ctx_.alive_cells);
       slews_done = true;
     }
     constraints_[k]->apply(ctx_, static_cast<std::uint8_t>(k + 1), excluded_);
+    refresh_alive();
   }
   pairs_.clear();
-  for (std::size_t p = 0; p < np; ++p)
-    if (excluded_[p] == 0) pairs_.push_back(static_cast<int>(p));
+  for (int b = 0; b < sky::kNumBands; ++b)
+    for (int c : ctx_.alive_cells)
+      if (excluded_[static_cast<std::size_t>(b) * n + c] == 0) pairs_.push_back(b * n + c);
   if (!slews_done && !pairs_.empty()) {
-    cells_.clear();
-    for (int p : pairs_) cells_.push_back(p % n);
-    std::sort(cells_.begin(), cells_.end());
-    cells_.erase(std::unique(cells_.begin(), cells_.end()), cells_.end());
-    compute_slews(cells_);
+    compute_slews(ctx_.alive_cells);
     // Without a mount-limit constraint configured, unreachable pairs are still dropped.
     std::erase_if(pairs_, [&](int p) { return ctx_.slew_reason[p] != 0; });
   }

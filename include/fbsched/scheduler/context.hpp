@@ -53,6 +53,9 @@ struct DecisionContext {
   std::vector<float> since_last_tonight_min;  // per cell: minutes since its last visit tonight (inf if none)
   std::vector<float> slew_s;                // f1 per pair, valid for pairs that reached the slew stage
   std::vector<std::uint8_t> slew_reason;    // observatory::Unreachable per pair (same validity)
+  // Cells with at least one pair not yet excluded, in increasing order, kept up to date by the scheduler
+  // between constraints: a constraint need only look at these.
+  std::vector<int> alive_cells;
 
   int num_cells() const { return state->num_cells(); }
   int cell_of(int pair) const { return pair % num_cells(); }
