@@ -33,8 +33,11 @@ void BM_Decision(benchmark::State& state) {
       model->grid.query_disc(d.ra_rad, d.dec_rad, astro::deg2rad(1.75), fov);
       fs.add_visit(t, d.band, cond.m5[d.band][d.cell], fov, d.cell);
       fov.clear();
-      const observatory::Slew s = model->observatory.slew(in.telescope, cond.alt_rad[d.cell], cond.az_rad[d.cell], d.band);
-      if (s.reachable()) in.telescope = model->observatory.arrive(in.telescope, s, cond.alt_rad[d.cell], cond.az_rad[d.cell], d.band);
+      const observatory::Slew s =
+          model->observatory.slew(in.telescope, cond.alt_rad[d.cell], cond.az_rad[d.cell], d.band);
+      if (s.reachable())
+        in.telescope =
+            model->observatory.arrive(in.telescope, s, cond.alt_rad[d.cell], cond.az_rad[d.cell], d.band);
       state.ResumeTiming();
     }
     t += 1e-6;

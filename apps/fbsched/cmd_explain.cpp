@@ -45,7 +45,8 @@ void run_explain(const ExplainArgs& a) {
   j["chosen"] = {{"cell", e->cell}, {"band", band}, {"phi", phi}, {"cost", e->cost}, {"features", features}};
   j["candidates"] = candidates;
   j["excluded"] = nlohmann::json::object();
-  for (std::size_t k = 0; k < excluded.size() && k < names.size(); ++k) j["excluded"][names[k].get<std::string>()] = excluded[k];
+  for (std::size_t k = 0; k < excluded.size() && k < names.size(); ++k)
+    j["excluded"][names[k].get<std::string>()] = excluded[k];
   if (a.json) {
     fmt::print("{}\n", j.dump(2));
     return;
@@ -53,7 +54,8 @@ void run_explain(const ExplainArgs& a) {
   fmt::print("visit {} ({}): cell {} band {}  cost {:.4f}\n", a.visit, e->kind, e->cell, band, e->cost);
   for (std::size_t k = 0; k < phi.size(); ++k)
     fmt::print("  {:<10} theta {:>7.3f}  phi {:>8.4f}\n", k < bfs.size() ? bfs[k].get<std::string>() : "?",
-               k < theta.size() ? theta[k].get<double>() : NAN, phi[k].is_number() ? phi[k].get<double>() : NAN);
+               k < theta.size() ? theta[k].get<double>() : NAN,
+               phi[k].is_number() ? phi[k].get<double>() : NAN);
   fmt::print("  features f1..f7: {}\n", features.dump());
   if (!candidates.empty()) {
     fmt::print("next best:\n");

@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
-#include <optional>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.hpp"
 #include "fbsched/astro/time.hpp"
@@ -23,15 +23,15 @@ namespace {
 
 struct SimArgs {
   std::string out, start;
-  int nights = -1;    // -1: not given
+  int nights = -1;     // -1: not given
   double years = NAN;  // NaN: not given
   std::uint64_t seed = 1;
   int explain = 0;
   bool resume = false, force = false, quiet = false;
 };
 
-std::vector<std::pair<std::string, std::string>> run_info(const io::Config& config, const SimArgs& a, double start_mjd,
-                                                          const scheduler::Scheduler& s) {
+std::vector<std::pair<std::string, std::string>> run_info(const io::Config& config, const SimArgs& a,
+                                                          double start_mjd, const scheduler::Scheduler& s) {
   std::vector<std::pair<std::string, std::string>> info;
   for (const auto& [k, v] : config.flatten()) info.emplace_back("config." + k, v);
   info.emplace_back("seed", std::to_string(a.seed));
@@ -50,10 +50,13 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
   if (!a.start.empty()) model->start_mjd = astro::parse_time_mjd(a.start);
   if (a.nights != -1 && !std::isnan(a.years)) throw Error("give --nights or --years, not both");
   if (a.nights != -1 && a.nights < 1) throw Error(fmt::format("--nights {} must be at least 1", a.nights));
-  if (!std::isnan(a.years) && !(a.years > 0.0)) throw Error(fmt::format("--years {} must be positive", a.years));
-  const int nights =
-      a.nights != -1 ? a.nights : (!std::isnan(a.years) ? static_cast<int>(std::lround(a.years * 365.25)) : 365);
-  if (nights < 1 || nights > 36525) throw Error(fmt::format("survey length {} nights is out of range [1, 36525]", nights));
+  if (!std::isnan(a.years) && !(a.years > 0.0))
+    throw Error(fmt::format("--years {} must be positive", a.years));
+  const int nights = a.nights != -1
+                         ? a.nights
+                         : (!std::isnan(a.years) ? static_cast<int>(std::lround(a.years * 365.25)) : 365);
+  if (nights < 1 || nights > 36525)
+    throw Error(fmt::format("survey length {} nights is out of range [1, 36525]", nights));
   if (a.explain < 0 || a.explain > 1000) throw Error("--explain must be in [0, 1000]");
   if (a.out.empty()) throw Error("--out is required");
 
@@ -76,7 +79,8 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
       if (it == old.end() || it->second != v) differ.push_back(k);
     }
     for (const auto& [k, v] : old)
-      if (k.rfind("config.", 0) == 0 && std::none_of(info.begin(), info.end(), [&](const auto& p) { return p.first == k; }))
+      if (k.rfind("config.", 0) == 0 &&
+          std::none_of(info.begin(), info.end(), [&](const auto& p) { return p.first == k; }))
         differ.push_back(k);
     if (!differ.empty())
       throw Error(fmt::format("cannot resume {}: it was made with a different configuration ({})", a.out,
@@ -86,7 +90,8 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
     sim.replay(db->visits(), db->explanations());
   } else {
     if (std::filesystem::exists(a.out)) {
-      if (!a.force) throw Error(fmt::format("{} exists (use --force to overwrite or --resume to continue)", a.out));
+      if (!a.force)
+        throw Error(fmt::format("{} exists (use --force to overwrite or --resume to continue)", a.out));
       for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(a.out + ext);
     }
     db.emplace(io::OpsimDb::create(a.out));
@@ -116,12 +121,13 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
       const double eta = el / done * (total - done);
       if (tty) {
         const int width = 30, fill = width * done / total;
-        fmt::print(stderr, "\r[{}{}] night {}/{}  {} visits  {:.0f}/night  ETA {:.0f} s   ", std::string(fill, '#'),
-                   std::string(width - fill, '.'), n + 1, nights, visits, static_cast<double>(visits) / done, eta);
+        fmt::print(stderr, "\r[{}{}] night {}/{}  {} visits  {:.0f}/night  ETA {:.0f} s   ",
+                   std::string(fill, '#'), std::string(width - fill, '.'), n + 1, nights, visits,
+                   static_cast<double>(visits) / done, eta);
         if (n + 1 == nights) fmt::print(stderr, "\n");
       } else if (done % every == 0 || n + 1 == nights) {
-        fmt::print(stderr, "night {}/{}: {} visits, {:.0f} per night, {:.0f} s elapsed, ETA {:.0f} s\n", n + 1, nights,
-                   visits, static_cast<double>(visits) / done, el, eta);
+        fmt::print(stderr, "night {}/{}: {} visits, {:.0f} per night, {:.0f} s elapsed, ETA {:.0f} s\n",
+                   n + 1, nights, visits, static_cast<double>(visits) / done, el, eta);
       }
     }
   }

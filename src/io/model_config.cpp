@@ -300,12 +300,14 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
   check_names("basis_functions", p.basis_functions, scheduler::basis_function_names());
   p.theta = s.numbers("theta", 0);
   if (p.theta.size() != p.basis_functions.size())
-    s.fail("theta", fmt::format("{} values for {} basis functions", p.theta.size(), p.basis_functions.size()));
+    s.fail("theta",
+           fmt::format("{} values for {} basis functions", p.theta.size(), p.basis_functions.size()));
   p.constraints = s.texts("constraints");
   check_names("constraints", p.constraints, scheduler::constraint_names());
   p.slew_scale_per_min = s.number("slew_scale_per_min", 0.0, 100.0);
   const auto w = s.numbers("pair_window_min", 2);
-  if (!(w[0] >= 0.0 && w[1] > w[0] && w[1] <= 720.0)) s.fail("pair_window_min", "must be [W1, W2] with 0 <= W1 < W2 <= 720");
+  if (!(w[0] >= 0.0 && w[1] > w[0] && w[1] <= 720.0))
+    s.fail("pair_window_min", "must be [W1, W2] with 0 <= W1 < W2 <= 720");
   p.w1_min = w[0];
   p.w2_min = w[1];
   p.airmass_max = s.number("airmass_max", 1.0, 10.0);
@@ -315,7 +317,8 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
   for (const ConfigView& r : s.items("regions")) {
     scheduler::RegionRules rules;
     rules.region = r.text("region");
-    if (std::none_of(fp.regions.begin(), fp.regions.end(), [&](const sky::RegionRule& x) { return x.name == rules.region; }))
+    if (std::none_of(fp.regions.begin(), fp.regions.end(),
+                     [&](const sky::RegionRule& x) { return x.name == rules.region; }))
       r.fail("region", fmt::format("'{}' is not a footprint region", rules.region));
     rules.nightly_cap = r.integer("nightly_cap", 1, 100);
     rules.pairs = r.flag("pairs");

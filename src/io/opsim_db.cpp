@@ -88,7 +88,8 @@ OpsimDb OpsimDb::create(const std::string& path) {
       "CREATE TABLE nights (night INTEGER PRIMARY KEY, start_mjd REAL, end_mjd REAL, status TEXT, visits "
       "INTEGER, open_s REAL)");
   out.exec(
-      "CREATE TABLE explanations (observationId INTEGER PRIMARY KEY, kind TEXT, cell INTEGER, dd_field INTEGER, "
+      "CREATE TABLE explanations (observationId INTEGER PRIMARY KEY, kind TEXT, cell INTEGER, dd_field "
+      "INTEGER, "
       "cost REAL, phi TEXT, features TEXT, excluded TEXT, candidates TEXT)");
   out.exec("COMMIT");
   return out;
@@ -97,7 +98,8 @@ OpsimDb OpsimDb::create(const std::string& path) {
 OpsimDb OpsimDb::open(const std::string& path, bool writable) {
   if (!std::filesystem::exists(path)) throw Error(fmt::format("{}: no such database", path));
   sqlite3* db = nullptr;
-  const int rc = sqlite3_open_v2(path.c_str(), &db, writable ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY, nullptr);
+  const int rc =
+      sqlite3_open_v2(path.c_str(), &db, writable ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY, nullptr);
   if (rc != SQLITE_OK) {
     sqlite3_close(db);
     throw Error(fmt::format("cannot open database {}: {}", path, sqlite3_errstr(rc)));
@@ -171,8 +173,10 @@ void OpsimDb::add_visit(const VisitRow& v) {
   sqlite3_bind_int(s, k++, v.nexp);
   d(v.airmass), d(v.fwhm500), d(v.fwhm_eff), d(v.fwhm_geom), d(v.sky_mag);
   sqlite3_bind_int(s, k++, v.night);
-  d(v.slew_s), d(v.visit_s), d(v.slew_distance_deg), d(v.m5), d(v.alt_deg), d(v.az_deg), d(v.pa_deg), d(v.cloud);
-  d(v.moon_alt), d(v.sun_alt), d(v.moon_az), d(v.sun_az), d(v.moon_ra), d(v.moon_dec), d(v.sun_ra), d(v.sun_dec);
+  d(v.slew_s), d(v.visit_s), d(v.slew_distance_deg), d(v.m5), d(v.alt_deg), d(v.az_deg), d(v.pa_deg),
+      d(v.cloud);
+  d(v.moon_alt), d(v.sun_alt), d(v.moon_az), d(v.sun_az), d(v.moon_ra), d(v.moon_dec), d(v.sun_ra),
+      d(v.sun_dec);
   d(v.moon_distance), d(v.solar_elong), d(v.moon_phase), d(v.lst_deg), d(v.cum_tel_az_deg), d(v.rot_tel_deg);
   t(v.note), t(v.target_name), t(v.reason), t(v.program);
   check(sqlite3_step(s), db_, "insert visit");
@@ -181,7 +185,8 @@ void OpsimDb::add_visit(const VisitRow& v) {
 
 void OpsimDb::add_explanation(const ExplanationRow& e) {
   if (!expl_stmt_)
-    check(sqlite3_prepare_v2(db_, "INSERT INTO explanations VALUES (?,?,?,?,?,?,?,?,?)", -1, &expl_stmt_, nullptr),
+    check(sqlite3_prepare_v2(db_, "INSERT INTO explanations VALUES (?,?,?,?,?,?,?,?,?)", -1, &expl_stmt_,
+                             nullptr),
           db_, "prepare insert");
   sqlite3_stmt* s = expl_stmt_;
   sqlite3_bind_int64(s, 1, e.id);
@@ -224,7 +229,8 @@ std::vector<VisitRow> OpsimDb::visits() const {
     ++k;  // filter
     v.rot_sky_deg = s.d(k++);
     v.nexp = s.i(k++);
-    v.airmass = s.d(k++), v.fwhm500 = s.d(k++), v.fwhm_eff = s.d(k++), v.fwhm_geom = s.d(k++), v.sky_mag = s.d(k++);
+    v.airmass = s.d(k++), v.fwhm500 = s.d(k++), v.fwhm_eff = s.d(k++), v.fwhm_geom = s.d(k++),
+    v.sky_mag = s.d(k++);
     v.night = s.i(k++);
     v.slew_s = s.d(k++), v.visit_s = s.d(k++), v.slew_distance_deg = s.d(k++), v.m5 = s.d(k++);
     v.alt_deg = s.d(k++), v.az_deg = s.d(k++), v.pa_deg = s.d(k++), v.cloud = s.d(k++);
@@ -282,7 +288,9 @@ int OpsimDb::last_night() const {
 }
 
 void OpsimDb::truncate_after(int night) {
-  Stmt a(db_, "DELETE FROM explanations WHERE observationId IN (SELECT observationId FROM observations WHERE night > ?)");
+  Stmt a(db_,
+         "DELETE FROM explanations WHERE observationId IN (SELECT observationId FROM observations WHERE "
+         "night > ?)");
   sqlite3_bind_int(a.s, 1, night);
   a.step(db_);
   Stmt b(db_, "DELETE FROM observations WHERE night > ?");

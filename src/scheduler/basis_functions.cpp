@@ -1,5 +1,5 @@
-// The paper's basis functions Phi1..Phi5 (Table 3) and the pair-aware Phi2 of WFD/NES (the equation after it),
-// with the corrections of REFERENCE.md section 8. Each is a cost: lower is better.
+// The paper's basis functions Phi1..Phi5 (Table 3) and the pair-aware Phi2 of WFD/NES (the equation after
+// it), with the corrections of REFERENCE.md section 8. Each is a cost: lower is better.
 #include <algorithm>
 #include <cmath>
 
@@ -11,7 +11,8 @@ namespace {
 // Phi1 = s1 f1, f1 in minutes (s1 = 0.43: 80 percent of visited values in [0, 1]).
 class SlewCost final : public BasisFunction {
  public:
-  explicit SlewCost(const SchedulerModel& m) : s1_per_s_(static_cast<float>(m.params.slew_scale_per_min / 60.0)) {}
+  explicit SlewCost(const SchedulerModel& m)
+      : s1_per_s_(static_cast<float>(m.params.slew_scale_per_min / 60.0)) {}
   std::string name() const override { return "slew"; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
     for (std::size_t i = 0; i < pairs.size(); ++i) out[i] = s1_per_s_ * ctx.slew_s[pairs[i]];
@@ -22,8 +23,8 @@ class SlewCost final : public BasisFunction {
 };
 
 // Phi2 by the cell's visits tonight (all bands): 0.5 if none, 1 if two, 0 otherwise. In regions that take
-// pairs, a cell visited once costs Phi_pair(f3) I[f4 > W2], with Phi_pair = exp(-f3/W2) if f3 < W2/2 else 0 and
-// f3 the minutes since its last visit tonight: a fresh first visit is not revisited at once, a due one is
+// pairs, a cell visited once costs Phi_pair(f3) I[f4 > W2], with Phi_pair = exp(-f3/W2) if f3 < W2/2 else 0
+// and f3 the minutes since its last visit tonight: a fresh first visit is not revisited at once, a due one is
 // preferred, and so is one about to set.
 class Revisit final : public BasisFunction {
  public:
@@ -49,8 +50,11 @@ class Revisit final : public BasisFunction {
   float w2_min_;
 };
 
-// Phi3 = 1 - (f5 / w) / max over pairs of (f5 / w): the long-term priority, chasing the coverage furthest behind
-// its region's per-band target weight w (with equal weights, the paper's Phi3). 1 everywhere before any visit.
+// Phi3, the long-term priority: (f5 / w) / max over pairs of (f5 / w), the pair's co-added depth relative to
+// its region's per-band target weight w, as a share of the furthest-ahead pair's. Lowest for the coverage
+// furthest behind its target, so the argmin chases it. The paper prints 1 - f5/max f5, which under the argmin
+// would favour the deepest pairs and run away from uniform coverage (its stated aim); 1 - x as a reward is x
+// as a cost. 0 everywhere before any visit.
 class Coverage final : public BasisFunction {
  public:
   explicit Coverage(const SchedulerModel&) {}
@@ -81,7 +85,7 @@ class Coverage final : public BasisFunction {
     for (std::size_t i = 0; i < pairs.size(); ++i) {
       const int p = pairs[i];
       const float w = m.weight[ctx.band_of(p)][ctx.cell_of(p)];
-      out[i] = w > 0.0f ? 1.0f - ctx.state->coadd()[p] / w * inv_max_ : 1.0f;
+      out[i] = w > 0.0f ? ctx.state->coadd()[p] / w * inv_max_ : 1.0f;
     }
   }
 
@@ -92,12 +96,12 @@ class Coverage final : public BasisFunction {
   float max_ = 0.0f, inv_max_ = 0.0f;
 };
 
-// Phi4 = 1 - Pr(f6' <= f6): the share of the visible pairs (above the airmass horizon, filter loaded) *of the same
-// band* with a deeper m5 than this pair's now: the relative quality of the visit. The paper compares across all
-// pairs; bands differ in m5 by construction (u is ~1.5 mag shallower than r at any quality), so across bands the
-// ECDF ranks filters rather than conditions and starves u, g and y; within a band it ranks the sky. Computed
-// from a fine histogram (4096 bins over the band's m5 range at this time), so pairs closer than 1/4096 of the
-// range count as equal; rebuilt only when the conditions or the loaded filters change.
+// Phi4 = 1 - Pr(f6' <= f6): the share of the visible pairs (above the airmass horizon, filter loaded) *of the
+// same band* with a deeper m5 than this pair's now: the relative quality of the visit. The paper compares
+// across all pairs; bands differ in m5 by construction (u is ~1.5 mag shallower than r at any quality), so
+// across bands the ECDF ranks filters rather than conditions and starves u, g and y; within a band it ranks
+// the sky. Computed from a fine histogram (4096 bins over the band's m5 range at this time), so pairs closer
+// than 1/4096 of the range count as equal; rebuilt only when the conditions or the loaded filters change.
 class Quality final : public BasisFunction {
  public:
   explicit Quality(const SchedulerModel& m) : airmass_max_(static_cast<float>(m.params.airmass_max)) {}
@@ -171,7 +175,8 @@ class Meridian final : public BasisFunction {
   std::string name() const override { return "meridian"; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
     constexpr float kPerRad = static_cast<float>(12.0 / 3.14159265358979323846 / 12.0);  // |HA| h / 12
-    for (std::size_t i = 0; i < pairs.size(); ++i) out[i] = std::fabs(ctx.cond->ha_rad[ctx.cell_of(pairs[i])]) * kPerRad;
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      out[i] = std::fabs(ctx.cond->ha_rad[ctx.cell_of(pairs[i])]) * kPerRad;
   }
 };
 

@@ -1,5 +1,5 @@
-// The feasibility constraints of paper Table 4 (with REFERENCE.md section 8's corrections), plus the masks the
-// paper leaves implicit: dome open, filter loaded, inside the footprint, and reachable by the mount.
+// The feasibility constraints of paper Table 4 (with REFERENCE.md section 8's corrections), plus the masks
+// the paper leaves implicit: dome open, filter loaded, inside the footprint, and reachable by the mount.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -14,7 +14,8 @@ constexpr int kU = 0, kY = 5;
 
 // Applies a per-cell exclusion to every band of the cell.
 template <typename Pred>
-void exclude_cells(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex, Pred excluded_cell) {
+void exclude_cells(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex,
+                   Pred excluded_cell) {
   const int n = ctx.num_cells();
   for (int c : ctx.alive_cells) {
     if (!excluded_cell(c)) continue;
@@ -26,7 +27,8 @@ void exclude_cells(const DecisionContext& ctx, std::uint8_t code, std::vector<st
 }
 
 template <typename Pred>
-void exclude_pairs(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex, Pred excluded_pair) {
+void exclude_pairs(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex,
+                   Pred excluded_pair) {
   const int n = ctx.num_cells();
   for (int b = 0; b < sky::kNumBands; ++b)
     for (int c : ctx.alive_cells) {
@@ -95,12 +97,13 @@ class AirmassHorizon final : public Constraint {
   float x_max_;
 };
 
-// Table 4 (2): not temporarily masked, here by the Moon (its centre closer than the avoidance radius while it is
-// up); clouds close the dome instead (constraint "clouds").
+// Table 4 (2): not temporarily masked, here by the Moon (its centre closer than the avoidance radius while it
+// is up); clouds close the dome instead (constraint "clouds").
 class MoonAvoidance final : public Constraint {
  public:
   explicit MoonAvoidance(const SchedulerModel& m)
-      : min_sep_rad_(static_cast<float>(astro::deg2rad(m.params.moon_avoidance_deg))), deg_(m.params.moon_avoidance_deg) {}
+      : min_sep_rad_(static_cast<float>(astro::deg2rad(m.params.moon_avoidance_deg))),
+        deg_(m.params.moon_avoidance_deg) {}
   std::string name() const override { return "moon_avoidance"; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     if (ctx.cond->sun_moon.moon.alt_rad < 0.0) return;
@@ -128,10 +131,13 @@ class NightCap final : public Constraint {
       return r != nullptr && ctx.state->cell_visits_tonight(c) >= r->nightly_cap;
     });
   }
-  std::string describe(const DecisionContext&) const override { return "visited as often as allowed tonight"; }
+  std::string describe(const DecisionContext&) const override {
+    return "visited as often as allowed tonight";
+  }
 };
 
-// Table 4 (4): the expected quality is above the threshold: m5 no shallower than margin below the band's best.
+// Table 4 (4): the expected quality is above the threshold: m5 no shallower than margin below the band's
+// best.
 class QualityThreshold final : public Constraint {
  public:
   explicit QualityThreshold(const SchedulerModel& m) : margin_(m.params.quality_margin_mag) {
@@ -169,13 +175,15 @@ class NotLastField final : public Constraint {
 // Table 4 (6), pair regions: a first visit needs (W1 + W2)/2 before the field becomes invisible.
 class FirstVisitWindow final : public Constraint {
  public:
-  explicit FirstVisitWindow(const SchedulerModel& m) : need_min_(static_cast<float>(0.5 * (m.params.w1_min + m.params.w2_min))) {}
+  explicit FirstVisitWindow(const SchedulerModel& m)
+      : need_min_(static_cast<float>(0.5 * (m.params.w1_min + m.params.w2_min))) {}
   std::string name() const override { return "first_visit_window"; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     const SchedulerModel& m = *ctx.model;
     exclude_cells(ctx, code, ex, [&](int c) {
       const RegionRules* r = m.rules(c);
-      return r != nullptr && r->pairs && ctx.state->cell_visits_tonight(c) == 0 && !(ctx.time_to_set_min[c] > need_min_);
+      return r != nullptr && r->pairs && ctx.state->cell_visits_tonight(c) == 0 &&
+             !(ctx.time_to_set_min[c] > need_min_);
     });
   }
   std::string describe(const DecisionContext&) const override {
@@ -248,9 +256,13 @@ class MountLimits final : public Constraint {
   std::string name() const override { return "mount_limits"; }
   bool needs_slew() const override { return true; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
-    exclude_pairs(ctx, code, ex, [&](int c, int b) { return ctx.slew_reason[static_cast<std::size_t>(b) * ctx.num_cells() + c] != 0; });
+    exclude_pairs(ctx, code, ex, [&](int c, int b) {
+      return ctx.slew_reason[static_cast<std::size_t>(b) * ctx.num_cells() + c] != 0;
+    });
   }
-  std::string describe(const DecisionContext&) const override { return "outside the mount's altitude or cable-wrap limits"; }
+  std::string describe(const DecisionContext&) const override {
+    return "outside the mount's altitude or cable-wrap limits";
+  }
 };
 
 template <typename T>

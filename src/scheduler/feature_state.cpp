@@ -35,10 +35,12 @@ void FeatureState::start_night(int night_index, double night_start_mjd) {
   ++version_;
 }
 
-void FeatureState::add_visit(double mjd, int band, double m5, std::span<const int> cells, int centre, int dd) {
+void FeatureState::add_visit(double mjd, int band, double m5, std::span<const int> cells, int centre,
+                             int dd) {
   if (band < 0 || band >= sky::kNumBands) throw Error("feature state: band out of range");
   // A reference-quality visit adds 1; flux units so that ratios of co-added depths mean something.
-  const float gain = std::isfinite(m5) ? static_cast<float>(std::pow(10.0, 0.8 * (m5 - m5_ref_[band]))) : 0.0f;
+  const float gain =
+      std::isfinite(m5) ? static_cast<float>(std::pow(10.0, 0.8 * (m5 - m5_ref_[band]))) : 0.0f;
   for (int c : cells) {
     const int p = pair(c, band);
     if (tonight_[p] == 0) touched_.push_back(p);

@@ -59,7 +59,8 @@ std::unique_ptr<BasisFunction> make_basis_function(const std::string& name, cons
     std::lock_guard lock(r.mutex);
     auto it = r.basis.find(name);
     if (it == r.basis.end())
-      throw Error(fmt::format("unknown basis function '{}' (registered: {})", name, fmt::join(names_of(r.basis), ", ")));
+      throw Error(fmt::format("unknown basis function '{}' (registered: {})", name,
+                              fmt::join(names_of(r.basis), ", ")));
     f = it->second;
   }
   return f(model);
@@ -73,8 +74,8 @@ std::unique_ptr<Constraint> make_constraint(const std::string& name, const Sched
     std::lock_guard lock(r.mutex);
     auto it = r.constraints.find(name);
     if (it == r.constraints.end())
-      throw Error(
-          fmt::format("unknown constraint '{}' (registered: {})", name, fmt::join(names_of(r.constraints), ", ")));
+      throw Error(fmt::format("unknown constraint '{}' (registered: {})", name,
+                              fmt::join(names_of(r.constraints), ", ")));
     f = it->second;
   }
   return f(model);

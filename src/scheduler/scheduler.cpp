@@ -24,15 +24,20 @@ constexpr double kSiderealPerSolar = 1.00273790935;
 
 const char* kind_name(DecisionKind kind) {
   switch (kind) {
-    case DecisionKind::none: return "none";
-    case DecisionKind::survey: return "survey";
-    case DecisionKind::pair: return "pair";
-    case DecisionKind::deep_drilling: return "deep_drilling";
+    case DecisionKind::none:
+      return "none";
+    case DecisionKind::survey:
+      return "survey";
+    case DecisionKind::pair:
+      return "pair";
+    case DecisionKind::deep_drilling:
+      return "deep_drilling";
   }
   return "";
 }
 
-std::array<double, sky::kNumBands> reference_m5(const sky::ConditionsParams& p, double median_fwhm500_arcsec) {
+std::array<double, sky::kNumBands> reference_m5(const sky::ConditionsParams& p,
+                                                double median_fwhm500_arcsec) {
   std::array<double, sky::kNumBands> out{};
   for (int b = 0; b < sky::kNumBands; ++b) {
     const sky::BandParams& band = p.bands[b];
@@ -90,10 +95,12 @@ Scheduler::Scheduler(const sky::SkyGrid& grid, const sky::Footprint& footprint,
     model_.rules_of_cell[c] = r == sky::Footprint::kNone ? -1 : rules_of_region[r];
     for (int b = 0; b < sky::kNumBands; ++b)
       model_.weight[b][c] = static_cast<float>(footprint.weight(c, static_cast<sky::Band>(b)));
-    // Hour angle where the cell reaches the airmass horizon: cos H = (sin a - sin phi sin d) / (cos phi cos d).
+    // Hour angle where the cell reaches the airmass horizon: cos H = (sin a - sin phi sin d) / (cos phi cos
+    // d).
     const double phi = model_.latitude_rad, d = grid.dec_rad(c);
     const double cos_h = (std::sin(alt_min) - std::sin(phi) * std::sin(d)) / (std::cos(phi) * std::cos(d));
-    model_.ha_set_rad[c] = static_cast<float>(cos_h <= -1.0 ? astro::kPi : (cos_h >= 1.0 ? -1.0 : std::acos(cos_h)));
+    model_.ha_set_rad[c] =
+        static_cast<float>(cos_h <= -1.0 ? astro::kPi : (cos_h >= 1.0 ? -1.0 : std::acos(cos_h)));
   }
   const SchedulerParams& p = model_.params;
   for (const std::string& name : p.basis_functions) {
@@ -115,7 +122,8 @@ Scheduler::Scheduler(const sky::SkyGrid& grid, const sky::Footprint& footprint,
 }
 
 void Scheduler::prepare(const DecisionInput& in) {
-  if (in.conditions == nullptr || in.state == nullptr) throw Error("scheduler: decision without conditions or state");
+  if (in.conditions == nullptr || in.state == nullptr)
+    throw Error("scheduler: decision without conditions or state");
   const int n = model_.grid->size();
   if (in.conditions->size() != n || in.state->num_cells() != n)
     throw Error("scheduler: conditions or feature state do not match the grid");
@@ -192,7 +200,8 @@ void Scheduler::dither(int cell, Decision& d) const {
   const double pa = 2.0 * astro::kPi * v;
   const double sd = std::sin(d.dec_rad), cd = std::cos(d.dec_rad);
   const double dec2 = std::asin(std::clamp(sd * std::cos(r) + cd * std::sin(r) * std::cos(pa), -1.0, 1.0));
-  const double ra2 = d.ra_rad + std::atan2(std::sin(pa) * std::sin(r) * cd, std::cos(r) - sd * std::sin(dec2));
+  const double ra2 =
+      d.ra_rad + std::atan2(std::sin(pa) * std::sin(r) * cd, std::cos(r) - sd * std::sin(dec2));
   d.ra_rad = astro::wrap_2pi(ra2);
   d.dec_rad = dec2;
 }
@@ -221,7 +230,8 @@ bool Scheduler::deep_drilling(const DecisionInput& in, Decision& out) {
       const int left = s.visits - st.dd_visits_tonight(d, s.band);
       if (left <= 0) continue;
       if (next < 0) next = s.band;
-      rest_s += left * model_.observatory->visit_time_s(s.band) + model_.observatory->params().filter_change_s;
+      rest_s +=
+          left * model_.observatory->visit_time_s(s.band) + model_.observatory->params().filter_change_s;
     }
     if (next < 0) continue;  // done tonight
     const bool in_progress = st.dd_total_tonight(d) > 0;
@@ -271,7 +281,8 @@ Decision Scheduler::decide(const DecisionInput& in) {
     std::size_t w = 0;
     for (int c : ctx_.alive_cells) {
       bool any = false;
-      for (int b = 0; b < sky::kNumBands && !any; ++b) any = excluded_[static_cast<std::size_t>(b) * n + c] == 0;
+      for (int b = 0; b < sky::kNumBands && !any; ++b)
+        any = excluded_[static_cast<std::size_t>(b) * n + c] == 0;
       if (any) ctx_.alive_cells[w++] = c;
     }
     ctx_.alive_cells.resize(w);
@@ -328,12 +339,14 @@ Decision Scheduler::decide(const DecisionInput& in) {
     out.kind = DecisionKind::none;
     std::vector<int> order(constraints_.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return ex.excluded[a] > ex.excluded[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return ex.excluded[a] > ex.excluded[b]; });
     std::string why = "no feasible pair:";
     int shown = 0;
     for (int k : order) {
       if (ex.excluded[k] == 0 || shown == 3) break;
-      why += fmt::format("{} {} ({} pairs)", shown ? ";" : "", constraints_[k]->describe(ctx_), ex.excluded[k]);
+      why +=
+          fmt::format("{} {} ({} pairs)", shown ? ";" : "", constraints_[k]->describe(ctx_), ex.excluded[k]);
       ++shown;
     }
     if (static_cast<std::size_t>(ex.excluded[order.empty() ? 0 : order[0]]) == np && !order.empty())
@@ -381,7 +394,9 @@ Decision Scheduler::decide(const DecisionInput& in) {
   if (k > 0) {
     std::vector<std::size_t> idx(m);
     std::iota(idx.begin(), idx.end(), 0);
-    auto less = [&](std::size_t a, std::size_t b) { return cost_[a] < cost_[b] || (cost_[a] == cost_[b] && a < b); };
+    auto less = [&](std::size_t a, std::size_t b) {
+      return cost_[a] < cost_[b] || (cost_[a] == cost_[b] && a < b);
+    };
     std::partial_sort(idx.begin(), idx.begin() + k + 1, idx.end(), less);
     for (int j = 0; j <= k; ++j)
       if (idx[j] != best) ex.candidates.push_back(fill(idx[j]));

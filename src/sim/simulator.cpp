@@ -1,12 +1,12 @@
 #include "fbsched/sim/simulator.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/astro/ephemeris.hpp"
@@ -22,13 +22,16 @@ double deg(double rad) {
 
 std::string json_array(const float* v, std::size_t n) {
   nlohmann::json j = nlohmann::json::array();
-  for (std::size_t i = 0; i < n; ++i) j.push_back(std::isfinite(v[i]) ? nlohmann::json(v[i]) : nlohmann::json(nullptr));
+  for (std::size_t i = 0; i < n; ++i)
+    j.push_back(std::isfinite(v[i]) ? nlohmann::json(v[i]) : nlohmann::json(nullptr));
   return j.dump();
 }
 
 nlohmann::json candidate_json(const scheduler::Candidate& c) {
-  return {{"cell", c.cell}, {"band", std::string(1, sky::kBandNames[c.band])},
-          {"phi", nlohmann::json::parse(json_array(c.phi.data(), c.phi.size()))}, {"cost", c.cost}};
+  return {{"cell", c.cell},
+          {"band", std::string(1, sky::kBandNames[c.band])},
+          {"phi", nlohmann::json::parse(json_array(c.phi.data(), c.phi.size()))},
+          {"cost", c.cost}};
 }
 
 }  // namespace
@@ -75,13 +78,14 @@ Simulator::Simulator(const io::SurveyModel& model, std::uint64_t seed, SimParams
       almanac_(model.site, model.almanac),
       clock_(almanac_, model.start_mjd),
       weather_(model.weather, seed, model.site.local_noon_day_fraction()),
-      scheduler_(model.grid, model.footprint, model.observatory,
-                 [&] {
-                   scheduler::SchedulerParams p = model.scheduler;
-                   p.explain_top_k = params.explain_top_k;
-                   return p;
-                 }(),
-                 model.site.latitude_deg, model.m5_ref, seed),
+      scheduler_(
+          model.grid, model.footprint, model.observatory,
+          [&] {
+            scheduler::SchedulerParams p = model.scheduler;
+            p.explain_top_k = params.explain_top_k;
+            return p;
+          }(),
+          model.site.latitude_deg, model.m5_ref, seed),
       state_(model.grid.size(), model.m5_ref, model.footprint.num_dd_fields()) {}
 
 astro::NightTimes Simulator::night_times(int night) const {
@@ -101,7 +105,8 @@ void Simulator::replay(const std::vector<io::VisitRow>& visits, const std::vecto
     }
     fov_.clear();
     m_.grid.query_disc(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg), fov, fov_);
-    state_.add_visit(v.mjd, sky::band_index(sky::band_from_name({v.band})), v.m5, fov_, ex[i].cell, ex[i].dd_field);
+    state_.add_visit(v.mjd, sky::band_index(sky::band_from_name({v.band})), v.m5, fov_, ex[i].cell,
+                     ex[i].dd_field);
     next_id_ = v.id + 1;
   }
 }
@@ -188,8 +193,8 @@ NightResult Simulator::run_night(int night) {
       r.row.open_s += (end - t) * 86400.0;
       break;
     }
-    const sky::PointConditions pc =
-        m_.conditions.at(t_start, d.ra_rad, d.dec_rad, weather_.fwhm500_arcsec(t_start), weather_.cloud_fraction(t_start));
+    const sky::PointConditions pc = m_.conditions.at(
+        t_start, d.ra_rad, d.dec_rad, weather_.fwhm500_arcsec(t_start), weather_.cloud_fraction(t_start));
     io::VisitRow v;
     v.id = next_id_++;
     v.ra_deg = deg(d.ra_rad);
@@ -207,7 +212,8 @@ NightResult Simulator::run_night(int night) {
     v.night = night;
     v.slew_s = s.slew_s;
     v.visit_s = visit_s;
-    v.slew_distance_deg = std::isnan(prev_ra) ? 0.0 : deg(astro::separation(prev_ra, prev_dec, d.ra_rad, d.dec_rad));
+    v.slew_distance_deg =
+        std::isnan(prev_ra) ? 0.0 : deg(astro::separation(prev_ra, prev_dec, d.ra_rad, d.dec_rad));
     v.m5 = pc.m5[d.band];
     v.alt_deg = deg(pc.alt_rad);
     v.az_deg = deg(pc.az_rad);
@@ -225,9 +231,10 @@ NightResult Simulator::run_night(int night) {
     v.cum_tel_az_deg = deg(s.cumaz_rad);
     v.rot_tel_deg = deg(tel.rot_tel_rad);
     v.note = d.kind == scheduler::DecisionKind::deep_drilling ? d.note
-             : d.kind == scheduler::DecisionKind::pair           ? "pair"
-                                                                 : "";
-    v.target_name = d.kind == scheduler::DecisionKind::deep_drilling ? m_.footprint.dd_field(d.dd_field).name : "";
+             : d.kind == scheduler::DecisionKind::pair        ? "pair"
+                                                              : "";
+    v.target_name =
+        d.kind == scheduler::DecisionKind::deep_drilling ? m_.footprint.dd_field(d.dd_field).name : "";
     v.reason = scheduler::kind_name(d.kind);
     v.program = d.kind == scheduler::DecisionKind::deep_drilling ? "DD" : "FBS";
 
@@ -250,7 +257,8 @@ NightResult Simulator::run_night(int night) {
     m_.grid.query_disc(d.ra_rad, d.dec_rad, fov, fov_);
     state_.add_visit(t_start, d.band, v.m5, fov_, d.cell, d.dd_field);
     // The telescope tracks during the exposure: it ends where the target is at t_end.
-    const astro::AltAz end_aa = astro::altaz_from_icrs(astro::make_frame(m_.site, t_end, m_.almanac.dut1_s), d.ra_rad, d.dec_rad);
+    const astro::AltAz end_aa =
+        astro::altaz_from_icrs(astro::make_frame(m_.site, t_end, m_.almanac.dut1_s), d.ra_rad, d.dec_rad);
     tel = obs.arrive(tel, s, aa.alt_rad, aa.az_rad, d.band);
     tel.cumaz_rad += astro::wrap_pi(end_aa.az_rad - aa.az_rad);
     tel.alt_rad = end_aa.alt_rad;

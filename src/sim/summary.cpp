@@ -66,8 +66,8 @@ std::string format_summary(const Summary& s) {
   out += "\n";
   out += fmt::format("open-shutter fraction  {:.3f}\n", s.open_shutter_fraction);
   out += fmt::format("median airmass         {:.3f}\n", s.median_airmass);
-  out += fmt::format("nights                 {} ({} observed, {} lost to weather, {} to downtime)\n", s.nights,
-                     s.nights_observed, s.nights_cloudy, s.nights_down);
+  out += fmt::format("nights                 {} ({} observed, {} lost to weather, {} to downtime)\n",
+                     s.nights, s.nights_observed, s.nights_cloudy, s.nights_down);
   out += fmt::format("visits per night       {:.1f} (observed nights)\n", s.visits_per_observed_night);
   out += fmt::format("WFD pairs              {:.3f} of {} first visits paired inside the window\n",
                      s.wfd_first ? static_cast<double>(s.wfd_paired) / s.wfd_first : 0.0, s.wfd_first);

@@ -3,16 +3,15 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
-#include <unistd.h>
-
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
-#include <sstream>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "cli_run.hpp"
@@ -53,17 +52,51 @@ std::vector<std::string> rows(const std::string& db, const std::string& sql) {
 
 std::vector<double> column(const std::string& db, const std::string& col) {
   std::vector<double> v;
-  for (const auto& r : rows(db, "SELECT " + col + " FROM observations ORDER BY observationId")) v.push_back(std::stod(r));
+  for (const auto& r : rows(db, "SELECT " + col + " FROM observations ORDER BY observationId"))
+    v.push_back(std::stod(r));
   return v;
 }
 
-const char* kColumns[] = {
-    "observationId", "fieldRA", "fieldDec", "observationStartMJD", "visitExposureTime", "band", "filter",
-    "rotSkyPos", "numExposures", "airmass", "seeingFwhm500", "seeingFwhmEff", "seeingFwhmGeom", "skyBrightness",
-    "night", "slewTime", "visitTime", "slewDistance", "fiveSigmaDepth", "altitude", "azimuth", "paraAngle", "cloud",
-    "moonAlt", "sunAlt", "moonAz", "sunAz", "moonRA", "moonDec", "sunRA", "sunDec", "moonDistance", "solarElong",
-    "moonPhase", "observationStartLST", "cummTelAz", "scheduler_note", "target_name", "observation_reason",
-    "science_program"};
+const char* kColumns[] = {"observationId",
+                          "fieldRA",
+                          "fieldDec",
+                          "observationStartMJD",
+                          "visitExposureTime",
+                          "band",
+                          "filter",
+                          "rotSkyPos",
+                          "numExposures",
+                          "airmass",
+                          "seeingFwhm500",
+                          "seeingFwhmEff",
+                          "seeingFwhmGeom",
+                          "skyBrightness",
+                          "night",
+                          "slewTime",
+                          "visitTime",
+                          "slewDistance",
+                          "fiveSigmaDepth",
+                          "altitude",
+                          "azimuth",
+                          "paraAngle",
+                          "cloud",
+                          "moonAlt",
+                          "sunAlt",
+                          "moonAz",
+                          "sunAz",
+                          "moonRA",
+                          "moonDec",
+                          "sunRA",
+                          "sunDec",
+                          "moonDistance",
+                          "solarElong",
+                          "moonPhase",
+                          "observationStartLST",
+                          "cummTelAz",
+                          "scheduler_note",
+                          "target_name",
+                          "observation_reason",
+                          "science_program"};
 
 TEST(CliSimulate, DatabaseHasEveryColumnAndSaneValues) {
   const std::string db = tmp("sane.db");
@@ -81,19 +114,22 @@ TEST(CliSimulate, DatabaseHasEveryColumnAndSaneValues) {
   for (double a : column(db, "sunAlt")) EXPECT_LT(a, -11.9);  // no visit in daylight or bright twilight
   for (double s : column(db, "slewTime")) EXPECT_GE(s, 0.0);
   const auto mjd = column(db, "observationStartMJD"), vt = column(db, "visitTime");
-  for (std::size_t i = 1; i < mjd.size(); ++i) EXPECT_GE(mjd[i], mjd[i - 1] + vt[i - 1] / 86400.0 - 1e-9) << i;
+  for (std::size_t i = 1; i < mjd.size(); ++i)
+    EXPECT_GE(mjd[i], mjd[i - 1] + vt[i - 1] / 86400.0 - 1e-9) << i;
   EXPECT_EQ(rows(db, "SELECT count(*) FROM observations WHERE band != filter")[0], "0");
   // m5 agrees with the recorded sky, seeing, airmass and cloud through the depth formula.
   const fbsched::io::Config config;
   const auto bands = fbsched::io::bands_from(config);
   const double ext = config["clouds"].number("extinction_mag_per_unit");
-  for (const auto& line : rows(db, "SELECT band, skyBrightness, seeingFwhmEff, airmass, cloud, fiveSigmaDepth FROM observations LIMIT 200")) {
+  for (const auto& line : rows(db,
+                               "SELECT band, skyBrightness, seeingFwhmEff, airmass, cloud, fiveSigmaDepth "
+                               "FROM observations LIMIT 200")) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, '|');) f.push_back(x);
     const auto& bp = bands[fbsched::sky::band_index(fbsched::sky::band_from_name(f[0]))];
-    const double m5 = fbsched::sky::m5_flat_sed(bp, std::stod(f[1]), std::stod(f[2]), std::stod(f[3]), bp.exposure_s,
-                                                bp.nexp, ext * std::stod(f[4]));
+    const double m5 = fbsched::sky::m5_flat_sed(bp, std::stod(f[1]), std::stod(f[2]), std::stod(f[3]),
+                                                bp.exposure_s, bp.nexp, ext * std::stod(f[4]));
     EXPECT_NEAR(m5, std::stod(f[5]), 1e-6) << line;
   }
   // Explanations: one per visit; explain gives the contract's JSON.
@@ -139,8 +175,8 @@ TEST(CliSimulate, KilledRunResumesToTheSameSurvey) {
   const std::string args = " simulate --nights 8 --seed 4 --quiet --out ";
   const pid_t pid = fork();
   if (pid == 0) {
-    execl(FBSCHED_CLI, FBSCHED_CLI, "simulate", "--nights", "8", "--seed", "4", "--quiet", "--out", killed.c_str(),
-          static_cast<char*>(nullptr));
+    execl(FBSCHED_CLI, FBSCHED_CLI, "simulate", "--nights", "8", "--seed", "4", "--quiet", "--out",
+          killed.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   // Kill it part-way through (a night takes ~0.5 s here).
@@ -152,7 +188,9 @@ TEST(CliSimulate, KilledRunResumesToTheSameSurvey) {
   ASSERT_FALSE(done.empty());
   EXPECT_LT(std::stoi(done[0]), 8) << "the run finished before it was killed";
   // Only whole nights are in the database.
-  EXPECT_EQ(rows(killed, "SELECT count(*) FROM observations WHERE night NOT IN (SELECT night FROM nights)")[0], "0");
+  EXPECT_EQ(
+      rows(killed, "SELECT count(*) FROM observations WHERE night NOT IN (SELECT night FROM nights)")[0],
+      "0");
   ASSERT_EQ(run(args + killed + " --resume").status, 0);
   ASSERT_EQ(run(args + full).status, 0);
   const std::string q = "SELECT * FROM observations ORDER BY observationId";

@@ -15,7 +15,8 @@ namespace fbsched::test {
 using astro::deg2rad;
 inline constexpr int kU = 0, kG = 1, kR = 2, kI = 3, kZ = 4, kY = 5;
 
-// Fields: 0-3 in WFD (dec -30), 4 in SCP (dec -70), 5 in NES (dec +10), 6 in GP (dec +25), 7 outside (dec +60).
+// Fields: 0-3 in WFD (dec -30), 4 in SCP (dec -70), 5 in NES (dec +10), 6 in GP (dec +25), 7 outside (dec
+// +60).
 struct Fixture {
   sky::SkyGrid grid;
   std::unique_ptr<sky::Footprint> footprint;

@@ -68,15 +68,15 @@ TEST(BasisFunctions, PairAwarePhi2InWfd) {
 
 TEST(BasisFunctions, Phi3IsCoverageBehindTarget) {
   Fixture f;
-  // Field 0 r: 2 reference visits (weight 1); field 4 u: 0.5 (weight 0.5): both have f5/w = 1 ... and field 1 g:
-  // 1 visit (weight 1) -> f5/w = 1 too. Make field 0 r the maximum with 3 visits: max f5/w = 3.
+  // Field 0 r: 2 reference visits (weight 1); field 4 u: 0.5 (weight 0.5): both have f5/w = 1 ... and field 1
+  // g: 1 visit (weight 1) -> f5/w = 1 too. Make field 0 r the maximum with 3 visits: max f5/w = 3.
   for (int k = 0; k < 3; ++k) f.visit(0, kR, f.mjd - 0.1 + 0.01 * k);
   f.visit(4, kU, f.mjd - 0.05);  // m5 = reference: 1 visit, weight 0.5 -> 2
   f.visit(7, kR, f.mjd - 0.01);  // outside the footprint (weight 0): ignored in the maximum
   const Evaluated e = evaluate(f);
-  EXPECT_NEAR(e.at(0, kR).phi[kCoverage], 0.0, 1e-6);
-  EXPECT_NEAR(e.at(4, kU).phi[kCoverage], 1.0 - 2.0 / 3.0, 1e-6);
-  EXPECT_NEAR(e.at(2, kG).phi[kCoverage], 1.0, 1e-6);
+  EXPECT_NEAR(e.at(0, kR).phi[kCoverage], 1.0, 1e-6);  // furthest ahead of its target: costliest
+  EXPECT_NEAR(e.at(4, kU).phi[kCoverage], 2.0 / 3.0, 1e-6);
+  EXPECT_NEAR(e.at(2, kG).phi[kCoverage], 0.0, 1e-6);  // furthest behind: free
 }
 
 TEST(BasisFunctions, Phi4IsTheComplementaryCdfOfDepthWithinTheBand) {
@@ -89,11 +89,11 @@ TEST(BasisFunctions, Phi4IsTheComplementaryCdfOfDepthWithinTheBand) {
   f.cond.m5[kR][4] = 24.5f;
   f.cond.m5[kG][5] = 23.0f;
   const Evaluated e = evaluate(f);
-  EXPECT_FLOAT_EQ(e.at(3, kR).phi[kQuality], 0.0f);          // nothing deeper
-  EXPECT_NEAR(e.at(4, kR).phi[kQuality], 1.0 / 8.0, 1e-6);   // (3, r) is deeper
-  EXPECT_NEAR(e.at(0, kR).phi[kQuality], 2.0 / 8.0, 1e-6);   // (3, r) and (4, r)
-  EXPECT_NEAR(e.at(5, kG).phi[kQuality], 7.0 / 8.0, 1e-6);   // all other g pairs
-  EXPECT_FLOAT_EQ(e.at(0, kI).phi[kQuality], 0.0f);          // i only against i
+  EXPECT_FLOAT_EQ(e.at(3, kR).phi[kQuality], 0.0f);         // nothing deeper
+  EXPECT_NEAR(e.at(4, kR).phi[kQuality], 1.0 / 8.0, 1e-6);  // (3, r) is deeper
+  EXPECT_NEAR(e.at(0, kR).phi[kQuality], 2.0 / 8.0, 1e-6);  // (3, r) and (4, r)
+  EXPECT_NEAR(e.at(5, kG).phi[kQuality], 7.0 / 8.0, 1e-6);  // all other g pairs
+  EXPECT_FLOAT_EQ(e.at(0, kI).phi[kQuality], 0.0f);         // i only against i
 }
 
 TEST(BasisFunctions, Phi5IsHourAngleOverTwelve) {
@@ -112,7 +112,8 @@ class PreferField2 final : public BasisFunction {
 };
 
 TEST(BasisFunctions, UserDefinedPlugIn) {
-  register_basis_function("prefer_field_2", [](const SchedulerModel&) { return std::make_unique<PreferField2>(); });
+  register_basis_function("prefer_field_2",
+                          [](const SchedulerModel&) { return std::make_unique<PreferField2>(); });
   Fixture f;
   const Decision before = f.scheduler()->decide(f.input());
   ASSERT_TRUE(before.ok());
@@ -123,8 +124,8 @@ TEST(BasisFunctions, UserDefinedPlugIn) {
   EXPECT_EQ(after.cell, 2);
   EXPECT_EQ(after.explanation.chosen.phi.size(), 6u);
   // Also selectable by configuration.
-  const auto p = io::scheduler_params_from(io::Config::from_text(
-      "scheduler:\n  basis_functions: [slew, prefer_field_2]\n  theta: [1, 1]\n", "t"));
+  const auto p = io::scheduler_params_from(
+      io::Config::from_text("scheduler:\n  basis_functions: [slew, prefer_field_2]\n  theta: [1, 1]\n", "t"));
   EXPECT_EQ(p.basis_functions.back(), "prefer_field_2");
 }
 

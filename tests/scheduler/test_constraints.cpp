@@ -12,7 +12,8 @@ namespace {
 using namespace fbsched::test;
 
 // The feasible (cell, band) pairs under the given constraints (all candidates kept in the explanation).
-std::set<std::pair<int, int>> feasible(Fixture& f, std::vector<std::string> constraints, Decision* out = nullptr) {
+std::set<std::pair<int, int>> feasible(Fixture& f, std::vector<std::string> constraints,
+                                       Decision* out = nullptr) {
   f.params.constraints = std::move(constraints);
   f.params.explain_top_k = 100;
   const Decision d = f.scheduler()->decide(f.input());
@@ -32,10 +33,10 @@ bool has(const std::set<std::pair<int, int>>& s, int cell, int band) {
 TEST(Constraints, LoadedFilterAndFootprint) {
   Fixture f;
   const auto s = feasible(f, {"loaded_filter", "footprint"});
-  EXPECT_FALSE(has(s, 0, kY));   // y is not loaded (ugriz)
+  EXPECT_FALSE(has(s, 0, kY));  // y is not loaded (ugriz)
   EXPECT_TRUE(has(s, 0, kU));
-  EXPECT_FALSE(has(s, 7, kR));   // outside every region
-  EXPECT_FALSE(has(s, 5, kU));   // NES has no u weight
+  EXPECT_FALSE(has(s, 7, kR));  // outside every region
+  EXPECT_FALSE(has(s, 5, kU));  // NES has no u weight
   EXPECT_TRUE(has(s, 5, kG));
 }
 
@@ -60,8 +61,8 @@ TEST(Constraints, AirmassHorizonAndMoon) {
 
 TEST(Constraints, NightCapsGpAndScpTakeOneVisitANight) {
   Fixture f;
-  f.visit(4, kR, f.mjd - 0.05);  // SCP
-  f.visit(6, kR, f.mjd - 0.04);  // GP
+  f.visit(4, kR, f.mjd - 0.05);                                          // SCP
+  f.visit(6, kR, f.mjd - 0.04);                                          // GP
   for (int k = 0; k < 3; ++k) f.visit(0, kR, f.mjd - 0.03 + 0.001 * k);  // WFD cap 3
   f.visit(1, kR, f.mjd - 0.02);
   f.visit(1, kG, f.mjd - 0.015);  // WFD, two: still allowed
@@ -145,7 +146,8 @@ TEST(Constraints, DomeClosedAndEmptySkiesSayWhy) {
 }
 
 TEST(Constraints, UnknownNamesAreErrors) {
-  EXPECT_THROW(io::scheduler_params_from(io::Config::from_text("scheduler:\n  constraints: [clouds, sunshine]\n", "t")),
+  EXPECT_THROW(io::scheduler_params_from(
+                   io::Config::from_text("scheduler:\n  constraints: [clouds, sunshine]\n", "t")),
                Error);
   try {
     io::scheduler_params_from(io::Config::from_text("scheduler:\n  theta: [1, 2]\n", "t.yaml"));

@@ -53,23 +53,23 @@ TEST(Features, F1ToF7) {
   // f1: the slew from the telescope (alt 60, az 100, band r) to field 1 (alt 60, az 102): the observatory's.
   const observatory::Slew s = f.obs->slew(f.tel, f.cond.alt_rad[1], f.cond.az_rad[1], kR);
   EXPECT_FLOAT_EQ(c->features[0], static_cast<float>(s.slew_s));
-  EXPECT_EQ(c->features[1], 1.0f);                 // f2: one visit tonight
-  EXPECT_NEAR(c->features[2], 20.0f, 1e-3);        // f3: minutes since it
+  EXPECT_EQ(c->features[1], 1.0f);           // f2: one visit tonight
+  EXPECT_NEAR(c->features[2], 20.0f, 1e-3);  // f3: minutes since it
   // f4: minutes until field 1 (dec -30, HA +0.5 h) sets below X = 1.5 at latitude -30.2446:
   // cos H = (sin(asin(1/1.5)) - sin(lat) sin(dec)) / (cos(lat) cos(dec)), in solar minutes.
   const double lat = deg2rad(-30.244628), dec = deg2rad(-30.0);
   const double h = std::acos((1.0 / 1.5 - std::sin(lat) * std::sin(dec)) / (std::cos(lat) * std::cos(dec)));
   const double f4 = (astro::rad2deg(h) / 15.0 - 0.5) * 60.0 / 1.00273790935;
   EXPECT_NEAR(c->features[3], f4, 0.01);
-  EXPECT_NEAR(c->features[4], 1.0f, 1e-6);         // f5: one reference visit
+  EXPECT_NEAR(c->features[4], 1.0f, 1e-6);            // f5: one reference visit
   EXPECT_FLOAT_EQ(c->features[5], f.cond.m5[kR][1]);  // f6
-  EXPECT_NEAR(c->features[6], 0.5f, 1e-5);         // f7: HA in hours
+  EXPECT_NEAR(c->features[6], 0.5f, 1e-5);            // f7: HA in hours
 }
 
 TEST(Features, TimeToSetIsCappedByTheNightAndZeroWhenInvisible) {
   Fixture f;
   f.night_end = f.mjd + 30.0 / 1440;  // 30 minutes of night left
-  f.cond.airmass[2] = 1.6f;            // field 2 below the airmass horizon
+  f.cond.airmass[2] = 1.6f;           // field 2 below the airmass horizon
   f.params.explain_top_k = 30;
   f.params.constraints = {"loaded_filter"};  // keep every pair feasible to see its features
   auto sched = f.scheduler();

@@ -24,7 +24,8 @@ TEST(Policy, ChoosesTheArgminAndExplainsIt) {
   for (std::size_t k = 0; k < f.params.theta.size(); ++k) cost += f.params.theta[k] * e.chosen.phi[k];
   EXPECT_NEAR(e.chosen.cost, cost, 1e-6);  // theta is applied in float
   for (const Candidate& c : e.candidates) EXPECT_GE(c.cost, e.chosen.cost);
-  for (std::size_t i = 1; i < e.candidates.size(); ++i) EXPECT_GE(e.candidates[i].cost, e.candidates[i - 1].cost);
+  for (std::size_t i = 1; i < e.candidates.size(); ++i)
+    EXPECT_GE(e.candidates[i].cost, e.candidates[i - 1].cost);
   EXPECT_EQ(d.cell, e.chosen.cell);
   EXPECT_EQ(d.band, e.chosen.band);
   EXPECT_EQ(d.kind, DecisionKind::survey);
@@ -41,8 +42,10 @@ TEST(Policy, ScalingThetaChangesNoDecision) {
     p.dither = false;
     SchedulerParams q = p;
     for (double& t : q.theta) t *= scale;
-    Scheduler a(model->grid, model->footprint, model->observatory, p, model->site.latitude_deg, model->m5_ref, 1);
-    Scheduler b(model->grid, model->footprint, model->observatory, q, model->site.latitude_deg, model->m5_ref, 1);
+    Scheduler a(model->grid, model->footprint, model->observatory, p, model->site.latitude_deg, model->m5_ref,
+                1);
+    Scheduler b(model->grid, model->footprint, model->observatory, q, model->site.latitude_deg, model->m5_ref,
+                1);
     sky::Conditions cond;
     FeatureState fs(model->grid.size(), model->m5_ref, model->footprint.num_dd_fields());
     const double start = 60981.05;
@@ -58,7 +61,8 @@ TEST(Policy, ScalingThetaChangesNoDecision) {
       if (!da.ok()) break;
       ASSERT_EQ(da.cell, db.cell) << "decision " << i << " scale " << scale;
       ASSERT_EQ(da.band, db.band);
-      const observatory::Slew s = model->observatory.slew(tel, cond.alt_rad[da.cell], cond.az_rad[da.cell], da.band);
+      const observatory::Slew s =
+          model->observatory.slew(tel, cond.alt_rad[da.cell], cond.az_rad[da.cell], da.band);
       tel = model->observatory.arrive(tel, s, cond.alt_rad[da.cell], cond.az_rad[da.cell], da.band);
       model->grid.query_disc(da.ra_rad, da.dec_rad, astro::deg2rad(1.75), fov);
       fs.add_visit(t, da.band, cond.m5[da.band][da.cell], fov, da.cell);
@@ -69,7 +73,8 @@ TEST(Policy, ScalingThetaChangesNoDecision) {
 }
 
 TEST(Policy, SecondVisitPreferredInsideTheWindow) {
-  // Two WFD fields identical but for their history: field 0 visited 30 min ago (inside [15, 60]), field 1 never.
+  // Two WFD fields identical but for their history: field 0 visited 30 min ago (inside [15, 60]), field 1
+  // never.
   Fixture f;
   f.cond.ha_rad.assign(8, 0.0f);
   f.cond.az_rad[0] = f.cond.az_rad[1];
@@ -77,9 +82,13 @@ TEST(Policy, SecondVisitPreferredInsideTheWindow) {
   f.visit(7, kG, f.mjd - 1.0 / 1440);
   f.params.constraints = io::scheduler_params_from(io::Config()).constraints;
   f.params.explain_top_k = 100;
+  // The short-term terms only (coverage would prefer the unvisited field, as it should).
+  f.params.basis_functions = {"slew", "revisit", "meridian"};
+  f.params.theta = {1.0, 0.84, 3.04};
   const Decision d = f.scheduler()->decide(f.input());
   ASSERT_TRUE(d.ok());
   EXPECT_EQ(d.cell, 0);
+  EXPECT_FLOAT_EQ(d.explanation.chosen.phi[1], 0.0f);  // Phi2 of a due second visit
   // ... and it is infeasible outside the window.
   Fixture g;
   g.visit(0, kR, g.mjd - 70.0 / 1440);
@@ -172,7 +181,8 @@ TEST(Policy, DeepDrillingInterruptsThenThePolicyResumes) {
     ASSERT_TRUE(d.ok());
     seq.emplace_back(d.kind == DecisionKind::deep_drilling ? d.dd_field : -1, d.band);
     const int cells[1] = {d.cell};
-    f.state->add_visit(f.mjd, d.band, f.m5_best[d.band], cells, d.cell, d.kind == DecisionKind::deep_drilling ? d.dd_field : -1);
+    f.state->add_visit(f.mjd, d.band, f.m5_best[d.band], cells, d.cell,
+                       d.kind == DecisionKind::deep_drilling ? d.dd_field : -1);
     f.mjd += 40.0 / 86400;
   }
   EXPECT_EQ(seq[0], std::make_pair(0, kG));
@@ -204,7 +214,7 @@ TEST(Policy, PairsInAllRegionsOption) {
   };
   EXPECT_FALSE(feasible_scp());  // cap 1
   f.params.pairs_in_all_regions = true;
-  EXPECT_TRUE(feasible_scp());   // cap raised to 2, and 30 min is inside the window
+  EXPECT_TRUE(feasible_scp());  // cap raised to 2, and 30 min is inside the window
 }
 
 }  // namespace

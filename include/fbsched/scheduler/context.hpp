@@ -49,10 +49,10 @@ struct DecisionContext {
   std::uint64_t seed = 0;
 
   // Features computed once per decision and shared by the plug-ins.
-  std::vector<float> time_to_set_min;       // f4 per cell: minutes until invisible (0 if invisible now)
+  std::vector<float> time_to_set_min;         // f4 per cell: minutes until invisible (0 if invisible now)
   std::vector<float> since_last_tonight_min;  // per cell: minutes since its last visit tonight (inf if none)
-  std::vector<float> slew_s;                // f1 per pair, valid for pairs that reached the slew stage
-  std::vector<std::uint8_t> slew_reason;    // observatory::Unreachable per pair (same validity)
+  std::vector<float> slew_s;                  // f1 per pair, valid for pairs that reached the slew stage
+  std::vector<std::uint8_t> slew_reason;      // observatory::Unreachable per pair (same validity)
   // Cells with at least one pair not yet excluded, in increasing order, kept up to date by the scheduler
   // between constraints: a constraint need only look at these.
   std::vector<int> alive_cells;

@@ -2,8 +2,8 @@
 // The scheduler's memory of the survey, reduced to what the features need (paper section 4.1): for every
 // (cell, band) pair the visits tonight, the time of the last visit tonight and before tonight, the number of
 // visits and the co-added depth. It is a function of the visit history alone, so a survey resumes from its
-// database by replaying the visits (the scheduler itself is memoryless). A visit updates every cell inside its
-// field of view, not only its centre cell.
+// database by replaying the visits (the scheduler itself is memoryless). A visit updates every cell inside
+// its field of view, not only its centre cell.
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -18,8 +18,9 @@ class FeatureState {
  public:
   static constexpr double kNever = -std::numeric_limits<double>::infinity();
 
-  // m5_ref: per band, the m5 of a reference visit (zenith, dark sky, median seeing); co-added depth is kept in
-  // units of reference visits, sum 10^(0.8 (m5 - m5_ref)) (REFERENCE.md section 8). num_dd: deep drilling fields.
+  // m5_ref: per band, the m5 of a reference visit (zenith, dark sky, median seeing); co-added depth is kept
+  // in units of reference visits, sum 10^(0.8 (m5 - m5_ref)) (REFERENCE.md section 8). num_dd: deep drilling
+  // fields.
   FeatureState(int num_cells, const std::array<double, sky::kNumBands>& m5_ref, int num_dd = 0);
 
   // A new night begins: tonight's counts reset, and "before tonight" takes the last visits so far.
@@ -57,7 +58,8 @@ class FeatureState {
   const std::vector<std::uint8_t>& cell_visits_tonight() const { return cell_tonight_; }
   const std::vector<double>& cell_last_tonight_mjd() const { return cell_last_tonight_; }
 
-  // Deep drilling: the night the last sequence of field dd began (INT32_MIN if never), visits tonight per band.
+  // Deep drilling: the night the last sequence of field dd began (INT32_MIN if never), visits tonight per
+  // band.
   int dd_last_night(int dd) const { return dd_last_night_[dd]; }
   int dd_visits_tonight(int dd, int band) const { return dd_tonight_[dd][band]; }
   int dd_total_tonight(int dd) const;

@@ -11,11 +11,11 @@ namespace fbsched::scheduler {
 
 // Per-region rules of paper Table 4 (constraints 3, 6-9) and the pair-aware Phi2.
 struct RegionRules {
-  std::string region;              // a footprint region name
-  int nightly_cap = 3;             // constraint 3: at most this many visits of a cell a night
-  bool pairs = false;              // constraints 6 and 7 and the WFD/NES Phi2
-  bool no_uy = false;              // constraint 9: no u or y at all
-  bool no_uy_second_visit = false; // constraint 8: no u or y once visited tonight
+  std::string region;               // a footprint region name
+  int nightly_cap = 3;              // constraint 3: at most this many visits of a cell a night
+  bool pairs = false;               // constraints 6 and 7 and the WFD/NES Phi2
+  bool no_uy = false;               // constraint 9: no u or y at all
+  bool no_uy_second_visit = false;  // constraint 8: no u or y once visited tonight
 };
 
 struct DDStep {
@@ -25,8 +25,8 @@ struct DDStep {
 
 struct DeepDrillingParams {
   bool enabled = true;
-  int cadence_nights = 3;     // a sequence is due when the last one began at least this many nights ago
-  double airmass_max = 1.4;   // well placed: at most this airmass ...
+  int cadence_nights = 3;    // a sequence is due when the last one began at least this many nights ago
+  double airmass_max = 1.4;  // well placed: at most this airmass ...
   double moon_avoidance_deg = 30.0;  // ... and this far from the Moon
   std::vector<DDStep> sequence;
 };
@@ -38,18 +38,18 @@ struct SchedulerParams {
   // Feasibility constraints by registered name, applied in this order (cheap masks first).
   std::vector<std::string> constraints;
 
-  double slew_scale_per_min = 0.43;  // s1 of Phi1 (paper Table 3), f1 in minutes
+  double slew_scale_per_min = 0.43;     // s1 of Phi1 (paper Table 3), f1 in minutes
   double w1_min = 15.0, w2_min = 60.0;  // pair window (REFERENCE.md section 8)
   double airmass_max = 1.5;             // the airmass horizon (REFERENCE.md section 2)
   double moon_avoidance_deg = 30.0;
-  double quality_margin_mag = 1.5;      // constraint 4: m5 >= best m5 of the band - this
+  double quality_margin_mag = 1.5;  // constraint 4: m5 >= best m5 of the band - this
   std::vector<RegionRules> regions;
-  bool pairs_in_all_regions = false;    // the Modified scheduler option (paper section 6)
-  bool dither = true;                   // random pointing offsets within the field of view (seeded)
+  bool pairs_in_all_regions = false;  // the Modified scheduler option (paper section 6)
+  bool dither = true;                 // random pointing offsets within the field of view (seeded)
   double dither_radius_deg = 0.7;
   bool pair_tracking = false;           // second visits scheduled by their own process (paper section 6)
   double pair_tracking_gap_min = 33.0;  // ... when the first visit is at least this old
-  int explain_top_k = 0;                // candidates kept in each decision's explanation besides the chosen one
+  int explain_top_k = 0;  // candidates kept in each decision's explanation besides the chosen one
   DeepDrillingParams deep_drilling;
 
   void validate() const;

@@ -1,6 +1,6 @@
 #pragma once
-// The scheduler's extension points (DESIGN.md): basis functions and feasibility constraints are named plug-ins
-// created from a registry, so a user adds one by registering a factory, without touching the core.
+// The scheduler's extension points (DESIGN.md): basis functions and feasibility constraints are named
+// plug-ins created from a registry, so a user adds one by registering a factory, without touching the core.
 #include <functional>
 #include <memory>
 #include <span>
@@ -28,7 +28,8 @@ class Constraint {
   virtual std::string name() const = 0;
   // Constraints that read f1 (the slew map) run after it is computed for the cells the others leave.
   virtual bool needs_slew() const { return false; }
-  virtual void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& excluded) const = 0;
+  virtual void apply(const DecisionContext& ctx, std::uint8_t code,
+                     std::vector<std::uint8_t>& excluded) const = 0;
   // A phrase for "no feasible pair" messages, e.g. "above the airmass horizon X = 1.5".
   virtual std::string describe(const DecisionContext& ctx) const = 0;
 };

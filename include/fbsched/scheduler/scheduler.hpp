@@ -55,14 +55,15 @@ struct DecisionInput {
 
 // Per band, the m5 of a reference visit: zenith, dark sky, median seeing (the quality threshold's and f5's
 // reference; REFERENCE.md sections 8-9).
-std::array<double, sky::kNumBands> reference_m5(const sky::ConditionsParams& params, double median_fwhm500_arcsec);
+std::array<double, sky::kNumBands> reference_m5(const sky::ConditionsParams& params,
+                                                double median_fwhm500_arcsec);
 
 class Scheduler {
  public:
   // grid, footprint and observatory must outlive the scheduler. seed drives the dithering.
-  Scheduler(const sky::SkyGrid& grid, const sky::Footprint& footprint, const observatory::Observatory& observatory,
-            SchedulerParams params, double latitude_deg, const std::array<double, sky::kNumBands>& m5_best,
-            std::uint64_t seed);
+  Scheduler(const sky::SkyGrid& grid, const sky::Footprint& footprint,
+            const observatory::Observatory& observatory, SchedulerParams params, double latitude_deg,
+            const std::array<double, sky::kNumBands>& m5_best, std::uint64_t seed);
 
   Decision decide(const DecisionInput& in);
 

@@ -1,8 +1,8 @@
 #pragma once
 // The survey simulator (DESIGN.md data flow): night by night from the -12 deg evening twilight to the morning
-// one, refresh conditions, decide, slew, expose, record, update the feature state; idle when the dome is closed
-// or nothing is feasible. Every random input is a function of (seed, time), so a night depends only on the
-// feature state it starts with: the state is rebuilt from a database's visits to resume a run.
+// one, refresh conditions, decide, slew, expose, record, update the feature state; idle when the dome is
+// closed or nothing is feasible. Every random input is a function of (seed, time), so a night depends only on
+// the feature state it starts with: the state is rebuilt from a database's visits to resume a run.
 #include <array>
 #include <cstdint>
 #include <functional>

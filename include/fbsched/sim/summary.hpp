@@ -1,6 +1,6 @@
 #pragma once
-// The end-of-run summary of a survey database: visits, per band, open-shutter fraction, median airmass, nights
-// lost to weather and downtime, and the WFD pair success rate.
+// The end-of-run summary of a survey database: visits, per band, open-shutter fraction, median airmass,
+// nights lost to weather and downtime, and the WFD pair success rate.
 #include <array>
 #include <cstdint>
 #include <string>
