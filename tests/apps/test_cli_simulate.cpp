@@ -41,7 +41,8 @@ std::vector<std::string> rows(const std::string& db, const std::string& sql) {
     std::string line;
     for (int k = 0; k < sqlite3_column_count(s); ++k) {
       const unsigned char* t = sqlite3_column_text(s, k);
-      line += (k ? "|" : "") + std::string(t ? reinterpret_cast<const char*>(t) : "NULL");
+      if (k) line += '|';
+      line.append(t ? reinterpret_cast<const char*>(t) : "NULL");
     }
     out.push_back(line);
   }

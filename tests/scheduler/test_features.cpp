@@ -77,8 +77,12 @@ TEST(Features, TimeToSetIsCappedByTheNightAndZeroWhenInvisible) {
   std::vector<Candidate> all = d.explanation.candidates;
   all.push_back(d.explanation.chosen);
   for (const Candidate& c : all) {
-    if (c.cell == 2) EXPECT_EQ(c.features[3], 0.0f);
-    if (c.cell == 0) EXPECT_NEAR(c.features[3], 30.0f, 1e-3);
+    if (c.cell == 2) {
+      EXPECT_EQ(c.features[3], 0.0f);
+    }
+    if (c.cell == 0) {
+      EXPECT_NEAR(c.features[3], 30.0f, 1e-3);
+    }
   }
 }
 
