@@ -180,8 +180,23 @@ TEST(CliSimulate, KilledRunResumesToTheSameSurvey) {
           killed.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Kill it part-way through (a night takes ~0.5 s here).
-  std::this_thread::sleep_for(std::chrono::milliseconds(1800));
+  // Kill it part-way through: once its first night is committed (polling the database), mid-way through the next.
+  for (int i = 0; i < 1200; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (!std::filesystem::exists(killed)) continue;
+    sqlite3* h = nullptr;
+    int nights = 0;
+    if (sqlite3_open_v2(killed.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+      sqlite3_stmt* st = nullptr;
+      if (sqlite3_prepare_v2(h, "SELECT count(*) FROM nights", -1, &st, nullptr) == SQLITE_OK &&
+          sqlite3_step(st) == SQLITE_ROW)
+        nights = sqlite3_column_int(st, 0);
+      sqlite3_finalize(st);
+    }
+    sqlite3_close(h);
+    if (nights >= 1) break;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
   kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);
