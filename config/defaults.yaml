@@ -204,10 +204,10 @@ scheduler:
   theta: [1.00, 0.84, 0.99, 1.34, 3.04]
   # Feasibility (paper Table 4, numbered there 1-9), applied in this order, the masks that remove most cells
   # first (later ones only look at the cells left); a pair is recorded as excluded by the first that rules it
-  # out. clouds: the dome is open; airmass_horizon (1); moon_avoidance (2); loaded_filter; footprint: the pair
+  # out. airmass_horizon (1); clouds: the dome is open; moon_avoidance (2); loaded_filter; footprint: the pair
   # has a target weight; night_cap (3); not_last_field (5); first_visit_window (6); pair_window (7);
   # pair_no_uy (8); no_uy (9); quality (4); mount_limits: altitude and cable-wrap limits, from the slew map.
-  constraints: [clouds, airmass_horizon, moon_avoidance, loaded_filter, footprint, night_cap, not_last_field,
+  constraints: [airmass_horizon, clouds, moon_avoidance, loaded_filter, footprint, night_cap, not_last_field,
                 first_visit_window, pair_window, pair_no_uy, no_uy, quality, mount_limits]
   # Phi1 = s1 f1 with f1 in minutes (paper: s1 = 0.43).
   slew_scale_per_min: 0.43

@@ -101,7 +101,8 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
 
   const bool tty = isatty(STDERR_FILENO);
   const int every = std::max(1, (nights - first) / 20);
-  std::int64_t visits = 0;
+  std::int64_t visits = 0, decisions = 0;
+  double decide_s = 0.0;
   for (int n = first; n < nights; ++n) {
     const sim::NightResult r = sim.run_night(n);
     db->begin();
@@ -115,6 +116,8 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
       throw;
     }
     visits += static_cast<std::int64_t>(r.visits.size());
+    decisions += r.decisions;
+    decide_s += r.decide_s;
     if (!a.quiet) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       const int done = n - first + 1, total = nights - first;
@@ -135,7 +138,8 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!a.quiet) {
     fmt::print("{}", sim::format_summary(s));
-    fmt::print("wall time              {:.1f} s\n", wall);
+    fmt::print("wall time              {:.1f} s ({} decisions this run, {:.3f} ms each in the scheduler)\n",
+               wall, decisions, decisions ? 1e3 * decide_s / decisions : 0.0);
   }
 }
 

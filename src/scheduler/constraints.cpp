@@ -12,17 +12,35 @@ namespace {
 
 constexpr int kU = 0, kY = 5;
 
-// Applies a per-cell exclusion to every band of the cell.
+// Applies a per-cell exclusion to every band of the cell: the predicate once per alive cell, then band by
+// band (sequential memory).
 template <typename Pred>
 void exclude_cells(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex,
                    Pred excluded_cell) {
   const int n = ctx.num_cells();
-  for (int c : ctx.alive_cells) {
-    if (!excluded_cell(c)) continue;
+  if (static_cast<int>(ctx.alive_cells.size()) == n) {
+    // Every cell alive (the first constraints): a dense mask and branch-free loops that vectorise.
+    thread_local std::vector<std::uint8_t> mask;
+    mask.resize(n);
+    std::uint8_t* __restrict mk = mask.data();
+    for (int c = 0; c < n; ++c) mk[c] = excluded_cell(c) ? 0xFF : 0;
     for (int b = 0; b < sky::kNumBands; ++b) {
-      std::uint8_t& e = ex[static_cast<std::size_t>(b) * n + c];
-      e = e == 0 ? code : e;
+      std::uint8_t* __restrict e = ex.data() + static_cast<std::size_t>(b) * n;
+      // e = e ? e : (mask ? code : 0), in byte arithmetic that vectorises.
+      for (int c = 0; c < n; ++c) {
+        const std::uint8_t free = e[c] == 0 ? 0xFF : 0;
+        e[c] = static_cast<std::uint8_t>(e[c] | (free & mk[c] & code));
+      }
     }
+    return;
+  }
+  thread_local std::vector<int> hit;
+  hit.clear();
+  for (int c : ctx.alive_cells)
+    if (excluded_cell(c)) hit.push_back(c);
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    std::uint8_t* __restrict e = ex.data() + static_cast<std::size_t>(b) * n;
+    for (int c : hit) e[c] = e[c] == 0 ? code : e[c];
   }
 }
 

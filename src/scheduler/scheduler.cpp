@@ -153,8 +153,9 @@ void Scheduler::prepare(const DecisionInput& in) {
         last[c] == FeatureState::kNever ? kInf : static_cast<float>((in.mjd - last[c]) * 1440.0);
   }
   const std::size_t np = static_cast<std::size_t>(n) * sky::kNumBands;
-  ctx_.slew_s.assign(np, NAN);
-  ctx_.slew_reason.assign(np, 0);
+  // Written by compute_slews() for the cells that reach the slew stage, and read only for those: no reset.
+  ctx_.slew_s.resize(np, NAN);
+  ctx_.slew_reason.resize(np, 0);
 }
 
 void Scheduler::compute_slews(const std::vector<int>& cells) {
@@ -167,12 +168,18 @@ void Scheduler::compute_slews(const std::vector<int>& cells) {
     az_[i] = ctx_.cond->az_rad[cells[i]];
   }
   model_.observatory->slew_map(ctx_.telescope, alt_.data(), az_.data(), m, slew_map_);
-  for (int b = 0; b < sky::kNumBands; ++b)
+  const std::uint8_t not_loaded = static_cast<std::uint8_t>(observatory::Unreachable::band_not_loaded);
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    const float* t = slew_map_.slew_s[b].data();
+    const std::uint8_t* cr = slew_map_.cell_reason.data();
+    float* out_t = ctx_.slew_s.data() + static_cast<std::size_t>(b) * n;
+    std::uint8_t* out_r = ctx_.slew_reason.data() + static_cast<std::size_t>(b) * n;
     for (int i = 0; i < m; ++i) {
-      const std::size_t p = static_cast<std::size_t>(b) * n + cells[i];
-      ctx_.slew_s[p] = slew_map_.slew_s[b][i];
-      ctx_.slew_reason[p] = static_cast<std::uint8_t>(slew_map_.reason(b, i));
+      const int c = cells[i];
+      out_t[c] = t[i];
+      out_r[c] = cr[i] != 0 ? cr[i] : (std::isnan(t[i]) ? not_loaded : std::uint8_t{0});
     }
+  }
 }
 
 Candidate Scheduler::candidate(int p) {
@@ -277,25 +284,82 @@ Decision Scheduler::decide(const DecisionInput& in) {
   ctx_.alive_cells.resize(n);
   std::iota(ctx_.alive_cells.begin(), ctx_.alive_cells.end(), 0);
   // Drops the cells whose every pair is excluded, looking only at the cells alive before.
-  auto refresh_alive = [&] {
-    std::size_t w = 0;
-    for (int c : ctx_.alive_cells) {
-      bool any = false;
-      for (int b = 0; b < sky::kNumBands && !any; ++b)
-        any = excluded_[static_cast<std::size_t>(b) * n + c] == 0;
-      if (any) ctx_.alive_cells[w++] = c;
+  // Drops dead cells (every pair excluded) from the alive list, and counts the pairs excluded by the codes in
+  // (code_lo, code_hi]: constraints only touch alive cells, so each pair is counted once, at the first
+  // refresh after its exclusion. A stale list is harmless (constraints test each pair), so refreshing is only
+  // done where it pays: after the first constraints (which cut most of the sky), before the slew map, and at
+  // the end.
+  Explanation& ex = out.explanation;
+  ex.excluded.assign(constraints_.size(), 0);
+  std::array<int, 256> hist{};
+  auto refresh_alive = [&](int code_lo, int code_hi) {
+    // Locals only in the loops: byte stores may alias anything reached through the closure's references.
+    const int nn = n;
+    std::uint8_t* const ex_data = excluded_.data();
+    std::vector<int>& alive = ctx_.alive_cells;
+    int* __restrict h = hist.data();
+    const std::size_t m = alive.size();
+    any_.assign(m, 0);
+    // Local restrict pointers: byte stores may alias anything, and would make the compiler reload the
+    // vectors' data pointers in every iteration.
+    std::uint8_t* __restrict any = any_.data();
+    int* __restrict al = alive.data();
+    if (static_cast<int>(m) == nn && code_hi == code_lo + 1) {
+      // Every cell alive: direct indexing, which vectorises.
+      const std::uint8_t code = static_cast<std::uint8_t>(code_hi);
+      int count = 0;
+      for (int b = 0; b < sky::kNumBands; ++b) {
+        const std::uint8_t* __restrict e = ex_data + static_cast<std::size_t>(b) * nn;
+        for (int c = 0; c < nn; ++c) any[c] |= e[c] == 0 ? 1 : 0;
+        count += static_cast<int>(std::count(e, e + nn, code));
+      }
+      ex.excluded[code_hi - 1] += count;
+    } else if (code_hi == code_lo + 1) {
+      // One code: a plain count (a histogram's increments of the same slot serialise through memory).
+      const std::uint8_t code = static_cast<std::uint8_t>(code_hi);
+      int count = 0;
+      for (int b = 0; b < sky::kNumBands; ++b) {
+        const std::uint8_t* __restrict e = ex_data + static_cast<std::size_t>(b) * nn;
+        for (std::size_t i = 0; i < m; ++i) {
+          const std::uint8_t v = e[al[i]];
+          any[i] |= v == 0;
+          count += v == code;
+        }
+      }
+      ex.excluded[code_hi - 1] += count;
+    } else {
+      for (int b = 0; b < sky::kNumBands; ++b) {
+        const std::uint8_t* __restrict e = ex_data + static_cast<std::size_t>(b) * nn;
+        for (std::size_t i = 0; i < m; ++i) {
+          const std::uint8_t v = e[al[i]];
+          any[i] |= v == 0;
+          ++h[v];
+        }
+      }
+      for (int k = code_lo + 1; k <= code_hi; ++k) ex.excluded[k - 1] += hist[k];
+      hist.fill(0);
     }
-    ctx_.alive_cells.resize(w);
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < m; ++i)
+      if (any[i]) al[w++] = al[i];
+    alive.resize(w);
   };
   // Cheap masks first; the slew map only for the cells they leave; then the constraints that read f1.
   bool slews_done = false;
-  for (std::size_t k = 0; k < constraints_.size(); ++k) {
+  int counted = 0;  // codes up to this one are counted
+  const int nc = static_cast<int>(constraints_.size());
+  for (int k = 0; k < nc; ++k) {
     if (constraints_[k]->needs_slew() && !slews_done) {
+      refresh_alive(counted, k);
+      counted = k;
       compute_slews(ctx_.alive_cells);
       slews_done = true;
     }
     constraints_[k]->apply(ctx_, static_cast<std::uint8_t>(k + 1), excluded_);
-    refresh_alive();
+    if (k < 3 || k == nc - 1) {
+      refresh_alive(counted, k + 1);
+      counted = k + 1;
+    }
   }
   pairs_.clear();
   for (int b = 0; b < sky::kNumBands; ++b)
@@ -306,11 +370,6 @@ Decision Scheduler::decide(const DecisionInput& in) {
     // Without a mount-limit constraint configured, unreachable pairs are still dropped.
     std::erase_if(pairs_, [&](int p) { return ctx_.slew_reason[p] != 0; });
   }
-
-  Explanation& ex = out.explanation;
-  ex.excluded.assign(constraints_.size(), 0);
-  for (std::size_t p = 0; p < np; ++p)
-    if (excluded_[p] != 0) ++ex.excluded[excluded_[p] - 1];
 
   // The separate pair-tracking process: a first visit old enough gets its second now, if feasible.
   if (model_.params.pair_tracking && !pairs_.empty()) {

@@ -156,7 +156,7 @@ NightResult Simulator::run_night(int night) {
     any_open = true;
     const double fwhm500 = weather_.fwhm500_arcsec(t);
     if (!have_cond || t >= next_refresh) {
-      m_.conditions.compute(t, fwhm500, cloud, cond_);
+      m_.conditions.compute(t, fwhm500, cloud, cond_, static_cast<float>(m_.scheduler.airmass_max));
       next_refresh = t + step;
       have_cond = true;
     }
@@ -193,8 +193,9 @@ NightResult Simulator::run_night(int night) {
       r.row.open_s += (end - t) * 86400.0;
       break;
     }
-    const sky::PointConditions pc = m_.conditions.at(
-        t_start, d.ra_rad, d.dec_rad, weather_.fwhm500_arcsec(t_start), weather_.cloud_fraction(t_start));
+    const sky::PointConditions pc =
+        m_.conditions.at(t_start, d.ra_rad, d.dec_rad, weather_.fwhm500_arcsec(t_start),
+                         weather_.cloud_fraction(t_start), cond_.sun_moon);
     io::VisitRow v;
     v.id = next_id_++;
     v.ra_deg = deg(d.ra_rad);

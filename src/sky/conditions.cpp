@@ -52,7 +52,8 @@ ConditionsModel::ConditionsModel(const SkyGrid& grid, ConditionsParams params)
   }
 }
 
-void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditions& out) const {
+void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditions& out,
+                              float airmass_limit) const {
   const int n = grid_->size();
   out.mjd = mjd;
   out.frame = astro::make_frame(params_.site, mjd, params_.dut1_s);
@@ -132,52 +133,97 @@ void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditio
   for (int c = 0; c < n; ++c)
     if (!(sa[c] > 0.0f)) airmass[c] = inf;
 
+  // Sky brightness and depth only where they can matter: at or below airmass_limit (the scheduler's horizon),
+  // gathered into compact arrays (the rest get sky NaN and m5 -inf).
+  thread_local std::vector<int> idx;
+  thread_local std::vector<float> c_sa, c_cm, c_ms, c_cas, c_lx, c_am;
+  idx.clear();
+  for (int c = 0; c < n; ++c)
+    if (airmass[c] <= airmass_limit) idx.push_back(c);
+  const int m = static_cast<int>(idx.size());
+  for (auto* v : {&c_sa, &c_cm, &c_ms, &c_cas, &c_lx, &c_am}) v->resize(m);
+  for (int i = 0; i < m; ++i) {
+    const int c = idx[i];
+    c_sa[i] = sa[c];
+    c_cm[i] = cmo[c];
+    c_ms[i] = msep[c];
+    c_cas[i] = cas[c];
+    c_lx[i] = lx[c];
+    c_am[i] = airmass[c];
+  }
+  thread_local std::array<std::vector<float>, kNumBands> c_mag, c_m5;
   std::array<float*, kNumBands> mag_ptr{}, ratio_ptr{};
   for (int b = 0; b < kNumBands; ++b) {
-    ratio[b].resize(n);
-    mag_ptr[b] = out.sky_mag[b].data();
+    ratio[b].resize(m);
+    c_mag[b].resize(m);
+    c_m5[b].resize(m);
+    mag_ptr[b] = c_mag[b].data();
     ratio_ptr[b] = ratio[b].data();
   }
   sky_.evaluate(out.sun_moon,
-                SkyPoints{static_cast<std::size_t>(n), sin_alt.data(), cos_moon.data(),
-                          out.moon_sep_rad.data(), cos_az_sun.data()},
+                SkyPoints{static_cast<std::size_t>(m), c_sa.data(), c_cm.data(), c_ms.data(), c_cas.data()},
                 mag_ptr, &ratio_ptr);
 
   const double cloud_mag = params_.cloud_extinction_mag_per_unit * cloud;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
   for (int b = 0; b < kNumBands; ++b) {
     const M5Constants k = m5_constants(params_.bands[b], params_.seeing, fwhm500, cloud_mag);
-    const float* mag = out.sky_mag[b].data();
+    const float* mag = c_mag[b].data();
     const float* rat = ratio[b].data();
-    float* m5 = out.m5[b].data();
-    const float* am = out.airmass.data();
-    const float ninf = -inf;
-    const float* sal = sin_alt.data();
-    const float* lxs = log_x.data();
+    float* m5 = c_m5[b].data();
+    const float* am = c_am.data();
+    const float* lxs = c_lx.data();
     const float m_dark = static_cast<float>(params_.bands[b].m_dark);
 #pragma omp simd
-    for (int c = 0; c < n; ++c) {
+    for (int i = 0; i < m; ++i) {
       // tscale = (t/30) 10^(-0.4 (m_sky - m_dark)) = (t/30) x (sky flux / dark zenith flux).
-      const float tscale = k.t_over_30 * rat[c];
+      const float tscale = k.t_over_30 * rat[i];
       const float dcm = k.dcm_inf - 1.25f * util::fast_log10(1.0f + k.readnoise / tscale);
-      const float v =
-          k.base + dcm + 0.5f * (mag[c] - m_dark) - k.airmass_log_slope * lxs[c] - k.k_atm * am[c];
-      m5[c] = v;
+      m5[i] = k.base + dcm + 0.5f * (mag[i] - m_dark) - k.airmass_log_slope * lxs[i] - k.k_atm * am[i];
     }
-    for (int c = 0; c < n; ++c)
-      if (!(sal[c] > 0.0f)) m5[c] = ninf;
+    float* out_mag = out.sky_mag[b].data();
+    float* out_m5 = out.m5[b].data();
+    std::fill(out_mag, out_mag + n, nan);
+    std::fill(out_m5, out_m5 + n, -inf);
+    for (int i = 0; i < m; ++i) {
+      // Below the horizon (airmass +inf, only reachable with an infinite limit) the depth stays -inf.
+      if (!(c_sa[i] > 0.0f)) continue;
+      out_mag[idx[i]] = mag[i];
+      out_m5[idx[i]] = m5[i];
+    }
   }
 }
 
 PointConditions ConditionsModel::at(double mjd, double ra_rad, double dec_rad, double fwhm500,
                                     double cloud) const {
+  const astro::Frame f = astro::make_frame(params_.site, mjd, params_.dut1_s);
+  return at_frame(f, astro::sun_moon(f), ra_rad, dec_rad, fwhm500, cloud);
+}
+
+PointConditions ConditionsModel::at(double mjd, double ra_rad, double dec_rad, double fwhm500, double cloud,
+                                    const astro::SunMoon& recent) const {
+  const astro::Frame f = astro::make_frame(params_.site, mjd, params_.dut1_s);
+  astro::SunMoon sm = recent;
+  for (astro::Body* b : {&sm.sun, &sm.moon}) {
+    double lon = 0.0, lat = 0.0;
+    astro::to_spherical(b->icrs_unit, &lon, &lat);
+    const astro::AltAz aa = astro::altaz_from_icrs(f, lon, lat);
+    b->alt_rad = aa.alt_rad;
+    b->az_rad = aa.az_rad;
+  }
+  return at_frame(f, sm, ra_rad, dec_rad, fwhm500, cloud);
+}
+
+PointConditions ConditionsModel::at_frame(const astro::Frame& f, const astro::SunMoon& sm, double ra_rad,
+                                          double dec_rad, double fwhm500, double cloud) const {
+  const double mjd = f.mjd_utc;
   PointConditions p;
   p.mjd = mjd;
   p.ra_rad = ra_rad;
   p.dec_rad = dec_rad;
   p.fwhm500_arcsec = fwhm500;
   p.cloud = cloud;
-  const astro::Frame f = astro::make_frame(params_.site, mjd, params_.dut1_s);
-  p.sun_moon = astro::sun_moon(f);
+  p.sun_moon = sm;
   const astro::AltAz aa = astro::altaz_from_icrs(f, ra_rad, dec_rad);
   p.alt_rad = aa.alt_rad;
   p.az_rad = aa.az_rad;

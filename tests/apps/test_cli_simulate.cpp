@@ -180,7 +180,8 @@ TEST(CliSimulate, KilledRunResumesToTheSameSurvey) {
           killed.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Kill it part-way through: once its first night is committed (polling the database), mid-way through the next.
+  // Kill it part-way through: once its first night is committed (polling the database), mid-way through the
+  // next.
   for (int i = 0; i < 1200; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     if (!std::filesystem::exists(killed)) continue;

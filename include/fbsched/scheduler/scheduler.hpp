@@ -91,6 +91,7 @@ class Scheduler {
   DecisionContext ctx_;
   std::vector<std::uint8_t> excluded_;
   std::vector<int> cells_, pairs_;
+  std::vector<std::uint8_t> any_;
   std::vector<float> alt_, az_, phi_, cost_;
   observatory::SlewMap slew_map_;
 };

@@ -2,6 +2,7 @@
 // Conditions at time t for every cell of the grid and every band: the scheduler's view of the sky
 // (DESIGN.md data flow). Structure of arrays, float where the precision allows.
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "fbsched/astro/ephemeris.hpp"
@@ -47,15 +48,24 @@ class ConditionsModel {
  public:
   ConditionsModel(const SkyGrid& grid, ConditionsParams params);
 
-  // Fills out for time mjd, seeing FWHM_500 and cloud fraction (reuses out's storage).
-  void compute(double mjd, double fwhm500_arcsec, double cloud, Conditions& out) const;
+  // Fills out for time mjd, seeing FWHM_500 and cloud fraction (reuses out's storage). Sky brightness and m5
+  // are computed only for cells at or below airmass_limit (the others get NaN and -inf): the scheduler's
+  // horizon makes the rest irrelevant, and skipping them saves most of the cost.
+  void compute(double mjd, double fwhm500_arcsec, double cloud, Conditions& out,
+               float airmass_limit = std::numeric_limits<float>::infinity()) const;
   PointConditions at(double mjd, double ra_rad, double dec_rad, double fwhm500_arcsec, double cloud) const;
+  // The same with the Sun and Moon places taken from `recent` (computed up to minutes earlier: they move less
+  // than 0.05 deg in 5 minutes), their alt/az recomputed for mjd. Saves the ephemeris per visit.
+  PointConditions at(double mjd, double ra_rad, double dec_rad, double fwhm500_arcsec, double cloud,
+                     const astro::SunMoon& recent) const;
 
   const ConditionsParams& params() const { return params_; }
   const SkyBrightnessModel& sky_model() const { return sky_; }
   const SkyGrid& grid() const { return *grid_; }
 
  private:
+  PointConditions at_frame(const astro::Frame& f, const astro::SunMoon& sm, double ra_rad, double dec_rad,
+                           double fwhm500_arcsec, double cloud) const;
   const SkyGrid* grid_;
   ConditionsParams params_;
   SkyBrightnessModel sky_;
