@@ -1,6 +1,7 @@
 // `fbsched explain RUN.db --visit ID [--json]`: why a visit was chosen (issue 5).
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -27,16 +28,34 @@ void run_explain(const ExplainArgs& a) {
       throw Error(fmt::format("{}: corrupt {} for visit {}", a.db, what, a.visit));
     }
   };
-  const nlohmann::json theta = parse(db.info("theta").value_or("[]"), "theta");
-  const nlohmann::json bfs = parse(db.info("basis_functions").value_or("[]"), "basis functions");
-  const nlohmann::json names = parse(db.info("constraints").value_or("[]"), "constraint names");
+  std::string band = "?";
+  int night = 0;
+  for (const auto& v : db.visits())
+    if (v.id == a.visit) {
+      band = std::string(1, v.band);
+      night = v.night;
+    }
+  // The policy in force on the visit's night (a run continued with --adjust has several).
+  std::string theta_text = db.info("theta").value_or("[]"),
+              bf_text = db.info("basis_functions").value_or("[]"),
+              names_text = db.info("constraints").value_or("[]");
+  for (const auto& [k, v] : db.read_info()) {
+    const std::string prefix = "policy.from_night.";
+    if (k.rfind(prefix, 0) != 0) continue;
+    const int from = std::atoi(k.c_str() + prefix.size());
+    if (from > night) continue;
+    const std::string what = k.substr(k.rfind('.') + 1);
+    if (what == "theta") theta_text = v;
+    if (what == "basis_functions") bf_text = v;
+    if (what == "constraints") names_text = v;
+  }
+  const nlohmann::json theta = parse(theta_text, "theta");
+  const nlohmann::json bfs = parse(bf_text, "basis functions");
+  const nlohmann::json names = parse(names_text, "constraint names");
   const nlohmann::json excluded = parse(e->excluded, "exclusions");
   const nlohmann::json phi = parse(e->phi, "phi");
   const nlohmann::json features = parse(e->features, "features");
   const nlohmann::json candidates = parse(e->candidates, "candidates");
-  std::string band = "?";
-  for (const auto& v : db.visits())
-    if (v.id == a.visit) band = std::string(1, v.band);
   nlohmann::json j;
   j["visit"] = a.visit;
   j["kind"] = e->kind;

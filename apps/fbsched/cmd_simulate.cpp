@@ -1,6 +1,7 @@
 // `fbsched simulate`: run a survey into an OpSim database, night by night, resumable (issue 5).
 #include <fmt/format.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
@@ -27,7 +28,7 @@ struct SimArgs {
   double years = NAN;  // NaN: not given
   std::uint64_t seed = 1;
   int explain = 0;
-  bool resume = false, force = false, quiet = false;
+  bool resume = false, force = false, quiet = false, adjust = false;
 };
 
 std::vector<std::pair<std::string, std::string>> run_info(const io::Config& config, const SimArgs& a,
@@ -41,6 +42,41 @@ std::vector<std::pair<std::string, std::string>> run_info(const io::Config& conf
   info.emplace_back("theta", nlohmann::json(s.params().theta).dump());
   info.emplace_back("constraints", nlohmann::json(s.constraint_names()).dump());
   return info;
+}
+
+// The policy in force from a night on, for `fbsched explain` of visits made before an --adjust.
+std::vector<std::pair<std::string, std::string>> policy_info(int night, const scheduler::Scheduler& s) {
+  const std::string p = fmt::format("policy.from_night.{:06d}.", night);
+  return {{p + "basis_functions", nlohmann::json(s.basis_function_names()).dump()},
+          {p + "theta", nlohmann::json(s.params().theta).dump()},
+          {p + "constraints", nlohmann::json(s.constraint_names()).dump()}};
+}
+
+// Keys an --adjust may change: the policy (paper: adjustability), i.e. the scheduler and deep drilling
+// sections and the footprint's per-band weights. Everything else describes the environment or the
+// observatory.
+bool policy_key(const std::string& key) {
+  return key.rfind("config.scheduler.", 0) == 0 || key.rfind("config.deep_drilling.", 0) == 0 ||
+         key == "theta" || key == "basis_functions" || key == "constraints";
+}
+
+// Region lists equal but for their weights.
+bool only_weights_differ(const std::string& old_text, const std::string& new_text) {
+  try {
+    const YAML::Node a = YAML::Load(old_text), b = YAML::Load(new_text);
+    if (!a.IsSequence() || !b.IsSequence() || a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (!a[i].IsMap() || !b[i].IsMap() || a[i].size() != b[i].size()) return false;
+      for (const auto& kv : a[i]) {
+        const std::string k = kv.first.as<std::string>();
+        if (k == "weights") continue;
+        if (!b[i][k] || YAML::Dump(b[i][k]) != YAML::Dump(kv.second)) return false;
+      }
+    }
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
 }
 
 void run_simulate(const GlobalOptions& global, const SimArgs& a) {
@@ -59,6 +95,7 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
     throw Error(fmt::format("survey length {} nights is out of range [1, 36525]", nights));
   if (a.explain < 0 || a.explain > 1000) throw Error("--explain must be in [0, 1000]");
   if (a.out.empty()) throw Error("--out is required");
+  if (a.adjust && !a.resume) throw Error("--adjust needs --resume");
 
   sim::SimParams sp = sim::sim_params_from(config);
   sp.explain_top_k = a.explain;
@@ -69,22 +106,45 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
   int first = 0;
   if (a.resume) {
     db.emplace(io::OpsimDb::open(a.out, true));
-    // Everything but the survey length must match.
-    std::vector<std::string> differ;
+    // Everything but the survey length must match; with --adjust, the policy may change.
+    std::vector<std::string> differ, adjusted;
     std::map<std::string, std::string> old;
     for (auto& [k, v] : db->read_info()) old[k] = v;
     for (const auto& [k, v] : info) {
       if (k == "fbsched_version") continue;
       auto it = old.find(k);
-      if (it == old.end() || it->second != v) differ.push_back(k);
+      if (it != old.end() && it->second == v) continue;
+      const bool weights =
+          k == "config.footprint.regions" && it != old.end() && only_weights_differ(it->second, v);
+      if (a.adjust && it != old.end() && (policy_key(k) || weights))
+        adjusted.push_back(k);
+      else
+        differ.push_back(k);
     }
     for (const auto& [k, v] : old)
       if (k.rfind("config.", 0) == 0 &&
           std::none_of(info.begin(), info.end(), [&](const auto& p) { return p.first == k; }))
         differ.push_back(k);
     if (!differ.empty())
-      throw Error(fmt::format("cannot resume {}: it was made with a different configuration ({})", a.out,
-                              fmt::join(differ, ", ")));
+      throw Error(fmt::format(
+          "cannot resume {}: it was made with a different configuration ({}){}", a.out,
+          fmt::join(differ, ", "),
+          a.adjust ? "; --adjust may change only the scheduler, deep_drilling and footprint weights" : ""));
+    if (!adjusted.empty()) {
+      const int from = db->last_night() + 1;
+      std::vector<std::pair<std::string, std::string>> rows;
+      for (const std::string& k : adjusted) {
+        rows.emplace_back(
+            fmt::format("adjust.night.{:06d}.{}", from, k),
+            fmt::format("{} -> {}", old[k], std::find_if(info.begin(), info.end(), [&](const auto& p) {
+                                              return p.first == k;
+                                            })->second));
+      }
+      for (const auto& kv : info) rows.push_back(kv);  // the configuration in force from now on
+      for (const auto& kv : policy_info(from, sim.scheduler())) rows.push_back(kv);
+      db->write_info(rows);
+      if (!a.quiet) fmt::print(stderr, "adjusted from night {}: {}\n", from, fmt::join(adjusted, ", "));
+    }
     first = db->last_night() + 1;
     db->truncate_after(first - 1);
     sim.replay(db->visits(), db->explanations());
@@ -95,7 +155,9 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
       for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(a.out + ext);
     }
     db.emplace(io::OpsimDb::create(a.out));
-    db->write_info(info);
+    auto rows = info;
+    for (const auto& kv : policy_info(0, sim.scheduler())) rows.push_back(kv);
+    db->write_info(rows);
   }
   db->set_info("survey_nights", std::to_string(nights));
 
@@ -156,6 +218,9 @@ void add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--explain", args->explain, "Keep the top K candidates of every decision");
   cmd->add_flag("--resume", args->resume, "Continue the run in --out from its last completed night");
   cmd->add_flag("--force", args->force, "Overwrite an existing --out");
+  cmd->add_flag(
+      "--adjust", args->adjust,
+      "With --resume: continue with a changed policy (scheduler, deep_drilling, footprint weights)");
   cmd->add_flag("--quiet", args->quiet, "No progress or summary");
   cmd->callback([&global, args] { run_simulate(global, *args); });
 }

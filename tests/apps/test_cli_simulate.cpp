@@ -235,4 +235,57 @@ TEST(CliSimulate, GuardsOutputAndConfiguration) {
   EXPECT_EQ(run("explain /nonexistent.db --visit 1").status, 1);
 }
 
+TEST(CliSimulate, AdjustChangesThePolicyFromTheNextNight) {
+  const std::string db = tmp("adjust.db");
+  ASSERT_EQ(run("simulate --nights 2 --seed 1 --quiet --out " + db).status, 0);
+  const std::string policy =
+      write_temp("policy.yaml",
+                 "scheduler:\n  theta: [1.0, 0.84, 5.0, 1.34, 3.04]\nfootprint:\n  regions:\n"
+                 "    - {name: SCP, dec_min_deg: -90.0, dec_max_deg: -62.0, abs_gal_lat_max_deg: 90.0, "
+                 "abs_ecl_lat_max_deg: 90.0,\n"
+                 "       weights: [0.2, 0.2, 0.2, 0.2, 0.2, 0.2]}\n"
+                 "    - {name: GP, dec_min_deg: -90.0, dec_max_deg: 10.0, abs_gal_lat_max_deg: 10.0, "
+                 "abs_ecl_lat_max_deg: 90.0,\n"
+                 "       weights: [0.093, 0.26, 0.26, 0.26, 0.26, 0.093]}\n"
+                 "    - {name: WFD, dec_min_deg: -62.0, dec_max_deg: 2.0, abs_gal_lat_max_deg: 90.0, "
+                 "abs_ecl_lat_max_deg: 90.0,\n"
+                 "       weights: [0.35, 0.4, 1.0, 1.0, 0.9, 0.9]}\n"
+                 "    - {name: NES, dec_min_deg: 2.0, dec_max_deg: 90.0, abs_gal_lat_max_deg: 90.0, "
+                 "abs_ecl_lat_max_deg: 10.0,\n"
+                 "       weights: [0.0, 0.255, 0.33, 0.33, 0.23, 0.0]}\n");
+  // Without --adjust the changed policy is refused; with it, recorded and used from night 2.
+  EXPECT_EQ(run("--config " + policy + " simulate --nights 4 --quiet --resume --out " + db).status, 1);
+  const auto r = run("--config " + policy + " simulate --nights 4 --quiet --resume --adjust --out " + db);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(
+      rows(db, "SELECT count(*) FROM info WHERE Parameter = 'adjust.night.000002.config.scheduler.theta'")[0],
+      "1");
+  EXPECT_EQ(
+      rows(db,
+           "SELECT count(*) FROM info WHERE Parameter = 'adjust.night.000002.config.footprint.regions'")[0],
+      "1");
+  EXPECT_EQ(rows(db, "SELECT max(night) FROM observations")[0], "3");
+  const auto first = rows(db, "SELECT min(observationId) FROM observations WHERE night = 0")[0];
+  const auto later = rows(db, "SELECT min(observationId) FROM observations WHERE night = 3")[0];
+  const auto j0 = nlohmann::json::parse(run("explain " + db + " --visit " + first + " --json").out);
+  const auto j3 = nlohmann::json::parse(run("explain " + db + " --visit " + later + " --json").out);
+  EXPECT_DOUBLE_EQ(j0["theta"][2].get<double>(), 0.99);
+  EXPECT_DOUBLE_EQ(j3["theta"][2].get<double>(), 5.0);
+  // The environment and the observatory cannot be adjusted.
+  const std::string site = write_temp("site.yaml", "site:\n  height_m: 100\n");
+  const auto bad = run("--config " + site + " simulate --nights 5 --quiet --resume --adjust --out " + db);
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.out.find("config.site.height_m"), std::string::npos) << bad.out;
+}
+
+TEST(CliSimulate, TenNightsResumedToTwentyEqualTwenty) {
+  const std::string part = tmp("ten.db"), full = tmp("twenty.db");
+  ASSERT_EQ(run("simulate --nights 10 --quiet --out " + part).status, 0);
+  ASSERT_EQ(run("simulate --nights 20 --quiet --resume --out " + part).status, 0);
+  ASSERT_EQ(run("simulate --nights 20 --quiet --out " + full).status, 0);
+  const std::string q = "SELECT * FROM observations ORDER BY observationId";
+  EXPECT_EQ(rows(part, q), rows(full, q));
+  EXPECT_EQ(rows(part, "SELECT * FROM explanations"), rows(full, "SELECT * FROM explanations"));
+}
+
 }  // namespace
