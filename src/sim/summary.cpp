@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
+
+#include "fbsched/astro/angles.hpp"
 #include <map>
 #include <vector>
 
@@ -11,7 +14,6 @@ namespace fbsched::sim {
 Summary summarize(const io::OpsimDb& db, const io::SurveyModel& model) {
   Summary s;
   const auto visits = db.visits();
-  const auto expl = db.explanations();
   std::vector<double> airmass;
   airmass.reserve(visits.size());
   std::int64_t dd = 0;
@@ -39,22 +41,43 @@ Summary summarize(const io::OpsimDb& db, const io::SurveyModel& model) {
   }
   s.visits_per_observed_night = s.nights_observed ? static_cast<double>(s.visits) / s.nights_observed : 0.0;
   s.deep_drilling_fraction = s.visits ? static_cast<double>(dd) / s.visits : 0.0;
-  // WFD pairs: a cell's first visit of a night is paired when the same cell is visited again [W1, W2] later.
+  // WFD pairs, per decision cell as MAF counts them per pixel: the first visit of a night covering a WFD cell (its
+  // centre inside the field of view) is paired when another covering visit follows [W1, W2] later.
   const int wfd = model.footprint.region_index("WFD");
   const double w1 = model.scheduler.w1_min / 1440.0, w2 = model.scheduler.w2_min / 1440.0;
-  std::map<std::pair<int, int>, std::vector<double>> times;
-  for (std::size_t i = 0; i < visits.size() && i < expl.size(); ++i)
-    if (wfd >= 0 && expl[i].cell >= 0 && visits[i].program != "DD" &&
-        model.footprint.region_of(expl[i].cell) == wfd)
-      times[{visits[i].night, expl[i].cell}].push_back(visits[i].mjd);
-  for (const auto& [key, t] : times) {
-    ++s.wfd_first;
-    for (std::size_t k = 1; k < t.size(); ++k)
-      if (t[k] - t[0] >= w1 && t[k] - t[0] <= w2) {
-        ++s.wfd_paired;
-        break;
+  const double fov = astro::deg2rad(model.observatory.params().fov_radius_deg);
+  std::vector<double> first(model.grid.size(), -1.0);
+  std::vector<std::uint8_t> paired(model.grid.size(), 0);
+  std::vector<int> touched, cells;
+  int night = -1;
+  auto close_night = [&] {
+    for (int c : touched) {
+      s.wfd_paired += paired[c];
+      first[c] = -1.0;
+      paired[c] = 0;
+    }
+    touched.clear();
+  };
+  for (const io::VisitRow& v : visits) {
+    if (v.night != night) {
+      close_night();
+      night = v.night;
+    }
+    if (wfd < 0 || v.program == "DD") continue;
+    cells.clear();
+    model.grid.query_disc(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg), fov, cells);
+    for (int c : cells) {
+      if (model.footprint.region_of(c) != wfd) continue;
+      if (first[c] < 0.0) {
+        first[c] = v.mjd;
+        touched.push_back(c);
+        ++s.wfd_first;
+      } else if (!paired[c] && v.mjd - first[c] >= w1 && v.mjd - first[c] <= w2) {
+        paired[c] = 1;
       }
+    }
   }
+  close_night();
   return s;
 }
 
@@ -69,7 +92,7 @@ std::string format_summary(const Summary& s) {
   out += fmt::format("nights                 {} ({} observed, {} lost to weather, {} to downtime)\n",
                      s.nights, s.nights_observed, s.nights_cloudy, s.nights_down);
   out += fmt::format("visits per night       {:.1f} (observed nights)\n", s.visits_per_observed_night);
-  out += fmt::format("WFD pairs              {:.3f} of {} first visits paired inside the window\n",
+  out += fmt::format("WFD pairs              {:.3f} of {} first visits of a cell paired inside the window\n",
                      s.wfd_first ? static_cast<double>(s.wfd_paired) / s.wfd_first : 0.0, s.wfd_first);
   out += fmt::format("deep drilling          {:.3f} of visits\n", s.deep_drilling_fraction);
   return out;

@@ -18,7 +18,7 @@ struct Summary {
   double open_shutter_fraction = 0.0;
   double median_airmass = 0.0;
   double visits_per_observed_night = 0.0;
-  std::int64_t wfd_first = 0, wfd_paired = 0;  // centre cells' first visits of a night, and paired ones
+  std::int64_t wfd_first = 0, wfd_paired = 0;  // WFD cells' first covering visits of a night, and paired ones
   double deep_drilling_fraction = 0.0;
 };
 
