@@ -291,7 +291,7 @@ Decision Scheduler::decide(const DecisionInput& in) {
   // the end.
   Explanation& ex = out.explanation;
   ex.excluded.assign(constraints_.size(), 0);
-  std::array<int, 256> hist{};
+  std::array<int, 4 * 256> hist{};
   auto refresh_alive = [&](int code_lo, int code_hi) {
     // Locals only in the loops: byte stores may alias anything reached through the closure's references.
     const int nn = n;
@@ -328,15 +328,29 @@ Decision Scheduler::decide(const DecisionInput& in) {
       }
       ex.excluded[code_hi - 1] += count;
     } else {
+      // Four interleaved histograms: repeated increments of one slot would serialise through memory.
       for (int b = 0; b < sky::kNumBands; ++b) {
         const std::uint8_t* __restrict e = ex_data + static_cast<std::size_t>(b) * nn;
-        for (std::size_t i = 0; i < m; ++i) {
+        std::size_t i = 0;
+        for (; i + 4 <= m; i += 4) {
+          const std::uint8_t v0 = e[al[i]], v1 = e[al[i + 1]], v2 = e[al[i + 2]], v3 = e[al[i + 3]];
+          any[i] |= v0 == 0;
+          any[i + 1] |= v1 == 0;
+          any[i + 2] |= v2 == 0;
+          any[i + 3] |= v3 == 0;
+          ++h[v0];
+          ++h[256 + v1];
+          ++h[512 + v2];
+          ++h[768 + v3];
+        }
+        for (; i < m; ++i) {
           const std::uint8_t v = e[al[i]];
           any[i] |= v == 0;
           ++h[v];
         }
       }
-      for (int k = code_lo + 1; k <= code_hi; ++k) ex.excluded[k - 1] += hist[k];
+      for (int k = code_lo + 1; k <= code_hi; ++k)
+        ex.excluded[k - 1] += hist[k] + hist[256 + k] + hist[512 + k] + hist[768 + k];
       hist.fill(0);
     }
     std::size_t w = 0;
