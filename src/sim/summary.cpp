@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cstdint>
-
-#include "fbsched/astro/angles.hpp"
 #include <map>
 #include <vector>
+
+#include "fbsched/astro/angles.hpp"
 
 namespace fbsched::sim {
 
@@ -41,8 +41,8 @@ Summary summarize(const io::OpsimDb& db, const io::SurveyModel& model) {
   }
   s.visits_per_observed_night = s.nights_observed ? static_cast<double>(s.visits) / s.nights_observed : 0.0;
   s.deep_drilling_fraction = s.visits ? static_cast<double>(dd) / s.visits : 0.0;
-  // WFD pairs, per decision cell as MAF counts them per pixel: the first visit of a night covering a WFD cell (its
-  // centre inside the field of view) is paired when another covering visit follows [W1, W2] later.
+  // WFD pairs, per decision cell as MAF counts them per pixel: the first visit of a night covering a WFD cell
+  // (its centre inside the field of view) is paired when another covering visit follows [W1, W2] later.
   const int wfd = model.footprint.region_index("WFD");
   const double w1 = model.scheduler.w1_min / 1440.0, w2 = model.scheduler.w2_min / 1440.0;
   const double fov = astro::deg2rad(model.observatory.params().fov_radius_deg);

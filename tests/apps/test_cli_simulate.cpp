@@ -289,3 +289,35 @@ TEST(CliSimulate, TenNightsResumedToTwentyEqualTwenty) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliMetrics, JsonContractAndComparison) {
+  const std::string a = tmp("m1.db"), b = tmp("m2.db");
+  ASSERT_EQ(run("simulate --nights 2 --seed 1 --quiet --out " + a).status, 0);
+  ASSERT_EQ(run("simulate --nights 2 --seed 2 --quiet --out " + b).status, 0);
+  const auto r = run("metrics " + a + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["visits"].get<long>(), std::stol(rows(a, "SELECT count(*) FROM observations")[0]));
+  for (const char* k : {"open_shutter_fraction", "median_airmass"}) EXPECT_TRUE(j[k].is_number()) << k;
+  for (const char* k : {"visits", "median_throughput", "coadd_median", "coadd_variance"})
+    EXPECT_FALSE(j["bands"]["r"][k].is_null()) << k;
+  for (const char* k : {"coadd_median", "coadd_variance", "visits_median"})
+    EXPECT_TRUE(j["regions"]["WFD"]["r"].contains(k));
+  EXPECT_TRUE(j["regions"]["WFD"]["pair_fraction_median"].is_number());
+  const auto cmp = run("metrics " + a + " " + b + " --json");
+  ASSERT_EQ(cmp.status, 0) << cmp.out;
+  const auto c = nlohmann::json::parse(cmp.out);
+  EXPECT_NEAR(
+      c["difference"]["visits"].get<double>(),
+      c["runs"][1]["metrics"]["visits"].get<double>() - c["runs"][0]["metrics"]["visits"].get<double>(),
+      1e-9);
+  const auto text = run("metrics " + a + " " + b);
+  EXPECT_NE(text.out.find("difference"), std::string::npos);
+  EXPECT_NE(text.out.find("Table 6"), std::string::npos);
+  EXPECT_EQ(run("metrics /nonexistent.db").status, 1);
+  EXPECT_EQ(run("metrics " + a + " --nside 3").status, 1);
+}
+
+}  // namespace

@@ -1,0 +1,176 @@
+// `fbsched metrics RUN.db [OTHER.db] [--nside N] [--json]`: the paper's Tables 5 and 6 and cadence figures
+// for a survey database (ours or rubin_scheduler's), or two side by side with differences (issue 6).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "fbsched/io/model_config.hpp"
+#include "fbsched/metrics/metrics.hpp"
+#include "fbsched/scheduler/scheduler.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::app {
+namespace {
+
+struct MetricsArgs {
+  std::vector<std::string> dbs;
+  int nside = 64;
+  bool json = false;
+};
+
+nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json to_json(const metrics::SurveyMetrics& m) {
+  nlohmann::json j;
+  j["visits"] = m.visits;
+  j["open_shutter_fraction"] = num(m.open_shutter_fraction);
+  j["median_airmass"] = num(m.median_airmass);
+  j["median_fwhm_eff"] = num(m.median_fwhm_eff);
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    const auto& s = m.bands[b];
+    j["bands"][std::string(1, sky::kBandNames[b])] = {{"visits", s.visits},
+                                                      {"median_throughput", num(s.median_throughput)},
+                                                      {"coadd_median", num(s.coadd.median)},
+                                                      {"coadd_variance", num(s.coadd.variance)}};
+  }
+  for (const auto& name : m.region_names) {
+    const auto& r = m.regions.at(name);
+    nlohmann::json jr;
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      const auto& rb = r.bands[b];
+      jr[std::string(1, sky::kBandNames[b])] = {{"coadd_median", num(rb.coadd.median)},
+                                                {"coadd_variance", num(rb.coadd.variance)},
+                                                {"visits_median", num(rb.visits.median)},
+                                                {"visits_p5", num(rb.visits.p5)},
+                                                {"visits_p95", num(rb.visits.p95)}};
+    }
+    jr["pair_fraction_median"] = num(r.pair_fraction_median);
+    jr["internight_gap_median_days"] = num(r.internight_gap_median_d);
+    jr["cells"] = r.cells;
+    j["regions"][name] = jr;
+  }
+  nlohmann::json gaps = nlohmann::json::array();
+  for (std::size_t k = 0; k < m.revisit_gap_counts.size(); ++k)
+    gaps.push_back({{"from_min", m.revisit_gap_edges_min[k]}, {"count", m.revisit_gap_counts[k]}});
+  j["same_night_revisit_gaps"] = gaps;
+  return j;
+}
+
+// Numeric leaves of b - a, for comparisons.
+nlohmann::json difference(const nlohmann::json& a, const nlohmann::json& b) {
+  if (a.is_object() && b.is_object()) {
+    nlohmann::json d = nlohmann::json::object();
+    for (auto it = a.begin(); it != a.end(); ++it)
+      if (b.contains(it.key())) d[it.key()] = difference(it.value(), b[it.key()]);
+    return d;
+  }
+  if (a.is_array() && b.is_array() && a.size() == b.size()) {
+    nlohmann::json d = nlohmann::json::array();
+    for (std::size_t i = 0; i < a.size(); ++i) d.push_back(difference(a[i], b[i]));
+    return d;
+  }
+  if (a.is_number() && b.is_number()) return b.get<double>() - a.get<double>();
+  return nullptr;
+}
+
+std::string cell(const nlohmann::json& v, const char* f = "{:.3f}") {
+  if (v.is_null()) return "-";
+  if (v.is_number_integer()) return std::to_string(v.get<long>());
+  return fmt::format(fmt::runtime(f), v.get<double>());
+}
+
+void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std::string>& names) {
+  const bool two = runs.size() == 2;
+  auto row = [&](const std::string& label, const std::function<nlohmann::json(const nlohmann::json&)>& get,
+                 const char* f = "{:.3f}") {
+    std::string line = fmt::format("  {:<28}", label);
+    for (const auto& r : runs) line += fmt::format(" {:>12}", cell(get(r), f));
+    if (two) {
+      const auto a = get(runs[0]), b = get(runs[1]);
+      line += fmt::format(" {:>12}", a.is_number() && b.is_number()
+                                         ? fmt::format("{:+.3f}", b.get<double>() - a.get<double>())
+                                         : "-");
+    }
+    fmt::print("{}\n", line);
+  };
+  std::string head = fmt::format("  {:<28}", "");
+  for (const auto& n : names) head += fmt::format(" {:>12}", n.size() > 12 ? n.substr(n.size() - 12) : n);
+  if (two) head += fmt::format(" {:>12}", "difference");
+  fmt::print("Survey (paper Table 5 layout)\n{}\n", head);
+  row("visits", [](const auto& j) { return j["visits"]; });
+  row("open-shutter fraction", [](const auto& j) { return j["open_shutter_fraction"]; });
+  row("median airmass", [](const auto& j) { return j["median_airmass"]; });
+  row("median FWHMeff (arcsec)", [](const auto& j) { return j["median_fwhm_eff"]; });
+  for (char b : sky::kBandNames) {
+    const std::string k(1, b);
+    row(k + " visits", [k](const auto& j) { return j["bands"][k]["visits"]; });
+    row(k + " median throughput", [k](const auto& j) { return j["bands"][k]["median_throughput"]; });
+    row(k + " co-added depth median", [k](const auto& j) { return j["bands"][k]["coadd_median"]; });
+  }
+  fmt::print("\nCo-added depth by region, median / variance (paper Table 6 layout)\n");
+  for (auto it = runs[0]["regions"].begin(); it != runs[0]["regions"].end(); ++it) {
+    const std::string r = it.key();
+    for (char b : sky::kBandNames) {
+      const std::string k(1, b);
+      row(r + " " + k + " median", [r, k](const auto& j) { return j["regions"][r][k]["coadd_median"]; });
+      row(
+          r + " " + k + " variance", [r, k](const auto& j) { return j["regions"][r][k]["coadd_variance"]; },
+          "{:.4f}");
+      row(
+          r + " " + k + " visits/cell", [r, k](const auto& j) { return j["regions"][r][k]["visits_median"]; },
+          "{:.1f}");
+    }
+    row(r + " pair fraction", [r](const auto& j) { return j["regions"][r]["pair_fraction_median"]; });
+    row(
+        r + " inter-night gap (d)",
+        [r](const auto& j) { return j["regions"][r]["internight_gap_median_days"]; }, "{:.1f}");
+  }
+}
+
+void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
+  if (a.dbs.empty() || a.dbs.size() > 2) throw Error("give one database, or two to compare");
+  if (a.nside < 1 || a.nside > 1024 || (a.nside & (a.nside - 1)) != 0)
+    throw Error(fmt::format("--nside {} must be a power of two from 1 to 1024", a.nside));
+  const io::Config config =
+      global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
+  metrics::MetricsParams p;
+  p.nside = a.nside;
+  p.fov_radius_deg = io::fov_radius_deg_from(config);
+  p.footprint = io::footprint_from(config);
+  p.m5_best = scheduler::reference_m5(io::conditions_params_from(config),
+                                      io::weather_params_from(config).seeing.median_fwhm500_arcsec);
+  std::vector<nlohmann::json> runs;
+  for (const auto& db : a.dbs)
+    runs.push_back(to_json(metrics::compute_metrics(metrics::read_visit_table(db), p)));
+  if (a.json) {
+    if (runs.size() == 1) {
+      fmt::print("{}\n", runs[0].dump(2));
+    } else {
+      nlohmann::json j;
+      j["runs"] = {{{"database", a.dbs[0]}, {"metrics", runs[0]}},
+                   {{"database", a.dbs[1]}, {"metrics", runs[1]}}};
+      j["difference"] = difference(runs[0], runs[1]);
+      fmt::print("{}\n", j.dump(2));
+    }
+    return;
+  }
+  print_tables(runs, a.dbs);
+}
+
+}  // namespace
+
+void add_metrics_command(CLI::App& app, const GlobalOptions& global) {
+  auto args = std::make_shared<MetricsArgs>();
+  CLI::App* cmd = app.add_subcommand("metrics", "Survey metrics of an OpSim database, or two compared");
+  cmd->add_option("db", args->dbs, "One database, or two to compare")->required()->expected(1, 2);
+  cmd->add_option("--nside", args->nside, "Evaluation HEALPix nside (default 64)");
+  cmd->add_flag("--json", args->json, "JSON output with stable keys");
+  cmd->callback([&global, args] { run_metrics(global, *args); });
+}
+
+}  // namespace fbsched::app

@@ -1,0 +1,70 @@
+#pragma once
+// MAF-style evaluation of a survey (REFERENCE.md sections 9-10): co-added depth and visit counts per region
+// and band on a HEALPix evaluation grid, whole-survey efficiency, cadence (pairs, revisit gaps) and alt/az
+// density.
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fbsched/metrics/visit_table.hpp"
+#include "fbsched/sky/bands.hpp"
+#include "fbsched/sky/footprint.hpp"
+
+namespace fbsched::metrics {
+
+struct MetricsParams {
+  int nside = 64;                                   // evaluation grid, finer than the decision grid
+  double fov_radius_deg = 1.75;                     // a visit counts for every cell whose centre is inside
+  double pair_min_min = 15.0, pair_max_min = 90.0;  // REFERENCE.md section 10
+  sky::FootprintSpec footprint;                     // regions (and DD fields) on the evaluation grid
+  std::array<double, sky::kNumBands> m5_best{};     // for the throughput
+};
+
+struct Distribution {
+  double median = NAN, variance = NAN, p5 = NAN, p95 = NAN;
+  int count = 0;
+};
+
+struct BandSummary {
+  long visits = 0;
+  double median_throughput = NAN;
+  Distribution coadd;  // over cells with any visit in the band
+};
+
+struct RegionBand {
+  Distribution coadd;   // over the region's cells with any visit in the band
+  Distribution visits;  // visits per cell over all the region's cells
+};
+
+struct RegionSummary {
+  std::array<RegionBand, sky::kNumBands> bands;
+  double pair_fraction_median = NAN;  // over cells with g/r/i visits
+  double internight_gap_median_d = NAN;
+  int cells = 0;
+};
+
+struct SurveyMetrics {
+  long visits = 0;
+  double open_shutter_fraction = NAN, median_airmass = NAN, median_fwhm_eff = NAN;
+  std::array<BandSummary, sky::kNumBands> bands;
+  std::vector<std::string> region_names;  // the footprint's regions, then "DD"
+  std::map<std::string, RegionSummary> regions;
+  // Same-night revisit gaps (minutes) of a cell, histogram over log-spaced edges.
+  std::vector<double> revisit_gap_edges_min;
+  std::vector<long> revisit_gap_counts;
+  // Alt/az density of visits: [band][alt bin][az bin] (alt 0-90 in 5 deg, az 0-360 in 10 deg), band 6 = all.
+  static constexpr int kAltBins = 18, kAzBins = 36;
+  std::array<std::vector<long>, sky::kNumBands + 1> altaz;
+  // Per evaluation cell, for maps: co-added depth per band (-inf: none) and pair fraction (NaN: no g/r/i).
+  int nside = 0;
+  std::array<std::vector<float>, sky::kNumBands> coadd_map;
+  std::vector<float> pair_fraction_map;
+  std::vector<std::int8_t> region_of_cell;  // index into region_names, -1 none
+  // Visits per night.
+  std::vector<int> visits_per_night;
+};
+
+SurveyMetrics compute_metrics(const VisitTable& visits, const MetricsParams& params);
+
+}  // namespace fbsched::metrics

@@ -1,0 +1,199 @@
+#include "fbsched/metrics/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "fbsched/astro/angles.hpp"
+#include "fbsched/sky/grid.hpp"
+
+namespace fbsched::metrics {
+namespace {
+
+Distribution distribution(std::vector<double> v) {
+  Distribution d;
+  d.count = static_cast<int>(v.size());
+  if (v.empty()) return d;
+  std::sort(v.begin(), v.end());
+  auto q = [&](double f) {
+    // Linear interpolation between order statistics (numpy's default).
+    const double x = f * (v.size() - 1);
+    const std::size_t i = static_cast<std::size_t>(std::floor(x));
+    const std::size_t j = std::min(i + 1, v.size() - 1);
+    return v[i] + (x - i) * (v[j] - v[i]);
+  };
+  d.median = q(0.5);
+  d.p5 = q(0.05);
+  d.p95 = q(0.95);
+  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+  double var = 0.0;
+  for (double x : v) var += (x - mean) * (x - mean);
+  d.variance = var / v.size();
+  return d;
+}
+
+double median_of(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return NAN;
+  return distribution(std::move(v)).median;
+}
+
+}  // namespace
+
+SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
+  SurveyMetrics m;
+  const sky::SkyGrid grid = sky::SkyGrid::healpix(p.nside);
+  const sky::Footprint fp(grid, p.footprint);
+  const int n = grid.size();
+  m.nside = p.nside;
+  m.visits = static_cast<long>(t.size());
+  for (int r = 0; r < fp.num_regions(); ++r) m.region_names.push_back(fp.region(r).name);
+  m.region_names.push_back("DD");
+  const int dd_region = fp.num_regions();
+  m.region_of_cell.resize(n);
+  for (int c = 0; c < n; ++c)
+    m.region_of_cell[c] =
+        static_cast<std::int8_t>(fp.dd_of(c) != sky::Footprint::kNone ? dd_region : fp.region_of(c));
+
+  // Whole survey.
+  double exp_sum = 0.0, time_sum = 0.0;
+  std::vector<double> airmass(t.airmass), fwhm(t.fwhm_eff);
+  std::array<std::vector<double>, sky::kNumBands> throughput;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    exp_sum += t.exposure_s[i];
+    time_sum +=
+        (std::isfinite(t.slew_s[i]) ? t.slew_s[i] : 0.0) + (std::isfinite(t.visit_s[i]) ? t.visit_s[i] : 0.0);
+    const int b = t.band[i];
+    ++m.bands[b].visits;
+    if (std::isfinite(t.m5[i])) throughput[b].push_back(std::pow(10.0, -0.4 * (p.m5_best[b] - t.m5[i])));
+  }
+  m.open_shutter_fraction = time_sum > 0 ? exp_sum / time_sum : NAN;
+  m.median_airmass = median_of(airmass);
+  m.median_fwhm_eff = median_of(fwhm);
+  for (int b = 0; b < sky::kNumBands; ++b) m.bands[b].median_throughput = median_of(throughput[b]);
+
+  // Per cell: co-added flux and visit counts per band; pairs and gaps from each night's visits.
+  std::array<std::vector<double>, sky::kNumBands> flux;
+  std::array<std::vector<int>, sky::kNumBands> count;
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    flux[b].assign(n, 0.0);
+    count[b].assign(n, 0);
+  }
+  std::vector<int> gri_visits(n, 0), gri_paired(n, 0);
+  std::vector<int> last_night(n, -1);
+  std::vector<double> last_mjd(n, NAN);
+  std::vector<std::vector<double>> internight(n);
+  // Tonight's g/r/i visits per cell: (mjd, paired).
+  std::vector<std::vector<std::pair<double, bool>>> tonight(n);
+  std::vector<int> touched;
+  m.revisit_gap_edges_min = {0, 5, 10, 15, 20, 30, 45, 60, 90, 120, 180, 240, 360, 720};
+  m.revisit_gap_counts.assign(m.revisit_gap_edges_min.size(), 0);  // last bin: beyond the last edge
+  for (auto& a : m.altaz) a.assign(SurveyMetrics::kAltBins * SurveyMetrics::kAzBins, 0);
+  const double lo_d = p.pair_min_min / 1440.0, hi_d = p.pair_max_min / 1440.0;
+  const double fov = astro::deg2rad(p.fov_radius_deg);
+  int night = std::numeric_limits<int>::min();
+  auto close_night = [&] {
+    for (int c : touched) {
+      for (const auto& [mjd, paired] : tonight[c]) {
+        ++gri_visits[c];
+        gri_paired[c] += paired;
+      }
+      tonight[c].clear();
+    }
+    touched.clear();
+  };
+  std::vector<int> cells;
+  int max_night = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t.night[i] != night) {
+      close_night();
+      night = t.night[i];
+    }
+    max_night = std::max(max_night, t.night[i]);
+    const int b = t.band[i];
+    const double f = std::isfinite(t.m5[i]) ? std::pow(10.0, 0.8 * t.m5[i]) : 0.0;
+    cells.clear();
+    grid.query_disc(astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i]), fov, cells);
+    const bool gri = b >= 1 && b <= 3;
+    for (int c : cells) {
+      flux[b][c] += f;
+      ++count[b][c];
+      if (last_night[c] == night) {
+        const double gap_min = (t.mjd[i] - last_mjd[c]) * 1440.0;
+        const auto k =
+            std::upper_bound(m.revisit_gap_edges_min.begin(), m.revisit_gap_edges_min.end(), gap_min) -
+            m.revisit_gap_edges_min.begin() - 1;
+        ++m.revisit_gap_counts[std::max<long>(0, k)];
+      } else if (last_night[c] >= 0) {
+        internight[c].push_back(night - last_night[c]);
+      }
+      last_night[c] = night;
+      last_mjd[c] = t.mjd[i];
+      if (gri) {
+        auto& list = tonight[c];
+        if (list.empty()) touched.push_back(c);
+        bool paired = false;
+        for (auto& [mjd, pd] : list) {
+          const double dt = t.mjd[i] - mjd;
+          if (dt >= lo_d && dt <= hi_d) {
+            pd = true;
+            paired = true;
+          }
+        }
+        list.emplace_back(t.mjd[i], paired);
+      }
+    }
+    if (std::isfinite(t.alt_deg[i]) && std::isfinite(t.az_deg[i])) {
+      const int ai = std::clamp(static_cast<int>(t.alt_deg[i] / 5.0), 0, SurveyMetrics::kAltBins - 1);
+      const int zi = std::clamp(static_cast<int>(std::fmod(t.az_deg[i] + 360.0, 360.0) / 10.0), 0,
+                                SurveyMetrics::kAzBins - 1);
+      ++m.altaz[b][ai * SurveyMetrics::kAzBins + zi];
+      ++m.altaz[sky::kNumBands][ai * SurveyMetrics::kAzBins + zi];
+    }
+  }
+  close_night();
+  m.visits_per_night.assign(t.size() ? max_night + 1 : 0, 0);
+  for (int nt : t.night)
+    if (nt >= 0) ++m.visits_per_night[nt];
+
+  // Maps and per-band / per-region distributions.
+  m.pair_fraction_map.assign(n, NAN);
+  for (int c = 0; c < n; ++c)
+    if (gri_visits[c] > 0) m.pair_fraction_map[c] = static_cast<float>(gri_paired[c]) / gri_visits[c];
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    m.coadd_map[b].assign(n, -INFINITY);
+    std::vector<double> all;
+    for (int c = 0; c < n; ++c)
+      if (count[b][c] > 0 && flux[b][c] > 0) {
+        m.coadd_map[b][c] = static_cast<float>(1.25 * std::log10(flux[b][c]));
+        all.push_back(m.coadd_map[b][c]);
+      }
+    m.bands[b].coadd = distribution(std::move(all));
+  }
+  for (int r = 0; r < static_cast<int>(m.region_names.size()); ++r) {
+    RegionSummary rs;
+    std::vector<double> pf, gaps;
+    for (int c = 0; c < n; ++c) {
+      if (m.region_of_cell[c] != r) continue;
+      ++rs.cells;
+      if (std::isfinite(m.pair_fraction_map[c])) pf.push_back(m.pair_fraction_map[c]);
+      gaps.insert(gaps.end(), internight[c].begin(), internight[c].end());
+    }
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      std::vector<double> depth, nv;
+      for (int c = 0; c < n; ++c) {
+        if (m.region_of_cell[c] != r) continue;
+        nv.push_back(count[b][c]);
+        if (count[b][c] > 0 && std::isfinite(m.coadd_map[b][c])) depth.push_back(m.coadd_map[b][c]);
+      }
+      rs.bands[b].coadd = distribution(std::move(depth));
+      rs.bands[b].visits = distribution(std::move(nv));
+    }
+    rs.pair_fraction_median = median_of(pf);
+    rs.internight_gap_median_d = median_of(gaps);
+    m.regions[m.region_names[r]] = rs;
+  }
+  return m;
+}
+
+}  // namespace fbsched::metrics

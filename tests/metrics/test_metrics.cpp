@@ -1,0 +1,165 @@
+// Metrics on hand-built visit tables with known answers: co-added depth, field-of-view coverage, pair
+// fraction, open-shutter fraction and median airmass; reading other schedulers' databases.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "fbsched/astro/angles.hpp"
+#include "fbsched/io/config.hpp"
+#include "fbsched/io/model_config.hpp"
+#include "fbsched/metrics/metrics.hpp"
+#include "fbsched/sky/grid.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::metrics {
+namespace {
+
+struct V {
+  double ra, dec, mjd;
+  int band;
+  double m5, airmass = 1.2;
+  int night = 0;
+};
+
+VisitTable table(const std::vector<V>& vs) {
+  VisitTable t;
+  for (const V& v : vs) {
+    t.ra_deg.push_back(v.ra);
+    t.dec_deg.push_back(v.dec);
+    t.mjd.push_back(v.mjd);
+    t.exposure_s.push_back(30.0);
+    t.band.push_back(static_cast<std::int8_t>(v.band));
+    t.airmass.push_back(v.airmass);
+    t.m5.push_back(v.m5);
+    t.fwhm_eff.push_back(0.8);
+    t.alt_deg.push_back(60.0);
+    t.az_deg.push_back(100.0);
+    t.slew_s.push_back(6.0);
+    t.visit_s.push_back(34.0);
+    t.night.push_back(v.night);
+  }
+  return t;
+}
+
+MetricsParams params() {
+  MetricsParams p;
+  p.nside = 64;
+  p.footprint = io::footprint_from(io::Config());
+  p.m5_best = {24.0, 25.0, 24.5, 24.0, 23.5, 22.5};
+  return p;
+}
+
+// A cell centre of the nside-64 grid in the WFD (dec ~ -30).
+int wfd_cell(const sky::SkyGrid& g) {
+  return g.cell_at(astro::deg2rad(30.0), astro::deg2rad(-30.0));
+}
+
+TEST(Metrics, CoaddedDepthAndVisitCountsInsideTheFieldOfView) {
+  const sky::SkyGrid g = sky::SkyGrid::healpix(64);
+  const int c = wfd_cell(g);
+  const double ra = astro::rad2deg(g.ra_rad(c)), dec = astro::rad2deg(g.dec_rad(c));
+  const auto m = compute_metrics(
+      table({{ra, dec, 60000.1, 2, 24.0}, {ra, dec, 60000.2, 2, 24.0}, {ra, dec, 60001.1, 2, 25.0, 1.2, 1}}),
+      params());
+  // 1.25 log10(2 x 10^(0.8 x 24) + 10^(0.8 x 25))
+  const double expect = 1.25 * std::log10(2 * std::pow(10.0, 19.2) + std::pow(10.0, 20.0));
+  EXPECT_NEAR(m.coadd_map[2][c], expect, 1e-5);
+  // A cell whose centre is just inside the field of view has all three; one just outside has none.
+  int inside = -1, outside = -1;
+  double best_in = 0.0, best_out = 90.0;
+  for (int k = 0; k < g.size(); ++k) {
+    const double sep = astro::rad2deg(astro::separation(g.unit(k), g.unit(c)));
+    if (sep < 1.75 && sep > best_in) best_in = sep, inside = k;
+    if (sep > 1.75 && sep < best_out) best_out = sep, outside = k;
+  }
+  EXPECT_GT(best_in, 1.3);  // the nearest cells to the edge on either side
+  EXPECT_LT(best_out, 2.2);
+  ASSERT_GE(inside, 0);
+  ASSERT_GE(outside, 0);
+  EXPECT_NEAR(m.coadd_map[2][inside], expect, 1e-5);
+  EXPECT_TRUE(std::isinf(m.coadd_map[2][outside]));
+  EXPECT_EQ(m.bands[2].visits, 3);
+  EXPECT_NEAR(m.bands[2].coadd.median, expect, 1e-5);  // every covered cell has the same depth
+  EXPECT_NEAR(m.bands[2].coadd.variance, 0.0, 1e-9);
+  EXPECT_TRUE(std::isinf(m.coadd_map[0][c]));
+}
+
+TEST(Metrics, PairFraction) {
+  const sky::SkyGrid g = sky::SkyGrid::healpix(64);
+  const int c = wfd_cell(g);
+  const double ra = astro::rad2deg(g.ra_rad(c)), dec = astro::rad2deg(g.dec_rad(c));
+  // g at t, r 30 min later (a pair: both count), i 200 min later (alone): 2 of 3 paired; z never counts.
+  const double t0 = 60000.1;
+  auto m = compute_metrics(table({{ra, dec, t0, 1, 24.0},
+                                  {ra, dec, t0 + 30.0 / 1440, 2, 24.0},
+                                  {ra, dec, t0 + 200.0 / 1440, 3, 24.0},
+                                  {ra, dec, t0 + 220.0 / 1440, 4, 24.0}}),
+                           params());
+  EXPECT_NEAR(m.pair_fraction_map[c], 2.0 / 3.0, 1e-6);
+  EXPECT_NEAR(m.regions.at("WFD").pair_fraction_median, 2.0 / 3.0, 1e-6);
+  // 10 minutes apart is too soon, 100 too late.
+  m = compute_metrics(table({{ra, dec, t0, 1, 24.0},
+                             {ra, dec, t0 + 10.0 / 1440, 2, 24.0},
+                             {ra, dec, t0 + 110.0 / 1440, 2, 24.0}}),
+                      params());
+  EXPECT_NEAR(m.pair_fraction_map[c], 0.0, 1e-6);
+  // Same-night revisit gaps: 10 and 100 minutes.
+  long total = 0;
+  for (long k : m.revisit_gap_counts) total += k;
+  EXPECT_GT(total, 0);
+}
+
+TEST(Metrics, OpenShutterFractionMedianAirmassThroughput) {
+  const auto m = compute_metrics(table({{10, -30, 60000.1, 2, 24.5, 1.0},
+                                        {20, -30, 60000.2, 2, 23.5, 1.4},
+                                        {30, -30, 60000.3, 2, 24.0, 1.2}}),
+                                 params());
+  EXPECT_NEAR(m.open_shutter_fraction, 90.0 / 120.0, 1e-12);  // sum exptime / sum (slew + visit)
+  EXPECT_NEAR(m.median_airmass, 1.2, 1e-12);
+  // Throughput 10^(-0.4 (24.5 - m5)): 1, 0.398, 0.631 -> median 0.631.
+  EXPECT_NEAR(m.bands[2].median_throughput, std::pow(10.0, -0.2), 1e-9);
+  EXPECT_EQ(m.visits_per_night, std::vector<int>{3});
+}
+
+std::string make_db(const std::string& name, const std::string& schema, const std::string& insert) {
+  const std::string path = ::testing::TempDir() + name;
+  std::filesystem::remove(path);
+  sqlite3* db = nullptr;
+  sqlite3_open(path.c_str(), &db);
+  sqlite3_exec(db, schema.c_str(), nullptr, nullptr, nullptr);
+  sqlite3_exec(db, insert.c_str(), nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  return path;
+}
+
+TEST(Metrics, ReadsOtherSchedulersDatabases) {
+  // rubin_scheduler-style: `filter` and no band column; extra columns are ignored.
+  const std::string path = make_db(
+      "rubin.db",
+      "CREATE TABLE observations (observationId INT, fieldRA REAL, fieldDec REAL, observationStartMJD REAL, "
+      "visitExposureTime REAL, filter TEXT, airmass REAL, fiveSigmaDepth REAL, night INT, note TEXT)",
+      "INSERT INTO observations VALUES (0, 10, -30, 60000.2, 30, 'r', 1.1, 24.2, 0, 'x'), "
+      "(1, 10, -30, 60000.1, 30, 'g', 1.2, 24.9, 0, 'y')");
+  const VisitTable t = read_visit_table(path);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t.band[0], 1);  // time order: g first
+  EXPECT_TRUE(std::isnan(t.slew_s[0]));
+  // A missing needed column is named.
+  const std::string bad =
+      make_db("bad.db",
+              "CREATE TABLE observations (fieldRA REAL, fieldDec REAL, observationStartMJD REAL, "
+              "visitExposureTime REAL, band TEXT, airmass REAL, night INT)",
+              "");
+  try {
+    read_visit_table(bad);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("fiveSigmaDepth"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_visit_table("/nonexistent.db"), Error);
+}
+
+}  // namespace
+}  // namespace fbsched::metrics
