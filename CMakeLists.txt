@@ -16,6 +16,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
 pkg_check_modules(HEALPIX REQUIRED IMPORTED_TARGET healpix_cxx)
 find_package(SQLite3 REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -35,7 +36,7 @@ target_include_directories(fbsched PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(fbsched PUBLIC FBSCHED_VERSION="${PROJECT_VERSION}")
 # healpix_cxx's pkg-config adds -fopenmp; we do not use OpenMP, so take only its include dir and library.
 target_include_directories(fbsched SYSTEM PUBLIC ${HEALPIX_INCLUDE_DIRS})
-target_link_libraries(fbsched PUBLIC PkgConfig::ERFA ${HEALPIX_LINK_LIBRARIES} SQLite::SQLite3 yaml-cpp fmt::fmt
+target_link_libraries(fbsched PUBLIC PkgConfig::ERFA ${HEALPIX_LINK_LIBRARIES} SQLite::SQLite3 PkgConfig::CAIRO yaml-cpp fmt::fmt
                       nlohmann_json::nlohmann_json)
 
 add_executable(fbsched_cli ${CMAKE_SOURCE_DIR}/apps/fbsched/main.cpp)

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PACKAGES=(g++ cmake ninja-build pkg-config liberfa-dev libhealpix-cxx-dev libsqlite3-dev libyaml-cpp-dev
+PACKAGES=(g++ cmake ninja-build pkg-config liberfa-dev libhealpix-cxx-dev libsqlite3-dev libcairo2-dev libyaml-cpp-dev
           libcli11-dev libfmt-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev)
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/metrics/metrics.hpp"
+#include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/scheduler/scheduler.hpp"
 #include "fbsched/util/error.hpp"
 
@@ -20,46 +21,6 @@ struct MetricsArgs {
   int nside = 64;
   bool json = false;
 };
-
-nlohmann::json num(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
-nlohmann::json to_json(const metrics::SurveyMetrics& m) {
-  nlohmann::json j;
-  j["visits"] = m.visits;
-  j["open_shutter_fraction"] = num(m.open_shutter_fraction);
-  j["median_airmass"] = num(m.median_airmass);
-  j["median_fwhm_eff"] = num(m.median_fwhm_eff);
-  for (int b = 0; b < sky::kNumBands; ++b) {
-    const auto& s = m.bands[b];
-    j["bands"][std::string(1, sky::kBandNames[b])] = {{"visits", s.visits},
-                                                      {"median_throughput", num(s.median_throughput)},
-                                                      {"coadd_median", num(s.coadd.median)},
-                                                      {"coadd_variance", num(s.coadd.variance)}};
-  }
-  for (const auto& name : m.region_names) {
-    const auto& r = m.regions.at(name);
-    nlohmann::json jr;
-    for (int b = 0; b < sky::kNumBands; ++b) {
-      const auto& rb = r.bands[b];
-      jr[std::string(1, sky::kBandNames[b])] = {{"coadd_median", num(rb.coadd.median)},
-                                                {"coadd_variance", num(rb.coadd.variance)},
-                                                {"visits_median", num(rb.visits.median)},
-                                                {"visits_p5", num(rb.visits.p5)},
-                                                {"visits_p95", num(rb.visits.p95)}};
-    }
-    jr["pair_fraction_median"] = num(r.pair_fraction_median);
-    jr["internight_gap_median_days"] = num(r.internight_gap_median_d);
-    jr["cells"] = r.cells;
-    j["regions"][name] = jr;
-  }
-  nlohmann::json gaps = nlohmann::json::array();
-  for (std::size_t k = 0; k < m.revisit_gap_counts.size(); ++k)
-    gaps.push_back({{"from_min", m.revisit_gap_edges_min[k]}, {"count", m.revisit_gap_counts[k]}});
-  j["same_night_revisit_gaps"] = gaps;
-  return j;
-}
 
 // Numeric leaves of b - a, for comparisons.
 nlohmann::json difference(const nlohmann::json& a, const nlohmann::json& b) {
@@ -146,7 +107,7 @@ void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
                                       io::weather_params_from(config).seeing.median_fwhm500_arcsec);
   std::vector<nlohmann::json> runs;
   for (const auto& db : a.dbs)
-    runs.push_back(to_json(metrics::compute_metrics(metrics::read_visit_table(db), p)));
+    runs.push_back(metrics::to_json(metrics::compute_metrics(metrics::read_visit_table(db), p)));
   if (a.json) {
     if (runs.size() == 1) {
       fmt::print("{}\n", runs[0].dump(2));

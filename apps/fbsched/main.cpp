@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   fbsched::app::add_simulate_command(app, global);
   fbsched::app::add_explain_command(app, global);
   fbsched::app::add_metrics_command(app, global);
+  fbsched::app::add_report_command(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

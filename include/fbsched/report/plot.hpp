@@ -1,0 +1,40 @@
+#pragma once
+// Minimal plotting on cairo for the survey report: sky maps in Mollweide projection with a colour bar and
+// region outlines, histograms, line plots and heat maps, written as PNG. No Python, no external resources.
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace fbsched::report {
+
+struct Rgb {
+  double r, g, b;
+};
+// A perceptually uniform map (viridis, by interpolation of 9 anchors), t in [0, 1].
+Rgb viridis(double t);
+
+// value(lon_rad, lat_rad) -> value (NaN: no data, drawn grey); region(lon, lat) -> id (outlines where it
+// changes).
+void mollweide_map(const std::string& path, const std::string& title, const std::string& unit,
+                   const std::function<double(double, double)>& value,
+                   const std::function<int(double, double)>& region, double vmin, double vmax,
+                   int width = 900);
+
+struct Series {
+  std::string label;
+  std::vector<double> values;
+};
+// Histograms of one or more series over [lo, hi] with nbins, overlaid.
+void histogram(const std::string& path, const std::string& title, const std::string& xlabel,
+               const std::vector<Series>& series, double lo, double hi, int nbins, int width = 640,
+               int height = 400);
+// y against x (e.g. visits per night).
+void line_plot(const std::string& path, const std::string& title, const std::string& xlabel,
+               const std::string& ylabel, const std::vector<double>& y, int width = 900, int height = 320);
+// A rows x cols heat map (row 0 at the bottom) with axis ranges.
+void heat_map(const std::string& path, const std::string& title, const std::vector<long>& counts, int rows,
+              int cols, double x0, double x1, double y0, double y1, const std::string& xlabel,
+              const std::string& ylabel, int width = 640, int height = 360);
+
+}  // namespace fbsched::report

@@ -1,0 +1,51 @@
+#include "fbsched/metrics/metrics_json.hpp"
+
+#include <cmath>
+
+namespace fbsched::metrics {
+
+namespace {
+
+nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::json to_json(const SurveyMetrics& m) {
+  nlohmann::json j;
+  j["visits"] = m.visits;
+  j["open_shutter_fraction"] = num(m.open_shutter_fraction);
+  j["median_airmass"] = num(m.median_airmass);
+  j["median_fwhm_eff"] = num(m.median_fwhm_eff);
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    const auto& s = m.bands[b];
+    j["bands"][std::string(1, sky::kBandNames[b])] = {{"visits", s.visits},
+                                                      {"median_throughput", num(s.median_throughput)},
+                                                      {"coadd_median", num(s.coadd.median)},
+                                                      {"coadd_variance", num(s.coadd.variance)}};
+  }
+  for (const auto& name : m.region_names) {
+    const auto& r = m.regions.at(name);
+    nlohmann::json jr;
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      const auto& rb = r.bands[b];
+      jr[std::string(1, sky::kBandNames[b])] = {{"coadd_median", num(rb.coadd.median)},
+                                                {"coadd_variance", num(rb.coadd.variance)},
+                                                {"visits_median", num(rb.visits.median)},
+                                                {"visits_p5", num(rb.visits.p5)},
+                                                {"visits_p95", num(rb.visits.p95)}};
+    }
+    jr["pair_fraction_median"] = num(r.pair_fraction_median);
+    jr["internight_gap_median_days"] = num(r.internight_gap_median_d);
+    jr["cells"] = r.cells;
+    j["regions"][name] = jr;
+  }
+  nlohmann::json gaps = nlohmann::json::array();
+  for (std::size_t k = 0; k < m.revisit_gap_counts.size(); ++k)
+    gaps.push_back({{"from_min", m.revisit_gap_edges_min[k]}, {"count", m.revisit_gap_counts[k]}});
+  j["same_night_revisit_gaps"] = gaps;
+  return j;
+}
+
+}  // namespace fbsched::metrics

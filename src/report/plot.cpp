@@ -1,0 +1,231 @@
+#include "fbsched/report/plot.hpp"
+
+#include <cairo.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::report {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Surface {
+  cairo_surface_t* s;
+  cairo_t* cr;
+  Surface(int w, int h) : s(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h)), cr(cairo_create(s)) {
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+  }
+  ~Surface() {
+    cairo_destroy(cr);
+    cairo_surface_destroy(s);
+  }
+  void save(const std::string& path) {
+    cairo_surface_flush(s);
+    if (cairo_surface_write_to_png(s, path.c_str()) != CAIRO_STATUS_SUCCESS)
+      throw Error(fmt::format("cannot write {}", path));
+  }
+};
+
+void text(cairo_t* cr, double x, double y, const std::string& t, double size = 12, double align = 0.0) {
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, t.c_str(), &e);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_move_to(cr, x - align * e.width, y);
+  cairo_show_text(cr, t.c_str());
+}
+
+void colour_bar(cairo_t* cr, double x, double y, double w, double h, double vmin, double vmax,
+                const std::string& unit) {
+  for (int i = 0; i < static_cast<int>(w); ++i) {
+    const Rgb c = viridis(i / w);
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo_rectangle(cr, x + i, y, 1.5, h);
+    cairo_fill(cr);
+  }
+  cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, x, y, w, h);
+  cairo_stroke(cr);
+  for (int k = 0; k <= 4; ++k) {
+    const double v = vmin + (vmax - vmin) * k / 4.0;
+    text(cr, x + w * k / 4.0, y + h + 14, fmt::format("{:.2f}", v), 11, 0.5);
+  }
+  text(cr, x + w + 8, y + h, unit, 11);
+}
+
+// Plot frame: returns the inner rectangle and draws axes with 5 ticks each.
+struct Frame {
+  double x0, y0, w, h;
+  double xmin, xmax, ymin, ymax;
+  double px(double x) const { return x0 + (x - xmin) / (xmax - xmin) * w; }
+  double py(double y) const { return y0 + h - (y - ymin) / (ymax - ymin) * h; }
+};
+
+Frame axes(cairo_t* cr, int width, int height, double xmin, double xmax, double ymin, double ymax,
+           const std::string& title, const std::string& xlabel, const std::string& ylabel) {
+  Frame f{60, 30, width - 80.0, height - 75.0, xmin, xmax, ymin, ymax};
+  text(cr, width / 2.0, 18, title, 14, 0.5);
+  cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, f.x0, f.y0, f.w, f.h);
+  cairo_stroke(cr);
+  for (int k = 0; k <= 4; ++k) {
+    const double xv = xmin + (xmax - xmin) * k / 4.0, yv = ymin + (ymax - ymin) * k / 4.0;
+    text(cr, f.px(xv), f.y0 + f.h + 15, fmt::format("{:.4g}", xv), 10, 0.5);
+    text(cr, f.x0 - 6, f.py(yv) + 4, fmt::format("{:.4g}", yv), 10, 1.0);
+  }
+  text(cr, f.x0 + f.w / 2, height - 12.0, xlabel, 12, 0.5);
+  cairo_save(cr);
+  cairo_move_to(cr, 14, f.y0 + f.h / 2);
+  cairo_rotate(cr, -kPi / 2);
+  cairo_set_font_size(cr, 12);
+  cairo_show_text(cr, ylabel.c_str());
+  cairo_restore(cr);
+  return f;
+}
+
+const Rgb kSeriesColours[] = {{0.58, 0.0, 0.83}, {0.0, 0.45, 0.70}, {0.0, 0.62, 0.45},
+                              {0.90, 0.62, 0.0}, {0.84, 0.37, 0.0}, {0.80, 0.0, 0.2}};
+
+}  // namespace
+
+Rgb viridis(double t) {
+  static const Rgb a[] = {{0.267, 0.005, 0.329}, {0.283, 0.141, 0.458}, {0.254, 0.265, 0.530},
+                          {0.207, 0.372, 0.553}, {0.164, 0.471, 0.558}, {0.128, 0.567, 0.551},
+                          {0.135, 0.659, 0.518}, {0.267, 0.749, 0.441}, {0.478, 0.821, 0.318},
+                          {0.741, 0.873, 0.150}, {0.993, 0.906, 0.144}};
+  t = std::clamp(t, 0.0, 1.0) * 10.0;
+  const int i = std::min(9, static_cast<int>(t));
+  const double f = t - i;
+  return {a[i].r + f * (a[i + 1].r - a[i].r), a[i].g + f * (a[i + 1].g - a[i].g),
+          a[i].b + f * (a[i + 1].b - a[i].b)};
+}
+
+void mollweide_map(const std::string& path, const std::string& title, const std::string& unit,
+                   const std::function<double(double, double)>& value,
+                   const std::function<int(double, double)>& region, double vmin, double vmax, int width) {
+  const int map_w = width, map_h = width / 2, height = map_h + 90;
+  Surface s(width, height);
+  cairo_surface_flush(s.s);
+  unsigned char* data = cairo_image_surface_get_data(s.s);
+  const int stride = cairo_image_surface_get_stride(s.s);
+  std::vector<int> reg(static_cast<std::size_t>(map_w) * map_h, -2);
+  const double top = 30;
+  for (int y = 0; y < map_h; ++y)
+    for (int x = 0; x < map_w; ++x) {
+      // Inverse Mollweide: x = 2 sqrt2 lon cos(t) / pi, y = sqrt2 sin(t), 2t + sin 2t = pi sin(lat).
+      const double X = (x + 0.5 - map_w / 2.0) / (map_w / 2.0) * 2.0 * std::sqrt(2.0);
+      const double Y = (map_h / 2.0 - y - 0.5) / (map_h / 2.0) * std::sqrt(2.0);
+      if (X * X / 8.0 + Y * Y / 2.0 > 1.0) continue;
+      const double t = std::asin(std::clamp(Y / std::sqrt(2.0), -1.0, 1.0));
+      const double lat = std::asin(std::clamp((2 * t + std::sin(2 * t)) / kPi, -1.0, 1.0));
+      const double c = std::cos(t);
+      if (std::fabs(c) < 1e-12) continue;
+      // Astronomical convention: RA increases to the left, RA 0 at the centre... shown 0-360 right to left.
+      double lon = -kPi * X / (2.0 * std::sqrt(2.0) * c);
+      lon = std::fmod(lon + 2 * kPi, 2 * kPi);
+      const double v = value(lon, lat);
+      reg[static_cast<std::size_t>(y) * map_w + x] = region(lon, lat);
+      Rgb col = std::isfinite(v) ? viridis((v - vmin) / (vmax - vmin)) : Rgb{0.85, 0.85, 0.85};
+      unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * x;
+      px[0] = static_cast<unsigned char>(255 * col.b);
+      px[1] = static_cast<unsigned char>(255 * col.g);
+      px[2] = static_cast<unsigned char>(255 * col.r);
+    }
+  // Region outlines: pixels whose right or lower neighbour is in another region.
+  for (int y = 0; y + 1 < map_h; ++y)
+    for (int x = 0; x + 1 < map_w; ++x) {
+      const int r0 = reg[static_cast<std::size_t>(y) * map_w + x];
+      if (r0 == -2) continue;
+      const int r1 = reg[static_cast<std::size_t>(y) * map_w + x + 1],
+                r2 = reg[static_cast<std::size_t>(y + 1) * map_w + x];
+      if ((r1 != -2 && r1 != r0) || (r2 != -2 && r2 != r0)) {
+        unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * x;
+        px[0] = px[1] = px[2] = 255;
+      }
+    }
+  cairo_surface_mark_dirty(s.s);
+  text(s.cr, width / 2.0, 20, title, 14, 0.5);
+  colour_bar(s.cr, width * 0.2, top + map_h + 12, width * 0.6, 14, vmin, vmax, unit);
+  s.save(path);
+}
+
+void histogram(const std::string& path, const std::string& title, const std::string& xlabel,
+               const std::vector<Series>& series, double lo, double hi, int nbins, int width, int height) {
+  Surface s(width, height);
+  std::vector<std::vector<double>> h(series.size(), std::vector<double>(nbins, 0.0));
+  double ymax = 1.0;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    for (double v : series[k].values) {
+      if (!std::isfinite(v) || v < lo || v > hi) continue;
+      h[k][std::min(nbins - 1, static_cast<int>((v - lo) / (hi - lo) * nbins))] += 1.0;
+    }
+    for (double c : h[k]) ymax = std::max(ymax, c);
+  }
+  const Frame f = axes(s.cr, width, height, lo, hi, 0, ymax * 1.05, title, xlabel, "count");
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const Rgb c = kSeriesColours[k % 6];
+    cairo_set_source_rgb(s.cr, c.r, c.g, c.b);
+    cairo_set_line_width(s.cr, 1.5);
+    cairo_move_to(s.cr, f.px(lo), f.py(0));
+    for (int i = 0; i < nbins; ++i) {
+      const double x0 = lo + (hi - lo) * i / nbins, x1 = lo + (hi - lo) * (i + 1) / nbins;
+      cairo_line_to(s.cr, f.px(x0), f.py(h[k][i]));
+      cairo_line_to(s.cr, f.px(x1), f.py(h[k][i]));
+    }
+    cairo_line_to(s.cr, f.px(hi), f.py(0));
+    cairo_stroke(s.cr);
+    cairo_rectangle(s.cr, f.x0 + f.w - 90, f.y0 + 8 + 16 * k, 12, 10);
+    cairo_fill(s.cr);
+    text(s.cr, f.x0 + f.w - 72, f.y0 + 17 + 16 * k, series[k].label, 11);
+  }
+  s.save(path);
+}
+
+void line_plot(const std::string& path, const std::string& title, const std::string& xlabel,
+               const std::string& ylabel, const std::vector<double>& y, int width, int height) {
+  Surface s(width, height);
+  double ymax = 1.0;
+  for (double v : y) ymax = std::max(ymax, v);
+  const Frame f =
+      axes(s.cr, width, height, 0, std::max<double>(1, y.size()), 0, ymax * 1.05, title, xlabel, ylabel);
+  cairo_set_source_rgb(s.cr, 0.0, 0.45, 0.70);
+  cairo_set_line_width(s.cr, 1);
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    cairo_move_to(s.cr, f.px(i + 0.5), f.py(0));
+    cairo_line_to(s.cr, f.px(i + 0.5), f.py(y[i]));
+  }
+  cairo_stroke(s.cr);
+  s.save(path);
+}
+
+void heat_map(const std::string& path, const std::string& title, const std::vector<long>& counts, int rows,
+              int cols, double x0, double x1, double y0, double y1, const std::string& xlabel,
+              const std::string& ylabel, int width, int height) {
+  Surface s(width, height);
+  const Frame f = axes(s.cr, width, height, x0, x1, y0, y1, title, xlabel, ylabel);
+  long mx = 1;
+  for (long c : counts) mx = std::max(mx, c);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      const long v = counts[static_cast<std::size_t>(r) * cols + c];
+      const Rgb col = v > 0
+                          ? viridis(std::log1p(static_cast<double>(v)) / std::log1p(static_cast<double>(mx)))
+                          : Rgb{0.95, 0.95, 0.95};
+      cairo_set_source_rgb(s.cr, col.r, col.g, col.b);
+      const double xa = f.px(x0 + (x1 - x0) * c / cols), xb = f.px(x0 + (x1 - x0) * (c + 1) / cols);
+      const double ya = f.py(y0 + (y1 - y0) * (r + 1) / rows), yb = f.py(y0 + (y1 - y0) * r / rows);
+      cairo_rectangle(s.cr, xa, ya, xb - xa + 0.5, yb - ya + 0.5);
+      cairo_fill(s.cr);
+    }
+  s.save(path);
+}
+
+}  // namespace fbsched::report

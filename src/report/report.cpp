@@ -1,0 +1,186 @@
+#include "fbsched/report/report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "fbsched/metrics/metrics_json.hpp"
+#include "fbsched/report/plot.hpp"
+#include "fbsched/sky/grid.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::report {
+namespace {
+
+std::pair<double, double> range_of(std::vector<double> v, double fallback_lo, double fallback_hi) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.size() < 2) return {fallback_lo, fallback_hi};
+  std::sort(v.begin(), v.end());
+  const double lo = v[v.size() * 2 / 100], hi = v[v.size() * 98 / 100];
+  return hi > lo ? std::make_pair(lo, hi) : std::make_pair(lo - 0.5, lo + 0.5);
+}
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
+  }
+  return o;
+}
+
+std::string fmt_num(const nlohmann::json& v, const char* f = "{:.3f}") {
+  if (v.is_null()) return "&ndash;";
+  if (v.is_number_integer()) return std::to_string(v.get<long>());
+  return fmt::format(fmt::runtime(f), v.get<double>());
+}
+
+}  // namespace
+
+std::vector<std::string> write_report(const std::string& db_path, const std::string& out_dir,
+                                      const metrics::MetricsParams& params) {
+  const metrics::VisitTable t = metrics::read_visit_table(db_path);
+  const metrics::SurveyMetrics m = metrics::compute_metrics(t, params);
+  const nlohmann::json j = metrics::to_json(m);
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw Error(fmt::format("cannot create {}: {}", out_dir, ec.message()));
+  const sky::SkyGrid grid = sky::SkyGrid::healpix(m.nside);
+  std::vector<std::string> files;
+  auto out = [&](const std::string& name) {
+    files.push_back(name);
+    return (std::filesystem::path(out_dir) / name).string();
+  };
+  auto region_at = [&](double lon, double lat) {
+    return static_cast<int>(m.region_of_cell[grid.cell_at(lon, lat)]);
+  };
+
+  std::string figures;
+  auto figure = [&](const std::string& file, const std::string& caption) {
+    figures += fmt::format("<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>\n", file,
+                           html_escape(caption), html_escape(caption));
+  };
+  figures += "<h2>Co-added depth</h2>\n";
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    const std::vector<double> vals(m.coadd_map[b].begin(), m.coadd_map[b].end());
+    const auto [lo, hi] = range_of(vals, 24.0, 27.0);
+    const std::string name = fmt::format("coadd_{}.png", sky::kBandNames[b]);
+    mollweide_map(
+        out(name), fmt::format("co-added depth, {} ({} visits)", sky::kBandNames[b], m.bands[b].visits),
+        "mag",
+        [&](double lon, double lat) {
+          const float v = m.coadd_map[b][grid.cell_at(lon, lat)];
+          return std::isfinite(v) ? static_cast<double>(v) : NAN;
+        },
+        region_at, lo, hi);
+    figure(
+        name,
+        fmt::format("Co-added 5-sigma depth in {} (Mollweide, RA increasing to the left; white lines: region "
+                    "boundaries)",
+                    sky::kBandNames[b]));
+  }
+  figures += "<h2>Depth distribution by region</h2>\n";
+  for (std::size_t r = 0; r < m.region_names.size(); ++r) {
+    std::vector<Series> series;
+    std::vector<double> all;
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      Series s{std::string(1, sky::kBandNames[b]), {}};
+      for (int c = 0; c < grid.size(); ++c)
+        if (m.region_of_cell[c] == static_cast<int>(r) && std::isfinite(m.coadd_map[b][c]))
+          s.values.push_back(m.coadd_map[b][c]);
+      all.insert(all.end(), s.values.begin(), s.values.end());
+      series.push_back(std::move(s));
+    }
+    const auto [lo, hi] = range_of(all, 22.0, 28.0);
+    const std::string name = fmt::format("coadd_hist_{}.png", m.region_names[r]);
+    histogram(out(name), fmt::format("co-added depth in {}", m.region_names[r]), "mag", series, lo - 0.2,
+              hi + 0.2, 60);
+    figure(name, fmt::format("Co-added depth of the {} cells, per band", m.region_names[r]));
+  }
+  figures += "<h2>Cadence</h2>\n";
+  mollweide_map(
+      out("pair_fraction.png"), "pair fraction (g, r, i visits with another 15-90 min away)", "",
+      [&](double lon, double lat) {
+        return static_cast<double>(m.pair_fraction_map[grid.cell_at(lon, lat)]);
+      },
+      region_at, 0.0, 1.0);
+  figure("pair_fraction.png", "Pair fraction per cell");
+  std::vector<double> per_night(m.visits_per_night.begin(), m.visits_per_night.end());
+  line_plot(out("visits_per_night.png"), "visits per night", "night", "visits", per_night);
+  figure("visits_per_night.png", "Visits per night over the survey");
+  figures += "<h2>Where and in what conditions</h2>\n";
+  for (int b = 0; b <= sky::kNumBands; ++b) {
+    const std::string tag = b < sky::kNumBands ? std::string(1, sky::kBandNames[b]) : "all";
+    const std::string name = "altaz_" + tag + ".png";
+    heat_map(out(name), "visits by altitude and azimuth, " + tag, m.altaz[b],
+             metrics::SurveyMetrics::kAltBins, metrics::SurveyMetrics::kAzBins, 0, 360, 0, 90,
+             "azimuth (deg)", "altitude (deg)");
+    figure(name, "Alt/az density of visits, " + tag + " (log colour scale)");
+  }
+  histogram(out("airmass_hist.png"), "airmass", "airmass", {{"all", t.airmass}}, 1.0, 2.5, 60);
+  figure("airmass_hist.png", "Airmass of the visits");
+  histogram(out("seeing_hist.png"), "seeing FWHMeff", "arcsec", {{"all", t.fwhm_eff}}, 0.3, 2.5, 60);
+  figure("seeing_hist.png", "Delivered seeing (FWHMeff) of the visits");
+
+  // Tables (paper Tables 5 and 6 layouts).
+  std::string t5 =
+      "<table><tr><th>band</th><th>visits</th><th>median throughput</th><th>co-added depth "
+      "median</th><th>variance</th></tr>\n";
+  for (char b : sky::kBandNames) {
+    const auto& x = j["bands"][std::string(1, b)];
+    t5 += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", b,
+                      fmt_num(x["visits"]), fmt_num(x["median_throughput"]), fmt_num(x["coadd_median"]),
+                      fmt_num(x["coadd_variance"], "{:.4f}"));
+  }
+  t5 += "</table>\n";
+  std::string t6 = "<table><tr><th>region</th>";
+  for (char b : sky::kBandNames) t6 += fmt::format("<th>{}</th>", b);
+  t6 += "<th>pair fraction</th><th>inter-night gap (d)</th></tr>\n";
+  for (const auto& r : m.region_names) {
+    const auto& x = j["regions"][r];
+    t6 += "<tr><td>" + r + "</td>";
+    for (char b : sky::kBandNames) {
+      const auto& y = x[std::string(1, b)];
+      t6 += fmt::format("<td>{} / {}<br><small>{} visits</small></td>", fmt_num(y["coadd_median"], "{:.2f}"),
+                        fmt_num(y["coadd_variance"], "{:.3f}"), fmt_num(y["visits_median"], "{:.0f}"));
+    }
+    t6 += fmt::format("<td>{}</td><td>{}</td></tr>\n", fmt_num(x["pair_fraction_median"]),
+                      fmt_num(x["internight_gap_median_days"], "{:.1f}"));
+  }
+  t6 += "</table>\n";
+  const std::string html = fmt::format(
+      R"(<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>fbsched survey report</title>
+<style>
+body {{ font-family: sans-serif; margin: 2em auto; max-width: 1000px; color: #222; }}
+table {{ border-collapse: collapse; margin: 1em 0; }} td, th {{ border: 1px solid #bbb; padding: 4px 8px; text-align: right; }}
+th {{ background: #eee; }} figure {{ margin: 1.5em 0; }} img {{ max-width: 100%; }} figcaption {{ color: #555; font-size: 90%; }}
+</style></head><body>
+<h1>Survey report</h1>
+<p>Database: <code>{}</code>. {} visits over {} nights; open-shutter fraction {}, median airmass {}, median FWHMeff {}".
+Evaluation grid HEALPix nside {}; a visit counts for every cell whose centre lies in its field of view.</p>
+<h2>Survey (paper Table 5 layout)</h2>
+{}
+<h2>Co-added depth median / variance per region and band (paper Table 6 layout)</h2>
+{}
+{}
+</body></html>
+)",
+      html_escape(db_path), m.visits, m.visits_per_night.size(), fmt_num(j["open_shutter_fraction"]),
+      fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, t5, t6, figures);
+  std::ofstream f(out("index.html"));
+  f << html;
+  if (!f) throw Error(fmt::format("cannot write {}/index.html", out_dir));
+  return files;
+}
+
+}  // namespace fbsched::report
