@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -142,6 +143,9 @@ NightResult Simulator::run_night(int night) {
   const double fov = astro::deg2rad(obs.params().fov_radius_deg);
   double t = start, next_refresh = start;
   bool have_cond = false;
+  std::future<void> pending;
+  double pending_t = NAN;
+  const float airmass_limit = static_cast<float>(m_.scheduler.airmass_max);
   double prev_ra = NAN, prev_dec = NAN;
   bool any_open = false;
   std::map<int, std::vector<double>> wfd_times;  // centre cell -> visit times tonight (pair statistics)
@@ -154,11 +158,28 @@ NightResult Simulator::run_night(int night) {
       continue;
     }
     any_open = true;
-    const double fwhm500 = weather_.fwhm500_arcsec(t);
-    if (!have_cond || t >= next_refresh) {
-      m_.conditions.compute(t, fwhm500, cloud, cond_, static_cast<float>(m_.scheduler.airmass_max));
-      next_refresh = t + step;
+    // Conditions on a fixed grid of times from the night's start, so the next snapshot can be computed on the
+    // second core while this one is used (the results do not depend on the timing: weather is a function of
+    // (seed, t) and compute() is const).
+    const double tk = start + std::floor((t - start) / step) * step;
+    if (!have_cond || cond_.mjd != tk) {
+      if (pending.valid() && pending_t == tk) {
+        pending.get();
+        std::swap(cond_, next_cond_);
+      } else {
+        if (pending.valid()) pending.get();
+        m_.conditions.compute(tk, weather_.fwhm500_arcsec(tk), weather_.cloud_fraction(tk), cond_,
+                              airmass_limit);
+      }
       have_cond = true;
+      next_refresh = tk + step;
+      if (next_refresh < end) {
+        pending_t = next_refresh;
+        const double fw = weather_.fwhm500_arcsec(pending_t), cl = weather_.cloud_fraction(pending_t);
+        pending = std::async(std::launch::async, [this, fw, cl, t_next = pending_t, airmass_limit] {
+          m_.conditions.compute(t_next, fw, cl, next_cond_, airmass_limit);
+        });
+      }
     }
     const auto t0 = std::chrono::steady_clock::now();
     const scheduler::DecisionInput in{&cond_, &state_, tel, t, end, true};

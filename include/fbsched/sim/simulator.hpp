@@ -69,7 +69,7 @@ class Simulator {
   weather::Weather weather_;
   scheduler::Scheduler scheduler_;
   scheduler::FeatureState state_;
-  sky::Conditions cond_;
+  sky::Conditions cond_, next_cond_;  // the snapshot in use, and the next one (computed ahead)
   std::int64_t next_id_ = 0;
   std::vector<int> fov_;
 };
