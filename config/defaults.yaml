@@ -200,8 +200,11 @@ scheduler:
   # The linear policy (paper eq. 9): basis functions by name, in the order of theta. slew = Phi1, revisit = Phi2
   # (pair-aware in regions that take pairs), coverage = Phi3, quality = Phi4, meridian = Phi5 (paper Table 3).
   basis_functions: [slew, revisit, coverage, quality, meridian]
-  # The paper's eDE result for U2 = number of visits over 10 nights, theta1 fixed at 1 (REFERENCE.md section 9).
-  theta: [1.00, 0.84, 0.99, 1.34, 3.04]
+  # The paper's TD-learning result theta* (reward -slew - airmass; REFERENCE.md section 9). It gives the paper's
+  # open-shutter fraction (0.70 over a year here, paper 0.705). The paper's eDE result for U2 = visits over 10
+  # nights, [1.00, 0.84, 0.99, 1.34, 3.04], pairs more fields (0.70 vs 0.51 of WFD first visits) but slews more
+  # (open-shutter fraction 0.65).
+  theta: [8.18, 1.04, 3.26, 7.59, 1.13]
   # Feasibility (paper Table 4, numbered there 1-9), applied in this order, the masks that remove most cells
   # first (later ones only look at the cells left); a pair is recorded as excluded by the first that rules it
   # out. airmass_horizon (1); clouds: the dome is open; moon_avoidance (2); loaded_filter; footprint: the pair

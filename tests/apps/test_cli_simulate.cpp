@@ -240,7 +240,7 @@ TEST(CliSimulate, AdjustChangesThePolicyFromTheNextNight) {
   ASSERT_EQ(run("simulate --nights 2 --seed 1 --quiet --out " + db).status, 0);
   const std::string policy =
       write_temp("policy.yaml",
-                 "scheduler:\n  theta: [1.0, 0.84, 5.0, 1.34, 3.04]\nfootprint:\n  regions:\n"
+                 "scheduler:\n  theta: [8.18, 1.04, 5.0, 7.59, 1.13]\nfootprint:\n  regions:\n"
                  "    - {name: SCP, dec_min_deg: -90.0, dec_max_deg: -62.0, abs_gal_lat_max_deg: 90.0, "
                  "abs_ecl_lat_max_deg: 90.0,\n"
                  "       weights: [0.2, 0.2, 0.2, 0.2, 0.2, 0.2]}\n"
@@ -269,7 +269,7 @@ TEST(CliSimulate, AdjustChangesThePolicyFromTheNextNight) {
   const auto later = rows(db, "SELECT min(observationId) FROM observations WHERE night = 3")[0];
   const auto j0 = nlohmann::json::parse(run("explain " + db + " --visit " + first + " --json").out);
   const auto j3 = nlohmann::json::parse(run("explain " + db + " --visit " + later + " --json").out);
-  EXPECT_DOUBLE_EQ(j0["theta"][2].get<double>(), 0.99);
+  EXPECT_DOUBLE_EQ(j0["theta"][2].get<double>(), 3.26);
   EXPECT_DOUBLE_EQ(j3["theta"][2].get<double>(), 5.0);
   // The environment and the observatory cannot be adjusted.
   const std::string site = write_temp("site.yaml", "site:\n  height_m: 100\n");
