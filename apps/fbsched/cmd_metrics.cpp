@@ -10,7 +10,6 @@
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/metrics/metrics.hpp"
 #include "fbsched/metrics/metrics_json.hpp"
-#include "fbsched/scheduler/scheduler.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::app {
@@ -95,16 +94,9 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
 
 void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
   if (a.dbs.empty() || a.dbs.size() > 2) throw Error("give one database, or two to compare");
-  if (a.nside < 1 || a.nside > 1024 || (a.nside & (a.nside - 1)) != 0)
-    throw Error(fmt::format("--nside {} must be a power of two from 1 to 1024", a.nside));
   const io::Config config =
       global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
-  metrics::MetricsParams p;
-  p.nside = a.nside;
-  p.fov_radius_deg = io::fov_radius_deg_from(config);
-  p.footprint = io::footprint_from(config);
-  p.m5_best = scheduler::reference_m5(io::conditions_params_from(config),
-                                      io::weather_params_from(config).seeing.median_fwhm500_arcsec);
+  const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
   std::vector<nlohmann::json> runs;
   for (const auto& db : a.dbs)
     runs.push_back(metrics::to_json(metrics::compute_metrics(metrics::read_visit_table(db), p)));

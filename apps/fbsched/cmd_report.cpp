@@ -4,7 +4,6 @@
 #include "commands.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/report/report.hpp"
-#include "fbsched/scheduler/scheduler.hpp"
 
 namespace fbsched::app {
 namespace {
@@ -15,16 +14,9 @@ struct ReportArgs {
 };
 
 void run_report(const GlobalOptions& global, const ReportArgs& a) {
-  if (a.nside < 1 || a.nside > 1024 || (a.nside & (a.nside - 1)) != 0)
-    throw Error(fmt::format("--nside {} must be a power of two from 1 to 1024", a.nside));
   const io::Config config =
       global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
-  metrics::MetricsParams p;
-  p.nside = a.nside;
-  p.fov_radius_deg = io::fov_radius_deg_from(config);
-  p.footprint = io::footprint_from(config);
-  p.m5_best = scheduler::reference_m5(io::conditions_params_from(config),
-                                      io::weather_params_from(config).seeing.median_fwhm500_arcsec);
+  const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
   const auto files = report::write_report(a.db, a.out, p);
   fmt::print("wrote {}/index.html and {} figures\n", a.out, files.size() - 1);
 }

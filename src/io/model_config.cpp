@@ -8,6 +8,7 @@
 
 #include "fbsched/astro/time.hpp"
 #include "fbsched/scheduler/plugins.hpp"
+#include "fbsched/scheduler/scheduler.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::io {
@@ -350,6 +351,18 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
     p.deep_drilling.sequence.push_back(step);
   }
   p.validate();
+  return p;
+}
+
+metrics::MetricsParams metrics_params_from(const Config& c, int nside) {
+  if (nside < 1 || nside > 1024 || (nside & (nside - 1)) != 0)
+    throw Error(fmt::format("--nside {} must be a power of two from 1 to 1024", nside));
+  metrics::MetricsParams p;
+  p.nside = nside;
+  p.fov_radius_deg = fov_radius_deg_from(c);
+  p.footprint = footprint_from(c);
+  p.m5_best =
+      scheduler::reference_m5(conditions_params_from(c), weather_params_from(c).seeing.median_fwhm500_arcsec);
   return p;
 }
 

@@ -3,6 +3,7 @@
 #include "fbsched/astro/almanac.hpp"
 #include "fbsched/astro/site.hpp"
 #include "fbsched/io/config.hpp"
+#include "fbsched/metrics/metrics.hpp"
 #include "fbsched/observatory/params.hpp"
 #include "fbsched/scheduler/params.hpp"
 #include "fbsched/sky/conditions.hpp"
@@ -27,5 +28,8 @@ weather::WeatherParams weather_params_from(const Config& c);
 observatory::ObservatoryParams observatory_params_from(const Config& c);
 // The scheduler and deep_drilling sections; plug-in names are checked against the registry.
 scheduler::SchedulerParams scheduler_params_from(const Config& c);
+// Metrics on a HEALPix evaluation grid of the given nside (a power of two, 1-1024) with the configuration's
+// field of view, footprint and reference depths.
+metrics::MetricsParams metrics_params_from(const Config& c, int nside);
 
 }  // namespace fbsched::io
