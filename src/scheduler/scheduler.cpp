@@ -283,12 +283,11 @@ Decision Scheduler::decide(const DecisionInput& in) {
   excluded_.assign(np, 0);
   ctx_.alive_cells.resize(n);
   std::iota(ctx_.alive_cells.begin(), ctx_.alive_cells.end(), 0);
-  // Drops the cells whose every pair is excluded, looking only at the cells alive before.
   // Drops dead cells (every pair excluded) from the alive list, and counts the pairs excluded by the codes in
   // (code_lo, code_hi]: constraints only touch alive cells, so each pair is counted once, at the first
   // refresh after its exclusion. A stale list is harmless (constraints test each pair), so refreshing is only
-  // done where it pays: after the first constraints (which cut most of the sky), before the slew map, and at
-  // the end.
+  // done where it pays: after the first constraint (by default the airmass horizon, which cuts most of the
+  // sky), before the slew map, and at the end.
   Explanation& ex = out.explanation;
   ex.excluded.assign(constraints_.size(), 0);
   std::array<int, 4 * 256> hist{};
@@ -370,7 +369,7 @@ Decision Scheduler::decide(const DecisionInput& in) {
       slews_done = true;
     }
     constraints_[k]->apply(ctx_, static_cast<std::uint8_t>(k + 1), excluded_);
-    if (k < 3 || k == nc - 1) {
+    if (k == 0 || k == nc - 1) {
       refresh_alive(counted, k + 1);
       counted = k + 1;
     }
