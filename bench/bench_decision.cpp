@@ -5,6 +5,9 @@
 // decision_ms; the iteration time is the whole night including conditions refreshes and visit records.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/sim/simulator.hpp"
 
@@ -12,21 +15,27 @@ namespace {
 
 using namespace fbsched;
 
-void BM_DecisionsOfANight(benchmark::State& state) {
+void BM_DecisionsOfNights(benchmark::State& state) {
   auto model = io::SurveyModel::build(io::Config());
   const sim::SimParams params = sim::sim_params_from(model->config);
   double decide_s = 0.0;
-  std::int64_t decisions = 0;
+  std::vector<float> all;
   for (auto _ : state) {
     sim::Simulator s(*model, 1, params);
-    const sim::NightResult r = s.run_night(static_cast<int>(state.range(0)));
-    decide_s += r.decide_s;
-    decisions += r.decisions;
-    benchmark::DoNotOptimize(r.visits.data());
+    for (int n = static_cast<int>(state.range(0)); n < static_cast<int>(state.range(1)); ++n) {
+      const sim::NightResult r = s.run_night(n);
+      decide_s += r.decide_s;
+      all.insert(all.end(), r.decision_ms.begin(), r.decision_ms.end());
+      benchmark::DoNotOptimize(r.visits.data());
+    }
   }
-  state.counters["decision_ms"] = decisions ? 1e3 * decide_s / static_cast<double>(decisions) : 0.0;
-  state.counters["decisions"] = static_cast<double>(decisions) / static_cast<double>(state.iterations());
+  std::sort(all.begin(), all.end());
+  state.counters["decision_ms"] = all.empty() ? 0.0 : 1e3 * decide_s / static_cast<double>(all.size());
+  state.counters["median_ms"] = all.empty() ? 0.0 : all[all.size() / 2];
+  state.counters["p90_ms"] = all.empty() ? 0.0 : all[all.size() * 9 / 10];
+  state.counters["decisions"] = static_cast<double>(all.size()) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_DecisionsOfANight)->Arg(5)->Arg(20)->Unit(benchmark::kMillisecond)->Iterations(3);
+// Night 5 alone, and the first 20 nights (bright and dark time, DD sequences, cloudy spells).
+BENCHMARK(BM_DecisionsOfNights)->Args({5, 6})->Args({0, 20})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

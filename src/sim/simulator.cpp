@@ -184,7 +184,9 @@ NightResult Simulator::run_night(int night) {
     const auto t0 = std::chrono::steady_clock::now();
     const scheduler::DecisionInput in{&cond_, &state_, tel, t, end, true};
     scheduler::Decision d = scheduler_.decide(in);
-    r.decide_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double dt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.decide_s += dt_s;
+    r.decision_ms.push_back(static_cast<float>(1e3 * dt_s));
     ++r.decisions;
     auto wait = [&] {
       const double dt = std::min(idle, std::max(next_refresh - t, 1.0 / 1440.0));

@@ -30,6 +30,7 @@ struct NightResult {
   std::vector<io::ExplanationRow> explanations;
   double decide_s = 0.0;  // wall time in the scheduler
   int decisions = 0;
+  std::vector<float> decision_ms;     // each decision's time in the scheduler
   int wfd_first = 0, wfd_paired = 0;  // WFD first visits, and those revisited inside the pair window
 };
 
