@@ -36,6 +36,12 @@ void BM_DecisionsOfNights(benchmark::State& state) {
   state.counters["decisions"] = static_cast<double>(all.size()) / static_cast<double>(state.iterations());
 }
 // Night 5 alone, and the first 20 nights (bright and dark time, DD sequences, cloudy spells).
-BENCHMARK(BM_DecisionsOfNights)->Args({5, 6})->Args({0, 5})->Args({12, 17})->Args({0, 20})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_DecisionsOfNights)
+    ->Args({5, 6})
+    ->Args({0, 5})
+    ->Args({12, 17})
+    ->Args({0, 20})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
