@@ -119,6 +119,7 @@ Scheduler::Scheduler(const sky::SkyGrid& grid, const sky::Footprint& footprint,
   }
   ctx_.model = &model_;
   ctx_.seed = seed;
+  ctx_.set_num_cells(n);
 }
 
 void Scheduler::prepare(const DecisionInput& in) {

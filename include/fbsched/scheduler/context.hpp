@@ -58,8 +58,19 @@ struct DecisionContext {
   std::vector<int> alive_cells;
 
   int num_cells() const { return state->num_cells(); }
-  int cell_of(int pair) const { return pair % num_cells(); }
-  int band_of(int pair) const { return pair / num_cells(); }
+  // pair / num_cells by a multiply and shift (a division per pair is a real cost in the plug-in loops): exact
+  // for pairs below 2^40 / num_cells, far above num_cells x 6. Set by the scheduler (set_num_cells).
+  std::uint64_t pair_div_magic = 0;
+  int pair_div_cells = 1;
+  void set_num_cells(int n) {
+    pair_div_cells = n;
+    pair_div_magic =
+        ((std::uint64_t{1} << 40) + static_cast<std::uint64_t>(n) - 1) / static_cast<std::uint64_t>(n);
+  }
+  int band_of(int pair) const {
+    return static_cast<int>((static_cast<std::uint64_t>(pair) * pair_div_magic) >> 40);
+  }
+  int cell_of(int pair) const { return pair - band_of(pair) * pair_div_cells; }
   // Features f1..f7 of one pair (f1 s, f2 count, f3 min, f4 min, f5 reference visits, f6 mag, f7 h).
   std::array<float, kNumFeatures> features(int pair) const;
 };
