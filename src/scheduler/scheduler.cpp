@@ -391,7 +391,7 @@ Decision Scheduler::decide(const DecisionInput& in) {
     const float gap = static_cast<float>(model_.params.pair_tracking_gap_min);
     float oldest = 0.0f;
     for (int p : pairs_) {
-      const int c = p % n;
+      const int c = ctx_.cell_of(p);
       const RegionRules* r = model_.rules(c);
       if (r == nullptr || !r->pairs || in.state->cell_visits_tonight(c) != 1) continue;
       const float age = ctx_.since_last_tonight_min[c];
@@ -401,7 +401,7 @@ Decision Scheduler::decide(const DecisionInput& in) {
       }
     }
     if (due_cell >= 0) {
-      std::erase_if(pairs_, [&](int p) { return p % n != due_cell; });
+      std::erase_if(pairs_, [&](int p) { return ctx_.cell_of(p) != due_cell; });
       out.kind = DecisionKind::pair;
       out.note = "pair";
     }
@@ -444,14 +444,14 @@ Decision Scheduler::decide(const DecisionInput& in) {
     if (cost_[i] < cost_[best]) best = i;
   const int p = pairs_[best];
   if (out.kind == DecisionKind::none) out.kind = DecisionKind::survey;
-  out.cell = p % n;
-  out.band = p / n;
+  out.cell = ctx_.cell_of(p);
+  out.band = ctx_.band_of(p);
   dither(out.cell, out);
 
   auto fill = [&](std::size_t i) {
     Candidate c;
-    c.cell = pairs_[i] % n;
-    c.band = pairs_[i] / n;
+    c.cell = ctx_.cell_of(pairs_[i]);
+    c.band = ctx_.band_of(pairs_[i]);
     c.features = ctx_.features(pairs_[i]);
     c.phi.resize(nb);
     double cost = 0.0;

@@ -37,33 +37,6 @@ nlohmann::json candidate_json(const scheduler::Candidate& c) {
 
 }  // namespace
 
-void Totals::add(const NightResult& r) {
-  visits += static_cast<std::int64_t>(r.visits.size());
-  for (const io::VisitRow& v : r.visits) {
-    band_visits[sky::band_index(sky::band_from_name({v.band}))]++;
-    exposure_s += v.exposure_s;
-    airmass.push_back(static_cast<float>(v.airmass));
-  }
-  open_s += r.row.open_s;
-  if (r.row.status == "downtime")
-    ++nights_down;
-  else if (r.visits.empty() && r.row.status == "cloudy")
-    ++nights_cloudy;
-  else if (!r.visits.empty())
-    ++nights_observed;
-  wfd_first += r.wfd_first;
-  wfd_paired += r.wfd_paired;
-  decide_s += r.decide_s;
-  decisions += r.decisions;
-}
-
-double Totals::median_airmass() const {
-  if (airmass.empty()) return NAN;
-  std::vector<float> a = airmass;
-  std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
-  return a[a.size() / 2];
-}
-
 SimParams sim_params_from(const io::Config& c) {
   const io::ConfigView s = c["sim"];
   SimParams p;
@@ -148,8 +121,6 @@ NightResult Simulator::run_night(int night) {
   const float airmass_limit = static_cast<float>(m_.scheduler.airmass_max);
   double prev_ra = NAN, prev_dec = NAN;
   bool any_open = false;
-  std::map<int, std::vector<double>> wfd_times;  // centre cell -> visit times tonight (pair statistics)
-  const int wfd = m_.footprint.region_index("WFD");
   while (t < end) {
     const double cloud = weather_.cloud_fraction(t);
     const bool open = cloud < m_.weather.clouds.close_fraction;
@@ -289,8 +260,6 @@ NightResult Simulator::run_night(int night) {
     tel.az_rad = end_aa.az_rad;
     prev_ra = d.ra_rad;
     prev_dec = d.dec_rad;
-    if (wfd >= 0 && m_.footprint.region_of(d.cell) == wfd && d.kind != scheduler::DecisionKind::deep_drilling)
-      wfd_times[d.cell].push_back(t_start);
     r.row.open_s += (t_end - t) * 86400.0;
     r.visits.push_back(std::move(v));
     r.explanations.push_back(std::move(e));
@@ -298,15 +267,6 @@ NightResult Simulator::run_night(int night) {
   }
   r.row.visits = static_cast<int>(r.visits.size());
   if (!any_open) r.row.status = "cloudy";
-  const double w1 = m_.scheduler.w1_min / 1440.0, w2 = m_.scheduler.w2_min / 1440.0;
-  for (const auto& [cell, times] : wfd_times) {
-    ++r.wfd_first;
-    for (std::size_t k = 1; k < times.size(); ++k)
-      if (times[k] - times[0] >= w1 && times[k] - times[0] <= w2) {
-        ++r.wfd_paired;
-        break;
-      }
-  }
   return r;
 }
 

@@ -30,21 +30,7 @@ struct NightResult {
   std::vector<io::ExplanationRow> explanations;
   double decide_s = 0.0;  // wall time in the scheduler
   int decisions = 0;
-  std::vector<float> decision_ms;     // each decision's time in the scheduler
-  int wfd_first = 0, wfd_paired = 0;  // WFD first visits, and those revisited inside the pair window
-};
-
-struct Totals {
-  std::int64_t visits = 0;
-  std::array<std::int64_t, sky::kNumBands> band_visits{};
-  double exposure_s = 0.0, open_s = 0.0;
-  int nights_observed = 0, nights_cloudy = 0, nights_down = 0;
-  std::vector<float> airmass;
-  std::int64_t wfd_first = 0, wfd_paired = 0;
-  double decide_s = 0.0;
-  std::int64_t decisions = 0;
-  void add(const NightResult& r);
-  double median_airmass() const;
+  std::vector<float> decision_ms;  // each decision's time in the scheduler
 };
 
 class Simulator {
