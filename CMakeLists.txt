@@ -21,6 +21,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+# Distributed training (issue 7): Open MPI when present; without it `train de` runs in one process.
+find_package(MPI COMPONENTS CXX)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -38,6 +40,12 @@ target_compile_definitions(fbsched PUBLIC FBSCHED_VERSION="${PROJECT_VERSION}")
 target_include_directories(fbsched SYSTEM PUBLIC ${HEALPIX_INCLUDE_DIRS})
 target_link_libraries(fbsched PUBLIC PkgConfig::ERFA ${HEALPIX_LINK_LIBRARIES} SQLite::SQLite3 PkgConfig::CAIRO yaml-cpp fmt::fmt
                       nlohmann_json::nlohmann_json)
+if(MPI_CXX_FOUND)
+  target_compile_definitions(fbsched PRIVATE FBSCHED_HAVE_MPI=1)
+  target_link_libraries(fbsched PUBLIC MPI::MPI_CXX)
+endif()
+find_package(Threads REQUIRED)
+target_link_libraries(fbsched PUBLIC Threads::Threads)
 
 add_executable(fbsched_cli ${CMAKE_SOURCE_DIR}/apps/fbsched/main.cpp)
 file(GLOB FBSCHED_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/fbsched/cmd_*.cpp)

@@ -23,6 +23,22 @@ void BM_ConditionsAllCells(benchmark::State& state) {
 }
 BENCHMARK(BM_ConditionsAllCells)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 
+// What the simulator computes: sky brightness and m5 only above the scheduler's airmass horizon (X <= 1.5).
+void BM_ConditionsToAirmassLimit(benchmark::State& state) {
+  const fbsched::io::Config config;
+  const fbsched::sky::SkyGrid grid = fbsched::sky::SkyGrid::healpix(static_cast<int>(state.range(0)));
+  const fbsched::sky::ConditionsModel model(grid, fbsched::io::conditions_params_from(config));
+  fbsched::sky::Conditions out;
+  double mjd = 60981.10;
+  for (auto _ : state) {
+    model.compute(mjd, 0.7, 0.0, out, 1.5f);
+    benchmark::DoNotOptimize(out.m5[2].data());
+    mjd += 1e-5;
+  }
+  state.SetItemsProcessed(state.iterations() * grid.size());
+}
+BENCHMARK(BM_ConditionsToAirmassLimit)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+
 void BM_Frame(benchmark::State& state) {
   const fbsched::astro::Site site;
   double mjd = 60981.1;

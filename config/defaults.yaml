@@ -208,10 +208,12 @@ scheduler:
   # Feasibility (paper Table 4, numbered there 1-9), applied in this order, the masks that remove most cells
   # first (later ones only look at the cells left); a pair is recorded as excluded by the first that rules it
   # out. airmass_horizon (1); clouds: the dome is open; moon_avoidance (2); loaded_filter; footprint: the pair
-  # has a target weight; night_cap (3); not_last_field (5); first_visit_window (6); pair_window (7);
-  # pair_no_uy (8); no_uy (9); quality (4); mount_limits: altitude and cable-wrap limits, from the slew map.
-  constraints: [airmass_horizon, clouds, moon_avoidance, loaded_filter, footprint, night_cap, not_last_field,
-                first_visit_window, pair_window, pair_no_uy, no_uy, quality, mount_limits]
+  # has a target weight; quality (4); no_uy (9); night_cap (3); not_last_field (5); first_visit_window (6);
+  # pair_window (7); pair_no_uy (8); mount_limits: altitude and cable-wrap limits, from the slew map. The
+  # leading run of constraints that depend only on the conditions (the first seven here) is applied once per
+  # conditions snapshot and reused by its decisions.
+  constraints: [airmass_horizon, clouds, moon_avoidance, loaded_filter, footprint, quality, no_uy, night_cap,
+                not_last_field, first_visit_window, pair_window, pair_no_uy, mount_limits]
   # Phi1 = s1 f1 with f1 in minutes (paper: s1 = 0.43).
   slew_scale_per_min: 0.43
   # The pair window [W1, W2] (the authors' prototype: 15 and 60 minutes).
@@ -259,3 +261,57 @@ sim:
   # With the dome closed or nothing feasible, time advances by this much before looking again (the cloud and
   # seeing models change on 5-minute or longer scales).
   idle_step_min: 5.0
+
+# Training (issue 7; paper sections 3 and 5.3, REFERENCE.md section 9).
+train:
+  # The objective: a name, or a weighted sum "U2:1,wfd_coverage:500". Built in: U1 = -sum(slew_s + 10 X),
+  # U2 = number of visits, discounted_reward (the TD reward's discounted sum), wfd_pair_fraction,
+  # wfd_coverage, wfd_depth_uniformity, open_shutter_fraction.
+  objective: U2
+  # Training episodes: each candidate theta is scored by the mean objective over them. start "" is the
+  # survey start; hours > 0 cuts each episode to that many hours from its first night's start (the paper's
+  # 4.8 h slices); one episode per weather seed.
+  episodes:
+    start: ""
+    nights: 10
+    hours: 0.0
+    seeds: [1]
+  # Held-out episodes (other dates and weather) on which `train de` compares the result with theta0.
+  holdout:
+    start: "2026-03-01"
+    nights: 3
+    seeds: [101]
+  objectives:
+    u1_airmass_weight: 10.0
+    discount: 0.9
+    # The TD instant reward R = -(a slew_min + b airmass) (paper 5.3.1: a = b = 1, slew in minutes as f1).
+    reward_slew_per_min: 1.0
+    reward_airmass: 1.0
+    # Evaluation grid of the metric-based objectives.
+    metrics_nside: 32
+  td:
+    gamma: 0.9
+    # alpha_i = learning_rate / log^3(i + 1); the paper writes log, read here as ln (log10 decays slower).
+    learning_rate: 0.01
+    learning_rate_log: ln
+    theta0: [5.0, 5.0, 5.0, 5.0, 5.0]
+    decisions: 3000
+  de:
+    population: 50
+    generations: 50
+    # Budget in evaluations instead (0: generations only).
+    max_evaluations: 0
+    seed: 1
+    # Bounds of every theta_k (paper: theta >= 0); theta1 is fixed at fixed_first (homogeneity of the
+    # policy; negative: free).
+    lower: 0.0
+    upper: 10.0
+    fixed_first: 1.0
+    # SHADE's success-history memory size, and p of current-to-pbest/1 drawn in [2/NP, p_best_max].
+    memory_size: 10
+    p_best_max: 0.2
+    # Entropy diversity control: re-seed the worst reseed_fraction when the mean normalised per-gene
+    # histogram entropy falls below diversity_threshold.
+    histogram_bins: 10
+    diversity_threshold: 0.2
+    reseed_fraction: 0.3

@@ -17,5 +17,7 @@ void add_simulate_command(CLI::App& app, const GlobalOptions& global);
 void add_explain_command(CLI::App& app, const GlobalOptions& global);
 void add_metrics_command(CLI::App& app, const GlobalOptions& global);
 void add_report_command(CLI::App& app, const GlobalOptions& global);
+void add_train_command(CLI::App& app, const GlobalOptions& global);
+void add_slices_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace fbsched::app

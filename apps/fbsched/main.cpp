@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   fbsched::app::add_explain_command(app, global);
   fbsched::app::add_metrics_command(app, global);
   fbsched::app::add_report_command(app, global);
+  fbsched::app::add_train_command(app, global);
+  fbsched::app::add_slices_command(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

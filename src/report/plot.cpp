@@ -206,6 +206,52 @@ void line_plot(const std::string& path, const std::string& title, const std::str
   s.save(path);
 }
 
+void xy_plot(const std::string& path, const std::string& title, const std::string& xlabel,
+             const std::string& ylabel, const std::vector<double>& x, const std::vector<double>& y, int width,
+             int height) {
+  if (x.size() != y.size()) throw Error("xy_plot: x and y differ in length");
+  Surface s(width, height);
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (std::isfinite(x[i]) && std::isfinite(y[i])) {
+      xmin = std::min(xmin, x[i]);
+      xmax = std::max(xmax, x[i]);
+      ymin = std::min(ymin, y[i]);
+      ymax = std::max(ymax, y[i]);
+    }
+  if (!(xmax > xmin)) {
+    xmin = std::isfinite(xmin) ? xmin - 0.5 : 0.0;
+    xmax = xmin + 1.0;
+  }
+  if (!(ymax > ymin)) {
+    ymin = std::isfinite(ymin) ? ymin - 0.5 : 0.0;
+    ymax = ymin + 1.0;
+  }
+  const double pad = 0.05 * (ymax - ymin);
+  const Frame f = axes(s.cr, width, height, xmin, xmax, ymin - pad, ymax + pad, title, xlabel, ylabel);
+  cairo_set_source_rgb(s.cr, 0.0, 0.45, 0.70);
+  cairo_set_line_width(s.cr, 1.5);
+  bool pen = false;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!(std::isfinite(x[i]) && std::isfinite(y[i]))) {
+      pen = false;
+      continue;
+    }
+    if (pen)
+      cairo_line_to(s.cr, f.px(x[i]), f.py(y[i]));
+    else
+      cairo_move_to(s.cr, f.px(x[i]), f.py(y[i]));
+    pen = true;
+  }
+  cairo_stroke(s.cr);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (std::isfinite(x[i]) && std::isfinite(y[i])) {
+      cairo_arc(s.cr, f.px(x[i]), f.py(y[i]), 2.5, 0, 2 * 3.14159265358979);
+      cairo_fill(s.cr);
+    }
+  s.save(path);
+}
+
 void heat_map(const std::string& path, const std::string& title, const std::vector<long>& counts, int rows,
               int cols, double x0, double x1, double y0, double y1, const std::string& xlabel,
               const std::string& ylabel, int width, int height) {

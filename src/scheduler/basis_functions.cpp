@@ -108,12 +108,10 @@ class Quality final : public BasisFunction {
   std::string name() const override { return "quality"; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
     if (ctx.cond != cond_ || ctx.cond->mjd != mjd_ || ctx.telescope.loaded != loaded_) rebuild(ctx);
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-      const int p = pairs[i];
-      const int b = ctx.band_of(p);
-      const float v = ctx.cond->m5[b][ctx.cell_of(p)];
-      out[i] = band_[b].deeper_than_bin[band_[b].bin(v)];
-    }
+    const float* __restrict q = phi_.data();
+    const int* __restrict pr = pairs.data();
+    const std::size_t m = pairs.size();
+    for (std::size_t i = 0; i < m; ++i) out[i] = q[pr[i]];
   }
 
  private:
@@ -129,24 +127,32 @@ class Quality final : public BasisFunction {
   void rebuild(const DecisionContext& ctx) {
     const sky::Conditions& cond = *ctx.cond;
     const int n = cond.size();
+    // The pairs the ECDF runs over: above the airmass horizon (m5 is only computed there).
+    visible_.clear();
+    for (int c = 0; c < n; ++c)
+      if (cond.airmass[c] <= airmass_max_) visible_.push_back(c);
+    phi_.assign(static_cast<std::size_t>(n) * sky::kNumBands, 1.0f);
+    std::vector<int> count(kBins);
     for (int b = 0; b < sky::kNumBands; ++b) {
       BandCdf& h = band_[b];
-      std::fill(h.deeper_than_bin.begin(), h.deeper_than_bin.end(), 0.0f);
-      if (!observatory::has_band(ctx.telescope.loaded, b)) continue;
+      if (!observatory::has_band(ctx.telescope.loaded, b)) {
+        std::fill(h.deeper_than_bin.begin(), h.deeper_than_bin.end(), 0.0f);
+        continue;
+      }
       const float* m5 = cond.m5[b].data();
       float lo = INFINITY, hi = -INFINITY;
-      for (int c = 0; c < n; ++c)
-        if (cond.airmass[c] <= airmass_max_ && std::isfinite(m5[c])) {
+      for (int c : visible_)
+        if (std::isfinite(m5[c])) {
           lo = std::min(lo, m5[c]);
           hi = std::max(hi, m5[c]);
         }
       if (!(hi > lo)) hi = lo + 1.0f;
       h.lo = lo;
       h.scale = kBins / (hi - lo) * (1.0f - 1e-6f);
-      std::vector<int> count(kBins, 0);
+      std::fill(count.begin(), count.end(), 0);
       int total = 0;
-      for (int c = 0; c < n; ++c)
-        if (cond.airmass[c] <= airmass_max_ && std::isfinite(m5[c])) {
+      for (int c : visible_)
+        if (std::isfinite(m5[c])) {
           ++count[h.bin(m5[c])];
           ++total;
         }
@@ -155,6 +161,10 @@ class Quality final : public BasisFunction {
         h.deeper_than_bin[k] = total > 0 ? static_cast<float>(deeper) / total : 0.0f;
         deeper += count[k];
       }
+      // Phi4 of every visible pair of the snapshot, so a decision only gathers (1 elsewhere: never feasible).
+      float* out = phi_.data() + static_cast<std::size_t>(b) * n;
+      for (int c : visible_)
+        if (std::isfinite(m5[c])) out[c] = h.deeper_than_bin[h.bin(m5[c])];
     }
     cond_ = ctx.cond;
     mjd_ = cond.mjd;
@@ -166,6 +176,8 @@ class Quality final : public BasisFunction {
   double mjd_ = NAN;
   observatory::BandMask loaded_ = 0;
   std::array<BandCdf, sky::kNumBands> band_;
+  std::vector<float> phi_;  // per pair of the snapshot
+  std::vector<int> visible_;
 };
 
 // Phi5 = |HA| / 12 h: prefer fields near the meridian.

@@ -60,6 +60,7 @@ class DomeOpen final : public Constraint {
  public:
   explicit DomeOpen(const SchedulerModel&) {}
   std::string name() const override { return "clouds"; }
+  bool snapshot_only() const override { return true; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     if (ctx.dome_open) return;
     exclude_cells(ctx, code, ex, [](int) { return true; });
@@ -71,6 +72,7 @@ class LoadedFilter final : public Constraint {
  public:
   explicit LoadedFilter(const SchedulerModel&) {}
   std::string name() const override { return "loaded_filter"; }
+  bool snapshot_only() const override { return true; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     const int n = ctx.num_cells();
     for (int b = 0; b < sky::kNumBands; ++b) {
@@ -91,6 +93,7 @@ class Footprint final : public Constraint {
  public:
   explicit Footprint(const SchedulerModel&) {}
   std::string name() const override { return "footprint"; }
+  bool snapshot_only() const override { return true; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     const SchedulerModel& m = *ctx.model;
     exclude_pairs(ctx, code, ex, [&](int c, int b) { return !(m.weight[b][c] > 0.0f); });
@@ -103,6 +106,7 @@ class AirmassHorizon final : public Constraint {
  public:
   explicit AirmassHorizon(const SchedulerModel& m) : x_max_(static_cast<float>(m.params.airmass_max)) {}
   std::string name() const override { return "airmass_horizon"; }
+  bool snapshot_only() const override { return true; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     const float* x = ctx.cond->airmass.data();
     exclude_cells(ctx, code, ex, [&](int c) { return !(x[c] <= x_max_); });
@@ -123,6 +127,7 @@ class MoonAvoidance final : public Constraint {
       : min_sep_rad_(static_cast<float>(astro::deg2rad(m.params.moon_avoidance_deg))),
         deg_(m.params.moon_avoidance_deg) {}
   std::string name() const override { return "moon_avoidance"; }
+  bool snapshot_only() const override { return true; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     if (ctx.cond->sun_moon.moon.alt_rad < 0.0) return;
     const float* sep = ctx.cond->moon_sep_rad.data();
@@ -162,6 +167,7 @@ class QualityThreshold final : public Constraint {
     for (int b = 0; b < sky::kNumBands; ++b) min_m5_[b] = static_cast<float>(m.m5_best[b] - margin_);
   }
   std::string name() const override { return "quality"; }
+  bool snapshot_only() const override { return true; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     exclude_pairs(ctx, code, ex, [&](int c, int b) { return !(ctx.cond->m5[b][c] >= min_m5_[b]); });
   }
@@ -256,6 +262,7 @@ class NoUY final : public Constraint {
  public:
   explicit NoUY(const SchedulerModel&) {}
   std::string name() const override { return "no_uy"; }
+  bool snapshot_only() const override { return true; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     const SchedulerModel& m = *ctx.model;
     exclude_pairs(ctx, code, ex, [&](int c, int b) {

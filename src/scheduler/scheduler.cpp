@@ -113,6 +113,9 @@ Scheduler::Scheduler(const sky::SkyGrid& grid, const sky::Footprint& footprint,
     constraints_.push_back(make_constraint(name, model_));
     constraint_names_.push_back(name);
   }
+  while (snapshot_prefix_ < static_cast<int>(constraints_.size()) &&
+         constraints_[snapshot_prefix_]->snapshot_only() && !constraints_[snapshot_prefix_]->needs_slew())
+    ++snapshot_prefix_;
   for (int d = 0; d < footprint.num_dd_fields(); ++d) {
     const sky::DDField& f = footprint.dd_field(d);
     dd_cells_.push_back(grid.cell_at(astro::deg2rad(f.ra_deg), astro::deg2rad(f.dec_deg)));
@@ -120,6 +123,17 @@ Scheduler::Scheduler(const sky::SkyGrid& grid, const sky::Footprint& footprint,
   ctx_.model = &model_;
   ctx_.seed = seed;
   ctx_.set_num_cells(n);
+}
+
+void Scheduler::set_theta(const std::vector<double>& theta) {
+  if (theta.size() != bfs_.size())
+    throw Error(
+        fmt::format("scheduler: theta has {} values for {} basis functions", theta.size(), bfs_.size()));
+  for (std::size_t k = 0; k < theta.size(); ++k) {
+    if (!std::isfinite(theta[k])) throw Error("scheduler: theta must be finite");
+    theta_[k] = static_cast<float>(theta[k]);
+    model_.params.theta[k] = theta[k];
+  }
 }
 
 void Scheduler::prepare(const DecisionInput& in) {
@@ -136,6 +150,13 @@ void Scheduler::prepare(const DecisionInput& in) {
   ctx_.dome_open = in.dome_open;
   ctx_.time_to_set_min.resize(n);
   ctx_.since_last_tonight_min.resize(n);
+  const std::size_t np = static_cast<std::size_t>(n) * sky::kNumBands;
+  // Written by compute_slews() for the cells that reach the slew stage, and read only for those: no reset.
+  ctx_.slew_s.resize(np, NAN);
+  ctx_.slew_reason.resize(np, 0);
+}
+
+void Scheduler::cell_features(const DecisionInput& in, std::span<const int> cells) {
   const sky::Conditions& cond = *in.conditions;
   const float night_left_min = static_cast<float>(std::max(0.0, (in.night_end_mjd - in.mjd) * 1440.0));
   const bool moon_up = cond.sun_moon.moon.alt_rad > 0.0;
@@ -144,19 +165,16 @@ void Scheduler::prepare(const DecisionInput& in) {
   // Minutes per radian of hour angle.
   const float min_per_rad = static_cast<float>(12.0 / astro::kPi * 60.0 / kSiderealPerSolar);
   const double* last = in.state->cell_last_tonight_mjd().data();
-  for (int c = 0; c < n; ++c) {
+  float* __restrict to_set_out = ctx_.time_to_set_min.data();
+  float* __restrict since_out = ctx_.since_last_tonight_min.data();
+  for (int c : cells) {
     // f4: until the cell sets below the airmass horizon or the night ends; 0 when invisible or masked now.
     const float ha = cond.ha_rad[c], hs = model_.ha_set_rad[c];
     const bool visible = cond.airmass[c] <= x_max && !(moon_up && cond.moon_sep_rad[c] < moon_min);
     const float to_set = hs >= static_cast<float>(astro::kPi) ? night_left_min : (hs - ha) * min_per_rad;
-    ctx_.time_to_set_min[c] = visible ? std::max(0.0f, std::min(to_set, night_left_min)) : 0.0f;
-    ctx_.since_last_tonight_min[c] =
-        last[c] == FeatureState::kNever ? kInf : static_cast<float>((in.mjd - last[c]) * 1440.0);
+    to_set_out[c] = visible ? std::max(0.0f, std::min(to_set, night_left_min)) : 0.0f;
+    since_out[c] = last[c] == FeatureState::kNever ? kInf : static_cast<float>((in.mjd - last[c]) * 1440.0);
   }
-  const std::size_t np = static_cast<std::size_t>(n) * sky::kNumBands;
-  // Written by compute_slews() for the cells that reach the slew stage, and read only for those: no reset.
-  ctx_.slew_s.resize(np, NAN);
-  ctx_.slew_reason.resize(np, 0);
 }
 
 void Scheduler::compute_slews(const std::vector<int>& cells) {
@@ -261,6 +279,8 @@ bool Scheduler::deep_drilling(const DecisionInput& in, Decision& out) {
   const int c = dd_cells_[best];
   const int n = model_.grid->size();
   compute_slews({c});
+  const int one[1] = {c};
+  cell_features(in, one);
   out.kind = DecisionKind::deep_drilling;
   out.cell = c;
   out.band = best_band;
@@ -362,7 +382,34 @@ Decision Scheduler::decide(const DecisionInput& in) {
   bool slews_done = false;
   int counted = 0;  // codes up to this one are counted
   const int nc = static_cast<int>(constraints_.size());
-  for (int k = 0; k < nc; ++k) {
+  int k0 = 0;
+  const bool reuse = in.snapshot_id != 0 && snapshot_prefix_ > 0;
+  if (reuse && snapshot_.id == in.snapshot_id && snapshot_.loaded == in.telescope.loaded &&
+      snapshot_.dome_open == in.dome_open) {
+    // Same snapshot as the last decision: the snapshot constraints' exclusions, alive cells and counts.
+    excluded_ = snapshot_.excluded;
+    ctx_.alive_cells = snapshot_.alive_cells;
+    std::copy(snapshot_.counts.begin(), snapshot_.counts.end(), ex.excluded.begin());
+    k0 = counted = snapshot_prefix_;
+  } else if (reuse) {
+    for (int k = 0; k < snapshot_prefix_; ++k) {
+      constraints_[k]->apply(ctx_, static_cast<std::uint8_t>(k + 1), excluded_);
+      if (k == 0 || k == snapshot_prefix_ - 1) {
+        refresh_alive(counted, k + 1);
+        counted = k + 1;
+      }
+    }
+    snapshot_.id = in.snapshot_id;
+    snapshot_.loaded = in.telescope.loaded;
+    snapshot_.dome_open = in.dome_open;
+    snapshot_.excluded = excluded_;
+    snapshot_.alive_cells = ctx_.alive_cells;
+    snapshot_.counts.assign(ex.excluded.begin(), ex.excluded.begin() + snapshot_prefix_);
+    k0 = snapshot_prefix_;
+  }
+  // f4 and the time since the last visit, for the cells the constraints still look at.
+  cell_features(in, ctx_.alive_cells);
+  for (int k = k0; k < nc; ++k) {
     if (constraints_[k]->needs_slew() && !slews_done) {
       refresh_alive(counted, k);
       counted = k;

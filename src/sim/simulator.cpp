@@ -46,16 +46,20 @@ SimParams sim_params_from(const io::Config& c) {
 }
 
 Simulator::Simulator(const io::SurveyModel& model, std::uint64_t seed, SimParams params)
+    : Simulator(model, seed, params, model.scheduler) {}
+
+Simulator::Simulator(const io::SurveyModel& model, std::uint64_t seed, SimParams params,
+                     const scheduler::SchedulerParams& policy)
     : m_(model),
       seed_(seed),
       params_(params),
       almanac_(model.site, model.almanac),
-      clock_(almanac_, model.start_mjd),
+      clock_(almanac_, std::isnan(params.start_mjd) ? model.start_mjd : params.start_mjd),
       weather_(model.weather, seed, model.site.local_noon_day_fraction()),
       scheduler_(
           model.grid, model.footprint, model.observatory,
           [&] {
-            scheduler::SchedulerParams p = model.scheduler;
+            scheduler::SchedulerParams p = policy;
             p.explain_top_k = params.explain_top_k;
             return p;
           }(),
@@ -85,10 +89,10 @@ void Simulator::replay(const std::vector<io::VisitRow>& visits, const std::vecto
   }
 }
 
-NightResult Simulator::run_night(int night) {
+NightResult Simulator::run_night(int night, double stop_mjd) {
   NightResult r;
   const astro::NightTimes nt = night_times(night);
-  const double start = nt.evening_night_mjd, end = nt.morning_night_mjd;
+  const double start = nt.evening_night_mjd, end = std::min(nt.morning_night_mjd, stop_mjd);
   r.row.night = night;
   r.row.start_mjd = start;
   r.row.end_mjd = end;
@@ -132,19 +136,33 @@ NightResult Simulator::run_night(int night) {
     // Conditions on a fixed grid of times from the night's start, so the next snapshot can be computed on the
     // second core while this one is used (the results do not depend on the timing: weather is a function of
     // (seed, t) and compute() is const).
-    const double tk = start + std::floor((t - start) / step) * step;
-    if (!have_cond || cond_.mjd != tk) {
-      if (pending.valid() && pending_t == tk) {
-        pending.get();
-        std::swap(cond_, next_cond_);
+    // Snapshot times by index, start + k step, so the prefetched one is recognised exactly.
+    const long long k = static_cast<long long>(std::floor((t - start) / step));
+    const double tk = start + static_cast<double>(k) * step;
+    if (!have_cond || cur_->mjd != tk) {
+      if (cache_) {
+        // Shared with the other simulations of these nights: computed once, by whichever asks first.
+        const double fw = weather_.fwhm500_arcsec(tk), cl = weather_.cloud_fraction(tk);
+        std::uint64_t id = 0;
+        cached_ = cache_->get(
+            tk, [&](sky::Conditions& c) { m_.conditions.compute(tk, fw, cl, c, airmass_limit); }, &id);
+        cur_ = cached_.get();
+        snapshot_id_ = id;
       } else {
-        if (pending.valid()) pending.get();
-        m_.conditions.compute(tk, weather_.fwhm500_arcsec(tk), weather_.cloud_fraction(tk), cond_,
-                              airmass_limit);
+        if (pending.valid() && pending_t == tk) {
+          pending.get();
+          std::swap(cond_, next_cond_);
+        } else {
+          if (pending.valid()) pending.get();
+          m_.conditions.compute(tk, weather_.fwhm500_arcsec(tk), weather_.cloud_fraction(tk), cond_,
+                                airmass_limit);
+        }
+        cur_ = &cond_;
+        ++snapshot_id_;
       }
       have_cond = true;
-      next_refresh = tk + step;
-      if (next_refresh < end) {
+      next_refresh = start + static_cast<double>(k + 1) * step;
+      if (!cache_ && params_.prefetch && next_refresh < end) {
         pending_t = next_refresh;
         const double fw = weather_.fwhm500_arcsec(pending_t), cl = weather_.cloud_fraction(pending_t);
         pending = std::async(std::launch::async, [this, fw, cl, t_next = pending_t, airmass_limit] {
@@ -153,7 +171,7 @@ NightResult Simulator::run_night(int night) {
       }
     }
     const auto t0 = std::chrono::steady_clock::now();
-    const scheduler::DecisionInput in{&cond_, &state_, tel, t, end, true};
+    const scheduler::DecisionInput in{cur_, &state_, tel, t, end, true, snapshot_id_};
     scheduler::Decision d = scheduler_.decide(in);
     const double dt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     r.decide_s += dt_s;
@@ -189,7 +207,7 @@ NightResult Simulator::run_night(int night) {
     }
     const sky::PointConditions pc =
         m_.conditions.at(t_start, d.ra_rad, d.dec_rad, weather_.fwhm500_arcsec(t_start),
-                         weather_.cloud_fraction(t_start), cond_.sun_moon);
+                         weather_.cloud_fraction(t_start), cur_->sun_moon);
     io::VisitRow v;
     v.id = next_id_++;
     v.ra_deg = deg(d.ra_rad);
@@ -239,13 +257,15 @@ NightResult Simulator::run_night(int night) {
     e.cell = d.cell;
     e.dd_field = d.dd_field;
     e.cost = d.explanation.chosen.cost;
-    e.phi = json_array(d.explanation.chosen.phi.data(), d.explanation.chosen.phi.size());
-    e.features = json_array(d.explanation.chosen.features.data(), d.explanation.chosen.features.size());
-    e.excluded = nlohmann::json(d.explanation.excluded).dump();
-    if (!d.explanation.candidates.empty()) {
-      nlohmann::json c = nlohmann::json::array();
-      for (const scheduler::Candidate& x : d.explanation.candidates) c.push_back(candidate_json(x));
-      e.candidates = c.dump();
+    if (params_.explanations) {
+      e.phi = json_array(d.explanation.chosen.phi.data(), d.explanation.chosen.phi.size());
+      e.features = json_array(d.explanation.chosen.features.data(), d.explanation.chosen.features.size());
+      e.excluded = nlohmann::json(d.explanation.excluded).dump();
+      if (!d.explanation.candidates.empty()) {
+        nlohmann::json c = nlohmann::json::array();
+        for (const scheduler::Candidate& x : d.explanation.candidates) c.push_back(candidate_json(x));
+        e.candidates = c.dump();
+      }
     }
 
     fov_.clear();
@@ -261,6 +281,7 @@ NightResult Simulator::run_night(int night) {
     prev_ra = d.ra_rad;
     prev_dec = d.dec_rad;
     r.row.open_s += (t_end - t) * 86400.0;
+    if (hook_) hook_(d, v);
     r.visits.push_back(std::move(v));
     r.explanations.push_back(std::move(e));
     t = t_end;

@@ -28,6 +28,10 @@ class Constraint {
   virtual std::string name() const = 0;
   // Constraints that read f1 (the slew map) run after it is computed for the cells the others leave.
   virtual bool needs_slew() const { return false; }
+  // True when the result depends only on the model, the conditions snapshot, the loaded filters and whether
+  // the dome is open (not on the feature state, the telescope's position or the time within a snapshot): a
+  // leading run of such constraints is applied once per snapshot and reused by every decision in it.
+  virtual bool snapshot_only() const { return false; }
   virtual void apply(const DecisionContext& ctx, std::uint8_t code,
                      std::vector<std::uint8_t>& excluded) const = 0;
   // A phrase for "no feasible pair" messages, e.g. "above the airmass horizon X = 1.5".

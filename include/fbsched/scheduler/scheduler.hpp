@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,9 @@ struct DecisionInput {
   double mjd = 0.0;
   double night_end_mjd = 0.0;
   bool dome_open = true;
+  // Nonzero: decisions given the same id promise the same conditions object, unchanged, so the scheduler may
+  // reuse what depends only on it (the snapshot constraints). 0 (hand-built conditions): nothing is reused.
+  std::uint64_t snapshot_id = 0;
 };
 
 // Per band, the m5 of a reference visit: zenith, dark sky, median seeing (the quality threshold's and f5's
@@ -66,6 +70,9 @@ class Scheduler {
             const std::array<double, sky::kNumBands>& m5_best, std::uint64_t seed);
 
   Decision decide(const DecisionInput& in);
+  // New weights, one per basis function, from the next decision on (training); the parameters keep theta.
+  void set_theta(const std::vector<double>& theta);
+  const std::vector<float>& theta() const { return theta_; }
 
   const SchedulerModel& model() const { return model_; }
   const SchedulerParams& params() const { return model_.params; }
@@ -74,6 +81,8 @@ class Scheduler {
 
  private:
   void prepare(const DecisionInput& in);
+  // The per-cell features f4 and minutes since the last visit tonight, for these cells only.
+  void cell_features(const DecisionInput& in, std::span<const int> cells);
   void compute_slews(const std::vector<int>& cells);
   bool deep_drilling(const DecisionInput& in, Decision& out);
   Candidate candidate(int pair);
@@ -86,6 +95,17 @@ class Scheduler {
   std::vector<std::string> bf_names_, constraint_names_;
   std::vector<float> theta_;
   std::vector<int> dd_cells_;  // the decision cell of each DD field's centre
+  int snapshot_prefix_ = 0;    // the leading constraints that are snapshot_only()
+
+  // The snapshot constraints' result, kept for the decisions of the same snapshot.
+  struct SnapshotCache {
+    std::uint64_t id = 0;
+    observatory::BandMask loaded{};
+    bool dome_open = false;
+    std::vector<std::uint8_t> excluded;
+    std::vector<int> alive_cells;
+    std::vector<int> counts;
+  } snapshot_;
 
   // Scratch reused across decisions.
   DecisionContext ctx_;

@@ -4,6 +4,7 @@
 // closed or nothing is feasible. Every random input is a function of (seed, time), so a night depends only on
 // the feature state it starts with: the state is rebuilt from a database's visits to resume a run.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/scheduler/scheduler.hpp"
+#include "fbsched/sim/conditions_cache.hpp"
 #include "fbsched/weather/weather.hpp"
 
 namespace fbsched::sim {
@@ -22,6 +24,9 @@ struct SimParams {
   double conditions_step_min = 5.0;
   double idle_step_min = 5.0;
   int explain_top_k = 0;
+  double start_mjd = NAN;    // the survey's night 0 (NaN: the model's start)
+  bool explanations = true;  // build each visit's explanation row (JSON); training needs none
+  bool prefetch = true;      // compute the next conditions snapshot on another thread
 };
 
 struct NightResult {
@@ -36,11 +41,23 @@ struct NightResult {
 class Simulator {
  public:
   Simulator(const io::SurveyModel& model, std::uint64_t seed, SimParams params);
+  // The same with another policy (theta, basis functions, constraints) than the model's.
+  Simulator(const io::SurveyModel& model, std::uint64_t seed, SimParams params,
+            const scheduler::SchedulerParams& policy);
+
+  // Conditions snapshots from (and into) a cache shared with other simulations of the same nights.
+  void use_conditions_cache(std::shared_ptr<ConditionsCache> cache) { cache_ = std::move(cache); }
+  // Called after every visit, before the next decision (training updates theta here).
+  using VisitHook = std::function<void(const scheduler::Decision&, const io::VisitRow&)>;
+  void on_visit(VisitHook hook) { hook_ = std::move(hook); }
+  // Replaces theta from the next decision on.
+  void set_theta(const std::vector<double>& theta) { scheduler_.set_theta(theta); }
 
   // Rebuilds the feature state from recorded visits (a resumed run) and sets the next visit id.
   void replay(const std::vector<io::VisitRow>& visits, const std::vector<io::ExplanationRow>& explanations);
 
-  NightResult run_night(int night);
+  // One night, or its part before stop_mjd.
+  NightResult run_night(int night, double stop_mjd = INFINITY);
   // The night's -12 deg twilights (NaN when the Sun never gets that low).
   astro::NightTimes night_times(int night) const;
 
@@ -56,7 +73,12 @@ class Simulator {
   weather::Weather weather_;
   scheduler::Scheduler scheduler_;
   scheduler::FeatureState state_;
-  sky::Conditions cond_, next_cond_;  // the snapshot in use, and the next one (computed ahead)
+  sky::Conditions cond_, next_cond_;     // the snapshot in use, and the next one (computed ahead)
+  std::uint64_t snapshot_id_ = 0;        // changes with cond_ (the scheduler reuses per-snapshot work)
+  const sky::Conditions* cur_ = &cond_;  // the snapshot in use (cond_ or a cached one)
+  std::shared_ptr<ConditionsCache> cache_;
+  std::shared_ptr<const sky::Conditions> cached_;  // the snapshot in use when it comes from cache_
+  VisitHook hook_;
   std::int64_t next_id_ = 0;
   std::vector<int> fov_;
 };

@@ -1,0 +1,246 @@
+// `fbsched train td|de`: learn theta for an objective (issue 7; paper sections 3 and 5.3).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "commands.hpp"
+#include "fbsched/astro/time.hpp"
+#include "fbsched/io/survey_model.hpp"
+#include "fbsched/train/de.hpp"
+#include "fbsched/train/mpi.hpp"
+#include "fbsched/train/parallel.hpp"
+#include "fbsched/train/td.hpp"
+#include "fbsched/train/trainer.hpp"
+#include "fbsched/util/error.hpp"
+#include "train_output.hpp"
+
+namespace fbsched::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+io::Config load_config(const GlobalOptions& g) {
+  return g.config_path.empty() ? io::Config() : io::Config::from_file(g.config_path);
+}
+
+void check_output(const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::filesystem::path dir = p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path();
+  if (!std::filesystem::is_directory(dir))
+    throw Error(fmt::format("output directory {} does not exist", dir.string()));
+}
+
+struct TdArgs {
+  std::string out, curve, start;
+  long decisions = 0;  // 0: the configuration's
+  std::uint64_t seed = 1;
+  int max_nights = 366;
+  bool quiet = false;
+};
+
+void run_td(const GlobalOptions& g, const TdArgs& a) {
+  check_output(a.out);
+  const std::string curve = a.curve.empty() ? sibling_path(a.out, "_curve.csv") : a.curve;
+  check_output(curve);
+  const io::Config config = load_config(g);
+  auto model = io::SurveyModel::build(config);
+  train::TdParams p = train::td_params_from(config);
+  if (a.decisions > 0) p.decisions = a.decisions;
+  p.validate();
+  const double start = a.start.empty() ? model->start_mjd : astro::parse_time_mjd(a.start);
+  const train::TdResult r = train::train_td(*model, p, train::Episode{start, a.max_nights, 0.0, a.seed});
+  if (static_cast<long>(r.curve.size()) < p.decisions)
+    throw Error(fmt::format("train td: only {} decisions in {} nights", r.curve.size(), r.nights));
+
+  std::string csv = "decision,alpha,td_error,reward";
+  for (std::size_t k = 0; k < r.theta.size(); ++k) csv += fmt::format(",theta{}", k + 1);
+  csv += "\n";
+  for (const train::TdStep& s : r.curve) {
+    csv += fmt::format("{},{:.9g},{:.9g},{:.9g}", s.decision, s.alpha, s.td_error, s.reward);
+    for (double t : s.theta) csv += fmt::format(",{:.9g}", t);
+    csv += "\n";
+  }
+  const std::string frag = theta_fragment(
+      {"fbsched train td: temporal-difference learning (paper section 5.3.1)",
+       fmt::format("{} decisions from MJD {:.5f}, weather seed {}, gamma {}, learning rate {} / ln^3(i + 1)",
+                   p.decisions, start, a.seed, p.gamma, p.learning_rate),
+       fmt::format("theta0 {}", theta_text(p.theta0))},
+      r.theta);
+  write_file_atomically(curve, csv);
+  write_file_atomically(a.out, frag);
+  if (!a.quiet) {
+    std::printf("decisions   %ld in %d nights, %.1f s (%.3f ms each)\n", p.decisions, r.nights, r.wall_s,
+                1e3 * r.wall_s / static_cast<double>(p.decisions));
+    std::printf("theta       %s\n", theta_text(r.theta).c_str());
+    std::printf("paper       (8.18, 1.04, 3.26, 7.59, 1.13)\n");
+    std::printf("wrote       %s, %s\n", a.out.c_str(), curve.c_str());
+  }
+}
+
+struct DeArgs {
+  std::string out, history, checkpoint, objective, start;
+  int nights = 0, pop = 0, generations = -1, threads = 0;
+  long max_evals = -1;
+  double hours = -1.0;
+  std::vector<std::uint64_t> seeds;
+  std::uint64_t seed = 0;
+  bool seed_given = false, quiet = false, no_holdout = false;
+};
+
+void run_de(const GlobalOptions& g, const DeArgs& a) {
+  train::MpiSession mpi;
+  const bool root = mpi.rank() == 0;
+  if (root) check_output(a.out);
+  const std::string history = a.history.empty() ? sibling_path(a.out, "_history.csv") : a.history;
+  if (root) check_output(history);
+  const io::Config config = load_config(g);
+  auto model = io::SurveyModel::build(config);
+  const io::ConfigView tc = config["train"];
+  std::vector<train::Episode> episodes = train::episodes_from(tc["episodes"], model->start_mjd);
+  if (!a.start.empty())
+    for (auto& e : episodes) e.start_mjd = astro::parse_time_mjd(a.start);
+  if (a.nights > 0)
+    for (auto& e : episodes) e.nights = a.nights;
+  if (a.hours >= 0.0)
+    for (auto& e : episodes) e.hours = a.hours;
+  if (!a.seeds.empty()) {
+    const train::Episode e0 = episodes[0];
+    episodes.clear();
+    for (std::uint64_t s : a.seeds) episodes.push_back({e0.start_mjd, e0.nights, e0.hours, s});
+  }
+  const std::string objective = a.objective.empty() ? tc.text("objective") : a.objective;
+  const std::size_t dim = model->scheduler.theta.size();
+  train::DeParams dp = train::de_params_from(config, dim);
+  if (a.pop > 0) dp.population = a.pop;
+  if (a.generations >= 0) dp.generations = a.generations;
+  if (a.max_evals >= 0) dp.max_evaluations = a.max_evals;
+  if (a.seed_given) dp.seed = a.seed;
+  const train::DifferentialEvolution de(dp);
+  const int threads = a.threads > 0 ? a.threads : train::hardware_threads();
+
+  const train::ThetaObjective f(*model, episodes, objective);
+  // DE minimises; objectives are maximised.
+  const train::BatchEvaluator local =
+      train::threaded_evaluator([&](const train::Vector& x) { return -f(x); }, threads);
+  if (!root) {
+    mpi.serve(local);
+    return;
+  }
+  const train::BatchEvaluator evaluate = mpi.distribute(local);
+  const auto t0 = Clock::now();
+  long evals_before = 0;
+  bool first = true;
+  const bool tty = isatty(fileno(stderr)) != 0;
+  const train::DeState s = de.run(evaluate, a.checkpoint, [&](const train::DeGeneration& gen) {
+    if (first) {
+      evals_before = gen.generation > 0 ? gen.evaluations : 0;
+      first = false;
+    }
+    if (a.quiet) return;
+    std::fprintf(
+        stderr,
+        "%sgeneration %d/%d  evaluations %ld  best %.6g  mean %.6g  diversity %.3f%s  theta %s  %.0f s\n",
+        tty ? "" : "", gen.generation, dp.generations, gen.evaluations, -gen.best, -gen.mean, gen.diversity,
+        gen.reseeded ? " (re-seeded)" : "", theta_text(gen.best_x).c_str(), seconds_since(t0));
+  });
+  mpi.finish();
+  const double wall = seconds_since(t0);
+  const train::DeGeneration& best = s.history.back();
+
+  std::string csv = "generation,evaluations,best,mean,diversity,reseeded";
+  for (std::size_t k = 0; k < dim; ++k) csv += fmt::format(",theta{}", k + 1);
+  csv += "\n";
+  for (const train::DeGeneration& h : s.history) {
+    csv += fmt::format("{},{},{:.9g},{:.9g},{:.6f},{}", h.generation, h.evaluations, -h.best, -h.mean,
+                       h.diversity, h.reseeded ? 1 : 0);
+    for (double t : h.best_x) csv += fmt::format(",{:.9g}", t);
+    csv += "\n";
+  }
+  const std::string frag = theta_fragment(
+      {fmt::format(
+           "fbsched train de: objective {} = {:.6g} (mean over {} episode(s) of {} nights from MJD {:.5f})",
+           objective, -best.best, episodes.size(), episodes[0].nights, episodes[0].start_mjd),
+       fmt::format("eDE population {}, {} generations, {} evaluations, seed {}", dp.population,
+                   best.generation, best.evaluations, dp.seed)},
+      best.best_x);
+  write_file_atomically(history, csv);
+  write_file_atomically(a.out, frag);
+  if (a.quiet) return;
+  const long evals = best.evaluations - evals_before;
+  std::printf("objective   %s = %.6g\n", objective.c_str(), -best.best);
+  std::printf("theta       %s\n", theta_text(best.best_x).c_str());
+  std::printf("evaluations %ld in %.1f s (%.2f per second, %d thread(s) x %d rank(s))\n", evals, wall,
+              wall > 0 ? static_cast<double>(evals) / wall : 0.0, threads, mpi.size());
+  if (!a.no_holdout) {
+    // The trained theta against the configured one, on episodes it was not trained on.
+    const std::vector<train::Episode> held = train::episodes_from(tc["holdout"], model->start_mjd);
+    const train::ThetaObjective h(*model, held, objective);
+    const std::vector<double> base = model->scheduler.theta;
+    const std::vector<double> v =
+        train::parallel_map(2, threads, [&](int i) { return h(i == 0 ? base : best.best_x); });
+    std::printf(
+        "held-out    %s: configured theta %s %.6g, trained %.6g (%zu episode(s) of %d nights from MJD "
+        "%.5f)\n",
+        objective.c_str(), theta_text(base).c_str(), v[0], v[1], held.size(), held[0].nights,
+        held[0].start_mjd);
+  }
+  std::printf("wrote       %s, %s\n", a.out.c_str(), history.c_str());
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app, const GlobalOptions& global) {
+  CLI::App* cmd =
+      app.add_subcommand("train", "Learn theta for an objective (td: temporal differences; de: eDE)");
+  cmd->require_subcommand(1);
+
+  auto td = std::make_shared<TdArgs>();
+  CLI::App* t =
+      cmd->add_subcommand("td", "Temporal-difference learning along a simulated survey (paper 5.3.1)");
+  t->add_option("--out", td->out, "theta as a configuration fragment (YAML)")->required();
+  t->add_option("--curve", td->curve, "Training curve CSV (default: OUT's name with _curve.csv)");
+  t->add_option("--decisions", td->decisions, "Number of TD updates (default: train.td.decisions, 3000)")
+      ->check(CLI::PositiveNumber);
+  t->add_option("--start", td->start, "Start (MJD or ISO date; default: the survey start)");
+  t->add_option("--seed", td->seed, "Weather seed");
+  t->add_flag("--quiet", td->quiet, "No summary");
+  t->callback([&global, td] { run_td(global, *td); });
+
+  auto de = std::make_shared<DeArgs>();
+  CLI::App* d = cmd->add_subcommand(
+      "de", "Adaptive differential evolution of theta on simulated episodes (paper 5.3.2)");
+  d->add_option("--out", de->out, "theta as a configuration fragment (YAML)")->required();
+  d->add_option("--history", de->history, "Per-generation CSV (default: OUT's name with _history.csv)");
+  d->add_option("--objective", de->objective, "Objective name or weighted sum (default: train.objective)");
+  d->add_option("--nights", de->nights, "Nights per episode (default: train.episodes.nights, 10)")
+      ->check(CLI::PositiveNumber);
+  d->add_option("--hours", de->hours, "Hours per episode from its first night's start (0: whole nights)")
+      ->check(CLI::NonNegativeNumber);
+  d->add_option("--start", de->start, "Episode start (MJD or ISO date; default: train.episodes.start)");
+  d->add_option("--seeds", de->seeds, "Weather seeds, one episode each (default: train.episodes.seeds)");
+  d->add_option("--pop", de->pop, "Population (default: train.de.population, 50)")
+      ->check(CLI::Range(5, 100000));
+  d->add_option("--generations", de->generations, "Generations (default: train.de.generations, 50)")
+      ->check(CLI::NonNegativeNumber);
+  d->add_option("--max-evals", de->max_evals, "Budget in evaluations (default: train.de.max_evaluations)")
+      ->check(CLI::NonNegativeNumber);
+  d->add_option("--seed", de->seed, "Optimizer seed (default: train.de.seed)")
+      ->each([de](const std::string&) { de->seed_given = true; });
+  d->add_option("--threads", de->threads, "Evaluation threads per process (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  d->add_option("--checkpoint", de->checkpoint,
+                "Checkpoint file: resumed from if it exists, written every generation");
+  d->add_flag("--no-holdout", de->no_holdout, "Skip the held-out comparison at the end");
+  d->add_flag("--quiet", de->quiet, "No progress or summary");
+  d->callback([&global, de] { run_de(global, *de); });
+}
+
+}  // namespace fbsched::app

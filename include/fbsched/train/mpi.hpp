@@ -1,0 +1,35 @@
+#pragma once
+// Distributed evaluation over MPI ranks (Debian Open MPI): `mpirun -np K fbsched train de ...` starts K
+// copies of the same command line; rank 0 runs the optimizer and every rank evaluates its share of each batch
+// (point i on rank i mod K, on its own threads). Values go back to rank 0 in their slots, so the result is
+// the same for any K. Without mpirun (or in a build without MPI) the session is inactive: one process.
+#include "fbsched/train/de.hpp"
+
+namespace fbsched::train {
+
+class MpiSession {
+ public:
+  // Initialises MPI only when launched by an MPI launcher (its environment variables are set).
+  MpiSession();
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+
+  bool active() const { return size_ > 1; }
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  static bool available();  // built with MPI
+
+  // Rank 0: a batch evaluator spreading each batch over all ranks (local evaluates this rank's share).
+  BatchEvaluator distribute(BatchEvaluator local) const;
+  // Other ranks: evaluate shares of batches until rank 0 calls finish().
+  void serve(const BatchEvaluator& local) const;
+  // Rank 0: release the serving ranks.
+  void finish() const;
+
+ private:
+  bool initialised_ = false;
+  int rank_ = 0, size_ = 1;
+};
+
+}  // namespace fbsched::train

@@ -1,0 +1,258 @@
+#include "fbsched/train/objective.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "fbsched/io/model_config.hpp"
+#include "fbsched/metrics/metrics.hpp"
+#include "fbsched/sky/bands.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::train {
+namespace {
+
+std::mutex& registry_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::map<std::string, ObjectiveFactory>& registry();
+
+// U1 = -sum over visits of (slew seconds + w airmass).
+class U1 final : public Objective {
+ public:
+  explicit U1(const ObjectiveContext& c) : w_(c.params.u1_airmass_weight) {}
+  std::string name() const override { return "U1"; }
+  double score(const EpisodeResult& e) const override {
+    double s = 0.0;
+    for (const io::VisitRow& v : e.visits) s -= v.slew_s + w_ * v.airmass;
+    return s;
+  }
+
+ private:
+  double w_;
+};
+
+// U2 = number of visits.
+class U2 final : public Objective {
+ public:
+  explicit U2(const ObjectiveContext&) {}
+  std::string name() const override { return "U2"; }
+  double score(const EpisodeResult& e) const override { return static_cast<double>(e.visits.size()); }
+};
+
+// sum_i gamma^i R_i with the TD experiment's instant reward.
+class DiscountedReward final : public Objective {
+ public:
+  explicit DiscountedReward(const ObjectiveContext& c)
+      : gamma_(c.params.discount), reward_(c.params.reward) {}
+  std::string name() const override { return "discounted_reward"; }
+  double score(const EpisodeResult& e) const override {
+    double s = 0.0, g = 1.0;
+    for (const io::VisitRow& v : e.visits) {
+      s += g * reward_.reward(v);
+      g *= gamma_;
+    }
+    return s;
+  }
+
+ private:
+  double gamma_;
+  RewardParams reward_;
+};
+
+metrics::VisitTable table_of(const EpisodeResult& e) {
+  metrics::VisitTable t;
+  for (const io::VisitRow& v : e.visits) {
+    t.ra_deg.push_back(v.ra_deg);
+    t.dec_deg.push_back(v.dec_deg);
+    t.mjd.push_back(v.mjd);
+    t.exposure_s.push_back(v.exposure_s);
+    t.airmass.push_back(v.airmass);
+    t.m5.push_back(v.m5);
+    t.fwhm_eff.push_back(v.fwhm_eff);
+    t.alt_deg.push_back(v.alt_deg);
+    t.az_deg.push_back(v.az_deg);
+    t.slew_s.push_back(v.slew_s);
+    t.visit_s.push_back(v.visit_s);
+    t.band.push_back(static_cast<std::int8_t>(sky::band_index(sky::band_from_name({v.band}))));
+    t.night.push_back(v.night);
+  }
+  return t;
+}
+
+// An objective computed by the metrics module on the episode's visits.
+class MetricObjective final : public Objective {
+ public:
+  using Fn = std::function<double(const metrics::SurveyMetrics&)>;
+  MetricObjective(const ObjectiveContext& c, std::string name, Fn fn)
+      : name_(std::move(name)),
+        params_(io::metrics_params_from(c.model->config, c.params.metrics_nside)),
+        fn_(std::move(fn)) {}
+  std::string name() const override { return name_; }
+  double score(const EpisodeResult& e) const override {
+    if (e.visits.empty()) return 0.0;
+    return fn_(metrics::compute_metrics(table_of(e), params_));
+  }
+
+ private:
+  std::string name_;
+  metrics::MetricsParams params_;
+  Fn fn_;
+};
+
+const metrics::RegionSummary* wfd(const metrics::SurveyMetrics& m) {
+  auto it = m.regions.find("WFD");
+  return it == m.regions.end() ? nullptr : &it->second;
+}
+
+// Median over WFD cells of the fraction of g/r/i visits paired 15-90 min apart (0 without any).
+double wfd_pair_fraction(const metrics::SurveyMetrics& m) {
+  const metrics::RegionSummary* r = wfd(m);
+  return r && std::isfinite(r->pair_fraction_median) ? r->pair_fraction_median : 0.0;
+}
+
+// Fraction of WFD cells with at least one visit (in any band).
+double wfd_coverage(const metrics::SurveyMetrics& m) {
+  int cells = 0, covered = 0;
+  for (std::size_t c = 0; c < m.region_of_cell.size(); ++c) {
+    if (m.region_of_cell[c] < 0 || m.region_names[m.region_of_cell[c]] != "WFD") continue;
+    ++cells;
+    bool any = false;
+    for (int b = 0; b < sky::kNumBands; ++b) any = any || std::isfinite(m.coadd_map[b][c]);
+    covered += any;
+  }
+  return cells > 0 ? static_cast<double>(covered) / cells : 0.0;
+}
+
+// Uniformity of the WFD co-added depth: minus the mean, over bands with visits, of its standard deviation
+// over the WFD cells visited in that band (0 is perfectly uniform).
+double wfd_depth_uniformity(const metrics::SurveyMetrics& m) {
+  const metrics::RegionSummary* r = wfd(m);
+  if (!r) return 0.0;
+  double sum = 0.0;
+  int bands = 0;
+  for (const metrics::RegionBand& b : r->bands)
+    if (b.coadd.count >= 2 && std::isfinite(b.coadd.variance)) {
+      sum += std::sqrt(b.coadd.variance);
+      ++bands;
+    }
+  return bands > 0 ? -sum / bands : 0.0;
+}
+
+class WeightedSum final : public Objective {
+ public:
+  WeightedSum(std::string spec, std::vector<std::pair<std::unique_ptr<Objective>, double>> terms)
+      : spec_(std::move(spec)), terms_(std::move(terms)) {}
+  std::string name() const override { return spec_; }
+  double score(const EpisodeResult& e) const override {
+    double s = 0.0;
+    for (const auto& [o, w] : terms_) s += w * o->score(e);
+    return s;
+  }
+
+ private:
+  std::string spec_;
+  std::vector<std::pair<std::unique_ptr<Objective>, double>> terms_;
+};
+
+template <typename T>
+ObjectiveFactory factory() {
+  return [](const ObjectiveContext& c) { return std::make_unique<T>(c); };
+}
+ObjectiveFactory metric(const std::string& name, MetricObjective::Fn fn) {
+  return [name, fn](const ObjectiveContext& c) { return std::make_unique<MetricObjective>(c, name, fn); };
+}
+
+std::map<std::string, ObjectiveFactory>& registry() {
+  static std::map<std::string, ObjectiveFactory> r = [] {
+    std::map<std::string, ObjectiveFactory> m;
+    m["U1"] = factory<U1>();
+    m["U2"] = factory<U2>();
+    m["discounted_reward"] = factory<DiscountedReward>();
+    m["wfd_pair_fraction"] = metric("wfd_pair_fraction", wfd_pair_fraction);
+    m["wfd_coverage"] = metric("wfd_coverage", wfd_coverage);
+    m["wfd_depth_uniformity"] = metric("wfd_depth_uniformity", wfd_depth_uniformity);
+    m["open_shutter_fraction"] = metric("open_shutter_fraction", [](const metrics::SurveyMetrics& s) {
+      return std::isfinite(s.open_shutter_fraction) ? s.open_shutter_fraction : 0.0;
+    });
+    return m;
+  }();
+  return r;
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t");
+  const auto b = s.find_last_not_of(" \t");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+}  // namespace
+
+ObjectiveParams objective_params_from(const io::Config& c) {
+  const io::ConfigView t = c["train"]["objectives"];
+  ObjectiveParams p;
+  p.u1_airmass_weight = t.number("u1_airmass_weight", 0.0, 1e6);
+  p.discount = t.number("discount", 0.0, 1.0);
+  p.reward.slew_per_min = t.number("reward_slew_per_min", 0.0, 1e6);
+  p.reward.airmass = t.number("reward_airmass", 0.0, 1e6);
+  p.metrics_nside = t.integer("metrics_nside", 1, 1024);
+  return p;
+}
+
+void register_objective(const std::string& name, ObjectiveFactory factory) {
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  registry()[name] = std::move(factory);
+}
+
+std::vector<std::string> objective_names() {
+  std::lock_guard<std::mutex> lock(registry_mutex());
+  std::vector<std::string> names;
+  for (const auto& [n, f] : registry()) names.push_back(n);
+  return names;
+}
+
+std::unique_ptr<Objective> make_objective(const std::string& spec, const ObjectiveContext& ctx) {
+  if (ctx.model == nullptr) throw Error("objective: no survey model");
+  std::vector<std::pair<std::unique_ptr<Objective>, double>> terms;
+  std::size_t pos = 0;
+  const std::string s = trim(spec);
+  if (s.empty()) throw Error("objective: empty objective");
+  while (pos <= s.size()) {
+    const std::size_t comma = std::min(s.find(',', pos), s.size());
+    const std::string term = trim(s.substr(pos, comma - pos));
+    const std::size_t colon = term.find(':');
+    const std::string name = trim(term.substr(0, colon));
+    double w = 1.0;
+    if (colon != std::string::npos) {
+      const std::string ws = trim(term.substr(colon + 1));
+      std::size_t used = 0;
+      try {
+        w = std::stod(ws, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != ws.size() || !std::isfinite(w))
+        throw Error(fmt::format("objective '{}': bad weight '{}'", spec, ws));
+    }
+    ObjectiveFactory f;
+    {
+      std::lock_guard<std::mutex> lock(registry_mutex());
+      auto it = registry().find(name);
+      if (it != registry().end()) f = it->second;
+    }
+    if (!f) {
+      std::string known;
+      for (const std::string& n : objective_names()) known += (known.empty() ? "" : ", ") + n;
+      throw Error(fmt::format("unknown objective '{}' (known: {})", name, known));
+    }
+    terms.emplace_back(f(ctx), w);
+    pos = comma + 1;
+  }
+  if (terms.size() == 1 && terms[0].second == 1.0) return std::move(terms[0].first);
+  return std::make_unique<WeightedSum>(s, std::move(terms));
+}
+
+}  // namespace fbsched::train
