@@ -184,13 +184,14 @@ void run_de(const GlobalOptions& g, const DeArgs& a) {
     const std::vector<train::Episode> held = train::episodes_from(tc["holdout"], model->start_mjd);
     const train::ThetaObjective h(*model, held, objective);
     const std::vector<double> base = model->scheduler.theta;
-    const std::vector<double> v =
-        train::parallel_map(2, threads, [&](int i) { return h(i == 0 ? base : best.best_x); });
+    const std::vector<double> theta0 = train::td_params_from(config).theta0;
+    const std::vector<std::vector<double>> thetas = {theta0, base, best.best_x};
+    const std::vector<double> v = train::parallel_map(3, threads, [&](int i) { return h(thetas[i]); });
     std::printf(
-        "held-out    %s: configured theta %s %.6g, trained %.6g (%zu episode(s) of %d nights from MJD "
-        "%.5f)\n",
-        objective.c_str(), theta_text(base).c_str(), v[0], v[1], held.size(), held[0].nights,
-        held[0].start_mjd);
+        "held-out    %s on %zu episode(s) of %d nights from MJD %.5f: theta0 %s %.6g, configured %s %.6g, "
+        "trained %.6g\n",
+        objective.c_str(), held.size(), held[0].nights, held[0].start_mjd, theta_text(theta0).c_str(), v[0],
+        theta_text(base).c_str(), v[1], v[2]);
   }
   std::printf("wrote       %s, %s\n", a.out.c_str(), history.c_str());
 }
