@@ -14,6 +14,24 @@ constexpr double kAuM = ERFA_DAU;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
+namespace {
+// The rotations that depend on sidereal time: ICRS -> (HA, Dec) -> horizon, and the observer's position.
+void set_rotation(Frame& f) {
+  const double cl = std::cos(f.last_rad), sl = std::sin(f.last_rad);
+  const Mat3 rz = {{{cl, sl, 0.0}, {-sl, cl, 0.0}, {0.0, 0.0, 1.0}}};
+  f.icrs_to_hadec = mul(rz, f.icrs_to_tod);
+  const double sp = std::sin(f.latitude_rad), cp = std::cos(f.latitude_rad);
+  // Same components as ERFA eraHd2ae: north = -sin(phi) x + cos(phi) z, east = y, up = cos(phi) x + sin(phi)
+  // z.
+  const Mat3 hor = {{{-sp, 0.0, cp}, {0.0, 1.0, 0.0}, {cp, 0.0, sp}}};
+  f.icrs_to_horizon = mul(hor, f.icrs_to_hadec);
+  const double gast = f.last_rad - f.longitude_rad;
+  const double cg = std::cos(gast), sg = std::sin(gast);
+  const Vec3& x = f.observer_itrs_au;
+  f.observer_tod_au = {x[0] * cg - x[1] * sg, x[0] * sg + x[1] * cg, x[2]};
+}
+}  // namespace
+
 Frame make_frame(const Site& site, double mjd_utc, double dut1_s) {
   Frame f;
   f.mjd_utc = mjd_utc;
@@ -28,20 +46,22 @@ Frame make_frame(const Site& site, double mjd_utc, double dut1_s) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) f.icrs_to_tod[i][j] = rnpb[i][j];
 
-  const double cl = std::cos(f.last_rad), sl = std::sin(f.last_rad);
-  const Mat3 rz = {{{cl, sl, 0.0}, {-sl, cl, 0.0}, {0.0, 0.0, 1.0}}};
-  f.icrs_to_hadec = mul(rz, f.icrs_to_tod);
-  const double sp = std::sin(f.latitude_rad), cp = std::cos(f.latitude_rad);
-  // Same components as ERFA eraHd2ae: north = -sin(phi) x + cos(phi) z, east = y, up = cos(phi) x + sin(phi)
-  // z.
-  const Mat3 hor = {{{-sp, 0.0, cp}, {0.0, 1.0, 0.0}, {cp, 0.0, sp}}};
-  f.icrs_to_horizon = mul(hor, f.icrs_to_hadec);
-
+  f.longitude_rad = site.longitude_rad();
   // Observer: WGS84 geodetic -> geocentric (ITRS, m); ITRS ~ Rz(GAST) TOD, ignoring polar motion.
   double xyz[3];
   eraGd2gc(1, site.longitude_rad(), site.latitude_rad(), site.height_m, xyz);
-  const double cg = std::cos(gast), sg = std::sin(gast);
-  f.observer_tod_au = {(xyz[0] * cg - xyz[1] * sg) / kAuM, (xyz[0] * sg + xyz[1] * cg) / kAuM, xyz[2] / kAuM};
+  f.observer_itrs_au = {xyz[0] / kAuM, xyz[1] / kAuM, xyz[2] / kAuM};
+  set_rotation(f);
+  return f;
+}
+
+Frame advance_frame(const Frame& ref, double mjd_utc) {
+  // Sidereal time advances at the Earth's rotation rate (IERS 2003: dERA/dUT1 = 2 pi 1.00273781191135448).
+  constexpr double kSiderealPerDay = 1.00273781191135448;
+  Frame f = ref;
+  f.mjd_utc = mjd_utc;
+  f.last_rad = wrap_2pi(ref.last_rad + kTwoPi * kSiderealPerDay * (mjd_utc - ref.mjd_utc));
+  set_rotation(f);
   return f;
 }
 

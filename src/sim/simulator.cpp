@@ -186,7 +186,8 @@ NightResult Simulator::run_night(int night, double stop_mjd) {
       wait();
       continue;
     }
-    astro::Frame f = astro::make_frame(m_.site, t, m_.almanac.dut1_s);
+    // Frames from the snapshot's, advanced in sidereal time (no ephemeris per visit).
+    const astro::Frame f = astro::advance_frame(cur_->frame, t);
     astro::AltAz aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
     observatory::Slew s = obs.slew(tel, aa.alt_rad, aa.az_rad, d.band);
     if (!s.reachable()) {  // a dithered pointing over a limit: take the cell centre
@@ -205,8 +206,9 @@ NightResult Simulator::run_night(int night, double stop_mjd) {
       r.row.open_s += (end - t) * 86400.0;
       break;
     }
+    const astro::Frame f_start = astro::advance_frame(cur_->frame, t_start);
     const sky::PointConditions pc =
-        m_.conditions.at(t_start, d.ra_rad, d.dec_rad, weather_.fwhm500_arcsec(t_start),
+        m_.conditions.at(f_start, d.ra_rad, d.dec_rad, weather_.fwhm500_arcsec(t_start),
                          weather_.cloud_fraction(t_start), cur_->sun_moon);
     io::VisitRow v;
     v.id = next_id_++;
@@ -240,7 +242,7 @@ NightResult Simulator::run_night(int night, double stop_mjd) {
     v.moon_distance = deg(pc.moon_sep_rad);
     v.solar_elong = deg(astro::separation(astro::unit_vector(d.ra_rad, d.dec_rad), sm.sun.icrs_unit));
     v.moon_phase = 100.0 * sm.illumination;
-    v.lst_deg = deg(astro::make_frame(m_.site, t_start, m_.almanac.dut1_s).last_rad);
+    v.lst_deg = deg(f_start.last_rad);
     v.cum_tel_az_deg = deg(s.cumaz_rad);
     v.rot_tel_deg = deg(tel.rot_tel_rad);
     v.note = d.kind == scheduler::DecisionKind::deep_drilling ? d.note
@@ -273,7 +275,7 @@ NightResult Simulator::run_night(int night, double stop_mjd) {
     state_.add_visit(t_start, d.band, v.m5, fov_, d.cell, d.dd_field);
     // The telescope tracks during the exposure: it ends where the target is at t_end.
     const astro::AltAz end_aa =
-        astro::altaz_from_icrs(astro::make_frame(m_.site, t_end, m_.almanac.dut1_s), d.ra_rad, d.dec_rad);
+        astro::altaz_from_icrs(astro::advance_frame(cur_->frame, t_end), d.ra_rad, d.dec_rad);
     tel = obs.arrive(tel, s, aa.alt_rad, aa.az_rad, d.band);
     tel.cumaz_rad += astro::wrap_pi(end_aa.az_rad - aa.az_rad);
     tel.alt_rad = end_aa.alt_rad;

@@ -202,7 +202,11 @@ PointConditions ConditionsModel::at(double mjd, double ra_rad, double dec_rad, d
 
 PointConditions ConditionsModel::at(double mjd, double ra_rad, double dec_rad, double fwhm500, double cloud,
                                     const astro::SunMoon& recent) const {
-  const astro::Frame f = astro::make_frame(params_.site, mjd, params_.dut1_s);
+  return at(astro::make_frame(params_.site, mjd, params_.dut1_s), ra_rad, dec_rad, fwhm500, cloud, recent);
+}
+
+PointConditions ConditionsModel::at(const astro::Frame& f, double ra_rad, double dec_rad, double fwhm500,
+                                    double cloud, const astro::SunMoon& recent) const {
   astro::SunMoon sm = recent;
   for (astro::Body* b : {&sm.sun, &sm.moon}) {
     double lon = 0.0, lat = 0.0;

@@ -11,6 +11,8 @@ struct Frame {
   double mjd_utc = 0.0;
   double latitude_rad = 0.0;
   double last_rad = 0.0;   // local apparent sidereal time
+  double longitude_rad = 0.0;
+  Vec3 observer_itrs_au{};  // geocentric position of the observer, Earth-fixed axes, au
   Mat3 icrs_to_tod{};      // ICRS -> true equator and equinox of date (IAU 2000B bias-precession-nutation)
   Mat3 icrs_to_hadec{};    // rows give (cos h cos d, -sin h cos d, sin d) of date
   Mat3 icrs_to_horizon{};  // rows give the (north, east, up) components
@@ -19,6 +21,10 @@ struct Frame {
 
 // The frame at mjd_utc; dut1_s is UT1 - UTC. Ignores polar motion (< 0.5 arcsec).
 Frame make_frame(const Site& site, double mjd_utc, double dut1_s = 0.0);
+// The frame at mjd_utc from one computed minutes earlier: the Earth's rotation advanced, precession-nutation
+// kept (it moves directions by < 0.001 arcsec in 5 minutes). No ERFA calls: the simulator needs several
+// frames per visit.
+Frame advance_frame(const Frame& ref, double mjd_utc);
 
 struct AltAz {
   double alt_rad = 0.0;

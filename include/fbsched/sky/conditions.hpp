@@ -58,6 +58,9 @@ class ConditionsModel {
   // than 0.05 deg in 5 minutes), their alt/az recomputed for mjd. Saves the ephemeris per visit.
   PointConditions at(double mjd, double ra_rad, double dec_rad, double fwhm500_arcsec, double cloud,
                      const astro::SunMoon& recent) const;
+  // The same in a frame the caller has (e.g. astro::advance_frame of the snapshot's).
+  PointConditions at(const astro::Frame& frame, double ra_rad, double dec_rad, double fwhm500_arcsec,
+                     double cloud, const astro::SunMoon& recent) const;
 
   const ConditionsParams& params() const { return params_; }
   const SkyBrightnessModel& sky_model() const { return sky_; }
