@@ -5,3 +5,12 @@ foreach(src ${BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE fbsched::fbsched benchmark::benchmark benchmark::benchmark_main)
 endforeach()
+
+# Our eDE against pagmo2's DE and SaDE (Debian libpagmo-dev), when pagmo is installed.
+find_package(pagmo CONFIG QUIET)
+if(pagmo_FOUND)
+  add_executable(compare_de ${CMAKE_CURRENT_SOURCE_DIR}/compare_de.cpp)
+  target_link_libraries(compare_de PRIVATE fbsched::fbsched Pagmo::pagmo)
+else()
+  message(STATUS "pagmo not found: bench/compare_de is not built")
+endif()
