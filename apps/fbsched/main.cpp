@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   CLI::App app{"fbsched " FBSCHED_VERSION ": Feature-Based telescope scheduler and survey simulator"};
   app.set_version_flag("--version", FBSCHED_VERSION);
   app.require_subcommand(1);
+  // `fbsched simulate --config F ...` works as well as `fbsched --config F simulate ...`.
+  app.fallthrough();
   fbsched::app::GlobalOptions global;
   app.add_option("--config", global.config_path,
                  "YAML file overriding any subset of the default configuration")
