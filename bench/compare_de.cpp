@@ -80,8 +80,8 @@ double best_at(const Trace& t, long evals) {
 }
 
 void compare(const Problem& p, int pop, int gens, unsigned seed, double sign) {
-  std::printf("\n%s (%zu free dimensions; population %d, %d generations, seed %u)\n", p.name.c_str(), p.lower.size(),
-              pop, gens, seed);
+  std::printf("\n%s (%zu free dimensions; population %d, %d generations, seed %u)\n", p.name.c_str(),
+              p.lower.size(), pop, gens, seed);
   const Trace ours = run_ours(p, pop, gens, seed);
   // Tolerances 0: no early stop, the same budget for everyone.
   const Trace de = run_pagmo(p, pop, gens, pagmo::de(1u, 0.8, 0.9, 2u, 0.0, 0.0, seed));
@@ -112,9 +112,14 @@ double rastrigin(const Vector& x) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, double> opt = {{"--dim", 10},           {"--pop", 30},          {"--generations", 300},
-                                       {"--sched-pop", 10},     {"--sched-generations", 6}, {"--sched-nights", 1},
-                                       {"--seed", 1},           {"--no-scheduler", 0}};
+  std::map<std::string, double> opt = {{"--dim", 10},
+                                       {"--pop", 30},
+                                       {"--generations", 300},
+                                       {"--sched-pop", 10},
+                                       {"--sched-generations", 6},
+                                       {"--sched-nights", 1},
+                                       {"--seed", 1},
+                                       {"--no-scheduler", 0}};
   for (int i = 1; i < argc; ++i) {
     if (!opt.count(argv[i])) {
       std::fprintf(stderr, "compare_de: unknown option %s\n", argv[i]);
@@ -134,22 +139,24 @@ int main(int argc, char** argv) {
   const int dim = static_cast<int>(opt["--dim"]);
   const unsigned seed = static_cast<unsigned>(opt["--seed"]);
   const int pop = static_cast<int>(opt["--pop"]), gens = static_cast<int>(opt["--generations"]);
-  compare({fmt::format("Rosenbrock {}-D (minimum 0)", dim), Vector(dim, -5.0), Vector(dim, 10.0), rosenbrock}, pop,
-          gens, seed, 1.0);
-  compare({fmt::format("Rastrigin {}-D (minimum 0)", dim), Vector(dim, -5.12), Vector(dim, 5.12), rastrigin}, pop,
-          gens, seed, 1.0);
+  compare({fmt::format("Rosenbrock {}-D (minimum 0)", dim), Vector(dim, -5.0), Vector(dim, 10.0), rosenbrock},
+          pop, gens, seed, 1.0);
+  compare({fmt::format("Rastrigin {}-D (minimum 0)", dim), Vector(dim, -5.12), Vector(dim, 5.12), rastrigin},
+          pop, gens, seed, 1.0);
   if (opt["--no-scheduler"] == 0) {
     // The paper's experiment in small: U2 over short episodes, theta1 fixed at 1, theta2..5 in [0, 10].
     const auto model = fbsched::io::SurveyModel::build(fbsched::io::Config());
-    const fbsched::train::ThetaObjective u2(*model, {{model->start_mjd, static_cast<int>(opt["--sched-nights"]), 0.0, 1}},
-                                            "U2");
-    const Problem p{fmt::format("Scheduler U2, {}-night episode (visits; maximised)", static_cast<int>(opt["--sched-nights"])),
+    const fbsched::train::ThetaObjective u2(
+        *model, {{model->start_mjd, static_cast<int>(opt["--sched-nights"]), 0.0, 1}}, "U2");
+    const Problem p{fmt::format("Scheduler U2, {}-night episode (visits; maximised)",
+                                static_cast<int>(opt["--sched-nights"])),
                     Vector(4, 0.0), Vector(4, 10.0), [&](const Vector& x) {
                       Vector theta = {1.0};
                       theta.insert(theta.end(), x.begin(), x.end());
                       return -u2(theta);
                     }};
-    compare(p, static_cast<int>(opt["--sched-pop"]), static_cast<int>(opt["--sched-generations"]), seed, -1.0);
+    compare(p, static_cast<int>(opt["--sched-pop"]), static_cast<int>(opt["--sched-generations"]), seed,
+            -1.0);
   }
   return 0;
 }

@@ -95,8 +95,21 @@ struct DeArgs {
   bool seed_given = false, quiet = false, no_holdout = false;
 };
 
+void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const train::MpiSession& mpi);
+
 void run_de(const GlobalOptions& g, const DeArgs& a) {
   train::MpiSession mpi;
+  if (!mpi.active()) return run_de_ranked(g, a, mpi);
+  try {
+    run_de_ranked(g, a, mpi);
+  } catch (const std::exception& e) {
+    // Every rank parses the same input, so rank 0 reports it; then all ranks stop together.
+    if (mpi.rank() == 0) std::fprintf(stderr, "fbsched: error: %s\n", e.what());
+    mpi.abort(1);
+  }
+}
+
+void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const train::MpiSession& mpi) {
   const bool root = mpi.rank() == 0;
   if (root) check_output(a.out);
   const std::string history = a.history.empty() ? sibling_path(a.out, "_history.csv") : a.history;

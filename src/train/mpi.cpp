@@ -70,12 +70,12 @@ MpiSession::MpiSession() {
 }
 
 MpiSession::~MpiSession() {
-  if (!initialised_) return;
-  if (std::uncaught_exceptions() > 0 && size_ > 1) {
-    // An error on one rank would leave the others waiting in a collective.
-    MPI_Abort(MPI_COMM_WORLD, 1);
-  }
-  MPI_Finalize();
+  if (initialised_) MPI_Finalize();
+}
+
+void MpiSession::abort(int code) const {
+  if (initialised_) MPI_Abort(MPI_COMM_WORLD, code);
+  std::exit(code);
 }
 
 BatchEvaluator MpiSession::distribute(BatchEvaluator local) const {
@@ -119,6 +119,9 @@ BatchEvaluator MpiSession::distribute(BatchEvaluator local) const {
 }
 void MpiSession::serve(const BatchEvaluator&) const {}
 void MpiSession::finish() const {}
+void MpiSession::abort(int code) const {
+  std::exit(code);
+}
 
 #endif
 

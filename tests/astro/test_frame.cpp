@@ -111,11 +111,13 @@ TEST(Frame, AdvancedFrameMatchesAFreshOneWithinMilliarcseconds) {
   const fbsched::astro::Frame ref = fbsched::astro::make_frame(site, t0);
   for (double dt_min : {0.5, 5.0, 15.0}) {
     const double t = t0 + dt_min / 1440.0;
-    const fbsched::astro::Frame a = fbsched::astro::advance_frame(ref, t), b = fbsched::astro::make_frame(site, t);
+    const fbsched::astro::Frame a = fbsched::astro::advance_frame(ref, t),
+                                b = fbsched::astro::make_frame(site, t);
     EXPECT_NEAR(std::remainder(a.last_rad - b.last_rad, 2 * M_PI), 0.0, 1e-8) << dt_min;  // 2 mas
     for (double ra : {0.3, 2.0, 4.5})
       for (double dec : {-1.2, -0.5, 0.2}) {
-        const auto x = fbsched::astro::altaz_from_icrs(a, ra, dec), y = fbsched::astro::altaz_from_icrs(b, ra, dec);
+        const auto x = fbsched::astro::altaz_from_icrs(a, ra, dec),
+                   y = fbsched::astro::altaz_from_icrs(b, ra, dec);
         EXPECT_NEAR(x.alt_rad, y.alt_rad, 5e-8);
         EXPECT_NEAR(std::remainder(x.az_rad - y.az_rad, 2 * M_PI) * std::cos(x.alt_rad), 0.0, 5e-8);
       }

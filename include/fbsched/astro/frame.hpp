@@ -10,13 +10,13 @@ namespace fbsched::astro {
 struct Frame {
   double mjd_utc = 0.0;
   double latitude_rad = 0.0;
-  double last_rad = 0.0;   // local apparent sidereal time
+  double last_rad = 0.0;  // local apparent sidereal time
   double longitude_rad = 0.0;
   Vec3 observer_itrs_au{};  // geocentric position of the observer, Earth-fixed axes, au
-  Mat3 icrs_to_tod{};      // ICRS -> true equator and equinox of date (IAU 2000B bias-precession-nutation)
-  Mat3 icrs_to_hadec{};    // rows give (cos h cos d, -sin h cos d, sin d) of date
-  Mat3 icrs_to_horizon{};  // rows give the (north, east, up) components
-  Vec3 observer_tod_au{};  // geocentric position of the observer, true-of-date equatorial axes, au
+  Mat3 icrs_to_tod{};       // ICRS -> true equator and equinox of date (IAU 2000B bias-precession-nutation)
+  Mat3 icrs_to_hadec{};     // rows give (cos h cos d, -sin h cos d, sin d) of date
+  Mat3 icrs_to_horizon{};   // rows give the (north, east, up) components
+  Vec3 observer_tod_au{};   // geocentric position of the observer, true-of-date equatorial axes, au
 };
 
 // The frame at mjd_utc; dut1_s is UT1 - UTC. Ignores polar motion (< 0.5 arcsec).

@@ -26,6 +26,8 @@ class MpiSession {
   void serve(const BatchEvaluator& local) const;
   // Rank 0: release the serving ranks.
   void finish() const;
+  // Ends every rank at once (an error on one would leave the others waiting in a collective).
+  [[noreturn]] void abort(int code) const;
 
  private:
   bool initialised_ = false;
