@@ -301,9 +301,13 @@ Decision Scheduler::decide(const DecisionInput& in) {
 
   const int n = model_.grid->size();
   const std::size_t np = static_cast<std::size_t>(n) * sky::kNumBands;
-  // (Reset below unless the snapshot's exclusions are copied in.)
-  ctx_.alive_cells.resize(n);
-  std::iota(ctx_.alive_cells.begin(), ctx_.alive_cells.end(), 0);
+  // excluded_ and the alive cells start from the snapshot constraints' result when it can be reused (below),
+  // else from nothing excluded and every cell alive.
+  auto start_fresh = [&] {
+    excluded_.assign(np, 0);
+    ctx_.alive_cells.resize(n);
+    std::iota(ctx_.alive_cells.begin(), ctx_.alive_cells.end(), 0);
+  };
   // Drops dead cells (every pair excluded) from the alive list, and counts the pairs excluded by the codes in
   // (code_lo, code_hi]: constraints only touch alive cells, so each pair is counted once, at the first
   // refresh after its exclusion. A stale list is harmless (constraints test each pair), so refreshing is only
@@ -392,7 +396,7 @@ Decision Scheduler::decide(const DecisionInput& in) {
     std::copy(snapshot_.counts.begin(), snapshot_.counts.end(), ex.excluded.begin());
     k0 = counted = snapshot_prefix_;
   } else if (reuse) {
-    excluded_.assign(np, 0);
+    start_fresh();
     for (int k = 0; k < snapshot_prefix_; ++k) {
       constraints_[k]->apply(ctx_, static_cast<std::uint8_t>(k + 1), excluded_);
       if (k == 0 || k == snapshot_prefix_ - 1) {
@@ -408,7 +412,7 @@ Decision Scheduler::decide(const DecisionInput& in) {
     snapshot_.counts.assign(ex.excluded.begin(), ex.excluded.begin() + snapshot_prefix_);
     k0 = snapshot_prefix_;
   } else {
-    excluded_.assign(np, 0);
+    start_fresh();
   }
   // f4 and the time since the last visit, for the cells the constraints still look at.
   cell_features(in, ctx_.alive_cells);

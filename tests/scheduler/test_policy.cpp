@@ -219,3 +219,43 @@ TEST(Policy, PairsInAllRegionsOption) {
 
 }  // namespace
 }  // namespace fbsched::scheduler
+
+namespace {
+
+// The snapshot constraints' result, reused by the decisions of one conditions snapshot, gives the decisions
+// and exclusion counts of a scheduler that recomputes everything.
+TEST(Policy, SnapshotReuseChangesNoDecision) {
+  const auto model = fbsched::io::SurveyModel::build(fbsched::io::Config());
+  const double t0 = 60981.10;  // dark time, Moon up
+  fbsched::sky::Conditions cond;
+  model->conditions.compute(t0, 0.7, 0.0, cond, static_cast<float>(model->scheduler.airmass_max));
+  fbsched::scheduler::SchedulerParams p = model->scheduler;
+  p.deep_drilling.enabled = false;  // policy decisions only
+  fbsched::scheduler::Scheduler reuse(model->grid, model->footprint, model->observatory, p,
+                                      model->site.latitude_deg, model->m5_ref, 1);
+  fbsched::scheduler::Scheduler fresh(model->grid, model->footprint, model->observatory, p,
+                                      model->site.latitude_deg, model->m5_ref, 1);
+  fbsched::scheduler::FeatureState state(model->grid.size(), model->m5_ref, model->footprint.num_dd_fields());
+  state.start_night(0, t0 - 0.05);
+  fbsched::observatory::TelescopeState tel = model->observatory.park(0x1F, 2);
+  double t = t0;
+  std::vector<int> fov;
+  for (int i = 0; i < 12; ++i) {
+    const fbsched::scheduler::DecisionInput a{&cond, &state, tel, t, t0 + 0.3, true, 42};
+    const fbsched::scheduler::DecisionInput b{&cond, &state, tel, t, t0 + 0.3, true, 0};
+    const fbsched::scheduler::Decision da = reuse.decide(a), db = fresh.decide(b);
+    ASSERT_EQ(da.kind, fbsched::scheduler::DecisionKind::survey);
+    EXPECT_EQ(da.cell, db.cell) << i;
+    EXPECT_EQ(da.band, db.band) << i;
+    EXPECT_EQ(da.explanation.excluded, db.explanation.excluded) << i;
+    EXPECT_EQ(da.explanation.feasible, db.explanation.feasible) << i;
+    // Take the visit: the state changes, the conditions do not.
+    fov.clear();
+    model->grid.query_disc(da.ra_rad, da.dec_rad, fbsched::astro::deg2rad(1.75), fov);
+    t += 40.0 / 86400.0;
+    state.add_visit(t, da.band, cond.m5[da.band][da.cell], fov, da.cell, da.dd_field);
+    tel.band = da.band;
+  }
+}
+
+}  // namespace
