@@ -145,7 +145,14 @@ NightResult Simulator::run_night(int night, double stop_mjd) {
         const double fw = weather_.fwhm500_arcsec(tk), cl = weather_.cloud_fraction(tk);
         std::uint64_t id = 0;
         cached_ = cache_->get(
-            tk, [&](sky::Conditions& c) { m_.conditions.compute(tk, fw, cl, c, airmass_limit); }, &id);
+            tk,
+            [&](sky::Conditions& c) {
+              m_.conditions.compute(tk, fw, cl, c, airmass_limit);
+              // The per-cell sky brightness is for display; the scheduler reads m5. A third less memory for a
+              // training population's snapshots.
+              for (auto& v : c.sky_mag) std::vector<float>().swap(v);
+            },
+            &id);
         cur_ = cached_.get();
         snapshot_id_ = id;
       } else {
