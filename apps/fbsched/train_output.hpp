@@ -3,24 +3,14 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
-#include "fbsched/util/error.hpp"
+#include "fbsched/util/files.hpp"
 
 namespace fbsched::app {
 
-inline void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw Error(fmt::format("cannot write {}", path));
-    out << text;
-    if (!out) throw Error(fmt::format("cannot write {}", path));
-  }
-  std::filesystem::rename(tmp, path);
-}
+using util::write_file_atomically;
 
 // theta as a configuration fragment: `fbsched --config FILE simulate ...` uses it.
 inline std::string theta_fragment(const std::vector<std::string>& comments,

@@ -12,6 +12,7 @@
 #include <numeric>
 
 #include "fbsched/util/error.hpp"
+#include "fbsched/util/files.hpp"
 #include "fbsched/weather/random.hpp"
 
 namespace fbsched::train {
@@ -318,14 +319,7 @@ void save_checkpoint(const std::string& path, const DeParams& params, const DeSt
                  {"best_x", exact(g.best_x)},
                  {"reseeded", g.reseeded}});
   j["history"] = h;
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw Error(fmt::format("cannot write checkpoint {}", tmp));
-    out << j.dump() << '\n';
-    if (!out) throw Error(fmt::format("cannot write checkpoint {}", tmp));
-  }
-  std::filesystem::rename(tmp, path);
+  util::write_file_atomically(path, j.dump() + "\n");
 }
 
 DeState load_checkpoint(const std::string& path, const DeParams& params) {

@@ -10,6 +10,7 @@
 #include "fbsched/metrics/metrics.hpp"
 #include "fbsched/sky/bands.hpp"
 #include "fbsched/util/error.hpp"
+#include "fbsched/util/files.hpp"
 
 namespace fbsched::train {
 namespace {
@@ -183,12 +184,6 @@ std::map<std::string, ObjectiveFactory>& registry() {
   return r;
 }
 
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t");
-  const auto b = s.find_last_not_of(" \t");
-  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
-}
-
 }  // namespace
 
 ObjectiveParams objective_params_from(const io::Config& c) {
@@ -218,6 +213,7 @@ std::unique_ptr<Objective> make_objective(const std::string& spec, const Objecti
   if (ctx.model == nullptr) throw Error("objective: no survey model");
   std::vector<std::pair<std::unique_ptr<Objective>, double>> terms;
   std::size_t pos = 0;
+  using util::trim;
   const std::string s = trim(spec);
   if (s.empty()) throw Error("objective: empty objective");
   while (pos <= s.size()) {
