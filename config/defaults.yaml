@@ -216,6 +216,11 @@ scheduler:
                 not_last_field, first_visit_window, pair_window, pair_no_uy, mount_limits]
   # Phi1 = s1 f1 with f1 in minutes (paper: s1 = 0.43).
   slew_scale_per_min: 0.43
+  # The footprint deficit's unit: Phi3 = (visits - target share x all survey visits) / this (visits).
+  footprint_scale_visits: 1.0
+  # The region-band deficit's unit: band_deficit = (the region-band's visits per cell - its target density)
+  # / this (visits per cell).
+  band_deficit_scale_visits: 0.1
   # The pair window [W1, W2] (the authors' prototype: 15 and 60 minutes).
   pair_window_min: [15.0, 60.0]
   # The scheduler's airmass horizon (REFERENCE.md section 2: 1.5; the paper's prototype used 1.4).
@@ -261,6 +266,10 @@ sim:
   # With the dome closed or nothing feasible, time advances by this much before looking again (the cloud and
   # seeing models change on 5-minute or longer scales).
   idle_step_min: 5.0
+  # The filter in the beam at the start of each night: "" lets the policy choose the first band of the night
+  # among the loaded filters (the camera is set up in daytime, so no filter change is charged); a band letter
+  # fixes it when that filter is loaded (issue 12: a hard-coded r made whole nights single-band).
+  first_band: ""
 
 # Training (issue 7; paper sections 3 and 5.3, REFERENCE.md section 9).
 train:

@@ -149,7 +149,7 @@ Slew Observatory::slew(const TelescopeState& from, double alt_rad, double az_rad
     s.rotator_s = t_rot;
     base = util::max_f(util::max_f(m.telescope_s, m.dome_s), t_rot) + m.closed_loop_s;
   }
-  const float t_filter = band != from.band ? filter_change_ : 0.0f;
+  const float t_filter = from.band != kNoBand && band != from.band ? filter_change_ : 0.0f;
   s.filter_s = t_filter;
   s.reason = static_cast<Unreachable>(m.reason);
   if (s.reason == Unreachable::none && !has_band(from.loaded, band)) s.reason = Unreachable::band_not_loaded;
@@ -190,7 +190,7 @@ void Observatory::slew_map(const TelescopeState& from, const float* alt_rad, con
       std::fill(t.begin(), t.end(), kNaN);
       continue;
     }
-    const float add = b != from.band ? filter_change_ : 0.0f;
+    const float add = from.band != kNoBand && b != from.band ? filter_change_ : 0.0f;
     float* __restrict tb = t.data();
     const float* __restrict base = out.base_s.data();
     for (int c = 0; c < n; ++c) tb[c] = base[c] + add;

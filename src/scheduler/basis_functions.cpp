@@ -205,6 +205,7 @@ void register_builtin_basis_functions() {
   register_basis_function("coverage", factory<Coverage>());
   register_basis_function("quality", factory<Quality>());
   register_basis_function("meridian", factory<Meridian>());
+  register_footprint_deficit();
 }
 
 }  // namespace fbsched::scheduler

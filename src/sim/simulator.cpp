@@ -42,6 +42,12 @@ SimParams sim_params_from(const io::Config& c) {
   SimParams p;
   p.conditions_step_min = s.number("conditions_step_min", 0.1, 60.0);
   p.idle_step_min = s.number("idle_step_min", 0.1, 60.0);
+  const std::string first = s.text("first_band");
+  try {
+    p.first_band = first.empty() ? observatory::kNoBand : sky::band_index(sky::band_from_name(first));
+  } catch (const Error& e) {
+    s.fail("first_band", e.what());
+  }
   return p;
 }
 
@@ -111,10 +117,8 @@ NightResult Simulator::run_night(int night, double stop_mjd) {
   const double sunset = std::isfinite(nt.sunset_mjd) ? nt.sunset_mjd : start;
   const astro::SunMoon at_sunset = astro::sun_moon(astro::make_frame(m_.site, sunset, m_.almanac.dut1_s));
   const observatory::BandMask loaded = obs.filters_for_illumination(at_sunset.illumination);
-  int band = 2;  // r, else the first loaded
-  if (!observatory::has_band(loaded, band))
-    for (band = 0; !observatory::has_band(loaded, band); ++band) {
-    }
+  // The night's first filter: the policy's choice unless configured (and loaded).
+  const int band = observatory::has_band(loaded, params_.first_band) ? params_.first_band : observatory::kNoBand;
   observatory::TelescopeState tel = obs.park(loaded, band);
   const double step = params_.conditions_step_min / 1440.0, idle = params_.idle_step_min / 1440.0;
   const double fov = astro::deg2rad(obs.params().fov_radius_deg);

@@ -12,19 +12,34 @@
 namespace fbsched::sim {
 
 Summary summarize(const io::OpsimDb& db, const io::SurveyModel& model) {
+  return summarize(db.visits(), db.nights(), model);
+}
+
+Summary summarize(const std::vector<io::VisitRow>& visits, const std::vector<io::NightRow>& nights,
+                  const io::SurveyModel& model) {
   Summary s;
-  const auto visits = db.visits();
   std::vector<double> airmass;
   airmass.reserve(visits.size());
   std::int64_t dd = 0;
+  const sky::Footprint& fp = model.footprint;
+  for (int r = 0; r < fp.num_regions(); ++r) {
+    s.region_names.push_back(fp.region(r).name);
+    s.region_weights.push_back(fp.region(r).weights);
+    s.region_cells.push_back(fp.num_cells_in(r));
+  }
+  s.region_band_visits.assign(fp.num_regions(), {});
   for (const io::VisitRow& v : visits) {
+    if (v.program != "DD") {
+      const int r = fp.region_of(model.grid.cell_at(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg)));
+      if (r != sky::Footprint::kNone) s.region_band_visits[r][sky::band_index(sky::band_from_name({v.band}))]++;
+    }
     ++s.visits;
     s.band_visits[sky::band_index(sky::band_from_name({v.band}))]++;
     s.exposure_s += v.exposure_s;
     airmass.push_back(v.airmass);
     dd += v.program == "DD";
   }
-  for (const io::NightRow& n : db.nights()) {
+  for (const io::NightRow& n : nights) {
     ++s.nights;
     s.open_s += n.open_s;
     if (n.status == "downtime")
@@ -81,6 +96,59 @@ Summary summarize(const io::OpsimDb& db, const io::SurveyModel& model) {
   return s;
 }
 
+double Summary::wfd_pair_success() const {
+  return wfd_first ? static_cast<double>(wfd_paired) / wfd_first : 0.0;
+}
+
+double Summary::footprint_balance() const {
+  // Targets: the weights times the region's cells, as shares of all survey visits in the footprint.
+  double weight_total = 0.0;
+  std::int64_t n = 0;
+  for (std::size_t r = 0; r < region_names.size(); ++r)
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      weight_total += region_weights[r][b] * region_cells[r];
+      n += region_band_visits[r][b];
+    }
+  if (n == 0 || !(weight_total > 0.0)) return 0.0;
+  double short_of_target = 0.0;
+  for (std::size_t r = 0; r < region_names.size(); ++r)
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      const double target = static_cast<double>(n) * region_weights[r][b] * region_cells[r] / weight_total;
+      short_of_target += std::max(0.0, target - static_cast<double>(region_band_visits[r][b]));
+    }
+  return 1.0 - short_of_target / static_cast<double>(n);
+}
+
+int Summary::region(const std::string& name) const {
+  for (std::size_t r = 0; r < region_names.size(); ++r)
+    if (region_names[r] == name) return static_cast<int>(r);
+  return -1;
+}
+
+double Summary::band_share(int r, int b) const {
+  std::int64_t total = 0;
+  for (std::int64_t n : region_band_visits[r]) total += n;
+  return total > 0 ? static_cast<double>(region_band_visits[r][b]) / total : 0.0;
+}
+
+double Summary::band_share_target(int r, int b) const {
+  double total = 0.0;
+  for (double w : region_weights[r]) total += w;
+  return total > 0.0 ? region_weights[r][b] / total : 0.0;
+}
+
+double Summary::density_ratio(int r, int b) const {
+  const int w = region("WFD");
+  if (w < 0 || region_cells[r] == 0 || region_band_visits[w][b] == 0) return NAN;
+  return (static_cast<double>(region_band_visits[r][b]) / region_cells[r]) /
+         (static_cast<double>(region_band_visits[w][b]) / region_cells[w]);
+}
+
+double Summary::density_ratio_target(int r, int b) const {
+  const int w = region("WFD");
+  return w < 0 || region_weights[w][b] <= 0.0 ? NAN : region_weights[r][b] / region_weights[w][b];
+}
+
 std::string format_summary(const Summary& s) {
   std::string out;
   out += fmt::format("visits                 {}\n", s.visits);
@@ -93,8 +161,25 @@ std::string format_summary(const Summary& s) {
                      s.nights, s.nights_observed, s.nights_cloudy, s.nights_down);
   out += fmt::format("visits per night       {:.1f} (observed nights)\n", s.visits_per_observed_night);
   out += fmt::format("WFD pairs              {:.3f} of {} first visits of a cell paired inside the window\n",
-                     s.wfd_first ? static_cast<double>(s.wfd_paired) / s.wfd_first : 0.0, s.wfd_first);
+                     s.wfd_pair_success(), s.wfd_first);
   out += fmt::format("deep drilling          {:.3f} of visits\n", s.deep_drilling_fraction);
+  // The balance against the footprint's targets (percent of a region's survey visits per band; visits per
+  // cell relative to WFD in r), so a survey that drops a filter or a region says so in its summary.
+  for (std::size_t r = 0; r < s.region_names.size(); ++r) {
+    out += fmt::format("{:<4} band shares (%)  ", s.region_names[r]);
+    for (int b = 0; b < sky::kNumBands; ++b)
+      out += fmt::format(" {} {:.1f}/{:.1f}", sky::kBandNames[b], 100.0 * s.band_share(static_cast<int>(r), b),
+                         100.0 * s.band_share_target(static_cast<int>(r), b));
+    out += "  (visits/target)\n";
+  }
+  out += "density vs WFD (r)    ";
+  for (std::size_t r = 0; r < s.region_names.size(); ++r)
+    if (s.region_names[r] != "WFD")
+      out += fmt::format(" {} {:.2f}/{:.2f}", s.region_names[r], s.density_ratio(static_cast<int>(r), 2),
+                         s.density_ratio_target(static_cast<int>(r), 2));
+  out += "  (visits per cell/target)\n";
+  out += fmt::format("footprint balance      {:.3f} (1 - share of survey visits short of the region-band targets)\n",
+                     s.footprint_balance());
   return out;
 }
 

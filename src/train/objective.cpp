@@ -8,6 +8,7 @@
 
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/metrics/metrics.hpp"
+#include "fbsched/sim/summary.hpp"
 #include "fbsched/sky/bands.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/files.hpp"
@@ -143,6 +144,25 @@ double wfd_depth_uniformity(const metrics::SurveyMetrics& m) {
   return bands > 0 ? -sum / bands : 0.0;
 }
 
+// Objectives from the run summary (sim::summarize) of the episode's visits: the footprint balance (1 when
+// every region and band has its target share of the survey visits) and the WFD pair success (the summary's
+// "WFD pairs": first visits of a WFD cell paired inside [W1, W2]).
+class SummaryObjective final : public Objective {
+ public:
+  using Fn = double (sim::Summary::*)() const;
+  SummaryObjective(const ObjectiveContext& c, std::string name, Fn fn)
+      : model_(c.model), name_(std::move(name)), fn_(fn) {}
+  std::string name() const override { return name_; }
+  double score(const EpisodeResult& e) const override {
+    return (sim::summarize(e.visits, {}, *model_).*fn_)();
+  }
+
+ private:
+  const io::SurveyModel* model_;
+  std::string name_;
+  Fn fn_;
+};
+
 class WeightedSum final : public Objective {
  public:
   WeightedSum(std::string spec, std::vector<std::pair<std::unique_ptr<Objective>, double>> terms)
@@ -173,6 +193,12 @@ std::map<std::string, ObjectiveFactory>& registry() {
     m["U1"] = factory<U1>();
     m["U2"] = factory<U2>();
     m["discounted_reward"] = factory<DiscountedReward>();
+    m["footprint_balance"] = [](const ObjectiveContext& c) {
+      return std::make_unique<SummaryObjective>(c, "footprint_balance", &sim::Summary::footprint_balance);
+    };
+    m["wfd_pair_success"] = [](const ObjectiveContext& c) {
+      return std::make_unique<SummaryObjective>(c, "wfd_pair_success", &sim::Summary::wfd_pair_success);
+    };
     m["wfd_pair_fraction"] = metric("wfd_pair_fraction", wfd_pair_fraction);
     m["wfd_coverage"] = metric("wfd_coverage", wfd_coverage);
     m["wfd_depth_uniformity"] = metric("wfd_depth_uniformity", wfd_depth_uniformity);

@@ -24,12 +24,16 @@ inline constexpr int kNumUnreachable = 5;
 // A short name: "altitude_low", "altitude_high", "cable_wrap", "band_not_loaded" ("" for none).
 const char* reason_name(Unreachable reason);
 
+// No filter in the beam yet (the start of a night): the first visit's filter is put in without a filter
+// change, so the first band of a night is the policy's choice among the loaded filters.
+inline constexpr int kNoBand = -1;
+
 struct TelescopeState {
   double alt_rad = 0.0;
   double az_rad = 0.0;     // in [0, 2 pi)
   double cumaz_rad = 0.0;  // cumulative azimuth (cable wrap)
   double rot_tel_rad = 0.0;
-  int band = 0;
+  int band = 0;  // kNoBand: none yet
   BandMask loaded = kAllBands;
 };
 

@@ -13,7 +13,7 @@ namespace fbsched::observatory {
 using BandMask = std::uint8_t;
 inline constexpr BandMask kAllBands = 0x3F;
 inline constexpr bool has_band(BandMask m, int band) {
-  return (m >> band) & 1u;
+  return band >= 0 && band < 8 && ((m >> band) & 1u);
 }
 std::string band_mask_text(BandMask m);  // e.g. "grizy"
 

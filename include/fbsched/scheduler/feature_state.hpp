@@ -47,6 +47,7 @@ class FeatureState {
   int pair(int cell, int band) const { return band * num_cells_ + cell; }
   int visits_tonight(int cell, int band) const { return tonight_[pair(cell, band)]; }
   int visits(int cell, int band) const { return visits_[pair(cell, band)]; }
+  const std::vector<std::uint32_t>& visits() const { return visits_; }
   double last_visit_mjd(int cell, int band) const { return last_[pair(cell, band)]; }
   double last_before_tonight_mjd(int cell, int band) const { return before_tonight_[pair(cell, band)]; }
   float coadd(int cell, int band) const { return coadd_[pair(cell, band)]; }

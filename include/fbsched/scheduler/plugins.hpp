@@ -53,5 +53,6 @@ std::vector<std::string> constraint_names();
 // Used by the registry to add the built-ins (basis_functions.cpp, constraints.cpp).
 void register_builtin_basis_functions();
 void register_builtin_constraints();
+void register_footprint_deficit();  // footprint_deficit.cpp
 
 }  // namespace fbsched::scheduler

@@ -23,6 +23,9 @@ namespace fbsched::sim {
 struct SimParams {
   double conditions_step_min = 5.0;
   double idle_step_min = 5.0;
+  // The filter in the beam when a night starts: observatory::kNoBand lets the policy choose the first band
+  // among the loaded filters (no filter change is charged for it); a band index fixes it (if loaded).
+  int first_band = -1;
   int explain_top_k = 0;
   double start_mjd = NAN;    // the survey's night 0 (NaN: the model's start)
   bool explanations = true;  // build each visit's explanation row (JSON); training needs none

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/survey_model.hpp"
@@ -20,9 +21,30 @@ struct Summary {
   double visits_per_observed_night = 0.0;
   std::int64_t wfd_first = 0, wfd_paired = 0;  // WFD cells' first covering visits of a night, and paired ones
   double deep_drilling_fraction = 0.0;
+  // Survey (non-DD) visits per footprint region (in the footprint's order) and band, by the cell of the
+  // pointing; the region's cells and target weights, to compare the balance with the targets.
+  std::vector<std::string> region_names;
+  std::vector<std::array<std::int64_t, sky::kNumBands>> region_band_visits;
+  std::vector<std::array<double, sky::kNumBands>> region_weights;
+  std::vector<int> region_cells;
+
+  // Share (0..1) of region r's survey visits in band b, and its target from the weights.
+  double band_share(int r, int b) const;
+  double band_share_target(int r, int b) const;
+  // Visits per cell of region r in band b relative to WFD's (the first region named WFD), and the target.
+  double density_ratio(int r, int b) const;
+  double density_ratio_target(int r, int b) const;
+  int region(const std::string& name) const;  // index or -1
+  // The share of WFD cells' first visits of a night that were paired inside [W1, W2].
+  double wfd_pair_success() const;
+  // 1 - (survey visits short of their region-band targets) / (survey visits), the targets being the footprint
+  // weights times the regions' cells: 1 when every region and band has at least its share.
+  double footprint_balance() const;
 };
 
 Summary summarize(const io::OpsimDb& db, const io::SurveyModel& model);
+Summary summarize(const std::vector<io::VisitRow>& visits, const std::vector<io::NightRow>& nights,
+                  const io::SurveyModel& model);
 std::string format_summary(const Summary& s);
 
 }  // namespace fbsched::sim

@@ -1,0 +1,156 @@
+// The footprint deficit basis functions (issue 12): the pull toward a (cell, band) pair grows with how far
+// its visits lag behind its share of all survey visits so far, without bound, as the production Rubin
+// scheduler's footprint basis function does (rubin_scheduler basis_functions.FootprintBasisFunction:
+// desired = target share x visits so far, value = desired - visits). The paper's Phi3 = 1 - f5 / max f5 is
+// bounded to [0, 1] and scaled by an outlier maximum (a deep drilling cell or one overlap), so after a few
+// weeks it can no longer pay for a filter change and the survey collapses onto one or two filters. These keep
+// the paper's intent (chase the coverage furthest behind its target) with a pull that keeps growing until the
+// target is met, in two parts with their own weights:
+//  - footprint: per pair, the visits of the cell in the band behind its target (where within a region);
+//  - band_deficit: per region and band, the visits per cell behind the region-band's target density (which
+//    band and region: the decision to change filter, which one cell's deficit can rarely pay for).
+// Both are costs: negative (a reward) when behind the target.
+#include <algorithm>
+
+#include "fbsched/scheduler/plugins.hpp"
+#include "fbsched/sky/footprint.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::scheduler {
+namespace {
+
+// Survey visits counted per pair the way f2's running total counts them (every cell in the field of view)
+// and summed over the footprint and per region and band, kept up to date from the feature state. Deep
+// drilling cells are left out of the sums and of the shares: their scripted sequences are not survey visits
+// and would otherwise raise every other pair's target.
+class FootprintTally {
+ public:
+  explicit FootprintTally(const SchedulerModel& m)
+      : cells_(m.grid->size()), regions_(m.footprint->num_regions()) {
+    const std::size_t np = static_cast<std::size_t>(cells_) * sky::kNumBands;
+    share_.assign(np, 0.0f);
+    region_of_pair_.assign(np, -1);
+    region_share_.assign(static_cast<std::size_t>(regions_) * sky::kNumBands, 0.0);
+    region_visits_.assign(region_share_.size(), 0);
+    region_cells_.assign(region_share_.size(), 0);
+    double total_weight = 0.0;
+    for (int b = 0; b < sky::kNumBands; ++b)
+      for (int c = 0; c < cells_; ++c)
+        if (m.footprint->dd_of(c) == sky::Footprint::kNone) total_weight += m.weight[b][c];
+    if (!(total_weight > 0.0)) throw Error("footprint basis functions: the footprint has no target weight");
+    for (int b = 0; b < sky::kNumBands; ++b)
+      for (int c = 0; c < cells_; ++c) {
+        const std::size_t p = static_cast<std::size_t>(b) * cells_ + c;
+        share_[p] = static_cast<float>(m.weight[b][c] / total_weight);
+        const int r = m.footprint->region_of(c);
+        if (m.weight[b][c] > 0.0f && r != sky::Footprint::kNone &&
+            m.footprint->dd_of(c) == sky::Footprint::kNone) {
+          region_of_pair_[p] = static_cast<std::int16_t>(r * sky::kNumBands + b);
+          region_share_[region_of_pair_[p]] += share_[p];
+          ++region_cells_[region_of_pair_[p]];
+        }
+      }
+  }
+
+  // Brings the sums up to the state: one visit since the last call adds its counted cells; else a recount.
+  void update(const FeatureState& st) {
+    if (state_ == &st && st.coadd_version() == version_) return;
+    if (state_ == &st && st.coadd_version() == version_ + 1) {
+      const std::size_t base = static_cast<std::size_t>(st.last_visit_band()) * cells_;
+      for (int c : st.last_visit_cells()) add(region_of_pair_[base + c], 1);
+    } else {
+      std::fill(region_visits_.begin(), region_visits_.end(), 0);
+      total_ = 0;
+      const std::vector<std::uint32_t>& v = st.visits();
+      for (std::size_t p = 0; p < v.size(); ++p) add(region_of_pair_[p], v[p]);
+    }
+    state_ = &st;
+    version_ = st.coadd_version();
+  }
+
+  float share(int pair) const { return share_[pair]; }
+  std::int64_t total() const { return total_; }
+  // The region-band of a pair (-1: not counted), its target share and its visits so far.
+  int region_band(int pair) const { return region_of_pair_[pair]; }
+  double region_share(int rb) const { return region_share_[rb]; }
+  std::int64_t region_visits(int rb) const { return region_visits_[rb]; }
+  int region_cells(int rb) const { return region_cells_[rb]; }
+
+ private:
+  void add(int rb, std::int64_t n) {
+    if (rb < 0) return;
+    region_visits_[rb] += n;
+    total_ += n;
+  }
+
+  int cells_, regions_;
+  std::vector<float> share_;
+  std::vector<std::int16_t> region_of_pair_;
+  std::vector<double> region_share_;
+  std::vector<std::int64_t> region_visits_;
+  std::vector<int> region_cells_;
+  const FeatureState* state_ = nullptr;
+  std::uint64_t version_ = 0;
+  std::int64_t total_ = 0;
+};
+
+// footprint: (n(c, b) - share(c, b) N) / scale, with n the visits covering the cell in the band, N the same
+// summed over the footprint, share the pair's weight as a fraction of all weights and the scale
+// scheduler.footprint_scale_visits.
+class FootprintDeficit final : public BasisFunction {
+ public:
+  explicit FootprintDeficit(const SchedulerModel& m)
+      : tally_(m), inv_scale_(static_cast<float>(1.0 / m.params.footprint_scale_visits)) {}
+  std::string name() const override { return "footprint"; }
+  void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
+    tally_.update(*ctx.state);
+    const std::uint32_t* n = ctx.state->visits().data();
+    const float total = static_cast<float>(tally_.total());
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const int p = pairs[i];
+      out[i] = (static_cast<float>(n[p]) - tally_.share(p) * total) * inv_scale_;
+    }
+  }
+
+ private:
+  FootprintTally tally_;
+  float inv_scale_;
+};
+
+// band_deficit: (n(R, b) - share(R, b) N) / (cells(R) scale) for the pair's region R and band b, n(R, b) its
+// visits (summed over its cells as above), share(R, b) its weight times its cells as a fraction of all: the
+// region-band's visits per cell behind its target density, the mean of footprint over the region, so that
+// regions of any size weigh alike per unit area. The scale is scheduler.band_deficit_scale_visits (visits per
+// cell); 0 outside the footprint.
+class BandDeficit final : public BasisFunction {
+ public:
+  explicit BandDeficit(const SchedulerModel& m)
+      : tally_(m), inv_scale_(1.0 / m.params.band_deficit_scale_visits) {}
+  std::string name() const override { return "band_deficit"; }
+  void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
+    tally_.update(*ctx.state);
+    const double total = static_cast<double>(tally_.total());
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const int rb = tally_.region_band(pairs[i]);
+      out[i] = rb < 0 ? 0.0f
+                      : static_cast<float>((static_cast<double>(tally_.region_visits(rb)) -
+                                            tally_.region_share(rb) * total) *
+                                           inv_scale_ / tally_.region_cells(rb));
+    }
+  }
+
+ private:
+  FootprintTally tally_;
+  double inv_scale_;
+};
+
+}  // namespace
+
+void register_footprint_deficit() {
+  register_basis_function(
+      "footprint", [](const SchedulerModel& m) { return std::make_unique<FootprintDeficit>(m); });
+  register_basis_function("band_deficit",
+                          [](const SchedulerModel& m) { return std::make_unique<BandDeficit>(m); });
+}
+
+}  // namespace fbsched::scheduler
