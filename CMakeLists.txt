@@ -30,9 +30,14 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 file(READ ${CMAKE_SOURCE_DIR}/config/defaults.yaml FBSCHED_DEFAULTS_YAML)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/config/defaults.yaml)
 configure_file(${CMAKE_SOURCE_DIR}/src/io/defaults.cpp.in ${CMAKE_BINARY_DIR}/generated/defaults.cpp @ONLY)
+# The paper's published Tables 5 and 6 (config/paper_results.json), for `metrics --paper` and the report.
+file(READ ${CMAKE_SOURCE_DIR}/config/paper_results.json FBSCHED_PAPER_JSON)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/config/paper_results.json)
+configure_file(${CMAKE_SOURCE_DIR}/src/io/paper_results.cpp.in ${CMAKE_BINARY_DIR}/generated/paper_results.cpp @ONLY)
 
 file(GLOB_RECURSE FBSCHED_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-add_library(fbsched ${FBSCHED_SOURCES} ${CMAKE_BINARY_DIR}/generated/defaults.cpp)
+add_library(fbsched ${FBSCHED_SOURCES} ${CMAKE_BINARY_DIR}/generated/defaults.cpp
+                    ${CMAKE_BINARY_DIR}/generated/paper_results.cpp)
 add_library(fbsched::fbsched ALIAS fbsched)
 target_include_directories(fbsched PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(fbsched PUBLIC FBSCHED_VERSION="${PROJECT_VERSION}")

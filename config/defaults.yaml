@@ -177,16 +177,24 @@ sky_brightness:
 footprint:
   # The paper's regions (REFERENCE.md section 7). A cell belongs to the first region whose rule it meets:
   # dec_min_deg <= dec < dec_max_deg, |galactic b| < abs_gal_lat_max_deg, |ecliptic beta| < abs_ecl_lat_max_deg.
-  # Relative visit weights per band u g r i z y (rubin scheduler/utils/sky_area.py).
+  # Relative visit weights per band u g r i z y: the target number of visits of a point of each region in each
+  # band, relative to WFD r. They are chosen to reproduce the paper's Table 6 (issue 12): weight = the visits a
+  # point needs to reach the paper's co-added depth median, 10^(0.8 (D_paper - m5)), with m5 the flux-mean
+  # single-visit depth of this model's survey visits in that region and band (one default year, seed 1,
+  # measured by tools/table6_weights.py), over the same for WFD r (294 visits). The paper printed no weights;
+  # rubin's current sky_area.py weights (WFD 0.35 0.4 1 1 0.9 0.9, NES - 0.255 0.33 0.33 0.23 -, GP 0.093 0.26
+  # 0.26 0.26 0.26 0.093, SCP 0.1 0.175 0.1 0.135 0.046 0.047; REFERENCE.md section 7) describe today's
+  # footprint, not the paper's 2018 survey, and leave SCP z/y and GP u/y 0.3-0.6 mag short of its Table 6; they
+  # are kept in config/footprint_rubin.yaml. NES takes no u or y (paper Table 4, constraint 9).
   regions:
     - {name: SCP, dec_min_deg: -90.0, dec_max_deg: -62.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
-       weights: [0.1, 0.175, 0.1, 0.135, 0.046, 0.047]}
+       weights: [0.161, 0.204, 0.215, 0.118, 0.120, 0.167]}
     - {name: GP, dec_min_deg: -90.0, dec_max_deg: 10.0, abs_gal_lat_max_deg: 10.0, abs_ecl_lat_max_deg: 90.0,
-       weights: [0.093, 0.26, 0.26, 0.26, 0.26, 0.093]}
+       weights: [0.165, 0.194, 0.170, 0.139, 0.141, 0.143]}
     - {name: WFD, dec_min_deg: -62.0, dec_max_deg: 2.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
-       weights: [0.35, 0.4, 1.0, 1.0, 0.9, 0.9]}
+       weights: [0.303, 0.450, 1.0, 0.701, 0.568, 0.795]}
     - {name: NES, dec_min_deg: 2.0, dec_max_deg: 90.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 10.0,
-       weights: [0.0, 0.255, 0.33, 0.33, 0.23, 0.0]}
+       weights: [0.0, 0.156, 0.390, 0.276, 0.230, 0.0]}
   # Deep drilling fields (RA, Dec in deg); cells within the field of view of a centre are flagged DD.
   dd_fields:
     - {name: ELAISS1, ra_deg: 9.45, dec_deg: -44.025}
@@ -198,13 +206,11 @@ footprint:
 
 scheduler:
   # The linear policy (paper eq. 9): basis functions by name, in the order of theta. slew = Phi1, revisit = Phi2
-  # (pair-aware in regions that take pairs), coverage = Phi3, quality = Phi4, meridian = Phi5 (paper Table 3).
-  basis_functions: [slew, revisit, coverage, quality, meridian]
-  # The paper's TD-learning result theta* (reward -slew - airmass; REFERENCE.md section 9). It gives the paper's
-  # open-shutter fraction (0.70 over a year here, paper 0.705). The paper's eDE result for U2 = visits over 10
-  # nights, [1.00, 0.84, 0.99, 1.34, 3.04], pairs more fields (0.70 vs 0.51 of WFD first visits) but slews more
-  # (open-shutter fraction 0.65).
-  theta: [8.18, 1.04, 3.26, 7.59, 1.13]
+  # (pair-aware in regions that take pairs), footprint and band_deficit = Phi3 as the footprint deficit of the
+  # pair and of its region-band (issue 12; the paper's bounded 1 - f5/max f5 is `coverage`), quality = Phi4,
+  # meridian = Phi5 (paper Table 3).
+  basis_functions: [slew, revisit, footprint, band_deficit, quality, meridian]
+  theta: [1.0, 10.0, 0.2, 8.0, 1.0, 1.0]
   # Feasibility (paper Table 4, numbered there 1-9), applied in this order, the masks that remove most cells
   # first (later ones only look at the cells left); a pair is recorded as excluded by the first that rules it
   # out. airmass_horizon (1); clouds: the dome is open; moon_avoidance (2); loaded_filter; footprint: the pair
@@ -214,8 +220,11 @@ scheduler:
   # conditions snapshot and reused by its decisions.
   constraints: [airmass_horizon, clouds, moon_avoidance, loaded_filter, footprint, quality, no_uy, night_cap,
                 not_last_field, first_visit_window, pair_window, pair_no_uy, mount_limits]
-  # Phi1 = s1 f1 with f1 in minutes (paper: s1 = 0.43).
-  slew_scale_per_min: 0.43
+  # Phi1 = s1 f1 with f1 in minutes. The paper's rule: 80 percent of the visited Phi1 values in [0, 1]. Its 0.43
+  # came from its own simulations (in practice the 80th percentile of visited Phi1 was 0.05 here); the rule
+  # applied to this model (`fbsched train s1 RUN.db` on a default year: 80th percentile slew 6.23 s, iterated
+  # from 9.9 to 9.63) gives 9.6 per minute, and a filter change (2 min) costs ~20.
+  slew_scale_per_min: 9.6
   # The footprint deficit's unit: Phi3 = (visits - target share x all survey visits) / this (visits).
   footprint_scale_visits: 1.0
   # The region-band deficit's unit: band_deficit = (the region-band's visits per cell - its target density)

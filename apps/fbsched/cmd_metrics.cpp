@@ -10,6 +10,7 @@
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/metrics/metrics.hpp"
 #include "fbsched/metrics/metrics_json.hpp"
+#include "fbsched/metrics/paper.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::app {
@@ -19,6 +20,7 @@ struct MetricsArgs {
   std::vector<std::string> dbs;
   int nside = 64;
   bool json = false;
+  bool paper = false;
 };
 
 // Numeric leaves of b - a, for comparisons.
@@ -92,6 +94,33 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
   }
 }
 
+// Table 5 and Table 6 beside the paper's published numbers (Modified Feature-Based, and OpSim V4 for context).
+void print_paper(const nlohmann::json& cmp, const std::string& name) {
+  fmt::print("\nBeside the paper ({}): {}\n", name, cmp["source"].get<std::string>());
+  fmt::print("  {:<30} {:>9} {:>9} {:>9} {:>9}\n", "Table 5", "ours", "paper", "ours-pap", "OpSim V4");
+  for (auto it = cmp["table5"].begin(); it != cmp["table5"].end(); ++it) {
+    const nlohmann::json& v = it.value();
+    fmt::print("  {:<30} {:>9} {:>9} {:>9} {:>9}\n", it.key(), cell(v["ours"]), cell(v["paper"]),
+               v["difference"].is_number() ? fmt::format("{:+.3f}", v["difference"].get<double>()) : "-",
+               cell(v["opsim_v4"]));
+  }
+  fmt::print("  {:<30} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n", "Table 6 co-added depth", "ours", "paper",
+             "ours-pap", "var ours", "var pap", "OpSim V4");
+  for (auto r = cmp["table6"].begin(); r != cmp["table6"].end(); ++r)
+    for (auto b = r.value().begin(); b != r.value().end(); ++b) {
+      const nlohmann::json& v = b.value();
+      const bool short_of = !v["difference"].is_number() ||
+                            v["difference"].get<double>() < -cmp["tolerance_mag"].get<double>();
+      fmt::print("  {:<30} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}{}\n", r.key() + " " + b.key(),
+                 cell(v["ours_median"], "{:.2f}"), cell(v["paper_median"], "{:.2f}"),
+                 v["difference"].is_number() ? fmt::format("{:+.2f}", v["difference"].get<double>()) : "-",
+                 cell(v["ours_variance"], "{:.3f}"), cell(v["paper_variance"], "{:.2f}"),
+                 cell(v["opsim_v4_median"], "{:.2f}"), short_of ? "  short" : "");
+    }
+  fmt::print("  {} of {} region-band cells more than {:.2f} mag shallower than the paper\n",
+             cmp["table6_short"].get<int>(), cmp["table6_cells"].get<int>(), cmp["tolerance_mag"].get<double>());
+}
+
 void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
   if (a.dbs.empty() || a.dbs.size() > 2) throw Error("give one database, or two to compare");
   const io::Config config =
@@ -100,6 +129,8 @@ void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
   std::vector<nlohmann::json> runs;
   for (const auto& db : a.dbs)
     runs.push_back(metrics::to_json(metrics::compute_metrics(metrics::read_visit_table(db), p)));
+  if (a.paper)
+    for (auto& r : runs) r["paper"] = metrics::paper_comparison(r);
   if (a.json) {
     if (runs.size() == 1) {
       fmt::print("{}\n", runs[0].dump(2));
@@ -113,6 +144,8 @@ void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
     return;
   }
   print_tables(runs, a.dbs);
+  if (a.paper)
+    for (std::size_t i = 0; i < runs.size(); ++i) print_paper(runs[i]["paper"], a.dbs[i]);
 }
 
 }  // namespace
@@ -123,6 +156,8 @@ void add_metrics_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("db", args->dbs, "One database, or two to compare")->required()->expected(1, 2);
   cmd->add_option("--nside", args->nside, "Evaluation HEALPix nside (default 64)");
   cmd->add_flag("--json", args->json, "JSON output with stable keys");
+  cmd->add_flag("--paper", args->paper,
+                "Tables 5 and 6 beside the paper's published numbers (JSON: under the key 'paper')");
   cmd->callback([&global, args] { run_metrics(global, *args); });
 }
 

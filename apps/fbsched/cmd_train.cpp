@@ -10,6 +10,8 @@
 #include "commands.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/survey_model.hpp"
+#include "fbsched/io/opsim_db.hpp"
+#include "fbsched/train/calibrate.hpp"
 #include "fbsched/train/de.hpp"
 #include "fbsched/train/mpi.hpp"
 #include "fbsched/train/parallel.hpp"
@@ -209,6 +211,24 @@ void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const train::MpiSess
   std::printf("wrote       %s, %s\n", a.out.c_str(), history.c_str());
 }
 
+struct S1Args {
+  std::string db;
+  double quantile = 0.8;
+};
+
+// The paper's rule for s1 on a simulated survey's visits; prints the value and a fragment that sets it.
+void run_s1(const S1Args& a) {
+  if (!std::filesystem::is_regular_file(a.db)) throw Error(fmt::format("{}: no such database", a.db));
+  const io::OpsimDb db = io::OpsimDb::open(a.db, false);
+  const train::S1Calibration c = train::calibrate_s1(db.visits(), a.quantile);
+  std::printf("survey visits   %ld\n", c.visits);
+  std::printf("slew (s)        median %.2f, %.0fth percentile %.2f\n", c.median_s, 100.0 * a.quantile,
+              c.quantile_s);
+  std::printf("s1              %.4f per minute (%.0f percent of visited Phi1 in [0, 1]; paper 0.43)\n",
+              c.s1_per_min, 100.0 * a.quantile);
+  std::printf("fragment        scheduler: {slew_scale_per_min: %.4g}\n", c.s1_per_min);
+}
+
 }  // namespace
 
 void add_train_command(CLI::App& app, const GlobalOptions& global) {
@@ -227,6 +247,14 @@ void add_train_command(CLI::App& app, const GlobalOptions& global) {
   t->add_option("--seed", td->seed, "Weather seed");
   t->add_flag("--quiet", td->quiet, "No summary");
   t->callback([&global, td] { run_td(global, *td); });
+
+  auto s1 = std::make_shared<S1Args>();
+  CLI::App* s = cmd->add_subcommand(
+      "s1", "Calibrate Phi1's scale s1 by the paper's rule on a simulated survey (80 percent in [0, 1])");
+  s->add_option("db", s1->db, "A survey database (fbsched simulate --out)")->required();
+  s->add_option("--quantile", s1->quantile, "Share of visited Phi1 values to bring into [0, 1] (0.8)")
+      ->check(CLI::Range(0.01, 0.99));
+  s->callback([s1] { run_s1(*s1); });
 
   auto de = std::make_shared<DeArgs>();
   CLI::App* d = cmd->add_subcommand(
