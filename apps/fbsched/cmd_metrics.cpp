@@ -94,7 +94,8 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
   }
 }
 
-// Table 5 and Table 6 beside the paper's published numbers (Modified Feature-Based, and OpSim V4 for context).
+// Table 5 and Table 6 beside the paper's published numbers (Modified Feature-Based, and OpSim V4 for
+// context).
 void print_paper(const nlohmann::json& cmp, const std::string& name) {
   fmt::print("\nBeside the paper ({}): {}\n", name, cmp["source"].get<std::string>());
   fmt::print("  {:<30} {:>9} {:>9} {:>9} {:>9}\n", "Table 5", "ours", "paper", "ours-pap", "OpSim V4");
@@ -109,8 +110,8 @@ void print_paper(const nlohmann::json& cmp, const std::string& name) {
   for (auto r = cmp["table6"].begin(); r != cmp["table6"].end(); ++r)
     for (auto b = r.value().begin(); b != r.value().end(); ++b) {
       const nlohmann::json& v = b.value();
-      const bool short_of = !v["difference"].is_number() ||
-                            v["difference"].get<double>() < -cmp["tolerance_mag"].get<double>();
+      const bool short_of =
+          !v["difference"].is_number() || v["difference"].get<double>() < -cmp["tolerance_mag"].get<double>();
       fmt::print("  {:<30} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}{}\n", r.key() + " " + b.key(),
                  cell(v["ours_median"], "{:.2f}"), cell(v["paper_median"], "{:.2f}"),
                  v["difference"].is_number() ? fmt::format("{:+.2f}", v["difference"].get<double>()) : "-",
@@ -118,7 +119,8 @@ void print_paper(const nlohmann::json& cmp, const std::string& name) {
                  cell(v["opsim_v4_median"], "{:.2f}"), short_of ? "  short" : "");
     }
   fmt::print("  {} of {} region-band cells more than {:.2f} mag shallower than the paper\n",
-             cmp["table6_short"].get<int>(), cmp["table6_cells"].get<int>(), cmp["tolerance_mag"].get<double>());
+             cmp["table6_short"].get<int>(), cmp["table6_cells"].get<int>(),
+             cmp["tolerance_mag"].get<double>());
 }
 
 void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {

@@ -9,8 +9,8 @@
 
 #include "commands.hpp"
 #include "fbsched/astro/time.hpp"
-#include "fbsched/io/survey_model.hpp"
 #include "fbsched/io/opsim_db.hpp"
+#include "fbsched/io/survey_model.hpp"
 #include "fbsched/train/calibrate.hpp"
 #include "fbsched/train/de.hpp"
 #include "fbsched/train/mpi.hpp"

@@ -147,8 +147,8 @@ class BandDeficit final : public BasisFunction {
 }  // namespace
 
 void register_footprint_deficit() {
-  register_basis_function(
-      "footprint", [](const SchedulerModel& m) { return std::make_unique<FootprintDeficit>(m); });
+  register_basis_function("footprint",
+                          [](const SchedulerModel& m) { return std::make_unique<FootprintDeficit>(m); });
   register_basis_function("band_deficit",
                           [](const SchedulerModel& m) { return std::make_unique<BandDeficit>(m); });
 }

@@ -294,103 +294,61 @@ bool Scheduler::deep_drilling(const DecisionInput& in, Decision& out) {
   return true;
 }
 
+// The paper's pipeline (sections 2-4): interruptions, then features and feasibility, the basis functions of
+// the feasible pairs and the argmin of the linear policy, with the explanation of the choice.
 Decision Scheduler::decide(const DecisionInput& in) {
   prepare(in);
   Decision out;
+  // A deep drilling sequence that is due pre-empts the policy (paper section 4.2).
   if (deep_drilling(in, out)) return out;
+  // Feasibility (paper Table 4 and the masks): what each constraint excluded goes into the explanation.
+  apply_constraints(in, out.explanation);
+  collect_feasible();
+  // The separate pair-tracking process of the Modified scheduler may narrow the choice to one due pair.
+  if (track_pair(in)) {
+    out.kind = DecisionKind::pair;
+    out.note = "pair";
+  }
+  out.explanation.feasible = static_cast<int>(pairs_.size());
+  if (pairs_.empty()) {
+    out.kind = DecisionKind::none;
+    out.why_none = why_none(out.explanation);
+    return out;
+  }
+  // The linear policy: argmin over the feasible pairs of sum_k theta_k Phi_k (paper eq. 9).
+  const std::size_t best = evaluate_policy();
+  const int p = pairs_[best];
+  if (out.kind == DecisionKind::none) out.kind = DecisionKind::survey;
+  out.cell = ctx_.cell_of(p);
+  out.band = ctx_.band_of(p);
+  dither(out.cell, out);
+  explain(best, out.explanation);
+  return out;
+}
 
+void Scheduler::apply_constraints(const DecisionInput& in, Explanation& ex) {
   const int n = model_.grid->size();
   const std::size_t np = static_cast<std::size_t>(n) * sky::kNumBands;
-  // excluded_ and the alive cells start from the snapshot constraints' result when it can be reused (below),
-  // else from nothing excluded and every cell alive.
+  ex.excluded.assign(constraints_.size(), 0);
+  int counted = 0;  // codes up to this one are counted
+  // Drops dead cells and counts the codes in (counted, code]. A stale alive list is harmless (constraints
+  // test each pair), so this is only done where it pays: after the first constraint (by default the airmass
+  // horizon, which cuts most of the sky), before the slew map, and at the end.
+  auto refresh = [&](int code) {
+    alive_.refresh(excluded_, n, sky::kNumBands, ctx_.alive_cells, counted, code, ex.excluded);
+    counted = code;
+  };
   auto start_fresh = [&] {
     excluded_.assign(np, 0);
     ctx_.alive_cells.resize(n);
     std::iota(ctx_.alive_cells.begin(), ctx_.alive_cells.end(), 0);
   };
-  // Drops dead cells (every pair excluded) from the alive list, and counts the pairs excluded by the codes in
-  // (code_lo, code_hi]: constraints only touch alive cells, so each pair is counted once, at the first
-  // refresh after its exclusion. A stale list is harmless (constraints test each pair), so refreshing is only
-  // done where it pays: after the first constraint (by default the airmass horizon, which cuts most of the
-  // sky), before the slew map, and at the end.
-  Explanation& ex = out.explanation;
-  ex.excluded.assign(constraints_.size(), 0);
-  std::array<int, 4 * 256> hist{};
-  auto refresh_alive = [&](int code_lo, int code_hi) {
-    // Locals only in the loops: byte stores may alias anything reached through the closure's references.
-    const int nn = n;
-    std::uint8_t* const ex_data = excluded_.data();
-    std::vector<int>& alive = ctx_.alive_cells;
-    int* __restrict h = hist.data();
-    const std::size_t m = alive.size();
-    any_.assign(m, 0);
-    // Local restrict pointers: byte stores may alias anything, and would make the compiler reload the
-    // vectors' data pointers in every iteration.
-    std::uint8_t* __restrict any = any_.data();
-    int* __restrict al = alive.data();
-    if (static_cast<int>(m) == nn && code_hi == code_lo + 1) {
-      // Every cell alive: direct indexing, which vectorises.
-      const std::uint8_t code = static_cast<std::uint8_t>(code_hi);
-      int count = 0;
-      for (int b = 0; b < sky::kNumBands; ++b) {
-        const std::uint8_t* __restrict e = ex_data + static_cast<std::size_t>(b) * nn;
-        for (int c = 0; c < nn; ++c) any[c] |= e[c] == 0 ? 1 : 0;
-        count += static_cast<int>(std::count(e, e + nn, code));
-      }
-      ex.excluded[code_hi - 1] += count;
-    } else if (code_hi == code_lo + 1) {
-      // One code: a plain count (a histogram's increments of the same slot serialise through memory).
-      const std::uint8_t code = static_cast<std::uint8_t>(code_hi);
-      int count = 0;
-      for (int b = 0; b < sky::kNumBands; ++b) {
-        const std::uint8_t* __restrict e = ex_data + static_cast<std::size_t>(b) * nn;
-        for (std::size_t i = 0; i < m; ++i) {
-          const std::uint8_t v = e[al[i]];
-          any[i] |= v == 0;
-          count += v == code;
-        }
-      }
-      ex.excluded[code_hi - 1] += count;
-    } else {
-      // Four interleaved histograms: repeated increments of one slot would serialise through memory.
-      for (int b = 0; b < sky::kNumBands; ++b) {
-        const std::uint8_t* __restrict e = ex_data + static_cast<std::size_t>(b) * nn;
-        std::size_t i = 0;
-        for (; i + 4 <= m; i += 4) {
-          const std::uint8_t v0 = e[al[i]], v1 = e[al[i + 1]], v2 = e[al[i + 2]], v3 = e[al[i + 3]];
-          any[i] |= v0 == 0;
-          any[i + 1] |= v1 == 0;
-          any[i + 2] |= v2 == 0;
-          any[i + 3] |= v3 == 0;
-          ++h[v0];
-          ++h[256 + v1];
-          ++h[512 + v2];
-          ++h[768 + v3];
-        }
-        for (; i < m; ++i) {
-          const std::uint8_t v = e[al[i]];
-          any[i] |= v == 0;
-          ++h[v];
-        }
-      }
-      for (int k = code_lo + 1; k <= code_hi; ++k)
-        ex.excluded[k - 1] += hist[k] + hist[256 + k] + hist[512 + k] + hist[768 + k];
-      hist.fill(0);
-    }
-    std::size_t w = 0;
-    for (std::size_t i = 0; i < m; ++i)
-      if (any[i]) al[w++] = al[i];
-    alive.resize(w);
-  };
-  // Cheap masks first; the slew map only for the cells they leave; then the constraints that read f1.
-  bool slews_done = false;
-  int counted = 0;  // codes up to this one are counted
-  const int nc = static_cast<int>(constraints_.size());
+  // The leading constraints that depend only on the conditions snapshot run once per snapshot; the other
+  // decisions of the snapshot start from their exclusions, alive cells and counts.
   int k0 = 0;
   const bool reuse = in.snapshot_id != 0 && snapshot_prefix_ > 0;
   if (reuse && snapshot_.id == in.snapshot_id && snapshot_.loaded == in.telescope.loaded &&
       snapshot_.dome_open == in.dome_open) {
-    // Same snapshot as the last decision: the snapshot constraints' exclusions, alive cells and counts.
     excluded_ = snapshot_.excluded;
     ctx_.alive_cells = snapshot_.alive_cells;
     std::copy(snapshot_.counts.begin(), snapshot_.counts.end(), ex.excluded.begin());
@@ -399,10 +357,7 @@ Decision Scheduler::decide(const DecisionInput& in) {
     start_fresh();
     for (int k = 0; k < snapshot_prefix_; ++k) {
       constraints_[k]->apply(ctx_, static_cast<std::uint8_t>(k + 1), excluded_);
-      if (k == 0 || k == snapshot_prefix_ - 1) {
-        refresh_alive(counted, k + 1);
-        counted = k + 1;
-      }
+      if (k == 0 || k == snapshot_prefix_ - 1) refresh(k + 1);
     }
     snapshot_.id = in.snapshot_id;
     snapshot_.loaded = in.telescope.loaded;
@@ -414,75 +369,74 @@ Decision Scheduler::decide(const DecisionInput& in) {
   } else {
     start_fresh();
   }
-  // f4 and the time since the last visit, for the cells the constraints still look at.
+  // f4 and the time since the last visit, for the cells the constraints still look at; f1 (the slew map)
+  // only for the cells the cheaper constraints leave, before the first constraint that reads it.
   cell_features(in, ctx_.alive_cells);
+  slews_done_ = false;
+  const int nc = static_cast<int>(constraints_.size());
   for (int k = k0; k < nc; ++k) {
-    if (constraints_[k]->needs_slew() && !slews_done) {
-      refresh_alive(counted, k);
-      counted = k;
+    if (constraints_[k]->needs_slew() && !slews_done_) {
+      refresh(k);
       compute_slews(ctx_.alive_cells);
-      slews_done = true;
+      slews_done_ = true;
     }
     constraints_[k]->apply(ctx_, static_cast<std::uint8_t>(k + 1), excluded_);
-    if (k == 0 || k == nc - 1) {
-      refresh_alive(counted, k + 1);
-      counted = k + 1;
-    }
+    if (k == 0 || k == nc - 1) refresh(k + 1);
   }
+}
+
+void Scheduler::collect_feasible() {
+  const int n = model_.grid->size();
   pairs_.clear();
   for (int b = 0; b < sky::kNumBands; ++b)
     for (int c : ctx_.alive_cells)
       if (excluded_[static_cast<std::size_t>(b) * n + c] == 0) pairs_.push_back(b * n + c);
-  if (!slews_done && !pairs_.empty()) {
+  if (!slews_done_ && !pairs_.empty()) {
     compute_slews(ctx_.alive_cells);
     // Without a mount-limit constraint configured, unreachable pairs are still dropped.
     std::erase_if(pairs_, [&](int p) { return ctx_.slew_reason[p] != 0; });
   }
+}
 
-  // The separate pair-tracking process: a first visit old enough gets its second now, if feasible.
-  if (model_.params.pair_tracking && !pairs_.empty()) {
-    int due_cell = -1;
-    const float gap = static_cast<float>(model_.params.pair_tracking_gap_min);
-    float oldest = 0.0f;
-    for (int p : pairs_) {
-      const int c = ctx_.cell_of(p);
-      const RegionRules* r = model_.rules(c);
-      if (r == nullptr || !r->pairs || in.state->cell_visits_tonight(c) != 1) continue;
-      const float age = ctx_.since_last_tonight_min[c];
-      if (age >= gap && (due_cell < 0 || age > oldest)) {
-        due_cell = c;
-        oldest = age;
-      }
-    }
-    if (due_cell >= 0) {
-      std::erase_if(pairs_, [&](int p) { return ctx_.cell_of(p) != due_cell; });
-      out.kind = DecisionKind::pair;
-      out.note = "pair";
+bool Scheduler::track_pair(const DecisionInput& in) {
+  if (!model_.params.pair_tracking || pairs_.empty()) return false;
+  // The oldest first visit of tonight that is due for its second, among the feasible pairs.
+  int due_cell = -1;
+  const float gap = static_cast<float>(model_.params.pair_tracking_gap_min);
+  float oldest = 0.0f;
+  for (int p : pairs_) {
+    const int c = ctx_.cell_of(p);
+    const RegionRules* r = model_.rules(c);
+    if (r == nullptr || !r->pairs || in.state->cell_visits_tonight(c) != 1) continue;
+    const float age = ctx_.since_last_tonight_min[c];
+    if (age >= gap && (due_cell < 0 || age > oldest)) {
+      due_cell = c;
+      oldest = age;
     }
   }
+  if (due_cell < 0) return false;
+  std::erase_if(pairs_, [&](int p) { return ctx_.cell_of(p) != due_cell; });
+  return true;
+}
 
-  ex.feasible = static_cast<int>(pairs_.size());
-  if (pairs_.empty()) {
-    out.kind = DecisionKind::none;
-    std::vector<int> order(constraints_.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return ex.excluded[a] > ex.excluded[b]; });
-    std::string why = "no feasible pair:";
-    int shown = 0;
-    for (int k : order) {
-      if (ex.excluded[k] == 0 || shown == 3) break;
-      why +=
-          fmt::format("{} {} ({} pairs)", shown ? ";" : "", constraints_[k]->describe(ctx_), ex.excluded[k]);
-      ++shown;
-    }
-    if (static_cast<std::size_t>(ex.excluded[order.empty() ? 0 : order[0]]) == np && !order.empty())
-      why = fmt::format("no feasible pair: {}", constraints_[order[0]]->describe(ctx_));
-    out.why_none = why;
-    return out;
+std::string Scheduler::why_none(const Explanation& ex) const {
+  const std::size_t np = static_cast<std::size_t>(model_.grid->size()) * sky::kNumBands;
+  std::vector<int> order(constraints_.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return ex.excluded[a] > ex.excluded[b]; });
+  if (!order.empty() && static_cast<std::size_t>(ex.excluded[order[0]]) == np)
+    return fmt::format("no feasible pair: {}", constraints_[order[0]]->describe(ctx_));
+  std::string why = "no feasible pair:";
+  int shown = 0;
+  for (int k : order) {
+    if (ex.excluded[k] == 0 || shown == 3) break;
+    why += fmt::format("{} {} ({} pairs)", shown ? ";" : "", constraints_[k]->describe(ctx_), ex.excluded[k]);
+    ++shown;
   }
+  return why;
+}
 
-  // The linear policy over the feasible pairs.
+std::size_t Scheduler::evaluate_policy() {
   const std::size_t m = pairs_.size(), nb = bfs_.size();
   phi_.resize(m * nb);
   cost_.assign(m, 0.0f);
@@ -496,12 +450,11 @@ Decision Scheduler::decide(const DecisionInput& in) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < m; ++i)
     if (cost_[i] < cost_[best]) best = i;
-  const int p = pairs_[best];
-  if (out.kind == DecisionKind::none) out.kind = DecisionKind::survey;
-  out.cell = ctx_.cell_of(p);
-  out.band = ctx_.band_of(p);
-  dither(out.cell, out);
+  return best;
+}
 
+void Scheduler::explain(std::size_t best, Explanation& ex) {
+  const std::size_t m = pairs_.size(), nb = bfs_.size();
   auto fill = [&](std::size_t i) {
     Candidate c;
     c.cell = ctx_.cell_of(pairs_[i]);
@@ -518,18 +471,16 @@ Decision Scheduler::decide(const DecisionInput& in) {
   };
   ex.chosen = fill(best);
   const int k = std::min<int>(model_.params.explain_top_k, static_cast<int>(m) - 1);
-  if (k > 0) {
-    std::vector<std::size_t> idx(m);
-    std::iota(idx.begin(), idx.end(), 0);
-    auto less = [&](std::size_t a, std::size_t b) {
-      return cost_[a] < cost_[b] || (cost_[a] == cost_[b] && a < b);
-    };
-    std::partial_sort(idx.begin(), idx.begin() + k + 1, idx.end(), less);
-    for (int j = 0; j <= k; ++j)
-      if (idx[j] != best) ex.candidates.push_back(fill(idx[j]));
-    if (static_cast<int>(ex.candidates.size()) > k) ex.candidates.resize(k);
-  }
-  return out;
+  if (k <= 0) return;
+  std::vector<std::size_t> idx(m);
+  std::iota(idx.begin(), idx.end(), 0);
+  auto less = [&](std::size_t a, std::size_t b) {
+    return cost_[a] < cost_[b] || (cost_[a] == cost_[b] && a < b);
+  };
+  std::partial_sort(idx.begin(), idx.begin() + k + 1, idx.end(), less);
+  for (int j = 0; j <= k; ++j)
+    if (idx[j] != best) ex.candidates.push_back(fill(idx[j]));
+  if (static_cast<int>(ex.candidates.size()) > k) ex.candidates.resize(k);
 }
 
 }  // namespace fbsched::scheduler

@@ -118,7 +118,8 @@ NightResult Simulator::run_night(int night, double stop_mjd) {
   const astro::SunMoon at_sunset = astro::sun_moon(astro::make_frame(m_.site, sunset, m_.almanac.dut1_s));
   const observatory::BandMask loaded = obs.filters_for_illumination(at_sunset.illumination);
   // The night's first filter: the policy's choice unless configured (and loaded).
-  const int band = observatory::has_band(loaded, params_.first_band) ? params_.first_band : observatory::kNoBand;
+  const int band =
+      observatory::has_band(loaded, params_.first_band) ? params_.first_band : observatory::kNoBand;
   observatory::TelescopeState tel = obs.park(loaded, band);
   const double step = params_.conditions_step_min / 1440.0, idle = params_.idle_step_min / 1440.0;
   const double fov = astro::deg2rad(obs.params().fov_radius_deg);

@@ -31,7 +31,8 @@ Summary summarize(const std::vector<io::VisitRow>& visits, const std::vector<io:
   for (const io::VisitRow& v : visits) {
     if (v.program != "DD") {
       const int r = fp.region_of(model.grid.cell_at(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg)));
-      if (r != sky::Footprint::kNone) s.region_band_visits[r][sky::band_index(sky::band_from_name({v.band}))]++;
+      if (r != sky::Footprint::kNone)
+        s.region_band_visits[r][sky::band_index(sky::band_from_name({v.band}))]++;
     }
     ++s.visits;
     s.band_visits[sky::band_index(sky::band_from_name({v.band}))]++;
@@ -168,8 +169,9 @@ std::string format_summary(const Summary& s) {
   for (std::size_t r = 0; r < s.region_names.size(); ++r) {
     out += fmt::format("{:<4} band shares (%)  ", s.region_names[r]);
     for (int b = 0; b < sky::kNumBands; ++b)
-      out += fmt::format(" {} {:.1f}/{:.1f}", sky::kBandNames[b], 100.0 * s.band_share(static_cast<int>(r), b),
-                         100.0 * s.band_share_target(static_cast<int>(r), b));
+      out +=
+          fmt::format(" {} {:.1f}/{:.1f}", sky::kBandNames[b], 100.0 * s.band_share(static_cast<int>(r), b),
+                      100.0 * s.band_share_target(static_cast<int>(r), b));
     out += "  (visits/target)\n";
   }
   out += "density vs WFD (r)    ";
@@ -178,8 +180,9 @@ std::string format_summary(const Summary& s) {
       out += fmt::format(" {} {:.2f}/{:.2f}", s.region_names[r], s.density_ratio(static_cast<int>(r), 2),
                          s.density_ratio_target(static_cast<int>(r), 2));
   out += "  (visits per cell/target)\n";
-  out += fmt::format("footprint balance      {:.3f} (1 - share of survey visits short of the region-band targets)\n",
-                     s.footprint_balance());
+  out += fmt::format(
+      "footprint balance      {:.3f} (1 - share of survey visits short of the region-band targets)\n",
+      s.footprint_balance());
   return out;
 }
 

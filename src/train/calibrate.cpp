@@ -10,7 +10,8 @@
 namespace fbsched::train {
 
 S1Calibration calibrate_s1(const std::vector<io::VisitRow>& visits, double quantile) {
-  if (!(quantile > 0.0 && quantile < 1.0)) throw Error(fmt::format("s1 calibration: quantile {} is not in (0, 1)", quantile));
+  if (!(quantile > 0.0 && quantile < 1.0))
+    throw Error(fmt::format("s1 calibration: quantile {} is not in (0, 1)", quantile));
   std::vector<double> slew_s;
   slew_s.reserve(visits.size());
   for (const io::VisitRow& v : visits)

@@ -47,6 +47,11 @@ struct Fixture {
     footprint = std::make_unique<sky::Footprint>(grid, spec);
     obs = std::make_unique<observatory::Observatory>(io::observatory_params_from(io::Config()));
     params = io::scheduler_params_from(io::Config());
+    // The paper's policy (Table 3 with theta from its TD experiment), which the hand-worked answers use; the
+    // footprint-deficit basis functions of the default have tests of their own.
+    params.basis_functions = {"slew", "revisit", "coverage", "quality", "meridian"};
+    params.theta = {8.18, 1.04, 3.26, 7.59, 1.13};
+    params.slew_scale_per_min = 0.43;
     params.dither = false;
     params.deep_drilling.enabled = false;
     // Every field at altitude 60, spread in azimuth, on the meridian side by side, dark and deep.

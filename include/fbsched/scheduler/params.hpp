@@ -38,11 +38,11 @@ struct SchedulerParams {
   // Feasibility constraints by registered name, applied in this order (cheap masks first).
   std::vector<std::string> constraints;
 
-  double slew_scale_per_min = 0.43;     // s1 of Phi1 (paper Table 3), f1 in minutes
-  double footprint_scale_visits = 1.0;       // the footprint deficit's unit (visits per unit of Phi)
+  double slew_scale_per_min = 0.43;        // s1 of Phi1 (paper Table 3), f1 in minutes
+  double footprint_scale_visits = 1.0;     // the footprint deficit's unit (visits per unit of Phi)
   double band_deficit_scale_visits = 0.1;  // the region-band deficit's unit (visits per cell per unit of Phi)
-  double w1_min = 15.0, w2_min = 60.0;  // pair window (REFERENCE.md section 8)
-  double airmass_max = 1.5;             // the airmass horizon (REFERENCE.md section 2)
+  double w1_min = 15.0, w2_min = 60.0;     // pair window (REFERENCE.md section 8)
+  double airmass_max = 1.5;                // the airmass horizon (REFERENCE.md section 2)
   double moon_avoidance_deg = 30.0;
   double quality_margin_mag = 1.5;  // constraint 4: m5 >= best m5 of the band - this
   std::vector<RegionRules> regions;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fbsched/astro/site.hpp"
+#include "fbsched/scheduler/alive_cells.hpp"
 #include "fbsched/scheduler/context.hpp"
 #include "fbsched/scheduler/plugins.hpp"
 #include "fbsched/sky/conditions.hpp"
@@ -85,6 +86,16 @@ class Scheduler {
   void cell_features(const DecisionInput& in, std::span<const int> cells);
   void compute_slews(const std::vector<int>& cells);
   bool deep_drilling(const DecisionInput& in, Decision& out);
+  // The steps of decide(): feasibility by the constraints in order (exclusions and counts into ex); the
+  // feasible pairs into pairs_; the pair-tracking process (true: pairs_ narrowed to one due pair); the reason
+  // when nothing is feasible; Phi and cost of every feasible pair and the index of the argmin; the
+  // explanation of the choice.
+  void apply_constraints(const DecisionInput& in, Explanation& ex);
+  void collect_feasible();
+  bool track_pair(const DecisionInput& in);
+  std::string why_none(const Explanation& ex) const;
+  std::size_t evaluate_policy();
+  void explain(std::size_t best, Explanation& ex);
   Candidate candidate(int pair);
   void dither(int cell, Decision& d) const;
 
@@ -111,7 +122,8 @@ class Scheduler {
   DecisionContext ctx_;
   std::vector<std::uint8_t> excluded_;
   std::vector<int> cells_, pairs_;
-  std::vector<std::uint8_t> any_;
+  AliveCells alive_;
+  bool slews_done_ = false;
   std::vector<float> alt_, az_, phi_, cost_;
   observatory::SlewMap slew_map_;
 };

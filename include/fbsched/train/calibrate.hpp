@@ -10,10 +10,10 @@
 namespace fbsched::train {
 
 struct S1Calibration {
-  double s1_per_min = 0.0;   // 1 / quantile of the slews
-  double quantile_s = 0.0;   // that quantile of slewTime (s)
-  double median_s = 0.0;     // the median slew (s), for context
-  long visits = 0;           // survey visits used (deep drilling sequences are scripted: left out)
+  double s1_per_min = 0.0;  // 1 / quantile of the slews
+  double quantile_s = 0.0;  // that quantile of slewTime (s)
+  double median_s = 0.0;    // the median slew (s), for context
+  long visits = 0;          // survey visits used (deep drilling sequences are scripted: left out)
 };
 
 // From the visits of a simulated survey; quantile in (0, 1). Throws Error without survey visits.

@@ -1,0 +1,23 @@
+# Training set-up of the default theta (issue 12): the eDE of `train de` on an objective that scores the
+# survey, not a proxy: the footprint balance (1 - the share of survey visits short of the region-band
+# targets), the WFD pair success (first visits of a WFD cell paired inside [W1, W2]) and the open-shutter
+# fraction (visits per unit of time), over four-week episodes (a lunation, so u and the bright-time filters
+# both matter) under three weather seeds. theta1 stays 1 (homogeneity, paper 5.3.2); the other weights may go
+# to 30 (the pair and band pulls need more than 10 against a 20-unit filter change). Reproduce with
+#   build/fbsched --config config/train_survey.yaml train de --out theta.yaml --threads 2
+train:
+  objective: "footprint_balance:1,wfd_pair_success:1,open_shutter_fraction:2"
+  episodes:
+    start: ""
+    nights: 28
+    hours: 0.0
+    seeds: [1, 2, 3]
+  holdout:
+    start: "2026-03-01"
+    nights: 14
+    seeds: [101]
+  de:
+    population: 16
+    generations: 12
+    seed: 1
+    upper: 30.0

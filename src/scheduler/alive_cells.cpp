@@ -1,0 +1,79 @@
+#include "fbsched/scheduler/alive_cells.hpp"
+
+#include <algorithm>
+
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::scheduler {
+
+void AliveCells::refresh(std::span<const std::uint8_t> excluded, int num_cells, int num_bands,
+                         std::vector<int>& alive, int code_lo, int code_hi, std::span<int> counts) {
+  if (code_lo < 0 || code_hi < code_lo || code_hi > 255 || static_cast<int>(counts.size()) < code_hi ||
+      excluded.size() < static_cast<std::size_t>(num_cells) * num_bands)
+    throw Error("alive cells: inconsistent refresh arguments");
+  const int nn = num_cells;
+  const std::uint8_t* const ex_data = excluded.data();
+  const std::size_t m = alive.size();
+  any_.assign(m, 0);
+  // Local restrict pointers: byte stores may alias anything, and would make the compiler reload the vectors'
+  // data pointers in every iteration.
+  std::uint8_t* __restrict any = any_.data();
+  int* __restrict al = alive.data();
+  int* __restrict h = hist_.data();
+  if (static_cast<int>(m) == nn && code_hi == code_lo + 1) {
+    // Every cell alive: direct indexing, which vectorises.
+    const std::uint8_t code = static_cast<std::uint8_t>(code_hi);
+    int count = 0;
+    for (int b = 0; b < num_bands; ++b) {
+      const std::uint8_t* __restrict e = ex_data + static_cast<std::size_t>(b) * nn;
+      for (int c = 0; c < nn; ++c) any[c] |= e[c] == 0 ? 1 : 0;
+      count += static_cast<int>(std::count(e, e + nn, code));
+    }
+    counts[code_hi - 1] += count;
+  } else if (code_hi == code_lo + 1) {
+    // One code: a plain count (a histogram's increments of the same slot serialise through memory).
+    const std::uint8_t code = static_cast<std::uint8_t>(code_hi);
+    int count = 0;
+    for (int b = 0; b < num_bands; ++b) {
+      const std::uint8_t* __restrict e = ex_data + static_cast<std::size_t>(b) * nn;
+      for (std::size_t i = 0; i < m; ++i) {
+        const std::uint8_t v = e[al[i]];
+        any[i] |= v == 0;
+        count += v == code;
+      }
+    }
+    counts[code_hi - 1] += count;
+  } else {
+    // Several codes (or none): four interleaved histograms, as repeated increments of one slot would
+    // serialise through memory.
+    for (int b = 0; b < num_bands; ++b) {
+      const std::uint8_t* __restrict e = ex_data + static_cast<std::size_t>(b) * nn;
+      std::size_t i = 0;
+      for (; i + 4 <= m; i += 4) {
+        const std::uint8_t v0 = e[al[i]], v1 = e[al[i + 1]], v2 = e[al[i + 2]], v3 = e[al[i + 3]];
+        any[i] |= v0 == 0;
+        any[i + 1] |= v1 == 0;
+        any[i + 2] |= v2 == 0;
+        any[i + 3] |= v3 == 0;
+        ++h[v0];
+        ++h[256 + v1];
+        ++h[512 + v2];
+        ++h[768 + v3];
+      }
+      for (; i < m; ++i) {
+        const std::uint8_t v = e[al[i]];
+        any[i] |= v == 0;
+        ++h[v];
+      }
+    }
+    for (int k = code_lo + 1; k <= code_hi; ++k)
+      counts[k - 1] += hist_[k] + hist_[256 + k] + hist_[512 + k] + hist_[768 + k];
+    hist_.fill(0);
+  }
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < m; ++i)
+    if (any[i]) al[w++] = al[i];
+  alive.resize(w);
+}
+
+}  // namespace fbsched::scheduler

@@ -1,0 +1,96 @@
+// The survey's science, not its plumbing (issue 12): a default 30-night run observes in every loaded filter
+// at close to its target share of the WFD visits, and visits GP, SCP and NES at close to their target
+// densities relative to WFD, with the paper's efficiency and pairs. Before issue 12 the same run had no u or
+// y visit, r and z 97 percent of WFD visits, and NES and SCP almost empty.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "fbsched/io/survey_model.hpp"
+#include "fbsched/sim/simulator.hpp"
+#include "fbsched/sim/summary.hpp"
+
+namespace fbsched::sim {
+namespace {
+
+struct SurveyRun {
+  std::unique_ptr<io::SurveyModel> model;
+  std::vector<io::VisitRow> visits;
+  std::vector<io::NightRow> nights;
+  Summary summary;
+};
+
+const SurveyRun& thirty_nights() {
+  static const SurveyRun run = [] {
+    SurveyRun r;
+    r.model = io::SurveyModel::build(io::Config());
+    SimParams p = sim_params_from(r.model->config);
+    p.explanations = false;
+    Simulator s(*r.model, 1, p);
+    for (int night = 0; night < 30; ++night) {
+      NightResult n = s.run_night(night);
+      r.nights.push_back(n.row);
+      for (auto& v : n.visits) r.visits.push_back(std::move(v));
+    }
+    r.summary = summarize(r.visits, r.nights, *r.model);
+    return r;
+  }();
+  return run;
+}
+
+TEST(SurveyBalance, EveryFilterNearItsShareOfWfd) {
+  const Summary& s = thirty_nights().summary;
+  const int wfd = s.region("WFD");
+  ASSERT_GE(wfd, 0);
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    const double share = 100.0 * s.band_share(wfd, b), target = 100.0 * s.band_share_target(wfd, b);
+    EXPECT_GT(s.band_visits[b], 500) << sky::kBandNames[b];
+    EXPECT_NEAR(share, target, 3.0) << "WFD share of " << sky::kBandNames[b] << " (percent)";
+  }
+}
+
+TEST(SurveyBalance, OtherRegionsNearTheirDensityRelativeToWfd) {
+  const Summary& s = thirty_nights().summary;
+  for (const char* name : {"GP", "SCP", "NES"}) {
+    const int r = s.region(name);
+    ASSERT_GE(r, 0) << name;
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      const double target = s.density_ratio_target(r, b);
+      if (!(target > 0.0)) continue;  // no target (NES u, y)
+      const double ratio = s.density_ratio(r, b);
+      EXPECT_GT(ratio, 0.5 * target) << name << " " << sky::kBandNames[b];
+      EXPECT_LT(ratio, 2.0 * target) << name << " " << sky::kBandNames[b];
+    }
+    // r, the band Table 6's targets are scaled to: within 30 percent.
+    EXPECT_NEAR(s.density_ratio(r, 2) / s.density_ratio_target(r, 2), 1.0, 0.3) << name;
+  }
+}
+
+TEST(SurveyBalance, EfficiencyAndPairs) {
+  const Summary& s = thirty_nights().summary;
+  EXPECT_GE(s.open_shutter_fraction, 0.69);
+  EXPECT_LE(s.median_airmass, 1.2);
+  EXPECT_GE(s.wfd_pair_success(), 0.45);
+  EXPECT_GE(s.footprint_balance(), 0.95);
+}
+
+TEST(SurveyBalance, FirstFilterOfANightIsThePolicysChoice) {
+  // The camera starts each night with the filter the policy picks: no filter change on the first visit, and
+  // not the same band every night.
+  const SurveyRun& run = thirty_nights();
+  std::set<char> first_bands;
+  int night = -1;
+  for (const io::VisitRow& v : run.visits) {
+    if (v.night == night) continue;
+    night = v.night;
+    first_bands.insert(v.band);
+    if (v.program != "DD") {
+      EXPECT_LT(v.slew_s, run.model->observatory.params().filter_change_s) << night;
+    }
+  }
+  EXPECT_GE(first_bands.size(), 2u);
+}
+
+}  // namespace
+}  // namespace fbsched::sim
