@@ -6,3 +6,6 @@ scheduler:
   basis_functions: [slew, revisit, coverage, quality, meridian]
   theta: [1.00, 0.84, 0.99, 1.34, 3.04]
   slew_scale_per_min: 0.43
+train:
+  td:
+    theta0: [5.0, 5.0, 5.0, 5.0, 5.0]

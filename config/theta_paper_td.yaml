@@ -7,3 +7,6 @@ scheduler:
   basis_functions: [slew, revisit, coverage, quality, meridian]
   theta: [8.18, 1.04, 3.26, 7.59, 1.13]
   slew_scale_per_min: 0.43
+train:
+  td:
+    theta0: [5.0, 5.0, 5.0, 5.0, 5.0]

@@ -1,12 +1,14 @@
 # Training set-up of the default theta (issue 12): the eDE of `train de` on an objective that scores the
 # survey, not a proxy: the footprint balance (1 - the share of survey visits short of the region-band
 # targets), the WFD pair success (first visits of a WFD cell paired inside [W1, W2]) and the open-shutter
-# fraction (visits per unit of time), over four-week episodes (a lunation, so u and the bright-time filters
+# fraction (visits per unit of time); pair success counts up to 0.52 only (the requirement, with a margin), so
+# beyond it time efficiency decides (an uncapped pair term traded 0.06 of open-shutter fraction for 0.1 of
+# pairs, below the paper's 0.70); over four-week episodes (a lunation, so u and the bright-time filters
 # both matter) under three weather seeds. theta1 stays 1 (homogeneity, paper 5.3.2); the other weights may go
 # to 30 (the pair and band pulls need more than 10 against a 20-unit filter change). Reproduce with
 #   build/fbsched --config config/train_survey.yaml train de --out theta.yaml --threads 2
 train:
-  objective: "footprint_balance:1,wfd_pair_success:1,open_shutter_fraction:2"
+  objective: "footprint_balance:3,wfd_pair_success@0.52:4,open_shutter_fraction:4"
   episodes:
     start: ""
     nights: 28

@@ -199,7 +199,8 @@ void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const train::MpiSess
     const std::vector<train::Episode> held = train::episodes_from(tc["holdout"], model->start_mjd);
     const train::ThetaObjective h(*model, held, objective);
     const std::vector<double> base = model->scheduler.theta;
-    const std::vector<double> theta0 = train::td_params_from(config).theta0;
+    // theta0: the paper's mid-range start, one 5 per basis function.
+    const std::vector<double> theta0(base.size(), 5.0);
     const std::vector<std::vector<double>> thetas = {theta0, base, best.best_x};
     const std::vector<double> v = train::parallel_map(3, threads, [&](int i) { return h(thetas[i]); });
     std::printf(

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "fbsched/metrics/metrics_json.hpp"
+#include "fbsched/metrics/paper.hpp"
 #include "fbsched/report/plot.hpp"
 #include "fbsched/sky/grid.hpp"
 #include "fbsched/util/error.hpp"
@@ -157,6 +158,40 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
                       fmt_num(x["internight_gap_median_days"], "{:.1f}"));
   }
   t6 += "</table>\n";
+  // Beside the paper's published Tables 5 and 6 (config/paper_results.json).
+  const nlohmann::json cmp = metrics::paper_comparison(j);
+  std::string tp =
+      "<table><tr><th>Table 5</th><th>ours</th><th>paper</th><th>ours - paper</th><th>OpSim V4</th></tr>\n";
+  for (auto it = cmp["table5"].begin(); it != cmp["table5"].end(); ++it)
+    tp += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", it.key(),
+                      fmt_num(it.value()["ours"]), fmt_num(it.value()["paper"]),
+                      fmt_num(it.value()["difference"], "{:+.3f}"), fmt_num(it.value()["opsim_v4"]));
+  tp += "</table>\n<table><tr><th>co-added depth median</th>";
+  for (char b : sky::kBandNames) tp += fmt::format("<th>{}</th>", b);
+  tp += "</tr>\n";
+  for (const char* r : {"WFD", "GP", "SCP", "NES"}) {
+    if (!cmp["table6"].contains(r)) continue;
+    tp += fmt::format("<tr><td>{}</td>", r);
+    for (char b : sky::kBandNames) {
+      const std::string k(1, b);
+      if (!cmp["table6"][r].contains(k)) {
+        tp += "<td>-</td>";
+        continue;
+      }
+      const nlohmann::json& v = cmp["table6"][r][k];
+      const bool short_of =
+          !v["difference"].is_number() || v["difference"].get<double>() < -cmp["tolerance_mag"].get<double>();
+      tp += fmt::format("<td{}>{} <small>vs {}</small><br>{}</td>",
+                        short_of ? R"( style="background:#fdd")" : "", fmt_num(v["ours_median"], "{:.2f}"),
+                        fmt_num(v["paper_median"], "{:.2f}"), fmt_num(v["difference"], "{:+.2f}"));
+    }
+    tp += "</tr>\n";
+  }
+  tp += fmt::format(
+      "</table>\n<p>{} of {} region-band cells more than {:.1f} mag shallower than the paper "
+      "(shaded). Source: {}</p>\n",
+      cmp["table6_short"].get<int>(), cmp["table6_cells"].get<int>(), cmp["tolerance_mag"].get<double>(),
+      html_escape(cmp["source"].get<std::string>()));
   const std::string html = fmt::format(
       R"(<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>fbsched survey report</title>
@@ -172,11 +207,13 @@ Evaluation grid HEALPix nside {}; a visit counts for every cell whose centre lie
 {}
 <h2>Co-added depth median / variance per region and band (paper Table 6 layout)</h2>
 {}
+<h2>Beside the paper (Naghib et al. 2019, Tables 5 and 6, Modified Feature-Based)</h2>
+{}
 {}
 </body></html>
 )",
       html_escape(db_path), m.visits, m.visits_per_night.size(), fmt_num(j["open_shutter_fraction"]),
-      fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, t5, t6, figures);
+      fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, t5, t6, tp, figures);
   std::ofstream f(out("index.html"));
   f << html;
   if (!f) throw Error(fmt::format("cannot write {}/index.html", out_dir));

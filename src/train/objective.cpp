@@ -163,20 +163,27 @@ class SummaryObjective final : public Objective {
   Fn fn_;
 };
 
+// sum_k w_k min(U_k, cap_k): a capped term counts only up to its cap (a requirement met is met: "pairs
+// success 0.52 or better" is wfd_pair_success@0.52), so the other terms decide beyond it.
+struct Term {
+  std::unique_ptr<Objective> objective;
+  double weight = 1.0;
+  double cap = INFINITY;
+};
+
 class WeightedSum final : public Objective {
  public:
-  WeightedSum(std::string spec, std::vector<std::pair<std::unique_ptr<Objective>, double>> terms)
-      : spec_(std::move(spec)), terms_(std::move(terms)) {}
+  WeightedSum(std::string spec, std::vector<Term> terms) : spec_(std::move(spec)), terms_(std::move(terms)) {}
   std::string name() const override { return spec_; }
   double score(const EpisodeResult& e) const override {
     double s = 0.0;
-    for (const auto& [o, w] : terms_) s += w * o->score(e);
+    for (const Term& t : terms_) s += t.weight * std::min(t.objective->score(e), t.cap);
     return s;
   }
 
  private:
   std::string spec_;
-  std::vector<std::pair<std::unique_ptr<Objective>, double>> terms_;
+  std::vector<Term> terms_;
 };
 
 template <typename T>
@@ -237,7 +244,7 @@ std::vector<std::string> objective_names() {
 
 std::unique_ptr<Objective> make_objective(const std::string& spec, const ObjectiveContext& ctx) {
   if (ctx.model == nullptr) throw Error("objective: no survey model");
-  std::vector<std::pair<std::unique_ptr<Objective>, double>> terms;
+  std::vector<Term> terms;
   std::size_t pos = 0;
   using util::trim;
   const std::string s = trim(spec);
@@ -246,19 +253,24 @@ std::unique_ptr<Objective> make_objective(const std::string& spec, const Objecti
     const std::size_t comma = std::min(s.find(',', pos), s.size());
     const std::string term = trim(s.substr(pos, comma - pos));
     const std::size_t colon = term.find(':');
-    const std::string name = trim(term.substr(0, colon));
-    double w = 1.0;
-    if (colon != std::string::npos) {
-      const std::string ws = trim(term.substr(colon + 1));
+    const std::string head = trim(term.substr(0, colon));
+    const std::size_t at = head.find('@');
+    const std::string name = trim(head.substr(0, at));
+    auto number = [&](const std::string& text, const char* what) {
+      const std::string t = trim(text);
       std::size_t used = 0;
+      double v = NAN;
       try {
-        w = std::stod(ws, &used);
+        v = std::stod(t, &used);
       } catch (const std::exception&) {
         used = 0;
       }
-      if (used == 0 || used != ws.size() || !std::isfinite(w))
-        throw Error(fmt::format("objective '{}': bad weight '{}'", spec, ws));
-    }
+      if (used == 0 || used != t.size() || !std::isfinite(v))
+        throw Error(fmt::format("objective '{}': bad {} '{}'", spec, what, t));
+      return v;
+    };
+    const double w = colon == std::string::npos ? 1.0 : number(term.substr(colon + 1), "weight");
+    const double cap = at == std::string::npos ? INFINITY : number(head.substr(at + 1), "cap");
     ObjectiveFactory f;
     {
       std::lock_guard<std::mutex> lock(registry_mutex());
@@ -270,10 +282,11 @@ std::unique_ptr<Objective> make_objective(const std::string& spec, const Objecti
       for (const std::string& n : objective_names()) known += (known.empty() ? "" : ", ") + n;
       throw Error(fmt::format("unknown objective '{}' (known: {})", name, known));
     }
-    terms.emplace_back(f(ctx), w);
+    terms.push_back({f(ctx), w, cap});
     pos = comma + 1;
   }
-  if (terms.size() == 1 && terms[0].second == 1.0) return std::move(terms[0].first);
+  if (terms.size() == 1 && terms[0].weight == 1.0 && !std::isfinite(terms[0].cap))
+    return std::move(terms[0].objective);
   return std::make_unique<WeightedSum>(s, std::move(terms));
 }
 

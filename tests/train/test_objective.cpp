@@ -48,6 +48,62 @@ TEST(Objective, WeightedSums) {
   EXPECT_DOUBLE_EQ(make_objective("U2:-1", ctx())->score(e), -3.0);
 }
 
+TEST(Objective, CappedTermsCountUpToTheirCap) {
+  const EpisodeResult e = hand_episode();
+  EXPECT_DOUBLE_EQ(make_objective("U2@2.5:2", ctx())->score(e), 5.0);     // min(3, 2.5) x 2
+  EXPECT_DOUBLE_EQ(make_objective("U2@10:2, U2", ctx())->score(e), 9.0);  // under the cap: all of it
+  EXPECT_THROW(make_objective("U2@x:1", ctx()), Error);
+  EXPECT_THROW(make_objective("U2@:1", ctx()), Error);
+}
+
+io::VisitRow visit_at(double ra, double dec, char band, double mjd, int night = 0) {
+  io::VisitRow v;
+  v.ra_deg = ra;
+  v.dec_deg = dec;
+  v.band = band;
+  v.mjd = mjd;
+  v.night = night;
+  v.program = "FBS";
+  return v;
+}
+
+TEST(Objective, FootprintBalanceAgainstTheTargets) {
+  // Every visit in WFD r: all other region-bands are short by their whole target.
+  EpisodeResult e;
+  for (int k = 0; k < 20; ++k) e.visits.push_back(visit_at(30.0 + 2.5 * k, -30.0, 'r', 61000.0 + 0.001 * k));
+  const sky::Footprint& fp = model().footprint;
+  double total = 0.0;
+  for (int r = 0; r < fp.num_regions(); ++r)
+    for (double w : fp.region(r).weights) total += w * fp.num_cells_in(r);
+  const int wfd = fp.region_index("WFD");
+  const double share = fp.region(wfd).weights[2] * fp.num_cells_in(wfd) / total;
+  EXPECT_NEAR(make_objective("footprint_balance", ctx())->score(e), share, 1e-9);
+  // Deep drilling visits are not survey visits; with no survey visit the balance is 0.
+  EpisodeResult dd;
+  dd.visits.push_back(visit_at(30.0, -30.0, 'r', 61000.0));
+  dd.visits[0].program = "DD";
+  EXPECT_DOUBLE_EQ(make_objective("footprint_balance", ctx())->score(dd), 0.0);
+}
+
+TEST(Objective, WfdPairSuccessByHand) {
+  // A visited twice 30 minutes apart (paired), B (both in WFD, away from the Galactic plane) once (not): the
+  // share of first-visit cells that paired.
+  EpisodeResult e;
+  e.visits = {visit_at(40.0, -30.0, 'g', 61000.0), visit_at(60.0, -20.0, 'r', 61000.001),
+              visit_at(40.0, -30.0, 'r', 61000.0 + 30.0 / 1440)};
+  const double fov = 1.75 * M_PI / 180;
+  std::vector<int> a, b;
+  model().grid.query_disc(40.0 * M_PI / 180, -30.0 * M_PI / 180, fov, a);
+  model().grid.query_disc(60.0 * M_PI / 180, -20.0 * M_PI / 180, fov, b);
+  ASSERT_FALSE(a.empty());
+  ASSERT_FALSE(b.empty());
+  const double want = static_cast<double>(a.size()) / static_cast<double>(a.size() + b.size());
+  EXPECT_NEAR(make_objective("wfd_pair_success", ctx())->score(e), want, 1e-12);
+  // Too soon (10 min < W1): no pair.
+  e.visits[2].mjd = 61000.0 + 10.0 / 1440;
+  EXPECT_DOUBLE_EQ(make_objective("wfd_pair_success", ctx())->score(e), 0.0);
+}
+
 TEST(Objective, ErrorsNameTheProblem) {
   try {
     make_objective("U3", ctx());

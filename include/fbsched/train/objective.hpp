@@ -48,7 +48,8 @@ struct ObjectiveContext {
 using ObjectiveFactory = std::function<std::unique_ptr<Objective>(const ObjectiveContext&)>;
 void register_objective(const std::string& name, ObjectiveFactory factory);
 std::vector<std::string> objective_names();
-// A single name or a weighted sum "name:w,name:w"; throws Error naming an unknown objective.
+// A single name or a weighted sum "name:w,name:w"; a term "name@cap:w" counts only up to cap (w min(U, cap)).
+// Throws Error naming an unknown objective or a bad number.
 std::unique_ptr<Objective> make_objective(const std::string& spec, const ObjectiveContext& ctx);
 
 }  // namespace fbsched::train
