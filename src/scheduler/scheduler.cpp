@@ -218,8 +218,12 @@ void Scheduler::dither(int cell, Decision& d) const {
   d.ra_rad = model_.grid->ra_rad(cell);
   d.dec_rad = model_.grid->dec_rad(cell);
   if (!model_.params.dither) return;
-  // Uniform over a disc of the dither radius, keyed by the visit count: reproducible and memoryless.
-  const std::int64_t index = ctx_.state->total_visits();
+  // Uniform over a disc of the dither radius, keyed by (night, cell): reproducible and memoryless, and the
+  // same offset for every visit of a cell in one night (as rubin's per-night translational dithers), so the
+  // second visit of a pair covers exactly the cells of the first.
+  const std::int64_t index = (static_cast<std::int64_t>(ctx_.state->night_index()) + 1) *
+                                 static_cast<std::int64_t>(model_.grid->size()) +
+                             cell;
   const double u = weather::key_uniform(weather::stream_key(seed_, weather::Stream::kDither, 2 * index));
   const double v = weather::key_uniform(weather::stream_key(seed_, weather::Stream::kDither, 2 * index + 1));
   const double r = astro::deg2rad(model_.params.dither_radius_deg) * std::sqrt(u);

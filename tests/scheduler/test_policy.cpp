@@ -148,6 +148,29 @@ TEST(Policy, DitherStaysInsideItsRadius) {
   EXPECT_GT(largest, deg2rad(0.2));  // the offsets are real
 }
 
+TEST(Policy, DitherIsPerNightAndCell) {
+  // One offset per cell and night (rubin's per-night dithers): a pair's two visits cover the same cells; the
+  // next night moves it.
+  Fixture f;
+  f.params.dither = true;
+  f.params.constraints = {"loaded_filter"};
+  f.params.basis_functions = {"meridian"};  // always cell 0 (HA 0)
+  f.params.theta = {1.0};
+  auto s = f.scheduler(7);
+  const Decision a = s->decide(f.input());
+  f.visit(5, kG, f.mjd - 0.01);  // another cell's visit changes nothing for cell a
+  f.mjd += 0.01;
+  const Decision b = s->decide(f.input());
+  ASSERT_EQ(a.cell, b.cell);
+  EXPECT_EQ(a.ra_rad, b.ra_rad);
+  EXPECT_EQ(a.dec_rad, b.dec_rad);
+  f.state->start_night(1, f.night_start + 1.0);
+  f.mjd += 1.0;
+  const Decision c = s->decide(f.input());
+  ASSERT_EQ(a.cell, c.cell);
+  EXPECT_NE(a.ra_rad, c.ra_rad);
+}
+
 TEST(Policy, PairTrackingSchedulesTheDueSecondVisit) {
   Fixture f;
   f.params.pair_tracking = true;

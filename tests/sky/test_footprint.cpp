@@ -30,7 +30,12 @@ TEST_F(DefaultFootprint, PaperRegions) {
   for (int r = 0; r < fp.num_regions(); ++r) EXPECT_GT(fp.num_cells_in(r), 50) << fp.region(r).name;
   const int wfd_cell = grid.cell_at(0.0, deg2rad(-30.0));
   EXPECT_DOUBLE_EQ(fp.weight(wfd_cell, Band::r), 1.0);
-  EXPECT_DOUBLE_EQ(fp.weight(wfd_cell, Band::u), 0.35);
+  EXPECT_DOUBLE_EQ(fp.weight(wfd_cell, Band::u), 0.303);  // the Table 6 weights (config/defaults.yaml)
+  // rubin's weights load from config/footprint_rubin.yaml.
+  const sky::Footprint rubin(
+      grid, io::footprint_from(io::Config::from_file(FBSCHED_SOURCE_DIR "/config/footprint_rubin.yaml")));
+  EXPECT_DOUBLE_EQ(rubin.weight(wfd_cell, Band::u), 0.35);
+  EXPECT_DOUBLE_EQ(rubin.weight(grid.cell_at(0.0, deg2rad(-80.0)), Band::y), 0.047);
   EXPECT_DOUBLE_EQ(fp.weight(grid.cell_at(deg2rad(180.0), deg2rad(60.0)), Band::r), 0.0);
 }
 
