@@ -210,7 +210,7 @@ scheduler:
   # pair and of its region-band (issue 12; the paper's bounded 1 - f5/max f5 is `coverage`), quality = Phi4,
   # meridian = Phi5 (paper Table 3).
   basis_functions: [slew, revisit, footprint, band_deficit, quality, meridian]
-  theta: [1.0, 10.0, 0.2, 8.0, 1.0, 1.0]
+  theta: [1.0, 11.0, 0.2, 8.0, 1.0, 1.0]
   # Feasibility (paper Table 4, numbered there 1-9), applied in this order, the masks that remove most cells
   # first (later ones only look at the cells left); a pair is recorded as excluded by the first that rules it
   # out. airmass_horizon (1); clouds: the dome is open; moon_avoidance (2); loaded_filter; footprint: the pair
@@ -334,3 +334,6 @@ train:
     histogram_bins: 10
     diversity_threshold: 0.2
     reseed_fraction: 0.3
+    # Place the configured scheduler.theta in the initial population (the result is then never worse on the
+    # training episodes than the policy in use).
+    start_from_configured: false

@@ -23,3 +23,6 @@ train:
     generations: 12
     seed: 1
     upper: 30.0
+    # The search starts from the configured theta as one member (a hand-tuned (1, 11, 0.2, 8, 1, 1) when this
+    # was run): a 16 x 12 search in 5 free dimensions is short, and it then cannot end below it.
+    start_from_configured: true

@@ -58,6 +58,12 @@ void DeParams::validate() const {
   for (std::size_t j = 0; j < lower.size(); ++j)
     if (!(std::isfinite(lower[j]) && std::isfinite(upper[j]) && lower[j] <= upper[j]))
       throw Error(fmt::format("de: bad bounds for coordinate {}: [{}, {}]", j + 1, lower[j], upper[j]));
+  for (const Vector& x : initial) {
+    if (x.size() != lower.size())
+      throw Error(fmt::format("de: an initial point has {} values for {} coordinates", x.size(), lower.size()));
+    for (double v : x)
+      if (!std::isfinite(v)) throw Error("de: initial points must be finite");
+  }
   if (memory_size < 1) throw Error("de: memory_size must be at least 1");
   if (!(p_best_max > 0.0 && p_best_max <= 1.0)) throw Error("de: p_best_max must be in (0, 1]");
   if (histogram_bins < 2) throw Error("de: histogram_bins must be at least 2");
@@ -116,6 +122,10 @@ DeState DifferentialEvolution::initial(const BatchEvaluator& evaluate) const {
   DeState s;
   std::mt19937_64 g = weather::make_stream(p_.seed, weather::Stream::kOptimizer, 0);
   for (int i = 0; i < p_.population; ++i) s.population.push_back(random_point(p_, g));
+  // Given points replace the first random ones (drawn all the same, so the others do not depend on them).
+  for (std::size_t i = 0; i < p_.initial.size() && i < s.population.size(); ++i)
+    for (std::size_t j = 0; j < p_.lower.size(); ++j)
+      s.population[i][j] = is_fixed(p_, j) ? p_.lower[j] : std::clamp(p_.initial[i][j], p_.lower[j], p_.upper[j]);
   s.fitness = evaluate(s.population);
   check_values(s.fitness, s.population.size());
   s.evaluations = p_.population;
@@ -270,7 +280,8 @@ nlohmann::json params_json(const DeParams& p) {
           {"p_best_max", p.p_best_max},
           {"histogram_bins", p.histogram_bins},
           {"diversity_threshold", p.diversity_threshold},
-          {"reseed_fraction", p.reseed_fraction}};
+          {"reseed_fraction", p.reseed_fraction},
+          {"initial", p.initial}};
 }
 
 // Doubles as their exact bit patterns' decimal: "%.17g" round-trips.

@@ -39,6 +39,7 @@ DeParams de_params_from(const io::Config& c, std::size_t dim) {
   p.histogram_bins = d.integer("histogram_bins", 2, 1000);
   p.diversity_threshold = d.number("diversity_threshold", 0.0, 0.999);
   p.reseed_fraction = d.number("reseed_fraction", 0.0, 0.999);
+  if (d.flag("start_from_configured")) p.initial.push_back(c["scheduler"].numbers("theta", dim));
   return p;
 }
 

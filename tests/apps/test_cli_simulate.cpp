@@ -139,10 +139,10 @@ TEST(CliSimulate, DatabaseHasEveryColumnAndSaneValues) {
   ASSERT_EQ(e.status, 0) << e.out;
   const auto j = nlohmann::json::parse(e.out);
   EXPECT_EQ(j["visit"], 5);
-  EXPECT_EQ(j["theta"].size(), 5u);
-  EXPECT_EQ(j["chosen"]["phi"].size(), 5u);
+  EXPECT_EQ(j["theta"].size(), 6u);  // one per default basis function
+  EXPECT_EQ(j["chosen"]["phi"].size(), 6u);
   double cost = 0;
-  for (int k = 0; k < 5; ++k) cost += j["theta"][k].get<double>() * j["chosen"]["phi"][k].get<double>();
+  for (int k = 0; k < 6; ++k) cost += j["theta"][k].get<double>() * j["chosen"]["phi"][k].get<double>();
   EXPECT_NEAR(j["chosen"]["cost"].get<double>(), cost, 1e-5);
   EXPECT_TRUE(j["chosen"]["cell"].is_number());
   EXPECT_TRUE(j["chosen"]["band"].is_string());
@@ -240,7 +240,7 @@ TEST(CliSimulate, AdjustChangesThePolicyFromTheNextNight) {
   ASSERT_EQ(run("simulate --nights 2 --seed 1 --quiet --out " + db).status, 0);
   const std::string policy =
       write_temp("policy.yaml",
-                 "scheduler:\n  theta: [8.18, 1.04, 5.0, 7.59, 1.13]\nfootprint:\n  regions:\n"
+                 "scheduler:\n  theta: [1.0, 10.0, 0.5, 8.0, 1.0, 1.0]\nfootprint:\n  regions:\n"
                  "    - {name: SCP, dec_min_deg: -90.0, dec_max_deg: -62.0, abs_gal_lat_max_deg: 90.0, "
                  "abs_ecl_lat_max_deg: 90.0,\n"
                  "       weights: [0.2, 0.2, 0.2, 0.2, 0.2, 0.2]}\n"

@@ -53,11 +53,11 @@ TEST(CliTrain, TdWritesThetaFragmentAndCurve) {
   EXPECT_NE(r.out.find("paper       (8.18"), std::string::npos);
   const std::string c = slurp(curve);
   EXPECT_EQ(lines(c), 301);
-  EXPECT_EQ(c.rfind("decision,alpha,td_error,reward,theta1,theta2,theta3,theta4,theta5\n", 0), 0u);
+  EXPECT_EQ(c.rfind("decision,alpha,td_error,reward,theta1,theta2,theta3,theta4,theta5,theta6\n", 0), 0u);
   // The fragment is a valid configuration with the learned theta.
   const fbsched::io::Config cfg = fbsched::io::Config::from_file(out);
-  const std::vector<double> theta = cfg["scheduler"].numbers("theta", 5);
-  EXPECT_NE(theta, (std::vector<double>{5, 5, 5, 5, 5}));
+  const std::vector<double> theta = cfg["scheduler"].numbers("theta", 6);
+  EXPECT_NE(theta, (std::vector<double>{5, 5, 5, 5, 5, 5}));
   // Deterministic.
   const std::string first = slurp(out);
   ASSERT_EQ(run("train td --decisions 300 --out " + out).status, 0);
@@ -78,7 +78,7 @@ TEST(CliTrain, DeCheckpointResumeEqualsUninterrupted) {
   EXPECT_EQ(lines(h), 5);  // header + generations 0..3
   EXPECT_EQ(h.rfind("generation,evaluations,best,mean,diversity,reseeded,theta1,", 0), 0u);
   const fbsched::io::Config cfg = fbsched::io::Config::from_file(whole);
-  EXPECT_EQ(cfg["scheduler"].numbers("theta", 5)[0], 1.0);  // theta1 fixed
+  EXPECT_EQ(cfg["scheduler"].numbers("theta", 6)[0], 1.0);  // theta1 fixed
 }
 
 TEST(CliTrain, MpiRanksEqualThreads) {

@@ -57,6 +57,22 @@ TEST(DifferentialEvolution, FindsTheGlobalMinimumOfRastrigin) {
   for (double v : s.history.back().best_x) EXPECT_NEAR(v, 0.0, 1e-2);
 }
 
+TEST(DifferentialEvolution, InitialPointsStartThePopulation) {
+  DeParams p = params(3, -5.0, 5.0, 10, 0);
+  p.generations = 1;
+  p.initial = {{1.0, 1.0, 1.0}, {9.0, 1.0, 1.0}};  // the optimum, and a point clamped to the bounds
+  const DeState s = DifferentialEvolution(p).run(serial(sphere));
+  EXPECT_EQ(s.history[0].best, 0.0);  // generation 0 already holds the optimum
+  EXPECT_EQ(s.history[0].best_x, (Vector{1.0, 1.0, 1.0}));
+  // Without them generation 0 is random and worse; the other random points are the same either way.
+  DeParams q = p;
+  q.initial.clear();
+  const DeState r = DifferentialEvolution(q).run(serial(sphere));
+  EXPECT_GT(r.history[0].best, 0.0);
+  p.initial = {{1.0, 1.0}};
+  EXPECT_THROW(DifferentialEvolution(p).run(serial(sphere)), Error);
+}
+
 TEST(DifferentialEvolution, SameSeedSameResultOtherSeedDiffers) {
   const auto run = [](std::uint64_t seed) {
     return DifferentialEvolution(params(4, -5.12, 5.12, 12, 15, seed)).run(serial(rastrigin));

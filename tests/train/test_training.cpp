@@ -13,7 +13,7 @@ TEST(Training, TrainedThetaBeatsTheta0OnHeldOutEpisodes) {
   const auto model = io::SurveyModel::build(io::Config());
   const ThetaObjective train_f(*model, {{model->start_mjd, 1, 0.0, 1}, {model->start_mjd + 20, 1, 0.0, 2}},
                                "U2");
-  DeParams p = de_params_from(model->config, 5);
+  DeParams p = de_params_from(model->config, static_cast<int>(model->scheduler.theta.size()));
   p.population = 8;
   p.generations = 4;
   const DifferentialEvolution de(p);
@@ -28,7 +28,7 @@ TEST(Training, TrainedThetaBeatsTheta0OnHeldOutEpisodes) {
   // Held out: other dates and weather seeds.
   const ThetaObjective held(
       *model, {{model->start_mjd + 120, 2, 0.0, 101}, {model->start_mjd + 200, 2, 0.0, 102}}, "U2");
-  const std::vector<double> theta0 = {5, 5, 5, 5, 5};
+  const std::vector<double> theta0(model->scheduler.theta.size(), 5.0);
   const std::vector<double> v = parallel_map(2, 2, [&](int i) { return held(i == 0 ? theta0 : best); });
   EXPECT_GT(v[1], v[0]) << "theta0 " << v[0] << " trained " << v[1];
 }

@@ -31,6 +31,9 @@ struct DeParams {
   int histogram_bins = 10;           // for the diversity entropy
   double diversity_threshold = 0.2;  // re-seed when the mean normalised gene entropy falls below this
   double reseed_fraction = 0.3;      // the worst fraction re-drawn uniformly within the bounds
+  // Points placed first in the initial population (clamped to the bounds; fixed coordinates take their
+  // value), e.g. the policy in use, so the result is never worse on the objective than a known good point.
+  std::vector<Vector> initial;
   void validate() const;
 };
 
