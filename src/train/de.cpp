@@ -60,7 +60,8 @@ void DeParams::validate() const {
       throw Error(fmt::format("de: bad bounds for coordinate {}: [{}, {}]", j + 1, lower[j], upper[j]));
   for (const Vector& x : initial) {
     if (x.size() != lower.size())
-      throw Error(fmt::format("de: an initial point has {} values for {} coordinates", x.size(), lower.size()));
+      throw Error(
+          fmt::format("de: an initial point has {} values for {} coordinates", x.size(), lower.size()));
     for (double v : x)
       if (!std::isfinite(v)) throw Error("de: initial points must be finite");
   }
@@ -125,7 +126,8 @@ DeState DifferentialEvolution::initial(const BatchEvaluator& evaluate) const {
   // Given points replace the first random ones (drawn all the same, so the others do not depend on them).
   for (std::size_t i = 0; i < p_.initial.size() && i < s.population.size(); ++i)
     for (std::size_t j = 0; j < p_.lower.size(); ++j)
-      s.population[i][j] = is_fixed(p_, j) ? p_.lower[j] : std::clamp(p_.initial[i][j], p_.lower[j], p_.upper[j]);
+      s.population[i][j] =
+          is_fixed(p_, j) ? p_.lower[j] : std::clamp(p_.initial[i][j], p_.lower[j], p_.upper[j]);
   s.fitness = evaluate(s.population);
   check_values(s.fitness, s.population.size());
   s.evaluations = p_.population;

@@ -221,7 +221,7 @@ TEST(CliSimulate, GuardsOutputAndConfiguration) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("exists"), std::string::npos) << r.out;
   EXPECT_EQ(run("simulate --nights 1 --quiet --force --out " + db).status, 0);
-  const std::string cfg = write_temp("theta.yaml", "scheduler:\n  theta: [1, 1, 1, 1, 1]\n");
+  const std::string cfg = write_temp("theta.yaml", "scheduler:\n  theta: [1, 1, 1, 1, 1, 1]\n");
   r = run("--config " + cfg + " simulate --nights 2 --quiet --resume --out " + db);
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("config.scheduler.theta"), std::string::npos) << r.out;
@@ -269,8 +269,8 @@ TEST(CliSimulate, AdjustChangesThePolicyFromTheNextNight) {
   const auto later = rows(db, "SELECT min(observationId) FROM observations WHERE night = 3")[0];
   const auto j0 = nlohmann::json::parse(run("explain " + db + " --visit " + first + " --json").out);
   const auto j3 = nlohmann::json::parse(run("explain " + db + " --visit " + later + " --json").out);
-  EXPECT_DOUBLE_EQ(j0["theta"][2].get<double>(), 3.26);
-  EXPECT_DOUBLE_EQ(j3["theta"][2].get<double>(), 5.0);
+  EXPECT_DOUBLE_EQ(j0["theta"][2].get<double>(), fbsched::io::Config()["scheduler"].numbers("theta", 6)[2]);
+  EXPECT_DOUBLE_EQ(j3["theta"][2].get<double>(), 0.5);
   // The environment and the observatory cannot be adjusted.
   const std::string site = write_temp("site.yaml", "site:\n  height_m: 100\n");
   const auto bad = run("--config " + site + " simulate --nights 5 --quiet --resume --adjust --out " + db);

@@ -10,7 +10,9 @@ namespace fbsched::train {
 namespace {
 
 TEST(Training, TrainedThetaBeatsTheta0OnHeldOutEpisodes) {
-  const auto model = io::SurveyModel::build(io::Config());
+  // The paper's experiment (5.3.2: U2 with the paper's five basis functions) on a small budget.
+  const auto model =
+      io::SurveyModel::build(io::Config::from_file(FBSCHED_SOURCE_DIR "/config/theta_paper_td.yaml"));
   const ThetaObjective train_f(*model, {{model->start_mjd, 1, 0.0, 1}, {model->start_mjd + 20, 1, 0.0, 2}},
                                "U2");
   DeParams p = de_params_from(model->config, static_cast<int>(model->scheduler.theta.size()));
