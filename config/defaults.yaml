@@ -210,7 +210,17 @@ scheduler:
   # pair and of its region-band (issue 12; the paper's bounded 1 - f5/max f5 is `coverage`), quality = Phi4,
   # meridian = Phi5 (paper Table 3).
   basis_functions: [slew, revisit, footprint, band_deficit, quality, meridian]
-  theta: [1.0, 11.0, 0.2, 8.0, 1.0, 1.0]
+  # theta trained for the survey (issue 12) by the eDE of `train de`:
+  #   build/fbsched --config config/train_survey.yaml train de --out theta.yaml --threads 2
+  # (objective footprint_balance:3,wfd_pair_success@0.52:4,open_shutter_fraction:4, the mean over three
+  # 28-night episodes from 2025-11-01 under weather seeds 1, 2, 3; population 16, 12 generations, 208
+  # evaluations, optimizer seed 1, bounds [0, 30] with theta1 = 1, started from the hand-tuned
+  # (1, 11, 0.2, 8, 1, 1); 15.5 min on 2 threads) = 7.710. Held out (14 nights from 2026-03-01, weather seed
+  # 101): theta0 (5, ..., 5) 5.480, the hand-tuned start 7.744, this 7.776. Earlier runs of the same set-up
+  # from random starts ended at (1, 12.8, 0.38, 16.6, 1.24, 22.5) = 7.698 (open-shutter fraction 0.686 over a
+  # year) and, with an uncapped pair term, (1, 26.8, 0.069, 24.0, 0.63, 25.6) (0.647). The paper's own
+  # policies: config/theta_paper_td.yaml and config/theta_paper_de.yaml.
+  theta: [1.0, 11.0, 0.2, 8.0, 0.967337, 0.5]
   # Feasibility (paper Table 4, numbered there 1-9), applied in this order, the masks that remove most cells
   # first (later ones only look at the cells left); a pair is recorded as excluded by the first that rules it
   # out. airmass_horizon (1); clouds: the dome is open; moon_avoidance (2); loaded_filter; footprint: the pair
