@@ -181,7 +181,9 @@ footprint:
   # band, relative to WFD r. They are chosen to reproduce the paper's Table 6 (issue 12): weight = the visits a
   # point needs to reach the paper's co-added depth median, 10^(0.8 (D_paper - m5)), with m5 the flux-mean
   # single-visit depth of this model's survey visits in that region and band (one default year, seed 1,
-  # measured by tools/table6_weights.py), over the same for WFD r (294 visits). The paper printed no weights;
+  # measured by tools/table6_weights.py), over the same for WFD r (294 visits); then GP x 1.3 and NES x 0.75
+  # from the first ten-year run's Table 6 (GP 0.08-0.19 mag short, its r density 0.76 of its target; NES
+  # 0.15-0.29 mag deeper than the paper). The paper printed no weights;
   # rubin's current sky_area.py weights (WFD 0.35 0.4 1 1 0.9 0.9, NES - 0.255 0.33 0.33 0.23 -, GP 0.093 0.26
   # 0.26 0.26 0.26 0.093, SCP 0.1 0.175 0.1 0.135 0.046 0.047; REFERENCE.md section 7) describe today's
   # footprint, not the paper's 2018 survey, and leave SCP z/y and GP u/y 0.3-0.6 mag short of its Table 6; they
@@ -190,11 +192,11 @@ footprint:
     - {name: SCP, dec_min_deg: -90.0, dec_max_deg: -62.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
        weights: [0.161, 0.204, 0.215, 0.118, 0.120, 0.167]}
     - {name: GP, dec_min_deg: -90.0, dec_max_deg: 10.0, abs_gal_lat_max_deg: 10.0, abs_ecl_lat_max_deg: 90.0,
-       weights: [0.165, 0.194, 0.170, 0.139, 0.141, 0.143]}
+       weights: [0.215, 0.252, 0.221, 0.181, 0.183, 0.186]}
     - {name: WFD, dec_min_deg: -62.0, dec_max_deg: 2.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
        weights: [0.303, 0.450, 1.0, 0.701, 0.568, 0.795]}
     - {name: NES, dec_min_deg: 2.0, dec_max_deg: 90.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 10.0,
-       weights: [0.0, 0.156, 0.390, 0.276, 0.230, 0.0]}
+       weights: [0.0, 0.117, 0.292, 0.207, 0.173, 0.0]}
   # Deep drilling fields (RA, Dec in deg); cells within the field of view of a centre are flagged DD.
   dd_fields:
     - {name: ELAISS1, ra_deg: 9.45, dec_deg: -44.025}

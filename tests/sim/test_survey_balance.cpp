@@ -98,3 +98,15 @@ TEST(SurveyBalance, FirstFilterOfANightIsThePolicysChoice) {
 
 }  // namespace
 }  // namespace fbsched::sim
+
+namespace fbsched::sim {
+namespace {
+
+TEST(SimParams, FirstBandFromTheConfiguration) {
+  EXPECT_EQ(sim_params_from(io::Config()).first_band, observatory::kNoBand);
+  EXPECT_EQ(sim_params_from(io::Config::from_text("sim: {first_band: r}\n", "t")).first_band, 2);
+  EXPECT_THROW(sim_params_from(io::Config::from_text("sim: {first_band: q}\n", "t")), std::exception);
+}
+
+}  // namespace
+}  // namespace fbsched::sim
