@@ -26,3 +26,19 @@ train:
     # The search starts from the configured theta as one member (a hand-tuned (1, 11, 0.2, 8, 1, 1) when this
     # was run): a 16 x 12 search in 5 free dimensions is short, and it then cannot end below it.
     start_from_configured: true
+# What the defaults were when the shipped theta was trained, so the command above reproduces it exactly (the
+# result depends only on the seeds, not on threads or ranks): the hand-tuned start, and the first Table 6
+# weights of GP and NES (the defaults have since scaled them by 1.3 and 0.75; the trained theta was kept, and
+# a one-year run with it still gives a footprint balance of 0.989).
+scheduler:
+  theta: [1.0, 11.0, 0.2, 8.0, 1.0, 1.0]
+footprint:
+  regions:
+    - {name: SCP, dec_min_deg: -90.0, dec_max_deg: -62.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
+       weights: [0.161, 0.204, 0.215, 0.118, 0.120, 0.167]}
+    - {name: GP, dec_min_deg: -90.0, dec_max_deg: 10.0, abs_gal_lat_max_deg: 10.0, abs_ecl_lat_max_deg: 90.0,
+       weights: [0.165, 0.194, 0.170, 0.139, 0.141, 0.143]}
+    - {name: WFD, dec_min_deg: -62.0, dec_max_deg: 2.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
+       weights: [0.303, 0.450, 1.0, 0.701, 0.568, 0.795]}
+    - {name: NES, dec_min_deg: 2.0, dec_max_deg: 90.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 10.0,
+       weights: [0.0, 0.156, 0.390, 0.276, 0.230, 0.0]}
