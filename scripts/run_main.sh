@@ -1,6 +1,5 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the main job: the ephemeris and the sky at the site on the first night of the
-# default survey (2025-11-01 start). Later issues make this a default simulation with its summary.
+# Sets up, builds and runs the main job: the default survey simulation and its summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
