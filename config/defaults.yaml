@@ -8,10 +8,8 @@ site:
   latitude_deg: -30.244628
   longitude_deg: -70.74941
   height_m: 2650.0
-  # Site weather for refraction (same source); refraction is not applied to alt/az output.
-  temperature_c: 11.5
-  pressure_hpa: 750.0
-  humidity: 0.4
+  # No site weather: altitudes are geometric (no refraction is modelled), so temperature, pressure and
+  # humidity would be used by nothing.
 
 time:
   # UT1 - UTC in seconds. No IERS table ships with fbsched, so UT1 = UTC + dut1 with dut1 = 0 by default
@@ -23,7 +21,8 @@ survey:
   start: "2025-11-01T12:00:00"
   # A night runs from the Sun at -12 deg in the evening to -12 deg in the morning (rubin ModelObservatory).
   night_sun_alt_deg: -12.0
-  # Astronomical twilight, used for twilight-aware behaviour.
+  # Astronomical twilight: the almanac's twilight times (`fbsched ephem`); the survey's night is
+  # night_sun_alt_deg above.
   twilight_sun_alt_deg: -18.0
   # Sunrise/sunset and moonrise/moonset: the centre of the disc 50 arcmin below the geometric horizon
   # (34' standard refraction + 16' semi-diameter), the almanac convention (Meeus 1998, ch. 15).

@@ -1,8 +1,8 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "fbsched/train/validate.hpp"
 #include "fbsched/io/config.hpp"
-#include "fbsched/io/model_config.hpp"
 
 namespace fbsched::app {
 
@@ -12,14 +12,7 @@ void add_config_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_flag("--dump", *dump, "Print the complete effective configuration (YAML)");
   cmd->callback([&global, dump] {
     const io::Config config =
-        global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
-    // Build every model once so that range errors surface here too.
-    io::site_from(config);
-    io::almanac_options_from(config);
-    io::survey_start_from(config);
-    io::conditions_params_from(config);
-    io::footprint_from(config);
-    io::weather_params_from(config);
+        train::load_validated_config(global.config_path);
     if (*dump) {
       fmt::print("{}", config.dump());
     } else {

@@ -1,9 +1,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "fbsched/train/validate.hpp"
 #include "fbsched/astro/almanac.hpp"
 #include "fbsched/astro/ephemeris.hpp"
 #include "fbsched/astro/time.hpp"
@@ -21,12 +23,12 @@ std::string when(double mjd) {
   return fmt::format("{}  (MJD {:.5f})", astro::format_iso(mjd), mjd);
 }
 
-void run_ephem(const GlobalOptions& global, const std::string& time_text, bool json) {
+void run_ephem(const GlobalOptions& global, const std::optional<std::string>& time_text, bool json) {
   const io::Config config =
-      global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
+      train::load_validated_config(global.config_path);
   const astro::Site site = io::site_from(config);
   const astro::AlmanacOptions opts = io::almanac_options_from(config);
-  const double mjd = time_text.empty() ? io::survey_start_from(config) : astro::parse_time_mjd(time_text);
+  const double mjd = time_text ? astro::parse_time_mjd(*time_text) : io::survey_start_from(config);
   const astro::Frame frame = astro::make_frame(site, mjd, opts.dut1_s);
   const astro::SunMoon sm = astro::sun_moon(frame);
   const astro::Almanac almanac(site, opts);
@@ -92,7 +94,7 @@ void run_ephem(const GlobalOptions& global, const std::string& time_text, bool j
 
 void add_ephem_command(CLI::App& app, const GlobalOptions& global) {
   auto* cmd = app.add_subcommand("ephem", "Sun, Moon, sidereal time and the night's events at the site");
-  auto time_text = std::make_shared<std::string>();
+  auto time_text = std::make_shared<std::optional<std::string>>();
   auto json = std::make_shared<bool>(false);
   cmd->add_option("--mjd,--date", *time_text, "MJD (UTC) or ISO date; default: the survey start");
   cmd->add_flag("--json", *json, "Machine-readable output");

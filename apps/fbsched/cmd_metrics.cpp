@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "fbsched/train/validate.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/metrics/metrics.hpp"
 #include "fbsched/metrics/metrics_json.hpp"
@@ -21,6 +22,7 @@ struct MetricsArgs {
   int nside = 64;
   bool json = false;
   bool paper = false;
+  bool skip_bad_rows = false;
 };
 
 // Numeric leaves of b - a, for comparisons.
@@ -126,11 +128,17 @@ void print_paper(const nlohmann::json& cmp, const std::string& name) {
 void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
   if (a.dbs.empty() || a.dbs.size() > 2) throw Error("give one database, or two to compare");
   const io::Config config =
-      global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
+      train::load_validated_config(global.config_path);
   const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
   std::vector<nlohmann::json> runs;
-  for (const auto& db : a.dbs)
-    runs.push_back(metrics::to_json(metrics::compute_metrics(metrics::read_visit_table(db), p)));
+  for (const auto& db : a.dbs) {
+    const metrics::VisitTable t = metrics::read_visit_table(db, {a.skip_bad_rows});
+    if (t.skipped_rows > 0)
+      fmt::print(stderr, "fbsched: warning: {}: skipped {} bad rows (first: {})\n", db, t.skipped_rows,
+                 t.first_skipped);
+    runs.push_back(metrics::to_json(metrics::compute_metrics(t, p)));
+    runs.back()["skipped_rows"] = t.skipped_rows;
+  }
   if (a.paper)
     for (auto& r : runs) r["paper"] = metrics::paper_comparison(r);
   if (a.json) {
@@ -156,7 +164,9 @@ void add_metrics_command(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<MetricsArgs>();
   CLI::App* cmd = app.add_subcommand("metrics", "Survey metrics of an OpSim database, or two compared");
   cmd->add_option("db", args->dbs, "One database, or two to compare")->required()->expected(1, 2);
-  cmd->add_option("--nside", args->nside, "Evaluation HEALPix nside (default 64)");
+  cmd->add_option("--nside", args->nside, "Evaluation HEALPix nside, a power of two up to 512 (default 64)");
+  cmd->add_flag("--skip-bad-rows", args->skip_bad_rows,
+                "Leave out visits with a bad value (NULL, text, out of range) and say how many");
   cmd->add_flag("--json", args->json, "JSON output with stable keys");
   cmd->add_flag("--paper", args->paper,
                 "Tables 5 and 6 beside the paper's published numbers (JSON: under the key 'paper')");

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "fbsched/train/validate.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/report/report.hpp"
 
@@ -11,13 +12,14 @@ namespace {
 struct ReportArgs {
   std::string db, out;
   int nside = 64;
+  bool skip_bad_rows = false;
 };
 
 void run_report(const GlobalOptions& global, const ReportArgs& a) {
   const io::Config config =
-      global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
+      train::load_validated_config(global.config_path);
   const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
-  const auto files = report::write_report(a.db, a.out, p);
+  const auto files = report::write_report(a.db, a.out, p, {a.skip_bad_rows});
   fmt::print("wrote {}/index.html and {} figures\n", a.out, files.size() - 1);
 }
 
@@ -28,7 +30,9 @@ void add_report_command(CLI::App& app, const GlobalOptions& global) {
   CLI::App* cmd = app.add_subcommand("report", "HTML report with PNG figures of a survey database");
   cmd->add_option("db", args->db, "Survey database")->required();
   cmd->add_option("--out", args->out, "Output directory")->required();
-  cmd->add_option("--nside", args->nside, "Evaluation HEALPix nside (default 64)");
+  cmd->add_option("--nside", args->nside, "Evaluation HEALPix nside, a power of two up to 512 (default 64)");
+  cmd->add_flag("--skip-bad-rows", args->skip_bad_rows,
+                "Leave out visits with a bad value (NULL, text, out of range) and say how many");
   cmd->callback([&global, args] { run_report(global, *args); });
 }
 

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "fbsched/train/validate.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/sky/conditions.hpp"
@@ -27,7 +28,7 @@ struct SkyArgs {
 
 void run_sky(const GlobalOptions& global, const SkyArgs& a) {
   const io::Config config =
-      global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
+      train::load_validated_config(global.config_path);
   const double mjd = astro::parse_time_mjd(a.time_text);
   if (!(a.dec_deg >= -90.0 && a.dec_deg <= 90.0))
     throw Error(fmt::format("--dec {} is out of range [-90, 90]", a.dec_deg));
@@ -106,7 +107,7 @@ void add_sky_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--ra", a->ra_deg, "Right ascension (ICRS), degrees")->required();
   cmd->add_option("--dec", a->dec_deg, "Declination (ICRS), degrees")->required();
   cmd->add_option("--fwhm500", a->fwhm500, "Fix the zenith seeing FWHM at 500 nm (arcsec)");
-  cmd->add_option("--seed", a->seed, "Seed of the weather model (default 1)");
+  cmd->add_option("--seed", a->seed, "Seed of the weather model (default 1)")->check(seed_value());
   cmd->add_flag("--json", a->json, "Machine-readable output");
   cmd->callback([&global, a] { run_sky(global, *a); });
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "fbsched/train/validate.hpp"
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/observatory/observatory.hpp"
@@ -24,16 +25,22 @@ struct SlewArgs {
   std::string loaded = "ugrizy";
 };
 
+// --loaded: distinct band letters, at most six (the default: every filter reachable, whatever the
+// configured carousel holds, as the slew table of REFERENCE.md section 4 assumes).
 observatory::BandMask parse_bands(const std::string& text) {
+  if (text.empty()) throw Error("--loaded: no filter given");
   observatory::BandMask m = 0;
-  for (char ch : text)
-    m |= static_cast<observatory::BandMask>(1u << sky::band_index(sky::band_from_name({ch})));
+  for (char ch : text) {
+    const auto bit = static_cast<observatory::BandMask>(1u << sky::band_index(sky::band_from_name({ch})));
+    if (m & bit) throw Error(fmt::format("--loaded '{}': filter {} given twice", text, ch));
+    m |= bit;
+  }
   return m;
 }
 
 void run_slew(const GlobalOptions& global, const SlewArgs& a) {
   const io::Config config =
-      global.config_path.empty() ? io::Config() : io::Config::from_file(global.config_path);
+      train::load_validated_config(global.config_path);
   observatory::ObservatoryParams params = io::observatory_params_from(config);
   if (!a.dome.empty())
     params.dome_model = a.dome == "full" ? observatory::DomeModel::full : observatory::DomeModel::lax;
@@ -118,7 +125,16 @@ void add_slew_command(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::IsMember({"lax", "full"}));
   cmd->add_option("--speed-scale", args->speed_scale_percent,
                   "Mount speed, acceleration and jerk in percent of the configured axes")
-      ->check(CLI::Range(1.0, 1000.0));
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            // CLI::Range lets NaN through (every comparison with it is false).
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (text.empty() || end != text.c_str() + text.size() || !(v >= 1.0 && v <= 1000.0))
+              return "'" + text + "' is not a number from 1 to 1000";
+            return "";
+          },
+          "PERCENT"));
   cmd->add_option("--loaded", args->loaded,
                   "Filters in the camera (default all six; band1 is always loaded)");
   cmd->callback([&global, args] { run_slew(global, *args); });

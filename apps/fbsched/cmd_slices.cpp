@@ -6,21 +6,25 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "commands.hpp"
+#include "fbsched/train/validate.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/report/plot.hpp"
 #include "fbsched/train/parallel.hpp"
 #include "fbsched/train/trainer.hpp"
 #include "fbsched/util/error.hpp"
+#include "fbsched/util/limits.hpp"
 #include "train_output.hpp"
 
 namespace fbsched::app {
 namespace {
 
 struct SlicesArgs {
-  std::string out, objective, range, start;
+  std::string out, objective, range;
+  std::optional<std::string> start;
   int param = 0;
   double hours = 4.8;
   int nights = 1;
@@ -52,7 +56,8 @@ Range parse_range(const std::string& s) {
   }
   if (!ok || !std::isfinite(r.lo) || !std::isfinite(r.hi))
     throw Error(fmt::format("--range '{}': expected LO:HI:N, e.g. 0:10:21", s));
-  if (r.n < 1 || r.n > 100000) throw Error(fmt::format("--range '{}': N must be in [1, 100000]", s));
+  if (r.n < 1 || r.n > limits::kMaxSlicePoints)
+    throw Error(fmt::format("--range '{}': N must be in [1, {}]", s, limits::kMaxSlicePoints));
   if (r.n > 1 && !(r.hi > r.lo)) throw Error(fmt::format("--range '{}': HI must be above LO", s));
   return r;
 }
@@ -65,13 +70,13 @@ void run_slices(const GlobalOptions& g, const SlicesArgs& a) {
   if (!std::filesystem::is_directory(dir))
     throw Error(fmt::format("output directory {} does not exist", dir.string()));
   const std::string png = sibling_path(a.out, ".png");
-  const io::Config config = g.config_path.empty() ? io::Config() : io::Config::from_file(g.config_path);
+  const io::Config config = train::load_validated_config(g.config_path);
   auto model = io::SurveyModel::build(config);
   const std::vector<double> theta = model->scheduler.theta;
   if (a.param < 1 || a.param > static_cast<int>(theta.size()))
     throw Error(fmt::format("--param {}: theta has coordinates 1 to {}", a.param, theta.size()));
   const std::string objective = a.objective.empty() ? config["train"].text("objective") : a.objective;
-  const double start = a.start.empty() ? model->start_mjd : astro::parse_time_mjd(a.start);
+  const double start = a.start ? astro::parse_time_mjd(*a.start) : model->start_mjd;
   const double hours = a.hours > 0 ? a.hours : 0.0;
   const int nights = hours > 0 ? std::max(1, static_cast<int>(std::ceil(hours / 24.0)) + 1) : a.nights;
   const train::ThetaObjective f(*model, {train::Episode{start, nights, hours, a.seed}}, objective);
@@ -113,14 +118,16 @@ void add_slices_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--objective", args->objective,
                   "Objective name or weighted sum (default: train.objective)");
   cmd->add_option("--param", args->param, "Which theta coordinate, 1-based")->required();
-  cmd->add_option("--range", args->range, "LO:HI:N, N points from LO to HI")->required();
+  cmd->add_option("--range", args->range,
+                  fmt::format("LO:HI:N, N points (1 to {}) from LO to HI", limits::kMaxSlicePoints))
+      ->required();
   cmd->add_option("--hours", args->hours,
-                  "Episode length in hours from the first night's start (0: --nights)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--nights", args->nights, "Episode length in nights when --hours is 0")
-      ->check(CLI::PositiveNumber);
+                  "Episode length in hours from the first night's start, up to 8784 (0: --nights)")
+      ->check(CLI::Range(0.0, 8784.0));
+  cmd->add_option("--nights", args->nights, "Episode length in nights when --hours is 0 (1 to 366)")
+      ->check(CLI::Range(1, 366));
   cmd->add_option("--start", args->start, "Episode start (MJD or ISO date; default: the survey start)");
-  cmd->add_option("--seed", args->seed, "Weather seed");
+  cmd->add_option("--seed", args->seed, "Weather seed")->check(seed_value());
   cmd->add_option("--threads", args->threads, "Threads (default: all cores)")->check(CLI::PositiveNumber);
   cmd->add_option("--out", args->out, "CSV output; the PNG plot is written beside it")->required();
   cmd->add_flag("--quiet", args->quiet, "No summary line");

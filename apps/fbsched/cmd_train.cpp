@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "commands.hpp"
+#include "fbsched/train/validate.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/survey_model.hpp"
@@ -18,6 +20,7 @@
 #include "fbsched/train/td.hpp"
 #include "fbsched/train/trainer.hpp"
 #include "fbsched/util/error.hpp"
+#include "fbsched/util/limits.hpp"
 #include "train_output.hpp"
 
 namespace fbsched::app {
@@ -30,7 +33,7 @@ double seconds_since(Clock::time_point t0) {
 }
 
 io::Config load_config(const GlobalOptions& g) {
-  return g.config_path.empty() ? io::Config() : io::Config::from_file(g.config_path);
+  return train::load_validated_config(g.config_path);
 }
 
 void check_output(const std::string& path) {
@@ -41,7 +44,8 @@ void check_output(const std::string& path) {
 }
 
 struct TdArgs {
-  std::string out, curve, start;
+  std::string out, curve;
+  std::optional<std::string> start;
   long decisions = 0;  // 0: the configuration's
   std::uint64_t seed = 1;
   int max_nights = 366;
@@ -57,7 +61,7 @@ void run_td(const GlobalOptions& g, const TdArgs& a) {
   train::TdParams p = train::td_params_from(config);
   if (a.decisions > 0) p.decisions = a.decisions;
   p.validate();
-  const double start = a.start.empty() ? model->start_mjd : astro::parse_time_mjd(a.start);
+  const double start = a.start ? astro::parse_time_mjd(*a.start) : model->start_mjd;
   const train::TdResult r = train::train_td(*model, p, train::Episode{start, a.max_nights, 0.0, a.seed});
   if (static_cast<long>(r.curve.size()) < p.decisions)
     throw Error(fmt::format("train td: only {} decisions in {} nights", r.curve.size(), r.nights));
@@ -88,7 +92,8 @@ void run_td(const GlobalOptions& g, const TdArgs& a) {
 }
 
 struct DeArgs {
-  std::string out, history, checkpoint, objective, start;
+  std::string out, history, checkpoint, objective;
+  std::optional<std::string> start;
   int nights = 0, pop = 0, generations = -1, threads = 0;
   long max_evals = -1;
   double hours = -1.0;
@@ -120,8 +125,8 @@ void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const train::MpiSess
   auto model = io::SurveyModel::build(config);
   const io::ConfigView tc = config["train"];
   std::vector<train::Episode> episodes = train::episodes_from(tc["episodes"], model->start_mjd);
-  if (!a.start.empty())
-    for (auto& e : episodes) e.start_mjd = astro::parse_time_mjd(a.start);
+  if (a.start)
+    for (auto& e : episodes) e.start_mjd = astro::parse_time_mjd(*a.start);
   if (a.nights > 0)
     for (auto& e : episodes) e.nights = a.nights;
   if (a.hours >= 0.0)
@@ -242,10 +247,12 @@ void add_train_command(CLI::App& app, const GlobalOptions& global) {
       cmd->add_subcommand("td", "Temporal-difference learning along a simulated survey (paper 5.3.1)");
   t->add_option("--out", td->out, "theta as a configuration fragment (YAML)")->required();
   t->add_option("--curve", td->curve, "Training curve CSV (default: OUT's name with _curve.csv)");
-  t->add_option("--decisions", td->decisions, "Number of TD updates (default: train.td.decisions, 3000)")
-      ->check(CLI::PositiveNumber);
+  t->add_option("--decisions", td->decisions,
+                fmt::format("Number of TD updates, 1 to {} (default: train.td.decisions, 3000)",
+                            limits::kMaxTdDecisions))
+      ->check(CLI::Range(1L, limits::kMaxTdDecisions));
   t->add_option("--start", td->start, "Start (MJD or ISO date; default: the survey start)");
-  t->add_option("--seed", td->seed, "Weather seed");
+  t->add_option("--seed", td->seed, "Weather seed")->check(seed_value());
   t->add_flag("--quiet", td->quiet, "No summary");
   t->callback([&global, td] { run_td(global, *td); });
 
@@ -264,11 +271,12 @@ void add_train_command(CLI::App& app, const GlobalOptions& global) {
   d->add_option("--history", de->history, "Per-generation CSV (default: OUT's name with _history.csv)");
   d->add_option("--objective", de->objective, "Objective name or weighted sum (default: train.objective)");
   d->add_option("--nights", de->nights, "Nights per episode (default: train.episodes.nights, 10)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 3660));
   d->add_option("--hours", de->hours, "Hours per episode from its first night's start (0: whole nights)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 24.0 * 3660));
   d->add_option("--start", de->start, "Episode start (MJD or ISO date; default: train.episodes.start)");
-  d->add_option("--seeds", de->seeds, "Weather seeds, one episode each (default: train.episodes.seeds)");
+  d->add_option("--seeds", de->seeds, "Weather seeds, one episode each (default: train.episodes.seeds)")
+      ->check(seed_value());
   d->add_option("--pop", de->pop, "Population (default: train.de.population, 50)")
       ->check(CLI::Range(5, 100000));
   d->add_option("--generations", de->generations, "Generations (default: train.de.generations, 50)")
@@ -276,6 +284,7 @@ void add_train_command(CLI::App& app, const GlobalOptions& global) {
   d->add_option("--max-evals", de->max_evals, "Budget in evaluations (default: train.de.max_evaluations)")
       ->check(CLI::NonNegativeNumber);
   d->add_option("--seed", de->seed, "Optimizer seed (default: train.de.seed)")
+      ->check(seed_value())
       ->each([de](const std::string&) { de->seed_given = true; });
   d->add_option("--threads", de->threads, "Evaluation threads per process (default: all cores)")
       ->check(CLI::PositiveNumber);

@@ -5,6 +5,18 @@
 
 namespace fbsched::app {
 
+// A seed: a decimal integer from 0 to 2^63 - 1 (no sign, no wrap-around of -1 into 2^64 - 1).
+inline CLI::Validator seed_value() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos ||
+            (text.size() == 19 && text > "9223372036854775807"))
+          return "seed '" + text + "' is not an integer from 0 to 9223372036854775807";
+        return "";
+      },
+      "SEED");
+}
+
 struct GlobalOptions {
   std::string config_path;  // --config FILE
 };

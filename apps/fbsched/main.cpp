@@ -4,9 +4,29 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "commands.hpp"
 #include "fbsched/util/error.hpp"
+
+namespace {
+// Messages from libraries (CLI11, nlohmann::json, yaml-cpp) may hold newlines or bytes that are not
+// printable; an error is always one printable line.
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n' || c == '\r' || c == '\t')
+      out += ' ';
+    else if (u < 0x20 || u == 0x7f)
+      out += '?';
+    else
+      out += c;
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"fbsched " FBSCHED_VERSION ": Feature-Based telescope scheduler and survey simulator"};
@@ -30,13 +50,21 @@ int main(int argc, char** argv) {
   fbsched::app::add_slices_command(app, global);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line, like every other error (CLI11's own exit prints a second "Run with --help" line).
+    std::fprintf(stderr, "fbsched: error: %s (see fbsched --help)\n", one_line(e.what()).c_str());
+    return e.get_exit_code() != 0 ? e.get_exit_code() : 2;
   } catch (const fbsched::Error& e) {
-    std::fprintf(stderr, "fbsched: error: %s\n", e.what());
+    std::fprintf(stderr, "fbsched: error: %s\n", one_line(e.what()).c_str());
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "fbsched: error: %s\n", e.what());
+    std::fprintf(stderr, "fbsched: error: %s\n", one_line(e.what()).c_str());
     return 1;
   }
   return 0;

@@ -17,9 +17,6 @@ void Site::validate() const {
   check("latitude_deg", latitude_deg, -90.0, 90.0);
   check("longitude_deg", longitude_deg, -180.0, 360.0);
   check("height_m", height_m, -500.0, 10000.0);
-  check("temperature_c", temperature_c, -80.0, 60.0);
-  check("pressure_hpa", pressure_hpa, 0.0, 1200.0);
-  check("humidity", humidity, 0.0, 1.0);
 }
 
 double Site::latitude_rad() const {

@@ -38,8 +38,10 @@ double parse_time_mjd(const std::string& text) {
   const double second = m[6].matched ? std::stod(m[6]) : 0.0;
   double d1, d2;
   // eraDtf2d validates the calendar date and the time of day (allowing a leap second at 23:59:60).
+  // Status +2 means the seconds run past the end of that UTC day: 23:59:60 exists only on a day that ends
+  // with a leap second.
   const int status = eraDtf2d("UTC", year, month, day, hour, minute, second, &d1, &d2);
-  if (status < 0) throw Error(fmt::format("impossible date '{}'", text));
+  if (status < 0 || (status & 2) != 0) throw Error(fmt::format("impossible date '{}'", text));
   return (d1 - kMjdZeroJd) + d2;
 }
 

@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <sstream>
 
 namespace fbsched::io {
@@ -43,11 +45,31 @@ bool parse_flag(const std::string& s, bool* out) {
   return false;
 }
 
+// A quoted scalar ("32", '1.5') is text, whatever it spells: strict YAML (issue 13) does not turn a string
+// into a number. yaml-cpp tags non-plain scalars "!".
+bool quoted(const YAML::Node& n) {
+  return n.IsScalar() && n.Tag() == "!";
+}
+
+bool valid_utf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const int extra = c < 0x80 ? 0 : (c >> 5) == 6 ? 1 : (c >> 4) == 14 ? 2 : (c >> 3) == 30 ? 3 : -1;
+    if (extra < 0 || i + extra > s.size() - 1) return false;
+    for (int k = 1; k <= extra; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 2) return false;
+    i += 1 + extra;
+  }
+  return true;
+}
+
 Kind kind_of(const YAML::Node& n) {
   if (n.IsMap()) return Kind::kMap;
   if (n.IsSequence()) return Kind::kList;
   if (!n.IsDefined() || n.IsNull()) return Kind::kNull;
   const std::string s = n.Scalar();
+  if (quoted(n)) return Kind::kText;
   double d;
   bool b;
   if (parse_flag(s, &b)) return Kind::kFlag;
@@ -90,6 +112,30 @@ void record_origins(const YAML::Node& n, const std::string& path, const std::str
   } else if (n.IsSequence()) {
     for (std::size_t i = 0; i < n.size(); ++i)
       record_origins(n[i], fmt::format("{}[{}]", path, i), source, origins);
+  }
+}
+
+// Strict YAML over the whole user tree: no duplicate keys (yaml-cpp keeps both and the lookup would take
+// one in silence), keys are plain text, every text is UTF-8.
+void check_strict(const YAML::Node& n, const std::string& path, const std::string& source) {
+  if (n.IsScalar() && !valid_utf8(n.Scalar()))
+    throw Error(fmt::format("config key '{}' ({}): not valid UTF-8 text", path, where(source, n)));
+  if (n.IsMap()) {
+    std::set<std::string> seen;
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar())
+        throw Error(fmt::format("config key under '{}' ({}): a key must be plain text", path,
+                                where(source, kv.first)));
+      const std::string key = kv.first.Scalar();
+      const std::string sub = join_path(path, key);
+      if (!valid_utf8(key))
+        throw Error(fmt::format("config key under '{}' ({}): not valid UTF-8 text", path, where(source, kv.first)));
+      if (!seen.insert(key).second)
+        throw Error(fmt::format("config key '{}' ({}): given twice", sub, where(source, kv.first)));
+      check_strict(kv.second, sub, source);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) check_strict(n[i], fmt::format("{}[{}]", path, i), source);
   }
 }
 
@@ -210,6 +256,7 @@ Config Config::from_file(const std::string& path) {
 
 void Config::merge(const YAML::Node& user, const std::string& source) {
   if (!user.IsMap()) throw Error(fmt::format("config file {}: the top level must be a mapping", source));
+  check_strict(user, "", source);
   tree_ = merge_node(tree_, user, "", source, origin_);
   origin_.erase("");
 }
@@ -276,7 +323,7 @@ std::vector<std::string> ConfigView::keys() const {
 double ConfigView::number(const std::string& key) const {
   const YAML::Node n = child(key);
   double v;
-  if (!n.IsScalar() || !parse_number(n.Scalar(), &v)) fail(key, "expected a number");
+  if (!n.IsScalar() || quoted(n) || !parse_number(n.Scalar(), &v)) fail(key, "expected a number");
   if (std::isnan(v)) fail(key, "is not a number");
   return v;
 }
@@ -296,7 +343,7 @@ int ConfigView::integer(const std::string& key, int lo, int hi) const {
 bool ConfigView::flag(const std::string& key) const {
   const YAML::Node n = child(key);
   bool b;
-  if (!n.IsScalar() || !parse_flag(n.Scalar(), &b)) fail(key, "expected true or false");
+  if (!n.IsScalar() || quoted(n) || !parse_flag(n.Scalar(), &b)) fail(key, "expected true or false");
   return b;
 }
 
@@ -321,7 +368,7 @@ std::vector<double> ConfigView::numbers(const std::string& key, std::size_t coun
   std::vector<double> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     double v;
-    if (!n[i].IsScalar() || !parse_number(n[i].Scalar(), &v))
+    if (!n[i].IsScalar() || quoted(n[i]) || !parse_number(n[i].Scalar(), &v))
       fail(key, fmt::format("item {} is not a number", i));
     out.push_back(v);
   }
@@ -339,12 +386,18 @@ std::vector<std::string> ConfigView::texts(const std::string& key) const {
   return out;
 }
 
-std::vector<ConfigView> ConfigView::items(const std::string& key) const {
+std::vector<ConfigView> ConfigView::items(const std::string& key, const std::vector<std::string>& allowed) const {
   const YAML::Node n = child(key);
   if (!n.IsSequence()) fail(key, "expected a list");
   std::vector<ConfigView> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsMap()) fail(key, fmt::format("item {} is not a mapping", i));
+    if (!allowed.empty())
+      for (const auto& kv : n[i]) {
+        const std::string k = kv.first.as<std::string>();
+        if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
+          fail(key, fmt::format("item {}: unknown key '{}' (expected {})", i, k, fmt::join(allowed, ", ")));
+      }
     out.emplace_back(config_, n[i], fmt::format("{}[{}]", child_path(key), i));
   }
   return out;

@@ -10,6 +10,7 @@
 #include "fbsched/scheduler/plugins.hpp"
 #include "fbsched/scheduler/scheduler.hpp"
 #include "fbsched/util/error.hpp"
+#include "fbsched/util/limits.hpp"
 
 namespace fbsched::io {
 
@@ -20,9 +21,6 @@ astro::Site site_from(const Config& c) {
   site.latitude_deg = s.number("latitude_deg", -90.0, 90.0);
   site.longitude_deg = s.number("longitude_deg", -180.0, 360.0);
   site.height_m = s.number("height_m", -500.0, 10000.0);
-  site.temperature_c = s.number("temperature_c", -80.0, 60.0);
-  site.pressure_hpa = s.number("pressure_hpa", 0.0, 1200.0);
-  site.humidity = s.number("humidity", 0.0, 1.0);
   site.validate();
   return site;
 }
@@ -118,13 +116,16 @@ sky::SkyGrid grid_from(const Config& c) {
   const ConfigView g = c["sky_grid"];
   const std::string type = g.choice("type", {"healpix", "fields"});
   if (type == "healpix") {
-    const int nside = g.integer("nside", 1, 8192);
+    const int nside = g.integer("nside", 1, limits::kMaxGridNside);
     if ((nside & (nside - 1)) != 0) g.fail("nside", fmt::format("{} is not a power of two", nside));
     return sky::SkyGrid::healpix(nside);
   }
   const std::string path = g.text("fields_csv");
   if (path.empty()) g.fail("fields_csv", "type is fields but no CSV file is named");
-  return sky::SkyGrid::fields_from_csv(path);
+  sky::SkyGrid grid = sky::SkyGrid::fields_from_csv(path);
+  if (static_cast<std::size_t>(grid.size()) > limits::kMaxGridCells)
+    g.fail("fields_csv", fmt::format("{} fields is more than the limit of {}", grid.size(), limits::kMaxGridCells));
+  return grid;
 }
 
 sky::FootprintSpec footprint_from(const Config& c) {
@@ -190,9 +191,9 @@ weather::WeatherParams weather_params_from(const Config& c) {
     }
   }
   const ConfigView d = c["downtime"];
-  for (const ConfigView& r : d.items("unscheduled"))
+  for (const ConfigView& r : d.items("unscheduled", {"nights", "probability"}))
     p.downtime.unscheduled.push_back({r.integer("nights", 1, 366), r.number("probability", 0.0, 1.0)});
-  for (const ConfigView& r : d.items("scheduled"))
+  for (const ConfigView& r : d.items("scheduled", {"night", "nights"}))
     p.downtime.scheduled.push_back({r.integer("night", 0, 1000000), r.integer("nights", 1, 10000)});
   try {
     p.seeing.validate();
@@ -331,9 +332,16 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
   }
   p.pairs_in_all_regions = s.flag("pairs_in_all_regions");
   p.dither = s.flag("dither");
-  p.dither_radius_deg = s.number("dither_radius_deg", 0.0, 10.0);
+  // A dither moves the pointing within the field of view (rubin: 0.7 deg of a 1.75 deg radius); beyond
+  // the radius the cell would no longer be in its own visit.
+  p.dither_radius_deg = s.number("dither_radius_deg", 0.0, fov_radius_deg_from(c));
   p.pair_tracking = s.flag("pair_tracking");
   p.pair_tracking_gap_min = s.number("pair_tracking_gap_min", 0.0, 720.0);
+  if (p.pair_tracking && p.pair_tracking_gap_min >= p.w2_min)
+    s.fail("pair_tracking_gap_min",
+           fmt::format("{} min is not below the pair window's end W2 = {} min (no second visit could be "
+                       "tracked)",
+                       p.pair_tracking_gap_min, p.w2_min));
 
   const ConfigView d = c["deep_drilling"];
   p.deep_drilling.enabled = d.flag("enabled");
@@ -357,8 +365,8 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
 }
 
 metrics::MetricsParams metrics_params_from(const Config& c, int nside) {
-  if (nside < 1 || nside > 1024 || (nside & (nside - 1)) != 0)
-    throw Error(fmt::format("--nside {} must be a power of two from 1 to 1024", nside));
+  if (nside < 1 || nside > limits::kMaxMetricsNside || (nside & (nside - 1)) != 0)
+    throw Error(fmt::format("--nside {} must be a power of two from 1 to {}", nside, limits::kMaxMetricsNside));
   metrics::MetricsParams p;
   p.nside = nside;
   p.fov_radius_deg = fov_radius_deg_from(c);

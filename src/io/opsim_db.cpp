@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <string_view>
 
+#include "fbsched/io/row_reader.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::io {
@@ -71,7 +74,7 @@ void OpsimDb::exec(const char* sql) const {
   }
 }
 
-OpsimDb OpsimDb::create(const std::string& path) {
+OpsimDb OpsimDb::create(const std::string& path, bool wal) {
   if (std::filesystem::exists(path)) throw Error(fmt::format("{} already exists", path));
   sqlite3* db = nullptr;
   const int rc = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
@@ -80,7 +83,9 @@ OpsimDb OpsimDb::create(const std::string& path) {
     throw Error(fmt::format("cannot create database {}: {}", path, sqlite3_errstr(rc)));
   }
   OpsimDb out(db, path);
-  out.exec("PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;");
+  // A database built under a temporary name uses a rollback journal, so that it is one file that can be
+  // renamed into place (a WAL file is named after its database); it switches to WAL once in place.
+  out.exec(wal ? "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;" : "PRAGMA journal_mode=DELETE; PRAGMA synchronous=FULL;");
   out.exec("BEGIN");
   out.exec(kObservationsSchema);
   out.exec("CREATE TABLE info (Parameter TEXT PRIMARY KEY, Value TEXT)");
@@ -115,13 +120,45 @@ OpsimDb OpsimDb::open(const std::string& path, bool writable) {
   return out;
 }
 
+void OpsimDb::enable_wal() {
+  Stmt s(db_, "PRAGMA journal_mode=WAL");
+  s.step(db_);
+  if (s.t(0) != "wal") throw Error(fmt::format("database {}: cannot switch to WAL mode", path_));
+  exec("PRAGMA synchronous=NORMAL");
+}
+
+void OpsimDb::checkpoint() {
+  int log = 0, done = 0;
+  const int rc = sqlite3_wal_checkpoint_v2(db_, nullptr, SQLITE_CHECKPOINT_TRUNCATE, &log, &done);
+  if (rc != SQLITE_OK)
+    throw Error(fmt::format("database {}: final checkpoint failed: {}", path_, sqlite3_errmsg(db_)));
+  if (log > 0 && done < log)
+    throw Error(fmt::format("database {}: final checkpoint merged {} of {} pages", path_, done, log));
+}
+
+void OpsimDb::close() {
+  sqlite3_finalize(visit_stmt_);
+  sqlite3_finalize(expl_stmt_);
+  visit_stmt_ = expl_stmt_ = nullptr;
+  if (db_) {
+    const int rc = sqlite3_close(db_);
+    db_ = nullptr;
+    if (rc != SQLITE_OK) throw Error(fmt::format("database {}: cannot close: {}", path_, sqlite3_errstr(rc)));
+  }
+}
+
 void OpsimDb::write_info(const std::vector<std::pair<std::string, std::string>>& rows) {
   Stmt s(db_, "INSERT OR REPLACE INTO info (Parameter, Value) VALUES (?, ?)");
   exec("BEGIN");
   for (const auto& [k, v] : rows) {
     sqlite3_bind_text(s.s, 1, k.c_str(), -1, SQLITE_TRANSIENT);
     sqlite3_bind_text(s.s, 2, v.c_str(), -1, SQLITE_TRANSIENT);
-    s.step(db_);
+    try {
+      s.step(db_);
+    } catch (...) {
+      exec("ROLLBACK");
+      throw;
+    }
     sqlite3_reset(s.s);
   }
   exec("COMMIT");
@@ -219,43 +256,73 @@ void OpsimDb::add_night(const NightRow& n) {
 std::vector<VisitRow> OpsimDb::visits() const {
   std::vector<VisitRow> out;
   Stmt s(db_, "SELECT * FROM observations ORDER BY observationId");
+  RowReader r(s.s, path_, "observations");
+  // Ranges as for any OpSim database (metrics/visit_table.cpp); angles of the Sun and Moon as computed.
   while (s.step(db_)) {
     VisitRow v;
     int k = 0;
-    v.id = s.l(k++);
-    v.ra_deg = s.d(k++), v.dec_deg = s.d(k++), v.mjd = s.d(k++), v.exposure_s = s.d(k++);
-    const std::string band = s.t(k++);
-    v.band = band.empty() ? '?' : band[0];
+    v.id = r.integer(k++, "observationId", 0, INT64_MAX);
+    r.at_row(v.id);
+    v.ra_deg = r.real(k++, "fieldRA", 0.0, 360.0);
+    v.dec_deg = r.real(k++, "fieldDec", -90.0, 90.0);
+    v.mjd = r.real(k++, "observationStartMJD", -100000.0, 200000.0);
+    v.exposure_s = r.real(k++, "visitExposureTime", 0.0, 1e5);
+    const std::string band = r.text(k++, "band", false);
+    if (band.size() != 1 || std::string_view("ugrizy").find(band[0]) == std::string_view::npos)
+      r.fail("band", fmt::format("unknown band '{:.20}'", band));
+    v.band = band[0];
     ++k;  // filter
-    v.rot_sky_deg = s.d(k++);
-    v.nexp = s.i(k++);
-    v.airmass = s.d(k++), v.fwhm500 = s.d(k++), v.fwhm_eff = s.d(k++), v.fwhm_geom = s.d(k++),
-    v.sky_mag = s.d(k++);
-    v.night = s.i(k++);
-    v.slew_s = s.d(k++), v.visit_s = s.d(k++), v.slew_distance_deg = s.d(k++), v.m5 = s.d(k++);
-    v.alt_deg = s.d(k++), v.az_deg = s.d(k++), v.pa_deg = s.d(k++), v.cloud = s.d(k++);
-    v.moon_alt = s.d(k++), v.sun_alt = s.d(k++), v.moon_az = s.d(k++), v.sun_az = s.d(k++);
-    v.moon_ra = s.d(k++), v.moon_dec = s.d(k++), v.sun_ra = s.d(k++), v.sun_dec = s.d(k++);
-    v.moon_distance = s.d(k++), v.solar_elong = s.d(k++), v.moon_phase = s.d(k++), v.lst_deg = s.d(k++);
-    v.cum_tel_az_deg = s.d(k++), v.rot_tel_deg = s.d(k++);
-    v.note = s.t(k++), v.target_name = s.t(k++), v.reason = s.t(k++), v.program = s.t(k++);
+    v.rot_sky_deg = r.real(k++, "rotSkyPos", -720.0, 720.0);
+    v.nexp = r.integer32(k++, "numExposures", 1, 1000);
+    v.airmass = r.real(k++, "airmass", 0.99, 100.0);
+    v.fwhm500 = r.real(k++, "seeingFwhm500", 0.0, 100.0);
+    v.fwhm_eff = r.real(k++, "seeingFwhmEff", 0.0, 100.0);
+    v.fwhm_geom = r.real(k++, "seeingFwhmGeom", 0.0, 100.0);
+    v.sky_mag = r.real(k++, "skyBrightness", 0.0, 40.0);
+    v.night = r.integer32(k++, "night", 0, 10000000);
+    v.slew_s = r.real(k++, "slewTime", 0.0, 1e6);
+    v.visit_s = r.real(k++, "visitTime", 0.0, 1e6);
+    v.slew_distance_deg = r.real(k++, "slewDistance", 0.0, 360.0);
+    v.m5 = r.real(k++, "fiveSigmaDepth", 0.0, 40.0);
+    v.alt_deg = r.real(k++, "altitude", -90.0, 90.0);
+    v.az_deg = r.real(k++, "azimuth", -360.0, 720.0);
+    v.pa_deg = r.real(k++, "paraAngle", -360.0, 360.0);
+    v.cloud = r.real(k++, "cloud", 0.0, 1.0);
+    v.moon_alt = r.real(k++, "moonAlt", -90.0, 90.0);
+    v.sun_alt = r.real(k++, "sunAlt", -90.0, 90.0);
+    v.moon_az = r.real(k++, "moonAz", -360.0, 720.0);
+    v.sun_az = r.real(k++, "sunAz", -360.0, 720.0);
+    v.moon_ra = r.real(k++, "moonRA", -360.0, 720.0);
+    v.moon_dec = r.real(k++, "moonDec", -90.0, 90.0);
+    v.sun_ra = r.real(k++, "sunRA", -360.0, 720.0);
+    v.sun_dec = r.real(k++, "sunDec", -90.0, 90.0);
+    v.moon_distance = r.real(k++, "moonDistance", 0.0, 180.0);
+    v.solar_elong = r.real(k++, "solarElong", 0.0, 180.0);
+    v.moon_phase = r.real(k++, "moonPhase", 0.0, 100.0);
+    v.lst_deg = r.real(k++, "observationStartLST", -360.0, 720.0);
+    v.cum_tel_az_deg = r.real(k++, "cummTelAz", -1e4, 1e4);
+    v.rot_tel_deg = r.real(k++, "rotTelPos", -720.0, 720.0);
+    v.note = r.text(k++, "scheduler_note"), v.target_name = r.text(k++, "target_name");
+    v.reason = r.text(k++, "observation_reason"), v.program = r.text(k++, "science_program");
     out.push_back(std::move(v));
   }
   return out;
 }
 
 namespace {
-ExplanationRow read_expl(const Stmt& s) {
+ExplanationRow read_expl(const Stmt& s, RowReader& r) {
   ExplanationRow e;
-  e.id = s.l(0);
-  e.kind = s.t(1);
-  e.cell = s.i(2);
-  e.dd_field = s.i(3);
+  e.id = r.integer(0, "observationId", 0, INT64_MAX);
+  r.at_row(e.id);
+  e.kind = r.text(1, "kind");
+  // Range against the grid and the deep drilling fields is checked where they are known (the simulator).
+  e.cell = r.integer32(2, "cell", -1, INT32_MAX);
+  e.dd_field = r.integer32(3, "dd_field", -1, INT32_MAX);
   e.cost = s.d(4);
-  e.phi = s.t(5);
-  e.features = s.t(6);
-  e.excluded = s.t(7);
-  e.candidates = s.t(8);
+  e.phi = r.text(5, "phi");
+  e.features = r.text(6, "features");
+  e.excluded = r.text(7, "excluded");
+  e.candidates = r.text(8, "candidates");
   return e;
 }
 }  // namespace
@@ -263,21 +330,36 @@ ExplanationRow read_expl(const Stmt& s) {
 std::vector<ExplanationRow> OpsimDb::explanations() const {
   std::vector<ExplanationRow> out;
   Stmt s(db_, "SELECT * FROM explanations ORDER BY observationId");
-  while (s.step(db_)) out.push_back(read_expl(s));
+  RowReader r(s.s, path_, "explanations");
+  while (s.step(db_)) out.push_back(read_expl(s, r));
   return out;
 }
 
 std::optional<ExplanationRow> OpsimDb::explanation(std::int64_t id) const {
   Stmt s(db_, "SELECT * FROM explanations WHERE observationId = ?");
   sqlite3_bind_int64(s.s, 1, id);
-  if (s.step(db_)) return read_expl(s);
+  RowReader r(s.s, path_, "explanations");
+  if (s.step(db_)) return read_expl(s, r);
   return std::nullopt;
 }
 
 std::vector<NightRow> OpsimDb::nights() const {
   std::vector<NightRow> out;
   Stmt s(db_, "SELECT * FROM nights ORDER BY night");
-  while (s.step(db_)) out.push_back({s.i(0), s.d(1), s.d(2), s.t(3), s.i(4), s.d(5)});
+  RowReader r(s.s, path_, "nights");
+  while (s.step(db_)) {
+    NightRow n;
+    n.night = r.integer32(0, "night", 0, 10000000);
+    r.at_row(n.night);
+    n.start_mjd = r.real(1, "start_mjd", -100000.0, 200000.0);
+    n.end_mjd = r.real(2, "end_mjd", n.start_mjd, n.start_mjd + 1.0);
+    n.status = r.text(3, "status", false);
+    if (n.status != "observed" && n.status != "cloudy" && n.status != "downtime")
+      r.fail("status", fmt::format("'{:.20}' is not observed, cloudy or downtime", n.status));
+    n.visits = r.integer32(4, "visits", 0, 100000);
+    n.open_s = r.real(5, "open_s", 0.0, 86400.0);
+    out.push_back(n);
+  }
   return out;
 }
 

@@ -8,12 +8,13 @@
 #include <filesystem>
 #include <set>
 
+#include "fbsched/io/row_reader.hpp"
 #include "fbsched/sky/bands.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::metrics {
 
-VisitTable read_visit_table(const std::string& path) {
+VisitTable read_visit_table(const std::string& path, const ReadOptions& options) {
   if (!std::filesystem::exists(path)) throw Error(fmt::format("{}: no such database", path));
   sqlite3* db = nullptr;
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
@@ -44,44 +45,59 @@ VisitTable read_visit_table(const std::string& path) {
     if (!cols.count(c)) throw Error(fmt::format("{}: observations has no column {}", path, c));
   auto opt = [&](const char* c) { return cols.count(c) ? std::string(c) : std::string("NULL"); };
   const std::string sql = fmt::format(
-      "SELECT fieldRA, fieldDec, observationStartMJD, visitExposureTime, {}, airmass, fiveSigmaDepth, night, "
-      "{}, "
-      "{}, {}, {}, {} FROM observations ORDER BY observationStartMJD",
+      "SELECT rowid, fieldRA, fieldDec, observationStartMJD, visitExposureTime, {}, airmass, fiveSigmaDepth, "
+      "night, {}, {}, {}, {}, {} FROM observations ORDER BY observationStartMJD, rowid",
       band_col, opt("seeingFwhmEff"), opt("altitude"), opt("azimuth"), opt("slewTime"), opt("visitTime"));
   sqlite3_stmt* s = nullptr;
   if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK)
     throw Error(fmt::format("{}: {}", path, sqlite3_errmsg(db)));
+  struct Finalizer {
+    sqlite3_stmt* s;
+    ~Finalizer() { sqlite3_finalize(s); }
+  } finalizer{s};
   VisitTable t;
-  auto num = [&](int k) {
-    return sqlite3_column_type(s, k) == SQLITE_NULL ? NAN : sqlite3_column_double(s, k);
-  };
+  io::RowReader row(s, path, "observations");
   int rc;
   while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
-    t.ra_deg.push_back(num(0));
-    t.dec_deg.push_back(num(1));
-    t.mjd.push_back(num(2));
-    t.exposure_s.push_back(num(3));
-    const unsigned char* b = sqlite3_column_text(s, 4);
-    int band = -1;
+    row.at_row(sqlite3_column_int64(s, 0));
+    // Ranges: OpSim conventions (REFERENCE.md section 11); MJD as for dates everywhere in fbsched.
     try {
-      band = sky::band_index(
-          sky::band_from_name(b ? std::string(reinterpret_cast<const char*>(b)).substr(0, 1) : ""));
-    } catch (const Error&) {
-      sqlite3_finalize(s);
-      throw Error(fmt::format("{}: visit {} has an unknown band '{}'", path, t.mjd.size(),
-                              b ? reinterpret_cast<const char*>(b) : ""));
+      const double ra = row.real(1, "fieldRA", 0.0, 360.0), dec = row.real(2, "fieldDec", -90.0, 90.0);
+      const double mjd = row.real(3, "observationStartMJD", -100000.0, 200000.0);
+      const double exposure = row.real(4, "visitExposureTime", 0.0, 1e5);
+      const std::string name = row.text(5, band_col.c_str(), false);
+      int band = -1;
+      try {
+        band = sky::band_index(sky::band_from_name(name.substr(0, 1)));
+      } catch (const Error&) {
+        row.fail(band_col.c_str(), fmt::format("unknown band '{:.20}'", name));
+      }
+      const double airmass = row.real(6, "airmass", 0.99, 100.0);
+      const double m5 = row.real(7, "fiveSigmaDepth", 0.0, 40.0);
+      const int night = row.integer32(8, "night", 0, 10000000);
+      const double fwhm = row.real(9, "seeingFwhmEff", 0.0, 100.0, true);
+      const double alt = row.real(10, "altitude", -90.0, 90.0, true);
+      const double az = row.real(11, "azimuth", -360.0, 720.0, true);
+      const double slew = row.real(12, "slewTime", 0.0, 1e6, true);
+      const double visit = row.real(13, "visitTime", 0.0, 1e6, true);
+      t.ra_deg.push_back(ra);
+      t.dec_deg.push_back(dec);
+      t.mjd.push_back(mjd);
+      t.exposure_s.push_back(exposure);
+      t.band.push_back(static_cast<std::int8_t>(band));
+      t.airmass.push_back(airmass);
+      t.m5.push_back(m5);
+      t.night.push_back(night);
+      t.fwhm_eff.push_back(fwhm);
+      t.alt_deg.push_back(alt);
+      t.az_deg.push_back(az);
+      t.slew_s.push_back(slew);
+      t.visit_s.push_back(visit);
+    } catch (const io::BadRow& e) {
+      if (!options.skip_bad_rows) throw;
+      if (t.skipped_rows++ == 0) t.first_skipped = e.what();
     }
-    t.band.push_back(static_cast<std::int8_t>(band));
-    t.airmass.push_back(num(5));
-    t.m5.push_back(num(6));
-    t.night.push_back(sqlite3_column_int(s, 7));
-    t.fwhm_eff.push_back(num(8));
-    t.alt_deg.push_back(num(9));
-    t.az_deg.push_back(num(10));
-    t.slew_s.push_back(num(11));
-    t.visit_s.push_back(num(12));
   }
-  sqlite3_finalize(s);
   if (rc != SQLITE_DONE) throw Error(fmt::format("{}: corrupt database ({})", path, sqlite3_errstr(rc)));
   return t;
 }

@@ -1,5 +1,7 @@
 #include "fbsched/scheduler/feature_state.hpp"
 
+#include <fmt/format.h>
+
 #include <climits>
 #include <cmath>
 
@@ -37,7 +39,15 @@ void FeatureState::start_night(int night_index, double night_start_mjd) {
 
 void FeatureState::add_visit(double mjd, int band, double m5, std::span<const int> cells, int centre,
                              int dd) {
-  if (band < 0 || band >= sky::kNumBands) throw Error("feature state: band out of range");
+  if (band < 0 || band >= sky::kNumBands) throw Error(fmt::format("feature state: band {} out of range", band));
+  // A visit's centre cell (-1: none) and deep drilling field (-1: none) come from the scheduler or, on a
+  // resume, from the database: out of range is corrupt input, never a value to index with or to ignore.
+  if (centre < -1 || centre >= static_cast<int>(cell_tonight_.size()))
+    throw Error(fmt::format("feature state: cell {} is not in the grid of {} cells", centre, cell_tonight_.size()));
+  if (dd < -1 || dd >= static_cast<int>(dd_tonight_.size()))
+    throw Error(fmt::format("feature state: deep drilling field {} is not one of the {} fields", dd,
+                            dd_tonight_.size()));
+  if (!std::isfinite(mjd)) throw Error("feature state: the visit's time is not finite");
   // A reference-quality visit adds 1; flux units so that ratios of co-added depths mean something.
   const float gain =
       std::isfinite(m5) ? static_cast<float>(std::pow(10.0, 0.8 * (m5 - m5_ref_[band]))) : 0.0f;
@@ -51,7 +61,7 @@ void FeatureState::add_visit(double mjd, int band, double m5, std::span<const in
     cell_last_tonight_[c] = mjd;
     coadd_[p] += gain;
   }
-  if (dd >= 0 && dd < static_cast<int>(dd_tonight_.size())) {
+  if (dd >= 0) {
     if (dd_total_tonight(dd) == 0) dd_last_night_[dd] = night_index_;
     ++dd_tonight_[dd][band];
   }

@@ -226,7 +226,7 @@ ObjectiveParams objective_params_from(const io::Config& c) {
   p.discount = t.number("discount", 0.0, 1.0);
   p.reward.slew_per_min = t.number("reward_slew_per_min", 0.0, 1e6);
   p.reward.airmass = t.number("reward_airmass", 0.0, 1e6);
-  p.metrics_nside = t.integer("metrics_nside", 1, 1024);
+  p.metrics_nside = t.integer("metrics_nside", 1, 512);
   return p;
 }
 

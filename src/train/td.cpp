@@ -6,13 +6,15 @@
 #include <cmath>
 
 #include "fbsched/util/error.hpp"
+#include "fbsched/util/limits.hpp"
 
 namespace fbsched::train {
 
 void TdParams::validate() const {
   if (!(gamma >= 0.0 && gamma <= 1.0)) throw Error("train.td.gamma must be in [0, 1]");
   if (!(learning_rate > 0.0)) throw Error("train.td.learning_rate must be positive");
-  if (decisions < 1) throw Error("train td: --decisions must be at least 1");
+  if (decisions < 1 || decisions > limits::kMaxTdDecisions)
+    throw Error(fmt::format("train td: --decisions {} is out of range [1, {}]", decisions, limits::kMaxTdDecisions));
   for (double t : theta0)
     if (!std::isfinite(t)) throw Error("train.td.theta0 must be finite");
 }
@@ -23,7 +25,7 @@ TdParams td_params_from(const io::Config& c) {
   p.gamma = t.number("gamma", 0.0, 1.0);
   p.learning_rate = t.number("learning_rate", 1e-12, 1e3);
   p.log10_rate = t.choice("learning_rate_log", {"ln", "log10"}) == "log10";
-  p.decisions = t.integer("decisions", 1, 100000000);
+  p.decisions = t.integer("decisions", 1, static_cast<int>(limits::kMaxTdDecisions));
   p.theta0 = t.numbers("theta0", c["scheduler"].texts("basis_functions").size());
   p.reward = objective_params_from(c).reward;
   p.validate();

@@ -33,6 +33,8 @@ DeParams de_params_from(const io::Config& c, std::size_t dim) {
   p.lower.assign(dim, lo);
   p.upper.assign(dim, hi);
   const double fixed = d.number("fixed_first", -1e9, 1e9);
+  if (fixed >= 0.0 && !(fixed >= lo && fixed <= hi))
+    d.fail("fixed_first", fmt::format("{} is outside the bounds [{}, {}]", fixed, lo, hi));
   if (fixed >= 0.0 && dim > 0) p.lower[0] = p.upper[0] = fixed;
   p.memory_size = d.integer("memory_size", 1, 1000);
   p.p_best_max = d.number("p_best_max", 1e-6, 1.0);

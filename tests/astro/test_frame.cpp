@@ -77,7 +77,7 @@ TEST(Site, ValidatesRanges) {
   s.latitude_deg = 95.0;
   EXPECT_THROW(s.validate(), Error);
   s = Site{};
-  s.humidity = 1.5;
+  s.height_m = -1000.0;
   EXPECT_THROW(s.validate(), Error);
   EXPECT_NO_THROW(Site{}.validate());
   // Local mean noon at Cerro Pachon is 16:43 UTC.

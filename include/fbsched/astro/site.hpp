@@ -9,9 +9,8 @@ struct Site {
   double latitude_deg = -30.244628;
   double longitude_deg = -70.74941;  // east positive
   double height_m = 2650.0;
-  double temperature_c = 11.5;
-  double pressure_hpa = 750.0;
-  double humidity = 0.4;
+  // No temperature, pressure or humidity: alt/az are geometric (no refraction model), so nothing would
+  // use them (issue 13: configuration that is accepted and ignored goes).
 
   // Throws Error naming the first value out of range.
   void validate() const;

@@ -66,7 +66,8 @@ class ConfigView {
   std::vector<double> numbers(const std::string& key, std::size_t count) const;
   // A list of text values (e.g. band names).
   std::vector<std::string> texts(const std::string& key) const;
-  std::vector<ConfigView> items(const std::string& key) const;
+  // The list's mappings; with allowed, a key outside it is an error (lists with no default element).
+  std::vector<ConfigView> items(const std::string& key, const std::vector<std::string>& allowed = {}) const;
   std::vector<std::string> keys() const;
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;

@@ -49,11 +49,19 @@ struct NightRow {
 class OpsimDb {
  public:
   // Creates a new database at path (which must not exist) or opens an existing one for resuming or reading.
-  static OpsimDb create(const std::string& path);
+  // wal false: a rollback journal, for a database built under a temporary name and renamed into place.
+  static OpsimDb create(const std::string& path, bool wal = true);
   static OpsimDb open(const std::string& path, bool writable);
   OpsimDb(OpsimDb&& other) noexcept;
   OpsimDb& operator=(OpsimDb&&) = delete;
   ~OpsimDb();
+
+  // Switches a database to WAL mode (after it is in place).
+  void enable_wal();
+  // Merges the WAL into the database and truncates it; throws unless every page was merged.
+  void checkpoint();
+  // Closes now, throwing on an error (the destructor closes silently).
+  void close();
 
   void write_info(const std::vector<std::pair<std::string, std::string>>& rows);
   std::vector<std::pair<std::string, std::string>> read_info() const;

@@ -6,11 +6,13 @@
 #include <vector>
 
 #include "fbsched/metrics/metrics.hpp"
+#include "fbsched/metrics/visit_table.hpp"
 
 namespace fbsched::report {
 
 // Writes the report of the database at db_path into out_dir (created if needed); returns the files written.
 std::vector<std::string> write_report(const std::string& db_path, const std::string& out_dir,
-                                      const metrics::MetricsParams& params);
+                                      const metrics::MetricsParams& params,
+                                      const metrics::ReadOptions& read = {});
 
 }  // namespace fbsched::report
