@@ -6,6 +6,7 @@ foreach(module util astro sky weather io observatory scheduler sim metrics repor
   if(TEST_SOURCES)
     add_executable(test_${module} ${TEST_SOURCES})
     target_link_libraries(test_${module} PRIVATE fbsched::fbsched GTest::gtest GTest::gtest_main)
+    target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(test_${module} PRIVATE FBSCHED_CLI="$<TARGET_FILE:fbsched_cli>"
                                FBSCHED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     add_dependencies(test_${module} fbsched_cli)

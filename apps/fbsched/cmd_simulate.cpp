@@ -10,6 +10,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <unordered_set>
 
 #include "commands.hpp"
 #include "fbsched/train/validate.hpp"
@@ -189,6 +190,21 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
           fmt::join(differ, ", "),
           a.adjust ? "; --adjust may change only the scheduler, deep_drilling and footprint weights" : ""));
     first = check_resumable(*db, sim, nights);
+    // The state of the completed nights, checked (rows, then cells and fields against this grid) before
+    // anything is written back.
+    {
+      std::vector<io::VisitRow> done = db->visits();
+      std::vector<io::ExplanationRow> why = db->explanations();
+      std::erase_if(done, [&](const io::VisitRow& v) { return v.night >= first; });
+      std::unordered_set<std::int64_t> ids;
+      for (const io::VisitRow& v : done) ids.insert(v.id);
+      std::erase_if(why, [&](const io::ExplanationRow& e) { return !ids.count(e.id); });
+      try {
+        sim.replay(done, why);
+      } catch (const Error& e) {
+        throw Error(fmt::format("cannot resume {}: {}", a.out, e.what()));
+      }
+    }
     if (!adjusted.empty()) {
       std::vector<std::pair<std::string, std::string>> rows;
       for (const std::string& k : adjusted) {
@@ -206,7 +222,6 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
     db->begin();
     db->truncate_after(first - 1);
     db->commit();
-    sim.replay(db->visits(), db->explanations());
     if (nights > first) db->set_info("survey_nights", std::to_string(nights));
   } else {
     // A new database is built under a temporary name beside --out and renamed into place after its first

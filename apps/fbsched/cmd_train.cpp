@@ -143,6 +143,13 @@ void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const train::MpiSess
   if (a.generations >= 0) dp.generations = a.generations;
   if (a.max_evals >= 0) dp.max_evaluations = a.max_evals;
   if (a.seed_given) dp.seed = a.seed;
+  {
+    std::string eps;
+    for (const train::Episode& e : episodes)
+      eps += fmt::format("{}{:.6f}/{}/{:g}/{}", eps.empty() ? "" : ",", e.start_mjd, e.nights, e.hours, e.seed);
+    dp.context = fmt::format("objective {}; episodes {}; basis functions {}", objective, eps,
+                             fmt::join(model->scheduler.basis_functions, ","));
+  }
   const train::DifferentialEvolution de(dp);
   const int threads = a.threads > 0 ? a.threads : train::hardware_threads();
 

@@ -101,13 +101,15 @@ class Coverage final : public BasisFunction {
 // across all pairs; bands differ in m5 by construction (u is ~1.5 mag shallower than r at any quality), so
 // across bands the ECDF ranks filters rather than conditions and starves u, g and y; within a band it ranks
 // the sky. Computed from a fine histogram (4096 bins over the band's m5 range at this time), so pairs closer
-// than 1/4096 of the range count as equal; rebuilt only when the conditions or the loaded filters change.
+// than 1/4096 of the range count as equal; rebuilt only when the conditions or the loaded filters change:
+// keyed by the snapshot id that promises unchanged conditions (never by the object's address, which a caller
+// refilling one Conditions in place would keep), and rebuilt every time when no id is given.
 class Quality final : public BasisFunction {
  public:
   explicit Quality(const SchedulerModel& m) : airmass_max_(static_cast<float>(m.params.airmass_max)) {}
   std::string name() const override { return "quality"; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
-    if (ctx.cond != cond_ || ctx.cond->mjd != mjd_ || ctx.telescope.loaded != loaded_) rebuild(ctx);
+    if (ctx.snapshot_id == 0 || ctx.snapshot_id != snapshot_id_ || ctx.telescope.loaded != loaded_) rebuild(ctx);
     const float* __restrict q = phi_.data();
     const int* __restrict pr = pairs.data();
     const std::size_t m = pairs.size();
@@ -166,14 +168,12 @@ class Quality final : public BasisFunction {
       for (int c : visible_)
         if (std::isfinite(m5[c])) out[c] = h.deeper_than_bin[h.bin(m5[c])];
     }
-    cond_ = ctx.cond;
-    mjd_ = cond.mjd;
+    snapshot_id_ = ctx.snapshot_id;
     loaded_ = ctx.telescope.loaded;
   }
 
   float airmass_max_;
-  const sky::Conditions* cond_ = nullptr;
-  double mjd_ = NAN;
+  std::uint64_t snapshot_id_ = 0;
   observatory::BandMask loaded_ = 0;
   std::array<BandCdf, sky::kNumBands> band_;
   std::vector<float> phi_;  // per pair of the snapshot

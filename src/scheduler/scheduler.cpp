@@ -143,6 +143,7 @@ void Scheduler::prepare(const DecisionInput& in) {
   if (in.conditions->size() != n || in.state->num_cells() != n)
     throw Error("scheduler: conditions or feature state do not match the grid");
   ctx_.cond = in.conditions;
+  ctx_.snapshot_id = in.snapshot_id;
   ctx_.state = in.state;
   ctx_.telescope = in.telescope;
   ctx_.mjd = in.mjd;

@@ -218,6 +218,23 @@ NightResult Simulator::run_night(int night, double stop_mjd) {
       r.row.open_s += (end - t) * 86400.0;
       break;
     }
+    // Physical limits hold whatever the policy (issue 13: with no constraints a field slewed to just under
+    // the zenith limit drifted above it by the shutter's opening): the mount tracks the field from the
+    // slew's end to the exposure's end, so its altitude stays in the mount's range at both ends and in
+    // the middle (a transit in between is the only maximum).
+    {
+      const double lo = astro::deg2rad(obs.params().altitude_min_deg);
+      const double hi = astro::deg2rad(obs.params().altitude_max_deg);
+      bool inside = true;
+      for (const double tk : {t_start, 0.5 * (t_start + t_end), t_end}) {
+        const double alt = astro::altaz_from_icrs(astro::advance_frame(cur_->frame, tk), d.ra_rad, d.dec_rad).alt_rad;
+        inside = inside && alt >= lo && alt <= hi;
+      }
+      if (!inside) {
+        wait();
+        continue;
+      }
+    }
     const astro::Frame f_start = astro::advance_frame(cur_->frame, t_start);
     const sky::PointConditions pc =
         m_.conditions.at(f_start, d.ra_rad, d.dec_rad, weather_.fwhm500_arcsec(t_start),

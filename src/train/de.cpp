@@ -283,7 +283,8 @@ nlohmann::json params_json(const DeParams& p) {
           {"histogram_bins", p.histogram_bins},
           {"diversity_threshold", p.diversity_threshold},
           {"reseed_fraction", p.reseed_fraction},
-          {"initial", p.initial}};
+          {"initial", p.initial},
+          {"context", p.context}};
 }
 
 // Doubles as their exact bit patterns' decimal: "%.17g" round-trips.
@@ -376,6 +377,26 @@ DeState load_checkpoint(const std::string& path, const DeParams& params) {
   for (const Vector& x : s.population) ok = ok && x.size() == dim;
   for (const Vector& x : s.archive) ok = ok && x.size() == dim;
   if (!ok) throw Error(fmt::format("checkpoint {} is corrupt: inconsistent sizes", path));
+  // Values: every member inside the bounds, every fitness and memory finite (a NaN would win or lose
+  // every comparison in silence).
+  auto in_bounds = [&](const Vector& x) {
+    for (std::size_t k = 0; k < dim; ++k)
+      if (!(x[k] >= params.lower[k] && x[k] <= params.upper[k])) return false;
+    return true;
+  };
+  for (std::size_t i = 0; i < np; ++i) {
+    if (!std::isfinite(s.fitness[i]))
+      throw Error(fmt::format("checkpoint {} is corrupt: fitness of member {} is {}", path, i, s.fitness[i]));
+    if (!in_bounds(s.population[i]))
+      throw Error(fmt::format("checkpoint {} is corrupt: member {} is outside the bounds", path, i));
+  }
+  for (const Vector& x : s.archive)
+    if (!in_bounds(x)) throw Error(fmt::format("checkpoint {} is corrupt: an archived point is outside the bounds", path));
+  for (std::size_t k = 0; k < s.memory_cr.size(); ++k)
+    if (!(s.memory_cr[k] >= 0.0 && s.memory_cr[k] <= 1.0 && s.memory_f[k] > 0.0 && s.memory_f[k] <= 1.0))
+      throw Error(fmt::format("checkpoint {} is corrupt: memory entry {} is out of range", path, k));
+  if (s.generation < 0 || s.evaluations < 0)
+    throw Error(fmt::format("checkpoint {} is corrupt: negative generation or evaluation count", path));
   return s;
 }
 

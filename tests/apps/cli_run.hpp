@@ -1,5 +1,6 @@
 #pragma once
 // Runs the fbsched tool for end-to-end tests: exit status and combined stdout + stderr.
+#include "common/scratch.hpp"
 #include <sys/wait.h>
 
 #include <array>
@@ -25,7 +26,7 @@ inline CliRun run(const std::string& args) {
 
 // Writes text to a file under the test's temporary directory and returns its path.
 inline std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = std::string(::testing::TempDir()) + name;
+  const std::string path = fbsched::test::scratch(name);
   FILE* f = std::fopen(path.c_str(), "w");
   std::fputs(text.c_str(), f);
   std::fclose(f);

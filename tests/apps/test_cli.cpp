@@ -1,4 +1,5 @@
 // End-to-end runs of the fbsched tool: JSON contracts of ephem and sky, config dump, and one-line errors.
+#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -55,7 +56,7 @@ TEST(Cli, ConfigDumpAndOverride) {
   const CliRun d = run("config --dump");
   ASSERT_EQ(d.status, 0);
   EXPECT_NE(d.out.find("latitude_deg: -30.244628"), std::string::npos);
-  const std::string path = ::testing::TempDir() + "cli.yaml";
+  const std::string path = fbsched::test::scratch("cli.yaml");
   std::ofstream(path) << "site:\n  height_m: 100\n";
   const CliRun o = run("--config " + path + " config --dump");
   ASSERT_EQ(o.status, 0) << o.out;
@@ -63,9 +64,9 @@ TEST(Cli, ConfigDumpAndOverride) {
 }
 
 TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
-  const std::string path = ::testing::TempDir() + "bad.yaml";
+  const std::string path = fbsched::test::scratch("bad.yaml");
   std::ofstream(path) << "site:\n  latitude_deg: 95\n";
-  const std::string unknown = ::testing::TempDir() + "unknown.yaml";
+  const std::string unknown = fbsched::test::scratch("unknown.yaml");
   std::ofstream(unknown) << "site:\n  colour: blue\n";
   for (const std::string& args :
        {std::string("ephem --mjd 2025-13-45"), std::string("sky --mjd soon --ra 0 --dec 0"),

@@ -1,5 +1,6 @@
 // `fbsched metrics --paper` (the paper's Tables 5 and 6 beside a survey's, text and JSON) and `fbsched train
 // s1` (the paper's rule for Phi1's scale) end to end on a two-night survey.
+#include <stdlib.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,8 +16,10 @@ using fbsched::test::run;
 class CliPaper : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = std::filesystem::path(::testing::TempDir()) / ("fbsched_paper_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
+    // One database for the suite, in a fresh directory of its own (removed after the suite).
+    std::string pattern = std::string(::testing::TempDir()) + "fbsched_paper_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
     db_ = (dir_ / "two.db").string();
     const auto r = run("simulate --nights 2 --quiet --out " + db_);
     ASSERT_EQ(r.status, 0) << r.out;

@@ -1,5 +1,6 @@
 // `fbsched simulate` and `fbsched explain` end to end: the OpSim database's columns and physical sanity,
 // determinism, resume and kill/resume equivalence, overwrite and configuration guards, explain's JSON.
+#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
@@ -10,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -25,7 +27,7 @@ using fbsched::test::run;
 using fbsched::test::write_temp;
 
 std::string tmp(const std::string& name) {
-  const std::string p = ::testing::TempDir() + name;
+  const std::string p = fbsched::test::scratch(name);
   for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(p + ext);
   return p;
 }
@@ -118,21 +120,39 @@ TEST(CliSimulate, DatabaseHasEveryColumnAndSaneValues) {
   for (std::size_t i = 1; i < mjd.size(); ++i)
     EXPECT_GE(mjd[i], mjd[i - 1] + vt[i - 1] / 86400.0 - 1e-9) << i;
   EXPECT_EQ(rows(db, "SELECT count(*) FROM observations WHERE band != filter")[0], "0");
-  // m5 agrees with the recorded sky, seeing, airmass and cloud through the depth formula.
-  const fbsched::io::Config config;
-  const auto bands = fbsched::io::bands_from(config);
-  const double ext = config["clouds"].number("extinction_mag_per_unit");
+  // m5 agrees with the recorded sky, seeing, airmass, exposure and cloud through the depth formula, written
+  // out here from REFERENCE.md section 4 (rubin_scheduler m5_flat_sed and its constants), not through the
+  // project's own function or configuration.
+  struct RefBand {
+    double cm, dcm_inf, k_atm, m_dark;
+  };
+  const std::map<std::string, RefBand> ref = {{"u", {22.967681, 0.543325, 0.470116, 23.051983}},
+                                              {"g", {24.582309, 0.088310, 0.212949, 22.253839}},
+                                              {"r", {24.602134, 0.043438, 0.126369, 21.197579}},
+                                              {"i", {24.541152, 0.027510, 0.095764, 20.462795}},
+                                              {"z", {24.371077, 0.018530, 0.068417, 19.606305}},
+                                              {"y", {23.840175, 0.016283, 0.171009, 18.601512}}};
+  const double cloud_mag_per_unit = 1.1;  // REFERENCE.md section 4: - 1.1 tau_cloud
+  int checked = 0;
   for (const auto& line : rows(db,
-                               "SELECT band, skyBrightness, seeingFwhmEff, airmass, cloud, fiveSigmaDepth "
-                               "FROM observations LIMIT 200")) {
+                               "SELECT band, skyBrightness, seeingFwhmEff, airmass, cloud, fiveSigmaDepth, "
+                               "visitExposureTime, numExposures FROM observations LIMIT 200")) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, '|');) f.push_back(x);
-    const auto& bp = bands[fbsched::sky::band_index(fbsched::sky::band_from_name(f[0]))];
-    const double m5 = fbsched::sky::m5_flat_sed(bp, std::stod(f[1]), std::stod(f[2]), std::stod(f[3]),
-                                                bp.exposure_s, bp.nexp, ext * std::stod(f[4]));
+    const RefBand& b = ref.at(f[0]);
+    const double sky = std::stod(f[1]), fwhm = std::stod(f[2]), x = std::stod(f[3]), cloud = std::stod(f[4]);
+    const int nexp = std::stoi(f[7]);
+    const double t = std::stod(f[6]) / nexp;  // one snap
+    const double tscale = t / 30.0 * std::pow(10.0, -0.4 * (sky - b.m_dark));
+    const double dcm = b.dcm_inf - 1.25 * std::log10(1.0 + (std::pow(10.0, 0.8 * b.dcm_inf) - 1.0) / tscale);
+    double m5 = b.cm + dcm + 0.50 * (sky - 21.0) + 2.5 * std::log10(0.7 / fwhm) + 1.25 * std::log10(t / 30.0) -
+                b.k_atm * (x - 1.0) - cloud_mag_per_unit * cloud;
+    if (nexp > 1) m5 = 1.25 * std::log10(nexp * std::pow(10.0, 0.8 * m5));
     EXPECT_NEAR(m5, std::stod(f[5]), 1e-6) << line;
+    ++checked;
   }
+  EXPECT_EQ(checked, 200);
   // Explanations: one per visit; explain gives the contract's JSON.
   EXPECT_EQ(rows(db, "SELECT count(*) FROM explanations")[0], n[0]);
   const auto e = run("explain " + db + " --visit 5 --json");
@@ -226,6 +246,7 @@ TEST(CliSimulate, GuardsOutputAndConfiguration) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.out.find("config.scheduler.theta"), std::string::npos) << r.out;
   r = run("simulate --nights 2 --seed 9 --quiet --resume --out " + db);
+  EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("seed"), std::string::npos) << r.out;
   // Bad input makes no file.
   const std::string none = tmp("none.db");

@@ -1,5 +1,6 @@
 // `fbsched train td|de` and `fbsched slices` end to end: outputs and their formats, checkpoint/resume, MPI
 // ranks against threads, and one-line errors without output files.
+#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -15,7 +16,7 @@ namespace {
 using fbsched::test::run;
 
 std::string tmp(const std::string& name) {
-  const std::string p = ::testing::TempDir() + name;
+  const std::string p = fbsched::test::scratch(name);
   std::filesystem::remove(p);
   return p;
 }
@@ -125,7 +126,7 @@ TEST(CliTrain, ErrorsAreOneLineAndWriteNothing) {
 }
 
 TEST(CliSlices, CsvAndPlot) {
-  const std::string out = tmp("slice.csv"), png = ::testing::TempDir() + "slice.png";
+  const std::string out = tmp("slice.csv"), png = fbsched::test::scratch("slice.png");
   std::filesystem::remove(png);
   const auto r = run("slices --objective U2 --param 2 --range 0:10:5 --hours 1 --out " + out);
   ASSERT_EQ(r.status, 0) << r.out;
@@ -141,8 +142,11 @@ TEST(CliSlices, CsvAndPlot) {
     long v = 0;
     ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%ld", &x, &y, &v), 3) << line;
     EXPECT_DOUBLE_EQ(x, expect_x);
-    EXPECT_EQ(y, static_cast<double>(v));  // U2 is the number of visits
-    EXPECT_GT(v, 40);
+    // U2 counts visits; a visit takes at least its 30 s exposure, 2 s readout and 1 s shutter (REFERENCE.md
+    // section 4), so one hour holds at most 109, and a working scheduler fills most of it.
+    EXPECT_GT(y, 40.0);
+    EXPECT_LE(y, 3600.0 / 33.0);
+    EXPECT_EQ(y, static_cast<double>(v));
     expect_x += 2.5;
   }
   ASSERT_TRUE(std::filesystem::exists(png));

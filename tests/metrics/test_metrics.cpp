@@ -1,5 +1,6 @@
 // Metrics on hand-built visit tables with known answers: co-added depth, field-of-view coverage, pair
 // fraction, open-shutter fraction and median airmass; reading other schedulers' databases.
+#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -124,7 +125,7 @@ TEST(Metrics, OpenShutterFractionMedianAirmassThroughput) {
 }
 
 std::string make_db(const std::string& name, const std::string& schema, const std::string& insert) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = fbsched::test::scratch(name);
   std::filesystem::remove(path);
   sqlite3* db = nullptr;
   sqlite3_open(path.c_str(), &db);

@@ -1,5 +1,6 @@
 // The report of a short run: every PNG decodes at its expected size, and the HTML references only files that
 // exist and no external resource.
+#include "common/scratch.hpp"
 #include <cairo.h>
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@ namespace {
 using fbsched::test::run;
 
 TEST(Report, FiguresDecodeAndTheHtmlIsSelfContained) {
-  const std::string dir = ::testing::TempDir() + "report_run";
+  const std::string dir = fbsched::test::scratch("report_run");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string db = dir + "/run.db";

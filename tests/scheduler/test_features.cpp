@@ -76,14 +76,20 @@ TEST(Features, TimeToSetIsCappedByTheNightAndZeroWhenInvisible) {
   const Decision d = sched->decide(f.input());
   std::vector<Candidate> all = d.explanation.candidates;
   all.push_back(d.explanation.chosen);
+  int seen_invisible = 0, seen_capped = 0;
   for (const Candidate& c : all) {
     if (c.cell == 2) {
       EXPECT_EQ(c.features[3], 0.0f);
+      ++seen_invisible;
     }
     if (c.cell == 0) {
       EXPECT_NEAR(c.features[3], 30.0f, 1e-3);
+      ++seen_capped;
     }
   }
+  // Both fields must be among the explained pairs, or the checks above checked nothing.
+  EXPECT_GT(seen_invisible, 0);
+  EXPECT_GT(seen_capped, 0);
 }
 
 }  // namespace

@@ -73,13 +73,21 @@ TEST_F(Brightness, MonotoneWherePhysicsSaysSo) {
       EXPECT_LE(m, prev + 1e-5) << band_name(band) << " sun " << sun;
       prev = m;
     }
-    // Brighter (airglow) towards the horizon on a dark night, except in u, where extinction (0.47 mag per
-    // airmass) outweighs the van Rhijn brightening.
+    // Brighter (airglow) towards the horizon on a dark night; in u only down to ~30 deg, below which
+    // extinction (0.47 mag per airmass) outweighs the van Rhijn brightening and the sky darkens again.
+    // (This loop once started at the zenith for u and so checked nothing there.)
+    const bool u = band == Band::u;
     prev = -1e9;
-    for (double alt = band == Band::u ? 90.0 : 20.0; alt <= 90.0; alt += 5.0) {
+    int steps = 0;
+    for (double alt = u ? 30.0 : 20.0; alt <= 90.0; alt += 5.0, ++steps) {
       const double m = mag(band, geometry(-30.0, -20.0, 90.0), alt, 90.0, 90.0);
       EXPECT_GE(m, prev - 1e-5) << band_name(band) << " alt " << alt;
       prev = m;
+    }
+    EXPECT_EQ(steps, u ? 13 : 15);
+    if (u) {
+      EXPECT_GT(mag(band, geometry(-30.0, -20.0, 90.0), 20.0, 90.0, 90.0),
+                mag(band, geometry(-30.0, -20.0, 90.0), 30.0, 90.0, 90.0) + 0.03);
     }
     // Brighter with a fuller Moon.
     EXPECT_LT(mag(band, geometry(-30.0, 45.0, 10.0), 60.0, 40.0, 90.0),

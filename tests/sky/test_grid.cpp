@@ -1,3 +1,4 @@
+#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -61,7 +62,7 @@ TEST(SkyGrid, GalacticAndEclipticCoordinates) {
 }
 
 TEST(SkyGrid, FieldListFromCsvAndErrors) {
-  const std::string path = ::testing::TempDir() + "fields.csv";
+  const std::string path = fbsched::test::scratch("fields.csv");
   {
     std::ofstream f(path);
     f << "id,ra_deg,dec_deg\n10,0,-30\n11,3,-30\n12,180,20\n";

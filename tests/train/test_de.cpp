@@ -1,5 +1,6 @@
 // eDE (train/de.hpp): convergence on standard functions, determinism across seeds, thread counts and
 // checkpoints, bounds and fixed coordinates, diversity measure.
+#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -95,7 +96,7 @@ TEST(DifferentialEvolution, ThreadCountDoesNotChangeTheResult) {
 }
 
 TEST(DifferentialEvolution, CheckpointThenResumeEqualsAnUninterruptedRun) {
-  const std::string path = std::string(::testing::TempDir()) + "de_checkpoint.json";
+  const std::string path = fbsched::test::scratch("de_checkpoint.json");
   std::filesystem::remove(path);
   const DeState whole = DifferentialEvolution(params(4, -5.12, 5.12, 12, 20)).run(serial(rastrigin));
   // Stop after 8 generations, then continue the same file to 20.
@@ -112,7 +113,7 @@ TEST(DifferentialEvolution, CheckpointThenResumeEqualsAnUninterruptedRun) {
 }
 
 TEST(DifferentialEvolution, CheckpointOfOtherParametersOrCorruptIsRefused) {
-  const std::string path = std::string(::testing::TempDir()) + "de_checkpoint_other.json";
+  const std::string path = fbsched::test::scratch("de_checkpoint_other.json");
   std::filesystem::remove(path);
   DifferentialEvolution(params(3, -1, 1, 10, 2)).run(serial(sphere), path);
   EXPECT_THROW(load_checkpoint(path, params(3, -1, 1, 11, 2)), Error);  // population differs

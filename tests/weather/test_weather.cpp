@@ -1,3 +1,4 @@
+#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -83,7 +84,7 @@ TEST(Clouds, LongRunUsableNightFractionMatchesSetting) {
 }
 
 TEST(Clouds, ReplayAndErrors) {
-  const std::string path = ::testing::TempDir() + "clouds.csv";
+  const std::string path = fbsched::test::scratch("clouds.csv");
   {
     std::ofstream f(path);
     f << "mjd,cloud\n60980.0,0.1\n60980.5,0.8\n";

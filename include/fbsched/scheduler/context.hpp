@@ -47,6 +47,9 @@ struct DecisionContext {
   double night_end_mjd = 0.0;
   bool dome_open = true;
   std::uint64_t seed = 0;
+  // DecisionInput::snapshot_id: nonzero promises that cond is the same, unchanged object for every decision
+  // of that id, so plug-ins may cache what depends only on it; 0 promises nothing.
+  std::uint64_t snapshot_id = 0;
 
   // Features computed once per decision and shared by the plug-ins.
   std::vector<float> time_to_set_min;         // f4 per cell: minutes until invisible (0 if invisible now)

@@ -34,6 +34,9 @@ struct DeParams {
   // Points placed first in the initial population (clamped to the bounds; fixed coordinates take their
   // value), e.g. the policy in use, so the result is never worse on the objective than a known good point.
   std::vector<Vector> initial;
+  // What is being optimised (objective, episodes, basis functions), for checkpoints: a checkpoint of another
+  // objective's run is refused, never mixed in (its fitness values mean something else).
+  std::string context;
   void validate() const;
 };
 
