@@ -284,7 +284,7 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
         }
       }
     }
-    db->checkpoint();
+    db->finish();
   } catch (...) {
     discard_partial();
     throw;

@@ -136,6 +136,13 @@ void OpsimDb::checkpoint() {
     throw Error(fmt::format("database {}: final checkpoint merged {} of {} pages", path_, done, log));
 }
 
+void OpsimDb::finish() {
+  checkpoint();
+  Stmt s(db_, "PRAGMA journal_mode=DELETE");
+  s.step(db_);
+  if (s.t(0) != "delete") throw Error(fmt::format("database {}: cannot leave WAL mode", path_));
+}
+
 void OpsimDb::close() {
   sqlite3_finalize(visit_stmt_);
   sqlite3_finalize(expl_stmt_);

@@ -60,6 +60,9 @@ class OpsimDb {
   void enable_wal();
   // Merges the WAL into the database and truncates it; throws unless every page was merged.
   void checkpoint();
+  // A finished database: the WAL merged (checked) and the database back in rollback-journal mode, so it is
+  // one self-contained file that readers open without creating -wal and -shm files beside it.
+  void finish();
   // Closes now, throwing on an error (the destructor closes silently).
   void close();
 

@@ -1,0 +1,177 @@
+// Hostile input, table-driven (issue 13): every case is a command that must fail with a one-line error
+// matching its pattern, a non-zero status, and no file created, changed or removed. To add a case, add a
+// row: the files it needs ({dir} is its fresh directory, {db} a copy of a two-night survey there), the SQL
+// that damages {db} if any, the command, and the pattern of the message.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_run.hpp"
+#include "common/scratch.hpp"
+
+namespace {
+
+using fbsched::test::run;
+
+struct Case {
+  const char* name;
+  std::vector<std::pair<const char*, const char*>> files;  // name in {dir} -> text (with {dir})
+  const char* sql;                                          // applied to {db}; nullptr: {db} not used
+  const char* args;                                         // with {dir}, {db}
+  const char* message;                                      // ECMAScript regex searched in the line
+};
+
+// clang-format off
+const std::vector<Case> kCases = {
+  // --- configuration: validated completely at load, strict YAML
+  {"nside_zero", {{"c.yaml", "sky_grid: {nside: 0}\n"}}, nullptr, "--config {dir}/c.yaml config", "sky_grid.nside.*out of range"},
+  {"nside_not_power_of_two", {{"c.yaml", "sky_grid: {nside: 24}\n"}}, nullptr, "--config {dir}/c.yaml config", "sky_grid.nside.*power of two"},
+  {"nside_too_large", {{"c.yaml", "sky_grid: {nside: 256}\n"}}, nullptr, "--config {dir}/c.yaml simulate --nights 1 --out {dir}/x.db", "sky_grid.nside.*out of range \\[1, 128\\]"},
+  {"nside_quoted", {{"c.yaml", "sky_grid: {nside: \"32\"}\n"}}, nullptr, "--config {dir}/c.yaml config", "sky_grid.nside.*expected a number, got text"},
+  {"theta_wrong_length", {{"c.yaml", "scheduler: {theta: [1, 2]}\n"}}, nullptr, "--config {dir}/c.yaml config", "scheduler.theta.*2 values for 6"},
+  {"theta_infinite", {{"c.yaml", "scheduler: {theta: [1, 2, 3, 4, 5, .inf]}\n"}}, nullptr, "--config {dir}/c.yaml config", "theta.*finite"},
+  {"duplicate_key", {{"c.yaml", "site:\n  name: a\n  name: b\n"}}, nullptr, "--config {dir}/c.yaml config", "site.name.*c.yaml:3.*given twice"},
+  {"unknown_key", {{"c.yaml", "site: {temperature_c: 10}\n"}}, nullptr, "--config {dir}/c.yaml config", "unknown config key 'site.temperature_c'"},
+  {"unknown_basis_function", {{"c.yaml", "scheduler: {basis_functions: [slew, nope, footprint, band_deficit, quality, meridian]}\n"}}, nullptr, "--config {dir}/c.yaml config", "unknown name 'nope'"},
+  {"unknown_constraint", {{"c.yaml", "scheduler: {constraints: [nope]}\n"}}, nullptr, "--config {dir}/c.yaml config", "scheduler.constraints.*unknown name 'nope'"},
+  {"zero_axis_speed", {{"c.yaml", "observatory: {altitude_axis: {speed_deg_s: 0, accel_deg_s2: 3.5, jerk_deg_s3: 14.0}}\n"}}, nullptr, "--config {dir}/c.yaml config", "altitude_axis.speed_deg_s.*out of range"},
+  {"reversed_pair_window", {{"c.yaml", "scheduler: {pair_window_min: [60, 15]}\n"}}, nullptr, "--config {dir}/c.yaml config", "pair_window_min"},
+  {"empty_filter_list", {{"c.yaml", "observatory: {bright_moon_filters: []}\n"}}, nullptr, "--config {dir}/c.yaml config", "bright_moon_filters.*empty"},
+  {"unknown_key_in_free_list", {{"c.yaml", "downtime: {scheduled: [{night: 1, nights: 2, foo: 3}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "downtime.scheduled.*unknown key 'foo'"},
+  {"dither_beyond_field_of_view", {{"c.yaml", "scheduler: {dither_radius_deg: 5}\n"}}, nullptr, "--config {dir}/c.yaml config", "dither_radius_deg.*out of range \\[0, 1.75\\]"},
+  {"pair_tracking_gap_above_w2", {{"c.yaml", "scheduler: {pair_tracking: true, pair_tracking_gap_min: 70}\n"}}, nullptr, "--config {dir}/c.yaml config", "pair_tracking_gap_min.*not below"},
+  {"de_fixed_first_outside_bounds", {{"c.yaml", "train: {de: {fixed_first: 50}}\n"}}, nullptr, "--config {dir}/c.yaml config", "fixed_first.*outside the bounds"},
+  {"unknown_objective", {{"c.yaml", "train: {objective: nope}\n"}}, nullptr, "--config {dir}/c.yaml config", "unknown objective 'nope'"},
+  {"impossible_start", {{"c.yaml", "survey: {start: \"2025-02-30\"}\n"}}, nullptr, "--config {dir}/c.yaml config", "impossible date"},
+  {"top_level_list", {{"c.yaml", "[1, 2]\n"}}, nullptr, "--config {dir}/c.yaml config", "top level must be a mapping"},
+  {"invalid_yaml", {{"c.yaml", "site: {name: [\n"}}, nullptr, "--config {dir}/c.yaml config", "invalid YAML"},
+  {"non_utf8_text", {{"c.yaml", "site:\n  name: \"\xff\xfe\"\n"}}, nullptr, "--config {dir}/c.yaml ephem --json", "site.name.*not valid UTF-8"},
+  {"config_is_a_directory", {}, nullptr, "--config {dir} config", "--config.*directory"},
+  {"config_missing", {}, nullptr, "--config {dir}/none.yaml config", "--config"},
+  // --- command-line values: ranges, no "not given" by accident
+  {"nights_negative", {}, nullptr, "simulate --nights -1 --out {dir}/x.db", "--nights -1 is out of range"},
+  {"nights_too_many", {}, nullptr, "simulate --nights 99999999 --out {dir}/x.db", "--nights 99999999 is out of range"},
+  {"years_nan", {}, nullptr, "simulate --years nan --out {dir}/x.db", "--years nan is out of range"},
+  {"years_and_nights", {}, nullptr, "simulate --years 1 --nights 3 --out {dir}/x.db", "not both"},
+  {"seed_negative", {}, nullptr, "simulate --seed -1 --nights 1 --out {dir}/x.db", "seed '-1' is not an integer"},
+  {"seed_text", {}, nullptr, "simulate --seed abc --nights 1 --out {dir}/x.db", "seed 'abc'"},
+  {"explain_too_many", {}, nullptr, "simulate --explain 5000 --nights 1 --out {dir}/x.db", "--explain 5000 is out of range"},
+  {"start_empty", {}, nullptr, "simulate --start '' --nights 1 --out {dir}/x.db", "malformed date ''"},
+  {"out_missing_directory", {}, nullptr, "simulate --nights 1 --out {dir}/no/such/x.db", "output directory .* does not exist"},
+  {"out_is_a_directory", {}, nullptr, "simulate --nights 1 --out {dir}", "is a directory"},
+  {"unknown_option", {}, nullptr, "simulate --bogus 1 --out {dir}/x.db", "bogus"},
+  {"missing_subcommand", {}, nullptr, "", "subcommand"},
+  {"td_decisions_huge", {}, nullptr, "train td --decisions 1e12 --out {dir}/t.yaml", "--decisions.*not in range"},
+  {"slices_too_many_points", {}, nullptr, "slices --param 1 --range 0:10:100000 --out {dir}/s.csv", "N must be in \\[1, 1000\\]"},
+  {"ephem_empty_date", {}, nullptr, "ephem --mjd ''", "malformed date ''"},
+  {"ephem_leap_second_that_is_not", {}, nullptr, "ephem --mjd 2025-11-01T23:59:60", "impossible date"},
+  {"ephem_february_30", {}, nullptr, "ephem --mjd 2025-02-30", "impossible date"},
+  {"slew_speed_nan", {{"s.csv", "alt1_deg,az1_deg,band1,alt2_deg,az2_deg,band2\n50,10,r,60,20,r\n"}}, nullptr, "slew --csv {dir}/s.csv --speed-scale nan", "speed-scale.*not a number from 1 to 1000"},
+  {"slew_loaded_twice", {{"s.csv", "alt1_deg,az1_deg,band1,alt2_deg,az2_deg,band2\n50,10,r,60,20,r\n"}}, nullptr, "slew --csv {dir}/s.csv --loaded rrrrrr", "filter r given twice"},
+  {"metrics_nside_too_large", {}, "", "metrics {db} --nside 2048", "--nside 2048 must be a power of two from 1 to 512"},
+  // --- databases: every row checked, with table, row and column named
+  {"metrics_null_ra", {}, "UPDATE observations SET fieldRA = NULL WHERE observationId = 5", "metrics {db}", "table observations, row 5, column fieldRA: NULL"},
+  {"report_null_ra", {}, "UPDATE observations SET fieldRA = NULL WHERE observationId = 5", "report {db} --out {dir}/rep", "table observations, row 5, column fieldRA: NULL"},
+  {"metrics_unknown_band", {}, "UPDATE observations SET band = 'q', filter = 'q' WHERE observationId = 7", "metrics {db}", "row 7, column band: unknown band 'q'"},
+  {"metrics_text_airmass", {}, "UPDATE observations SET airmass = 'abc' WHERE observationId = 3", "metrics {db}", "row 3, column airmass: 'abc' is not a number"},
+  {"metrics_infinite_m5", {}, "UPDATE observations SET fiveSigmaDepth = 9e999 WHERE observationId = 4", "metrics {db}", "row 4, column fiveSigmaDepth: inf is not finite"},
+  {"metrics_dec_out_of_range", {}, "UPDATE observations SET fieldDec = 95 WHERE observationId = 2", "metrics {db}", "row 2, column fieldDec: 95 is out of range"},
+  {"metrics_not_a_database", {{"x.db", "this is not a database\n"}}, nullptr, "metrics {dir}/x.db", "not a"},
+  {"metrics_no_observations", {}, "DROP TABLE observations", "metrics {db}", "no observations table"},
+  {"resume_cell_beyond_grid", {}, "UPDATE explanations SET cell = 99999 WHERE observationId = 5", "simulate --resume --nights 3 --quiet --out {db}", "cannot resume .*cell 99999 is not in the grid"},
+  {"resume_dd_beyond_fields", {}, "UPDATE explanations SET dd_field = 42 WHERE observationId = 5", "simulate --resume --nights 3 --quiet --out {db}", "cannot resume .*deep drilling field 42"},
+  {"resume_null_time", {}, "UPDATE observations SET observationStartMJD = NULL WHERE observationId = 6", "simulate --resume --nights 3 --quiet --out {db}", "row 6, column observationStartMJD: NULL"},
+  {"resume_nights_from_the_future", {}, "UPDATE nights SET start_mjd = start_mjd + 100, end_mjd = end_mjd + 100", "simulate --resume --nights 3 --quiet --out {db}", "night 0 starts at MJD"},
+  {"resume_missing_night", {}, "DELETE FROM nights WHERE night = 0", "simulate --resume --nights 3 --quiet --out {db}", "has night 1 where night 0 belongs"},
+  {"resume_bad_status", {}, "UPDATE nights SET status = 'sunny' WHERE night = 1", "simulate --resume --nights 3 --quiet --out {db}", "table nights, row 1, column status"},
+  {"resume_shorter", {}, "", "simulate --resume --nights 1 --quiet --out {db}", "already holds 2"},
+  {"resume_and_force", {}, "", "simulate --resume --force --nights 3 --quiet --out {db}", "--resume or --force, not both"},
+  {"resume_other_seed", {}, "", "simulate --resume --seed 9 --nights 3 --quiet --out {db}", "different configuration \\(seed\\)"},
+  {"new_run_over_existing", {}, "", "simulate --nights 1 --quiet --out {db}", "exists \\(use --force"},
+  {"explain_unknown_visit", {}, "", "explain {db} --visit 99999999", "no visit 99999999"},
+  // --- output safety: --force replaces the old file only once the new run has a committed night
+  {"force_then_runtime_error", {{"seeing.csv", "mjd,fwhm500\n60980.0,0.7\n60980.5,0.8\n"}, {"c.yaml", "seeing: {model: csv, csv: {dir}/seeing.csv}\n"}}, "",
+   "--config {dir}/c.yaml simulate --force --nights 2 --quiet --out {db}", "seeing series .* covers MJD"},
+  {"td_checkpoint_corrupt", {{"ck.json", "not json"}}, nullptr, "train de --generations 1 --pop 5 --hours 0.2 --checkpoint {dir}/ck.json --out {dir}/t.yaml", "checkpoint .* corrupt"},
+};
+// clang-format on
+
+std::string substitute(std::string s, const std::string& dir, const std::string& db) {
+  for (const auto& [key, value] : {std::pair<std::string, std::string>{"{dir}", dir}, {"{db}", db}})
+    for (std::size_t p; (p = s.find(key)) != std::string::npos;) s.replace(p, key.size(), value);
+  return s;
+}
+
+// Every file under dir with its size and a hash of its bytes: what "no file changed" compares.
+std::map<std::string, std::string> snapshot(const std::string& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) {
+      out[e.path().filename().string()] = "directory";
+      continue;
+    }
+    std::ifstream in(e.path(), std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string bytes = ss.str();
+    out[e.path().filename().string()] =
+        std::to_string(bytes.size()) + " bytes, hash " + std::to_string(std::hash<std::string>{}(bytes));
+  }
+  return out;
+}
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class HostileInput : public ::testing::TestWithParam<Case> {
+ protected:
+  // One two-night survey for the suite, copied into each case's own directory.
+  static void SetUpTestSuite() {
+    std::string pattern = std::string(::testing::TempDir()) + "fbsched_hostile_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    base_dir_ = pattern;
+    base_db_ = base_dir_ + "/two.db";
+    const auto r = run("simulate --nights 2 --quiet --out " + base_db_);
+    ASSERT_EQ(r.status, 0) << r.out;
+  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(base_dir_); }
+  static std::string base_dir_, base_db_;
+};
+std::string HostileInput::base_dir_, HostileInput::base_db_;
+
+TEST_P(HostileInput, FailsInOneLineAndChangesNoFile) {
+  const Case& c = GetParam();
+  const std::string dir = fbsched::test::scratch_dir();
+  const std::string db = dir + "/survey.db";
+  for (const auto& [name, text] : c.files) std::ofstream(dir + "/" + name) << substitute(text, dir, db);
+  if (c.sql) {
+    std::filesystem::copy_file(base_db_, db);
+    if (*c.sql) {
+      sqlite3* h = nullptr;
+      ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+      char* err = nullptr;
+      ASSERT_EQ(sqlite3_exec(h, c.sql, nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
+      sqlite3_close(h);
+    }
+  }
+  const auto before = snapshot(dir);
+  const auto r = run(substitute(c.args, dir, db));
+  EXPECT_NE(r.status, 0) << r.out;
+  // One line: "fbsched: error: ..." and a newline, nothing else.
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_EQ(r.out.rfind("fbsched: error: ", 0), 0u) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(c.message))) << "pattern: " << c.message << "\nout: " << r.out;
+  EXPECT_EQ(snapshot(dir), before) << "files changed";
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, HostileInput, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<Case>& i) { return std::string(i.param.name); });
+
+}  // namespace
