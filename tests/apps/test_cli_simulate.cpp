@@ -1,5 +1,6 @@
 // `fbsched simulate` and `fbsched explain` end to end: the OpSim database's columns and physical sanity,
 // determinism, resume and kill/resume equivalence, overwrite and configuration guards, explain's JSON.
+#include "common/db_rows.hpp"
 #include "common/scratch.hpp"
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -32,26 +33,7 @@ std::string tmp(const std::string& name) {
   return p;
 }
 
-// Rows of a query, each as a '|'-joined line: for comparing tables.
-std::vector<std::string> rows(const std::string& db, const std::string& sql) {
-  sqlite3* h = nullptr;
-  EXPECT_EQ(sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
-  sqlite3_stmt* s = nullptr;
-  EXPECT_EQ(sqlite3_prepare_v2(h, sql.c_str(), -1, &s, nullptr), SQLITE_OK) << sqlite3_errmsg(h);
-  std::vector<std::string> out;
-  while (sqlite3_step(s) == SQLITE_ROW) {
-    std::string line;
-    for (int k = 0; k < sqlite3_column_count(s); ++k) {
-      const unsigned char* t = sqlite3_column_text(s, k);
-      if (k) line += '|';
-      line.append(t ? reinterpret_cast<const char*>(t) : "NULL");
-    }
-    out.push_back(line);
-  }
-  sqlite3_finalize(s);
-  sqlite3_close(h);
-  return out;
-}
+using fbsched::test::rows;
 
 std::vector<double> column(const std::string& db, const std::string& col) {
   std::vector<double> v;
