@@ -11,6 +11,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FBSCHED_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FBSCHED_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# Memory safety (issue 13): AddressSanitizer and UndefinedBehaviorSanitizer on everything (library, tool,
+# tests); scripts/test.sh runs the fast tests with it. Any error aborts the test.
+option(FBSCHED_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets under fuzz/ (needs clang: CC=clang CXX=clang++); implies the sanitizers.
+option(FBSCHED_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
@@ -25,6 +30,16 @@ find_package(CLI11 REQUIRED)
 find_package(MPI COMPONENTS CXX)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(FBSCHED_SANITIZE OR FBSCHED_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(FBSCHED_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FBSCHED_FUZZ needs clang (configure with CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # The compiled-in default configuration: config/defaults.yaml becomes a string constant.
 file(READ ${CMAKE_SOURCE_DIR}/config/defaults.yaml FBSCHED_DEFAULTS_YAML)
@@ -64,6 +79,9 @@ if(FBSCHED_BUILD_TESTS)
 endif()
 if(FBSCHED_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FBSCHED_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # The per-time-step kernels: no errno from math functions so sqrt and friends inline and vectorise.

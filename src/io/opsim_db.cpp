@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <string_view>
 
@@ -25,9 +26,18 @@ constexpr const char* kObservationsSchema = R"(CREATE TABLE observations (
 
 constexpr int kVisitColumns = 41;
 
+// SQLite's message plus the operating system's reason when there is one ("disk I/O error (No space left on
+// device)"), so a full disk or a file-size limit says so.
+std::string why(sqlite3* db, int rc) {
+  std::string msg = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+  const int sys = db ? sqlite3_system_errno(db) : 0;
+  if (sys != 0) msg += fmt::format(" ({})", std::strerror(sys));
+  return msg;
+}
+
 void check(int rc, sqlite3* db, const std::string& what) {
   if (rc != SQLITE_OK && rc != SQLITE_DONE && rc != SQLITE_ROW)
-    throw Error(fmt::format("database: {}: {}", what, db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
+    throw Error(fmt::format("database: {}: {}", what, why(db, rc)));
 }
 
 struct Stmt {
@@ -68,7 +78,8 @@ void OpsimDb::exec(const char* sql) const {
   char* err = nullptr;
   const int rc = sqlite3_exec(db_, sql, nullptr, nullptr, &err);
   if (rc != SQLITE_OK) {
-    const std::string msg = err ? err : sqlite3_errstr(rc);
+    std::string msg = err ? err : sqlite3_errstr(rc);
+    if (const int sys = sqlite3_system_errno(db_); sys != 0) msg += fmt::format(" ({})", std::strerror(sys));
     sqlite3_free(err);
     throw Error(fmt::format("database {}: {}", path_, msg));
   }
@@ -131,7 +142,7 @@ void OpsimDb::checkpoint() {
   int log = 0, done = 0;
   const int rc = sqlite3_wal_checkpoint_v2(db_, nullptr, SQLITE_CHECKPOINT_TRUNCATE, &log, &done);
   if (rc != SQLITE_OK)
-    throw Error(fmt::format("database {}: final checkpoint failed: {}", path_, sqlite3_errmsg(db_)));
+    throw Error(fmt::format("database {}: final checkpoint failed: {}", path_, why(db_, rc)));
   if (log > 0 && done < log)
     throw Error(fmt::format("database {}: final checkpoint merged {} of {} pages", path_, done, log));
 }
@@ -163,7 +174,7 @@ void OpsimDb::write_info(const std::vector<std::pair<std::string, std::string>>&
     try {
       s.step(db_);
     } catch (...) {
-      exec("ROLLBACK");
+      rollback();
       throw;
     }
     sqlite3_reset(s.s);
@@ -195,8 +206,10 @@ void OpsimDb::begin() {
 void OpsimDb::commit() {
   exec("COMMIT");
 }
-void OpsimDb::rollback() {
-  exec("ROLLBACK");
+void OpsimDb::rollback() noexcept {
+  // After a failed COMMIT (a full disk) SQLite may have rolled back already; the error that matters is the
+  // one being handled, so a rollback never throws over it.
+  if (db_ && !sqlite3_get_autocommit(db_)) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
 }
 
 void OpsimDb::add_visit(const VisitRow& v) {

@@ -324,3 +324,38 @@ TEST(CliMetrics, JsonContractAndComparison) {
 }
 
 }  // namespace
+
+namespace {
+
+// A file-size limit (ulimit -f, SIGXFSZ ignored) makes writes fail as on a full disk.
+fbsched::test::CliRun run_with_file_limit(int blocks, const std::string& args) {
+  const std::string cmd = "sh -c 'ulimit -f " + std::to_string(blocks) + "; trap \"\" XFSZ; exec " +
+                          std::string(FBSCHED_CLI) + " " + args + "' 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (fgets(buf, sizeof buf, p)) out += buf;
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+TEST(CliSimulate, FullDiskIsAOneLineErrorAndLosesNothing) {
+  const std::string dir = fbsched::test::scratch_dir();
+  // Full before the first night commits: an error, and nothing at --out (the temporary is removed).
+  auto r = run_with_file_limit(200, "simulate --nights 3 --quiet --out " + dir + "/a.db");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_NE(r.out.find("disk I/O error"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::is_empty(dir)) << "nothing left behind";
+  // Full later: an error (never exit 0 with the WAL unmerged), and the committed nights resume.
+  r = run_with_file_limit(2000, "simulate --nights 4 --quiet --out " + dir + "/b.db");
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  ASSERT_TRUE(std::filesystem::exists(dir + "/b.db"));
+  ASSERT_EQ(run("simulate --nights 4 --quiet --resume --out " + dir + "/b.db").status, 0);
+  ASSERT_EQ(run("simulate --nights 4 --quiet --out " + dir + "/whole.db").status, 0);
+  const std::string q = "SELECT * FROM observations ORDER BY observationId";
+  EXPECT_EQ(rows(dir + "/b.db", q), rows(dir + "/whole.db", q));
+}
+
+}  // namespace

@@ -73,7 +73,7 @@ class OpsimDb {
 
   void begin();
   void commit();
-  void rollback();
+  void rollback() noexcept;
   void add_visit(const VisitRow& v);
   void add_explanation(const ExplanationRow& e);
   void add_night(const NightRow& n);

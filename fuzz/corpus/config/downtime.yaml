@@ -1,0 +1,3 @@
+downtime:
+  scheduled: [{night: 3, nights: 2}]
+survey: {start: "2026-01-01"}

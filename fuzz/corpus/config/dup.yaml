@@ -1,0 +1,3 @@
+site:
+  name: a
+  name: b
