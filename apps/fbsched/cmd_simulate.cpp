@@ -180,10 +180,12 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
       else
         differ.push_back(k);
     }
-    for (const auto& [k, v] : old)
+    for (const auto& kv : old) {
+      const std::string& k = kv.first;  // (clang 14 cannot capture a structured binding)
       if (k.rfind("config.", 0) == 0 &&
           std::none_of(info.begin(), info.end(), [&](const auto& p) { return p.first == k; }))
         differ.push_back(k);
+    }
     if (!differ.empty())
       throw Error(fmt::format(
           "cannot resume {}: it was made with a different configuration ({}){}", a.out,

@@ -359,3 +359,32 @@ TEST(CliSimulate, FullDiskIsAOneLineErrorAndLosesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliSimulate, ASecondWriterIsRefusedWhileTheFirstRuns) {
+  const std::string dir = fbsched::test::scratch_dir(), out = dir + "/one.db";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(FBSCHED_CLI, FBSCHED_CLI, "simulate", "--nights", "20", "--quiet", "--out", out.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 200 && !std::filesystem::exists(out + ".lock"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(std::filesystem::exists(out + ".lock"));
+  // Even with --force, and with --resume: one writer at a time, and the holder is named.
+  for (const char* extra : {"--force", "--resume"}) {
+    const auto r = run(std::string("simulate --nights 2 --quiet ") + extra + " --out " + out);
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_NE(r.out.find("in use by another fbsched run (process " + std::to_string(pid)), std::string::npos)
+        << r.out;
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(rows(out, "SELECT count(*) FROM nights")[0], "20");
+  EXPECT_FALSE(std::filesystem::exists(out + ".lock"));
+}
+
+}  // namespace

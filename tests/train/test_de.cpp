@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <fstream>
 
 #include "fbsched/train/de.hpp"
@@ -120,6 +122,35 @@ TEST(DifferentialEvolution, CheckpointOfOtherParametersOrCorruptIsRefused) {
   EXPECT_THROW(DifferentialEvolution(params(3, -1, 1, 10, 4, 99)).run(serial(sphere), path), Error);  // seed
   std::ofstream(path) << "{\"format\": \"fbsched-de-checkpoint-1\", \"params\": ";
   EXPECT_THROW(load_checkpoint(path, params(3, -1, 1, 10, 2)), Error);
+}
+
+TEST(DifferentialEvolution, CheckpointOfAnotherObjectiveOrWithNanFitnessIsRefused) {
+  const std::string path = fbsched::test::scratch("de_checkpoint_values.json");
+  DeParams p = params(3, -1, 1, 10, 2);
+  p.context = "objective U2";
+  DifferentialEvolution(p).run(serial(sphere), path);
+  EXPECT_NO_THROW(load_checkpoint(path, p));
+  DeParams other = p;
+  other.context = "objective wfd_coverage";
+  EXPECT_THROW(load_checkpoint(path, other), Error);  // other fitness values: never mixed in
+  // A NaN fitness or a member outside the bounds, written by hand into the file, is corruption.
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  nlohmann::json j = nlohmann::json::parse(ss.str());
+  nlohmann::json nan_fitness = j;
+  nan_fitness["fitness"][0] = "nan";
+  std::ofstream(path) << nan_fitness.dump();
+  try {
+    load_checkpoint(path, p);
+    ADD_FAILURE() << "a NaN fitness was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("fitness of member 0"), std::string::npos) << e.what();
+  }
+  nlohmann::json outside = j;
+  outside["population"][1][0] = "7.5";
+  std::ofstream(path) << outside.dump();
+  EXPECT_THROW(load_checkpoint(path, p), Error);
 }
 
 TEST(DifferentialEvolution, RespectsBoundsAndFixedCoordinates) {
