@@ -2,9 +2,9 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "fbsched/train/validate.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/report/report.hpp"
+#include "fbsched/train/validate.hpp"
 
 namespace fbsched::app {
 namespace {
@@ -16,8 +16,7 @@ struct ReportArgs {
 };
 
 void run_report(const GlobalOptions& global, const ReportArgs& a) {
-  const io::Config config =
-      train::load_validated_config(global.config_path);
+  const io::Config config = train::load_validated_config(global.config_path);
   const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
   const auto files = report::write_report(a.db, a.out, p, {a.skip_bad_rows});
   fmt::print("wrote {}/index.html and {} figures\n", a.out, files.size() - 1);

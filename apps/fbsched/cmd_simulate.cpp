@@ -13,12 +13,12 @@
 #include <unordered_set>
 
 #include "commands.hpp"
-#include "fbsched/train/validate.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/sim/summary.hpp"
+#include "fbsched/train/validate.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/file_lock.hpp"
 #include "fbsched/util/limits.hpp"
@@ -90,7 +90,8 @@ void check_output_directory(const std::string& out) {
   if (!std::filesystem::is_directory(dir))
     throw Error(fmt::format("output directory {} does not exist", dir.string()));
   if (std::filesystem::is_directory(p)) throw Error(fmt::format("--out {} is a directory", out));
-  if (::access(dir.c_str(), W_OK) != 0) throw Error(fmt::format("output directory {} is not writable", dir.string()));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw Error(fmt::format("output directory {} is not writable", dir.string()));
 }
 
 // The temporary name a new database is built under: hidden, beside --out (so the rename is atomic).
@@ -111,17 +112,19 @@ int check_resumable(const io::OpsimDb& db, const sim::Simulator& sim, int nights
                               r.night, i));
     const double expected = sim.night_times(r.night).evening_night_mjd;
     if (!(std::fabs(r.start_mjd - expected) < 1.0 / 86400.0))
-      throw Error(fmt::format("cannot resume {}: night {} starts at MJD {:.6f}, not at {:.6f} as this "
-                              "configuration gives",
-                              db.path(), r.night, r.start_mjd, expected));
+      throw Error(
+          fmt::format("cannot resume {}: night {} starts at MJD {:.6f}, not at {:.6f} as this "
+                      "configuration gives",
+                      db.path(), r.night, r.start_mjd, expected));
     if (r.end_mjd > sim.night_times(r.night).morning_night_mjd + 1.0 / 86400.0)
       throw Error(fmt::format("cannot resume {}: night {} ends after its morning", db.path(), r.night));
   }
   const int done = static_cast<int>(rows.size());
   if (nights < done)
-    throw Error(fmt::format("cannot resume {} for {} nights: it already holds {} (a resume never shortens a "
-                            "survey)",
-                            db.path(), nights, done));
+    throw Error(
+        fmt::format("cannot resume {} for {} nights: it already holds {} (a resume never shortens a "
+                    "survey)",
+                    db.path(), nights, done));
   return done;
 }
 
@@ -314,11 +317,14 @@ void add_simulate_command(CLI::App& app, const GlobalOptions& global) {
                   fmt::format("Survey length in years, up to {:g}", limits::kMaxNights / 365.25));
   cmd->add_option("--seed", args->seed, "Random seed (weather, dithering), a non-negative integer")
       ->check(seed_value());
-  cmd->add_option("--explain", args->explain,
-                  fmt::format("Keep the top K candidates of every decision (0 to {})", limits::kMaxExplainTopK));
-  cmd->add_flag("--resume", args->resume,
-                "Continue the run in --out from its last completed night (or start it if --out does not exist)");
-  cmd->add_flag("--force", args->force, "Replace an existing --out (once the new run's first night is committed)");
+  cmd->add_option(
+      "--explain", args->explain,
+      fmt::format("Keep the top K candidates of every decision (0 to {})", limits::kMaxExplainTopK));
+  cmd->add_flag(
+      "--resume", args->resume,
+      "Continue the run in --out from its last completed night (or start it if --out does not exist)");
+  cmd->add_flag("--force", args->force,
+                "Replace an existing --out (once the new run's first night is committed)");
   cmd->add_flag(
       "--adjust", args->adjust,
       "With --resume: continue with a changed policy (scheduler, deep_drilling, footprint weights)");

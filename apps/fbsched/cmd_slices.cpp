@@ -9,12 +9,12 @@
 #include <optional>
 
 #include "commands.hpp"
-#include "fbsched/train/validate.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/report/plot.hpp"
 #include "fbsched/train/parallel.hpp"
 #include "fbsched/train/trainer.hpp"
+#include "fbsched/train/validate.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/limits.hpp"
 #include "train_output.hpp"

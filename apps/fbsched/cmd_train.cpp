@@ -9,7 +9,6 @@
 #include <optional>
 
 #include "commands.hpp"
-#include "fbsched/train/validate.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/survey_model.hpp"
@@ -19,6 +18,7 @@
 #include "fbsched/train/parallel.hpp"
 #include "fbsched/train/td.hpp"
 #include "fbsched/train/trainer.hpp"
+#include "fbsched/train/validate.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/limits.hpp"
 #include "train_output.hpp"
@@ -146,7 +146,8 @@ void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const train::MpiSess
   {
     std::string eps;
     for (const train::Episode& e : episodes)
-      eps += fmt::format("{}{:.6f}/{}/{:g}/{}", eps.empty() ? "" : ",", e.start_mjd, e.nights, e.hours, e.seed);
+      eps +=
+          fmt::format("{}{:.6f}/{}/{:g}/{}", eps.empty() ? "" : ",", e.start_mjd, e.nights, e.hours, e.seed);
     dp.context = fmt::format("objective {}; episodes {}; basis functions {}", objective, eps,
                              fmt::join(model->scheduler.basis_functions, ","));
   }

@@ -129,7 +129,8 @@ void check_strict(const YAML::Node& n, const std::string& path, const std::strin
       const std::string key = kv.first.Scalar();
       const std::string sub = join_path(path, key);
       if (!valid_utf8(key))
-        throw Error(fmt::format("config key under '{}' ({}): not valid UTF-8 text", path, where(source, kv.first)));
+        throw Error(
+            fmt::format("config key under '{}' ({}): not valid UTF-8 text", path, where(source, kv.first)));
       if (!seen.insert(key).second)
         throw Error(fmt::format("config key '{}' ({}): given twice", sub, where(source, kv.first)));
       check_strict(kv.second, sub, source);
@@ -386,7 +387,8 @@ std::vector<std::string> ConfigView::texts(const std::string& key) const {
   return out;
 }
 
-std::vector<ConfigView> ConfigView::items(const std::string& key, const std::vector<std::string>& allowed) const {
+std::vector<ConfigView> ConfigView::items(const std::string& key,
+                                          const std::vector<std::string>& allowed) const {
   const YAML::Node n = child(key);
   if (!n.IsSequence()) fail(key, "expected a list");
   std::vector<ConfigView> out;

@@ -124,7 +124,8 @@ sky::SkyGrid grid_from(const Config& c) {
   if (path.empty()) g.fail("fields_csv", "type is fields but no CSV file is named");
   sky::SkyGrid grid = sky::SkyGrid::fields_from_csv(path);
   if (static_cast<std::size_t>(grid.size()) > limits::kMaxGridCells)
-    g.fail("fields_csv", fmt::format("{} fields is more than the limit of {}", grid.size(), limits::kMaxGridCells));
+    g.fail("fields_csv",
+           fmt::format("{} fields is more than the limit of {}", grid.size(), limits::kMaxGridCells));
   return grid;
 }
 
@@ -366,7 +367,8 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
 
 metrics::MetricsParams metrics_params_from(const Config& c, int nside) {
   if (nside < 1 || nside > limits::kMaxMetricsNside || (nside & (nside - 1)) != 0)
-    throw Error(fmt::format("--nside {} must be a power of two from 1 to {}", nside, limits::kMaxMetricsNside));
+    throw Error(
+        fmt::format("--nside {} must be a power of two from 1 to {}", nside, limits::kMaxMetricsNside));
   metrics::MetricsParams p;
   p.nside = nside;
   p.fov_radius_deg = fov_radius_deg_from(c);

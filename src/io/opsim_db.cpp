@@ -96,7 +96,8 @@ OpsimDb OpsimDb::create(const std::string& path, bool wal) {
   OpsimDb out(db, path);
   // A database built under a temporary name uses a rollback journal, so that it is one file that can be
   // renamed into place (a WAL file is named after its database); it switches to WAL once in place.
-  out.exec(wal ? "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;" : "PRAGMA journal_mode=DELETE; PRAGMA synchronous=FULL;");
+  out.exec(wal ? "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;"
+               : "PRAGMA journal_mode=DELETE; PRAGMA synchronous=FULL;");
   out.exec("BEGIN");
   out.exec(kObservationsSchema);
   out.exec("CREATE TABLE info (Parameter TEXT PRIMARY KEY, Value TEXT)");

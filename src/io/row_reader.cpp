@@ -18,7 +18,8 @@ std::string shown(sqlite3_stmt* s, int col) {
     default: {
       const unsigned char* p = sqlite3_column_text(s, col);
       std::string out;
-      for (int i = 0; p && p[i] && i < 40; ++i) out += (p[i] >= 0x20 && p[i] < 0x7f) ? static_cast<char>(p[i]) : '?';
+      for (int i = 0; p && p[i] && i < 40; ++i)
+        out += (p[i] >= 0x20 && p[i] < 0x7f) ? static_cast<char>(p[i]) : '?';
       return "'" + out + "'";
     }
   }

@@ -49,11 +49,12 @@ std::string fmt_num(const nlohmann::json& v, const char* f = "{:.3f}") {
 }  // namespace
 
 std::vector<std::string> write_report(const std::string& db_path, const std::string& out_dir,
-                                      const metrics::MetricsParams& params, const metrics::ReadOptions& read) {
+                                      const metrics::MetricsParams& params,
+                                      const metrics::ReadOptions& read) {
   const metrics::VisitTable t = metrics::read_visit_table(db_path, read);
   if (t.skipped_rows > 0)
-    std::fprintf(stderr, "fbsched: warning: %s: skipped %zu bad rows (first: %s)\n", db_path.c_str(), t.skipped_rows,
-                 t.first_skipped.c_str());
+    std::fprintf(stderr, "fbsched: warning: %s: skipped %zu bad rows (first: %s)\n", db_path.c_str(),
+                 t.skipped_rows, t.first_skipped.c_str());
   const metrics::SurveyMetrics m = metrics::compute_metrics(t, params);
   const nlohmann::json j = metrics::to_json(m);
   std::error_code ec;

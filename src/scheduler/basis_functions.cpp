@@ -109,7 +109,8 @@ class Quality final : public BasisFunction {
   explicit Quality(const SchedulerModel& m) : airmass_max_(static_cast<float>(m.params.airmass_max)) {}
   std::string name() const override { return "quality"; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
-    if (ctx.snapshot_id == 0 || ctx.snapshot_id != snapshot_id_ || ctx.telescope.loaded != loaded_) rebuild(ctx);
+    if (ctx.snapshot_id == 0 || ctx.snapshot_id != snapshot_id_ || ctx.telescope.loaded != loaded_)
+      rebuild(ctx);
     const float* __restrict q = phi_.data();
     const int* __restrict pr = pairs.data();
     const std::size_t m = pairs.size();

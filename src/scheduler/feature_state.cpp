@@ -39,11 +39,13 @@ void FeatureState::start_night(int night_index, double night_start_mjd) {
 
 void FeatureState::add_visit(double mjd, int band, double m5, std::span<const int> cells, int centre,
                              int dd) {
-  if (band < 0 || band >= sky::kNumBands) throw Error(fmt::format("feature state: band {} out of range", band));
+  if (band < 0 || band >= sky::kNumBands)
+    throw Error(fmt::format("feature state: band {} out of range", band));
   // A visit's centre cell (-1: none) and deep drilling field (-1: none) come from the scheduler or, on a
   // resume, from the database: out of range is corrupt input, never a value to index with or to ignore.
   if (centre < -1 || centre >= static_cast<int>(cell_tonight_.size()))
-    throw Error(fmt::format("feature state: cell {} is not in the grid of {} cells", centre, cell_tonight_.size()));
+    throw Error(
+        fmt::format("feature state: cell {} is not in the grid of {} cells", centre, cell_tonight_.size()));
   if (dd < -1 || dd >= static_cast<int>(dd_tonight_.size()))
     throw Error(fmt::format("feature state: deep drilling field {} is not one of the {} fields", dd,
                             dd_tonight_.size()));

@@ -227,7 +227,8 @@ NightResult Simulator::run_night(int night, double stop_mjd) {
       const double hi = astro::deg2rad(obs.params().altitude_max_deg);
       bool inside = true;
       for (const double tk : {t_start, 0.5 * (t_start + t_end), t_end}) {
-        const double alt = astro::altaz_from_icrs(astro::advance_frame(cur_->frame, tk), d.ra_rad, d.dec_rad).alt_rad;
+        const double alt =
+            astro::altaz_from_icrs(astro::advance_frame(cur_->frame, tk), d.ra_rad, d.dec_rad).alt_rad;
         inside = inside && alt >= lo && alt <= hi;
       }
       if (!inside) {

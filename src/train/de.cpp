@@ -391,7 +391,8 @@ DeState load_checkpoint(const std::string& path, const DeParams& params) {
       throw Error(fmt::format("checkpoint {} is corrupt: member {} is outside the bounds", path, i));
   }
   for (const Vector& x : s.archive)
-    if (!in_bounds(x)) throw Error(fmt::format("checkpoint {} is corrupt: an archived point is outside the bounds", path));
+    if (!in_bounds(x))
+      throw Error(fmt::format("checkpoint {} is corrupt: an archived point is outside the bounds", path));
   for (std::size_t k = 0; k < s.memory_cr.size(); ++k)
     if (!(s.memory_cr[k] >= 0.0 && s.memory_cr[k] <= 1.0 && s.memory_f[k] > 0.0 && s.memory_f[k] <= 1.0))
       throw Error(fmt::format("checkpoint {} is corrupt: memory entry {} is out of range", path, k));

@@ -14,7 +14,8 @@ void TdParams::validate() const {
   if (!(gamma >= 0.0 && gamma <= 1.0)) throw Error("train.td.gamma must be in [0, 1]");
   if (!(learning_rate > 0.0)) throw Error("train.td.learning_rate must be positive");
   if (decisions < 1 || decisions > limits::kMaxTdDecisions)
-    throw Error(fmt::format("train td: --decisions {} is out of range [1, {}]", decisions, limits::kMaxTdDecisions));
+    throw Error(
+        fmt::format("train td: --decisions {} is out of range [1, {}]", decisions, limits::kMaxTdDecisions));
   for (double t : theta0)
     if (!std::isfinite(t)) throw Error("train.td.theta0 must be finite");
 }

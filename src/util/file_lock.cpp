@@ -26,16 +26,18 @@ FileLock::FileLock(const std::string& path) : lock_path_(path + ".lock") {
       ::close(fd);
       std::string holder = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string("?");
       while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
-      throw Error(fmt::format("{} is in use by another fbsched run (process {}, lock {})", path, holder,
-                              lock_path_));
+      throw Error(
+          fmt::format("{} is in use by another fbsched run (process {}, lock {})", path, holder, lock_path_));
     }
-    struct stat a {}, b {};
+    struct stat a {
+    }, b{};
     if (::fstat(fd, &a) == 0 && ::stat(lock_path_.c_str(), &b) == 0 && a.st_ino == b.st_ino &&
         a.st_dev == b.st_dev) {
       const std::string pid = std::to_string(::getpid()) + "\n";
       // The process id is for other runs' messages only; failing to write it is not an error.
       [[maybe_unused]] const bool written =
-          ::ftruncate(fd, 0) == 0 && ::pwrite(fd, pid.data(), pid.size(), 0) == static_cast<ssize_t>(pid.size());
+          ::ftruncate(fd, 0) == 0 &&
+          ::pwrite(fd, pid.data(), pid.size(), 0) == static_cast<ssize_t>(pid.size());
       fd_ = fd;
       return;
     }

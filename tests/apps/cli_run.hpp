@@ -1,11 +1,12 @@
 #pragma once
 // Runs the fbsched tool for end-to-end tests: exit status and combined stdout + stderr.
-#include "common/scratch.hpp"
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <string>
+
+#include "common/scratch.hpp"
 
 namespace fbsched::test {
 

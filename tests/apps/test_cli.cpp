@@ -1,6 +1,6 @@
 // End-to-end runs of the fbsched tool: JSON contracts of ephem and sky, config dump, and one-line errors.
-#include "common/scratch.hpp"
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <algorithm>
 #include <array>
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "cli_run.hpp"
+#include "common/scratch.hpp"
 
 namespace {
 
@@ -79,6 +80,36 @@ TEST(Cli, BadInputGivesOneLineAndNonZeroExit) {
   }
   EXPECT_NE(run("--config " + unknown + " config").out.find("site.colour"), std::string::npos);
   EXPECT_NE(run("--config /nonexistent.yaml ephem").status, 0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliMetrics, SkipBadRowsLeavesThemOutAndSaysHowMany) {
+  const std::string db = fbsched::test::scratch("bad_rows.db");
+  ASSERT_EQ(fbsched::test::run("simulate --nights 1 --quiet --out " + db).status, 0);
+  const auto good = fbsched::test::run("metrics " + db + " --json --nside 16");
+  ASSERT_EQ(good.status, 0) << good.out;
+  const int visits = nlohmann::json::parse(good.out)["visits"].get<int>();
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(h,
+                         "UPDATE observations SET fieldRA = NULL WHERE observationId = 3; "
+                         "UPDATE observations SET band = 'x' WHERE observationId = 9",
+                         nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(h);
+  EXPECT_EQ(fbsched::test::run("metrics " + db + " --nside 16").status, 1);
+  const auto r = fbsched::test::run("metrics " + db + " --json --nside 16 --skip-bad-rows");
+  ASSERT_EQ(r.status, 0) << r.out;
+  // The warning is the first line (stderr), then the JSON.
+  const std::size_t brace = r.out.find('{');
+  ASSERT_NE(brace, std::string::npos) << r.out;
+  EXPECT_NE(r.out.substr(0, brace).find("skipped 2 bad rows (first: "), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out.substr(brace));
+  EXPECT_EQ(j["visits"].get<int>(), visits - 2);
+  EXPECT_EQ(j["skipped_rows"].get<int>(), 2);
 }
 
 }  // namespace

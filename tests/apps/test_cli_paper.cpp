@@ -1,7 +1,7 @@
 // `fbsched metrics --paper` (the paper's Tables 5 and 6 beside a survey's, text and JSON) and `fbsched train
 // s1` (the paper's rule for Phi1's scale) end to end on a two-night survey.
-#include <stdlib.h>
 #include <gtest/gtest.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <filesystem>

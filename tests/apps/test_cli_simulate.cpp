@@ -1,7 +1,5 @@
 // `fbsched simulate` and `fbsched explain` end to end: the OpSim database's columns and physical sanity,
 // determinism, resume and kill/resume equivalence, overwrite and configuration guards, explain's JSON.
-#include "common/db_rows.hpp"
-#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
@@ -18,6 +16,8 @@
 #include <thread>
 
 #include "cli_run.hpp"
+#include "common/db_rows.hpp"
+#include "common/scratch.hpp"
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/sky/depth.hpp"
@@ -108,12 +108,10 @@ TEST(CliSimulate, DatabaseHasEveryColumnAndSaneValues) {
   struct RefBand {
     double cm, dcm_inf, k_atm, m_dark;
   };
-  const std::map<std::string, RefBand> ref = {{"u", {22.967681, 0.543325, 0.470116, 23.051983}},
-                                              {"g", {24.582309, 0.088310, 0.212949, 22.253839}},
-                                              {"r", {24.602134, 0.043438, 0.126369, 21.197579}},
-                                              {"i", {24.541152, 0.027510, 0.095764, 20.462795}},
-                                              {"z", {24.371077, 0.018530, 0.068417, 19.606305}},
-                                              {"y", {23.840175, 0.016283, 0.171009, 18.601512}}};
+  const std::map<std::string, RefBand> ref = {
+      {"u", {22.967681, 0.543325, 0.470116, 23.051983}}, {"g", {24.582309, 0.088310, 0.212949, 22.253839}},
+      {"r", {24.602134, 0.043438, 0.126369, 21.197579}}, {"i", {24.541152, 0.027510, 0.095764, 20.462795}},
+      {"z", {24.371077, 0.018530, 0.068417, 19.606305}}, {"y", {23.840175, 0.016283, 0.171009, 18.601512}}};
   const double cloud_mag_per_unit = 1.1;  // REFERENCE.md section 4: - 1.1 tau_cloud
   int checked = 0;
   for (const auto& line : rows(db,
@@ -128,8 +126,8 @@ TEST(CliSimulate, DatabaseHasEveryColumnAndSaneValues) {
     const double t = std::stod(f[6]) / nexp;  // one snap
     const double tscale = t / 30.0 * std::pow(10.0, -0.4 * (sky - b.m_dark));
     const double dcm = b.dcm_inf - 1.25 * std::log10(1.0 + (std::pow(10.0, 0.8 * b.dcm_inf) - 1.0) / tscale);
-    double m5 = b.cm + dcm + 0.50 * (sky - 21.0) + 2.5 * std::log10(0.7 / fwhm) + 1.25 * std::log10(t / 30.0) -
-                b.k_atm * (x - 1.0) - cloud_mag_per_unit * cloud;
+    double m5 = b.cm + dcm + 0.50 * (sky - 21.0) + 2.5 * std::log10(0.7 / fwhm) +
+                1.25 * std::log10(t / 30.0) - b.k_atm * (x - 1.0) - cloud_mag_per_unit * cloud;
     if (nexp > 1) m5 = 1.25 * std::log10(nexp * std::pow(10.0, 0.8 * m5));
     EXPECT_NEAR(m5, std::stod(f[5]), 1e-6) << line;
     ++checked;

@@ -1,6 +1,5 @@
 // `fbsched train td|de` and `fbsched slices` end to end: outputs and their formats, checkpoint/resume, MPI
 // ranks against threads, and one-line errors without output files.
-#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -9,6 +8,7 @@
 #include <sstream>
 
 #include "cli_run.hpp"
+#include "common/scratch.hpp"
 #include "fbsched/io/config.hpp"
 
 namespace {

@@ -24,9 +24,9 @@ using fbsched::test::run;
 struct Case {
   const char* name;
   std::vector<std::pair<const char*, const char*>> files;  // name in {dir} -> text (with {dir})
-  const char* sql;                                          // applied to {db}; nullptr: {db} not used
-  const char* args;                                         // with {dir}, {db}
-  const char* message;                                      // ECMAScript regex searched in the line
+  const char* sql;                                         // applied to {db}; nullptr: {db} not used
+  const char* args;                                        // with {dir}, {db}
+  const char* message;                                     // ECMAScript regex searched in the line
 };
 
 // clang-format off
@@ -128,7 +128,9 @@ std::map<std::string, std::string> snapshot(const std::string& dir) {
   return out;
 }
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class HostileInput : public ::testing::TestWithParam<Case> {
  protected:
@@ -167,7 +169,8 @@ TEST_P(HostileInput, FailsInOneLineAndChangesNoFile) {
   // One line: "fbsched: error: ..." and a newline, nothing else.
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   EXPECT_EQ(r.out.rfind("fbsched: error: ", 0), 0u) << r.out;
-  EXPECT_TRUE(std::regex_search(r.out, std::regex(c.message))) << "pattern: " << c.message << "\nout: " << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(c.message)))
+      << "pattern: " << c.message << "\nout: " << r.out;
   EXPECT_EQ(snapshot(dir), before) << "files changed";
 }
 

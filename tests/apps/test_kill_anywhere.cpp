@@ -34,8 +34,8 @@ const char* const kTables[] = {"SELECT * FROM observations ORDER BY observationI
 bool run_and_kill(const std::string& out, double delay_s) {
   const pid_t pid = fork();
   if (pid == 0) {
-    execl(FBSCHED_CLI, FBSCHED_CLI, "simulate", "--nights", "3", "--seed", "4", "--quiet", "--resume", "--out",
-          out.c_str(), static_cast<char*>(nullptr));
+    execl(FBSCHED_CLI, FBSCHED_CLI, "simulate", "--nights", "3", "--seed", "4", "--quiet", "--resume",
+          "--out", out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));
@@ -76,8 +76,9 @@ TEST(KillAnywhere, HundredKillsEachResumeToTheUninterruptedSurvey) {
       EXPECT_FALSE(std::filesystem::exists(out + ext)) << out + ext;
     std::filesystem::remove(out);
   }
-  std::printf("kill anywhere: %d of 100 kills hit the running process (run %.2f s); %d of 100 resumed equal\n",
-              killed, run_s, equal);
+  std::printf(
+      "kill anywhere: %d of 100 kills hit the running process (run %.2f s); %d of 100 resumed equal\n",
+      killed, run_s, equal);
   EXPECT_EQ(equal, 100);
   // Most moments fall inside the run (the rest after it has finished, which must also be fine).
   EXPECT_GT(killed, 60) << "of 100 kills, " << killed << " hit a running process (run " << run_s << " s)";

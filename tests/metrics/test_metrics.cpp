@@ -1,12 +1,12 @@
 // Metrics on hand-built visit tables with known answers: co-added depth, field-of-view coverage, pair
 // fraction, open-shutter fraction and median airmass; reading other schedulers' databases.
-#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
 #include <cmath>
 #include <filesystem>
 
+#include "common/scratch.hpp"
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/model_config.hpp"

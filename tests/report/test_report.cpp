@@ -1,6 +1,5 @@
 // The report of a short run: every PNG decodes at its expected size, and the HTML references only files that
 // exist and no external resource.
-#include "common/scratch.hpp"
 #include <cairo.h>
 #include <gtest/gtest.h>
 
@@ -10,6 +9,7 @@
 #include <sstream>
 
 #include "../apps/cli_run.hpp"
+#include "common/scratch.hpp"
 
 namespace {
 

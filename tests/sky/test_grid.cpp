@@ -1,4 +1,3 @@
-#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -6,6 +5,7 @@
 #include <fstream>
 #include <random>
 
+#include "common/scratch.hpp"
 #include "fbsched/sky/grid.hpp"
 #include "fbsched/util/error.hpp"
 

@@ -1,14 +1,14 @@
 // eDE (train/de.hpp): convergence on standard functions, determinism across seeds, thread counts and
 // checkpoints, bounds and fixed coordinates, diversity measure.
-#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <fstream>
 
+#include "common/scratch.hpp"
 #include "fbsched/train/de.hpp"
 #include "fbsched/train/parallel.hpp"
 #include "fbsched/util/error.hpp"

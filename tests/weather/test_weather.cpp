@@ -1,4 +1,3 @@
-#include "common/scratch.hpp"
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -6,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "common/scratch.hpp"
 #include "fbsched/astro/almanac.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/util/error.hpp"
