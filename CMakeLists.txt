@@ -31,7 +31,7 @@ find_package(MPI COMPONENTS CXX)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(FBSCHED_SANITIZE OR FBSCHED_FUZZ)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(FBSCHED_FUZZ)
