@@ -59,8 +59,13 @@ SkyGrid SkyGrid::fields_from_csv(const std::string& path) {
   std::vector<std::int64_t> ids;
   std::vector<double> ra, dec;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    ids.push_back(static_cast<std::int64_t>(t.number(r, cid)));
+    // An id is an integer that fits (found by fuzz_csv: 3e115 cast to an integer is undefined behaviour).
+    const double id = t.number(r, cid);
+    if (!(id == std::floor(id) && std::fabs(id) < 9.0e15))
+      t.fail_row(r, fmt::format("id {} is not an integer below 9e15", id));
+    ids.push_back(static_cast<std::int64_t>(id));
     ra.push_back(t.number(r, cra));
+    if (!std::isfinite(ra.back())) t.fail_row(r, fmt::format("ra {} is not finite", ra.back()));
     dec.push_back(t.number(r, cdec));
     if (!(dec.back() >= -90.0 && dec.back() <= 90.0))
       t.fail_row(r, fmt::format("dec {} is out of range", dec.back()));

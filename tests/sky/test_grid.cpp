@@ -73,6 +73,13 @@ TEST(SkyGrid, FieldListFromCsvAndErrors) {
   EXPECT_EQ(g.query_disc(0.0, deg2rad(-30.0), deg2rad(3.5)), (std::vector<int>{0, 1}));
   EXPECT_EQ(g.cell_at(deg2rad(179.0), deg2rad(19.0)), 2);
   EXPECT_THROW(SkyGrid::fields_from_csv("/nonexistent.csv"), Error);
+  // Found by fuzz_csv: an id too large for an integer (undefined behaviour when cast), a fractional id, an
+  // infinite RA.
+  for (const char* bad : {"id,ra_deg,dec_deg\n3e115,0,-30\n", "id,ra_deg,dec_deg\n1.5,0,-30\n",
+                          "id,ra_deg,dec_deg\n1,inf,-30\n"}) {
+    std::ofstream(path) << bad;
+    EXPECT_THROW(SkyGrid::fields_from_csv(path), Error) << bad;
+  }
   {
     std::ofstream f(path);
     f << "id,ra_deg\n10,0\n";
