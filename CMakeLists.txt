@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FBSCHED_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FBSCHED_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(FBSCHED_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ON)
 # Memory safety (issue 13): AddressSanitizer and UndefinedBehaviorSanitizer on everything (library, tool,
 # tests); scripts/test.sh runs the fast tests with it. Any error aborts the test.
 option(FBSCHED_SANITIZE "Build with -fsanitize=address,undefined" OFF)
@@ -73,6 +74,9 @@ target_sources(fbsched_cli PRIVATE ${FBSCHED_APP_SOURCES})
 set_target_properties(fbsched_cli PROPERTIES OUTPUT_NAME fbsched RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(fbsched_cli PRIVATE fbsched::fbsched CLI11::CLI11)
 
+if(FBSCHED_BUILD_PYTHON AND NOT FBSCHED_SANITIZE AND NOT FBSCHED_FUZZ)
+  add_subdirectory(python)
+endif()
 if(FBSCHED_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -13,3 +13,11 @@ foreach(module util astro sky weather io observatory scheduler sim metrics repor
     gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# The Python module's tests (pytest), when the module is built.
+if(FBSCHED_PYTHON_MODULE_DIR)
+  add_test(NAME python.fbsched COMMAND ${FBSCHED_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                       ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.fbsched PROPERTIES ENVIRONMENT
+                       "PYTHONPATH=${FBSCHED_PYTHON_MODULE_DIR};FBSCHED_CLI=$<TARGET_FILE:fbsched_cli>" TIMEOUT 600)
+endif()

@@ -16,6 +16,7 @@
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/survey_model.hpp"
+#include "fbsched/sim/run_info.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/sim/summary.hpp"
 #include "fbsched/train/validate.hpp"
@@ -35,27 +36,6 @@ struct SimArgs {
   int explain = 0;
   bool resume = false, force = false, quiet = false, adjust = false;
 };
-
-std::vector<std::pair<std::string, std::string>> run_info(const io::Config& config, const SimArgs& a,
-                                                          double start_mjd, const scheduler::Scheduler& s) {
-  std::vector<std::pair<std::string, std::string>> info;
-  for (const auto& [k, v] : config.flatten()) info.emplace_back("config." + k, v);
-  info.emplace_back("seed", std::to_string(a.seed));
-  info.emplace_back("start_mjd", fmt::format("{:.9f}", start_mjd));
-  info.emplace_back("fbsched_version", FBSCHED_VERSION);
-  info.emplace_back("basis_functions", nlohmann::json(s.basis_function_names()).dump());
-  info.emplace_back("theta", nlohmann::json(s.params().theta).dump());
-  info.emplace_back("constraints", nlohmann::json(s.constraint_names()).dump());
-  return info;
-}
-
-// The policy in force from a night on, for `fbsched explain` of visits made before an --adjust.
-std::vector<std::pair<std::string, std::string>> policy_info(int night, const scheduler::Scheduler& s) {
-  const std::string p = fmt::format("policy.from_night.{:06d}.", night);
-  return {{p + "basis_functions", nlohmann::json(s.basis_function_names()).dump()},
-          {p + "theta", nlohmann::json(s.params().theta).dump()},
-          {p + "constraints", nlohmann::json(s.constraint_names()).dump()}};
-}
 
 // Keys an --adjust may change: the policy (paper: adjustability), i.e. the scheduler and deep drilling
 // sections and the footprint's per-band weights. Everything else describes the environment or the
@@ -151,7 +131,7 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
   sim::SimParams sp = sim::sim_params_from(config);
   sp.explain_top_k = a.explain;
   sim::Simulator sim(*model, a.seed, sp);
-  const auto info = run_info(config, a, model->start_mjd, sim.scheduler());
+  const auto info = sim::run_info(config, a.seed, model->start_mjd, sim.scheduler());
 
   if (a.resume && a.force) throw Error("give --resume or --force, not both");
   check_output_directory(a.out);
@@ -220,7 +200,7 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
                                             })->second));
       }
       for (const auto& kv : info) rows.push_back(kv);  // the configuration in force from now on
-      for (const auto& kv : policy_info(first, sim.scheduler())) rows.push_back(kv);
+      for (const auto& kv : sim::policy_info(first, sim.scheduler())) rows.push_back(kv);
       db->write_info(rows);
       if (!a.quiet) fmt::print(stderr, "adjusted from night {}: {}\n", first, fmt::join(adjusted, ", "));
     }
@@ -233,7 +213,7 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
     // committed night: a run killed before then leaves --out as it was (absent, or the run --force replaces).
     db.emplace(io::OpsimDb::create(partial, false));
     auto rows = info;
-    for (const auto& kv : policy_info(0, sim.scheduler())) rows.push_back(kv);
+    for (const auto& kv : sim::policy_info(0, sim.scheduler())) rows.push_back(kv);
     rows.emplace_back("survey_nights", std::to_string(nights));
     db->write_info(rows);
   }

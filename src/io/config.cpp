@@ -235,15 +235,19 @@ Config::Config() {
 
 Config Config::from_text(const std::string& text, const std::string& source) {
   Config c;
+  c.merge_text(text, source);
+  return c;
+}
+
+void Config::merge_text(const std::string& text, const std::string& source) {
   YAML::Node user;
   try {
     user = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw Error(fmt::format("config file {}:{}: invalid YAML: {}", source, e.mark.line + 1, e.msg));
   }
-  if (user.IsNull()) return c;  // an empty file overrides nothing
-  c.merge(user, source);
-  return c;
+  if (user.IsNull()) return;  // an empty file overrides nothing
+  merge(user, source);
 }
 
 Config Config::from_file(const std::string& path) {

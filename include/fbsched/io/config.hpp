@@ -27,6 +27,8 @@ class Config {
   static Config from_file(const std::string& path);
   // Defaults overridden by YAML text; source names it in messages.
   static Config from_text(const std::string& text, const std::string& source);
+  // Merges YAML text over this configuration, with the same checks as a file (source names it in errors).
+  void merge_text(const std::string& text, const std::string& source);
 
   ConfigView root() const;
   ConfigView operator[](const std::string& key) const;

@@ -1,0 +1,26 @@
+#pragma once
+// Shared by the Python bindings (issue 14): registration of each part, and the conversions between the
+// library's values and Python's.
+#include <pybind11/pybind11.h>
+
+#include <nlohmann/json.hpp>
+
+#include "fbsched/io/config.hpp"
+
+namespace fbsched::python {
+
+namespace py = pybind11;
+
+void add_config(py::module_& m);
+void add_simulate(py::module_& m);
+void add_metrics(py::module_& m);
+
+// JSON to Python objects (dict, list, float, int, str, None) through Python's json module, so the dict has
+// exactly the keys and values of the command line's --json output.
+py::object to_python(const nlohmann::json& j);
+
+// The configuration a call names: None (the defaults), a Config, a path to a YAML file, or a dict of
+// overrides (nested like the YAML). Validated completely, as every command does.
+io::Config config_from(const py::object& config);
+
+}  // namespace fbsched::python
