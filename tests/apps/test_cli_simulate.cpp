@@ -386,3 +386,19 @@ TEST(CliSimulate, ASecondWriterIsRefusedWhileTheFirstRuns) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliSimulate, MountLimitsHoldWithNoConstraintsAtAll) {
+  // Physical limits hold whatever the policy: with every constraint removed a visit once landed at 86.586
+  // deg, above the mount's 86.5 (the field rose past the limit during the slew and the exposure).
+  const std::string cfg = write_temp("noconstraints.yaml", "scheduler: {constraints: []}\n");
+  const std::string db = tmp("free.db");
+  ASSERT_EQ(run("--config " + cfg + " simulate --nights 2 --quiet --out " + db).status, 0);
+  const auto r = rows(db, "SELECT count(*), min(altitude) >= 20.0, max(altitude) <= 86.5 FROM observations");
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_NE(r[0].rfind("0|", 0), 0u) << "no visits";
+  EXPECT_EQ(r[0].substr(r[0].find('|')), "|1|1") << r[0];
+}
+
+}  // namespace

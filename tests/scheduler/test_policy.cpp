@@ -282,3 +282,39 @@ TEST(Policy, SnapshotReuseChangesNoDecision) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 13: a caller that refills one Conditions object in place at the same time (the operations
+// service's case) must get decisions from the new values. The quality basis function once cached by the
+// object's address and time and kept the old ones.
+TEST(Policy, ConditionsRefilledInPlaceAreNeverStale) {
+  const auto model = fbsched::io::SurveyModel::build(fbsched::io::Config());
+  const double t0 = 60981.10;
+  fbsched::sky::Conditions cond;
+  model->conditions.compute(t0, 0.7, 0.0, cond, static_cast<float>(model->scheduler.airmass_max));
+  // Measured conditions that differ cell by cell (a patchy sky): the ranking of m5 within each band changes.
+  fbsched::sky::Conditions other = cond;
+  for (int b = 0; b < fbsched::sky::kNumBands; ++b)
+    for (int c = 0; c < other.size(); ++c) other.m5[b][c] -= 0.3f * static_cast<float>((c * 7919) % 11);
+  fbsched::scheduler::SchedulerParams p = model->scheduler;
+  p.deep_drilling.enabled = false;
+  fbsched::scheduler::Scheduler kept(model->grid, model->footprint, model->observatory, p,
+                                     model->site.latitude_deg, model->m5_ref, 1);
+  fbsched::scheduler::FeatureState state(model->grid.size(), model->m5_ref, model->footprint.num_dd_fields());
+  state.start_night(0, t0 - 0.05);
+  const fbsched::observatory::TelescopeState tel = model->observatory.park(0x1F, 2);
+  // Warm the scheduler's caches on the first conditions, then refill the same object (same time, same
+  // address) and compare with a scheduler that never saw the first.
+  (void)kept.decide({&cond, &state, tel, t0, t0 + 0.3, true, 0});
+  cond = other;
+  const fbsched::scheduler::Decision a = kept.decide({&cond, &state, tel, t0, t0 + 0.3, true, 0});
+  fbsched::scheduler::Scheduler fresh(model->grid, model->footprint, model->observatory, p,
+                                      model->site.latitude_deg, model->m5_ref, 1);
+  const fbsched::scheduler::Decision b = fresh.decide({&other, &state, tel, t0, t0 + 0.3, true, 0});
+  EXPECT_EQ(a.cell, b.cell);
+  EXPECT_EQ(a.band, b.band);
+  EXPECT_EQ(a.explanation.chosen.phi, b.explanation.chosen.phi);
+}
+
+}  // namespace
