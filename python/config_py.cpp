@@ -26,15 +26,17 @@ io::Config config_from(const py::object& config) {
 }
 
 void add_config(py::module_& m) {
-  py::class_<io::Config>(m, "Config",
-                         "The effective configuration: the compiled-in defaults (config/defaults.yaml) with a "
-                         "YAML file and/or a nested dict of overrides merged over them. Validated completely "
-                         "on construction (unknown keys, wrong types, ranges, names), raising fbsched.Error.")
+  py::class_<io::Config>(
+      m, "Config",
+      "The effective configuration: the compiled-in defaults (config/defaults.yaml) with a "
+      "YAML file and/or a nested dict of overrides merged over them. Validated completely "
+      "on construction (unknown keys, wrong types, ranges, names), raising fbsched.Error.")
       .def(py::init([](const py::object& path, const py::object& overrides) {
              io::Config c = path.is_none() ? io::Config() : io::Config::from_file(path.cast<std::string>());
              if (!overrides.is_none()) {
                if (!py::isinstance<py::dict>(overrides)) throw Error("overrides must be a dict");
-               const std::string text = py::module_::import("json").attr("dumps")(overrides).cast<std::string>();
+               const std::string text =
+                   py::module_::import("json").attr("dumps")(overrides).cast<std::string>();
                c.merge_text(text, "<dict>");
              }
              train::validate_config(c);
@@ -43,7 +45,8 @@ void add_config(py::module_& m) {
            py::arg("path") = py::none(), py::arg("overrides") = py::none(),
            "Config(path=None, overrides=None): the defaults, then the YAML file at path, then overrides (a "
            "nested dict such as {'scheduler': {'theta': [1, 11, 0.2, 8, 1, 0.5]}}).")
-      .def("dump", &io::Config::dump, "The complete effective configuration as YAML (as `fbsched config --dump`).")
+      .def("dump", &io::Config::dump,
+           "The complete effective configuration as YAML (as `fbsched config --dump`).")
       .def(
           "flatten",
           [](const io::Config& c) {

@@ -16,7 +16,8 @@ py::object to_python(const nlohmann::json& j) {
 PYBIND11_MODULE(fbsched, m) {
   namespace py = pybind11;
   m.doc() =
-      "fbsched: the Feature-Based telescope scheduler (Naghib et al. 2019, AJ 157:151) and survey simulator.\n\n"
+      "fbsched: the Feature-Based telescope scheduler (Naghib et al. 2019, AJ 157:151) and survey "
+      "simulator.\n\n"
       "Configuration: fbsched.Config (defaults, a YAML file, or a nested dict of overrides).\n"
       "Whole runs: fbsched.simulate(...) -> Run with .visits (numpy arrays by OpSim column) and .summary.\n"
       "Metrics: fbsched.metrics(path, nside=64) -> the dict of `fbsched metrics --json`.\n"

@@ -96,7 +96,8 @@ py::dict summary_dict(const sim::Summary& s) {
   py::dict d;
   d["visits"] = s.visits;
   py::dict bands;
-  for (int b = 0; b < sky::kNumBands; ++b) bands[py::str(std::string(1, sky::kBandNames[b]))] = s.band_visits[b];
+  for (int b = 0; b < sky::kNumBands; ++b)
+    bands[py::str(std::string(1, sky::kBandNames[b]))] = s.band_visits[b];
   d["visits_per_band"] = bands;
   d["nights"] = s.nights;
   d["nights_observed"] = s.nights_observed;
@@ -171,18 +172,7 @@ Run simulate(const py::object& config, const py::object& start, const py::object
       {
         py::gil_scoped_release release;
         r = s.run_night(k);
-        if (db) {
-          db->begin();
-          try {
-            for (const auto& v : r.visits) db->add_visit(v);
-            for (const auto& e : r.explanations) db->add_explanation(e);
-            db->add_night(r.row);
-            db->commit();
-          } catch (...) {
-            db->rollback();
-            throw;
-          }
-        }
+        if (db) db->write_night(r.visits, r.explanations, r.row);
       }
       visits.insert(visits.end(), r.visits.begin(), r.visits.end());
       night_rows.push_back(r.row);

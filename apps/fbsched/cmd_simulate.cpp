@@ -230,16 +230,7 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
   try {
     for (int n = first; n < nights; ++n) {
       const sim::NightResult r = sim.run_night(n);
-      db->begin();
-      try {
-        for (const auto& v : r.visits) db->add_visit(v);
-        for (const auto& e : r.explanations) db->add_explanation(e);
-        db->add_night(r.row);
-        db->commit();
-      } catch (...) {
-        db->rollback();
-        throw;
-      }
+      db->write_night(r.visits, r.explanations, r.row);
       if (!in_place) {
         db->close();
         db.reset();

@@ -263,6 +263,20 @@ void OpsimDb::add_explanation(const ExplanationRow& e) {
   sqlite3_reset(s);
 }
 
+void OpsimDb::write_night(const std::vector<VisitRow>& visits,
+                          const std::vector<ExplanationRow>& explanations, const NightRow& night) {
+  begin();
+  try {
+    for (const auto& v : visits) add_visit(v);
+    for (const auto& e : explanations) add_explanation(e);
+    add_night(night);
+    commit();
+  } catch (...) {
+    rollback();
+    throw;
+  }
+}
+
 void OpsimDb::add_night(const NightRow& n) {
   Stmt s(db_, "INSERT INTO nights VALUES (?,?,?,?,?,?)");
   sqlite3_bind_int(s.s, 1, n.night);

@@ -6,7 +6,8 @@
 
 namespace fbsched::sim {
 
-InfoRows run_info(const io::Config& config, std::uint64_t seed, double start_mjd, const scheduler::Scheduler& s) {
+InfoRows run_info(const io::Config& config, std::uint64_t seed, double start_mjd,
+                  const scheduler::Scheduler& s) {
   InfoRows info;
   for (const auto& [k, v] : config.flatten()) info.emplace_back("config." + k, v);
   info.emplace_back("seed", std::to_string(seed));

@@ -77,6 +77,9 @@ class OpsimDb {
   void add_visit(const VisitRow& v);
   void add_explanation(const ExplanationRow& e);
   void add_night(const NightRow& n);
+  // One night's visits, explanations and night row in one transaction (rolled back on any error).
+  void write_night(const std::vector<VisitRow>& visits, const std::vector<ExplanationRow>& explanations,
+                   const NightRow& night);
 
   std::vector<VisitRow> visits() const;  // in observationId order
   std::vector<ExplanationRow> explanations() const;

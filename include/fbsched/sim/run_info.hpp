@@ -15,7 +15,8 @@ using InfoRows = std::vector<std::pair<std::string, std::string>>;
 
 // The full configuration (config.<key path>), seed, start, version, and the policy (basis functions, theta,
 // constraints).
-InfoRows run_info(const io::Config& config, std::uint64_t seed, double start_mjd, const scheduler::Scheduler& s);
+InfoRows run_info(const io::Config& config, std::uint64_t seed, double start_mjd,
+                  const scheduler::Scheduler& s);
 
 // The policy in force from a night on (policy.from_night.NNNNNN.*), for `fbsched explain` after an --adjust.
 InfoRows policy_info(int night, const scheduler::Scheduler& s);
