@@ -238,6 +238,11 @@ scheduler:
   slew_scale_per_min: 9.6
   # The footprint deficit's unit: Phi3 = (visits - target share x all survey visits) / this (visits).
   footprint_scale_visits: 1.0
+  # What the footprint deficit counts: "visits" (each visit one) or "depth" (each visit by its co-added flux
+  # 10^(0.8 (m5 - m5_ref)) over the band's mean flux per visit so far, refreshed at each night's start). With
+  # "depth" the shallower visits at the footprint's edges are made up by more of them, which is what the WFD
+  # depth-variance target of the paper's Table 6 asks for (issue 12: i 0.021, z 0.023 with "visits").
+  footprint_measure: depth
   # The region-band deficit's unit: band_deficit = (the region-band's visits per cell - its target density)
   # / this (visits per cell).
   band_deficit_scale_visits: 0.1

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "fbsched/io/config.hpp"
+#include "fbsched/io/opsim_db.hpp"
+#include "fbsched/sim/summary.hpp"
 
 namespace fbsched::python {
 
@@ -14,6 +16,8 @@ namespace py = pybind11;
 void add_config(py::module_& m);
 void add_simulate(py::module_& m);
 void add_metrics(py::module_& m);
+void add_plugins(py::module_& m);
+void add_survey(py::module_& m);
 
 // JSON to Python objects (dict, list, float, int, str, None) through Python's json module, so the dict has
 // exactly the keys and values of the command line's --json output.
@@ -22,5 +26,14 @@ py::object to_python(const nlohmann::json& j);
 // The configuration a call names: None (the defaults), a Config, a path to a YAML file, or a dict of
 // overrides (nested like the YAML). Validated completely, as every command does.
 io::Config config_from(const py::object& config);
+
+// OpSim columns (REFERENCE.md section 11) as numpy arrays keyed by column name: copies, owned by Python.
+py::dict visit_arrays(const std::vector<io::VisitRow>& v);
+// One visit's columns as a dict of Python numbers and strings.
+py::dict visit_dict(const io::VisitRow& v);
+// The survey length from nights or years (365 when neither), checked as the command line does.
+int survey_nights(const py::object& nights, const py::object& years);
+// A survey's summary (`fbsched simulate`'s) as a dict.
+py::dict summary_dict(const sim::Summary& s);
 
 }  // namespace fbsched::python

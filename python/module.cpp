@@ -20,6 +20,8 @@ PYBIND11_MODULE(fbsched, m) {
       "simulator.\n\n"
       "Configuration: fbsched.Config (defaults, a YAML file, or a nested dict of overrides).\n"
       "Whole runs: fbsched.simulate(...) -> Run with .visits (numpy arrays by OpSim column) and .summary.\n"
+      "Stepping: fbsched.Survey(...) with next(), conditions(), policy(), execute(), observe().\n"
+      "Plug-ins: fbsched.register_basis_function(name, fn), fbsched.register_constraint(name, fn).\n"
       "Metrics: fbsched.metrics(path, nside=64) -> the dict of `fbsched metrics --json`.\n"
       "Errors: fbsched.Error (a ValueError) with the command line's one-line message.";
   m.attr("__version__") = FBSCHED_VERSION;
@@ -36,4 +38,6 @@ PYBIND11_MODULE(fbsched, m) {
   fbsched::python::add_config(m);
   fbsched::python::add_simulate(m);
   fbsched::python::add_metrics(m);
+  fbsched::python::add_plugins(m);
+  fbsched::python::add_survey(m);
 }

@@ -14,6 +14,7 @@
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/sim/run_info.hpp"
 #include "fbsched/sim/simulator.hpp"
+#include "fbsched/sim/survey_output.hpp"
 #include "fbsched/sim/summary.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/file_lock.hpp"
@@ -22,73 +23,77 @@
 namespace fbsched::python {
 namespace {
 
-// The result of fbsched.simulate.
-struct Run {
-  py::dict visits;
-  py::dict summary;
-  int nights = 0;
-  std::string out;
-};
-
-template <typename T, typename F>
-py::array_t<T> column(const std::vector<io::VisitRow>& v, F get) {
-  py::array_t<T> a(static_cast<py::ssize_t>(v.size()));
-  auto w = a.template mutable_unchecked<1>();
-  for (std::size_t i = 0; i < v.size(); ++i) w(static_cast<py::ssize_t>(i)) = get(v[i]);
-  return a;
-}
-
-py::array strings(const std::vector<io::VisitRow>& v, std::string (*get)(const io::VisitRow&)) {
-  py::list l;
-  for (const auto& x : v) l.append(get(x));
-  return py::module_::import("numpy").attr("array")(l, py::arg("dtype") = "U");
-}
-
-// OpSim columns (REFERENCE.md section 11) as numpy arrays: copies, owned by Python.
-py::dict visit_arrays(const std::vector<io::VisitRow>& v) {
+// Every OpSim column (REFERENCE.md section 11) of a visit: f(name, getter) in the schema's order, the
+// getter returning the column's C++ value (a number of the column's numpy type, or a string).
+template <typename F>
+void for_each_column(F&& f) {
   using R = io::VisitRow;
+  f("observationId", [](const R& r) { return static_cast<std::int64_t>(r.id); });
+  f("fieldRA", [](const R& r) { return static_cast<double>(r.ra_deg); });
+  f("fieldDec", [](const R& r) { return static_cast<double>(r.dec_deg); });
+  f("observationStartMJD", [](const R& r) { return static_cast<double>(r.mjd); });
+  f("visitExposureTime", [](const R& r) { return static_cast<double>(r.exposure_s); });
+  f("band", [](const R& r) { return std::string(1, r.band); });
+  f("filter", [](const R& r) { return std::string(1, r.band); });
+  f("rotSkyPos", [](const R& r) { return static_cast<double>(r.rot_sky_deg); });
+  f("numExposures", [](const R& r) { return static_cast<std::int32_t>(r.nexp); });
+  f("airmass", [](const R& r) { return static_cast<double>(r.airmass); });
+  f("seeingFwhm500", [](const R& r) { return static_cast<double>(r.fwhm500); });
+  f("seeingFwhmEff", [](const R& r) { return static_cast<double>(r.fwhm_eff); });
+  f("seeingFwhmGeom", [](const R& r) { return static_cast<double>(r.fwhm_geom); });
+  f("skyBrightness", [](const R& r) { return static_cast<double>(r.sky_mag); });
+  f("night", [](const R& r) { return static_cast<std::int32_t>(r.night); });
+  f("slewTime", [](const R& r) { return static_cast<double>(r.slew_s); });
+  f("visitTime", [](const R& r) { return static_cast<double>(r.visit_s); });
+  f("slewDistance", [](const R& r) { return static_cast<double>(r.slew_distance_deg); });
+  f("fiveSigmaDepth", [](const R& r) { return static_cast<double>(r.m5); });
+  f("altitude", [](const R& r) { return static_cast<double>(r.alt_deg); });
+  f("azimuth", [](const R& r) { return static_cast<double>(r.az_deg); });
+  f("paraAngle", [](const R& r) { return static_cast<double>(r.pa_deg); });
+  f("cloud", [](const R& r) { return static_cast<double>(r.cloud); });
+  f("moonAlt", [](const R& r) { return static_cast<double>(r.moon_alt); });
+  f("sunAlt", [](const R& r) { return static_cast<double>(r.sun_alt); });
+  f("moonAz", [](const R& r) { return static_cast<double>(r.moon_az); });
+  f("sunAz", [](const R& r) { return static_cast<double>(r.sun_az); });
+  f("moonRA", [](const R& r) { return static_cast<double>(r.moon_ra); });
+  f("moonDec", [](const R& r) { return static_cast<double>(r.moon_dec); });
+  f("sunRA", [](const R& r) { return static_cast<double>(r.sun_ra); });
+  f("sunDec", [](const R& r) { return static_cast<double>(r.sun_dec); });
+  f("moonDistance", [](const R& r) { return static_cast<double>(r.moon_distance); });
+  f("solarElong", [](const R& r) { return static_cast<double>(r.solar_elong); });
+  f("moonPhase", [](const R& r) { return static_cast<double>(r.moon_phase); });
+  f("observationStartLST", [](const R& r) { return static_cast<double>(r.lst_deg); });
+  f("cummTelAz", [](const R& r) { return static_cast<double>(r.cum_tel_az_deg); });
+  f("rotTelPos", [](const R& r) { return static_cast<double>(r.rot_tel_deg); });
+  f("scheduler_note", [](const R& r) { return r.note; });
+  f("target_name", [](const R& r) { return r.target_name; });
+  f("observation_reason", [](const R& r) { return r.reason; });
+  f("science_program", [](const R& r) { return r.program; });
+}
+
+}  // namespace
+
+py::dict visit_arrays(const std::vector<io::VisitRow>& v) {
   py::dict d;
-  d["observationId"] = column<std::int64_t>(v, [](const R& r) { return r.id; });
-  d["fieldRA"] = column<double>(v, [](const R& r) { return r.ra_deg; });
-  d["fieldDec"] = column<double>(v, [](const R& r) { return r.dec_deg; });
-  d["observationStartMJD"] = column<double>(v, [](const R& r) { return r.mjd; });
-  d["visitExposureTime"] = column<double>(v, [](const R& r) { return r.exposure_s; });
-  d["band"] = strings(v, [](const R& r) { return std::string(1, r.band); });
-  d["filter"] = strings(v, [](const R& r) { return std::string(1, r.band); });
-  d["rotSkyPos"] = column<double>(v, [](const R& r) { return r.rot_sky_deg; });
-  d["numExposures"] = column<std::int32_t>(v, [](const R& r) { return r.nexp; });
-  d["airmass"] = column<double>(v, [](const R& r) { return r.airmass; });
-  d["seeingFwhm500"] = column<double>(v, [](const R& r) { return r.fwhm500; });
-  d["seeingFwhmEff"] = column<double>(v, [](const R& r) { return r.fwhm_eff; });
-  d["seeingFwhmGeom"] = column<double>(v, [](const R& r) { return r.fwhm_geom; });
-  d["skyBrightness"] = column<double>(v, [](const R& r) { return r.sky_mag; });
-  d["night"] = column<std::int32_t>(v, [](const R& r) { return r.night; });
-  d["slewTime"] = column<double>(v, [](const R& r) { return r.slew_s; });
-  d["visitTime"] = column<double>(v, [](const R& r) { return r.visit_s; });
-  d["slewDistance"] = column<double>(v, [](const R& r) { return r.slew_distance_deg; });
-  d["fiveSigmaDepth"] = column<double>(v, [](const R& r) { return r.m5; });
-  d["altitude"] = column<double>(v, [](const R& r) { return r.alt_deg; });
-  d["azimuth"] = column<double>(v, [](const R& r) { return r.az_deg; });
-  d["paraAngle"] = column<double>(v, [](const R& r) { return r.pa_deg; });
-  d["cloud"] = column<double>(v, [](const R& r) { return r.cloud; });
-  d["moonAlt"] = column<double>(v, [](const R& r) { return r.moon_alt; });
-  d["sunAlt"] = column<double>(v, [](const R& r) { return r.sun_alt; });
-  d["moonAz"] = column<double>(v, [](const R& r) { return r.moon_az; });
-  d["sunAz"] = column<double>(v, [](const R& r) { return r.sun_az; });
-  d["moonRA"] = column<double>(v, [](const R& r) { return r.moon_ra; });
-  d["moonDec"] = column<double>(v, [](const R& r) { return r.moon_dec; });
-  d["sunRA"] = column<double>(v, [](const R& r) { return r.sun_ra; });
-  d["sunDec"] = column<double>(v, [](const R& r) { return r.sun_dec; });
-  d["moonDistance"] = column<double>(v, [](const R& r) { return r.moon_distance; });
-  d["solarElong"] = column<double>(v, [](const R& r) { return r.solar_elong; });
-  d["moonPhase"] = column<double>(v, [](const R& r) { return r.moon_phase; });
-  d["observationStartLST"] = column<double>(v, [](const R& r) { return r.lst_deg; });
-  d["cummTelAz"] = column<double>(v, [](const R& r) { return r.cum_tel_az_deg; });
-  d["rotTelPos"] = column<double>(v, [](const R& r) { return r.rot_tel_deg; });
-  d["scheduler_note"] = strings(v, [](const R& r) { return r.note; });
-  d["target_name"] = strings(v, [](const R& r) { return r.target_name; });
-  d["observation_reason"] = strings(v, [](const R& r) { return r.reason; });
-  d["science_program"] = strings(v, [](const R& r) { return r.program; });
+  for_each_column([&](const char* name, auto get) {
+    using T = decltype(get(std::declval<const io::VisitRow&>()));
+    if constexpr (std::is_same_v<T, std::string>) {
+      py::list l;
+      for (const auto& x : v) l.append(get(x));
+      d[name] = py::module_::import("numpy").attr("array")(l, py::arg("dtype") = "U");
+    } else {
+      py::array_t<T> a(static_cast<py::ssize_t>(v.size()));
+      T* w = a.mutable_data();
+      for (std::size_t i = 0; i < v.size(); ++i) w[i] = get(v[i]);
+      d[name] = a;
+    }
+  });
+  return d;
+}
+
+py::dict visit_dict(const io::VisitRow& v) {
+  py::dict d;
+  for_each_column([&](const char* name, auto get) { d[name] = get(v); });
   return d;
 }
 
@@ -127,78 +132,82 @@ py::dict summary_dict(const sim::Summary& s) {
   return d;
 }
 
+namespace {
+
+// The result of fbsched.simulate.
+struct Run {
+  py::dict visits;
+  py::dict summary;
+  int nights = 0;
+  std::string out;
+};
+
 Run simulate(const py::object& config, const py::object& start, const py::object& nights,
-             const py::object& years, std::uint64_t seed, const py::object& out) {
+             const py::object& years, std::uint64_t seed, const py::object& out, bool resume, bool force) {
   const io::Config c = config_from(config);
   auto model = io::SurveyModel::build(c);
   if (!start.is_none()) model->start_mjd = astro::parse_time_mjd(py::str(start).cast<std::string>());
-  if (!nights.is_none() && !years.is_none()) throw Error("give nights or years, not both");
-  int n = 365;
-  if (!nights.is_none()) {
-    n = nights.cast<int>();
-    if (n < 1 || n > limits::kMaxNights)
-      throw Error(fmt::format("nights {} is out of range [1, {}]", n, limits::kMaxNights));
-  } else if (!years.is_none()) {
-    const double y = years.cast<double>();
-    if (!(y > 0.0 && y <= limits::kMaxNights / 365.25))
-      throw Error(fmt::format("years {} is out of range (0, {:g}]", y, limits::kMaxNights / 365.25));
-    n = std::max(1, static_cast<int>(std::lround(y * 365.25)));
-  }
+  const int n = survey_nights(nights, years);
   limits::check_memory(limits::simulation_bytes(model->grid.size(), n, 0), "the simulation");
-  const std::string out_path = out.is_none() ? std::string() : py::str(out).cast<std::string>();
-  std::optional<util::FileLock> lock;
-  std::optional<io::OpsimDb> db;
-  std::string partial;
-  if (!out_path.empty()) {
-    if (std::filesystem::exists(out_path)) throw Error(fmt::format("{} exists", out_path));
-    lock.emplace(out_path);
-    const std::filesystem::path p(out_path);
-    partial = (p.parent_path() / ("." + p.filename().string() + ".partial")).string();
-    std::filesystem::remove(partial);
-  }
+  if ((resume || force) && out.is_none()) throw Error("resume and force need out, a database path");
   sim::Simulator s(*model, seed, sim::sim_params_from(c));
-  if (!out_path.empty()) {
-    db.emplace(io::OpsimDb::create(partial, false));
-    auto rows = sim::run_info(c, seed, model->start_mjd, s.scheduler());
-    for (const auto& kv : sim::policy_info(0, s.scheduler())) rows.push_back(kv);
-    rows.emplace_back("survey_nights", std::to_string(n));
-    db->write_info(rows);
+  std::optional<sim::SurveyOutput> output;
+  if (!out.is_none()) {
+    sim::SurveyOutputOptions o;
+    o.nights = n;
+    o.resume = resume;
+    o.force = force;
+    output.emplace(py::str(out).cast<std::string>(), c, *model, s, seed, o);
   }
+  const int first = output ? output->first_night() : 0;
   std::vector<io::VisitRow> visits;
   std::vector<io::NightRow> night_rows;
-  try {
-    for (int k = 0; k < n; ++k) {
-      sim::NightResult r;
-      {
-        py::gil_scoped_release release;
-        r = s.run_night(k);
-        if (db) db->write_night(r.visits, r.explanations, r.row);
-      }
-      visits.insert(visits.end(), r.visits.begin(), r.visits.end());
-      night_rows.push_back(r.row);
-      // Ctrl-C: KeyboardInterrupt within a night's simulation (well under a second).
-      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  for (int k = first; k < n; ++k) {
+    sim::NightResult r;
+    {
+      py::gil_scoped_release release;
+      r = s.run_night(k);
+      if (output) output->write_night(r);
     }
-    if (db) {
-      db->finish();
-      db->close();
-      db.reset();
-      std::filesystem::rename(partial, out_path);
-    }
-  } catch (...) {
-    db.reset();
-    if (!partial.empty()) std::filesystem::remove(partial);
-    throw;
+    visits.insert(visits.end(), r.visits.begin(), r.visits.end());
+    night_rows.push_back(r.row);
+    // Ctrl-C: KeyboardInterrupt within a night's simulation (well under a second).
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   }
   Run run;
+  if (output) {
+    output->finish();
+    // A resumed survey's summary and visits are the whole survey's, as `fbsched simulate --resume` prints.
+    if (first > 0) {
+      visits = output->db().visits();
+      night_rows = output->db().nights();
+    }
+    run.out = output->path();
+  }
   run.visits = visit_arrays(visits);
   run.summary = summary_dict(sim::summarize(visits, night_rows, *model));
   run.nights = n;
-  run.out = out_path;
   return run;
 }
 
 }  // namespace
+
+int survey_nights(const py::object& nights, const py::object& years) {
+  if (!nights.is_none() && !years.is_none()) throw Error("give nights or years, not both");
+  if (!nights.is_none()) {
+    const int n = nights.cast<int>();
+    if (n < 1 || n > limits::kMaxNights)
+      throw Error(fmt::format("nights {} is out of range [1, {}]", n, limits::kMaxNights));
+    return n;
+  }
+  if (!years.is_none()) {
+    const double y = years.cast<double>();
+    if (!(y > 0.0 && y <= limits::kMaxNights / 365.25))
+      throw Error(fmt::format("years {} is out of range (0, {:g}]", y, limits::kMaxNights / 365.25));
+    return std::max(1, static_cast<int>(std::lround(y * 365.25)));
+  }
+  return 365;
+}
 
 void add_simulate(py::module_& m) {
   py::class_<Run>(m, "Run", "A simulated survey: .visits, .summary, .nights, .out.")
@@ -217,12 +226,13 @@ void add_simulate(py::module_& m) {
       });
   m.def("simulate", &simulate, py::arg("config") = py::none(), py::arg("start") = py::none(),
         py::arg("nights") = py::none(), py::arg("years") = py::none(), py::arg("seed") = 1,
-        py::arg("out") = py::none(),
-        "simulate(config=None, start=None, nights=None, years=None, seed=1, out=None) -> Run\n\n"
+        py::arg("out") = py::none(), py::arg("resume") = false, py::arg("force") = false,
+        "simulate(config=None, start=None, nights=None, years=None, seed=1, out=None, resume=False, "
+        "force=False) -> Run\n\n"
         "Simulates a survey (365 nights unless nights or years is given) from start (an MJD or ISO date; "
         "default the configuration's) with the weather seed. config: None, an fbsched.Config, a YAML path or "
         "a dict of overrides. With out, also writes the OpSim database there (the same file as `fbsched "
-        "simulate --out`, renamed into place when complete). Releases the GIL while it runs; Ctrl-C raises "
+        "simulate --out`, moved into place after its first night); resume continues the database at out (as `fbsched simulate --resume`: the same configuration and seed, its nights replayed; Run then holds the whole survey), force replaces one. Releases the GIL while it runs; Ctrl-C raises "
         "KeyboardInterrupt.");
 }
 

@@ -310,6 +310,7 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
   p.slew_scale_per_min = s.number("slew_scale_per_min", 0.0, 100.0);
   p.footprint_scale_visits = s.number("footprint_scale_visits", 1e-3, 1e6);
   p.band_deficit_scale_visits = s.number("band_deficit_scale_visits", 1e-3, 1e9);
+  p.footprint_by_depth = s.choice("footprint_measure", {"visits", "depth"}) == "depth";
   const auto w = s.numbers("pair_window_min", 2);
   if (!(w[0] >= 0.0 && w[1] > w[0] && w[1] <= 720.0))
     s.fail("pair_window_min", "must be [W1, W2] with 0 <= W1 < W2 <= 720");

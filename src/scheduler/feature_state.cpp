@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <atomic>
 #include <climits>
 #include <cmath>
 
@@ -34,6 +35,8 @@ void FeatureState::start_night(int night_index, double night_start_mjd) {
   for (auto& d : dd_tonight_) d.fill(0);
   night_index_ = night_index;
   night_start_mjd_ = night_start_mjd;
+  static std::atomic<std::uint64_t> serials{0};
+  night_serial_ = ++serials;
   ++version_;
 }
 

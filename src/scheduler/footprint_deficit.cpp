@@ -11,6 +11,7 @@
 //    band and region: the decision to change filter, which one cell's deficit can rarely pay for).
 // Both are costs: negative (a reward) when behind the target.
 #include <algorithm>
+#include <array>
 
 #include "fbsched/scheduler/plugins.hpp"
 #include "fbsched/sky/footprint.hpp"
@@ -68,6 +69,29 @@ class FootprintTally {
     version_ = st.coadd_version();
   }
 
+  // Per band, visits per unit of co-added flux over the counted pairs (the inverse of the band's mean
+  // depth per visit, in reference visits), recounted when a night begins and held through it: a recount
+  // from the state alone, so a resumed survey (replayed state) and an unbroken one agree bit for bit.
+  // 1 before any visit in the band.
+  const std::array<float, sky::kNumBands>& visits_per_flux(const FeatureState& st) {
+    if (ratio_valid_ && ratio_serial_ == st.night_serial()) return ratio_;
+    const std::vector<std::uint32_t>& v = st.visits();
+    const std::vector<float>& f = st.coadd();
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      double n = 0.0, flux = 0.0;
+      for (int c = 0; c < cells_; ++c) {
+        const std::size_t p = static_cast<std::size_t>(b) * cells_ + c;
+        if (region_of_pair_[p] < 0) continue;
+        n += v[p];
+        flux += f[p];
+      }
+      ratio_[b] = flux > 0.0 ? static_cast<float>(n / flux) : 1.0f;
+    }
+    ratio_serial_ = st.night_serial();
+    ratio_valid_ = true;
+    return ratio_;
+  }
+
   float share(int pair) const { return share_[pair]; }
   std::int64_t total() const { return total_; }
   // The region-band of a pair (-1: not counted), its target share and its visits so far.
@@ -92,29 +116,51 @@ class FootprintTally {
   const FeatureState* state_ = nullptr;
   std::uint64_t version_ = 0;
   std::int64_t total_ = 0;
+  std::array<float, sky::kNumBands> ratio_{};
+  std::uint64_t ratio_serial_ = 0;
+  bool ratio_valid_ = false;
 };
 
 // footprint: (n(c, b) - share(c, b) N) / scale, with n the visits covering the cell in the band, N the same
 // summed over the footprint, share the pair's weight as a fraction of all weights and the scale
-// scheduler.footprint_scale_visits.
+// scheduler.footprint_scale_visits. With scheduler.footprint_measure = depth, n is the cell's co-added flux
+// in the band times the band's visits per unit flux: its visits counted at the band's mean depth, so that
+// over a band the n still sum to its visits (the band balance is unchanged) but a cell whose visits were
+// shallower than the band's typical one counts fewer of them and is pulled harder. Counting visits leaves
+// the co-added depth of the footprint's high-airmass edges behind (WFD variance i 0.021, z 0.023 over ten
+// years against the paper's <= 0.02 of Table 6); counting depth is what that table measures.
 class FootprintDeficit final : public BasisFunction {
  public:
   explicit FootprintDeficit(const SchedulerModel& m)
-      : tally_(m), inv_scale_(static_cast<float>(1.0 / m.params.footprint_scale_visits)) {}
+      : tally_(m),
+        inv_scale_(static_cast<float>(1.0 / m.params.footprint_scale_visits)),
+        by_depth_(m.params.footprint_by_depth),
+        cells_(m.grid->size()) {}
   std::string name() const override { return "footprint"; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
     tally_.update(*ctx.state);
     const std::uint32_t* n = ctx.state->visits().data();
     const float total = static_cast<float>(tally_.total());
+    if (!by_depth_) {
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const int p = pairs[i];
+        out[i] = (static_cast<float>(n[p]) - tally_.share(p) * total) * inv_scale_;
+      }
+      return;
+    }
+    const std::array<float, sky::kNumBands>& ratio = tally_.visits_per_flux(*ctx.state);
+    const float* flux = ctx.state->coadd().data();
     for (std::size_t i = 0; i < pairs.size(); ++i) {
       const int p = pairs[i];
-      out[i] = (static_cast<float>(n[p]) - tally_.share(p) * total) * inv_scale_;
+      out[i] = (flux[p] * ratio[p / cells_] - tally_.share(p) * total) * inv_scale_;
     }
   }
 
  private:
   FootprintTally tally_;
   float inv_scale_;
+  bool by_depth_;
+  int cells_;
 };
 
 // band_deficit: (n(R, b) - share(R, b) N) / (cells(R) scale) for the pair's region R and band b, n(R, b) its

@@ -303,6 +303,7 @@ bool Scheduler::deep_drilling(const DecisionInput& in, Decision& out) {
 // the feasible pairs and the argmin of the linear policy, with the explanation of the choice.
 Decision Scheduler::decide(const DecisionInput& in) {
   prepare(in);
+  evaluated_ = false;
   Decision out;
   // A deep drilling sequence that is due pre-empts the policy (paper section 4.2).
   if (deep_drilling(in, out)) return out;
@@ -322,6 +323,7 @@ Decision Scheduler::decide(const DecisionInput& in) {
   }
   // The linear policy: argmin over the feasible pairs of sum_k theta_k Phi_k (paper eq. 9).
   const std::size_t best = evaluate_policy();
+  evaluated_ = true;
   const int p = pairs_[best];
   if (out.kind == DecisionKind::none) out.kind = DecisionKind::survey;
   out.cell = ctx_.cell_of(p);

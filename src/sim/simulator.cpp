@@ -96,21 +96,36 @@ void Simulator::replay(const std::vector<io::VisitRow>& visits, const std::vecto
 }
 
 NightResult Simulator::run_night(int night, double stop_mjd) {
-  NightResult r;
+  if (begin_night(night, stop_mjd)) {
+    scheduler::Decision d;
+    while (next_decision(d)) execute(d);
+  }
+  return end_night();
+}
+
+bool Simulator::begin_night(int night, double stop_mjd) {
+  if (night_.active) throw Error(fmt::format("night {} has not been ended", night_.r.row.night));
+  if (night_.pending.valid()) night_.pending.get();
+  night_ = Night{};
+  night_.active = true;
+  NightResult& r = night_.r;
   const astro::NightTimes nt = night_times(night);
   const double start = nt.evening_night_mjd, end = std::min(nt.morning_night_mjd, stop_mjd);
   r.row.night = night;
   r.row.start_mjd = start;
   r.row.end_mjd = end;
   r.row.status = "observed";
+  night_.start = night_.t = night_.next_refresh = start;
+  night_.end = end;
+  night_.over = true;
   if (!(std::isfinite(start) && std::isfinite(end) && end > start)) {
     r.row.status = "no_night";
-    return r;
+    return false;
   }
   state_.start_night(night, start);
   if (weather_.downtime(night) != weather::DowntimeReason::kNone) {
     r.row.status = "downtime";
-    return r;
+    return false;
   }
   const observatory::Observatory& obs = m_.observatory;
   // Filters are swapped in daytime, by the Moon's illumination at sunset.
@@ -120,206 +135,297 @@ NightResult Simulator::run_night(int night, double stop_mjd) {
   // The night's first filter: the policy's choice unless configured (and loaded).
   const int band =
       observatory::has_band(loaded, params_.first_band) ? params_.first_band : observatory::kNoBand;
-  observatory::TelescopeState tel = obs.park(loaded, band);
-  const double step = params_.conditions_step_min / 1440.0, idle = params_.idle_step_min / 1440.0;
-  const double fov = astro::deg2rad(obs.params().fov_radius_deg);
-  double t = start, next_refresh = start;
-  bool have_cond = false;
-  std::future<void> pending;
-  double pending_t = NAN;
+  night_.tel = obs.park(loaded, band);
+  night_.over = false;
+  return true;
+}
+
+void Simulator::refresh_conditions() {
+  Night& n = night_;
+  const double step = params_.conditions_step_min / 1440.0;
   const float airmass_limit = static_cast<float>(m_.scheduler.airmass_max);
-  double prev_ra = NAN, prev_dec = NAN;
-  bool any_open = false;
-  while (t < end) {
-    const double cloud = weather_.cloud_fraction(t);
-    const bool open = cloud < m_.weather.clouds.close_fraction;
-    if (!open) {
-      t = std::min(t + idle, end);
-      continue;
+  // Conditions on a fixed grid of times from the night's start, so the next snapshot can be computed on the
+  // second core while this one is used (the results do not depend on the timing: weather is a function of
+  // (seed, t) and compute() is const). Snapshot times by index, start + k step, so the prefetched one is
+  // recognised exactly.
+  const long long k = static_cast<long long>(std::floor((n.t - n.start) / step));
+  const double tk = n.start + static_cast<double>(k) * step;
+  if (n.have_cond && cur_->mjd == tk) return;
+  if (cache_) {
+    // Shared with the other simulations of these nights: computed once, by whichever asks first.
+    const double fw = weather_.fwhm500_arcsec(tk), cl = weather_.cloud_fraction(tk);
+    std::uint64_t id = 0;
+    cached_ = cache_->get(
+        tk,
+        [&](sky::Conditions& c) {
+          m_.conditions.compute(tk, fw, cl, c, airmass_limit);
+          // The per-cell sky brightness is for display; the scheduler reads m5. A third less memory for a
+          // training population's snapshots.
+          for (auto& v : c.sky_mag) std::vector<float>().swap(v);
+        },
+        &id);
+    cur_ = cached_.get();
+    snapshot_id_ = id;
+  } else {
+    if (n.pending.valid() && n.pending_t == tk) {
+      n.pending.get();
+      std::swap(cond_, next_cond_);
+    } else {
+      if (n.pending.valid()) n.pending.get();
+      m_.conditions.compute(tk, weather_.fwhm500_arcsec(tk), weather_.cloud_fraction(tk), cond_,
+                            airmass_limit);
     }
-    any_open = true;
-    // Conditions on a fixed grid of times from the night's start, so the next snapshot can be computed on the
-    // second core while this one is used (the results do not depend on the timing: weather is a function of
-    // (seed, t) and compute() is const).
-    // Snapshot times by index, start + k step, so the prefetched one is recognised exactly.
-    const long long k = static_cast<long long>(std::floor((t - start) / step));
-    const double tk = start + static_cast<double>(k) * step;
-    if (!have_cond || cur_->mjd != tk) {
-      if (cache_) {
-        // Shared with the other simulations of these nights: computed once, by whichever asks first.
-        const double fw = weather_.fwhm500_arcsec(tk), cl = weather_.cloud_fraction(tk);
-        std::uint64_t id = 0;
-        cached_ = cache_->get(
-            tk,
-            [&](sky::Conditions& c) {
-              m_.conditions.compute(tk, fw, cl, c, airmass_limit);
-              // The per-cell sky brightness is for display; the scheduler reads m5. A third less memory for a
-              // training population's snapshots.
-              for (auto& v : c.sky_mag) std::vector<float>().swap(v);
-            },
-            &id);
-        cur_ = cached_.get();
-        snapshot_id_ = id;
-      } else {
-        if (pending.valid() && pending_t == tk) {
-          pending.get();
-          std::swap(cond_, next_cond_);
-        } else {
-          if (pending.valid()) pending.get();
-          m_.conditions.compute(tk, weather_.fwhm500_arcsec(tk), weather_.cloud_fraction(tk), cond_,
-                                airmass_limit);
-        }
-        cur_ = &cond_;
-        ++snapshot_id_;
-      }
-      have_cond = true;
-      next_refresh = start + static_cast<double>(k + 1) * step;
-      if (!cache_ && params_.prefetch && next_refresh < end) {
-        pending_t = next_refresh;
-        const double fw = weather_.fwhm500_arcsec(pending_t), cl = weather_.cloud_fraction(pending_t);
-        pending = std::async(std::launch::async, [this, fw, cl, t_next = pending_t, airmass_limit] {
-          m_.conditions.compute(t_next, fw, cl, next_cond_, airmass_limit);
-        });
-      }
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    const scheduler::DecisionInput in{cur_, &state_, tel, t, end, true, snapshot_id_};
-    scheduler::Decision d = scheduler_.decide(in);
-    const double dt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.decide_s += dt_s;
-    r.decision_ms.push_back(static_cast<float>(1e3 * dt_s));
-    ++r.decisions;
-    auto wait = [&] {
-      const double dt = std::min(idle, std::max(next_refresh - t, 1.0 / 1440.0));
-      r.row.open_s += std::min(dt, end - t) * 86400.0;
-      t += dt;
-    };
-    if (!d.ok()) {
-      wait();
-      continue;
-    }
-    // Frames from the snapshot's, advanced in sidereal time (no ephemeris per visit).
-    const astro::Frame f = astro::advance_frame(cur_->frame, t);
-    astro::AltAz aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
-    observatory::Slew s = obs.slew(tel, aa.alt_rad, aa.az_rad, d.band);
-    if (!s.reachable()) {  // a dithered pointing over a limit: take the cell centre
-      d.ra_rad = m_.grid.ra_rad(d.cell);
-      d.dec_rad = m_.grid.dec_rad(d.cell);
-      aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
-      s = obs.slew(tel, aa.alt_rad, aa.az_rad, d.band);
-      if (!s.reachable()) {
-        wait();
-        continue;
-      }
-    }
-    const double visit_s = obs.visit_time_s(d.band);
-    const double t_start = t + s.slew_s / 86400.0, t_end = t_start + visit_s / 86400.0;
-    if (t_end > end) {
-      r.row.open_s += (end - t) * 86400.0;
-      break;
-    }
-    // Physical limits hold whatever the policy (issue 13: with no constraints a field slewed to just under
-    // the zenith limit drifted above it by the shutter's opening): the mount tracks the field from the
-    // slew's end to the exposure's end, so its altitude stays in the mount's range at both ends and in
-    // the middle (a transit in between is the only maximum).
-    {
-      const double lo = astro::deg2rad(obs.params().altitude_min_deg);
-      const double hi = astro::deg2rad(obs.params().altitude_max_deg);
-      bool inside = true;
-      for (const double tk : {t_start, 0.5 * (t_start + t_end), t_end}) {
-        const double alt =
-            astro::altaz_from_icrs(astro::advance_frame(cur_->frame, tk), d.ra_rad, d.dec_rad).alt_rad;
-        inside = inside && alt >= lo && alt <= hi;
-      }
-      if (!inside) {
-        wait();
-        continue;
-      }
-    }
-    const astro::Frame f_start = astro::advance_frame(cur_->frame, t_start);
-    const sky::PointConditions pc =
-        m_.conditions.at(f_start, d.ra_rad, d.dec_rad, weather_.fwhm500_arcsec(t_start),
-                         weather_.cloud_fraction(t_start), cur_->sun_moon);
-    io::VisitRow v;
-    v.id = next_id_++;
-    v.ra_deg = deg(d.ra_rad);
-    v.dec_deg = deg(d.dec_rad);
-    v.mjd = t_start;
-    v.exposure_s = obs.exposure_time_s(d.band);
-    v.band = sky::kBandNames[d.band];
-    v.rot_sky_deg = deg(observatory::Observatory::rot_sky_for_tel(tel.rot_tel_rad, pc.parallactic_rad));
-    v.nexp = obs.params().nexp[d.band];
-    v.airmass = pc.airmass;
-    v.fwhm500 = pc.fwhm500_arcsec;
-    v.fwhm_eff = pc.fwhm_eff_arcsec[d.band];
-    v.fwhm_geom = pc.fwhm_geom_arcsec[d.band];
-    v.sky_mag = pc.sky_mag[d.band];
-    v.night = night;
-    v.slew_s = s.slew_s;
-    v.visit_s = visit_s;
-    v.slew_distance_deg =
-        std::isnan(prev_ra) ? 0.0 : deg(astro::separation(prev_ra, prev_dec, d.ra_rad, d.dec_rad));
-    v.m5 = pc.m5[d.band];
-    v.alt_deg = deg(pc.alt_rad);
-    v.az_deg = deg(pc.az_rad);
-    v.pa_deg = deg(pc.parallactic_rad);
-    v.cloud = pc.cloud;
-    const astro::SunMoon& sm = pc.sun_moon;
-    v.moon_alt = deg(sm.moon.alt_rad), v.sun_alt = deg(sm.sun.alt_rad);
-    v.moon_az = deg(sm.moon.az_rad), v.sun_az = deg(sm.sun.az_rad);
-    v.moon_ra = deg(sm.moon.ra_rad), v.moon_dec = deg(sm.moon.dec_rad);
-    v.sun_ra = deg(sm.sun.ra_rad), v.sun_dec = deg(sm.sun.dec_rad);
-    v.moon_distance = deg(pc.moon_sep_rad);
-    v.solar_elong = deg(astro::separation(astro::unit_vector(d.ra_rad, d.dec_rad), sm.sun.icrs_unit));
-    v.moon_phase = 100.0 * sm.illumination;
-    v.lst_deg = deg(f_start.last_rad);
-    v.cum_tel_az_deg = deg(s.cumaz_rad);
-    v.rot_tel_deg = deg(tel.rot_tel_rad);
-    v.note = d.kind == scheduler::DecisionKind::deep_drilling ? d.note
-             : d.kind == scheduler::DecisionKind::pair        ? "pair"
-                                                              : "";
-    v.target_name =
-        d.kind == scheduler::DecisionKind::deep_drilling ? m_.footprint.dd_field(d.dd_field).name : "";
-    v.reason = scheduler::kind_name(d.kind);
-    v.program = d.kind == scheduler::DecisionKind::deep_drilling ? "DD" : "FBS";
-
-    io::ExplanationRow e;
-    e.id = v.id;
-    e.kind = scheduler::kind_name(d.kind);
-    e.cell = d.cell;
-    e.dd_field = d.dd_field;
-    e.cost = d.explanation.chosen.cost;
-    if (params_.explanations) {
-      e.phi = json_array(d.explanation.chosen.phi.data(), d.explanation.chosen.phi.size());
-      e.features = json_array(d.explanation.chosen.features.data(), d.explanation.chosen.features.size());
-      e.excluded = nlohmann::json(d.explanation.excluded).dump();
-      if (!d.explanation.candidates.empty()) {
-        nlohmann::json c = nlohmann::json::array();
-        for (const scheduler::Candidate& x : d.explanation.candidates) c.push_back(candidate_json(x));
-        e.candidates = c.dump();
-      }
-    }
-
-    fov_.clear();
-    m_.grid.query_disc(d.ra_rad, d.dec_rad, fov, fov_);
-    state_.add_visit(t_start, d.band, v.m5, fov_, d.cell, d.dd_field);
-    // The telescope tracks during the exposure: it ends where the target is at t_end.
-    const astro::AltAz end_aa =
-        astro::altaz_from_icrs(astro::advance_frame(cur_->frame, t_end), d.ra_rad, d.dec_rad);
-    tel = obs.arrive(tel, s, aa.alt_rad, aa.az_rad, d.band);
-    tel.cumaz_rad += astro::wrap_pi(end_aa.az_rad - aa.az_rad);
-    tel.alt_rad = end_aa.alt_rad;
-    tel.az_rad = end_aa.az_rad;
-    prev_ra = d.ra_rad;
-    prev_dec = d.dec_rad;
-    r.row.open_s += (t_end - t) * 86400.0;
-    if (hook_) hook_(d, v);
-    r.visits.push_back(std::move(v));
-    r.explanations.push_back(std::move(e));
-    t = t_end;
+    cur_ = &cond_;
+    ++snapshot_id_;
   }
+  n.have_cond = true;
+  n.next_refresh = n.start + static_cast<double>(k + 1) * step;
+  if (!cache_ && params_.prefetch && n.next_refresh < n.end) {
+    n.pending_t = n.next_refresh;
+    const double fw = weather_.fwhm500_arcsec(n.pending_t), cl = weather_.cloud_fraction(n.pending_t);
+    n.pending = std::async(std::launch::async, [this, fw, cl, t_next = n.pending_t, airmass_limit] {
+      m_.conditions.compute(t_next, fw, cl, next_cond_, airmass_limit);
+    });
+  }
+}
+
+bool Simulator::next_decision(scheduler::Decision& d) {
+  Night& n = night_;
+  if (!n.active) throw Error("no night has been begun");
+  const double idle = params_.idle_step_min / 1440.0;
+  while (!n.over && n.t < n.end) {
+    const double cloud = weather_.cloud_fraction(n.t);
+    if (cloud >= m_.weather.clouds.close_fraction) {
+      n.t = std::min(n.t + idle, n.end);
+      continue;
+    }
+    n.any_open = true;
+    refresh_conditions();
+    const auto t0 = std::chrono::steady_clock::now();
+    const scheduler::DecisionInput in{cur_, &state_, n.tel, n.t, n.end, true, snapshot_id_};
+    d = scheduler_.decide(in);
+    const double dt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    n.r.decide_s += dt_s;
+    n.r.decision_ms.push_back(static_cast<float>(1e3 * dt_s));
+    ++n.r.decisions;
+    return true;
+  }
+  n.over = true;
+  return false;
+}
+
+void Simulator::wait_for_next() {
+  Night& n = night_;
+  const double idle = params_.idle_step_min / 1440.0;
+  const double dt = std::min(idle, std::max(n.next_refresh - n.t, 1.0 / 1440.0));
+  n.r.row.open_s += std::min(dt, n.end - n.t) * 86400.0;
+  n.t += dt;
+}
+
+bool Simulator::execute(scheduler::Decision& d) {
+  Night& n = night_;
+  if (!n.active || n.over) throw Error("no decision is due: the night is over or was not begun");
+  if (!d.ok()) {
+    wait_for_next();
+    return false;
+  }
+  const observatory::Observatory& obs = m_.observatory;
+  // Frames from the snapshot's, advanced in sidereal time (no ephemeris per visit).
+  const astro::Frame f = astro::advance_frame(cur_->frame, n.t);
+  astro::AltAz aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
+  observatory::Slew s = obs.slew(n.tel, aa.alt_rad, aa.az_rad, d.band);
+  if (!s.reachable()) {  // a dithered pointing over a limit: take the cell centre
+    d.ra_rad = m_.grid.ra_rad(d.cell);
+    d.dec_rad = m_.grid.dec_rad(d.cell);
+    aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
+    s = obs.slew(n.tel, aa.alt_rad, aa.az_rad, d.band);
+    if (!s.reachable()) {
+      wait_for_next();
+      return false;
+    }
+  }
+  const double visit_s = obs.visit_time_s(d.band);
+  const double t_start = n.t + s.slew_s / 86400.0, t_end = t_start + visit_s / 86400.0;
+  if (t_end > n.end) {
+    n.r.row.open_s += (n.end - n.t) * 86400.0;
+    n.over = true;
+    return false;
+  }
+  // Physical limits hold whatever the policy (issue 13: with no constraints a field slewed to just under
+  // the zenith limit drifted above it by the shutter's opening): the mount tracks the field from the
+  // slew's end to the exposure's end, so its altitude stays in the mount's range at both ends and in
+  // the middle (a transit in between is the only maximum).
+  const double lo = astro::deg2rad(obs.params().altitude_min_deg);
+  const double hi = astro::deg2rad(obs.params().altitude_max_deg);
+  for (const double tk : {t_start, 0.5 * (t_start + t_end), t_end}) {
+    const double alt =
+        astro::altaz_from_icrs(astro::advance_frame(cur_->frame, tk), d.ra_rad, d.dec_rad).alt_rad;
+    if (!(alt >= lo && alt <= hi)) {
+      wait_for_next();
+      return false;
+    }
+  }
+  record(d, visit_row(d, s, t_start, visit_s), aa.alt_rad, aa.az_rad, s, t_end);
+  return true;
+}
+
+io::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observatory::Slew& s, double t_start,
+                                  double visit_s) {
+  const observatory::Observatory& obs = m_.observatory;
+  const Night& n = night_;
+  const astro::Frame f_start = astro::advance_frame(cur_->frame, t_start);
+  const sky::PointConditions pc =
+      m_.conditions.at(f_start, d.ra_rad, d.dec_rad, weather_.fwhm500_arcsec(t_start),
+                       weather_.cloud_fraction(t_start), cur_->sun_moon);
+  io::VisitRow v;
+  v.ra_deg = deg(d.ra_rad);
+  v.dec_deg = deg(d.dec_rad);
+  v.mjd = t_start;
+  v.exposure_s = obs.exposure_time_s(d.band);
+  v.band = sky::kBandNames[d.band];
+  v.rot_sky_deg = deg(observatory::Observatory::rot_sky_for_tel(n.tel.rot_tel_rad, pc.parallactic_rad));
+  v.nexp = obs.params().nexp[d.band];
+  v.airmass = pc.airmass;
+  v.fwhm500 = pc.fwhm500_arcsec;
+  v.fwhm_eff = pc.fwhm_eff_arcsec[d.band];
+  v.fwhm_geom = pc.fwhm_geom_arcsec[d.band];
+  v.sky_mag = pc.sky_mag[d.band];
+  v.night = n.r.row.night;
+  v.slew_s = s.slew_s;
+  v.visit_s = visit_s;
+  v.slew_distance_deg =
+      std::isnan(n.prev_ra) ? 0.0 : deg(astro::separation(n.prev_ra, n.prev_dec, d.ra_rad, d.dec_rad));
+  v.m5 = pc.m5[d.band];
+  v.alt_deg = deg(pc.alt_rad);
+  v.az_deg = deg(pc.az_rad);
+  v.pa_deg = deg(pc.parallactic_rad);
+  v.cloud = pc.cloud;
+  const astro::SunMoon& sm = pc.sun_moon;
+  v.moon_alt = deg(sm.moon.alt_rad), v.sun_alt = deg(sm.sun.alt_rad);
+  v.moon_az = deg(sm.moon.az_rad), v.sun_az = deg(sm.sun.az_rad);
+  v.moon_ra = deg(sm.moon.ra_rad), v.moon_dec = deg(sm.moon.dec_rad);
+  v.sun_ra = deg(sm.sun.ra_rad), v.sun_dec = deg(sm.sun.dec_rad);
+  v.moon_distance = deg(pc.moon_sep_rad);
+  v.solar_elong = deg(astro::separation(astro::unit_vector(d.ra_rad, d.dec_rad), sm.sun.icrs_unit));
+  v.moon_phase = 100.0 * sm.illumination;
+  v.lst_deg = deg(f_start.last_rad);
+  v.cum_tel_az_deg = deg(s.cumaz_rad);
+  v.rot_tel_deg = deg(n.tel.rot_tel_rad);
+  v.note = d.kind == scheduler::DecisionKind::deep_drilling ? d.note
+           : d.kind == scheduler::DecisionKind::pair        ? "pair"
+                                                            : "";
+  v.target_name =
+      d.kind == scheduler::DecisionKind::deep_drilling ? m_.footprint.dd_field(d.dd_field).name : "";
+  v.reason = scheduler::kind_name(d.kind);
+  v.program = d.kind == scheduler::DecisionKind::deep_drilling ? "DD" : "FBS";
+  return v;
+}
+
+// The visit into the night's rows and the feature state; the telescope ends where it tracked the target to.
+void Simulator::record(const scheduler::Decision& d, io::VisitRow v, double alt_rad, double az_rad,
+                       const observatory::Slew& s, double t_end) {
+  Night& n = night_;
+  const observatory::Observatory& obs = m_.observatory;
+  v.id = next_id_++;
+  io::ExplanationRow e;
+  e.id = v.id;
+  e.kind = scheduler::kind_name(d.kind);
+  e.cell = d.cell;
+  e.dd_field = d.dd_field;
+  e.cost = d.explanation.chosen.cost;
+  if (params_.explanations) {
+    e.phi = json_array(d.explanation.chosen.phi.data(), d.explanation.chosen.phi.size());
+    e.features = json_array(d.explanation.chosen.features.data(), d.explanation.chosen.features.size());
+    e.excluded = nlohmann::json(d.explanation.excluded).dump();
+    if (!d.explanation.candidates.empty()) {
+      nlohmann::json c = nlohmann::json::array();
+      for (const scheduler::Candidate& x : d.explanation.candidates) c.push_back(candidate_json(x));
+      e.candidates = c.dump();
+    }
+  }
+  fov_.clear();
+  m_.grid.query_disc(d.ra_rad, d.dec_rad, astro::deg2rad(obs.params().fov_radius_deg), fov_);
+  state_.add_visit(v.mjd, d.band, v.m5, fov_, d.cell, d.dd_field);
+  // The telescope tracks during the exposure: it ends where the target is at t_end.
+  const astro::AltAz end_aa =
+      astro::altaz_from_icrs(astro::advance_frame(cur_->frame, t_end), d.ra_rad, d.dec_rad);
+  n.tel = obs.arrive(n.tel, s, alt_rad, az_rad, d.band);
+  n.tel.cumaz_rad += astro::wrap_pi(end_aa.az_rad - az_rad);
+  n.tel.alt_rad = end_aa.alt_rad;
+  n.tel.az_rad = end_aa.az_rad;
+  n.prev_ra = d.ra_rad;
+  n.prev_dec = d.dec_rad;
+  n.r.row.open_s += (t_end - n.t) * 86400.0;
+  if (hook_) hook_(d, v);
+  n.r.visits.push_back(std::move(v));
+  n.r.explanations.push_back(std::move(e));
+  n.t = t_end;
+}
+
+const io::VisitRow& Simulator::observe(io::VisitRow v) {
+  Night& n = night_;
+  if (!n.active || n.over) throw Error("no visit can be recorded: the night is over or was not begun");
+  const observatory::Observatory& obs = m_.observatory;
+  if (!(std::isfinite(v.ra_deg) && v.ra_deg >= 0.0 && v.ra_deg < 360.0))
+    throw Error(fmt::format("observed visit: fieldRA {} is not in [0, 360) deg", v.ra_deg));
+  if (!(std::isfinite(v.dec_deg) && v.dec_deg >= -90.0 && v.dec_deg <= 90.0))
+    throw Error(fmt::format("observed visit: fieldDec {} is not in [-90, 90] deg", v.dec_deg));
+  scheduler::Decision d;
+  d.band = sky::band_index(sky::band_from_name(std::string(1, v.band)));
+  // The visit may start later than now (the telescope idled) but not before: time runs one way.
+  const double t_start = std::isnan(v.mjd) ? n.t : v.mjd;
+  if (!(t_start >= n.t - 1e-9 && t_start < n.end))
+    throw Error(fmt::format("observed visit: mjd {:.6f} is not in [{:.6f}, {:.6f}), the rest of the night",
+                            t_start, n.t, n.end));
+  const double visit_s = std::isnan(v.visit_s) ? obs.visit_time_s(d.band) : v.visit_s;
+  if (!(visit_s > 0.0 && visit_s < 86400.0))
+    throw Error(fmt::format("observed visit: visitTime {} s is not in (0, 86400)", visit_s));
+  d.kind = scheduler::DecisionKind::survey;
+  d.ra_rad = astro::deg2rad(v.ra_deg);
+  d.dec_rad = astro::deg2rad(v.dec_deg);
+  d.cell = m_.grid.cell_at(d.ra_rad, d.dec_rad);
+  for (int k = 0; k < m_.footprint.num_dd_fields(); ++k)
+    if (!v.target_name.empty() && m_.footprint.dd_field(k).name == v.target_name) {
+      d.dd_field = k;
+      d.kind = scheduler::DecisionKind::deep_drilling;
+    }
+  // The slew from where the telescope is now, to where the target is when the slew is over: the model's,
+  // or the time the telescope took when the target is out of the model's reach.
+  const astro::AltAz aa = astro::altaz_from_icrs(astro::advance_frame(cur_->frame, t_start), d.ra_rad,
+                                                 d.dec_rad);
+  observatory::Slew s = obs.slew(n.tel, aa.alt_rad, aa.az_rad, d.band);
+  io::VisitRow row = visit_row(d, s, t_start, visit_s);
+  if (!s.reachable()) row.slew_s = (t_start - n.t) * 86400.0;
+  // What the telescope measured replaces the models'.
+  auto keep = [](double given, double& model) {
+    if (!std::isnan(given)) model = given;
+  };
+  keep(v.exposure_s, row.exposure_s);
+  keep(v.m5, row.m5);
+  keep(v.fwhm500, row.fwhm500);
+  keep(v.fwhm_eff, row.fwhm_eff);
+  keep(v.fwhm_geom, row.fwhm_geom);
+  keep(v.sky_mag, row.sky_mag);
+  keep(v.rot_sky_deg, row.rot_sky_deg);
+  keep(v.cloud, row.cloud);
+  if (v.nexp > 0) row.nexp = v.nexp;
+  row.note = v.note;
+  row.target_name = v.target_name;
+  row.reason = "observed";
+  row.program = v.program.empty() ? "FBS" : v.program;
+  d.note = v.note;
+  record(d, std::move(row), aa.alt_rad, aa.az_rad, s, t_start + visit_s / 86400.0);
+  n.r.explanations.back().kind = "observed";
+  return n.r.visits.back();
+}
+
+NightResult Simulator::end_night() {
+  if (!night_.active) throw Error("no night has been begun");
+  if (night_.pending.valid()) night_.pending.get();
+  NightResult r = std::move(night_.r);
   r.row.visits = static_cast<int>(r.visits.size());
-  if (!any_open) r.row.status = "cloudy";
+  if (r.row.status == "observed" && !night_.any_open) r.row.status = "cloudy";
+  night_ = Night{};
   return r;
 }
 

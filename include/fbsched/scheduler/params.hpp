@@ -40,6 +40,10 @@ struct SchedulerParams {
 
   double slew_scale_per_min = 0.43;        // s1 of Phi1 (paper Table 3), f1 in minutes
   double footprint_scale_visits = 1.0;     // the footprint deficit's unit (visits per unit of Phi)
+  // What the per-pair footprint deficit counts: every visit as one ("visits"), or each visit by its depth
+  // in visits of the band's mean depth so far ("depth"), so that cells whose visits are shallower (high
+  // airmass at the footprint's edges) are visited more and the co-added depth, not the count, is uniform.
+  bool footprint_by_depth = true;
   double band_deficit_scale_visits = 0.1;  // the region-band deficit's unit (visits per cell per unit of Phi)
   double w1_min = 15.0, w2_min = 60.0;     // pair window (REFERENCE.md section 8)
   double airmass_max = 1.5;                // the airmass horizon (REFERENCE.md section 2)

@@ -80,6 +80,17 @@ class Scheduler {
   const std::vector<std::string>& basis_function_names() const { return bf_names_; }
   const std::vector<std::string>& constraint_names() const { return constraint_names_; }
 
+  // What the last decide() evaluated, valid until the next call (the Python module's stepping shows it):
+  // whether the policy was evaluated (not for a deep drilling visit or when nothing was feasible), the
+  // pairs it chose among (after pair tracking), Phi of basis function k for pair i at [k * pairs + i], the
+  // costs, and the context (features of those pairs, the exclusions of every pair).
+  bool last_evaluated() const { return evaluated_; }
+  std::span<const int> last_pairs() const { return pairs_; }
+  std::span<const float> last_phi() const { return phi_; }
+  std::span<const float> last_cost() const { return cost_; }
+  std::span<const std::uint8_t> last_excluded() const { return excluded_; }
+  const DecisionContext& last_context() const { return ctx_; }
+
  private:
   void prepare(const DecisionInput& in);
   // The per-cell features f4 and minutes since the last visit tonight, for these cells only.
@@ -124,6 +135,7 @@ class Scheduler {
   std::vector<int> cells_, pairs_;
   AliveCells alive_;
   bool slews_done_ = false;
+  bool evaluated_ = false;
   std::vector<float> alt_, az_, phi_, cost_;
   observatory::SlewMap slew_map_;
 };

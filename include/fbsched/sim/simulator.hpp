@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <future>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,8 +60,34 @@ class Simulator {
   // Rebuilds the feature state from recorded visits (a resumed run) and sets the next visit id.
   void replay(const std::vector<io::VisitRow>& visits, const std::vector<io::ExplanationRow>& explanations);
 
-  // One night, or its part before stop_mjd.
+  // One night, or its part before stop_mjd: begin_night, then next_decision and execute until next_decision
+  // says the night is over, then end_night.
   NightResult run_night(int night, double stop_mjd = INFINITY);
+
+  // Stepping through a night decision by decision (the Python module; an operations service). A night is
+  // begun, each decision is asked for and then either executed or replaced by a visit observed instead, and
+  // the night is ended, which returns what run_night would have.
+  // false: nothing to observe tonight (no astronomical night, or scheduled downtime; the row says which).
+  bool begin_night(int night, double stop_mjd = INFINITY);
+  // Advances over closed-dome time to the next moment a decision is due, refreshes the conditions, decides.
+  // false: the night is over (then call end_night).
+  bool next_decision(scheduler::Decision& d);
+  // Does what d says: slews, exposes and records the visit (true), or, when d is no visit or its target
+  // cannot be reached, waits until the next decision is due (false).
+  bool execute(scheduler::Decision& d);
+  // Records a visit the telescope made instead of the last decision: at v.mjd (not before the current time)
+  // in band v.band at (v.ra_deg, v.dec_deg) for v.exposure_s; the simulator fills in the rest of the row from
+  // its models (fields given as NaN), updates the feature state and the telescope, and returns the row.
+  const io::VisitRow& observe(io::VisitRow v);
+  NightResult end_night();
+  bool in_night() const { return night_.active; }
+  double now_mjd() const { return night_.t; }
+  double night_end_mjd() const { return night_.end; }
+  const observatory::TelescopeState& telescope() const { return night_.tel; }
+  const sky::Conditions& conditions() const { return *cur_; }
+  const scheduler::FeatureState& feature_state() const { return state_; }
+  // The night so far (visits and explanations recorded since begin_night).
+  const NightResult& night_so_far() const { return night_.r; }
   // The night's -12 deg twilights (NaN when the Sun never gets that low).
   astro::NightTimes night_times(int night) const;
 
@@ -68,6 +95,24 @@ class Simulator {
   std::int64_t next_visit_id() const { return next_id_; }
 
  private:
+  // The night being stepped through.
+  struct Night {
+    bool active = false, over = false;
+    NightResult r;
+    double start = 0.0, end = 0.0, t = 0.0, next_refresh = 0.0;
+    observatory::TelescopeState tel;
+    bool have_cond = false, any_open = false;
+    std::future<void> pending;
+    double pending_t = NAN;
+    double prev_ra = NAN, prev_dec = NAN;
+  };
+  void refresh_conditions();
+  void wait_for_next();
+  io::VisitRow visit_row(const scheduler::Decision& d, const observatory::Slew& s, double t_start,
+                         double visit_s);
+  void record(const scheduler::Decision& d, io::VisitRow v, double alt_rad, double az_rad,
+              const observatory::Slew& s, double t_end);
+
   const io::SurveyModel& m_;
   std::uint64_t seed_;
   SimParams params_;
@@ -84,6 +129,7 @@ class Simulator {
   VisitHook hook_;
   std::int64_t next_id_ = 0;
   std::vector<int> fov_;
+  Night night_;
 };
 
 SimParams sim_params_from(const io::Config& c);

@@ -1,0 +1,60 @@
+#pragma once
+// The survey database a simulation writes into (issue 5, hardened in issue 13), shared by `fbsched
+// simulate`, the Python module and the operations service: a new database is built under a hidden name
+// beside the output and renamed into place after its first committed night (a run killed before then
+// leaves the output as it was); an existing one is resumed only when it was made with the same
+// configuration (with adjust: the same but for the policy) and its nights are the ones this configuration
+// gives, and its visits are replayed into the simulator before anything is written. One writer per output
+// (a lock file beside it) for the object's life.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fbsched/io/config.hpp"
+#include "fbsched/io/opsim_db.hpp"
+#include "fbsched/io/survey_model.hpp"
+#include "fbsched/sim/simulator.hpp"
+#include "fbsched/util/file_lock.hpp"
+
+namespace fbsched::sim {
+
+struct SurveyOutputOptions {
+  int nights = 365;     // the survey's length (a resume never shortens it)
+  bool resume = false;  // continue the database at the output (start it when there is none)
+  bool force = false;   // replace an existing output (once the new run's first night is committed)
+  bool adjust = false;  // with resume: the policy (scheduler, deep_drilling, footprint weights) may change
+};
+
+class SurveyOutput {
+ public:
+  // Checks the output (directory, lock, existing file against the options), then creates the database or
+  // opens, checks and replays it into sim. Throws Error naming what is wrong; nothing at out changes then.
+  SurveyOutput(const std::string& out, const io::Config& config, const io::SurveyModel& model,
+               Simulator& sim, std::uint64_t seed, const SurveyOutputOptions& options);
+  // A database not yet in place (no night committed) is discarded.
+  ~SurveyOutput();
+  SurveyOutput(const SurveyOutput&) = delete;
+  SurveyOutput& operator=(const SurveyOutput&) = delete;
+
+  // The first night still to simulate (0 for a new database).
+  int first_night() const { return first_; }
+  // The configuration keys an adjusted resume changed ("" when none).
+  const std::vector<std::string>& adjusted() const { return adjusted_; }
+  // One night, in one transaction; the first one moves a new database into place.
+  void write_night(const NightResult& r);
+  // Merges the write-ahead log and leaves the database complete and self-contained.
+  void finish();
+  io::OpsimDb& db() { return *db_; }
+  const std::string& path() const { return out_; }
+
+ private:
+  std::string out_, partial_;
+  std::optional<util::FileLock> lock_;
+  std::optional<io::OpsimDb> db_;
+  bool in_place_ = false;
+  int first_ = 0;
+  std::vector<std::string> adjusted_;
+};
+
+}  // namespace fbsched::sim

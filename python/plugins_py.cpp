@@ -1,0 +1,263 @@
+// Basis functions and constraints written in Python (issue 14): a callable registered under a name is used
+// by the scheduler like a built-in, named in the configuration's scheduler.basis_functions or
+// scheduler.constraints. It receives the decision context as an fbsched.DecisionContext whose numpy arrays
+// are copies made on first access (so nothing a callable keeps can dangle), and the context itself refuses
+// to be read after the call returns.
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <map>
+
+#include "bindings.hpp"
+#include "fbsched/scheduler/plugins.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::python {
+namespace {
+
+using scheduler::DecisionContext;
+
+// What a Python callable sees: the context of one decision (or one constraint's application).
+class PyContext {
+ public:
+  PyContext(const DecisionContext* ctx, std::span<const int> pairs) : ctx_(ctx), pairs_(pairs) {}
+  void expire() { ctx_ = nullptr; }
+
+  const DecisionContext& ctx() const {
+    if (!ctx_) throw Error("a DecisionContext is only valid during the call it was given to");
+    return *ctx_;
+  }
+  int num_cells() const { return ctx().num_cells(); }
+  template <typename T>
+  py::array_t<T> per_pair(auto get) const {
+    const DecisionContext& c = ctx();
+    py::array_t<T> a(static_cast<py::ssize_t>(pairs_.size()));
+    T* w = a.mutable_data();
+    for (std::size_t i = 0; i < pairs_.size(); ++i) w[i] = get(c, pairs_[i]);
+    return a;
+  }
+  // A (bands, cells) copy of per-band vectors, or of one band-major vector.
+  template <typename T, typename V>
+  py::array_t<T> band_cell(const V& per_band) const {
+    const int n = num_cells();
+    py::array_t<T> a({static_cast<py::ssize_t>(sky::kNumBands), static_cast<py::ssize_t>(n)});
+    T* w = a.mutable_data();
+    for (int b = 0; b < sky::kNumBands; ++b)
+      for (int c = 0; c < n; ++c) {
+        if constexpr (requires { per_band[b][c]; })
+          w[static_cast<std::size_t>(b) * n + c] =
+              per_band[b].empty() ? static_cast<T>(NAN) : static_cast<T>(per_band[b][c]);
+        else
+          w[static_cast<std::size_t>(b) * n + c] = static_cast<T>(per_band[static_cast<std::size_t>(b) * n + c]);
+      }
+    return a;
+  }
+  static py::array_t<double> grid_coord(const PyContext& c, bool ra) {
+    const sky::SkyGrid& g = *c.ctx().model->grid;
+    py::array_t<double> a(g.size());
+    for (int i = 0; i < g.size(); ++i) a.mutable_data()[i] = ra ? g.ra_rad(i) : g.dec_rad(i);
+    return a;
+  }
+  template <typename T>
+  static py::array_t<T> copy(const std::vector<T>& v) {
+    py::array_t<T> a(static_cast<py::ssize_t>(v.size()));
+    std::copy(v.begin(), v.end(), a.mutable_data());
+    return a;
+  }
+
+ private:
+  const DecisionContext* ctx_;
+  std::span<const int> pairs_;
+};
+
+// The registered callables live as long as the process (the registry outlives the interpreter, so they are
+// deliberately never released: a release after the interpreter finalised would crash at exit).
+std::map<std::string, py::object*>& callables() {
+  static auto* m = new std::map<std::string, py::object*>();
+  return *m;
+}
+
+PyObject* hold(const std::string& kind, const std::string& name, const py::function& fn) {
+  py::object*& slot = callables()[kind + ":" + name];
+  slot = new py::object(fn);  // a replaced callable is kept too: a scheduler may still hold it
+  return slot->ptr();
+}
+
+// Calls fn(ctx) with the GIL held, then expires the context so that a kept reference cannot read freed memory.
+py::object call(PyObject* fn, const DecisionContext& dc, std::span<const int> pairs) {
+  auto ctx = std::make_shared<PyContext>(&dc, pairs);
+  py::object c = py::cast(ctx);
+  py::object r;
+  try {
+    r = py::reinterpret_borrow<py::function>(fn)(c);
+  } catch (...) {
+    ctx->expire();
+    throw;
+  }
+  ctx->expire();
+  return r;
+}
+
+class PyBasisFunction final : public scheduler::BasisFunction {
+ public:
+  PyBasisFunction(std::string name, PyObject* fn) : name_(std::move(name)), fn_(fn) {}
+  std::string name() const override { return name_; }
+  void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
+    py::gil_scoped_acquire gil;
+    const py::object r = call(fn_, ctx, pairs);
+    py::array_t<float, py::array::c_style | py::array::forcecast> a;
+    try {
+      a = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(r);
+    } catch (const py::error_already_set&) {
+    }
+    if (!a || a.ndim() != 1 || a.size() != static_cast<py::ssize_t>(pairs.size()))
+      throw Error(fmt::format("basis function '{}' must return one number per pair ({}), got {}", name_,
+                              pairs.size(), py::repr(r).cast<std::string>().substr(0, 80)));
+    const float* v = a.data();
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      if (!std::isfinite(v[i]))
+        throw Error(fmt::format("basis function '{}' returned {} for pair {} (cell {}, band {})", name_, v[i],
+                                i, ctx.cell_of(pairs[i]), sky::kBandNames[ctx.band_of(pairs[i])]));
+      out[i] = v[i];
+    }
+  }
+
+ private:
+  std::string name_;
+  PyObject* fn_;
+};
+
+class PyConstraint final : public scheduler::Constraint {
+ public:
+  PyConstraint(std::string name, PyObject* fn) : name_(std::move(name)), fn_(fn) {}
+  std::string name() const override { return name_; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& excluded) const override {
+    py::gil_scoped_acquire gil;
+    const py::object r = call(fn_, ctx, {});
+    py::array_t<bool, py::array::c_style | py::array::forcecast> a;
+    try {
+      a = py::array_t<bool, py::array::c_style | py::array::forcecast>::ensure(r);
+    } catch (const py::error_already_set&) {
+    }
+    if (!a || a.size() != static_cast<py::ssize_t>(excluded.size()))
+      throw Error(fmt::format(
+          "constraint '{}' must return a boolean mask of shape (bands, cells) = ({}, {}), got {}", name_,
+          sky::kNumBands, ctx.num_cells(), py::repr(r).cast<std::string>().substr(0, 80)));
+    const bool* ok = a.data();
+    for (std::size_t p = 0; p < excluded.size(); ++p)
+      if (!ok[p] && excluded[p] == 0) excluded[p] = code;
+  }
+  std::string describe(const DecisionContext&) const override { return fmt::format("by '{}'", name_); }
+
+ private:
+  std::string name_;
+  PyObject* fn_;
+};
+
+}  // namespace
+
+void add_plugins(py::module_& m) {
+  using C = PyContext;
+  py::class_<C, std::shared_ptr<C>>(
+      m, "DecisionContext",
+      "What a Python basis function or constraint sees at one decision. Pairs are (cell, band) with index "
+      "band * num_cells + cell, bands in the order u g r i z y. Every array is a copy, made when first read, "
+      "owned by Python; the context itself raises fbsched.Error when read after the call returns.\n"
+      "Per evaluated pair (basis functions; empty for constraints): pairs, cells, bands, slew_s (f1), "
+      "features (n, 7: f1 s, f2 visits, f3 min, f4 min, f5 reference visits, f6 mag, f7 h).\n"
+      "Per cell (num_cells,): ra_rad, dec_rad (the cell centres, ICRS), alt_rad, az_rad, airmass, ha_rad, moon_sep_rad, time_to_set_min, "
+      "since_last_tonight_min.\n"
+      "Per band and cell (6, num_cells): m5, sky_mag, visits, visits_tonight, coadd (reference visits), "
+      "weight (the footprint's target weights).\n"
+      "Scalars: mjd, night_end_mjd, night, num_cells, telescope (dict: alt_rad, az_rad, cumaz_rad, band).")
+      .def_property_readonly("num_cells", &C::num_cells)
+      .def_property_readonly("mjd", [](const C& c) { return c.ctx().mjd; })
+      .def_property_readonly("night_end_mjd", [](const C& c) { return c.ctx().night_end_mjd; })
+      .def_property_readonly("night", [](const C& c) { return c.ctx().state->night_index(); })
+      .def_property_readonly("pairs", [](const C& c) { return c.per_pair<std::int32_t>([](auto&, int p) { return p; }); })
+      .def_property_readonly("cells", [](const C& c) {
+        return c.per_pair<std::int32_t>([](const DecisionContext& x, int p) { return x.cell_of(p); });
+      })
+      .def_property_readonly("bands", [](const C& c) {
+        return c.per_pair<std::int32_t>([](const DecisionContext& x, int p) { return x.band_of(p); });
+      })
+      .def_property_readonly("slew_s", [](const C& c) {
+        return c.per_pair<float>([](const DecisionContext& x, int p) { return x.slew_s[p]; });
+      })
+      .def_property_readonly("features", [](const C& c) {
+        const py::array_t<std::int32_t> pairs = c.per_pair<std::int32_t>([](auto&, int p) { return p; });
+        const auto n = pairs.size();
+        py::array_t<float> a({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(scheduler::kNumFeatures)});
+        float* w = a.mutable_data();
+        for (py::ssize_t i = 0; i < n; ++i) {
+          const auto f = c.ctx().features(pairs.data()[i]);
+          std::copy(f.begin(), f.end(), w + i * scheduler::kNumFeatures);
+        }
+        return a;
+      })
+      .def_property_readonly("ra_rad", [](const C& c) { return C::grid_coord(c, true); })
+      .def_property_readonly("dec_rad", [](const C& c) { return C::grid_coord(c, false); })
+      .def_property_readonly("alt_rad", [](const C& c) { return C::copy(c.ctx().cond->alt_rad); })
+      .def_property_readonly("az_rad", [](const C& c) { return C::copy(c.ctx().cond->az_rad); })
+      .def_property_readonly("airmass", [](const C& c) { return C::copy(c.ctx().cond->airmass); })
+      .def_property_readonly("ha_rad", [](const C& c) { return C::copy(c.ctx().cond->ha_rad); })
+      .def_property_readonly("moon_sep_rad", [](const C& c) { return C::copy(c.ctx().cond->moon_sep_rad); })
+      .def_property_readonly("time_to_set_min", [](const C& c) { return C::copy(c.ctx().time_to_set_min); })
+      .def_property_readonly("since_last_tonight_min",
+                             [](const C& c) { return C::copy(c.ctx().since_last_tonight_min); })
+      .def_property_readonly("m5", [](const C& c) { return c.band_cell<float>(c.ctx().cond->m5); })
+      .def_property_readonly("sky_mag", [](const C& c) { return c.band_cell<float>(c.ctx().cond->sky_mag); })
+      .def_property_readonly("visits", [](const C& c) { return c.band_cell<std::uint32_t>(c.ctx().state->visits()); })
+      .def_property_readonly("visits_tonight", [](const C& c) {
+        const auto& s = *c.ctx().state;
+        std::vector<std::int32_t> v(static_cast<std::size_t>(s.num_cells()) * sky::kNumBands);
+        for (int b = 0; b < sky::kNumBands; ++b)
+          for (int x = 0; x < s.num_cells(); ++x) v[s.pair(x, b)] = s.visits_tonight(x, b);
+        return c.band_cell<std::int32_t>(v);
+      })
+      .def_property_readonly("coadd", [](const C& c) { return c.band_cell<float>(c.ctx().state->coadd()); })
+      .def_property_readonly("weight", [](const C& c) { return c.band_cell<float>(c.ctx().model->weight); })
+      .def_property_readonly("telescope", [](const C& c) {
+        const auto& t = c.ctx().telescope;
+        py::dict d;
+        d["alt_rad"] = t.alt_rad;
+        d["az_rad"] = t.az_rad;
+        d["cumaz_rad"] = t.cumaz_rad;
+        d["band"] = t.band >= 0 ? py::object(py::str(std::string(1, sky::kBandNames[t.band]))) : py::none();
+        return d;
+      });
+
+  m.def(
+      "register_basis_function",
+      [](const std::string& name, const py::function& fn) {
+        if (name.empty()) throw Error("a basis function needs a name");
+        PyObject* f = hold("bf", name, fn);
+        scheduler::register_basis_function(name, [name, f](const scheduler::SchedulerModel&) {
+          return std::make_unique<PyBasisFunction>(name, f);
+        });
+      },
+      py::arg("name"), py::arg("fn"),
+      "register_basis_function(name, fn)\n\n"
+      "Registers fn as the basis function `name` (replacing one of that name), usable in "
+      "scheduler.basis_functions like a built-in. fn(ctx: DecisionContext) returns one finite cost per "
+      "evaluated pair (ctx.pairs), as a sequence or numpy array of that length; lower is preferred. It is "
+      "called once per decision with the GIL held.");
+  m.def(
+      "register_constraint",
+      [](const std::string& name, const py::function& fn) {
+        if (name.empty()) throw Error("a constraint needs a name");
+        PyObject* f = hold("constraint", name, fn);
+        scheduler::register_constraint(name, [name, f](const scheduler::SchedulerModel&) {
+          return std::make_unique<PyConstraint>(name, f);
+        });
+      },
+      py::arg("name"), py::arg("fn"),
+      "register_constraint(name, fn)\n\n"
+      "Registers fn as the feasibility constraint `name`, usable in scheduler.constraints like a built-in. "
+      "fn(ctx: DecisionContext) returns a boolean mask of shape (6, num_cells) (bands u..y by cells, or the "
+      "same flattened): False excludes the pair. Called once per decision with the GIL held.");
+}
+
+}  // namespace fbsched::python

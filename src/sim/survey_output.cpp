@@ -1,0 +1,203 @@
+#include "fbsched/sim/survey_output.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <unordered_set>
+
+#include "fbsched/sim/run_info.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::sim {
+namespace {
+
+// Keys an adjusted resume may change: the policy (paper: adjustability), i.e. the scheduler and deep
+// drilling sections and the footprint's per-band weights. Everything else describes the environment or the
+// observatory.
+bool policy_key(const std::string& key) {
+  return key.rfind("config.scheduler.", 0) == 0 || key.rfind("config.deep_drilling.", 0) == 0 ||
+         key == "theta" || key == "basis_functions" || key == "constraints";
+}
+
+// Region lists equal but for their weights.
+bool only_weights_differ(const std::string& old_text, const std::string& new_text) {
+  try {
+    const YAML::Node a = YAML::Load(old_text), b = YAML::Load(new_text);
+    if (!a.IsSequence() || !b.IsSequence() || a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (!a[i].IsMap() || !b[i].IsMap() || a[i].size() != b[i].size()) return false;
+      for (const auto& kv : a[i]) {
+        const std::string k = kv.first.as<std::string>();
+        if (k == "weights") continue;
+        if (!b[i][k] || YAML::Dump(b[i][k]) != YAML::Dump(kv.second)) return false;
+      }
+    }
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+void check_output_directory(const std::string& out) {
+  const std::filesystem::path p(out);
+  const std::filesystem::path dir = p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path();
+  if (!std::filesystem::is_directory(dir))
+    throw Error(fmt::format("output directory {} does not exist", dir.string()));
+  if (std::filesystem::is_directory(p)) throw Error(fmt::format("--out {} is a directory", out));
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw Error(fmt::format("output directory {} is not writable", dir.string()));
+}
+
+// The temporary name a new database is built under: hidden, beside the output (so the rename is atomic).
+std::string partial_path(const std::string& out) {
+  const std::filesystem::path p(out);
+  return (p.parent_path() / fmt::format(".{}.partial", p.filename().string())).string();
+}
+
+// Resume trusts nothing read back (issue 13): the nights are 0..N-1 with the times this configuration
+// gives them, every visit belongs to one of them, and the run is not being shortened. Returns the first
+// night to simulate.
+int check_resumable(const io::OpsimDb& db, const Simulator& sim, int nights) {
+  const std::vector<io::NightRow> rows = db.nights();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const io::NightRow& r = rows[i];
+    if (r.night != static_cast<int>(i))
+      throw Error(fmt::format("cannot resume {}: table nights has night {} where night {} belongs", db.path(),
+                              r.night, i));
+    const double expected = sim.night_times(r.night).evening_night_mjd;
+    if (!(std::fabs(r.start_mjd - expected) < 1.0 / 86400.0))
+      throw Error(
+          fmt::format("cannot resume {}: night {} starts at MJD {:.6f}, not at {:.6f} as this "
+                      "configuration gives",
+                      db.path(), r.night, r.start_mjd, expected));
+    if (r.end_mjd > sim.night_times(r.night).morning_night_mjd + 1.0 / 86400.0)
+      throw Error(fmt::format("cannot resume {}: night {} ends after its morning", db.path(), r.night));
+  }
+  const int done = static_cast<int>(rows.size());
+  if (nights < done)
+    throw Error(
+        fmt::format("cannot resume {} for {} nights: it already holds {} (a resume never shortens a "
+                    "survey)",
+                    db.path(), nights, done));
+  return done;
+}
+
+}  // namespace
+
+SurveyOutput::SurveyOutput(const std::string& out, const io::Config& config, const io::SurveyModel& model,
+                           Simulator& sim, std::uint64_t seed, const SurveyOutputOptions& o)
+    : out_(out), partial_(partial_path(out)) {
+  if (out.empty()) throw Error("--out is required");
+  if (o.adjust && !o.resume) throw Error("--adjust needs --resume");
+  if (o.resume && o.force) throw Error("give --resume or --force, not both");
+  const auto info = run_info(config, seed, model.start_mjd, sim.scheduler());
+  check_output_directory(out);
+  // One writer per output for the whole run; then nothing at the output changes until a night is committed.
+  lock_.emplace(out);
+  for (const char* ext : {"", "-journal"}) std::filesystem::remove(partial_ + ext);  // a killed start's
+  const bool resume = o.resume && std::filesystem::exists(out);
+  if (!o.resume && std::filesystem::exists(out) && !o.force)
+    throw Error(fmt::format("{} exists (use --force to overwrite or --resume to continue)", out));
+  if (!resume) {
+    // A new database is built under a temporary name beside the output and renamed into place after its
+    // first committed night: a run killed before then leaves the output as it was (absent, or the run
+    // --force replaces).
+    db_.emplace(io::OpsimDb::create(partial_, false));
+    auto rows = info;
+    for (const auto& kv : policy_info(0, sim.scheduler())) rows.push_back(kv);
+    rows.emplace_back("survey_nights", std::to_string(o.nights));
+    db_->write_info(rows);
+    return;
+  }
+  in_place_ = true;
+  db_.emplace(io::OpsimDb::open(out, true));
+  // Everything but the survey length must match; with adjust, the policy may change.
+  std::vector<std::string> differ;
+  std::map<std::string, std::string> old;
+  for (auto& [k, v] : db_->read_info()) old[k] = v;
+  for (const auto& [k, v] : info) {
+    if (k == "fbsched_version") continue;
+    auto it = old.find(k);
+    if (it != old.end() && it->second == v) continue;
+    const bool weights =
+        k == "config.footprint.regions" && it != old.end() && only_weights_differ(it->second, v);
+    if (o.adjust && it != old.end() && (policy_key(k) || weights))
+      adjusted_.push_back(k);
+    else
+      differ.push_back(k);
+  }
+  for (const auto& kv : old) {
+    const std::string& k = kv.first;  // (clang 14 cannot capture a structured binding)
+    if (k.rfind("config.", 0) == 0 &&
+        std::none_of(info.begin(), info.end(), [&](const auto& p) { return p.first == k; }))
+      differ.push_back(k);
+  }
+  if (!differ.empty())
+    throw Error(fmt::format(
+        "cannot resume {}: it was made with a different configuration ({}){}", out, fmt::join(differ, ", "),
+        o.adjust ? "; --adjust may change only the scheduler, deep_drilling and footprint weights" : ""));
+  first_ = check_resumable(*db_, sim, o.nights);
+  // The state of the completed nights, checked (rows, then cells and fields against this grid) before
+  // anything is written back.
+  {
+    std::vector<io::VisitRow> done = db_->visits();
+    std::vector<io::ExplanationRow> why = db_->explanations();
+    std::erase_if(done, [&](const io::VisitRow& v) { return v.night >= first_; });
+    std::unordered_set<std::int64_t> ids;
+    for (const io::VisitRow& v : done) ids.insert(v.id);
+    std::erase_if(why, [&](const io::ExplanationRow& e) { return !ids.count(e.id); });
+    try {
+      sim.replay(done, why);
+    } catch (const Error& e) {
+      throw Error(fmt::format("cannot resume {}: {}", out, e.what()));
+    }
+  }
+  if (!adjusted_.empty()) {
+    std::vector<std::pair<std::string, std::string>> rows;
+    for (const std::string& k : adjusted_) {
+      rows.emplace_back(
+          fmt::format("adjust.night.{:06d}.{}", first_, k),
+          fmt::format("{} -> {}", old[k], std::find_if(info.begin(), info.end(), [&](const auto& p) {
+                                            return p.first == k;
+                                          })->second));
+    }
+    for (const auto& kv : info) rows.push_back(kv);  // the configuration in force from now on
+    for (const auto& kv : policy_info(first_, sim.scheduler())) rows.push_back(kv);
+    db_->write_info(rows);
+  }
+  db_->begin();
+  db_->truncate_after(first_ - 1);
+  db_->commit();
+  if (o.nights > first_) db_->set_info("survey_nights", std::to_string(o.nights));
+}
+
+SurveyOutput::~SurveyOutput() {
+  if (in_place_) return;
+  db_.reset();
+  std::error_code ec;
+  for (const char* ext : {"", "-journal"}) std::filesystem::remove(partial_ + ext, ec);
+}
+
+void SurveyOutput::write_night(const NightResult& r) {
+  db_->write_night(r.visits, r.explanations, r.row);
+  if (in_place_) return;
+  db_->close();
+  db_.reset();
+  // A stale WAL beside the old file would be replayed into the new one: it goes first.
+  for (const char* ext : {"-wal", "-shm"}) std::filesystem::remove(out_ + ext);
+  std::filesystem::rename(partial_, out_);
+  in_place_ = true;
+  db_.emplace(io::OpsimDb::open(out_, true));
+  db_->enable_wal();
+}
+
+void SurveyOutput::finish() {
+  db_->finish();
+}
+
+}  // namespace fbsched::sim
