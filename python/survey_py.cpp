@@ -95,6 +95,7 @@ class Survey {
   // The next decision, beginning nights (and recording the ones without observing) as needed; None when
   // the survey is over.
   py::object next() {
+    if (closed_) throw Error("the survey was closed");
     pending_ = false;
     while (true) {
       if (!sim_->in_night()) {
@@ -185,6 +186,13 @@ class Survey {
     d["sky_mag"] = sky_mag;
     d["m5"] = m5;
     d["seeing_fwhm_eff"] = fwhm;
+    py::array_t<double> ra(n), dec(n);
+    for (int x = 0; x < n; ++x) {
+      ra.mutable_data()[x] = astro::rad2deg(model_->grid.ra_rad(x));
+      dec.mutable_data()[x] = astro::rad2deg(model_->grid.dec_rad(x));
+    }
+    d["ra_deg"] = ra;
+    d["dec_deg"] = dec;
     d["alt_deg"] = degrees(c.alt_rad);
     d["az_deg"] = degrees(c.az_rad);
     d["ha_deg"] = degrees(c.ha_rad);
@@ -235,6 +243,7 @@ class Survey {
 
   // Runs the rest of the survey (or `nights` more nights) without stepping; returns the visits made.
   int run(const py::object& nights) {
+    if (closed_) throw Error("the survey was closed");
     int todo = nights.is_none() ? nights_ : nights.cast<int>();
     if (todo < 0) throw Error("nights must be non-negative");
     const int before = static_cast<int>(visits_.size());
@@ -300,15 +309,30 @@ class Survey {
   void finish() {
     if (finished_) return;
     finished_ = true;
-    if (output_) output_->finish();
+    if (output_) {
+      output_->finish();
+      output_->db().close();
+      output_.reset();  // and the lock with it
+    }
   }
+
+ public:
+  // Stops: the database keeps the nights committed so far (resumable); the night in progress is dropped.
+  void close() {
+    if (sim_ && sim_->in_night()) sim_->end_night();
+    pending_ = false;
+    finished_ = closed_ = true;
+    output_.reset();
+  }
+
+ private:
 
   io::Config config_;
   std::unique_ptr<io::SurveyModel> model_;
   std::optional<sim::Simulator> sim_;
   std::optional<sim::SurveyOutput> output_;
   int nights_ = 365, night_ = 0;
-  bool pending_ = false, finished_ = false;
+  bool pending_ = false, finished_ = false, closed_ = false;
   PyDecision decision_;
   std::shared_ptr<const std::vector<std::string>> bf_names_, constraint_names_;
   std::vector<io::VisitRow> visits_;
@@ -378,13 +402,18 @@ void add_survey(py::module_& m) {
       .def("conditions", &Survey::conditions,
            "conditions() -> dict at the last decision's snapshot: mjd, fwhm500, cloud, and per (cell, band) "
            "float32 arrays airmass, sky_mag (mag/arcsec^2), m5, seeing_fwhm_eff (arcsec); per cell alt_deg, "
-           "az_deg, ha_deg. Copies. Cells below the horizon: airmass inf, m5 -inf, sky_mag NaN.")
+           "az_deg, ha_deg, and the cell centres ra_deg, dec_deg (ICRS). Copies. Cells below the horizon: airmass inf, m5 -inf, sky_mag NaN.")
       .def("policy", &Survey::policy,
            "policy() -> dict of the last decision's linear policy (paper eq. 9): basis_functions, "
            "constraints, theta; for the pairs weighed (after feasibility and pair tracking) cells, bands, "
            "features (n, 7: f1..f7), phi (n, K), cost (n,); excluded (cells, 6): 0 feasible, else the 1-based "
            "index of the first constraint that excluded the pair. Copies; evaluated is False for deep "
            "drilling and 'none' decisions (then the pair arrays are empty).")
+      .def("close", &Survey::close,
+           "close(): stops stepping and releases the database (its committed nights stay, resumable; the "
+           "night in progress is not written). Also on leaving a `with` block.")
+      .def("__enter__", [](py::object self) { return self; })
+      .def("__exit__", [](Survey& s, py::args) { s.close(); })
       .def("run", &Survey::run, py::arg("nights") = py::none(),
            "run(nights=None) -> visits made: finishes the current night, then runs `nights` - 1 more (all "
            "the rest by default) without stepping, the GIL released.")

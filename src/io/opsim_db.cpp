@@ -93,6 +93,7 @@ OpsimDb OpsimDb::create(const std::string& path, bool wal) {
     sqlite3_close(db);
     throw Error(fmt::format("cannot create database {}: {}", path, sqlite3_errstr(rc)));
   }
+  sqlite3_busy_timeout(db, 10000);
   OpsimDb out(db, path);
   // A database built under a temporary name uses a rollback journal, so that it is one file that can be
   // renamed into place (a WAL file is named after its database); it switches to WAL once in place.
@@ -121,6 +122,9 @@ OpsimDb OpsimDb::open(const std::string& path, bool writable) {
     sqlite3_close(db);
     throw Error(fmt::format("cannot open database {}: {}", path, sqlite3_errstr(rc)));
   }
+  // A reader elsewhere (a notebook, `fbsched metrics`, the service's readers) holds a lock for moments: wait
+  // for it rather than fail.
+  sqlite3_busy_timeout(db, 10000);
   OpsimDb out(db, path);
   try {
     Stmt s(db, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='observations'");

@@ -394,8 +394,13 @@ const io::VisitRow& Simulator::observe(io::VisitRow v) {
   const astro::AltAz aa = astro::altaz_from_icrs(astro::advance_frame(cur_->frame, t_start), d.ra_rad,
                                                  d.dec_rad);
   observatory::Slew s = obs.slew(n.tel, aa.alt_rad, aa.az_rad, d.band);
+  // A visit the model says cannot be made (below the mount's limits, past the cable wrap, a filter not
+  // loaded tonight) is a bad report, not one to record.
+  if (!s.reachable())
+    throw Error(fmt::format("observed visit: RA {:.4f} Dec {:.4f} in band {} cannot be observed from the "
+                            "telescope's state at MJD {:.6f} ({})",
+                            v.ra_deg, v.dec_deg, v.band, t_start, observatory::reason_name(s.reason)));
   io::VisitRow row = visit_row(d, s, t_start, visit_s);
-  if (!s.reachable()) row.slew_s = (t_start - n.t) * 86400.0;
   // What the telescope measured replaces the models'.
   auto keep = [](double given, double& model) {
     if (!std::isnan(given)) model = given;

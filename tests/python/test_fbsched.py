@@ -91,7 +91,7 @@ def test_help_is_useful():
     assert fbsched.__version__
 
 
-def test_ctrl_c_raises_keyboard_interrupt_within_a_second_and_leaves_nothing(tmp_path):
+def test_ctrl_c_raises_keyboard_interrupt_within_a_second_and_leaves_a_resumable_database(tmp_path):
     import signal
     import sys
     import time
@@ -112,4 +112,13 @@ def test_ctrl_c_raises_keyboard_interrupt_within_a_second_and_leaves_nothing(tmp
     stdout, _ = p.communicate(timeout=30)
     assert time.monotonic() - t0 < 1.0
     assert stdout.strip() == "interrupted"
-    assert list(tmp_path.iterdir()) == []
+    # As `fbsched simulate` killed: the committed nights, nothing partial, no lock; resumable.
+    assert [p.name for p in tmp_path.iterdir()] == ["long.db"]
+    import sqlite3
+
+    con = sqlite3.connect(out)
+    done = con.execute("SELECT COUNT(*) FROM nights").fetchone()[0]
+    con.close()
+    assert done >= 1
+    r = cli("simulate", "--nights", str(done + 1), "--quiet", "--resume", "--out", str(out))
+    assert r.returncode == 0, r.stderr
