@@ -3,6 +3,7 @@
 // its target density / scale; deep drilling cells count for neither; the incremental totals equal a recount.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <random>
 
@@ -113,6 +114,47 @@ TEST(FirstBand, NoFilterChangeBeforeTheFirstVisit) {
   // Once a filter is in, changing it costs the filter change again.
   t.band = kR;
   EXPECT_EQ(f.obs->slew(t, deg2rad(60), deg2rad(120), kG).filter_s, f.obs->params().filter_change_s);
+}
+
+}  // namespace
+}  // namespace fbsched::scheduler
+
+namespace fbsched::scheduler {
+namespace {
+
+// scheduler.footprint_measure = depth: a cell's visits count at the band's mean depth per visit, so of two
+// cells with the same number of visits the one whose visits were shallower is further behind; over the
+// band the counted visits still sum to its visits, and with "visits" the two cells are alike. The band's
+// visits-per-flux ratio is recounted when a night begins (so a resumed survey agrees with an unbroken one).
+TEST(FootprintDeficit, ByDepthPullsTheShallowCellHarder) {
+  for (const bool by_depth : {true, false}) {
+    Fixture f;
+    use_deficits(f);
+    f.params.footprint_by_depth = by_depth;
+    const int cells[1] = {0}, other[1] = {1};
+    // Cell 0: two reference-depth visits (flux 1 each); cell 1: two visits 0.75 mag shallower (flux 0.25).
+    for (int k = 0; k < 2; ++k) {
+      f.state->add_visit(f.mjd - 0.03 + 0.001 * k, kR, f.m5_best[kR], cells, 0);
+      f.state->add_visit(f.mjd - 0.02 + 0.001 * k, kR, f.m5_best[kR] - 0.75, other, 1);
+    }
+    f.state->start_night(1, f.night_start + 1.0);  // the ratio is taken at a night's start
+    auto s = f.scheduler();
+    const auto e = evaluate(*s, f);
+    const double n = 4, w_total = 34;
+    if (by_depth) {
+      // Visits per unit flux in WFD r: 4 visits over 2 + 2 g, with g = 10^(0.8 x -0.75).
+      const double g = std::pow(10.0, -0.6), ratio = 4.0 / (2.0 + 2.0 * g);
+      EXPECT_NEAR(e.at({0, kR}).phi[kFootprint], 2.0 * ratio - n / w_total, 1e-4);
+      EXPECT_NEAR(e.at({1, kR}).phi[kFootprint], 2.0 * g * ratio - n / w_total, 1e-4);
+      EXPECT_NEAR(e.at({0, kR}).phi[kFootprint] + e.at({1, kR}).phi[kFootprint], 4.0 - 2 * n / w_total,
+                  1e-4);
+    } else {
+      EXPECT_NEAR(e.at({0, kR}).phi[kFootprint], 2.0 - n / w_total, 1e-5);
+      EXPECT_FLOAT_EQ(e.at({0, kR}).phi[kFootprint], e.at({1, kR}).phi[kFootprint]);
+    }
+    // The band balance (band_deficit) counts visits either way.
+    EXPECT_FLOAT_EQ(e.at({0, kR}).phi[kBand], e.at({1, kR}).phi[kBand]);
+  }
 }
 
 }  // namespace

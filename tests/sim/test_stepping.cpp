@@ -1,0 +1,109 @@
+// Stepping a night decision by decision (sim::Simulator::begin_night / next_decision / execute / observe /
+// end_night; issue 14's Python stepping and issue 15's service stand on it): the same night as run_night,
+// the same answer when asked twice, and a visit observed instead recorded where it was made.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fbsched/io/survey_model.hpp"
+#include "fbsched/sim/simulator.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::sim {
+namespace {
+
+const io::SurveyModel& model() {
+  static const auto m = io::SurveyModel::build(io::Config());
+  return *m;
+}
+
+// A night with observing for seed 1 (not downtime, not all cloudy).
+int observed_night() {
+  Simulator probe(model(), 1, sim_params_from(model().config));
+  for (int n = 0;; ++n)
+    if (probe.run_night(n).visits.size() > 300) return n;
+}
+
+TEST(Stepping, IsRunNightVisitForVisitAndAnswersTwiceTheSame) {
+  Simulator a(model(), 1, sim_params_from(model().config));
+  const int night = observed_night();
+  const NightResult whole = a.run_night(night);
+
+  Simulator b(model(), 1, sim_params_from(model().config));
+  ASSERT_TRUE(b.begin_night(night));
+  scheduler::Decision d, again;
+  int asked = 0;
+  while (b.next_decision(d)) {
+    // Asking again before acting: the same moment, the same state, the same decision.
+    if (asked++ % 50 == 0) {
+      ASSERT_TRUE(b.next_decision(again));
+      EXPECT_EQ(again.cell, d.cell);
+      EXPECT_EQ(again.band, d.band);
+      EXPECT_EQ(again.ra_rad, d.ra_rad);
+      d = again;
+    }
+    b.execute(d);
+  }
+  const NightResult stepped = b.end_night();
+  ASSERT_EQ(stepped.visits.size(), whole.visits.size());
+  for (std::size_t i = 0; i < whole.visits.size(); ++i) {
+    EXPECT_EQ(stepped.visits[i].mjd, whole.visits[i].mjd) << i;
+    EXPECT_EQ(stepped.visits[i].ra_deg, whole.visits[i].ra_deg) << i;
+    EXPECT_EQ(stepped.visits[i].band, whole.visits[i].band) << i;
+  }
+  EXPECT_EQ(stepped.row.open_s, whole.row.open_s);
+  EXPECT_EQ(stepped.row.status, whole.row.status);
+}
+
+TEST(Stepping, AVisitObservedInsteadIsRecordedAndTheNightGoesOnFromIt) {
+  Simulator s(model(), 1, sim_params_from(model().config));
+  const int night = observed_night();
+  ASSERT_TRUE(s.begin_night(night));
+  scheduler::Decision d;
+  ASSERT_TRUE(s.next_decision(d));
+  ASSERT_TRUE(d.ok());
+  const double t0 = s.now_mjd();
+  const int visits_before = s.feature_state().visits(d.cell, d.band == 1 ? 2 : 1);
+  io::VisitRow v;
+  v.ra_deg = d.ra_rad * 180.0 / M_PI;
+  v.dec_deg = d.dec_rad * 180.0 / M_PI;
+  v.band = d.band == 1 ? 'r' : 'g';
+  v.mjd = t0 + 120.0 / 86400.0;
+  v.exposure_s = v.visit_s = v.m5 = v.fwhm500 = v.fwhm_eff = v.fwhm_geom = v.sky_mag = v.rot_sky_deg =
+      v.cloud = NAN;
+  v.nexp = 0;
+  v.note = "ToO";
+  const io::VisitRow& row = s.observe(v);
+  EXPECT_EQ(row.reason, "observed");
+  EXPECT_EQ(row.note, "ToO");
+  EXPECT_DOUBLE_EQ(row.mjd, t0 + 120.0 / 86400.0);
+  EXPECT_TRUE(std::isfinite(row.m5) && row.m5 > 20.0);  // from the models
+  EXPECT_GT(row.airmass, 1.0);
+  EXPECT_EQ(s.feature_state().visits(d.cell, d.band == 1 ? 2 : 1), visits_before + 1);
+  EXPECT_EQ(s.telescope().band, d.band == 1 ? 2 : 1);
+  EXPECT_GT(s.now_mjd(), row.mjd);
+  EXPECT_EQ(s.night_so_far().explanations.back().kind, "observed");
+  // Time runs one way, and nothing impossible is recorded.
+  io::VisitRow early = v;
+  early.mjd = t0;
+  EXPECT_THROW(s.observe(early), Error);
+  io::VisitRow below = v;
+  below.mjd = NAN;
+  below.dec_deg = -v.dec_deg;
+  below.ra_deg = std::fmod(v.ra_deg + 180.0, 360.0);
+  EXPECT_THROW(s.observe(below), Error);
+  io::VisitRow bad = v;
+  bad.mjd = NAN;
+  bad.dec_deg = 91.0;
+  EXPECT_THROW(s.observe(bad), Error);
+  const std::size_t recorded = s.night_so_far().visits.size();
+  EXPECT_EQ(recorded, 1u);
+  while (s.next_decision(d)) s.execute(d);
+  const NightResult r = s.end_night();
+  EXPECT_GT(r.visits.size(), 300u);
+  EXPECT_EQ(r.visits.front().reason, "observed");
+  EXPECT_THROW(s.next_decision(d), Error);  // no night begun
+}
+
+}  // namespace
+}  // namespace fbsched::sim
