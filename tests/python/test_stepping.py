@@ -224,3 +224,23 @@ def test_no_memory_growth_over_ten_thousand_decisions():
     grown_kb = rss_kb() - before
     # The visits kept for .visits grow by design (~400 bytes each); anything else would show far above.
     assert grown_kb < 10000 * 1.0 + 8000, grown_kb
+
+
+def test_the_python_example_runs(tmp_path):
+    import sys
+
+    example = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "python", "custom_basis_function.py")
+    try:
+        import healpy  # noqa: F401
+        import matplotlib  # noqa: F401
+
+        plot = []
+    except ImportError:  # the Debian packages python3-healpy and python3-matplotlib (scripts/setup.sh)
+        plot = ["--no-plot"]
+    r = subprocess.run([sys.executable, example, "--out-dir", str(tmp_path), "--nights", "3", *plot],
+                       capture_output=True, text=True, env=dict(os.environ))
+    assert r.returncode == 0, r.stderr
+    assert "WFD r co-added depth median" in r.stdout and "airmass_cost" in r.stdout
+    assert (tmp_path / "default.db").exists() and (tmp_path / "airmass_cost.db").exists()
+    if not plot:
+        assert (tmp_path / "airmass_cost_coadd_r.png").stat().st_size > 10000
