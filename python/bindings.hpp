@@ -18,6 +18,7 @@ void add_simulate(py::module_& m);
 void add_metrics(py::module_& m);
 void add_plugins(py::module_& m);
 void add_survey(py::module_& m);
+void add_train(py::module_& m);
 
 // JSON to Python objects (dict, list, float, int, str, None) through Python's json module, so the dict has
 // exactly the keys and values of the command line's --json output.

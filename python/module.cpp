@@ -22,6 +22,7 @@ PYBIND11_MODULE(fbsched, m) {
       "Whole runs: fbsched.simulate(...) -> Run with .visits (numpy arrays by OpSim column) and .summary.\n"
       "Stepping: fbsched.Survey(...) with next(), conditions(), policy(), execute(), observe().\n"
       "Plug-ins: fbsched.register_basis_function(name, fn), fbsched.register_constraint(name, fn).\n"
+      "Training: fbsched.train_de(objective) with a spec string or a Python callable.\n"
       "Metrics: fbsched.metrics(path, nside=64) -> the dict of `fbsched metrics --json`.\n"
       "Errors: fbsched.Error (a ValueError) with the command line's one-line message.";
   m.attr("__version__") = FBSCHED_VERSION;
@@ -40,4 +41,5 @@ PYBIND11_MODULE(fbsched, m) {
   fbsched::python::add_metrics(m);
   fbsched::python::add_plugins(m);
   fbsched::python::add_survey(m);
+  fbsched::python::add_train(m);
 }

@@ -244,3 +244,29 @@ def test_the_python_example_runs(tmp_path):
     assert (tmp_path / "default.db").exists() and (tmp_path / "airmass_cost.db").exists()
     if not plot:
         assert (tmp_path / "airmass_cost_coadd_r.png").stat().st_size > 10000
+
+
+def test_train_de_with_a_python_objective_is_the_built_in_one_on_the_evaluator_threads(tmp_path):
+    import threading
+
+    cfg = {"train": {"episodes": {"nights": 1, "hours": 2.0, "seeds": [1, 2]}}}
+    threads = set()
+
+    def visits(v):  # U2, the number of visits, in Python
+        threads.add(threading.get_ident())
+        return float(len(v["observationId"]))
+
+    seen = []
+    py = fbsched.train_de(visits, config=cfg, threads=2, population=6, generations=2, seed=3,
+                          progress=seen.append)
+    cpp = fbsched.train_de("U2", config=cfg, threads=2, population=6, generations=2, seed=3)
+    assert py["theta"] == cpp["theta"] and py["objective"] == cpp["objective"] > 50
+    assert py["evaluations"] == 18 and len(py["history"]) == 3 and len(py["theta"]) == 6
+    assert [g["generation"] for g in seen] == [0, 1, 2]
+    assert threading.get_ident() not in threads and len(threads) >= 1
+    with pytest.raises(fbsched.Error, match="must return a finite number"):
+        fbsched.train_de(lambda v: "many", config=cfg, threads=2, population=5, generations=1)
+    with pytest.raises(ZeroDivisionError):
+        fbsched.train_de(lambda v: 1 / 0, config=cfg, threads=2, population=5, generations=1)
+    with pytest.raises(fbsched.Error, match="unknown objective"):
+        fbsched.train_de("no_such_objective", config=cfg, population=5, generations=1)
