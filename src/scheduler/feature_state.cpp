@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
 #include <climits>
 #include <cmath>
 
@@ -35,8 +34,10 @@ void FeatureState::start_night(int night_index, double night_start_mjd) {
   for (auto& d : dd_tonight_) d.fill(0);
   night_index_ = night_index;
   night_start_mjd_ = night_start_mjd;
-  static std::atomic<std::uint64_t> serials{0};
-  night_serial_ = ++serials;
+  for (int b = 0; b < sky::kNumBands; ++b)
+    night_visits_per_flux_[b] = survey_cell_flux_[b] > 0.0
+                                    ? static_cast<float>(survey_cell_visits_[b] / survey_cell_flux_[b])
+                                    : 1.0f;
   ++version_;
 }
 
@@ -65,6 +66,10 @@ void FeatureState::add_visit(double mjd, int band, double m5, std::span<const in
     last_[p] = mjd;
     cell_last_tonight_[c] = mjd;
     coadd_[p] += gain;
+  }
+  if (dd < 0) {
+    survey_cell_visits_[band] += static_cast<double>(cells.size());
+    survey_cell_flux_[band] += static_cast<double>(gain) * static_cast<double>(cells.size());
   }
   if (dd >= 0) {
     if (dd_total_tonight(dd) == 0) dd_last_night_[dd] = night_index_;

@@ -69,29 +69,6 @@ class FootprintTally {
     version_ = st.coadd_version();
   }
 
-  // Per band, visits per unit of co-added flux over the counted pairs (the inverse of the band's mean
-  // depth per visit, in reference visits), recounted when a night begins and held through it: a recount
-  // from the state alone, so a resumed survey (replayed state) and an unbroken one agree bit for bit.
-  // 1 before any visit in the band.
-  const std::array<float, sky::kNumBands>& visits_per_flux(const FeatureState& st) {
-    if (ratio_valid_ && ratio_serial_ == st.night_serial()) return ratio_;
-    const std::vector<std::uint32_t>& v = st.visits();
-    const std::vector<float>& f = st.coadd();
-    for (int b = 0; b < sky::kNumBands; ++b) {
-      double n = 0.0, flux = 0.0;
-      for (int c = 0; c < cells_; ++c) {
-        const std::size_t p = static_cast<std::size_t>(b) * cells_ + c;
-        if (region_of_pair_[p] < 0) continue;
-        n += v[p];
-        flux += f[p];
-      }
-      ratio_[b] = flux > 0.0 ? static_cast<float>(n / flux) : 1.0f;
-    }
-    ratio_serial_ = st.night_serial();
-    ratio_valid_ = true;
-    return ratio_;
-  }
-
   float share(int pair) const { return share_[pair]; }
   std::int64_t total() const { return total_; }
   // The region-band of a pair (-1: not counted), its target share and its visits so far.
@@ -116,16 +93,14 @@ class FootprintTally {
   const FeatureState* state_ = nullptr;
   std::uint64_t version_ = 0;
   std::int64_t total_ = 0;
-  std::array<float, sky::kNumBands> ratio_{};
-  std::uint64_t ratio_serial_ = 0;
-  bool ratio_valid_ = false;
 };
 
 // footprint: (n(c, b) - share(c, b) N) / scale, with n the visits covering the cell in the band, N the same
 // summed over the footprint, share the pair's weight as a fraction of all weights and the scale
 // scheduler.footprint_scale_visits. With scheduler.footprint_measure = depth, n is the cell's co-added flux
-// in the band times the band's visits per unit flux: its visits counted at the band's mean depth, so that
-// over a band the n still sum to its visits (the band balance is unchanged) but a cell whose visits were
+// in the band times the band's visits per unit flux (FeatureState::visits_per_flux, as of the night's
+// start): its visits counted at the band's mean depth, so that over a band the n still sum to about its
+// visits (the band balance is unchanged) but a cell whose visits were
 // shallower than the band's typical one counts fewer of them and is pulled harder. Counting visits leaves
 // the co-added depth of the footprint's high-airmass edges behind (WFD variance i 0.021, z 0.023 over ten
 // years against the paper's <= 0.02 of Table 6); counting depth is what that table measures.
@@ -148,7 +123,8 @@ class FootprintDeficit final : public BasisFunction {
       }
       return;
     }
-    const std::array<float, sky::kNumBands>& ratio = tally_.visits_per_flux(*ctx.state);
+    std::array<float, sky::kNumBands> ratio;
+    for (int b = 0; b < sky::kNumBands; ++b) ratio[b] = ctx.state->visits_per_flux(b);
     const float* flux = ctx.state->coadd().data();
     for (std::size_t i = 0; i < pairs.size(); ++i) {
       const int p = pairs[i];

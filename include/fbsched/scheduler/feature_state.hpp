@@ -35,10 +35,11 @@ class FeatureState {
   double night_start_mjd() const { return night_start_mjd_; }
   // Incremented by every visit: lets basis functions cache what depends only on the state.
   std::uint64_t version() const { return version_; }
-  // A number unique to this night of this state among all states of the process (a copy shares it until its
-  // next night): lets basis functions cache what they recount once a night, even when a new state (another
-  // episode) is built at the address of an old one.
-  std::uint64_t night_serial() const { return night_serial_; }
+  // Per band, the visits per unit of co-added flux of all survey (not deep drilling) visits up to this
+  // night's start, counted per covered cell (1 before any): the band's inverse mean depth per visit, held
+  // through the night. A function of the visits of earlier nights only, so a state rebuilt from a
+  // database in the middle of a night (the service restarted) has the one the unbroken state had.
+  float visits_per_flux(int band) const { return night_visits_per_flux_[band]; }
   // Incremented by every visit only (co-added depths change), with the last visit's band and cells.
   std::uint64_t coadd_version() const { return coadd_version_; }
   int last_visit_band() const { return last_band_; }
@@ -75,7 +76,8 @@ class FeatureState {
   int night_index_ = -1;
   double night_start_mjd_ = kNever;
   std::uint64_t version_ = 0, coadd_version_ = 0;
-  std::uint64_t night_serial_ = 0;
+  std::array<double, sky::kNumBands> survey_cell_visits_{}, survey_cell_flux_{};
+  std::array<float, sky::kNumBands> night_visits_per_flux_ = {1, 1, 1, 1, 1, 1};
   int last_band_ = -1;
   std::vector<int> last_cells_;
   std::int64_t total_visits_ = 0;
