@@ -402,6 +402,46 @@ std::vector<NightRow> OpsimDb::nights() const {
   return out;
 }
 
+void OpsimDb::ensure_reports_table() {
+  exec("CREATE TABLE IF NOT EXISTS service_reports (client_id TEXT PRIMARY KEY, observationId INTEGER)");
+}
+
+std::optional<std::int64_t> OpsimDb::reported_visit(const std::string& client_id) const {
+  Stmt s(db_, "SELECT observationId FROM service_reports WHERE client_id = ?");
+  sqlite3_bind_text(s.s, 1, client_id.c_str(), -1, SQLITE_TRANSIENT);
+  if (!s.step(db_)) return std::nullopt;
+  return s.l(0);
+}
+
+void OpsimDb::write_reported(const VisitRow& v, const ExplanationRow& e, const std::string& client_id) {
+  begin();
+  try {
+    add_visit(v);
+    add_explanation(e);
+    Stmt s(db_, "INSERT INTO service_reports VALUES (?, ?)");
+    sqlite3_bind_text(s.s, 1, client_id.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_int64(s.s, 2, v.id);
+    s.step(db_);
+    commit();
+  } catch (...) {
+    rollback();
+    throw;
+  }
+}
+
+std::int64_t OpsimDb::next_visit_id() const {
+  Stmt s(db_, "SELECT coalesce(max(observationId) + 1, 0) FROM observations");
+  s.step(db_);
+  return s.l(0);
+}
+
+int OpsimDb::night_visits(int night) const {
+  Stmt s(db_, "SELECT count(*) FROM observations WHERE night = ?");
+  sqlite3_bind_int(s.s, 1, night);
+  s.step(db_);
+  return s.i(0);
+}
+
 int OpsimDb::last_night() const {
   Stmt s(db_, "SELECT coalesce(max(night), -1) FROM nights");
   s.step(db_);

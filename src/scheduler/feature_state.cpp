@@ -68,8 +68,13 @@ void FeatureState::add_visit(double mjd, int band, double m5, std::span<const in
     coadd_[p] += gain;
   }
   if (dd < 0) {
-    survey_cell_visits_[band] += static_cast<double>(cells.size());
-    survey_cell_flux_[band] += static_cast<double>(gain) * static_cast<double>(cells.size());
+    std::size_t counted = cells.size();
+    if (!survey_pair_.empty()) {
+      counted = 0;
+      for (int c : cells) counted += survey_pair_[pair(c, band)] != 0;
+    }
+    survey_cell_visits_[band] += static_cast<double>(counted);
+    survey_cell_flux_[band] += static_cast<double>(gain) * static_cast<double>(counted);
   }
   if (dd >= 0) {
     if (dd_total_tonight(dd) == 0) dd_last_night_[dd] = night_index_;

@@ -70,7 +70,17 @@ Simulator::Simulator(const io::SurveyModel& model, std::uint64_t seed, SimParams
             return p;
           }(),
           model.site.latitude_deg, model.m5_ref, seed),
-      state_(model.grid.size(), model.m5_ref, model.footprint.num_dd_fields()) {}
+      state_(model.grid.size(), model.m5_ref, model.footprint.num_dd_fields()) {
+  // The footprint deficit's depth normalisation counts the footprint's survey pairs only.
+  const scheduler::SchedulerModel& sm = scheduler_.model();
+  std::vector<std::uint8_t> survey(static_cast<std::size_t>(model.grid.size()) * sky::kNumBands, 0);
+  for (int b = 0; b < sky::kNumBands; ++b)
+    for (int c = 0; c < model.grid.size(); ++c)
+      survey[state_.pair(c, b)] = sm.weight[b][c] > 0.0f &&
+                                  model.footprint.region_of(c) != sky::Footprint::kNone &&
+                                  model.footprint.dd_of(c) == sky::Footprint::kNone;
+  state_.set_survey_pairs(std::move(survey));
+}
 
 astro::NightTimes Simulator::night_times(int night) const {
   return almanac_.night_containing(clock_.window_start(night) + 0.01);
@@ -93,6 +103,29 @@ void Simulator::replay(const std::vector<io::VisitRow>& visits, const std::vecto
                      ex[i].dd_field);
     next_id_ = v.id + 1;
   }
+}
+
+void fill_conditions(io::VisitRow& v, const sky::PointConditions& pc, const astro::Frame& frame,
+                     double ra_rad, double dec_rad, int band) {
+  v.airmass = pc.airmass;
+  v.fwhm500 = pc.fwhm500_arcsec;
+  v.fwhm_eff = pc.fwhm_eff_arcsec[band];
+  v.fwhm_geom = pc.fwhm_geom_arcsec[band];
+  v.sky_mag = pc.sky_mag[band];
+  v.m5 = pc.m5[band];
+  v.alt_deg = deg(pc.alt_rad);
+  v.az_deg = deg(pc.az_rad);
+  v.pa_deg = deg(pc.parallactic_rad);
+  v.cloud = pc.cloud;
+  const astro::SunMoon& sm = pc.sun_moon;
+  v.moon_alt = deg(sm.moon.alt_rad), v.sun_alt = deg(sm.sun.alt_rad);
+  v.moon_az = deg(sm.moon.az_rad), v.sun_az = deg(sm.sun.az_rad);
+  v.moon_ra = deg(sm.moon.ra_rad), v.moon_dec = deg(sm.moon.dec_rad);
+  v.sun_ra = deg(sm.sun.ra_rad), v.sun_dec = deg(sm.sun.dec_rad);
+  v.moon_distance = deg(pc.moon_sep_rad);
+  v.solar_elong = deg(astro::separation(astro::unit_vector(ra_rad, dec_rad), sm.sun.icrs_unit));
+  v.moon_phase = 100.0 * sm.illumination;
+  v.lst_deg = deg(frame.last_rad);
 }
 
 NightResult Simulator::run_night(int night, double stop_mjd) {
@@ -189,7 +222,7 @@ void Simulator::refresh_conditions() {
   }
 }
 
-bool Simulator::next_decision(scheduler::Decision& d) {
+bool Simulator::advance() {
   Night& n = night_;
   if (!n.active) throw Error("no night has been begun");
   const double idle = params_.idle_step_min / 1440.0;
@@ -201,17 +234,23 @@ bool Simulator::next_decision(scheduler::Decision& d) {
     }
     n.any_open = true;
     refresh_conditions();
-    const auto t0 = std::chrono::steady_clock::now();
-    const scheduler::DecisionInput in{cur_, &state_, n.tel, n.t, n.end, true, snapshot_id_};
-    d = scheduler_.decide(in);
-    const double dt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    n.r.decide_s += dt_s;
-    n.r.decision_ms.push_back(static_cast<float>(1e3 * dt_s));
-    ++n.r.decisions;
     return true;
   }
   n.over = true;
   return false;
+}
+
+bool Simulator::next_decision(scheduler::Decision& d) {
+  if (!advance()) return false;
+  Night& n = night_;
+  const auto t0 = std::chrono::steady_clock::now();
+  const scheduler::DecisionInput in{cur_, &state_, n.tel, n.t, n.end, true, snapshot_id_};
+  d = scheduler_.decide(in);
+  const double dt_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  n.r.decide_s += dt_s;
+  n.r.decision_ms.push_back(static_cast<float>(1e3 * dt_s));
+  ++n.r.decisions;
+  return true;
 }
 
 void Simulator::wait_for_next() {
@@ -285,30 +324,12 @@ io::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observator
   v.band = sky::kBandNames[d.band];
   v.rot_sky_deg = deg(observatory::Observatory::rot_sky_for_tel(n.tel.rot_tel_rad, pc.parallactic_rad));
   v.nexp = obs.params().nexp[d.band];
-  v.airmass = pc.airmass;
-  v.fwhm500 = pc.fwhm500_arcsec;
-  v.fwhm_eff = pc.fwhm_eff_arcsec[d.band];
-  v.fwhm_geom = pc.fwhm_geom_arcsec[d.band];
-  v.sky_mag = pc.sky_mag[d.band];
+  fill_conditions(v, pc, f_start, d.ra_rad, d.dec_rad, d.band);
   v.night = n.r.row.night;
   v.slew_s = s.slew_s;
   v.visit_s = visit_s;
   v.slew_distance_deg =
       std::isnan(n.prev_ra) ? 0.0 : deg(astro::separation(n.prev_ra, n.prev_dec, d.ra_rad, d.dec_rad));
-  v.m5 = pc.m5[d.band];
-  v.alt_deg = deg(pc.alt_rad);
-  v.az_deg = deg(pc.az_rad);
-  v.pa_deg = deg(pc.parallactic_rad);
-  v.cloud = pc.cloud;
-  const astro::SunMoon& sm = pc.sun_moon;
-  v.moon_alt = deg(sm.moon.alt_rad), v.sun_alt = deg(sm.sun.alt_rad);
-  v.moon_az = deg(sm.moon.az_rad), v.sun_az = deg(sm.sun.az_rad);
-  v.moon_ra = deg(sm.moon.ra_rad), v.moon_dec = deg(sm.moon.dec_rad);
-  v.sun_ra = deg(sm.sun.ra_rad), v.sun_dec = deg(sm.sun.dec_rad);
-  v.moon_distance = deg(pc.moon_sep_rad);
-  v.solar_elong = deg(astro::separation(astro::unit_vector(d.ra_rad, d.dec_rad), sm.sun.icrs_unit));
-  v.moon_phase = 100.0 * sm.illumination;
-  v.lst_deg = deg(f_start.last_rad);
   v.cum_tel_az_deg = deg(s.cumaz_rad);
   v.rot_tel_deg = deg(n.tel.rot_tel_rad);
   v.note = d.kind == scheduler::DecisionKind::deep_drilling ? d.note

@@ -112,6 +112,7 @@ SurveyOutput::SurveyOutput(const std::string& out, const io::Config& config, con
     for (const auto& kv : policy_info(0, sim.scheduler())) rows.push_back(kv);
     rows.emplace_back("survey_nights", std::to_string(o.nights));
     db_->write_info(rows);
+    if (o.place_now) place();
     return;
   }
   in_place_ = true;
@@ -147,7 +148,7 @@ SurveyOutput::SurveyOutput(const std::string& out, const io::Config& config, con
   {
     std::vector<io::VisitRow> done = db_->visits();
     std::vector<io::ExplanationRow> why = db_->explanations();
-    std::erase_if(done, [&](const io::VisitRow& v) { return v.night >= first_; });
+    if (!o.keep_partial_night) std::erase_if(done, [&](const io::VisitRow& v) { return v.night >= first_; });
     std::unordered_set<std::int64_t> ids;
     for (const io::VisitRow& v : done) ids.insert(v.id);
     std::erase_if(why, [&](const io::ExplanationRow& e) { return !ids.count(e.id); });
@@ -170,9 +171,11 @@ SurveyOutput::SurveyOutput(const std::string& out, const io::Config& config, con
     for (const auto& kv : policy_info(first_, sim.scheduler())) rows.push_back(kv);
     db_->write_info(rows);
   }
-  db_->begin();
-  db_->truncate_after(first_ - 1);
-  db_->commit();
+  if (!o.keep_partial_night) {
+    db_->begin();
+    db_->truncate_after(first_ - 1);
+    db_->commit();
+  }
   if (o.nights > first_) db_->set_info("survey_nights", std::to_string(o.nights));
 }
 
@@ -185,7 +188,10 @@ SurveyOutput::~SurveyOutput() {
 
 void SurveyOutput::write_night(const NightResult& r) {
   db_->write_night(r.visits, r.explanations, r.row);
-  if (in_place_) return;
+  if (!in_place_) place();
+}
+
+void SurveyOutput::place() {
   db_->close();
   db_.reset();
   // A stale WAL beside the old file would be replayed into the new one: it goes first.

@@ -87,6 +87,16 @@ class OpsimDb {
   std::vector<NightRow> nights() const;
   // The last completed night, or -1.
   int last_night() const;
+  // The operations service (issue 15): reported visits keyed by the client's id, so a report retried after
+  // a timeout is stored once. The table (service_reports) is created on first use.
+  void ensure_reports_table();
+  std::optional<std::int64_t> reported_visit(const std::string& client_id) const;
+  // One reported visit, its explanation and its client id, in one transaction (rolled back on any error).
+  void write_reported(const VisitRow& v, const ExplanationRow& e, const std::string& client_id);
+  // max(observationId) + 1 (0 for none).
+  std::int64_t next_visit_id() const;
+  // Visits of one night.
+  int night_visits(int night) const;
   // Deletes visits, explanations and night rows after night (used when resuming past a partial state).
   void truncate_after(int night);
 

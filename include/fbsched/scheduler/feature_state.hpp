@@ -35,8 +35,11 @@ class FeatureState {
   double night_start_mjd() const { return night_start_mjd_; }
   // Incremented by every visit: lets basis functions cache what depends only on the state.
   std::uint64_t version() const { return version_; }
-  // Per band, the visits per unit of co-added flux of all survey (not deep drilling) visits up to this
-  // night's start, counted per covered cell (1 before any): the band's inverse mean depth per visit, held
+  // The pairs whose visits count toward visits_per_flux (per pair, nonzero: counted): the footprint's
+  // survey pairs (a target weight, not a deep drilling cell). Empty: every pair.
+  void set_survey_pairs(std::vector<std::uint8_t> mask) { survey_pair_ = std::move(mask); }
+  // Per band, the visits per unit of co-added flux of the survey pairs' survey (not deep drilling) visits
+  // up to this night's start, counted per covered pair (1 before any): the band's inverse mean depth per visit, held
   // through the night. A function of the visits of earlier nights only, so a state rebuilt from a
   // database in the middle of a night (the service restarted) has the one the unbroken state had.
   float visits_per_flux(int band) const { return night_visits_per_flux_[band]; }
@@ -76,6 +79,7 @@ class FeatureState {
   int night_index_ = -1;
   double night_start_mjd_ = kNever;
   std::uint64_t version_ = 0, coadd_version_ = 0;
+  std::vector<std::uint8_t> survey_pair_;
   std::array<double, sky::kNumBands> survey_cell_visits_{}, survey_cell_flux_{};
   std::array<float, sky::kNumBands> night_visits_per_flux_ = {1, 1, 1, 1, 1, 1};
   int last_band_ = -1;

@@ -72,6 +72,8 @@ class Simulator {
   // Advances over closed-dome time to the next moment a decision is due, refreshes the conditions, decides.
   // false: the night is over (then call end_night).
   bool next_decision(scheduler::Decision& d);
+  // The same without deciding: for a decision made elsewhere (the service's replay client), then execute.
+  bool advance();
   // Does what d says: slews, exposes and records the visit (true), or, when d is no visit or its target
   // cannot be reached, waits until the next decision is due (false).
   bool execute(scheduler::Decision& d);
@@ -93,6 +95,34 @@ class Simulator {
 
   const scheduler::Scheduler& scheduler() const { return scheduler_; }
   std::int64_t next_visit_id() const { return next_id_; }
+
+  // The operations service (issue 15; src/sim/operations.cpp): a decision at any moment of the survey for
+  // a telescope state the caller gives, from the conditions snapshot the night loop would use at that moment
+  // (so a client that plays the telescope with this simulator's models gets the simulated survey), with
+  // measured seeing and cloud, when given, in place of the weather model's; and the visits the telescope
+  // reports, into the feature state.
+  struct Measured {
+    double fwhm500_arcsec = NAN;  // zenith seeing at 500 nm
+    double cloud = NAN;           // cloud fraction
+    int dome_open = -1;           // 1 open, 0 closed, -1 as the weather model says
+  };
+  struct Moment {
+    int night = -1;
+    bool observable = false;  // inside the night, no downtime, the dome open
+    std::string why;          // why not
+    double retry_mjd = NAN;   // when asking again makes sense
+    double night_start_mjd = NAN, night_end_mjd = NAN;
+  };
+  Moment moment(double mjd, const Measured& measured);
+  // Decides at mjd, which moment() says is observable. With no visit, retry_mjd says when to ask again.
+  scheduler::Decision decide_at(double mjd, const observatory::TelescopeState& telescope,
+                                const Measured& measured, double* retry_mjd);
+  // A reported visit into the feature state, beginning its night if it is a new one (night order only).
+  void record_reported(const io::VisitRow& v, int cell, int dd_field);
+  // The models' row for a visit at mjd of (ra, dec) in band: conditions, depth, Sun and Moon (slew fields 0).
+  io::VisitRow model_visit(double mjd, double ra_deg, double dec_deg, int band, const Measured& measured);
+  // The night index of a moment, and the times of a night.
+  int night_of(double mjd) const { return clock_.night_index(mjd); }
 
  private:
   // The night being stepped through.
@@ -130,7 +160,15 @@ class Simulator {
   std::int64_t next_id_ = 0;
   std::vector<int> fov_;
   Night night_;
+  // The operations service's conditions snapshot and what it was computed for.
+  sky::Conditions ops_cond_;
+  double ops_key_[3] = {NAN, NAN, NAN};
+  void ensure_state_night(int night);
 };
+
+// A visit's conditions columns (airmass, seeing, sky, m5, alt/az, Sun and Moon, LST) from the models.
+void fill_conditions(io::VisitRow& v, const sky::PointConditions& pc, const astro::Frame& frame,
+                     double ra_rad, double dec_rad, int band);
 
 SimParams sim_params_from(const io::Config& c);
 

@@ -24,6 +24,10 @@ struct SurveyOutputOptions {
   bool resume = false;  // continue the database at the output (start it when there is none)
   bool force = false;   // replace an existing output (once the new run's first night is committed)
   bool adjust = false;  // with resume: the policy (scheduler, deep_drilling, footprint weights) may change
+  // The operations service: visits after the last recorded night (the night in progress when the service
+  // stopped) are kept and replayed, not truncated; and a new database is put in place at once (empty).
+  bool keep_partial_night = false;
+  bool place_now = false;
 };
 
 class SurveyOutput {
@@ -49,6 +53,7 @@ class SurveyOutput {
   const std::string& path() const { return out_; }
 
  private:
+  void place();  // the new database under its own name
   std::string out_, partial_;
   std::optional<util::FileLock> lock_;
   std::optional<io::OpsimDb> db_;

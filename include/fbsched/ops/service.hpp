@@ -1,0 +1,75 @@
+#pragma once
+// The next-visit service (issue 15): what `fbsched serve` answers over HTTP, without the HTTP. The survey
+// database is the one `fbsched simulate` writes (same schema, same info rows): created with the
+// configuration recorded, or resumed (refused when the configuration differs) with its visits replayed into
+// the feature state, including those of a night in progress. Decisions come from the simulator's operations
+// side (sim::Simulator::decide_at), so a client that plays the telescope with the simulator's models gets
+// the simulated survey visit for visit.
+//
+// Thread safety: any number of threads may call every method. Decisions and the feature state are guarded
+// by one lock held only while computing (a decision is ~0.1 ms); database writes by another, so a decision
+// never waits behind a write's commit; requests are parsed before either is taken.
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "fbsched/io/config.hpp"
+#include "fbsched/io/survey_model.hpp"
+#include "fbsched/sim/simulator.hpp"
+#include "fbsched/sim/survey_output.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::ops {
+
+// A bad request: an HTTP status (4xx) and a one-line message that names the field.
+class RequestError : public Error {
+ public:
+  RequestError(int status, const std::string& message) : Error(message), status_(status) {}
+  int status() const { return status_; }
+
+ private:
+  int status_;
+};
+
+class Service {
+ public:
+  // start_mjd: the survey's night 0 (NaN: the configuration's).
+  Service(const io::Config& config, std::uint64_t seed, const std::string& db_path, double start_mjd);
+
+  // POST /v1/next: {"mjd" | "time", "telescope": {...}, "conditions": {...}} -> the visit with its
+  // explanation, or {"visit": null, "reason", "retry_mjd"}.
+  nlohmann::json next(const nlohmann::json& request);
+  // POST /v1/observed: {"id": client id, "visit": {...}} -> {"observationId", "stored": true|false}.
+  nlohmann::json observed(const nlohmann::json& request);
+  nlohmann::json status();
+  nlohmann::json explain(std::int64_t visit);
+
+  const io::SurveyModel& model() const { return *model_; }
+
+ private:
+  struct Remembered {  // a recent decision, for the explanation of the visit that follows it
+    std::string id;
+    scheduler::Decision d;
+  };
+  void close_nights_before(int night);  // night rows for the nights that are over
+
+  io::Config config_;
+  std::uint64_t seed_;
+  std::unique_ptr<io::SurveyModel> model_;
+  std::mutex state_mutex_, db_mutex_;
+  std::unique_ptr<sim::Simulator> sim_;
+  std::unique_ptr<sim::SurveyOutput> out_;
+  std::deque<Remembered> recent_;
+  int next_night_row_ = 0;         // the first night without a row in table nights
+  double last_visit_mjd_ = -1e300;  // the latest reported visit's start
+  std::int64_t visits_ = 0;
+  std::string config_hash_;
+  std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace fbsched::ops
