@@ -27,6 +27,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+# The operations service (issue 15): cpp-httplib (Debian libcpp-httplib-dev, built with OpenSSL, zlib and
+# brotli, whose headers its pkg-config flags pull in).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 # Distributed training (issue 7): Open MPI when present; without it `train de` runs in one process.
 find_package(MPI COMPONENTS CXX)
 
@@ -60,7 +63,7 @@ target_compile_definitions(fbsched PUBLIC FBSCHED_VERSION="${PROJECT_VERSION}")
 # healpix_cxx's pkg-config adds -fopenmp; we do not use OpenMP, so take only its include dir and library.
 target_include_directories(fbsched SYSTEM PUBLIC ${HEALPIX_INCLUDE_DIRS})
 target_link_libraries(fbsched PUBLIC PkgConfig::ERFA ${HEALPIX_LINK_LIBRARIES} SQLite::SQLite3 PkgConfig::CAIRO yaml-cpp fmt::fmt
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
 if(MPI_CXX_FOUND)
   target_compile_definitions(fbsched PRIVATE FBSCHED_HAVE_MPI=1)
   target_link_libraries(fbsched PUBLIC MPI::MPI_CXX)

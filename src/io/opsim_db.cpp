@@ -435,11 +435,11 @@ std::int64_t OpsimDb::next_visit_id() const {
   return s.l(0);
 }
 
-int OpsimDb::night_visits(int night) const {
-  Stmt s(db_, "SELECT count(*) FROM observations WHERE night = ?");
+std::pair<int, double> OpsimDb::night_activity(int night) const {
+  Stmt s(db_, "SELECT count(*), coalesce(sum(slewTime + visitTime), 0) FROM observations WHERE night = ?");
   sqlite3_bind_int(s.s, 1, night);
   s.step(db_);
-  return s.i(0);
+  return {s.i(0), s.d(1)};
 }
 
 int OpsimDb::last_night() const {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <future>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 
 #include "fbsched/astro/angles.hpp"
@@ -83,7 +84,17 @@ Simulator::Simulator(const io::SurveyModel& model, std::uint64_t seed, SimParams
 }
 
 astro::NightTimes Simulator::night_times(int night) const {
-  return almanac_.night_containing(clock_.window_start(night) + 0.01);
+  // An almanac night scans a day of ephemerides (milliseconds): the service asks for the same few nights
+  // at every request, so the last ones are kept.
+  {
+    std::lock_guard lock(night_cache_mutex_);
+    for (const auto& [n, t] : night_cache_)
+      if (n == night) return t;
+  }
+  const astro::NightTimes t = almanac_.night_containing(clock_.window_start(night) + 0.01);
+  std::lock_guard lock(night_cache_mutex_);
+  night_cache_[night_cache_next_++ % night_cache_.size()] = {night, t};
+  return t;
 }
 
 void Simulator::replay(const std::vector<io::VisitRow>& visits, const std::vector<io::ExplanationRow>& ex) {
@@ -161,16 +172,22 @@ bool Simulator::begin_night(int night, double stop_mjd) {
     return false;
   }
   const observatory::Observatory& obs = m_.observatory;
-  // Filters are swapped in daytime, by the Moon's illumination at sunset.
-  const double sunset = std::isfinite(nt.sunset_mjd) ? nt.sunset_mjd : start;
-  const astro::SunMoon at_sunset = astro::sun_moon(astro::make_frame(m_.site, sunset, m_.almanac.dut1_s));
-  const observatory::BandMask loaded = obs.filters_for_illumination(at_sunset.illumination);
+  const observatory::BandMask loaded = loaded_for(night);
   // The night's first filter: the policy's choice unless configured (and loaded).
   const int band =
       observatory::has_band(loaded, params_.first_band) ? params_.first_band : observatory::kNoBand;
   night_.tel = obs.park(loaded, band);
   night_.over = false;
   return true;
+}
+
+observatory::BandMask Simulator::loaded_for(int night) const {
+  // Filters are swapped in daytime, by the Moon's illumination at sunset.
+  const astro::NightTimes nt = night_times(night);
+  const double sunset = std::isfinite(nt.sunset_mjd) ? nt.sunset_mjd : nt.evening_night_mjd;
+  if (!std::isfinite(sunset)) return m_.observatory.filters_for_illumination(0.0);
+  const astro::SunMoon at_sunset = astro::sun_moon(astro::make_frame(m_.site, sunset, m_.almanac.dut1_s));
+  return m_.observatory.filters_for_illumination(at_sunset.illumination);
 }
 
 void Simulator::refresh_conditions() {

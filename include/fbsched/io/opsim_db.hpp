@@ -95,8 +95,8 @@ class OpsimDb {
   void write_reported(const VisitRow& v, const ExplanationRow& e, const std::string& client_id);
   // max(observationId) + 1 (0 for none).
   std::int64_t next_visit_id() const;
-  // Visits of one night.
-  int night_visits(int night) const;
+  // Visits of one night, and their slew and visit time (s).
+  std::pair<int, double> night_activity(int night) const;
   // Deletes visits, explanations and night rows after night (used when resuming past a partial state).
   void truncate_after(int night);
 

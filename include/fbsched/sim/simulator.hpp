@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <functional>
 #include <future>
+#include <climits>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -121,7 +123,9 @@ class Simulator {
   void record_reported(const io::VisitRow& v, int cell, int dd_field);
   // The models' row for a visit at mjd of (ra, dec) in band: conditions, depth, Sun and Moon (slew fields 0).
   io::VisitRow model_visit(double mjd, double ra_deg, double dec_deg, int band, const Measured& measured);
-  // The night index of a moment, and the times of a night.
+  // The filters in the camera on a night (swapped in daytime by the Moon's illumination at sunset).
+  observatory::BandMask loaded_for(int night) const;
+  // The night index of a moment.
   int night_of(double mjd) const { return clock_.night_index(mjd); }
 
  private:
@@ -160,6 +164,10 @@ class Simulator {
   std::int64_t next_id_ = 0;
   std::vector<int> fov_;
   Night night_;
+  mutable std::mutex night_cache_mutex_;
+  mutable std::array<std::pair<int, astro::NightTimes>, 4> night_cache_{
+      {{INT32_MIN, {}}, {INT32_MIN, {}}, {INT32_MIN, {}}, {INT32_MIN, {}}}};
+  mutable std::size_t night_cache_next_ = 0;
   // The operations service's conditions snapshot and what it was computed for.
   sky::Conditions ops_cond_;
   double ops_key_[3] = {NAN, NAN, NAN};

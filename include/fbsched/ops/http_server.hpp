@@ -1,0 +1,50 @@
+#pragma once
+// `fbsched serve`'s HTTP face (issue 15), on cpp-httplib (Debian libcpp-httplib-dev): JSON in and out,
+// routes /v1/next, /v1/observed, /v1/status, /v1/health, /v1/explain/{visit}. Writes need the bearer token;
+// bodies are size-limited; every bad request gets a 4xx with {"error": one line naming the field}; nothing a
+// client sends reaches the service unparsed or unchecked.
+#include <atomic>
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "fbsched/ops/service.hpp"
+
+namespace httplib {
+class Server;
+}
+
+namespace fbsched::ops {
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";
+  int port = 8080;  // 0: any free port (see HttpServer::port)
+  std::string token;  // "" : writes are refused
+  std::size_t max_body_bytes = 64 * 1024;
+  int threads = 64;  // connections served at once (a keep-alive client holds one)
+  bool log = true;   // one line per request on stderr (never the token)
+};
+
+class HttpServer {
+ public:
+  HttpServer(Service& service, ServerOptions options);
+  ~HttpServer();
+  // Binds (throws Error naming the address when it cannot), then serves until stop().
+  void bind();
+  void serve();
+  void stop();
+  int port() const { return port_; }
+
+ private:
+  Service& service_;
+  ServerOptions o_;
+  std::unique_ptr<httplib::Server> server_;
+  int port_ = 0;
+};
+
+// "host:port" (host defaults to 127.0.0.1 when only ":port" or "port" is given).
+void parse_listen(const std::string& text, std::string& host, int& port);
+// The bearer token in a file: its first line, trimmed; an error when missing or empty.
+std::string read_token_file(const std::string& path);
+
+}  // namespace fbsched::ops

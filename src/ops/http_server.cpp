@@ -1,0 +1,160 @@
+#include "fbsched/ops/http_server.hpp"
+
+#include <fmt/format.h>
+#include <httplib.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+namespace fbsched::ops {
+namespace {
+
+using nlohmann::json;
+
+void reply(httplib::Response& res, int status, const json& body) {
+  res.status = status;
+  res.set_content(body.dump() + "\n", "application/json");
+}
+
+void error(httplib::Response& res, int status, const std::string& message) {
+  reply(res, status, {{"error", message}});
+}
+
+// Equal without an early exit, so a wrong token's timing says nothing about the right one.
+bool same(const std::string& a, const std::string& b) {
+  unsigned char d = a.size() == b.size() ? 0 : 1;
+  for (std::size_t i = 0; i < a.size(); ++i) d |= static_cast<unsigned char>(a[i] ^ (i < b.size() ? b[i] : 0));
+  return d == 0;
+}
+
+}  // namespace
+
+void parse_listen(const std::string& text, std::string& host, int& port) {
+  const std::size_t colon = text.rfind(':');
+  const std::string h = colon == std::string::npos ? "" : text.substr(0, colon);
+  const std::string p = colon == std::string::npos ? text : text.substr(colon + 1);
+  int v = -1;
+  try {
+    std::size_t used = 0;
+    v = std::stoi(p, &used);
+    if (used != p.size()) v = -1;
+  } catch (const std::exception&) {
+    v = -1;
+  }
+  if (v < 0 || v > 65535) throw Error(fmt::format("--listen {}: expected host:port with a port 0-65535", text));
+  host = h.empty() ? "127.0.0.1" : h;
+  port = v;
+}
+
+std::string read_token_file(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw Error(fmt::format("--token-file {}: cannot be read", path));
+  std::string line;
+  std::getline(f, line);
+  const auto b = line.find_first_not_of(" \t\r");
+  const auto e = line.find_last_not_of(" \t\r");
+  const std::string token = b == std::string::npos ? "" : line.substr(b, e - b + 1);
+  if (token.size() < 8) throw Error(fmt::format("--token-file {}: the token must be 8 characters or more", path));
+  return token;
+}
+
+HttpServer::HttpServer(Service& service, ServerOptions options)
+    : service_(service), o_(std::move(options)), server_(std::make_unique<httplib::Server>()) {
+  httplib::Server& s = *server_;
+  s.set_payload_max_length(o_.max_body_bytes);
+  s.set_tcp_nodelay(true);  // a request and its answer are one small write each: no Nagle delay
+  s.set_read_timeout(5, 0);
+  s.set_write_timeout(5, 0);
+  s.set_keep_alive_max_count(100000);
+  const int threads = o_.threads;
+  s.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
+
+  // Every handler: parse, call, and turn every failure into a one-line JSON error.
+  auto handle = [this](auto&& f) {
+    return [this, f](const httplib::Request& req, httplib::Response& res) {
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        f(req, res);
+      } catch (const RequestError& e) {
+        error(res, e.status(), e.what());
+      } catch (const Error& e) {
+        error(res, 500, e.what());
+      } catch (const std::exception& e) {
+        error(res, 500, fmt::format("internal error: {}", e.what()));
+      }
+      if (o_.log)
+        std::fprintf(stderr, "%s %s %d %.2f ms\n", req.method.c_str(), req.path.c_str(), res.status,
+                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    };
+  };
+  auto body = [](const httplib::Request& req) {
+    try {
+      return json::parse(req.body);
+    } catch (const json::parse_error& e) {
+      std::string what = e.what();
+      if (const auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
+      throw RequestError(400, fmt::format("malformed JSON: {}", what));
+    }
+  };
+  auto authorised = [this](const httplib::Request& req) {
+    if (o_.token.empty())
+      throw RequestError(403, "writes are disabled: the service was started without --token-file");
+    const std::string h = req.get_header_value("Authorization");
+    if (h.empty()) throw RequestError(401, "missing bearer token (header Authorization: Bearer TOKEN)");
+    if (h.rfind("Bearer ", 0) != 0 || !same(h.substr(7), o_.token))
+      throw RequestError(403, "wrong bearer token");
+  };
+
+  s.Post("/v1/next", handle([this, body](const httplib::Request& req, httplib::Response& res) {
+           reply(res, 200, service_.next(body(req)));
+         }));
+  s.Post("/v1/observed", handle([this, body, authorised](const httplib::Request& req, httplib::Response& res) {
+           authorised(req);
+           reply(res, 200, service_.observed(body(req)));
+         }));
+  s.Get("/v1/status", handle([this](const httplib::Request&, httplib::Response& res) {
+          reply(res, 200, service_.status());
+        }));
+  s.Get("/v1/health", handle([](const httplib::Request&, httplib::Response& res) {
+          reply(res, 200, {{"ok", true}});
+        }));
+  s.Get(R"(/v1/explain/(-?\d{1,18}))", handle([this](const httplib::Request& req, httplib::Response& res) {
+          reply(res, 200, service_.explain(std::stoll(req.matches[1].str())));
+        }));
+  // What no route took: a JSON error (and for an oversized body, the limit).
+  s.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return;
+    if (res.status == 413)
+      error(res, 413, fmt::format("request body over the limit of {} bytes", o_.max_body_bytes));
+    else if (res.status == 404)
+      error(res, 404, fmt::format("no such endpoint: {} {}", req.method, req.path));
+    else
+      error(res, res.status, fmt::format("HTTP {}", res.status));
+  });
+}
+
+HttpServer::~HttpServer() = default;
+
+void HttpServer::bind() {
+  httplib::Server& s = *server_;
+  if (o_.port == 0) {
+    port_ = s.bind_to_any_port(o_.host.c_str());
+    if (port_ < 0) throw Error(fmt::format("cannot listen on {}: no free port", o_.host));
+  } else {
+    if (!s.bind_to_port(o_.host.c_str(), o_.port))
+      throw Error(fmt::format("cannot listen on {}:{} (in use, or not an address of this machine)", o_.host,
+                              o_.port));
+    port_ = o_.port;
+  }
+}
+
+void HttpServer::serve() {
+  server_->listen_after_bind();
+}
+
+void HttpServer::stop() {
+  server_->stop();
+}
+
+}  // namespace fbsched::ops

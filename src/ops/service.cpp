@@ -1,0 +1,293 @@
+#include "fbsched/ops/service.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "fbsched/astro/angles.hpp"
+#include "fbsched/astro/frame.hpp"
+#include "fbsched/astro/time.hpp"
+#include "fbsched/io/explain.hpp"
+#include "fbsched/ops/request.hpp"
+#include "fbsched/sim/run_info.hpp"
+#include "fbsched/util/limits.hpp"
+
+namespace fbsched::ops {
+namespace {
+
+using nlohmann::json;
+
+std::string fnv1a_hex(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json array_of(const std::vector<float>& v) {
+  json a = json::array();
+  for (float x : v) a.push_back(finite_or_null(x));
+  return a;
+}
+
+// The same fields as `fbsched explain --json`, for a decision just made (visit: null, not yet observed).
+json decision_explanation(const scheduler::Decision& d, const scheduler::Scheduler& s) {
+  const scheduler::Explanation& x = d.explanation;
+  json j;
+  j["visit"] = nullptr;
+  j["kind"] = scheduler::kind_name(d.kind);
+  j["theta"] = array_of(s.theta());
+  j["basis_functions"] = s.basis_function_names();
+  json features = json::array();
+  if (d.kind != scheduler::DecisionKind::deep_drilling)
+    for (float f : x.chosen.features) features.push_back(finite_or_null(f));
+  j["chosen"] = {{"cell", d.cell},
+                 {"band", std::string(1, sky::kBandNames[d.band])},
+                 {"phi", array_of(x.chosen.phi)},
+                 {"cost", x.chosen.cost},
+                 {"features", features}};
+  json cands = json::array();
+  for (const scheduler::Candidate& c : x.candidates)
+    cands.push_back({{"cell", c.cell},
+                     {"band", std::string(1, sky::kBandNames[c.band])},
+                     {"phi", array_of(c.phi)},
+                     {"cost", c.cost}});
+  j["candidates"] = cands;
+  j["excluded"] = json::object();
+  for (std::size_t k = 0; k < x.excluded.size() && k < s.constraint_names().size(); ++k)
+    j["excluded"][s.constraint_names()[k]] = x.excluded[k];
+  return j;
+}
+
+}  // namespace
+
+Service::Service(const io::Config& config, std::uint64_t seed, const std::string& db_path, double start_mjd)
+    : config_(config), seed_(seed), model_(io::SurveyModel::build(config)) {
+  if (std::isfinite(start_mjd)) model_->start_mjd = start_mjd;
+  sim::SimParams sp = sim::sim_params_from(config_);
+  sp.prefetch = false;
+  sim_ = std::make_unique<sim::Simulator>(*model_, seed, sp);
+  sim::SurveyOutputOptions o;
+  o.nights = limits::kMaxNights;
+  o.resume = true;  // an existing database is continued (refused if made with another configuration)
+  o.keep_partial_night = true;
+  o.place_now = true;
+  out_ = std::make_unique<sim::SurveyOutput>(db_path, config_, *model_, *sim_, seed, o);
+  io::OpsimDb& db = out_->db();
+  db.ensure_reports_table();
+  next_night_row_ = db.last_night() + 1;
+  const std::vector<io::VisitRow> visits = db.visits();
+  visits_ = static_cast<std::int64_t>(visits.size());
+  if (!visits.empty()) last_visit_mjd_ = visits.back().mjd;
+  config_hash_ = fnv1a_hex(config_.dump());
+  started_ = std::chrono::steady_clock::now();
+}
+
+json Service::next(const json& request) {
+  const Object req(request, "");
+  req.only({"mjd", "time", "telescope", "conditions"});
+  const double mjd = req.time();
+  const observatory::TelescopeState tel =
+      req.object("telescope", true).telescope(sim_->loaded_for(sim_->night_of(mjd)));
+  const sim::Simulator::Measured measured = req.measured();
+  std::lock_guard lock(state_mutex_);
+  if (mjd < last_visit_mjd_)
+    throw RequestError(409, fmt::format("field 'mjd': MJD {:.6f} is before the latest reported visit (MJD "
+                                        "{:.6f}): time runs one way",
+                                        mjd, last_visit_mjd_));
+  json out;
+  out["mjd"] = mjd;
+  const sim::Simulator::Moment mo = sim_->moment(mjd, measured);
+  out["night"] = mo.night;
+  if (!mo.observable) {
+    out["visit"] = nullptr;
+    out["reason"] = mo.why;
+    out["retry_mjd"] = finite_or_null(mo.retry_mjd);
+    return out;
+  }
+  double retry = NAN;
+  scheduler::Decision d;
+  try {
+    d = sim_->decide_at(mjd, tel, measured, &retry);
+  } catch (const RequestError&) {
+    throw;
+  } catch (const Error& e) {
+    throw RequestError(409, e.what());
+  }
+  if (!d.ok()) {
+    out["visit"] = nullptr;
+    out["reason"] = d.why_none.empty() ? std::string("no feasible pair") : d.why_none;
+    out["retry_mjd"] = finite_or_null(retry);
+    return out;
+  }
+  const observatory::Observatory& obs = model_->observatory;
+  const astro::Frame f = astro::make_frame(model_->site, mjd, model_->almanac.dut1_s);
+  const astro::AltAz aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
+  const observatory::Slew s = obs.slew(tel, aa.alt_rad, aa.az_rad, d.band);
+  const double t_start = mjd + (s.reachable() ? s.slew_s : 0.0) / 86400.0;
+  const io::VisitRow expected = sim_->model_visit(t_start, astro::rad2deg(d.ra_rad),
+                                                  astro::rad2deg(d.dec_rad), d.band, measured);
+  const sky::PointConditions pc = model_->conditions.at(t_start, d.ra_rad, d.dec_rad, expected.fwhm500,
+                                                        expected.cloud);
+  const std::string id = fmt::format("{}:{:.9f}:{}:{}", mo.night, mjd, d.cell, sky::kBandNames[d.band]);
+  json v;
+  v["decision_id"] = id;
+  v["kind"] = scheduler::kind_name(d.kind);
+  v["cell"] = d.cell;
+  v["band"] = std::string(1, sky::kBandNames[d.band]);
+  v["fieldRA"] = astro::rad2deg(d.ra_rad);
+  v["fieldDec"] = astro::rad2deg(d.dec_rad);
+  v["ra_rad"] = d.ra_rad;  // exact, for a client that computes with them
+  v["dec_rad"] = d.dec_rad;
+  v["visitExposureTime"] = obs.exposure_time_s(d.band);
+  v["numExposures"] = obs.params().nexp[d.band];
+  v["rotSkyPos"] =
+      astro::rad2deg(observatory::Observatory::rot_sky_for_tel(tel.rot_tel_rad, pc.parallactic_rad));
+  v["scheduler_note"] = d.kind == scheduler::DecisionKind::pair ? std::string("pair") : d.note;
+  v["target_name"] =
+      d.kind == scheduler::DecisionKind::deep_drilling ? model_->footprint.dd_field(d.dd_field).name : "";
+  v["dd_field"] = d.dd_field;
+  v["expected_slew_s"] = s.reachable() ? json(s.slew_s) : json(nullptr);
+  v["unreachable"] = s.reachable() ? json(nullptr) : json(observatory::reason_name(s.reason));
+  v["expected_m5"] = finite_or_null(expected.m5);
+  v["expected_airmass"] = finite_or_null(expected.airmass);
+  out["visit"] = v;
+  out["explanation"] = decision_explanation(d, sim_->scheduler());
+  recent_.push_back({id, d});
+  if (recent_.size() > 256) recent_.pop_front();
+  return out;
+}
+
+json Service::observed(const json& request) {
+  const Object req(request, "");
+  req.only({"id", "visit", "decision_id"});
+  const std::string client_id = req.client_id();
+  const Object vj = req.object("visit", true);
+  const std::optional<std::string> decision_id = req.optional_text("decision_id", 200);
+  const sim::Simulator::Measured measured{};
+  const ReportedVisit rv = vj.reported_visit();
+  const int band = sky::band_index(sky::band_from_name(std::string(1, rv.band)));
+
+  std::lock_guard db_lock(db_mutex_);
+  io::OpsimDb& db = out_->db();
+  if (const auto known = db.reported_visit(client_id)) return {{"observationId", *known}, {"stored", false}};
+  io::VisitRow row;
+  scheduler::Decision decided;
+  bool have_decision = false;
+  {
+    std::lock_guard lock(state_mutex_);
+    if (rv.mjd < last_visit_mjd_)
+      throw RequestError(409, fmt::format("field 'visit.observationStartMJD': MJD {:.6f} is before the latest "
+                                          "reported visit (MJD {:.6f}): time runs one way",
+                                          rv.mjd, last_visit_mjd_));
+    const sim::Simulator::Moment mo = sim_->moment(rv.mjd, sim::Simulator::Measured{NAN, NAN, 1});
+    if (mo.night < 0 || !std::isfinite(mo.night_start_mjd) || rv.mjd < mo.night_start_mjd - 1.0 / 24.0 ||
+        rv.mjd > mo.night_end_mjd + 1.0 / 24.0)
+      throw RequestError(422, fmt::format("field 'visit.observationStartMJD': MJD {:.6f} is not within a night "
+                                          "of the survey",
+                                          rv.mjd));
+    row = sim_->model_visit(rv.mjd, rv.ra_deg, rv.dec_deg, band, measured);
+    if (decision_id)
+      for (auto it = recent_.rbegin(); it != recent_.rend(); ++it)
+        if (it->id == *decision_id && it->d.band == band) {
+          decided = it->d;
+          have_decision = true;
+          break;
+        }
+  }
+  rv.apply(row);
+  row.id = db.next_visit_id();
+  row.night = sim_->night_of(row.mjd);
+  io::ExplanationRow e;
+  e.id = row.id;
+  if (have_decision) {
+    e.kind = scheduler::kind_name(decided.kind);
+    e.cell = decided.cell;
+    e.dd_field = decided.dd_field;
+    e.cost = decided.explanation.chosen.cost;
+    e.phi = array_of(decided.explanation.chosen.phi).dump();
+    json f = json::array();
+    if (decided.kind != scheduler::DecisionKind::deep_drilling)
+      for (float x : decided.explanation.chosen.features) f.push_back(finite_or_null(x));
+    e.features = f.dump();
+    e.excluded = json(decided.explanation.excluded).dump();
+  } else {
+    e.kind = "observed";
+    e.cell = model_->grid.cell_at(astro::deg2rad(row.ra_deg), astro::deg2rad(row.dec_deg));
+    for (int k = 0; k < model_->footprint.num_dd_fields(); ++k)
+      if (!row.target_name.empty() && model_->footprint.dd_field(k).name == row.target_name) e.dd_field = k;
+    e.phi = e.features = e.excluded = "[]";
+  }
+  if (row.reason.empty()) row.reason = have_decision ? e.kind : "observed";
+  close_nights_before(row.night);
+  db.write_reported(row, e, client_id);
+  {
+    std::lock_guard lock(state_mutex_);
+    sim_->record_reported(row, e.cell, e.dd_field);
+    last_visit_mjd_ = row.mjd;
+    ++visits_;
+  }
+  return {{"observationId", row.id}, {"stored", true}, {"night", row.night}};
+}
+
+void Service::close_nights_before(int night) {
+  io::OpsimDb& db = out_->db();
+  for (; next_night_row_ < night; ++next_night_row_) {
+    const int n = next_night_row_;
+    const astro::NightTimes nt = sim_->night_times(n);
+    io::NightRow r;
+    r.night = n;
+    r.start_mjd = nt.evening_night_mjd;
+    r.end_mjd = nt.morning_night_mjd;
+    const auto [count, busy_s] = db.night_activity(n);
+    r.visits = count;
+    // The service knows when the telescope was busy, not when the dome was open: the visits' slew and
+    // exposure time stand for the open time (a lower bound).
+    r.open_s = busy_s;
+    r.status = !(std::isfinite(r.start_mjd) && std::isfinite(r.end_mjd)) ? "no_night"
+               : count > 0                                                ? "observed"
+               : sim_->moment(0.5 * (r.start_mjd + r.end_mjd), {}).why == "downtime tonight" ? "downtime"
+                                                                                             : "cloudy";
+    if (r.status == "no_night") r.start_mjd = r.end_mjd = 0.0;
+    db.begin();
+    try {
+      db.add_night(r);
+      db.commit();
+    } catch (...) {
+      db.rollback();
+      throw;
+    }
+  }
+}
+
+json Service::status() {
+  json j;
+  std::lock_guard lock(state_mutex_);
+  j["night"] = sim_->feature_state().night_index();
+  j["visits"] = visits_;
+  j["theta"] = array_of(sim_->scheduler().theta());
+  j["basis_functions"] = sim_->scheduler().basis_function_names();
+  j["config_hash"] = config_hash_;
+  j["seed"] = seed_;
+  j["database"] = out_->path();
+  j["survey_start_mjd"] = model_->start_mjd;
+  j["last_visit_mjd"] = visits_ > 0 ? json(last_visit_mjd_) : json(nullptr);
+  j["uptime_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  j["fbsched_version"] = FBSCHED_VERSION;
+  return j;
+}
+
+json Service::explain(std::int64_t visit) {
+  std::lock_guard lock(db_mutex_);
+  try {
+    return io::explain_visit(out_->db(), visit);
+  } catch (const Error& e) {
+    throw RequestError(404, e.what());
+  }
+}
+
+}  // namespace fbsched::ops
