@@ -199,6 +199,15 @@ json Service::observed(const json& request) {
           break;
         }
   }
+  // What the scheduler chose, unless the telescope says otherwise.
+  row.reason = have_decision ? scheduler::kind_name(decided.kind) : "observed";
+  if (have_decision && decided.kind == scheduler::DecisionKind::deep_drilling) {
+    row.program = "DD";
+    row.note = decided.note;
+    row.target_name = model_->footprint.dd_field(decided.dd_field).name;
+  } else if (have_decision && decided.kind == scheduler::DecisionKind::pair) {
+    row.note = "pair";
+  }
   rv.apply(row);
   row.id = db.next_visit_id();
   row.night = sim_->night_of(row.mjd);
@@ -222,7 +231,6 @@ json Service::observed(const json& request) {
       if (!row.target_name.empty() && model_->footprint.dd_field(k).name == row.target_name) e.dd_field = k;
     e.phi = e.features = e.excluded = "[]";
   }
-  if (row.reason.empty()) row.reason = have_decision ? e.kind : "observed";
   close_nights_before(row.night);
   db.write_reported(row, e, client_id);
   {
