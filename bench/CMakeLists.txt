@@ -14,3 +14,7 @@ if(pagmo_FOUND)
 else()
   message(STATUS "pagmo not found: bench/compare_de is not built")
 endif()
+
+# The service's latency under concurrent clients (issue 15).
+add_executable(serve_latency ${CMAKE_CURRENT_SOURCE_DIR}/serve_latency.cpp)
+target_link_libraries(serve_latency PRIVATE fbsched::fbsched)

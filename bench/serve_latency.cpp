@@ -1,0 +1,109 @@
+// Issue 15's measurement: POST /v1/next latency (p50, p99) and requests per second at nside 32 with 1, 8 and
+// 64 concurrent keep-alive clients against an in-process `fbsched serve` on loopback, and the service's
+// resident memory over the run. Usage: bench/serve_latency [SECONDS_PER_LEVEL] (default 10). Every client
+// asks about a different moment of the night (so the service recomputes conditions snapshots as the night
+// loop would: one per 5 minutes of sky time) with its own telescope position.
+#include <fmt/format.h>
+#include <httplib.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "fbsched/io/survey_model.hpp"
+#include "fbsched/ops/http_server.hpp"
+#include "fbsched/ops/service.hpp"
+#include "fbsched/sim/simulator.hpp"
+
+namespace {
+
+long rss_kb() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace fbsched;
+  using Clock = std::chrono::steady_clock;
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
+  const std::string dir = std::filesystem::temp_directory_path() / fmt::format("serve_bench_{}", getpid());
+  std::filesystem::create_directories(dir);
+  const io::Config config;
+  // A night with the dome open for its first hours, as the night loop sees it.
+  double t0 = NAN, t1 = NAN;
+  {
+    const auto model = io::SurveyModel::build(config);
+    sim::Simulator s(*model, 1, sim::sim_params_from(config));
+    for (int n = 0; std::isnan(t0); ++n) {
+      if (s.begin_night(n) && s.advance()) {
+        t0 = s.now_mjd();
+        t1 = std::min(s.night_end_mjd(), t0 + 2.0 / 24.0);
+      }
+      s.end_night();
+    }
+  }
+  ops::Service service(config, 1, dir + "/bench.db", NAN);
+  ops::ServerOptions so;
+  so.port = 0;
+  so.log = false;
+  so.threads = 72;
+  ops::HttpServer server(service, so);
+  server.bind();
+  std::thread serving([&] { server.serve(); });
+  const long rss0 = rss_kb();
+  std::printf("service RSS at start %ld kB; each level %.0f s\n", rss0, seconds);
+  std::printf("%8s %10s %10s %10s %12s %10s\n", "clients", "p50 ms", "p99 ms", "max ms", "requests/s", "RSS kB");
+  for (int clients : {1, 8, 64}) {
+    std::vector<std::vector<float>> lat(clients);
+    std::atomic<bool> stop{false};
+    std::atomic<long> failures{0};
+    std::vector<std::thread> threads;
+    const auto start = Clock::now();
+    for (int c = 0; c < clients; ++c)
+      threads.emplace_back([&, c] {
+        httplib::Client cli("127.0.0.1", server.port());
+        cli.set_keep_alive(true);
+        cli.set_tcp_nodelay(true);
+        for (long k = 0; !stop; ++k) {
+          // Moments spread over the first two hours, telescopes spread over the sky.
+          const double mjd = t0 + (t1 - t0) * std::fmod(0.6180339887 * static_cast<double>(c * 7919 + k), 1.0);
+          const nlohmann::json body = {
+              {"mjd", mjd},
+              {"telescope", {{"alt_deg", 40.0 + (c % 40)}, {"az_deg", std::fmod(37.0 * c + k, 360.0)}}}};
+          const auto q0 = Clock::now();
+          const auto r = cli.Post("/v1/next", body.dump(), "application/json");
+          const float ms = std::chrono::duration<float, std::milli>(Clock::now() - q0).count();
+          if (!r || r->status != 200) ++failures;
+          lat[c].push_back(ms);
+        }
+      });
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    stop = true;
+    for (auto& t : threads) t.join();
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    std::vector<float> all;
+    for (const auto& v : lat) all.insert(all.end(), v.begin(), v.end());
+    std::sort(all.begin(), all.end());
+    auto q = [&](double p) { return all[std::min(all.size() - 1, static_cast<std::size_t>(p * all.size()))]; };
+    std::printf("%8d %10.3f %10.3f %10.3f %12.0f %10ld%s\n", clients, q(0.5), q(0.99), all.back(),
+                static_cast<double>(all.size()) / wall, rss_kb(),
+                failures ? fmt::format("  ({} failed)", failures.load()).c_str() : "");
+  }
+  server.stop();
+  serving.join();
+  std::filesystem::remove_all(dir);
+  return 0;
+}
