@@ -1,8 +1,8 @@
 // Issue 15's measurement: POST /v1/next latency (p50, p99) and requests per second at nside 32 with 1, 8 and
 // 64 concurrent keep-alive clients against an in-process `fbsched serve` on loopback, and the service's
-// resident memory over the run. Usage: bench/serve_latency [SECONDS_PER_LEVEL] (default 10). Every client
-// asks about a different moment of the night (so the service recomputes conditions snapshots as the night
-// loop would: one per 5 minutes of sky time) with its own telescope position.
+// resident memory over the run. Usage: build/bench/serve_latency [SECONDS_PER_LEVEL] (default 10). Every
+// client asks about "now" on a clock ten times faster than the wall (so the service recomputes a conditions
+// snapshot every 30 s) with a telescope position of its own.
 #include <fmt/format.h>
 #include <httplib.h>
 
@@ -78,8 +78,10 @@ int main(int argc, char** argv) {
         cli.set_keep_alive(true);
         cli.set_tcp_nodelay(true);
         for (long k = 0; !stop; ++k) {
-          // Moments spread over the first two hours, telescopes spread over the sky.
-          const double mjd = t0 + (t1 - t0) * std::fmod(0.6180339887 * static_cast<double>(c * 7919 + k), 1.0);
+          // "Now" on a clock running 10 times faster than the wall (a new conditions snapshot every 30 s of
+          // wall time, ten times the real rate), each client a telescope somewhere else on the sky.
+          const double sky_s = 10.0 * std::chrono::duration<double>(Clock::now() - start).count();
+          const double mjd = std::min(t1, t0 + sky_s / 86400.0);
           const nlohmann::json body = {
               {"mjd", mjd},
               {"telescope", {{"alt_deg", 40.0 + (c % 40)}, {"az_deg", std::fmod(37.0 * c + k, 360.0)}}}};

@@ -35,12 +35,13 @@ json array_of(const std::vector<float>& v) {
 }
 
 // The same fields as `fbsched explain --json`, for a decision just made (visit: null, not yet observed).
-json decision_explanation(const scheduler::Decision& d, const scheduler::Scheduler& s) {
+json decision_explanation(const scheduler::Decision& d, const std::vector<float>& theta,
+                          const scheduler::Scheduler& s) {
   const scheduler::Explanation& x = d.explanation;
   json j;
   j["visit"] = nullptr;
   j["kind"] = scheduler::kind_name(d.kind);
-  j["theta"] = array_of(s.theta());
+  j["theta"] = array_of(theta);
   j["basis_functions"] = s.basis_function_names();
   json features = json::array();
   if (d.kind != scheduler::DecisionKind::deep_drilling)
@@ -94,46 +95,56 @@ json Service::next(const json& request) {
   const observatory::TelescopeState tel =
       req.object("telescope", true).telescope(sim_->loaded_for(sim_->night_of(mjd)));
   const sim::Simulator::Measured measured = req.measured();
-  std::lock_guard lock(state_mutex_);
-  if (mjd < last_visit_mjd_)
-    throw RequestError(409, fmt::format("field 'mjd': MJD {:.6f} is before the latest reported visit (MJD "
-                                        "{:.6f}): time runs one way",
-                                        mjd, last_visit_mjd_));
   json out;
   out["mjd"] = mjd;
-  const sim::Simulator::Moment mo = sim_->moment(mjd, measured);
-  out["night"] = mo.night;
-  if (!mo.observable) {
-    out["visit"] = nullptr;
-    out["reason"] = mo.why;
-    out["retry_mjd"] = finite_or_null(mo.retry_mjd);
-    return out;
-  }
-  double retry = NAN;
   scheduler::Decision d;
-  try {
-    d = sim_->decide_at(mjd, tel, measured, &retry);
-  } catch (const RequestError&) {
-    throw;
-  } catch (const Error& e) {
-    throw RequestError(409, e.what());
-  }
-  if (!d.ok()) {
-    out["visit"] = nullptr;
-    out["reason"] = d.why_none.empty() ? std::string("no feasible pair") : d.why_none;
-    out["retry_mjd"] = finite_or_null(retry);
-    return out;
+  std::vector<float> theta;
+  double fw = NAN, cl = NAN, t_start = NAN;
+  observatory::Slew s;
+  {
+    // Only the decision and what reads the feature state or the weather under the lock; the rest after.
+    std::lock_guard lock(state_mutex_);
+    if (mjd < last_visit_mjd_)
+      throw RequestError(409, fmt::format("field 'mjd': MJD {:.6f} is before the latest reported visit (MJD "
+                                          "{:.6f}): time runs one way",
+                                          mjd, last_visit_mjd_));
+    const sim::Simulator::Moment mo = sim_->moment(mjd, measured);
+    out["night"] = mo.night;
+    if (!mo.observable) {
+      out["visit"] = nullptr;
+      out["reason"] = mo.why;
+      out["retry_mjd"] = finite_or_null(mo.retry_mjd);
+      return out;
+    }
+    double retry = NAN;
+    try {
+      d = sim_->decide_at(mjd, tel, measured, &retry);
+    } catch (const RequestError&) {
+      throw;
+    } catch (const Error& e) {
+      throw RequestError(409, e.what());
+    }
+    if (!d.ok()) {
+      out["visit"] = nullptr;
+      out["reason"] = d.why_none.empty() ? std::string("no feasible pair") : d.why_none;
+      out["retry_mjd"] = finite_or_null(retry);
+      return out;
+    }
+    const astro::Frame f = astro::make_frame(model_->site, mjd, model_->almanac.dut1_s);
+    const astro::AltAz aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
+    s = model_->observatory.slew(tel, aa.alt_rad, aa.az_rad, d.band);
+    t_start = mjd + (s.reachable() ? s.slew_s : 0.0) / 86400.0;
+    const io::VisitRow w = sim_->model_visit_weather(t_start, measured);
+    fw = w.fwhm500;
+    cl = w.cloud;
+    theta = sim_->scheduler().theta();
+    out["night"] = mo.night;
   }
   const observatory::Observatory& obs = model_->observatory;
-  const astro::Frame f = astro::make_frame(model_->site, mjd, model_->almanac.dut1_s);
-  const astro::AltAz aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
-  const observatory::Slew s = obs.slew(tel, aa.alt_rad, aa.az_rad, d.band);
-  const double t_start = mjd + (s.reachable() ? s.slew_s : 0.0) / 86400.0;
-  const io::VisitRow expected = sim_->model_visit(t_start, astro::rad2deg(d.ra_rad),
-                                                  astro::rad2deg(d.dec_rad), d.band, measured);
-  const sky::PointConditions pc = model_->conditions.at(t_start, d.ra_rad, d.dec_rad, expected.fwhm500,
-                                                        expected.cloud);
-  const std::string id = fmt::format("{}:{:.9f}:{}:{}", mo.night, mjd, d.cell, sky::kBandNames[d.band]);
+  // The expected visit: the models' conditions where and when the exposure would start.
+  const sky::PointConditions pc = model_->conditions.at(t_start, d.ra_rad, d.dec_rad, fw, cl);
+  const std::string id =
+      fmt::format("{}:{:.9f}:{}:{}", out["night"].get<int>(), mjd, d.cell, sky::kBandNames[d.band]);
   json v;
   v["decision_id"] = id;
   v["kind"] = scheduler::kind_name(d.kind);
@@ -153,12 +164,15 @@ json Service::next(const json& request) {
   v["dd_field"] = d.dd_field;
   v["expected_slew_s"] = s.reachable() ? json(s.slew_s) : json(nullptr);
   v["unreachable"] = s.reachable() ? json(nullptr) : json(observatory::reason_name(s.reason));
-  v["expected_m5"] = finite_or_null(expected.m5);
-  v["expected_airmass"] = finite_or_null(expected.airmass);
+  v["expected_m5"] = finite_or_null(pc.m5[d.band]);
+  v["expected_airmass"] = finite_or_null(pc.airmass);
   out["visit"] = v;
-  out["explanation"] = decision_explanation(d, sim_->scheduler());
-  recent_.push_back({id, d});
-  if (recent_.size() > 256) recent_.pop_front();
+  out["explanation"] = decision_explanation(d, theta, sim_->scheduler());
+  {
+    std::lock_guard lock(recent_mutex_);
+    recent_.push_back({id, d});
+    if (recent_.size() > 256) recent_.pop_front();
+  }
   return out;
 }
 
@@ -191,6 +205,7 @@ json Service::observed(const json& request) {
                                           "of the survey",
                                           rv.mjd));
     row = sim_->model_visit(rv.mjd, rv.ra_deg, rv.dec_deg, band, measured);
+    std::lock_guard recent_lock(recent_mutex_);
     if (decision_id)
       for (auto it = recent_.rbegin(); it != recent_.rend(); ++it)
         if (it->id == *decision_id && it->d.band == band) {

@@ -115,6 +115,13 @@ void Simulator::record_reported(const io::VisitRow& v, int cell, int dd_field) {
   next_id_ = std::max(next_id_, v.id + 1);
 }
 
+io::VisitRow Simulator::model_visit_weather(double mjd, const Measured& measured) {
+  io::VisitRow v;
+  v.fwhm500 = std::isfinite(measured.fwhm500_arcsec) ? measured.fwhm500_arcsec : weather_.fwhm500_arcsec(mjd);
+  v.cloud = std::isfinite(measured.cloud) ? measured.cloud : weather_.cloud_fraction(mjd);
+  return v;
+}
+
 io::VisitRow Simulator::model_visit(double mjd, double ra_deg, double dec_deg, int band,
                                     const Measured& measured) {
   const observatory::Observatory& obs = m_.observatory;

@@ -61,7 +61,7 @@ class Service {
   io::Config config_;
   std::uint64_t seed_;
   std::unique_ptr<io::SurveyModel> model_;
-  std::mutex state_mutex_, db_mutex_;
+  std::mutex state_mutex_, db_mutex_, recent_mutex_;
   std::unique_ptr<sim::Simulator> sim_;
   std::unique_ptr<sim::SurveyOutput> out_;
   std::deque<Remembered> recent_;

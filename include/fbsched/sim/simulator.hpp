@@ -123,6 +123,8 @@ class Simulator {
   void record_reported(const io::VisitRow& v, int cell, int dd_field);
   // The models' row for a visit at mjd of (ra, dec) in band: conditions, depth, Sun and Moon (slew fields 0).
   io::VisitRow model_visit(double mjd, double ra_deg, double dec_deg, int band, const Measured& measured);
+  // The seeing and cloud the models give at mjd (fwhm500 and cloud of the row; measured values win).
+  io::VisitRow model_visit_weather(double mjd, const Measured& measured);
   // The filters in the camera on a night (swapped in daytime by the Moon's illumination at sunset).
   observatory::BandMask loaded_for(int night) const;
   // The night index of a moment.
