@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
   std::thread serving([&] { server.serve(); });
   const long rss0 = rss_kb();
   std::printf("service RSS at start %ld kB; each level %.0f s\n", rss0, seconds);
-  std::printf("%8s %10s %10s %10s %12s %10s\n", "clients", "p50 ms", "p99 ms", "max ms", "requests/s", "RSS kB");
+  std::printf("%8s %10s %10s %10s %12s %10s\n", "clients", "p50 ms", "p99 ms", "max ms", "requests/s",
+              "RSS kB");
   for (int clients : {1, 8, 64}) {
     std::vector<std::vector<float>> lat(clients);
     std::atomic<bool> stop{false};
@@ -99,7 +100,9 @@ int main(int argc, char** argv) {
     std::vector<float> all;
     for (const auto& v : lat) all.insert(all.end(), v.begin(), v.end());
     std::sort(all.begin(), all.end());
-    auto q = [&](double p) { return all[std::min(all.size() - 1, static_cast<std::size_t>(p * all.size()))]; };
+    auto q = [&](double p) {
+      return all[std::min(all.size() - 1, static_cast<std::size_t>(p * all.size()))];
+    };
     std::printf("%8d %10.3f %10.3f %10.3f %12.0f %10ld%s\n", clients, q(0.5), q(0.99), all.back(),
                 static_cast<double>(all.size()) / wall, rss_kb(),
                 failures ? fmt::format("  ({} failed)", failures.load()).c_str() : "");

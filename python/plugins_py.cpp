@@ -50,7 +50,8 @@ class PyContext {
           w[static_cast<std::size_t>(b) * n + c] =
               per_band[b].empty() ? static_cast<T>(NAN) : static_cast<T>(per_band[b][c]);
         else
-          w[static_cast<std::size_t>(b) * n + c] = static_cast<T>(per_band[static_cast<std::size_t>(b) * n + c]);
+          w[static_cast<std::size_t>(b) * n + c] =
+              static_cast<T>(per_band[static_cast<std::size_t>(b) * n + c]);
       }
     return a;
   }
@@ -85,7 +86,8 @@ PyObject* hold(const std::string& kind, const std::string& name, const py::funct
   return slot->ptr();
 }
 
-// Calls fn(ctx) with the GIL held, then expires the context so that a kept reference cannot read freed memory.
+// Calls fn(ctx) with the GIL held, then expires the context so that a kept reference cannot read freed
+// memory.
 py::object call(PyObject* fn, const DecisionContext& dc, std::span<const int> pairs) {
   auto ctx = std::make_shared<PyContext>(&dc, pairs);
   py::object c = py::cast(ctx);
@@ -133,7 +135,8 @@ class PyConstraint final : public scheduler::Constraint {
  public:
   PyConstraint(std::string name, PyObject* fn) : name_(std::move(name)), fn_(fn) {}
   std::string name() const override { return name_; }
-  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& excluded) const override {
+  void apply(const DecisionContext& ctx, std::uint8_t code,
+             std::vector<std::uint8_t>& excluded) const override {
     py::gil_scoped_acquire gil;
     const py::object r = call(fn_, ctx, {});
     py::array_t<bool, py::array::c_style | py::array::forcecast> a;
@@ -142,9 +145,9 @@ class PyConstraint final : public scheduler::Constraint {
     } catch (const py::error_already_set&) {
     }
     if (!a || a.size() != static_cast<py::ssize_t>(excluded.size()))
-      throw Error(fmt::format(
-          "constraint '{}' must return a boolean mask of shape (bands, cells) = ({}, {}), got {}", name_,
-          sky::kNumBands, ctx.num_cells(), py::repr(r).cast<std::string>().substr(0, 80)));
+      throw Error(
+          fmt::format("constraint '{}' must return a boolean mask of shape (bands, cells) = ({}, {}), got {}",
+                      name_, sky::kNumBands, ctx.num_cells(), py::repr(r).cast<std::string>().substr(0, 80)));
     const bool* ok = a.data();
     for (std::size_t p = 0; p < excluded.size(); ++p)
       if (!ok[p] && excluded[p] == 0) excluded[p] = code;
@@ -167,7 +170,8 @@ void add_plugins(py::module_& m) {
       "owned by Python; the context itself raises fbsched.Error when read after the call returns.\n"
       "Per evaluated pair (basis functions; empty for constraints): pairs, cells, bands, slew_s (f1), "
       "features (n, 7: f1 s, f2 visits, f3 min, f4 min, f5 reference visits, f6 mag, f7 h).\n"
-      "Per cell (num_cells,): ra_rad, dec_rad (the cell centres, ICRS), alt_rad, az_rad, airmass, ha_rad, moon_sep_rad, time_to_set_min, "
+      "Per cell (num_cells,): ra_rad, dec_rad (the cell centres, ICRS), alt_rad, az_rad, airmass, ha_rad, "
+      "moon_sep_rad, time_to_set_min, "
       "since_last_tonight_min.\n"
       "Per band and cell (6, num_cells): m5, sky_mag, visits, visits_tonight, coadd (reference visits), "
       "weight (the footprint's target weights).\n"
@@ -176,27 +180,37 @@ void add_plugins(py::module_& m) {
       .def_property_readonly("mjd", [](const C& c) { return c.ctx().mjd; })
       .def_property_readonly("night_end_mjd", [](const C& c) { return c.ctx().night_end_mjd; })
       .def_property_readonly("night", [](const C& c) { return c.ctx().state->night_index(); })
-      .def_property_readonly("pairs", [](const C& c) { return c.per_pair<std::int32_t>([](auto&, int p) { return p; }); })
-      .def_property_readonly("cells", [](const C& c) {
-        return c.per_pair<std::int32_t>([](const DecisionContext& x, int p) { return x.cell_of(p); });
-      })
-      .def_property_readonly("bands", [](const C& c) {
-        return c.per_pair<std::int32_t>([](const DecisionContext& x, int p) { return x.band_of(p); });
-      })
-      .def_property_readonly("slew_s", [](const C& c) {
-        return c.per_pair<float>([](const DecisionContext& x, int p) { return x.slew_s[p]; });
-      })
-      .def_property_readonly("features", [](const C& c) {
-        const py::array_t<std::int32_t> pairs = c.per_pair<std::int32_t>([](auto&, int p) { return p; });
-        const auto n = pairs.size();
-        py::array_t<float> a({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(scheduler::kNumFeatures)});
-        float* w = a.mutable_data();
-        for (py::ssize_t i = 0; i < n; ++i) {
-          const auto f = c.ctx().features(pairs.data()[i]);
-          std::copy(f.begin(), f.end(), w + i * scheduler::kNumFeatures);
-        }
-        return a;
-      })
+      .def_property_readonly(
+          "pairs", [](const C& c) { return c.per_pair<std::int32_t>([](auto&, int p) { return p; }); })
+      .def_property_readonly(
+          "cells",
+          [](const C& c) {
+            return c.per_pair<std::int32_t>([](const DecisionContext& x, int p) { return x.cell_of(p); });
+          })
+      .def_property_readonly(
+          "bands",
+          [](const C& c) {
+            return c.per_pair<std::int32_t>([](const DecisionContext& x, int p) { return x.band_of(p); });
+          })
+      .def_property_readonly(
+          "slew_s",
+          [](const C& c) {
+            return c.per_pair<float>([](const DecisionContext& x, int p) { return x.slew_s[p]; });
+          })
+      .def_property_readonly("features",
+                             [](const C& c) {
+                               const py::array_t<std::int32_t> pairs =
+                                   c.per_pair<std::int32_t>([](auto&, int p) { return p; });
+                               const auto n = pairs.size();
+                               py::array_t<float> a({static_cast<py::ssize_t>(n),
+                                                     static_cast<py::ssize_t>(scheduler::kNumFeatures)});
+                               float* w = a.mutable_data();
+                               for (py::ssize_t i = 0; i < n; ++i) {
+                                 const auto f = c.ctx().features(pairs.data()[i]);
+                                 std::copy(f.begin(), f.end(), w + i * scheduler::kNumFeatures);
+                               }
+                               return a;
+                             })
       .def_property_readonly("ra_rad", [](const C& c) { return C::grid_coord(c, true); })
       .def_property_readonly("dec_rad", [](const C& c) { return C::grid_coord(c, false); })
       .def_property_readonly("alt_rad", [](const C& c) { return C::copy(c.ctx().cond->alt_rad); })
@@ -209,14 +223,17 @@ void add_plugins(py::module_& m) {
                              [](const C& c) { return C::copy(c.ctx().since_last_tonight_min); })
       .def_property_readonly("m5", [](const C& c) { return c.band_cell<float>(c.ctx().cond->m5); })
       .def_property_readonly("sky_mag", [](const C& c) { return c.band_cell<float>(c.ctx().cond->sky_mag); })
-      .def_property_readonly("visits", [](const C& c) { return c.band_cell<std::uint32_t>(c.ctx().state->visits()); })
-      .def_property_readonly("visits_tonight", [](const C& c) {
-        const auto& s = *c.ctx().state;
-        std::vector<std::int32_t> v(static_cast<std::size_t>(s.num_cells()) * sky::kNumBands);
-        for (int b = 0; b < sky::kNumBands; ++b)
-          for (int x = 0; x < s.num_cells(); ++x) v[s.pair(x, b)] = s.visits_tonight(x, b);
-        return c.band_cell<std::int32_t>(v);
-      })
+      .def_property_readonly("visits",
+                             [](const C& c) { return c.band_cell<std::uint32_t>(c.ctx().state->visits()); })
+      .def_property_readonly(
+          "visits_tonight",
+          [](const C& c) {
+            const auto& s = *c.ctx().state;
+            std::vector<std::int32_t> v(static_cast<std::size_t>(s.num_cells()) * sky::kNumBands);
+            for (int b = 0; b < sky::kNumBands; ++b)
+              for (int x = 0; x < s.num_cells(); ++x) v[s.pair(x, b)] = s.visits_tonight(x, b);
+            return c.band_cell<std::int32_t>(v);
+          })
       .def_property_readonly("coadd", [](const C& c) { return c.band_cell<float>(c.ctx().state->coadd()); })
       .def_property_readonly("weight", [](const C& c) { return c.band_cell<float>(c.ctx().model->weight); })
       .def_property_readonly("telescope", [](const C& c) {

@@ -15,8 +15,8 @@
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/sim/run_info.hpp"
 #include "fbsched/sim/simulator.hpp"
-#include "fbsched/sim/survey_output.hpp"
 #include "fbsched/sim/summary.hpp"
+#include "fbsched/sim/survey_output.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/file_lock.hpp"
 #include "fbsched/util/limits.hpp"
@@ -181,7 +181,9 @@ void add_simulate(py::module_& m) {
         "Simulates a survey (365 nights unless nights or years is given) from start (an MJD or ISO date; "
         "default the configuration's) with the weather seed. config: None, an fbsched.Config, a YAML path or "
         "a dict of overrides. With out, also writes the OpSim database there (the same file as `fbsched "
-        "simulate --out`, moved into place after its first night); resume continues the database at out (as `fbsched simulate --resume`: the same configuration and seed, its nights replayed; Run then holds the whole survey), force replaces one. Releases the GIL while it runs; Ctrl-C raises "
+        "simulate --out`, moved into place after its first night); resume continues the database at out (as "
+        "`fbsched simulate --resume`: the same configuration and seed, its nights replayed; Run then holds "
+        "the whole survey), force replaces one. Releases the GIL while it runs; Ctrl-C raises "
         "KeyboardInterrupt.");
 }
 

@@ -89,7 +89,8 @@ class Survey {
       night_ = output_->first_night();
     }
     bf_names_ = std::make_shared<const std::vector<std::string>>(sim_->scheduler().basis_function_names());
-    constraint_names_ = std::make_shared<const std::vector<std::string>>(sim_->scheduler().constraint_names());
+    constraint_names_ =
+        std::make_shared<const std::vector<std::string>>(sim_->scheduler().constraint_names());
   }
 
   // The next decision, beginning nights (and recording the ones without observing) as needed; None when
@@ -135,8 +136,7 @@ class Survey {
   py::object observe(double ra_deg, double dec_deg, const std::string& band, const py::object& mjd,
                      const py::object& exposure_s, const py::object& visit_s, const py::object& m5,
                      const py::object& fwhm500, const py::object& note, const py::object& target_name) {
-    if (!pending_ && !sim_->in_night())
-      throw Error("no night in progress: call next() first");
+    if (!pending_ && !sim_->in_night()) throw Error("no night in progress: call next() first");
     if (band.size() != 1) throw Error(fmt::format("band '{}' is not one of u g r i z y", band));
     io::VisitRow v;
     auto opt = [](const py::object& o) { return o.is_none() ? NAN : o.cast<double>(); };
@@ -235,8 +235,9 @@ class Survey {
     for (int x = 0; x < n; ++x)
       for (int b = 0; b < sky::kNumBands; ++b)
         excl.mutable_data()[static_cast<std::size_t>(x) * sky::kNumBands + b] =
-            ex.size() == static_cast<std::size_t>(n) * sky::kNumBands ? ex[static_cast<std::size_t>(b) * n + x]
-                                                                      : 0;
+            ex.size() == static_cast<std::size_t>(n) * sky::kNumBands
+                ? ex[static_cast<std::size_t>(b) * n + x]
+                : 0;
     d["excluded"] = excl;
     return d;
   }
@@ -296,9 +297,7 @@ class Survey {
   void need_decision() const {
     if (!sim_->in_night() || decision_.night != night_) throw Error("no decision yet: call next() first");
   }
-  py::dict last_visit() const {
-    return visit_dict(sim_->night_so_far().visits.back());
-  }
+  py::dict last_visit() const { return visit_dict(sim_->night_so_far().visits.back()); }
   void close_night() { store(sim_->end_night()); }
   void store(sim::NightResult r) {
     if (output_) output_->write_night(r);
@@ -326,7 +325,6 @@ class Survey {
   }
 
  private:
-
   io::Config config_;
   std::unique_ptr<io::SurveyModel> model_;
   std::optional<sim::Simulator> sim_;
@@ -345,22 +343,30 @@ void add_survey(py::module_& m) {
   py::class_<PyDecision>(m, "Decision",
                          "One decision of the scheduler: what to observe next and why (a copy; it stays "
                          "valid after the survey moves on).")
-      .def_property_readonly("kind", [](const PyDecision& d) { return scheduler::kind_name(d.d.kind); },
-                             "'survey', 'pair', 'deep_drilling', or 'none' (nothing feasible: wait)")
-      .def_property_readonly("ok", [](const PyDecision& d) { return d.d.ok(); }, "a visit was chosen")
-      .def_property_readonly("cell", [](const PyDecision& d) { return d.d.cell; }, "the sky cell (HEALPix ring index)")
-      .def_property_readonly("band", [](const PyDecision& d) { return band_name(d.d.band); }, "u g r i z y, or ''")
+      .def_property_readonly(
+          "kind", [](const PyDecision& d) { return scheduler::kind_name(d.d.kind); },
+          "'survey', 'pair', 'deep_drilling', or 'none' (nothing feasible: wait)")
+      .def_property_readonly(
+          "ok", [](const PyDecision& d) { return d.d.ok(); }, "a visit was chosen")
+      .def_property_readonly(
+          "cell", [](const PyDecision& d) { return d.d.cell; }, "the sky cell (HEALPix ring index)")
+      .def_property_readonly(
+          "band", [](const PyDecision& d) { return band_name(d.d.band); }, "u g r i z y, or ''")
       .def_property_readonly("ra_deg", [](const PyDecision& d) { return astro::rad2deg(d.d.ra_rad); })
       .def_property_readonly("dec_deg", [](const PyDecision& d) { return astro::rad2deg(d.d.dec_rad); })
-      .def_property_readonly("dd_field", [](const PyDecision& d) { return d.d.dd_field; }, "-1 unless deep drilling")
+      .def_property_readonly(
+          "dd_field", [](const PyDecision& d) { return d.d.dd_field; }, "-1 unless deep drilling")
       .def_property_readonly("note", [](const PyDecision& d) { return d.d.note; })
-      .def_property_readonly("why_none", [](const PyDecision& d) { return d.d.why_none; },
-                             "with kind 'none': which constraints excluded what")
-      .def_property_readonly("mjd", [](const PyDecision& d) { return d.mjd; }, "when it was made")
+      .def_property_readonly(
+          "why_none", [](const PyDecision& d) { return d.d.why_none; },
+          "with kind 'none': which constraints excluded what")
+      .def_property_readonly(
+          "mjd", [](const PyDecision& d) { return d.mjd; }, "when it was made")
       .def_property_readonly("night", [](const PyDecision& d) { return d.night; })
-      .def_property_readonly("explanation", &PyDecision::explanation,
-                             "dict: kind, cost, phi (by basis function), features f1..f7, excluded (pairs per "
-                             "constraint), feasible, candidates (the next best with explain=K)")
+      .def_property_readonly(
+          "explanation", &PyDecision::explanation,
+          "dict: kind, cost, phi (by basis function), features f1..f7, excluded (pairs per "
+          "constraint), feasible, candidates (the next best with explain=K)")
       .def("__repr__", [](const PyDecision& d) {
         return d.d.ok() ? fmt::format("<fbsched.Decision {} cell {} band {} at MJD {:.5f}>",
                                       scheduler::kind_name(d.d.kind), d.d.cell, band_name(d.d.band), d.mjd)
@@ -402,13 +408,15 @@ void add_survey(py::module_& m) {
       .def("conditions", &Survey::conditions,
            "conditions() -> dict at the last decision's snapshot: mjd, fwhm500, cloud, and per (cell, band) "
            "float32 arrays airmass, sky_mag (mag/arcsec^2), m5, seeing_fwhm_eff (arcsec); per cell alt_deg, "
-           "az_deg, ha_deg, and the cell centres ra_deg, dec_deg (ICRS). Copies. Cells below the horizon: airmass inf, m5 -inf, sky_mag NaN.")
-      .def("policy", &Survey::policy,
-           "policy() -> dict of the last decision's linear policy (paper eq. 9): basis_functions, "
-           "constraints, theta; for the pairs weighed (after feasibility and pair tracking) cells, bands, "
-           "features (n, 7: f1..f7), phi (n, K), cost (n,); excluded (cells, 6): 0 feasible, else the 1-based "
-           "index of the first constraint that excluded the pair. Copies; evaluated is False for deep "
-           "drilling and 'none' decisions (then the pair arrays are empty).")
+           "az_deg, ha_deg, and the cell centres ra_deg, dec_deg (ICRS). Copies. Cells below the horizon: "
+           "airmass inf, m5 -inf, sky_mag NaN.")
+      .def(
+          "policy", &Survey::policy,
+          "policy() -> dict of the last decision's linear policy (paper eq. 9): basis_functions, "
+          "constraints, theta; for the pairs weighed (after feasibility and pair tracking) cells, bands, "
+          "features (n, 7: f1..f7), phi (n, K), cost (n,); excluded (cells, 6): 0 feasible, else the 1-based "
+          "index of the first constraint that excluded the pair. Copies; evaluated is False for deep "
+          "drilling and 'none' decisions (then the pair arrays are empty).")
       .def("close", &Survey::close,
            "close(): stops stepping and releases the database (its committed nights stay, resumable; the "
            "night in progress is not written). Also on leaving a `with` block.")
@@ -417,8 +425,9 @@ void add_survey(py::module_& m) {
       .def("run", &Survey::run, py::arg("nights") = py::none(),
            "run(nights=None) -> visits made: finishes the current night, then runs `nights` - 1 more (all "
            "the rest by default) without stepping, the GIL released.")
-      .def_property_readonly("visits", &Survey::visits,
-                             "dict of numpy arrays by OpSim column of the visits made by this object (copies)")
+      .def_property_readonly(
+          "visits", &Survey::visits,
+          "dict of numpy arrays by OpSim column of the visits made by this object (copies)")
       .def("summary", &Survey::summary, "the summary dict (as fbsched.simulate's) of the visits so far")
       .def_property_readonly("night", &Survey::night, "the night in progress (or the next one)")
       .def_property_readonly("nights", &Survey::nights, "the survey's length in nights")
@@ -426,6 +435,8 @@ void add_survey(py::module_& m) {
       .def_property_readonly("done", &Survey::done)
       .def_property_readonly("telescope", &Survey::telescope,
                              "dict: alt_deg, az_deg, cum_az_deg, band (the filter in the beam)");
+  // The C++ name of the thing a Survey steps (sim::Simulator): help(fbsched.Simulator) finds it too.
+  m.attr("Simulator") = m.attr("Survey");
 }
 
 }  // namespace fbsched::python

@@ -64,12 +64,12 @@ py::dict train_de(const py::object& objective, const py::object& config, const p
     PyObject* fn = objective.ptr();
     Py_INCREF(fn);
     const std::string name = spec;
-    train::register_objective(name, [name, fn](const train::ObjectiveContext&) {
-      return std::make_unique<PyObjective>(name, fn);
-    });
+    train::register_objective(
+        name, [name, fn](const train::ObjectiveContext&) { return std::make_unique<PyObjective>(name, fn); });
   } else {
-    throw Error("objective must be None, a spec string such as 'U2' or 'footprint_balance:3,U2:1', or a "
-                "callable scoring an episode's visits");
+    throw Error(
+        "objective must be None, a spec string such as 'U2' or 'footprint_balance:3,U2:1', or a "
+        "callable scoring an episode's visits");
   }
   const std::size_t dim = model->scheduler.theta.size();
   train::DeParams dp = train::de_params_from(c, dim);
@@ -77,18 +77,21 @@ py::dict train_de(const py::object& objective, const py::object& config, const p
   if (!generations.is_none()) dp.generations = generations.cast<int>();
   if (!max_evaluations.is_none()) dp.max_evaluations = max_evaluations.cast<long>();
   if (!seed.is_none()) dp.seed = seed.cast<std::uint64_t>();
-  if (dp.generations < 0 || dp.max_evaluations < 0) throw Error("generations and max_evaluations must be non-negative");
+  if (dp.generations < 0 || dp.max_evaluations < 0)
+    throw Error("generations and max_evaluations must be non-negative");
   if (dp.generations == 0 && dp.max_evaluations == 0)
     throw Error("give a budget: generations or max_evaluations above 0");
   const int n_threads = threads.is_none() ? train::hardware_threads() : threads.cast<int>();
-  if (n_threads < 1 || n_threads > 256) throw Error(fmt::format("threads {} is out of range [1, 256]", n_threads));
+  if (n_threads < 1 || n_threads > 256)
+    throw Error(fmt::format("threads {} is out of range [1, 256]", n_threads));
   {
     std::string eps;
     for (const train::Episode& e : episodes)
-      eps += fmt::format("{}{:.6f}/{}/{:g}/{}", eps.empty() ? "" : ",", e.start_mjd, e.nights, e.hours, e.seed);
+      eps +=
+          fmt::format("{}{:.6f}/{}/{:g}/{}", eps.empty() ? "" : ",", e.start_mjd, e.nights, e.hours, e.seed);
     dp.context = fmt::format("objective {}; episodes {}; basis functions {}",
-                             py::isinstance<py::str>(objective) || objective.is_none() ? spec : "python",
-                             eps, fmt::join(model->scheduler.basis_functions, ","));
+                             py::isinstance<py::str>(objective) || objective.is_none() ? spec : "python", eps,
+                             fmt::join(model->scheduler.basis_functions, ","));
   }
   const train::ThetaObjective f(*model, episodes, spec);
   const train::DifferentialEvolution de(dp);
@@ -102,8 +105,7 @@ py::dict train_de(const py::object& objective, const py::object& config, const p
       py::gil_scoped_acquire gil;
       if (!progress.is_none())
         progress(py::dict(py::arg("generation") = g.generation, py::arg("evaluations") = g.evaluations,
-                          py::arg("best") = -g.best, py::arg("mean") = -g.mean,
-                          py::arg("theta") = g.best_x));
+                          py::arg("best") = -g.best, py::arg("mean") = -g.mean, py::arg("theta") = g.best_x));
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
     });
   }

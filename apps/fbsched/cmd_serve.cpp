@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 #include <pthread.h>
 
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <optional>
 #include <thread>
 
@@ -32,7 +32,8 @@ void run_serve(const GlobalOptions& g, const ServeArgs& a) {
   ops::ServerOptions so;
   ops::parse_listen(a.listen, so.host, so.port);
   if (!a.token_file.empty()) so.token = ops::read_token_file(a.token_file);
-  if (a.threads < 1 || a.threads > 1024) throw Error(fmt::format("--threads {} is out of range [1, 1024]", a.threads));
+  if (a.threads < 1 || a.threads > 1024)
+    throw Error(fmt::format("--threads {} is out of range [1, 1024]", a.threads));
   so.threads = a.threads;
   so.log = !a.quiet;
   const double start = a.start ? astro::parse_time_mjd(*a.start) : NAN;
@@ -46,8 +47,9 @@ void run_serve(const GlobalOptions& g, const ServeArgs& a) {
   ops::Service service(config, a.seed, a.db, start);
   ops::HttpServer server(service, so);
   server.bind();
-  std::fprintf(stderr, "fbsched serve: http://%s:%d  survey %s  (writes %s)\n", so.host.c_str(), server.port(),
-               a.db.c_str(), so.token.empty() ? "disabled: no --token-file" : "need the bearer token");
+  std::fprintf(stderr, "fbsched serve: http://%s:%d  survey %s  (writes %s)\n", so.host.c_str(),
+               server.port(), a.db.c_str(),
+               so.token.empty() ? "disabled: no --token-file" : "need the bearer token");
   std::thread watcher([&] {
     int sig = 0;
     sigwait(&stop_signals, &sig);
@@ -72,7 +74,8 @@ void run_replay(const GlobalOptions& g, const ReplayArgs& a) {
   ops::ReplayOptions o;
   o.url = a.url;
   if (!a.token_file.empty()) o.token = ops::read_token_file(a.token_file);
-  if (a.nights < 1 || a.nights > 36525) throw Error(fmt::format("--nights {} is out of range [1, 36525]", a.nights));
+  if (a.nights < 1 || a.nights > 36525)
+    throw Error(fmt::format("--nights {} is out of range [1, 36525]", a.nights));
   o.nights = a.nights;
   o.seed = a.seed;
   o.retry_for_s = a.retry_s;
@@ -89,7 +92,8 @@ void run_replay(const GlobalOptions& g, const ReplayArgs& a) {
 
 void add_serve_command(CLI::App& app, const GlobalOptions& global) {
   auto a = std::make_shared<ServeArgs>();
-  CLI::App* cmd = app.add_subcommand("serve", "The next-visit service: HTTP/JSON for a telescope's control system");
+  CLI::App* cmd =
+      app.add_subcommand("serve", "The next-visit service: HTTP/JSON for a telescope's control system");
   cmd->add_option("--db", a->db, "Survey database (created, or resumed when it exists)")->required();
   cmd->add_option("--start", a->start, "Survey start (MJD or ISO date; default: the configuration's)");
   cmd->add_option("--listen", a->listen, "host:port to listen on (default 127.0.0.1:8080, loopback only)");

@@ -24,7 +24,8 @@ void error(httplib::Response& res, int status, const std::string& message) {
 // Equal without an early exit, so a wrong token's timing says nothing about the right one.
 bool same(const std::string& a, const std::string& b) {
   unsigned char d = a.size() == b.size() ? 0 : 1;
-  for (std::size_t i = 0; i < a.size(); ++i) d |= static_cast<unsigned char>(a[i] ^ (i < b.size() ? b[i] : 0));
+  for (std::size_t i = 0; i < a.size(); ++i)
+    d |= static_cast<unsigned char>(a[i] ^ (i < b.size() ? b[i] : 0));
   return d == 0;
 }
 
@@ -42,7 +43,8 @@ void parse_listen(const std::string& text, std::string& host, int& port) {
   } catch (const std::exception&) {
     v = -1;
   }
-  if (v < 0 || v > 65535) throw Error(fmt::format("--listen {}: expected host:port with a port 0-65535", text));
+  if (v < 0 || v > 65535)
+    throw Error(fmt::format("--listen {}: expected host:port with a port 0-65535", text));
   host = h.empty() ? "127.0.0.1" : h;
   port = v;
 }
@@ -55,7 +57,8 @@ std::string read_token_file(const std::string& path) {
   const auto b = line.find_first_not_of(" \t\r");
   const auto e = line.find_last_not_of(" \t\r");
   const std::string token = b == std::string::npos ? "" : line.substr(b, e - b + 1);
-  if (token.size() < 8) throw Error(fmt::format("--token-file {}: the token must be 8 characters or more", path));
+  if (token.size() < 8)
+    throw Error(fmt::format("--token-file {}: the token must be 8 characters or more", path));
   return token;
 }
 
@@ -84,8 +87,9 @@ HttpServer::HttpServer(Service& service, ServerOptions options)
         error(res, 500, fmt::format("internal error: {}", e.what()));
       }
       if (o_.log)
-        std::fprintf(stderr, "%s %s %d %.2f ms\n", req.method.c_str(), req.path.c_str(), res.status,
-                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        std::fprintf(
+            stderr, "%s %s %d %.2f ms\n", req.method.c_str(), req.path.c_str(), res.status,
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     };
   };
   auto body = [](const httplib::Request& req) {
@@ -109,7 +113,8 @@ HttpServer::HttpServer(Service& service, ServerOptions options)
   s.Post("/v1/next", handle([this, body](const httplib::Request& req, httplib::Response& res) {
            reply(res, 200, service_.next(body(req)));
          }));
-  s.Post("/v1/observed", handle([this, body, authorised](const httplib::Request& req, httplib::Response& res) {
+  s.Post("/v1/observed",
+         handle([this, body, authorised](const httplib::Request& req, httplib::Response& res) {
            authorised(req);
            reply(res, 200, service_.observed(body(req)));
          }));

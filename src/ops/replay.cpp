@@ -55,7 +55,8 @@ class Caller {
         try {
           answer = json::parse(r->body);
         } catch (const json::parse_error&) {
-          throw Error(fmt::format("{}{}: the service answered HTTP {} with no JSON", o_.url, path, r->status));
+          throw Error(
+              fmt::format("{}{}: the service answered HTTP {} with no JSON", o_.url, path, r->status));
         }
         if (r->status >= 400)
           throw Error(fmt::format("{}{}: HTTP {}: {}", o_.url, path, r->status,
@@ -96,8 +97,11 @@ ReplayStats replay(const io::Config& config, const ReplayOptions& o,
         std::string loaded;
         for (int b = 0; b < sky::kNumBands; ++b)
           if (t.loaded & (1u << b)) loaded += sky::kBandNames[b];
-        json tel = {{"alt_rad", t.alt_rad}, {"az_rad", t.az_rad},   {"cum_az_rad", t.cumaz_rad},
-                    {"rot_tel_rad", t.rot_tel_rad}, {"loaded", loaded}};
+        json tel = {{"alt_rad", t.alt_rad},
+                    {"az_rad", t.az_rad},
+                    {"cum_az_rad", t.cumaz_rad},
+                    {"rot_tel_rad", t.rot_tel_rad},
+                    {"loaded", loaded}};
         tel["band"] = t.band >= 0 ? json(std::string(1, sky::kBandNames[t.band])) : json(nullptr);
         const json answer = call.post("/v1/next", {{"mjd", sim.now_mjd()}, {"telescope", tel}});
         scheduler::Decision d;

@@ -25,12 +25,18 @@ const json& empty_object() {
 
 std::string kind_of(const json& v) {
   switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "text";
-    case json::value_t::array: return "a list";
-    case json::value_t::object: return "an object";
-    default: return "a number";
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::string:
+      return "text";
+    case json::value_t::array:
+      return "a list";
+    case json::value_t::object:
+      return "an object";
+    default:
+      return "a number";
   }
 }
 
@@ -52,20 +58,34 @@ struct Column {
 const std::vector<Column>& columns() {
   using R = io::VisitRow;
   static const std::vector<Column> c = {
-      {"visitExposureTime", &R::exposure_s, 0.0, 3600.0}, {"visitTime", &R::visit_s, 0.0, 7200.0},
-      {"fiveSigmaDepth", &R::m5, 0.0, 40.0},              {"seeingFwhm500", &R::fwhm500, 0.0, 20.0},
-      {"seeingFwhmEff", &R::fwhm_eff, 0.0, 20.0},         {"seeingFwhmGeom", &R::fwhm_geom, 0.0, 20.0},
-      {"skyBrightness", &R::sky_mag, 0.0, 40.0},          {"airmass", &R::airmass, 1.0, 100.0},
-      {"cloud", &R::cloud, 0.0, 1.0},                     {"rotSkyPos", &R::rot_sky_deg, -360.0, 360.0},
-      {"rotTelPos", &R::rot_tel_deg, -360.0, 360.0},      {"cummTelAz", &R::cum_tel_az_deg, -1080.0, 1080.0},
-      {"altitude", &R::alt_deg, -90.0, 90.0},             {"azimuth", &R::az_deg, 0.0, 360.0},
-      {"paraAngle", &R::pa_deg, -360.0, 360.0},           {"slewTime", &R::slew_s, 0.0, 86400.0},
-      {"slewDistance", &R::slew_distance_deg, 0.0, 180.0}, {"moonAlt", &R::moon_alt, -90.0, 90.0},
-      {"sunAlt", &R::sun_alt, -90.0, 90.0},               {"moonAz", &R::moon_az, 0.0, 360.0},
-      {"sunAz", &R::sun_az, 0.0, 360.0},                  {"moonRA", &R::moon_ra, 0.0, 360.0},
-      {"moonDec", &R::moon_dec, -90.0, 90.0},             {"sunRA", &R::sun_ra, 0.0, 360.0},
-      {"sunDec", &R::sun_dec, -90.0, 90.0},               {"moonDistance", &R::moon_distance, 0.0, 180.0},
-      {"solarElong", &R::solar_elong, 0.0, 180.0},        {"moonPhase", &R::moon_phase, 0.0, 100.0},
+      {"visitExposureTime", &R::exposure_s, 0.0, 3600.0},
+      {"visitTime", &R::visit_s, 0.0, 7200.0},
+      {"fiveSigmaDepth", &R::m5, 0.0, 40.0},
+      {"seeingFwhm500", &R::fwhm500, 0.0, 20.0},
+      {"seeingFwhmEff", &R::fwhm_eff, 0.0, 20.0},
+      {"seeingFwhmGeom", &R::fwhm_geom, 0.0, 20.0},
+      {"skyBrightness", &R::sky_mag, 0.0, 40.0},
+      {"airmass", &R::airmass, 1.0, 100.0},
+      {"cloud", &R::cloud, 0.0, 1.0},
+      {"rotSkyPos", &R::rot_sky_deg, -360.0, 360.0},
+      {"rotTelPos", &R::rot_tel_deg, -360.0, 360.0},
+      {"cummTelAz", &R::cum_tel_az_deg, -1080.0, 1080.0},
+      {"altitude", &R::alt_deg, -90.0, 90.0},
+      {"azimuth", &R::az_deg, 0.0, 360.0},
+      {"paraAngle", &R::pa_deg, -360.0, 360.0},
+      {"slewTime", &R::slew_s, 0.0, 86400.0},
+      {"slewDistance", &R::slew_distance_deg, 0.0, 180.0},
+      {"moonAlt", &R::moon_alt, -90.0, 90.0},
+      {"sunAlt", &R::sun_alt, -90.0, 90.0},
+      {"moonAz", &R::moon_az, 0.0, 360.0},
+      {"sunAz", &R::sun_az, 0.0, 360.0},
+      {"moonRA", &R::moon_ra, 0.0, 360.0},
+      {"moonDec", &R::moon_dec, -90.0, 90.0},
+      {"sunRA", &R::sun_ra, 0.0, 360.0},
+      {"sunDec", &R::sun_dec, -90.0, 90.0},
+      {"moonDistance", &R::moon_distance, 0.0, 180.0},
+      {"solarElong", &R::solar_elong, 0.0, 180.0},
+      {"moonPhase", &R::moon_phase, 0.0, 100.0},
       {"observationStartLST", &R::lst_deg, 0.0, 360.0},
   };
   return c;
@@ -73,11 +93,10 @@ const std::vector<Column>& columns() {
 
 const std::vector<std::pair<const char*, std::string io::VisitRow::*>>& text_columns() {
   using R = io::VisitRow;
-  static const std::vector<std::pair<const char*, std::string R::*>> c = {
-      {"scheduler_note", &R::note},
-      {"target_name", &R::target_name},
-      {"observation_reason", &R::reason},
-      {"science_program", &R::program}};
+  static const std::vector<std::pair<const char*, std::string R::*>> c = {{"scheduler_note", &R::note},
+                                                                          {"target_name", &R::target_name},
+                                                                          {"observation_reason", &R::reason},
+                                                                          {"science_program", &R::program}};
   return c;
 }
 
@@ -95,9 +114,9 @@ void ReportedVisit::apply(io::VisitRow& row) const {
 
 Object::Object(const json& j, std::string path) : j_(j), path_(std::move(path)) {
   if (!j_.is_object())
-    throw RequestError(400, path_.empty() ? fmt::format("the body must be a JSON object, got {}", kind_of(j_))
-                                          : fmt::format("field '{}': expected an object, got {}", path_,
-                                                        kind_of(j_)));
+    throw RequestError(400, path_.empty()
+                                ? fmt::format("the body must be a JSON object, got {}", kind_of(j_))
+                                : fmt::format("field '{}': expected an object, got {}", path_, kind_of(j_)));
 }
 
 std::string Object::field(const std::string& key) const {
@@ -172,7 +191,8 @@ observatory::TelescopeState Object::telescope(observatory::BandMask default_load
   t.loaded = default_loaded;
   if (j_.contains("loaded") && !j_["loaded"].is_null()) {
     const json& l = j_["loaded"];
-    if (!l.is_string()) bad(field("loaded"), fmt::format("expected bands such as \"ugriz\", got {}", kind_of(l)));
+    if (!l.is_string())
+      bad(field("loaded"), fmt::format("expected bands such as \"ugriz\", got {}", kind_of(l)));
     observatory::BandMask m = 0;
     for (char c : l.get<std::string>()) {
       const int b = band_of(field("loaded"), json(std::string(1, c)));
@@ -183,8 +203,8 @@ observatory::TelescopeState Object::telescope(observatory::BandMask default_load
     t.loaded = m;
   }
   if (t.band != observatory::kNoBand && !(t.loaded & (1u << t.band)))
-    bad(field("band"), fmt::format("band {} is in the beam but not among the loaded filters",
-                                   sky::kBandNames[t.band]));
+    bad(field("band"),
+        fmt::format("band {} is in the beam but not among the loaded filters", sky::kBandNames[t.band]));
   return t;
 }
 
@@ -222,8 +242,9 @@ std::optional<std::string> Object::optional_text(const std::string& key, std::si
 }
 
 ReportedVisit Object::reported_visit() const {
-  std::vector<std::string> allowed = {"observationStartMJD", "mjd", "time", "fieldRA", "fieldDec", "band",
-                                      "filter", "numExposures", "observationId", "night"};
+  std::vector<std::string> allowed = {
+      "observationStartMJD", "mjd",           "time", "fieldRA", "fieldDec", "band", "filter",
+      "numExposures",        "observationId", "night"};
   for (const Column& c : columns()) allowed.emplace_back(c.name);
   for (const auto& [n, m] : text_columns()) allowed.emplace_back(n);
   only(allowed);

@@ -26,7 +26,9 @@ std::string fnv1a_hex(const std::string& s) {
   return fmt::format("{:016x}", h);
 }
 
-json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json finite_or_null(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
 
 json array_of(const std::vector<float>& v) {
   json a = json::array();
@@ -195,15 +197,17 @@ json Service::observed(const json& request) {
   {
     std::lock_guard lock(state_mutex_);
     if (rv.mjd < last_visit_mjd_)
-      throw RequestError(409, fmt::format("field 'visit.observationStartMJD': MJD {:.6f} is before the latest "
-                                          "reported visit (MJD {:.6f}): time runs one way",
-                                          rv.mjd, last_visit_mjd_));
+      throw RequestError(409,
+                         fmt::format("field 'visit.observationStartMJD': MJD {:.6f} is before the latest "
+                                     "reported visit (MJD {:.6f}): time runs one way",
+                                     rv.mjd, last_visit_mjd_));
     const sim::Simulator::Moment mo = sim_->moment(rv.mjd, sim::Simulator::Measured{NAN, NAN, 1});
     if (mo.night < 0 || !std::isfinite(mo.night_start_mjd) || rv.mjd < mo.night_start_mjd - 1.0 / 24.0 ||
         rv.mjd > mo.night_end_mjd + 1.0 / 24.0)
-      throw RequestError(422, fmt::format("field 'visit.observationStartMJD': MJD {:.6f} is not within a night "
-                                          "of the survey",
-                                          rv.mjd));
+      throw RequestError(422,
+                         fmt::format("field 'visit.observationStartMJD': MJD {:.6f} is not within a night "
+                                     "of the survey",
+                                     rv.mjd));
     row = sim_->model_visit(rv.mjd, rv.ra_deg, rv.dec_deg, band, measured);
     std::lock_guard recent_lock(recent_mutex_);
     if (decision_id)
@@ -271,8 +275,8 @@ void Service::close_nights_before(int night) {
     // The service knows when the telescope was busy, not when the dome was open: the visits' slew and
     // exposure time stand for the open time (a lower bound).
     r.open_s = busy_s;
-    r.status = !(std::isfinite(r.start_mjd) && std::isfinite(r.end_mjd)) ? "no_night"
-               : count > 0                                                ? "observed"
+    r.status = !(std::isfinite(r.start_mjd) && std::isfinite(r.end_mjd))                     ? "no_night"
+               : count > 0                                                                   ? "observed"
                : sim_->moment(0.5 * (r.start_mjd + r.end_mjd), {}).why == "downtime tonight" ? "downtime"
                                                                                              : "cloudy";
     if (r.status == "no_night") r.start_mjd = r.end_mjd = 0.0;

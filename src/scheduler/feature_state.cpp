@@ -35,9 +35,8 @@ void FeatureState::start_night(int night_index, double night_start_mjd) {
   night_index_ = night_index;
   night_start_mjd_ = night_start_mjd;
   for (int b = 0; b < sky::kNumBands; ++b)
-    night_visits_per_flux_[b] = survey_cell_flux_[b] > 0.0
-                                    ? static_cast<float>(survey_cell_visits_[b] / survey_cell_flux_[b])
-                                    : 1.0f;
+    night_visits_per_flux_[b] =
+        survey_cell_flux_[b] > 0.0 ? static_cast<float>(survey_cell_visits_[b] / survey_cell_flux_[b]) : 1.0f;
   ++version_;
 }
 

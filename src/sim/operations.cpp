@@ -85,7 +85,8 @@ scheduler::Decision Simulator::decide_at(double mjd, const observatory::Telescop
   const double step = params_.conditions_step_min / 1440.0;
   const long long k = static_cast<long long>(std::floor((mjd - mo.night_start_mjd) / step));
   const double tk = mo.night_start_mjd + static_cast<double>(k) * step;
-  const double fw = std::isfinite(measured.fwhm500_arcsec) ? measured.fwhm500_arcsec : weather_.fwhm500_arcsec(tk);
+  const double fw =
+      std::isfinite(measured.fwhm500_arcsec) ? measured.fwhm500_arcsec : weather_.fwhm500_arcsec(tk);
   const double cl = std::isfinite(measured.cloud) ? measured.cloud : weather_.cloud_fraction(tk);
   if (!(ops_key_[0] == tk && ops_key_[1] == fw && ops_key_[2] == cl)) {
     m_.conditions.compute(tk, fw, cl, ops_cond_, static_cast<float>(m_.scheduler.airmass_max));
@@ -94,13 +95,15 @@ scheduler::Decision Simulator::decide_at(double mjd, const observatory::Telescop
     ops_key_[2] = cl;
     ++snapshot_id_;
   }
-  const scheduler::DecisionInput in{&ops_cond_, &state_, telescope, mjd, mo.night_end_mjd, true, snapshot_id_};
+  const scheduler::DecisionInput in{&ops_cond_,       &state_, telescope,   mjd,
+                                    mo.night_end_mjd, true,    snapshot_id_};
   scheduler::Decision d = scheduler_.decide(in);
   if (retry_mjd) {
     const double next_refresh = mo.night_start_mjd + static_cast<double>(k + 1) * step;
     const double idle = params_.idle_step_min / 1440.0;
-    *retry_mjd = d.ok() ? NAN : std::min(mjd + std::min(idle, std::max(next_refresh - mjd, 1.0 / 1440.0)),
-                                         mo.night_end_mjd);
+    *retry_mjd =
+        d.ok() ? NAN
+               : std::min(mjd + std::min(idle, std::max(next_refresh - mjd, 1.0 / 1440.0)), mo.night_end_mjd);
   }
   return d;
 }
@@ -126,7 +129,8 @@ io::VisitRow Simulator::model_visit(double mjd, double ra_deg, double dec_deg, i
                                     const Measured& measured) {
   const observatory::Observatory& obs = m_.observatory;
   const double ra = astro::deg2rad(ra_deg), dec = astro::deg2rad(dec_deg);
-  const double fw = std::isfinite(measured.fwhm500_arcsec) ? measured.fwhm500_arcsec : weather_.fwhm500_arcsec(mjd);
+  const double fw =
+      std::isfinite(measured.fwhm500_arcsec) ? measured.fwhm500_arcsec : weather_.fwhm500_arcsec(mjd);
   const double cl = std::isfinite(measured.cloud) ? measured.cloud : weather_.cloud_fraction(mjd);
   const sky::PointConditions pc = m_.conditions.at(mjd, ra, dec, fw, cl);
   io::VisitRow v;

@@ -429,15 +429,16 @@ const io::VisitRow& Simulator::observe(io::VisitRow v) {
     }
   // The slew from where the telescope is now, to where the target is when the slew is over: the model's,
   // or the time the telescope took when the target is out of the model's reach.
-  const astro::AltAz aa = astro::altaz_from_icrs(astro::advance_frame(cur_->frame, t_start), d.ra_rad,
-                                                 d.dec_rad);
+  const astro::AltAz aa =
+      astro::altaz_from_icrs(astro::advance_frame(cur_->frame, t_start), d.ra_rad, d.dec_rad);
   observatory::Slew s = obs.slew(n.tel, aa.alt_rad, aa.az_rad, d.band);
   // A visit the model says cannot be made (below the mount's limits, past the cable wrap, a filter not
   // loaded tonight) is a bad report, not one to record.
   if (!s.reachable())
-    throw Error(fmt::format("observed visit: RA {:.4f} Dec {:.4f} in band {} cannot be observed from the "
-                            "telescope's state at MJD {:.6f} ({})",
-                            v.ra_deg, v.dec_deg, v.band, t_start, observatory::reason_name(s.reason)));
+    throw Error(
+        fmt::format("observed visit: RA {:.4f} Dec {:.4f} in band {} cannot be observed from the "
+                    "telescope's state at MJD {:.6f} ({})",
+                    v.ra_deg, v.dec_deg, v.band, t_start, observatory::reason_name(s.reason)));
   io::VisitRow row = visit_row(d, s, t_start, visit_s);
   // What the telescope measured replaces the models'.
   auto keep = [](double given, double& model) {

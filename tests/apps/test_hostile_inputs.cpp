@@ -101,6 +101,12 @@ const std::vector<Case> kCases = {
   {"force_then_runtime_error", {{"seeing.csv", "mjd,fwhm500\n60980.0,0.7\n60980.5,0.8\n"}, {"c.yaml", "seeing: {model: csv, csv: {dir}/seeing.csv}\n"}}, "",
    "--config {dir}/c.yaml simulate --force --nights 2 --quiet --out {db}", "seeing series .* covers MJD"},
   {"td_checkpoint_corrupt", {{"ck.json", "not json"}}, nullptr, "train de --generations 1 --pop 5 --hours 0.2 --checkpoint {dir}/ck.json --out {dir}/t.yaml", "checkpoint .* corrupt"},
+  // --- the operations service and its client (issue 15)
+  {"serve_token_missing", {}, nullptr, "serve --db {dir}/s.db --token-file {dir}/none", "--token-file .*cannot be read"},
+  {"serve_token_short", {{"tok", "abc\n"}}, nullptr, "serve --db {dir}/s.db --token-file {dir}/tok", "8 characters or more"},
+  {"serve_bad_listen", {}, nullptr, "serve --db {dir}/s.db --listen 127.0.0.1:99999", "port 0-65535"},
+  {"serve_other_seed", {}, "", "serve --db {db} --seed 9 --listen 127.0.0.1:0", "different configuration \\(seed\\)"},
+  {"replay_no_service", {}, nullptr, "replay --url http://127.0.0.1:1 --retry-for 0.5 --nights 1 --quiet", "no answer for"},
 };
 // clang-format on
 

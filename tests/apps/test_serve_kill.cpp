@@ -1,6 +1,6 @@
-// The service killed (issue 15): `fbsched replay` plays three nights through `fbsched serve` while the service
-// is SIGKILLed at seeded random moments and restarted on the same database; the client retries, and the
-// survey the service recorded equals `fbsched simulate`'s with the same configuration and seed, visit for
+// The service killed (issue 15): `fbsched replay` plays three nights through `fbsched serve` while the
+// service is SIGKILLed at seeded random moments and restarted on the same database; the client retries, and
+// the survey the service recorded equals `fbsched simulate`'s with the same configuration and seed, visit for
 // visit: nothing lost, nothing doubled.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -68,8 +68,9 @@ TEST(ServeKill, ReplayThroughAServiceKilledAndRestartedIsTheSimulatedSurvey) {
   ASSERT_EQ(WEXITSTATUS(client_status), 0);
   std::printf("service killed and restarted %d times during the replay\n", kills);
   EXPECT_GE(kills, 5) << "the replay ended before the service was killed a few times";
-  const char* q = "SELECT observationId, observationStartMJD, fieldRA, fieldDec, band, fiveSigmaDepth, slewTime, "
-                  "night FROM observations ORDER BY observationId";
+  const char* q =
+      "SELECT observationId, observationStartMJD, fieldRA, fieldDec, band, fiveSigmaDepth, slewTime, "
+      "night FROM observations ORDER BY observationId";
   const auto want = rows(ref, q), got = rows(db, q);
   EXPECT_GT(want.size(), 1000u);
   ASSERT_EQ(got.size(), want.size()) << kills << " kills";

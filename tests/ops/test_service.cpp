@@ -2,8 +2,8 @@
 // request (a 4xx with a one-line JSON error naming the field, the database unchanged), a visit reported twice
 // stored once, resuming a database `simulate` wrote, and the replay client through it giving the simulated
 // survey visit for visit.
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 #include <httplib.h>
 
 #include <nlohmann/json.hpp>
@@ -22,8 +22,8 @@
 namespace fbsched::ops {
 namespace {
 
-using nlohmann::json;
 using fbsched::test::rows;
+using nlohmann::json;
 
 constexpr const char* kToken = "a-test-token-42";
 
@@ -167,7 +167,8 @@ TEST(Service, BadRequestsGetAFourHundredNamingTheFieldAndChangeNothing) {
       {"missing telescope", "/v1/next", json{{"mjd", m.mjd}}.dump(), 400, "field 'telescope': required"},
       {"time as text", "/v1/next", json{{"mjd", "soon"}, {"telescope", tel}}.dump(), 400,
        "field 'mjd': expected a number, got text"},
-      {"bad ISO time", "/v1/next", json{{"time", "2025-13-45"}, {"telescope", tel}}.dump(), 400, "field 'time'"},
+      {"bad ISO time", "/v1/next", json{{"time", "2025-13-45"}, {"telescope", tel}}.dump(), 400,
+       "field 'time'"},
       {"altitude out of range", "/v1/next",
        json{{"mjd", m.mjd}, {"telescope", {{"alt_deg", 95}, {"az_deg", 10}}}}.dump(), 400,
        "field 'telescope.alt_deg': 95 is out of range"},
@@ -175,7 +176,8 @@ TEST(Service, BadRequestsGetAFourHundredNamingTheFieldAndChangeNothing) {
        json{{"mjd", m.mjd}, {"telescope", {{"alt_deg", 45}, {"az_deg", 10}, {"band", "q"}}}}.dump(), 400,
        "field 'telescope.band': unknown band 'q'"},
       {"band not loaded", "/v1/next",
-       json{{"mjd", m.mjd}, {"telescope", {{"alt_deg", 45}, {"az_deg", 10}, {"band", "u"}, {"loaded", "grizy"}}}}
+       json{{"mjd", m.mjd},
+            {"telescope", {{"alt_deg", 45}, {"az_deg", 10}, {"band", "u"}, {"loaded", "grizy"}}}}
            .dump(),
        400, "field 'telescope.band'"},
       {"unknown field", "/v1/next", json{{"mjd", m.mjd}, {"telescope", tel}, {"colour", 1}}.dump(), 400,
@@ -187,14 +189,16 @@ TEST(Service, BadRequestsGetAFourHundredNamingTheFieldAndChangeNothing) {
       {"wrong token", "/v1/observed", visit({}), 403, "wrong bearer token", "not-the-token"},
       {"missing id", "/v1/observed", json{{"visit", {{"fieldRA", 1}}}}.dump(), 400, "field 'id': required"},
       {"missing RA", "/v1/observed",
-       json{{"id", "x"}, {"visit", {{"observationStartMJD", m.mjd}, {"fieldDec", 0}, {"band", "r"}}}}.dump(), 400,
-       "field 'visit.fieldRA': required"},
+       json{{"id", "x"}, {"visit", {{"observationStartMJD", m.mjd}, {"fieldDec", 0}, {"band", "r"}}}}.dump(),
+       400, "field 'visit.fieldRA': required"},
       {"Dec out of range", "/v1/observed", visit({{"fieldDec", -91}}), 400,
        "field 'visit.fieldDec': -91 is out of range"},
-      {"unknown band reported", "/v1/observed", visit({{"band", "Y"}}), 400, "field 'visit.band': unknown band"},
+      {"unknown band reported", "/v1/observed", visit({{"band", "Y"}}), 400,
+       "field 'visit.band': unknown band"},
       {"negative exposure", "/v1/observed", visit({{"visitExposureTime", -3}}), 400,
        "field 'visit.visitExposureTime'"},
-      {"unknown column", "/v1/observed", visit({{"fieldRa", 3}}), 400, "field 'visit.fieldRa': unknown field"},
+      {"unknown column", "/v1/observed", visit({{"fieldRa", 3}}), 400,
+       "field 'visit.fieldRa': unknown field"},
       {"outside any night", "/v1/observed", visit({{"observationStartMJD", m.mjd - 0.3}}), 422,
        "is not within a night"},
       {"oversized body", "/v1/next", std::string(20000, ' '), 413, "over the limit"},
@@ -214,7 +218,8 @@ TEST(Service, BadRequestsGetAFourHundredNamingTheFieldAndChangeNothing) {
   const auto [st, j] = s.post("/v1/next", next_body(m), nullptr);
   EXPECT_EQ(st, 409);
   EXPECT_NE(j["error"].get<std::string>().find("time runs one way"), std::string::npos);
-  const auto [st2, j2] = s.post("/v1/observed", json{{"id", "y"}, {"visit", json::parse(visit({}))["visit"]}}.dump());
+  const auto [st2, j2] =
+      s.post("/v1/observed", json{{"id", "y"}, {"visit", json::parse(visit({}))["visit"]}}.dump());
   EXPECT_EQ(st2, 409);
   EXPECT_EQ(s.get("/v1/explain/99").first, 404);
   EXPECT_EQ(rows(db, "SELECT count(*) FROM observations")[0], "1");
@@ -224,7 +229,8 @@ TEST(Service, ResumesADatabaseSimulateWroteAndRefusesAnotherConfiguration) {
   const std::string db = fbsched::test::scratch("survey.db");
   {
     const auto model = io::SurveyModel::build(io::Config());
-    ASSERT_EQ(std::system((std::string(FBSCHED_CLI) + " simulate --nights 2 --quiet --out " + db).c_str()), 0);
+    ASSERT_EQ(std::system((std::string(FBSCHED_CLI) + " simulate --nights 2 --quiet --out " + db).c_str()),
+              0);
   }
   const std::string n = rows(db, "SELECT count(*) FROM observations")[0];
   {
@@ -269,12 +275,12 @@ TEST(Service, ReplayThroughTheServiceIsTheSimulatedSurveyVisitForVisit) {
   for (const io::VisitRow& v : simulated) {
     // The stored doubles equal the simulated ones exactly (17 significant digits read back as the same
     // double).
-    const auto n = rows(db, fmt::format("SELECT count(*) FROM observations WHERE observationId = {} AND "
-                                        "observationStartMJD = {:.17g} AND fieldRA = {:.17g} AND fieldDec = "
-                                        "{:.17g} AND band = '{}' AND fiveSigmaDepth = {:.17g} AND slewTime = "
-                                        "{:.17g} AND rotSkyPos = {:.17g} AND airmass = {:.17g}",
-                                        v.id, v.mjd, v.ra_deg, v.dec_deg, v.band, v.m5, v.slew_s, v.rot_sky_deg,
-                                        v.airmass));
+    const auto n = rows(
+        db, fmt::format("SELECT count(*) FROM observations WHERE observationId = {} AND "
+                        "observationStartMJD = {:.17g} AND fieldRA = {:.17g} AND fieldDec = "
+                        "{:.17g} AND band = '{}' AND fiveSigmaDepth = {:.17g} AND slewTime = "
+                        "{:.17g} AND rotSkyPos = {:.17g} AND airmass = {:.17g}",
+                        v.id, v.mjd, v.ra_deg, v.dec_deg, v.band, v.m5, v.slew_s, v.rot_sky_deg, v.airmass));
     ASSERT_EQ(n[0], "1") << "visit " << v.id;
   }
 }

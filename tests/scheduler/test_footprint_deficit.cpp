@@ -146,8 +146,7 @@ TEST(FootprintDeficit, ByDepthPullsTheShallowCellHarder) {
       const double g = std::pow(10.0, -0.6), ratio = 4.0 / (2.0 + 2.0 * g);
       EXPECT_NEAR(e.at({0, kR}).phi[kFootprint], 2.0 * ratio - n / w_total, 1e-4);
       EXPECT_NEAR(e.at({1, kR}).phi[kFootprint], 2.0 * g * ratio - n / w_total, 1e-4);
-      EXPECT_NEAR(e.at({0, kR}).phi[kFootprint] + e.at({1, kR}).phi[kFootprint], 4.0 - 2 * n / w_total,
-                  1e-4);
+      EXPECT_NEAR(e.at({0, kR}).phi[kFootprint] + e.at({1, kR}).phi[kFootprint], 4.0 - 2 * n / w_total, 1e-4);
     } else {
       EXPECT_NEAR(e.at({0, kR}).phi[kFootprint], 2.0 - n / w_total, 1e-5);
       EXPECT_FLOAT_EQ(e.at({0, kR}).phi[kFootprint], e.at({1, kR}).phi[kFootprint]);

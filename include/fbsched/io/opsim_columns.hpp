@@ -57,5 +57,4 @@ void for_each_column(F&& f) {
   f("science_program", [](const R& r) { return r.program; });
 }
 
-
 }  // namespace fbsched::io

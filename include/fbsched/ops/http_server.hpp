@@ -18,7 +18,7 @@ namespace fbsched::ops {
 
 struct ServerOptions {
   std::string host = "127.0.0.1";
-  int port = 8080;  // 0: any free port (see HttpServer::port)
+  int port = 8080;    // 0: any free port (see HttpServer::port)
   std::string token;  // "" : writes are refused
   std::size_t max_body_bytes = 64 * 1024;
   int threads = 64;  // connections served at once (a keep-alive client holds one)

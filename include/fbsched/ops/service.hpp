@@ -65,7 +65,7 @@ class Service {
   std::unique_ptr<sim::Simulator> sim_;
   std::unique_ptr<sim::SurveyOutput> out_;
   std::deque<Remembered> recent_;
-  int next_night_row_ = 0;         // the first night without a row in table nights
+  int next_night_row_ = 0;          // the first night without a row in table nights
   double last_visit_mjd_ = -1e300;  // the latest reported visit's start
   std::int64_t visits_ = 0;
   std::string config_hash_;

@@ -39,8 +39,8 @@ class FeatureState {
   // survey pairs (a target weight, not a deep drilling cell). Empty: every pair.
   void set_survey_pairs(std::vector<std::uint8_t> mask) { survey_pair_ = std::move(mask); }
   // Per band, the visits per unit of co-added flux of the survey pairs' survey (not deep drilling) visits
-  // up to this night's start, counted per covered pair (1 before any): the band's inverse mean depth per visit, held
-  // through the night. A function of the visits of earlier nights only, so a state rebuilt from a
+  // up to this night's start, counted per covered pair (1 before any): the band's inverse mean depth per
+  // visit, held through the night. A function of the visits of earlier nights only, so a state rebuilt from a
   // database in the middle of a night (the service restarted) has the one the unbroken state had.
   float visits_per_flux(int band) const { return night_visits_per_flux_[band]; }
   // Incremented by every visit only (co-added depths change), with the last visit's band and cells.

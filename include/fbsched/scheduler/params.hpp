@@ -38,8 +38,8 @@ struct SchedulerParams {
   // Feasibility constraints by registered name, applied in this order (cheap masks first).
   std::vector<std::string> constraints;
 
-  double slew_scale_per_min = 0.43;        // s1 of Phi1 (paper Table 3), f1 in minutes
-  double footprint_scale_visits = 1.0;     // the footprint deficit's unit (visits per unit of Phi)
+  double slew_scale_per_min = 0.43;     // s1 of Phi1 (paper Table 3), f1 in minutes
+  double footprint_scale_visits = 1.0;  // the footprint deficit's unit (visits per unit of Phi)
   // What the per-pair footprint deficit counts: every visit as one ("visits"), or each visit by its depth
   // in visits of the band's mean depth so far ("depth"), so that cells whose visits are shallower (high
   // airmass at the footprint's edges) are visited more and the co-added depth, not the count, is uniform.

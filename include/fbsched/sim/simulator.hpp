@@ -4,11 +4,11 @@
 // closed or nothing is feasible. Every random input is a function of (seed, time), so a night depends only on
 // the feature state it starts with: the state is rebuilt from a database's visits to resume a run.
 #include <array>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <future>
-#include <climits>
 #include <memory>
 #include <mutex>
 #include <string>

@@ -34,8 +34,8 @@ class SurveyOutput {
  public:
   // Checks the output (directory, lock, existing file against the options), then creates the database or
   // opens, checks and replays it into sim. Throws Error naming what is wrong; nothing at out changes then.
-  SurveyOutput(const std::string& out, const io::Config& config, const io::SurveyModel& model,
-               Simulator& sim, std::uint64_t seed, const SurveyOutputOptions& options);
+  SurveyOutput(const std::string& out, const io::Config& config, const io::SurveyModel& model, Simulator& sim,
+               std::uint64_t seed, const SurveyOutputOptions& options);
   // A database not yet in place (no night committed) is discarded.
   ~SurveyOutput();
   SurveyOutput(const SurveyOutput&) = delete;
