@@ -1,6 +1,7 @@
 // Issue 15's measurement: POST /v1/next latency (p50, p99) and requests per second at nside 32 with 1, 8 and
 // 64 concurrent keep-alive clients against an in-process `fbsched serve` on loopback, and the service's
-// resident memory over the run. Usage: build/bench/serve_latency [SECONDS_PER_LEVEL] (default 10). Every
+// resident memory over the run (once a minute on long levels). Usage: build/bench/serve_latency
+// [SECONDS_PER_LEVEL] [CLIENTS,...] (default 10 s and 1,8,64). Every
 // client asks about "now" on a clock ten times faster than the wall (so the service recomputes a conditions
 // snapshot every 30 s) with a telescope position of its own.
 #include <fmt/format.h>
@@ -39,6 +40,13 @@ int main(int argc, char** argv) {
   using namespace fbsched;
   using Clock = std::chrono::steady_clock;
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
+  // Client counts, e.g. "1,8,64" (default) or "8" for a long memory run.
+  std::vector<int> levels;
+  for (std::string rest = argc > 2 ? argv[2] : "1,8,64"; !rest.empty();) {
+    const auto comma = rest.find(',');
+    levels.push_back(std::stoi(rest.substr(0, comma)));
+    rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+  }
   const std::string dir = std::filesystem::temp_directory_path() / fmt::format("serve_bench_{}", getpid());
   std::filesystem::create_directories(dir);
   const io::Config config;
@@ -67,7 +75,7 @@ int main(int argc, char** argv) {
   std::printf("service RSS at start %ld kB; each level %.0f s\n", rss0, seconds);
   std::printf("%8s %10s %10s %10s %12s %10s\n", "clients", "p50 ms", "p99 ms", "max ms", "requests/s",
               "RSS kB");
-  for (int clients : {1, 8, 64}) {
+  for (int clients : levels) {
     std::vector<std::vector<float>> lat(clients);
     std::atomic<bool> stop{false};
     std::atomic<long> failures{0};
@@ -93,7 +101,13 @@ int main(int argc, char** argv) {
           lat[c].push_back(ms);
         }
       });
-    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    // The service's memory once a minute during the level (flat: nothing grows with requests).
+    for (double waited = 0.0; waited < seconds;) {
+      const double dt = std::min(60.0, seconds - waited);
+      std::this_thread::sleep_for(std::chrono::duration<double>(dt));
+      waited += dt;
+      if (seconds > 60.0) std::printf("  %8.0f s  RSS %ld kB\n", waited, rss_kb());
+    }
     stop = true;
     for (auto& t : threads) t.join();
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();

@@ -29,9 +29,13 @@ train:
 # What the defaults were when the shipped theta was trained, so the command above reproduces it exactly (the
 # result depends only on the seeds, not on threads or ranks): the hand-tuned start, and the first Table 6
 # weights of GP and NES (the defaults have since scaled them by 1.3 and 0.75; the trained theta was kept, and
-# a one-year run with it still gives a footprint balance of 0.989).
+# a one-year run with it still gives a footprint balance of 0.989), and the footprint deficit counting visits
+# (session 6 made it count depth, footprint_measure: depth, which moves visits between the cells of a band,
+# not between bands or regions; the trained theta was kept: a year with it meets every issue 12 target and ten
+# years bring the WFD depth variance from 0.021-0.023 to 0.006-0.008).
 scheduler:
   theta: [1.0, 11.0, 0.2, 8.0, 1.0, 1.0]
+  footprint_measure: visits
 footprint:
   regions:
     - {name: SCP, dec_min_deg: -90.0, dec_max_deg: -62.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,

@@ -274,7 +274,7 @@ class Survey {
 
   py::dict visits() const { return visit_arrays(visits_); }
   py::dict summary() const { return summary_dict(sim::summarize(visits_, night_rows_, *model_)); }
-  int night() const { return sim_->in_night() ? night_ : night_; }
+  int night() const { return night_; }
   bool done() const { return finished_; }
   double mjd() const { return sim_->in_night() ? sim_->now_mjd() : NAN; }
   int nights() const { return nights_; }
