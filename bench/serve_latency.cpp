@@ -39,6 +39,7 @@ long rss_kb() {
 int main(int argc, char** argv) {
   using namespace fbsched;
   using Clock = std::chrono::steady_clock;
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines as they come
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
   // Client counts, e.g. "1,8,64" (default) or "8" for a long memory run.
   std::vector<int> levels;
