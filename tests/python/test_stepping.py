@@ -156,7 +156,6 @@ def test_a_python_basis_function_decides_exactly_as_its_cpp_twin():
     assert np.median(np.abs(c.visits["observationStartLST"] - c.visits["fieldRA"])) != pytest.approx(
         np.median(np.abs(b.visits["observationStartLST"] - b.visits["fieldRA"])))
     assert np.median(c.visits["airmass"]) > np.median(b.visits["airmass"])
-    assert "py_meridian" in fbsched.register_basis_function.__doc__ or True
 
 
 def test_a_python_constraint_excludes_what_it_says():
