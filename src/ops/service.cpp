@@ -275,10 +275,17 @@ void Service::close_nights_before(int night) {
     // The service knows when the telescope was busy, not when the dome was open: the visits' slew and
     // exposure time stand for the open time (a lower bound).
     r.open_s = busy_s;
-    r.status = !(std::isfinite(r.start_mjd) && std::isfinite(r.end_mjd))                     ? "no_night"
-               : count > 0                                                                   ? "observed"
-               : sim_->moment(0.5 * (r.start_mjd + r.end_mjd), {}).why == "downtime tonight" ? "downtime"
-                                                                                             : "cloudy";
+    bool downtime = false;
+    if (std::isfinite(r.start_mjd) && std::isfinite(r.end_mjd)) {
+      // The simulator's weather is shared with the decisions: read under their lock (db, then state: the
+      // order observed() takes them in).
+      std::lock_guard lock(state_mutex_);
+      downtime = sim_->moment(0.5 * (r.start_mjd + r.end_mjd), {}).downtime;
+    }
+    r.status = !(std::isfinite(r.start_mjd) && std::isfinite(r.end_mjd)) ? "no_night"
+               : count > 0                                               ? "observed"
+               : downtime                                                ? "downtime"
+                                                                         : "cloudy";
     if (r.status == "no_night") r.start_mjd = r.end_mjd = 0.0;
     db.begin();
     try {

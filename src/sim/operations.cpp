@@ -52,6 +52,7 @@ Simulator::Moment Simulator::moment(double mjd, const Measured& measured) {
   }
   if (weather_.downtime(m.night) != weather::DowntimeReason::kNone) {
     m.why = "downtime tonight";
+    m.downtime = true;
     m.retry_mjd = next_start(m.night + 1);
     return m;
   }

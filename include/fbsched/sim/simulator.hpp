@@ -111,6 +111,7 @@ class Simulator {
   struct Moment {
     int night = -1;
     bool observable = false;  // inside the night, no downtime, the dome open
+    bool downtime = false;    // scheduled or unscheduled downtime tonight
     std::string why;          // why not
     double retry_mjd = NAN;   // when asking again makes sense
     double night_start_mjd = NAN, night_end_mjd = NAN;
