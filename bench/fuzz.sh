@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzing (issue 13): builds the libFuzzer targets with clang, ASan and UBSan into build-fuzz/ and runs each
+# Fuzzing (issues 13 and 15): builds the libFuzzer targets with clang, ASan and UBSan into build-fuzz/ and runs each
 # for SECONDS (default 600) from its seed corpus in fuzz/corpus/<target>/ (new inputs go to a scratch copy).
 # Prints executions, executions per second, and crashes per target; a crash leaves its input in
 # build-fuzz/crashes/<target>/. Usage: bench/fuzz.sh [SECONDS] [TARGET...]
@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-600}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(config date csv db)
+[ ${#targets[@]} -gt 0 ] || targets=(config date csv db service)
 # clang's libFuzzer from Debian (not needed by the main build, so not in scripts/setup.sh).
 for p in clang libclang-rt-14-dev; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -6,6 +6,7 @@
 // snapshot every 30 s) with a telescope position of its own.
 #include <fmt/format.h>
 #include <httplib.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <atomic>
@@ -25,6 +26,48 @@
 #include "fbsched/sim/simulator.hpp"
 
 namespace {
+
+// Latencies in logarithmic buckets 1 percent wide from 1 us to 100 s: constant memory whatever the run's
+// length (a vector of every latency grew by ~40 MB an hour at these rates and was mistaken for the service's
+// memory), quantiles good to 1 percent.
+class LatencyHistogram {
+ public:
+  static constexpr double kMinMs = 1e-3, kStep = 1.01;
+  LatencyHistogram() : counts_(static_cast<std::size_t>(std::log(1e8) / std::log(kStep)) + 2, 0) {}
+  void add(double ms) {
+    const double b = ms <= kMinMs ? 0.0 : std::log(ms / kMinMs) / std::log(kStep) + 1.0;
+    ++counts_[std::min(counts_.size() - 1, static_cast<std::size_t>(b))];
+    ++n_;
+    max_ms_ = std::max(max_ms_, ms);
+  }
+  void merge(const LatencyHistogram& o) {
+    for (std::size_t i = 0; i < counts_.size(); ++i) counts_[i] += o.counts_[i];
+    n_ += o.n_;
+    max_ms_ = std::max(max_ms_, o.max_ms_);
+  }
+  long count() const { return n_; }
+  double max_ms() const { return max_ms_; }
+  // The upper edge of the bucket holding the p-quantile.
+  double quantile_ms(double p) const {
+    const long rank = std::min<long>(n_ - 1, static_cast<long>(p * static_cast<double>(n_)));
+    long seen = 0;
+    for (std::size_t i = 0; i < counts_.size(); ++i)
+      if ((seen += counts_[i]) > rank) return kMinMs * std::pow(kStep, static_cast<double>(i));
+    return max_ms_;
+  }
+
+ private:
+  std::vector<long> counts_;
+  long n_ = 0;
+  double max_ms_ = 0.0;
+};
+
+// Bytes the program holds from malloc (all arenas when run with MALLOC_ARENA_MAX=1; otherwise the main
+// arena's): flat while RSS grows means fragmentation or thread caches, not a leak.
+long heap_in_use_kb() {
+  const struct mallinfo2 mi = mallinfo2();
+  return static_cast<long>((mi.uordblks + mi.hblkhd) / 1024);
+}
 
 long rss_kb() {
   std::ifstream f("/proc/self/status");
@@ -77,7 +120,7 @@ int main(int argc, char** argv) {
   std::printf("%8s %10s %10s %10s %12s %10s\n", "clients", "p50 ms", "p99 ms", "max ms", "requests/s",
               "RSS kB");
   for (int clients : levels) {
-    std::vector<std::vector<float>> lat(clients);
+    std::vector<LatencyHistogram> lat(clients);
     std::atomic<bool> stop{false};
     std::atomic<long> failures{0};
     std::vector<std::thread> threads;
@@ -97,9 +140,9 @@ int main(int argc, char** argv) {
               {"telescope", {{"alt_deg", 40.0 + (c % 40)}, {"az_deg", std::fmod(37.0 * c + k, 360.0)}}}};
           const auto q0 = Clock::now();
           const auto r = cli.Post("/v1/next", body.dump(), "application/json");
-          const float ms = std::chrono::duration<float, std::milli>(Clock::now() - q0).count();
+          const double ms = std::chrono::duration<double, std::milli>(Clock::now() - q0).count();
           if (!r || r->status != 200) ++failures;
-          lat[c].push_back(ms);
+          lat[c].add(ms);
         }
       });
     // The service's memory once a minute during the level (flat: nothing grows with requests).
@@ -107,19 +150,16 @@ int main(int argc, char** argv) {
       const double dt = std::min(60.0, seconds - waited);
       std::this_thread::sleep_for(std::chrono::duration<double>(dt));
       waited += dt;
-      if (seconds > 60.0) std::printf("  %8.0f s  RSS %ld kB\n", waited, rss_kb());
+      if (seconds > 60.0)
+        std::printf("  %8.0f s  RSS %ld kB  heap in use %ld kB\n", waited, rss_kb(), heap_in_use_kb());
     }
     stop = true;
     for (auto& t : threads) t.join();
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-    std::vector<float> all;
-    for (const auto& v : lat) all.insert(all.end(), v.begin(), v.end());
-    std::sort(all.begin(), all.end());
-    auto q = [&](double p) {
-      return all[std::min(all.size() - 1, static_cast<std::size_t>(p * all.size()))];
-    };
-    std::printf("%8d %10.3f %10.3f %10.3f %12.0f %10ld%s\n", clients, q(0.5), q(0.99), all.back(),
-                static_cast<double>(all.size()) / wall, rss_kb(),
+    LatencyHistogram all;
+    for (const auto& h : lat) all.merge(h);
+    std::printf("%8d %10.3f %10.3f %10.3f %12.0f %10ld%s\n", clients, all.quantile_ms(0.5),
+                all.quantile_ms(0.99), all.max_ms(), static_cast<double>(all.count()) / wall, rss_kb(),
                 failures ? fmt::format("  ({} failed)", failures.load()).c_str() : "");
   }
   server.stop();

@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   fbsched::app::add_train_command(app, global);
   fbsched::app::add_slices_command(app, global);
   fbsched::app::add_serve_command(app, global);
+  fbsched::app::add_ensemble_command(app, global);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

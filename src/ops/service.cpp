@@ -10,21 +10,13 @@
 #include "fbsched/io/explain.hpp"
 #include "fbsched/ops/request.hpp"
 #include "fbsched/sim/run_info.hpp"
+#include "fbsched/util/files.hpp"
 #include "fbsched/util/limits.hpp"
 
 namespace fbsched::ops {
 namespace {
 
 using nlohmann::json;
-
-std::string fnv1a_hex(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return fmt::format("{:016x}", h);
-}
 
 json finite_or_null(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
@@ -86,7 +78,7 @@ Service::Service(const io::Config& config, std::uint64_t seed, const std::string
   const std::vector<io::VisitRow> visits = db.visits();
   visits_ = static_cast<std::int64_t>(visits.size());
   if (!visits.empty()) last_visit_mjd_ = visits.back().mjd;
-  config_hash_ = fnv1a_hex(config_.dump());
+  config_hash_ = util::fnv1a_hex(config_.dump());
   started_ = std::chrono::steady_clock::now();
 }
 

@@ -216,6 +216,12 @@ void Simulator::refresh_conditions() {
         &id);
     cur_ = cached_.get();
     snapshot_id_ = id;
+  } else if (sky_cache_) {
+    const auto sky =
+        sky_cache_->get(tk, [&](sky::SkySnapshot& c) { m_.conditions.compute_sky(tk, c, airmass_limit); });
+    m_.conditions.apply_weather(*sky, weather_.fwhm500_arcsec(tk), weather_.cloud_fraction(tk), cond_);
+    cur_ = &cond_;
+    ++snapshot_id_;
   } else {
     if (n.pending.valid() && n.pending_t == tk) {
       n.pending.get();
@@ -230,7 +236,7 @@ void Simulator::refresh_conditions() {
   }
   n.have_cond = true;
   n.next_refresh = n.start + static_cast<double>(k + 1) * step;
-  if (!cache_ && params_.prefetch && n.next_refresh < n.end) {
+  if (!cache_ && !sky_cache_ && params_.prefetch && n.next_refresh < n.end) {
     n.pending_t = n.next_refresh;
     const double fw = weather_.fwhm500_arcsec(n.pending_t), cl = weather_.cloud_fraction(n.pending_t);
     n.pending = std::async(std::launch::async, [this, fw, cl, t_next = n.pending_t, airmass_limit] {

@@ -54,24 +54,22 @@ ConditionsModel::ConditionsModel(const SkyGrid& grid, ConditionsParams params)
 
 void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditions& out,
                               float airmass_limit) const {
+  thread_local SkySnapshot sky;
+  compute_sky(mjd, sky, airmass_limit);
+  apply_weather(sky, fwhm500, cloud, out);
+}
+
+void ConditionsModel::compute_sky(double mjd, SkySnapshot& out, float airmass_limit) const {
   const int n = grid_->size();
   out.mjd = mjd;
   out.frame = astro::make_frame(params_.site, mjd, params_.dut1_s);
   out.sun_moon = astro::sun_moon(out.frame);
-  out.fwhm500_arcsec = fwhm500;
-  out.cloud = cloud;
   for (auto* v : {&out.alt_rad, &out.az_rad, &out.airmass, &out.ha_rad, &out.moon_sep_rad}) v->resize(n);
-  for (int b = 0; b < kNumBands; ++b) {
-    out.sky_mag[b].resize(n);
-    out.m5[b].resize(n);
-  }
   thread_local std::vector<float> sin_alt, cos_moon, cos_az_sun, log_x;
-  thread_local std::array<std::vector<float>, kNumBands> ratio;
   sin_alt.resize(n);
   cos_moon.resize(n);
   cos_az_sun.resize(n);
   log_x.resize(n);
-
   // Horizon components from the frame's matrix: one 3x3 product per cell, then the angles.
   const auto& H = out.frame.icrs_to_horizon;
   const auto& E = out.frame.icrs_to_hadec;
@@ -133,46 +131,66 @@ void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditio
   for (int c = 0; c < n; ++c)
     if (!(sa[c] > 0.0f)) airmass[c] = inf;
 
-  // Sky brightness and depth only where they can matter: at or below airmass_limit (the scheduler's horizon),
-  // gathered into compact arrays (the rest get sky NaN and m5 -inf).
-  thread_local std::vector<int> idx;
-  thread_local std::vector<float> c_sa, c_cm, c_ms, c_cas, c_lx, c_am;
+  // Sky brightness only where it can matter: at or below airmass_limit (the scheduler's horizon), gathered
+  // into compact arrays (the depth is computed from these by apply_weather).
+  auto& idx = out.idx;
   idx.clear();
   for (int c = 0; c < n; ++c)
     if (airmass[c] <= airmass_limit) idx.push_back(c);
   const int m = static_cast<int>(idx.size());
-  for (auto* v : {&c_sa, &c_cm, &c_ms, &c_cas, &c_lx, &c_am}) v->resize(m);
+  for (auto* v : {&out.c_sin_alt, &out.c_log_x, &out.c_airmass}) v->resize(m);
+  thread_local std::vector<float> c_cm, c_ms, c_cas;
+  for (auto* v : {&c_cm, &c_ms, &c_cas}) v->resize(m);
   for (int i = 0; i < m; ++i) {
     const int c = idx[i];
-    c_sa[i] = sa[c];
+    out.c_sin_alt[i] = sa[c];
     c_cm[i] = cmo[c];
     c_ms[i] = msep[c];
     c_cas[i] = cas[c];
-    c_lx[i] = lx[c];
-    c_am[i] = airmass[c];
+    out.c_log_x[i] = lx[c];
+    out.c_airmass[i] = airmass[c];
   }
-  thread_local std::array<std::vector<float>, kNumBands> c_mag, c_m5;
   std::array<float*, kNumBands> mag_ptr{}, ratio_ptr{};
   for (int b = 0; b < kNumBands; ++b) {
-    ratio[b].resize(m);
-    c_mag[b].resize(m);
-    c_m5[b].resize(m);
-    mag_ptr[b] = c_mag[b].data();
-    ratio_ptr[b] = ratio[b].data();
+    out.c_ratio[b].resize(m);
+    out.c_sky_mag[b].resize(m);
+    mag_ptr[b] = out.c_sky_mag[b].data();
+    ratio_ptr[b] = out.c_ratio[b].data();
   }
-  sky_.evaluate(out.sun_moon,
-                SkyPoints{static_cast<std::size_t>(m), c_sa.data(), c_cm.data(), c_ms.data(), c_cas.data()},
-                mag_ptr, &ratio_ptr);
+  sky_.evaluate(
+      out.sun_moon,
+      SkyPoints{static_cast<std::size_t>(m), out.c_sin_alt.data(), c_cm.data(), c_ms.data(), c_cas.data()},
+      mag_ptr, &ratio_ptr);
+}
 
+void ConditionsModel::apply_weather(const SkySnapshot& sky, double fwhm500, double cloud,
+                                    Conditions& out) const {
+  const int n = static_cast<int>(sky.alt_rad.size());
+  out.mjd = sky.mjd;
+  out.frame = sky.frame;
+  out.sun_moon = sky.sun_moon;
+  out.fwhm500_arcsec = fwhm500;
+  out.cloud = cloud;
+  out.alt_rad = sky.alt_rad;
+  out.az_rad = sky.az_rad;
+  out.airmass = sky.airmass;
+  out.ha_rad = sky.ha_rad;
+  out.moon_sep_rad = sky.moon_sep_rad;
+  const int m = static_cast<int>(sky.idx.size());
+  const float inf = std::numeric_limits<float>::infinity();
   const double cloud_mag = params_.cloud_extinction_mag_per_unit * cloud;
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  thread_local std::vector<float> c_m5;
+  c_m5.resize(m);
   for (int b = 0; b < kNumBands; ++b) {
+    out.sky_mag[b].resize(n);
+    out.m5[b].resize(n);
     const M5Constants k = m5_constants(params_.bands[b], params_.seeing, fwhm500, cloud_mag);
-    const float* mag = c_mag[b].data();
-    const float* rat = ratio[b].data();
-    float* m5 = c_m5[b].data();
-    const float* am = c_am.data();
-    const float* lxs = c_lx.data();
+    const float* mag = sky.c_sky_mag[b].data();
+    const float* rat = sky.c_ratio[b].data();
+    float* m5 = c_m5.data();
+    const float* am = sky.c_airmass.data();
+    const float* lxs = sky.c_log_x.data();
     const float m_dark = static_cast<float>(params_.bands[b].m_dark);
 #pragma omp simd
     for (int i = 0; i < m; ++i) {
@@ -187,9 +205,9 @@ void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditio
     std::fill(out_m5, out_m5 + n, -inf);
     for (int i = 0; i < m; ++i) {
       // Below the horizon (airmass +inf, only reachable with an infinite limit) the depth stays -inf.
-      if (!(c_sa[i] > 0.0f)) continue;
-      out_mag[idx[i]] = mag[i];
-      out_m5[idx[i]] = m5[i];
+      if (!(sky.c_sin_alt[i] > 0.0f)) continue;
+      out_mag[sky.idx[i]] = mag[i];
+      out_m5[sky.idx[i]] = m5[i];
     }
   }
 }

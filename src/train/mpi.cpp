@@ -1,5 +1,6 @@
 #include "fbsched/train/mpi.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -107,6 +108,35 @@ void MpiSession::finish() const {
   MPI_Bcast(header, 2, MPI_INT, 0, MPI_COMM_WORLD);
 }
 
+void MpiSession::barrier() const {
+  if (active()) MPI_Barrier(MPI_COMM_WORLD);
+}
+
+std::vector<std::string> MpiSession::gather_texts(const std::string& mine) const {
+  if (!active()) return {mine};
+  // Lengths first, then the bytes at their offsets.
+  int length = static_cast<int>(mine.size());
+  std::vector<int> lengths(static_cast<std::size_t>(size_), 0), offsets(static_cast<std::size_t>(size_), 0);
+  MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::vector<char> all;
+  if (rank_ == 0) {
+    long total = 0;
+    for (int r = 0; r < size_; ++r) {
+      offsets[static_cast<std::size_t>(r)] = static_cast<int>(total);
+      total += lengths[static_cast<std::size_t>(r)];
+    }
+    all.resize(static_cast<std::size_t>(std::max(1L, total)));
+  }
+  MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0,
+              MPI_COMM_WORLD);
+  std::vector<std::string> out;
+  if (rank_ == 0)
+    for (int r = 0; r < size_; ++r)
+      out.emplace_back(all.data() + offsets[static_cast<std::size_t>(r)],
+                       static_cast<std::size_t>(lengths[static_cast<std::size_t>(r)]));
+  return out;
+}
+
 #else
 
 bool MpiSession::available() {
@@ -119,6 +149,10 @@ BatchEvaluator MpiSession::distribute(BatchEvaluator local) const {
 }
 void MpiSession::serve(const BatchEvaluator&) const {}
 void MpiSession::finish() const {}
+void MpiSession::barrier() const {}
+std::vector<std::string> MpiSession::gather_texts(const std::string& mine) const {
+  return {mine};
+}
 void MpiSession::abort(int code) const {
   std::exit(code);
 }

@@ -53,6 +53,10 @@ class Simulator {
 
   // Conditions snapshots from (and into) a cache shared with other simulations of the same nights.
   void use_conditions_cache(std::shared_ptr<ConditionsCache> cache) { cache_ = std::move(cache); }
+  // The weather-independent part of each snapshot from (and into) a cache shared with simulations of the
+  // same nights under other weather (an ensemble, issue 16); this simulation adds its own weather. The
+  // visits are the same as without it, bit for bit. No prefetch then (the other cores run the others).
+  void use_sky_cache(std::shared_ptr<SkyCache> cache) { sky_cache_ = std::move(cache); }
   // Called after every visit, before the next decision (training updates theta here).
   using VisitHook = std::function<void(const scheduler::Decision&, const io::VisitRow&)>;
   void on_visit(VisitHook hook) { hook_ = std::move(hook); }
@@ -162,6 +166,7 @@ class Simulator {
   std::uint64_t snapshot_id_ = 0;        // changes with cond_ (the scheduler reuses per-snapshot work)
   const sky::Conditions* cur_ = &cond_;  // the snapshot in use (cond_ or a cached one)
   std::shared_ptr<ConditionsCache> cache_;
+  std::shared_ptr<SkyCache> sky_cache_;
   std::shared_ptr<const sky::Conditions> cached_;  // the snapshot in use when it comes from cache_
   VisitHook hook_;
   std::int64_t next_id_ = 0;

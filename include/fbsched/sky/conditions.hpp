@@ -26,6 +26,20 @@ struct Conditions {
   int size() const { return static_cast<int>(alt_rad.size()); }
 };
 
+// The part of a snapshot that does not depend on the weather (the frame, the Sun and Moon, each cell's
+// place and sky brightness): one per snapshot time whatever the weather realisation, so an ensemble of
+// realisations computes it once (issue 16). The brightness is kept for the cells at or below the airmass
+// limit only, in compact arrays (cell idx[i]), with what the depth needs.
+struct SkySnapshot {
+  double mjd = 0.0;
+  astro::Frame frame;
+  astro::SunMoon sun_moon;
+  std::vector<float> alt_rad, az_rad, airmass, ha_rad, moon_sep_rad;  // per cell
+  std::vector<int> idx;
+  std::vector<float> c_sin_alt, c_log_x, c_airmass;
+  std::array<std::vector<float>, kNumBands> c_sky_mag, c_ratio;  // ratio: sky flux / dark zenith flux
+};
+
 // Conditions at one direction, with every band's seeing and depth (for `fbsched sky` and visit records).
 struct PointConditions {
   double mjd = 0.0, ra_rad = 0.0, dec_rad = 0.0;
@@ -53,6 +67,11 @@ class ConditionsModel {
   // horizon makes the rest irrelevant, and skipping them saves most of the cost.
   void compute(double mjd, double fwhm500_arcsec, double cloud, Conditions& out,
                float airmass_limit = std::numeric_limits<float>::infinity()) const;
+  // The same in two steps: the weather-independent part, then the weather's (seeing and clouds set m5).
+  // compute() is exactly apply_weather(compute_sky()).
+  void compute_sky(double mjd, SkySnapshot& out,
+                   float airmass_limit = std::numeric_limits<float>::infinity()) const;
+  void apply_weather(const SkySnapshot& sky, double fwhm500_arcsec, double cloud, Conditions& out) const;
   PointConditions at(double mjd, double ra_rad, double dec_rad, double fwhm500_arcsec, double cloud) const;
   // The same with the Sun and Moon places taken from `recent` (computed up to minutes earlier: they move less
   // than 0.05 deg in 5 minutes), their alt/az recomputed for mjd. Saves the ephemeris per visit.

@@ -3,6 +3,9 @@
 // copies of the same command line; rank 0 runs the optimizer and every rank evaluates its share of each batch
 // (point i on rank i mod K, on its own threads). Values go back to rank 0 in their slots, so the result is
 // the same for any K. Without mpirun (or in a build without MPI) the session is inactive: one process.
+#include <string>
+#include <vector>
+
 #include "fbsched/train/de.hpp"
 
 namespace fbsched::train {
@@ -26,6 +29,10 @@ class MpiSession {
   void serve(const BatchEvaluator& local) const;
   // Rank 0: release the serving ranks.
   void finish() const;
+  // Every rank waits here for the others (no-op when inactive).
+  void barrier() const;
+  // Rank 0: every rank's text, in rank order (its own first); other ranks: empty. An ensemble's records.
+  std::vector<std::string> gather_texts(const std::string& mine) const;
   // Ends every rank at once (an error on one would leave the others waiting in a collective).
   [[noreturn]] void abort(int code) const;
 

@@ -18,6 +18,8 @@ inline constexpr int kMaxMetricsNside = 512;
 inline constexpr long kMaxTdDecisions = 10000000;
 // `slices`: points per slice (each is one episode).
 inline constexpr int kMaxSlicePoints = 1000;
+// `ensemble`: realisations (seeds) per configuration.
+inline constexpr int kMaxRealisations = 1000;
 // `simulate --explain K`: candidates kept per decision.
 inline constexpr int kMaxExplainTopK = 1000;
 

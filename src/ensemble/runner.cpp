@@ -1,0 +1,213 @@
+#include "fbsched/ensemble/runner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "fbsched/io/model_config.hpp"
+#include "fbsched/io/survey_model.hpp"
+#include "fbsched/metrics/metrics.hpp"
+#include "fbsched/metrics/metrics_json.hpp"
+#include "fbsched/sim/conditions_cache.hpp"
+#include "fbsched/sim/simulator.hpp"
+#include "fbsched/sim/survey_output.hpp"
+#include "fbsched/train/parallel.hpp"
+#include "fbsched/util/error.hpp"
+#include "fbsched/util/files.hpp"
+
+namespace fbsched::ensemble {
+namespace fs = std::filesystem;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(fmt::format("cannot read {}", path));
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(fmt::format("{}: not an ensemble file ({})", path, e.what()));
+  }
+}
+
+// A realisation in progress: its simulator and the database it writes.
+struct Live {
+  std::size_t strategy = 0;
+  std::uint64_t seed = 0;
+  std::string db, record;
+  std::unique_ptr<sim::Simulator> sim;
+  std::unique_ptr<sim::SurveyOutput> out;
+  long visits = 0;
+};
+
+}  // namespace
+
+Runner::Runner(std::vector<Strategy> strategies, RunOptions options, bool primary)
+    : strategies_(std::move(strategies)), o_(std::move(options)) {
+  if (strategies_.empty()) throw Error("an ensemble needs a configuration");
+  if (o_.seeds.empty()) throw Error("an ensemble needs at least one seed");
+  if (o_.out_dir.empty()) throw Error("--out is required");
+  if (o_.threads < 1) throw Error(fmt::format("--threads {} is below 1", o_.threads));
+  for (const auto& s : strategies_)
+    configurations_.push_back({s.label, s.config_path, util::fnv1a_hex(s.config.dump())});
+  start_mjd_ = o_.start_mjd ? *o_.start_mjd : io::survey_start_from(strategies_[0].config);
+  if (!primary) return;  // the first rank checks and writes the directory; the others wait for it
+  const std::string manifest_path = (fs::path(o_.out_dir) / "ensemble.json").string();
+  std::error_code ec;
+  if (fs::exists(o_.out_dir, ec) && !fs::is_directory(o_.out_dir, ec))
+    throw Error(fmt::format("--out {} exists and is not a directory", o_.out_dir));
+  if (fs::exists(manifest_path, ec)) {
+    if (!o_.resume)
+      throw Error(fmt::format("{} already holds an ensemble: give --resume to continue it, or another --out",
+                              o_.out_dir));
+    const nlohmann::json old = read_json(manifest_path), now = manifest();
+    for (const char* key : {"configurations", "nights", "start_mjd", "metrics_nside"})
+      if (old.value(key, nlohmann::json()) != now[key])
+        throw Error(fmt::format("cannot resume the ensemble in {}: its {} was {}, this command's is {}",
+                                o_.out_dir, key, old.value(key, nlohmann::json()).dump(), now[key].dump()));
+  } else if (fs::exists(o_.out_dir, ec) && !fs::is_empty(o_.out_dir, ec)) {
+    throw Error(fmt::format("--out {} is not empty and holds no ensemble (ensemble.json)", o_.out_dir));
+  }
+  fs::create_directories(fs::path(o_.out_dir) / "realisations", ec);
+  fs::create_directories(fs::path(o_.out_dir) / "db", ec);
+  if (ec) throw Error(fmt::format("cannot create {}: {}", o_.out_dir, ec.message()));
+  util::write_file_atomically(manifest_path, manifest().dump(2) + "\n");
+}
+
+nlohmann::json Runner::manifest() const {
+  nlohmann::json c = nlohmann::json::array();
+  for (const auto& x : configurations_)
+    c.push_back({{"label", x.label}, {"config", x.path.empty() ? "(defaults)" : x.path}, {"hash", x.hash}});
+  return {{"configurations", c},
+          {"nights", o_.nights},
+          {"start_mjd", start_mjd_},
+          {"metrics_nside", o_.metrics_nside}};
+}
+
+std::string Runner::record_path(const Strategy& s, std::uint64_t seed) const {
+  return (fs::path(o_.out_dir) / "realisations" / fmt::format("{}_seed{}.json", s.label, seed)).string();
+}
+
+std::string Runner::db_path(const Strategy& s, std::uint64_t seed) const {
+  return (fs::path(o_.out_dir) / "db" / fmt::format("{}_seed{}.db", s.label, seed)).string();
+}
+
+std::vector<Realisation> Runner::run(int rank, int ranks) {
+  const auto wall0 = Clock::now();
+  auto say = [&](const std::string& line) {
+    if (o_.progress) o_.progress(line);
+  };
+  std::vector<Realisation> records;
+  std::vector<std::unique_ptr<io::SurveyModel>> models(strategies_.size());
+  std::vector<std::shared_ptr<sim::SkyCache>> caches(strategies_.size());
+  std::vector<Live> live;
+  const int n_seeds = static_cast<int>(o_.seeds.size());
+  for (int i = rank; i < size(); i += ranks) {
+    const std::size_t k = static_cast<std::size_t>(i / n_seeds);
+    const Strategy& s = strategies_[k];
+    const std::uint64_t seed = o_.seeds[static_cast<std::size_t>(i % n_seeds)];
+    const std::string record = record_path(s, seed);
+    if (o_.resume && fs::exists(record)) {
+      Realisation r = Realisation::from_json(read_json(record));
+      if (r.label != s.label || r.seed != seed)
+        throw Error(fmt::format("{} is not the record of {} seed {}", record, s.label, seed));
+      say(fmt::format("{} seed {}: finished before, kept", s.label, seed));
+      records.push_back(std::move(r));
+      continue;
+    }
+    if (!models[k]) {
+      models[k] = io::SurveyModel::build(s.config);
+      if (o_.start_mjd) models[k]->start_mjd = *o_.start_mjd;
+      caches[k] = std::make_shared<sim::SkyCache>();
+    }
+    Live l;
+    l.strategy = k;
+    l.seed = seed;
+    l.db = db_path(s, seed);
+    l.record = record;
+    l.sim = std::make_unique<sim::Simulator>(*models[k], seed, sim::sim_params_from(s.config));
+    l.sim->use_sky_cache(caches[k]);
+    sim::SurveyOutputOptions oo;
+    oo.nights = o_.nights;
+    oo.resume = o_.resume;  // a database left by a killed run continues from its last night
+    l.out = std::make_unique<sim::SurveyOutput>(l.db, s.config, *models[k], *l.sim, seed, oo);
+    if (o_.resume && l.out->first_night() > 0)
+      say(fmt::format("{} seed {}: resumed at night {}", s.label, seed, l.out->first_night()));
+    live.push_back(std::move(l));
+  }
+
+  // Night by night, every live realisation on the threads; the night's sky snapshots are then dropped.
+  int first = o_.nights;
+  for (const Live& l : live) first = std::min(first, l.out->first_night());
+  const int every = std::max(1, (o_.nights - first) / 20);
+  for (int n = first; n < o_.nights; ++n) {
+    std::vector<Live*> active;
+    for (Live& l : live)
+      if (l.out->first_night() <= n) active.push_back(&l);
+    train::parallel_map(static_cast<int>(active.size()), o_.threads, [&](int j) {
+      Live& l = *active[static_cast<std::size_t>(j)];
+      const sim::NightResult r = l.sim->run_night(n);
+      l.out->write_night(r);
+      l.visits += static_cast<long>(r.visits.size());
+      return 0.0;
+    });
+    for (auto& c : caches)
+      if (c) c->erase_before(INFINITY);
+    const int done = n - first + 1, total = o_.nights - first;
+    if (done % every == 0 || n + 1 == o_.nights) {
+      const double el = std::chrono::duration<double>(Clock::now() - wall0).count();
+      long visits = 0;
+      for (const Live& l : live) visits += l.visits;
+      say(fmt::format(
+          "night {}/{}: {} realisations running, {:.0f} visits each, {:.0f} s elapsed, ETA {:.0f} s", n + 1,
+          o_.nights, live.size(), live.empty() ? 0.0 : static_cast<double>(visits) / live.size(), el,
+          el / done * (total - done) * 1.05));
+    }
+  }
+  for (Live& l : live) {
+    l.out->finish();
+    l.out.reset();  // closes the database and releases its lock
+    l.sim.reset();
+  }
+
+  // Each realisation's metrics, as `fbsched metrics` computes them, on the threads.
+  std::vector<Realisation> fresh(live.size());
+  train::parallel_map(static_cast<int>(live.size()), o_.threads, [&](int j) {
+    const Live& l = live[static_cast<std::size_t>(j)];
+    const Strategy& s = strategies_[l.strategy];
+    const metrics::SurveyMetrics m = metrics::compute_metrics(
+        metrics::read_visit_table(l.db), io::metrics_params_from(s.config, o_.metrics_nside));
+    Realisation& r = fresh[static_cast<std::size_t>(j)];
+    r.label = s.label;
+    r.seed = l.seed;
+    r.figures = flatten_figures(metrics::to_json(m));
+    r.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+    util::write_file_atomically(l.record, r.to_json().dump(1) + "\n");
+    if (!o_.keep_db) {
+      std::error_code ec;
+      for (const char* ext : {"", "-wal", "-shm"}) fs::remove(l.db + ext, ec);
+    }
+    return 0.0;
+  });
+  for (Realisation& r : fresh) {
+    auto f = [&](const char* name) {
+      auto it = r.figures.find(name);
+      return it == r.figures.end() ? std::nan("") : it->second;
+    };
+    say(fmt::format(
+        "{} seed {}: {:.0f} visits, open-shutter fraction {:.3f}, WFD pairs {:.3f}, WFD r depth {:.2f}",
+        r.label, r.seed, f("visits"), f("open_shutter_fraction"), f("regions.WFD.pair_fraction_median"),
+        f("regions.WFD.r.coadd_median")));
+    records.push_back(std::move(r));
+  }
+  return records;
+}
+
+}  // namespace fbsched::ensemble
