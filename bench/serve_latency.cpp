@@ -112,6 +112,26 @@ int main(int argc, char** argv) {
   so.port = 0;
   so.log = false;
   so.threads = 72;
+  if (levels.size() == 1 && levels[0] == 0) {
+    // Level 0: the service alone, asked in a loop without HTTP, for where memory goes.
+    const auto start = Clock::now();
+    long k = 0;
+    for (double el = 0.0, next_print = 60.0; el < seconds; ++k) {
+      const double mjd = std::min(t1, t0 + 10.0 * el / 86400.0);
+      const nlohmann::json body = {
+          {"mjd", mjd},
+          {"telescope", {{"alt_deg", 40.0 + (k % 40)}, {"az_deg", std::fmod(37.0 * k, 360.0)}}}};
+      (void)service.next(body);
+      el = std::chrono::duration<double>(Clock::now() - start).count();
+      if (el >= next_print) {
+        std::printf("  %8.0f s  %ld requests  RSS %ld kB  heap in use %ld kB\n", el, k, rss_kb(),
+                    heap_in_use_kb());
+        next_print += 60.0;
+      }
+    }
+    std::filesystem::remove_all(dir);
+    return 0;
+  }
   ops::HttpServer server(service, so);
   server.bind();
   std::thread serving([&] { server.serve(); });

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "fbsched/io/config.hpp"
+#include "fbsched/ops/request.hpp"
 #include "fbsched/ops/service.hpp"
 
 namespace {
@@ -37,14 +38,9 @@ fbsched::ops::Service& service() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1 || size > 65536) return 0;  // the server refuses bodies over 64 KiB before parsing
   auto& s = service();
-  nlohmann::json body;
   try {
-    body = nlohmann::json::parse(reinterpret_cast<const char*>(data) + 1,
-                                 reinterpret_cast<const char*>(data) + size);
-  } catch (const nlohmann::json::parse_error&) {
-    return 0;  // the server answers 400 "malformed JSON"
-  }
-  try {
+    const nlohmann::json body =
+        fbsched::ops::parse_body(std::string(reinterpret_cast<const char*>(data) + 1, size - 1));
     const auto answer = (data[0] & 1) ? s.observed(body) : s.next(body);
     (void)answer.dump();
   } catch (const fbsched::ops::RequestError& e) {

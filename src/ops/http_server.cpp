@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <fstream>
 
+#include "fbsched/ops/request.hpp"
+
 namespace fbsched::ops {
 namespace {
 
@@ -14,7 +16,7 @@ using nlohmann::json;
 
 void reply(httplib::Response& res, int status, const json& body) {
   res.status = status;
-  res.set_content(body.dump() + "\n", "application/json");
+  res.set_content(body.dump(-1, ' ', false, json::error_handler_t::replace) + "\n", "application/json");
 }
 
 void error(httplib::Response& res, int status, const std::string& message) {
@@ -92,15 +94,7 @@ HttpServer::HttpServer(Service& service, ServerOptions options)
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     };
   };
-  auto body = [](const httplib::Request& req) {
-    try {
-      return json::parse(req.body);
-    } catch (const json::parse_error& e) {
-      std::string what = e.what();
-      if (const auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
-      throw RequestError(400, fmt::format("malformed JSON: {}", what));
-    }
-  };
+  auto body = [](const httplib::Request& req) { return parse_body(req.body); };
   auto authorised = [this](const httplib::Request& req) {
     if (o_.token.empty())
       throw RequestError(403, "writes are disabled: the service was started without --token-file");

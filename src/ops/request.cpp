@@ -10,6 +10,21 @@
 #include "fbsched/sky/bands.hpp"
 
 namespace fbsched::ops {
+
+nlohmann::json parse_body(const std::string& text) {
+  try {
+    nlohmann::json j = nlohmann::json::parse(text);
+    // The parser passes strings through unchecked; dumping checks their UTF-8 (text that is not would be
+    // echoed in errors and stored in the database).
+    (void)j.dump();
+    return j;
+  } catch (const nlohmann::json::exception& e) {
+    // nlohmann's message starts with its own tag ("[json.exception.parse_error.101] parse error at ...").
+    std::string what = e.what();
+    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw RequestError(400, fmt::format("malformed JSON: {}", what));
+  }
+}
 namespace {
 
 using nlohmann::json;

@@ -95,8 +95,10 @@ json Service::next(const json& request) {
   std::vector<float> theta;
   double fw = NAN, cl = NAN, t_start = NAN;
   observatory::Slew s;
-  {
-    // Only the decision and what reads the feature state or the weather under the lock; the rest after.
+  bool answered = false;  // no visit: out holds the answer
+  // The decision on the decision thread (see decision_thread.hpp), under the state lock with what reads the
+  // feature state or the weather; the rest after.
+  decisions_.run([&] {
     std::lock_guard lock(state_mutex_);
     if (mjd < last_visit_mjd_)
       throw RequestError(409, fmt::format("field 'mjd': MJD {:.6f} is before the latest reported visit (MJD "
@@ -108,7 +110,8 @@ json Service::next(const json& request) {
       out["visit"] = nullptr;
       out["reason"] = mo.why;
       out["retry_mjd"] = finite_or_null(mo.retry_mjd);
-      return out;
+      answered = true;
+      return;
     }
     double retry = NAN;
     try {
@@ -122,7 +125,8 @@ json Service::next(const json& request) {
       out["visit"] = nullptr;
       out["reason"] = d.why_none.empty() ? std::string("no feasible pair") : d.why_none;
       out["retry_mjd"] = finite_or_null(retry);
-      return out;
+      answered = true;
+      return;
     }
     const astro::Frame f = astro::make_frame(model_->site, mjd, model_->almanac.dut1_s);
     const astro::AltAz aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
@@ -132,8 +136,8 @@ json Service::next(const json& request) {
     fw = w.fwhm500;
     cl = w.cloud;
     theta = sim_->scheduler().theta();
-    out["night"] = mo.night;
-  }
+  });
+  if (answered) return out;
   const observatory::Observatory& obs = model_->observatory;
   // The expected visit: the models' conditions where and when the exposure would start.
   const sky::PointConditions pc = model_->conditions.at(t_start, d.ra_rad, d.dec_rad, fw, cl);
@@ -194,6 +198,12 @@ json Service::observed(const json& request) {
                                      "reported visit (MJD {:.6f}): time runs one way",
                                      rv.mjd, last_visit_mjd_));
     const sim::Simulator::Moment mo = sim_->moment(rv.mjd, sim::Simulator::Measured{NAN, NAN, 1});
+    // Asking about a later night moved the feature state on to it (found by fuzz/fuzz_service.cpp: this was
+    // a 500 after the visit was stored).
+    if (const int asked = sim_->feature_state().night_index(); mo.night >= 0 && mo.night < asked)
+      throw RequestError(409, fmt::format("field 'visit.observationStartMJD': MJD {:.6f} is in night {}, but "
+                                          "the service was already asked about night {}: time runs one way",
+                                          rv.mjd, mo.night, asked));
     if (mo.night < 0 || !std::isfinite(mo.night_start_mjd) || rv.mjd < mo.night_start_mjd - 1.0 / 24.0 ||
         rv.mjd > mo.night_end_mjd + 1.0 / 24.0)
       throw RequestError(422,

@@ -162,6 +162,9 @@ TEST(Service, BadRequestsGetAFourHundredNamingTheFieldAndChangeNothing) {
   };
   const std::vector<Case> cases = {
       {"malformed JSON", "/v1/next", "{\"mjd\": 6", 400, "malformed JSON"},
+      // Found by fuzz/fuzz_service.cpp: a number beyond double's range was a 500.
+      {"number out of range", "/v1/next", "{\"mjd\": 1e400}", 400, "malformed JSON: number overflow"},
+      {"invalid UTF-8", "/v1/next", "{\"mjd\": \"\xff\xfe\"}", 400, "malformed JSON"},
       {"not an object", "/v1/next", "[1, 2]", 400, "the body must be a JSON object"},
       {"missing time", "/v1/next", json{{"telescope", tel}}.dump(), 400, "field 'mjd': required"},
       {"missing telescope", "/v1/next", json{{"mjd", m.mjd}}.dump(), 400, "field 'telescope': required"},
@@ -223,6 +226,26 @@ TEST(Service, BadRequestsGetAFourHundredNamingTheFieldAndChangeNothing) {
   EXPECT_EQ(st2, 409);
   EXPECT_EQ(s.get("/v1/explain/99").first, 404);
   EXPECT_EQ(rows(db, "SELECT count(*) FROM observations")[0], "1");
+}
+
+// Found by fuzz/fuzz_service.cpp: asking about a later night moves the feature state on; a visit reported
+// afterwards in the earlier night was stored and then failed (a 500, the database ahead of the state).
+TEST(Service, AVisitInANightBeforeTheOneAskedAboutIsRefusedAndNotStored) {
+  const std::string db = fbsched::test::scratch("survey.db");
+  Running s(db);
+  const Moment m = first_moment();
+  // The next night, an hour after its start.
+  const auto [st, a] =
+      s.post("/v1/next", json{{"mjd", m.mjd + 1.04}, {"telescope", m.telescope}}.dump(), nullptr);
+  ASSERT_EQ(st, 200) << a.dump();
+  ASSERT_EQ(a["night"], 1) << a.dump();
+  const json v = {
+      {"observationStartMJD", m.mjd + 60.0 / 86400.0}, {"fieldRA", 10.0}, {"fieldDec", -30.0}, {"band", "r"}};
+  const auto [st2, b] = s.post("/v1/observed", json{{"id", "late"}, {"visit", v}}.dump());
+  EXPECT_EQ(st2, 409) << b.dump();
+  EXPECT_NE(b["error"].get<std::string>().find("time runs one way"), std::string::npos) << b.dump();
+  EXPECT_EQ(rows(db, "SELECT count(*) FROM observations")[0], "0");
+  EXPECT_EQ(s.get("/v1/status").second["visits"], 0);
 }
 
 TEST(Service, ResumesADatabaseSimulateWroteAndRefusesAnotherConfiguration) {

@@ -24,6 +24,10 @@ struct ReportedVisit {
   void apply(io::VisitRow& row) const;
 };
 
+// A request body as JSON: anything that is not (bad syntax, a number out of double's range such as 1e400,
+// invalid UTF-8) is a RequestError 400 "malformed JSON: ...".
+nlohmann::json parse_body(const std::string& text);
+
 class Object {
  public:
   // path: the object's place in the body ("" for the body itself); it must be a JSON object.

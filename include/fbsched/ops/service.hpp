@@ -20,6 +20,7 @@
 
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/survey_model.hpp"
+#include "fbsched/ops/decision_thread.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/sim/survey_output.hpp"
 #include "fbsched/util/error.hpp"
@@ -62,6 +63,7 @@ class Service {
   std::uint64_t seed_;
   std::unique_ptr<io::SurveyModel> model_;
   std::mutex state_mutex_, db_mutex_, recent_mutex_;
+  DecisionThread decisions_;
   std::unique_ptr<sim::Simulator> sim_;
   std::unique_ptr<sim::SurveyOutput> out_;
   std::deque<Remembered> recent_;
