@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PACKAGES=(g++ cmake ninja-build pkg-config liberfa-dev libhealpix-cxx-dev libsqlite3-dev libcairo2-dev libyaml-cpp-dev
+PACKAGES=(g++ cmake ninja-build pkg-config liberfa-dev libhealpix-cxx-dev libsqlite3-dev libcairo2-dev libyaml-cpp-dev libboost-dev
           libcli11-dev libfmt-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev
           openmpi-bin libpagmo-dev pybind11-dev python3-dev python3-numpy python3-pytest
           libcpp-httplib-dev python3-healpy python3-matplotlib)  # the last two: examples/python

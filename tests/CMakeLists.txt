@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # One test executable per module folder, one test file per source file.
-foreach(module util astro sky weather io observatory scheduler sim metrics report train ops apps)
+foreach(module util astro sky weather io observatory scheduler sim metrics report train ops ensemble apps)
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(TEST_SOURCES)
     add_executable(test_${module} ${TEST_SOURCES})

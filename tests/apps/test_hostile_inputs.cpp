@@ -107,6 +107,19 @@ const std::vector<Case> kCases = {
   {"serve_bad_listen", {}, nullptr, "serve --db {dir}/s.db --listen 127.0.0.1:99999", "port 0-65535"},
   {"serve_other_seed", {}, "", "serve --db {db} --seed 9 --listen 127.0.0.1:0", "different configuration \\(seed\\)"},
   {"replay_no_service", {}, nullptr, "replay --url http://127.0.0.1:1 --retry-for 0.5 --nights 1 --quiet", "no answer for"},
+  // --- ensemble
+  {"ensemble_bad_seeds", {}, nullptr, "ensemble --out {dir}/e --seeds 1..x --nights 1", "--seeds: 'x' is not a seed"},
+  {"ensemble_empty_range", {}, nullptr, "ensemble --out {dir}/e --seeds 9..2 --nights 1", "range '9..2' is empty"},
+  {"ensemble_seed_twice", {}, nullptr, "ensemble --out {dir}/e --seeds 1..3,2 --nights 1", "seed 2 is given twice"},
+  {"ensemble_huge_range", {}, nullptr, "ensemble --out {dir}/e --seeds 1..99999999 --nights 1", "more than 1000 seeds"},
+  {"ensemble_seeds_and_count", {}, nullptr, "ensemble --out {dir}/e --seeds 1..2 --realisations 2 --nights 1", "not both"},
+  {"ensemble_zero_realisations", {}, nullptr, "ensemble --out {dir}/e --realisations 0 --nights 1", "--realisations 0 is out of range"},
+  {"ensemble_bad_nside", {}, nullptr, "ensemble --out {dir}/e --realisations 1 --nights 1 --nside 24", "nside"},
+  {"ensemble_bad_ci", {}, nullptr, "ensemble --out {dir}/e --realisations 1 --nights 1 --ci jackknife", "unknown interval method 'jackknife'"},
+  {"ensemble_compare_missing", {}, nullptr, "ensemble --out {dir}/e --realisations 1 --nights 1 --compare {dir}/none.yaml", "--compare .*no such file"},
+  {"ensemble_compare_bad_key", {{"b.yaml", "site: {colour: 1}\n"}}, nullptr, "ensemble --out {dir}/e --realisations 1 --nights 1 --compare {dir}/b.yaml", "unknown config key 'site.colour'"},
+  {"ensemble_out_not_empty", {{"e/x.txt", "x"}}, nullptr, "ensemble --out {dir}/e --realisations 1 --nights 1", "not empty and holds no ensemble"},
+  {"ensemble_out_is_a_file", {{"e", "x"}}, nullptr, "ensemble --out {dir}/e --realisations 1 --nights 1", "exists and is not a directory"},
 };
 // clang-format on
 
@@ -158,7 +171,10 @@ TEST_P(HostileInput, FailsInOneLineAndChangesNoFile) {
   const Case& c = GetParam();
   const std::string dir = fbsched::test::scratch_dir();
   const std::string db = dir + "/survey.db";
-  for (const auto& [name, text] : c.files) std::ofstream(dir + "/" + name) << substitute(text, dir, db);
+  for (const auto& [name, text] : c.files) {
+    std::filesystem::create_directories(std::filesystem::path(dir + "/" + name).parent_path());
+    std::ofstream(dir + "/" + name) << substitute(text, dir, db);
+  }
   if (c.sql) {
     std::filesystem::copy_file(base_db_, db);
     if (*c.sql) {

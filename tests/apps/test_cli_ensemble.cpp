@@ -1,0 +1,158 @@
+// `fbsched ensemble` end to end (issue 16): its summary against realisations run by hand with `simulate`
+// and `metrics`, independence from threads and MPI ranks, a comparison of a configuration with itself and
+// with a worse one, kill and resume, and its refusals.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "apps/cli_run.hpp"
+#include "common/scratch.hpp"
+
+using fbsched::test::run;
+using nlohmann::json;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+json summary_of(const std::string& dir) {
+  return json::parse(slurp(dir + "/summary.json"));
+}
+
+const std::string kShort = " --nights 3 --nside 32 --quiet";
+
+}  // namespace
+
+TEST(CliEnsemble, SummaryMeanIsTheMeanOfSimulateRunsAndThreadsDoNotMatter) {
+  const std::string d1 = fbsched::test::scratch("ens_t1"), d2 = fbsched::test::scratch("ens_t2");
+  auto r = run("ensemble --out " + d1 + " --seeds 4,9 --threads 1 --keep-db" + kShort);
+  ASSERT_EQ(r.status, 0) << r.out;
+  r = run("ensemble --out " + d2 + " --seeds 4,9 --threads 2" + kShort);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(slurp(d1 + "/summary.json"), slurp(d2 + "/summary.json"));
+  EXPECT_EQ(slurp(d1 + "/realisations.csv"), slurp(d2 + "/realisations.csv"));
+  EXPECT_TRUE(std::filesystem::exists(d1 + "/db/A_seed4.db"));
+  EXPECT_FALSE(std::filesystem::exists(d2 + "/db/A_seed4.db"));  // without --keep-db
+  // The same two surveys by hand: the databases are the same and the mean is the mean of their metrics.
+  std::vector<json> m;
+  for (const char* seed : {"4", "9"}) {
+    const std::string db = fbsched::test::scratch(std::string("by_hand_") + seed + ".db");
+    ASSERT_EQ(run("simulate --nights 3 --quiet --seed " + std::string(seed) + " --out " + db).status, 0);
+    EXPECT_EQ(slurp(db).size(), slurp(d1 + "/db/A_seed" + seed + ".db").size());
+    const auto j = run("metrics --nside 32 --json " + db);
+    ASSERT_EQ(j.status, 0) << j.out;
+    m.push_back(json::parse(j.out));
+  }
+  const json s = summary_of(d1);
+  EXPECT_EQ(s["realisations"], 2);
+  EXPECT_EQ(s["seeds"], json::array({4, 9}));
+  EXPECT_EQ(s["method"], "student_t");
+  auto both = [&](auto get) { return 0.5 * (get(m[0]) + get(m[1])); };
+  EXPECT_NEAR(s["figures"]["open_shutter_fraction"]["mean"].get<double>(),
+              both([](const json& j) { return j["open_shutter_fraction"].get<double>(); }), 1e-12);
+  EXPECT_NEAR(s["figures"]["visits"]["mean"].get<double>(),
+              both([](const json& j) { return j["visits"].get<double>(); }), 1e-9);
+  EXPECT_NEAR(s["figures"]["regions.WFD.r.coadd_median"]["mean"].get<double>(),
+              both([](const json& j) { return j["regions"]["WFD"]["r"]["coadd_median"].get<double>(); }),
+              1e-9);
+  const double a = m[0]["visits"].get<double>(), b = m[1]["visits"].get<double>();
+  EXPECT_NEAR(s["figures"]["visits"]["std"].get<double>(), std::abs(a - b) / std::sqrt(2.0), 1e-9);
+  const auto& ci = s["figures"]["visits"]["ci95"];
+  EXPECT_LT(ci[0].get<double>(), s["figures"]["visits"]["mean"].get<double>());
+  EXPECT_GT(ci[1].get<double>(), s["figures"]["visits"]["mean"].get<double>());
+}
+
+TEST(CliEnsemble, MpiRanksGiveTheSameSummary) {
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not found";
+  const std::string d1 = fbsched::test::scratch("ens_r1"), d2 = fbsched::test::scratch("ens_r2");
+  ASSERT_EQ(run("ensemble --out " + d1 + " --seeds 1..3 --threads 1" + kShort).status, 0);
+  const std::string cmd = "mpirun --allow-run-as-root --oversubscribe -np 2 " + std::string(FBSCHED_CLI) +
+                          " ensemble --out " + d2 + " --seeds 1..3 --threads 1" + kShort +
+                          " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(slurp(d1 + "/summary.json"), slurp(d2 + "/summary.json"));
+}
+
+TEST(CliEnsemble, ItselfDiffersByZeroAndAStricterAirmassLimitIsFlagged) {
+  const std::string same = fbsched::test::scratch("ens_same"), worse = fbsched::test::scratch("ens_worse");
+  const std::string a = fbsched::test::write_temp("a.yaml", "scheduler:\n  airmass_max: 1.5\n");
+  const std::string b = fbsched::test::write_temp("b.yaml", "scheduler:\n  airmass_max: 1.15\n");
+  auto r = run("ensemble --config " + a + " --compare " + a + " --out " + same + " --seeds 1..3" + kShort);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const json s = summary_of(same);
+  int figures = 0;
+  for (auto it = s["compare"].begin(); it != s["compare"].end(); ++it) {
+    if (it.value()["n"].get<int>() == 0) continue;
+    ++figures;
+    EXPECT_EQ(it.value()["diff_mean"].get<double>(), 0.0) << it.key();
+    EXPECT_FALSE(it.value()["significant"].get<bool>()) << it.key();
+  }
+  EXPECT_GT(figures, 50);
+  r = run("ensemble --config " + a + " --compare " + b + " --out " + worse + " --seeds 1..3" + kShort);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const json w = summary_of(worse);
+  const json& am = w["compare"]["median_airmass"];
+  EXPECT_TRUE(am["significant"].get<bool>()) << am.dump();
+  EXPECT_LT(am["ci95"][1].get<double>(), 0.0) << am.dump();  // B observes nearer the zenith
+  EXPECT_EQ(w["configurations"]["B"]["config"], b);
+}
+
+TEST(CliEnsemble, KilledAndResumedGivesTheSameSummary) {
+  const std::string whole = fbsched::test::scratch("ens_whole"),
+                    killed = fbsched::test::scratch("ens_killed");
+  ASSERT_EQ(run("ensemble --out " + whole + " --seeds 1..2 --nights 4 --nside 32 --quiet").status, 0);
+  // Killed while the nights run (after the first night's databases are in place).
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(FBSCHED_CLI, FBSCHED_CLI, "ensemble", "--out", killed.c_str(), "--seeds", "1..2", "--nights", "4",
+          "--nside", "32", "--quiet", "--threads", "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 600 && !std::filesystem::exists(killed + "/db/A_seed2.db"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_FALSE(std::filesystem::exists(killed + "/summary.json"));
+  // The same command without --resume refuses to touch it; with --resume it finishes.
+  auto r = run("ensemble --out " + killed + " --seeds 1..2 --nights 4 --nside 32 --quiet");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("give --resume"), std::string::npos) << r.out;
+  r = run("ensemble --out " + killed + " --seeds 1..2 --nights 4 --nside 32 --resume");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(slurp(killed + "/summary.json"), slurp(whole + "/summary.json"));
+  // Adding seeds keeps the finished ones.
+  r = run("ensemble --out " + killed + " --seeds 1..3 --nights 4 --nside 32 --resume");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("A seed 1: finished before, kept"), std::string::npos) << r.out;
+  EXPECT_EQ(summary_of(killed)["realisations"], 3);
+  // Another length is another ensemble.
+  r = run("ensemble --out " + killed + " --seeds 1..2 --nights 5 --nside 32 --resume");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("its nights was 4"), std::string::npos) << r.out;
+}
+
+TEST(CliEnsemble, ProgressAndTable) {
+  const std::string d = fbsched::test::scratch("ens_progress");
+  const auto r = run("ensemble --out " + d + " --realisations 2 --nights 2 --nside 32");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("night 2/2: 2 realisations running"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ETA"), std::string::npos);
+  EXPECT_NE(r.out.find("A seed 2: "), std::string::npos);
+  EXPECT_NE(r.out.find("regions.WFD.pair_fraction_median"), std::string::npos);
+  EXPECT_NE(r.out.find("2 realisations (seeds [1,2]), student_t"), std::string::npos);
+}
