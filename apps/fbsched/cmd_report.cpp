@@ -1,21 +1,31 @@
-// `fbsched report RUN.db --out DIR`: the survey report as HTML and PNG figures (issue 6).
+// `fbsched report RUN.db --out DIR`: the survey report as HTML and PNG figures (issue 6); `fbsched report
+// --ensemble DIR --out R`: an ensemble's (issue 16).
 #include <fmt/format.h>
 
 #include "commands.hpp"
 #include "fbsched/io/model_config.hpp"
+#include "fbsched/report/ensemble_report.hpp"
 #include "fbsched/report/report.hpp"
 #include "fbsched/train/validate.hpp"
+#include "fbsched/util/error.hpp"
 
 namespace fbsched::app {
 namespace {
 
 struct ReportArgs {
-  std::string db, out;
+  std::string db, out, ensemble;
   int nside = 64;
   bool skip_bad_rows = false;
 };
 
 void run_report(const GlobalOptions& global, const ReportArgs& a) {
+  if (!a.ensemble.empty()) {
+    if (!a.db.empty()) throw Error("give a survey database or --ensemble DIR, not both");
+    const auto files = report::write_ensemble_report(a.ensemble, a.out);
+    fmt::print("wrote {}/index.html and {} figures\n", a.out, files.size() - 1);
+    return;
+  }
+  if (a.db.empty()) throw Error("give a survey database (or --ensemble DIR)");
   const io::Config config = train::load_validated_config(global.config_path);
   const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
   const auto files = report::write_report(a.db, a.out, p, {a.skip_bad_rows});
@@ -27,7 +37,9 @@ void run_report(const GlobalOptions& global, const ReportArgs& a) {
 void add_report_command(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand("report", "HTML report with PNG figures of a survey database");
-  cmd->add_option("db", args->db, "Survey database")->required();
+  cmd->add_option("db", args->db, "Survey database");
+  cmd->add_option("--ensemble", args->ensemble,
+                  "The --out of fbsched ensemble: a report of its realisations");
   cmd->add_option("--out", args->out, "Output directory")->required();
   cmd->add_option("--nside", args->nside, "Evaluation HEALPix nside, a power of two up to 512 (default 64)");
   cmd->add_flag("--skip-bad-rows", args->skip_bad_rows,

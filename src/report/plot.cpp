@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fbsched/report/ticks.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::report {
@@ -53,9 +54,14 @@ void colour_bar(cairo_t* cr, double x, double y, double w, double h, double vmin
   cairo_set_line_width(cr, 1);
   cairo_rectangle(cr, x, y, w, h);
   cairo_stroke(cr);
-  for (int k = 0; k <= 4; ++k) {
-    const double v = vmin + (vmax - vmin) * k / 4.0;
-    text(cr, x + w * k / 4.0, y + h + 14, fmt::format("{:.2f}", v), 11, 0.5);
+  // Round values inside the scale, one label per ~70 px.
+  const Ticks t = nice_ticks(vmin, vmax, std::max(2, static_cast<int>(w / 70.0)));
+  for (double v : t.values) {
+    const double xv = x + w * (v - vmin) / (vmax - vmin);
+    cairo_move_to(cr, xv, y + h);
+    cairo_line_to(cr, xv, y + h + 4);
+    cairo_stroke(cr);
+    text(cr, xv, y + h + 16, t.label(v), 11, 0.5);
   }
   text(cr, x + w + 8, y + h, unit, 11);
 }
@@ -69,17 +75,28 @@ struct Frame {
 };
 
 Frame axes(cairo_t* cr, int width, int height, double xmin, double xmax, double ymin, double ymax,
-           const std::string& title, const std::string& xlabel, const std::string& ylabel) {
+           const std::string& title, const std::string& xlabel, const std::string& ylabel,
+           bool numeric_x = true, bool numeric_y = true) {
   Frame f{60, 30, width - 80.0, height - 75.0, xmin, xmax, ymin, ymax};
   text(cr, width / 2.0, 18, title, 14, 0.5);
   cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
   cairo_set_line_width(cr, 1);
   cairo_rectangle(cr, f.x0, f.y0, f.w, f.h);
   cairo_stroke(cr);
-  for (int k = 0; k <= 4; ++k) {
-    const double xv = xmin + (xmax - xmin) * k / 4.0, yv = ymin + (ymax - ymin) * k / 4.0;
-    text(cr, f.px(xv), f.y0 + f.h + 15, fmt::format("{:.4g}", xv), 10, 0.5);
-    text(cr, f.x0 - 6, f.py(yv) + 4, fmt::format("{:.4g}", yv), 10, 1.0);
+  // Round ticks inside the axes: about one per 80 px across and one per 40 px up.
+  const Ticks tx = nice_ticks(xmin, xmax, std::max(2, static_cast<int>(f.w / 80.0)));
+  const Ticks ty = nice_ticks(ymin, ymax, std::max(2, static_cast<int>(f.h / 40.0)));
+  for (double xv : numeric_x ? tx.values : std::vector<double>{}) {
+    cairo_move_to(cr, f.px(xv), f.y0 + f.h);
+    cairo_line_to(cr, f.px(xv), f.y0 + f.h + 4);
+    cairo_stroke(cr);
+    text(cr, f.px(xv), f.y0 + f.h + 16, tx.label(xv), 10, 0.5);
+  }
+  for (double yv : numeric_y ? ty.values : std::vector<double>{}) {
+    cairo_move_to(cr, f.x0 - 4, f.py(yv));
+    cairo_line_to(cr, f.x0, f.py(yv));
+    cairo_stroke(cr);
+    text(cr, f.x0 - 6, f.py(yv) + 4, ty.label(yv), 10, 1.0);
   }
   text(cr, f.x0 + f.w / 2, height - 12.0, xlabel, 12, 0.5);
   cairo_save(cr);
@@ -271,6 +288,144 @@ void heat_map(const std::string& path, const std::string& title, const std::vect
       cairo_rectangle(s.cr, xa, ya, xb - xa + 0.5, yb - ya + 0.5);
       cairo_fill(s.cr);
     }
+  s.save(path);
+}
+
+namespace {
+
+// The range of the finite values of vs, padded by 8 percent (a unit range around a single value).
+std::pair<double, double> padded_range(const std::vector<const std::vector<double>*>& vs) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto* v : vs)
+    for (double x : *v)
+      if (std::isfinite(x)) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+  if (!std::isfinite(lo)) return {0.0, 1.0};
+  if (!(hi > lo))
+    return {lo - 0.5 * std::max(1e-3, std::fabs(lo) * 1e-3), hi + 0.5 * std::max(1e-3, std::fabs(hi) * 1e-3)};
+  const double pad = 0.08 * (hi - lo);
+  return {lo - pad, hi + pad};
+}
+
+void legend_entry(cairo_t* cr, double x, double y, const Rgb& c, const std::string& label) {
+  cairo_set_source_rgb(cr, c.r, c.g, c.b);
+  cairo_rectangle(cr, x, y - 9, 12, 10);
+  cairo_fill(cr);
+  text(cr, x + 17, y, label, 11);
+}
+
+}  // namespace
+
+void errorbar_plot(const std::string& path, const std::string& title, const std::string& ylabel,
+                   const std::vector<std::string>& categories, const std::vector<ErrorSeries>& series,
+                   const Series* reference, int width, int height) {
+  Surface s(width, height);
+  std::vector<const std::vector<double>*> all;
+  for (const auto& e : series) {
+    all.push_back(&e.lo);
+    all.push_back(&e.hi);
+    all.push_back(&e.mean);
+  }
+  if (reference) all.push_back(&reference->values);
+  const auto [ymin, ymax] = padded_range(all);
+  const double n = static_cast<double>(std::max<std::size_t>(1, categories.size()));
+  const Frame f = axes(s.cr, width, height, 0.0, n, ymin, ymax, title, "", ylabel, false);
+  for (std::size_t c = 0; c < categories.size(); ++c)
+    text(s.cr, f.px(c + 0.5), f.y0 + f.h + 15, categories[c], 10, 0.5);
+  const double slot =
+      0.7 / static_cast<double>(std::max<std::size_t>(1, series.size() + (reference ? 1 : 0)));
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const Rgb col = kSeriesColours[(k + 1) % 6];
+    cairo_set_source_rgb(s.cr, col.r, col.g, col.b);
+    cairo_set_line_width(s.cr, 1.5);
+    const auto& e = series[k];
+    for (std::size_t c = 0; c < categories.size() && c < e.mean.size(); ++c) {
+      if (!std::isfinite(e.mean[c])) continue;
+      const double x = f.px(c + 0.15 + slot * (k + 0.5));
+      if (c < e.lo.size() && std::isfinite(e.lo[c]) && std::isfinite(e.hi[c])) {
+        cairo_move_to(s.cr, x, f.py(e.lo[c]));
+        cairo_line_to(s.cr, x, f.py(e.hi[c]));
+        for (double yv : {e.lo[c], e.hi[c]}) {
+          cairo_move_to(s.cr, x - 3, f.py(yv));
+          cairo_line_to(s.cr, x + 3, f.py(yv));
+        }
+        cairo_stroke(s.cr);
+      }
+      cairo_arc(s.cr, x, f.py(e.mean[c]), 3.0, 0, 2 * kPi);
+      cairo_fill(s.cr);
+    }
+    legend_entry(s.cr, f.x0 + 8 + 150.0 * k, f.y0 + 16, col, e.label);
+  }
+  if (reference) {
+    cairo_set_source_rgb(s.cr, 0.1, 0.1, 0.1);
+    cairo_set_line_width(s.cr, 1.2);
+    const double k = static_cast<double>(series.size());
+    for (std::size_t c = 0; c < categories.size() && c < reference->values.size(); ++c) {
+      if (!std::isfinite(reference->values[c])) continue;
+      const double x = f.px(c + 0.15 + slot * (k + 0.5)), y = f.py(reference->values[c]);
+      cairo_move_to(s.cr, x, y - 4);
+      cairo_line_to(s.cr, x + 4, y);
+      cairo_line_to(s.cr, x, y + 4);
+      cairo_line_to(s.cr, x - 4, y);
+      cairo_close_path(s.cr);
+      cairo_stroke(s.cr);
+    }
+    text(s.cr, f.x0 + 8 + 150.0 * k + 17, f.y0 + 16, reference->label + " (open diamonds)", 11);
+  }
+  s.save(path);
+}
+
+void strip_plot(const std::string& path, const std::string& title, const std::string& xlabel,
+                const std::vector<Series>& series, double reference, const std::string& reference_label,
+                int width) {
+  const int height = 95 + 42 * static_cast<int>(std::max<std::size_t>(1, series.size()));
+  Surface s(width, height);
+  std::vector<const std::vector<double>*> all;
+  for (const auto& e : series) all.push_back(&e.values);
+  const std::vector<double> ref = {reference};
+  all.push_back(&ref);
+  const auto [xmin, xmax] = padded_range(all);
+  const double rows = static_cast<double>(std::max<std::size_t>(1, series.size()));
+  const Frame f = axes(s.cr, width, height, xmin, xmax, 0.0, rows, title, xlabel, "", true, false);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const Rgb col = kSeriesColours[(k + 1) % 6];
+    const double yc = f.py(rows - k - 0.5);
+    const auto& v = series[k].values;
+    double sum = 0.0;
+    int n = 0;
+    cairo_set_source_rgba(s.cr, col.r, col.g, col.b, 0.75);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!std::isfinite(v[i])) continue;
+      // A fixed spread in y so that equal values stay visible (no random jitter: the figure is reproducible).
+      const double dy = (static_cast<double>(i % 5) - 2.0) * 3.0;
+      cairo_arc(s.cr, f.px(v[i]), yc + dy, 3.0, 0, 2 * kPi);
+      cairo_fill(s.cr);
+      sum += v[i];
+      ++n;
+    }
+    if (n > 0) {
+      cairo_set_source_rgb(s.cr, col.r, col.g, col.b);
+      cairo_set_line_width(s.cr, 2.0);
+      const double m = f.px(sum / n);
+      cairo_move_to(s.cr, m, yc - 12);
+      cairo_line_to(s.cr, m, yc + 12);
+      cairo_stroke(s.cr);
+    }
+    text(s.cr, f.x0 + 6, yc - 12, series[k].label, 11);
+  }
+  if (std::isfinite(reference)) {
+    const double dash[] = {4.0, 3.0};
+    cairo_set_dash(s.cr, dash, 2, 0);
+    cairo_set_source_rgb(s.cr, 0.1, 0.1, 0.1);
+    cairo_set_line_width(s.cr, 1.0);
+    cairo_move_to(s.cr, f.px(reference), f.y0);
+    cairo_line_to(s.cr, f.px(reference), f.y0 + f.h);
+    cairo_stroke(s.cr);
+    cairo_set_dash(s.cr, nullptr, 0, 0);
+    text(s.cr, f.px(reference) + 4, f.y0 + 12, reference_label, 10);
+  }
   s.save(path);
 }
 

@@ -10,6 +10,7 @@
 
 #include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/metrics/paper.hpp"
+#include "fbsched/report/html.hpp"
 #include "fbsched/report/plot.hpp"
 #include "fbsched/sky/grid.hpp"
 #include "fbsched/util/error.hpp"
@@ -23,27 +24,6 @@ std::pair<double, double> range_of(std::vector<double> v, double fallback_lo, do
   std::sort(v.begin(), v.end());
   const double lo = v[v.size() * 2 / 100], hi = v[v.size() * 98 / 100];
   return hi > lo ? std::make_pair(lo, hi) : std::make_pair(lo - 0.5, lo + 0.5);
-}
-
-std::string html_escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else
-      o += c;
-  }
-  return o;
-}
-
-std::string fmt_num(const nlohmann::json& v, const char* f = "{:.3f}") {
-  if (v.is_null()) return "&ndash;";
-  if (v.is_number_integer()) return std::to_string(v.get<long>());
-  return fmt::format(fmt::runtime(f), v.get<double>());
 }
 
 }  // namespace

@@ -109,6 +109,18 @@ TEST(CliEnsemble, ItselfDiffersByZeroAndAStricterAirmassLimitIsFlagged) {
   EXPECT_TRUE(am["significant"].get<bool>()) << am.dump();
   EXPECT_LT(am["ci95"][1].get<double>(), 0.0) << am.dump();  // B observes nearer the zenith
   EXPECT_EQ(w["configurations"]["B"]["config"], b);
+  // Its report: the table with B - A (the airmass row shaded as significant) and the figures.
+  const std::string rep = fbsched::test::scratch("ens_report");
+  r = run("report --ensemble " + worse + " --out " + rep);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string html = slurp(rep + "/index.html");
+  EXPECT_NE(html.find("<th>B - A</th>"), std::string::npos);
+  EXPECT_NE(html.find("class=\"sig\""), std::string::npos);
+  for (const char* png : {"depth_intervals.png", "depth_differences.png", "dist_open_shutter_fraction.png",
+                          "dist_regions_WFD_pair_fraction_median.png"}) {
+    EXPECT_GT(std::filesystem::file_size(rep + "/" + png), 2000u) << png;
+    EXPECT_NE(html.find(png), std::string::npos) << png;
+  }
 }
 
 TEST(CliEnsemble, KilledAndResumedGivesTheSameSummary) {

@@ -41,4 +41,19 @@ void heat_map(const std::string& path, const std::string& title, const std::vect
               int cols, double x0, double x1, double y0, double y1, const std::string& xlabel,
               const std::string& ylabel, int width = 640, int height = 360);
 
+// Per category (e.g. region and band), each series' mean with its interval as an error bar, side by side;
+// a reference (the paper's values) as open diamonds. NaN entries are not drawn.
+struct ErrorSeries {
+  std::string label;
+  std::vector<double> mean, lo, hi;  // one per category
+};
+void errorbar_plot(const std::string& path, const std::string& title, const std::string& ylabel,
+                   const std::vector<std::string>& categories, const std::vector<ErrorSeries>& series,
+                   const Series* reference = nullptr, int width = 1000, int height = 400);
+// Each series' values (one per realisation) as dots along a row, with a bar at their mean; a reference
+// value (NaN: none) as a dashed line.
+void strip_plot(const std::string& path, const std::string& title, const std::string& xlabel,
+                const std::vector<Series>& series, double reference, const std::string& reference_label,
+                int width = 640);
+
 }  // namespace fbsched::report
