@@ -108,10 +108,97 @@ Frame axes(cairo_t* cr, int width, int height, double xmin, double xmax, double 
   return f;
 }
 
-const Rgb kSeriesColours[] = {{0.58, 0.0, 0.83}, {0.0, 0.45, 0.70}, {0.0, 0.62, 0.45},
-                              {0.90, 0.62, 0.0}, {0.84, 0.37, 0.0}, {0.80, 0.0, 0.2}};
+// Okabe & Ito (2008), "Color Universal Design": distinguishable with every common colour-vision deficiency.
+const Rgb kSeriesColours[] = {{0.80, 0.47, 0.65}, {0.00, 0.45, 0.70}, {0.00, 0.62, 0.45},
+                              {0.90, 0.62, 0.00}, {0.84, 0.37, 0.00}, {0.34, 0.71, 0.91}};
 
 }  // namespace
+
+MollweideXY mollweide_xy(double lon_rad, double lat_rad) {
+  // RA 0 at the centre, increasing to the left: the map's horizontal coordinate runs against RA.
+  double l = std::fmod(lon_rad, 2 * kPi);
+  if (l < 0) l += 2 * kPi;
+  if (l > kPi) l -= 2 * kPi;
+  // 2 t + sin 2t = pi sin(lat), by Newton's method (converges in a few steps away from the poles).
+  double t = lat_rad;
+  const double target = kPi * std::sin(lat_rad);
+  for (int i = 0; i < 50 && std::fabs(std::cos(t)) > 1e-12; ++i) {
+    const double dt = (2 * t + std::sin(2 * t) - target) / (2 + 2 * std::cos(2 * t));
+    t -= dt;
+    if (std::fabs(dt) < 1e-12) break;
+  }
+  return {-2.0 * std::sqrt(2.0) / kPi * l * std::cos(t), std::sqrt(2.0) * std::sin(t)};
+}
+
+PolarXY polar_xy(double alt_deg, double az_deg) {
+  const double r = (90.0 - alt_deg) / 90.0;
+  const double a = az_deg * kPi / 180.0;
+  // North up, east to the left: the sky as seen looking up from below (the convention of a sky chart).
+  return {-r * std::sin(a), r * std::cos(a)};
+}
+
+void polar_density(const std::string& path, const std::string& title, const std::vector<long>& counts,
+                   int alt_bins, int az_bins, const std::string& unit, double vmax, int size) {
+  const int width = size, height = size + 70;
+  Surface s(width, height);
+  const double cx = width / 2.0, cy = 30 + size / 2.0 - 10, R = size / 2.0 - 40;
+  // Density per square degree: a bin's visits over its solid angle (the bins near the zenith are small).
+  std::vector<double> density(counts.size(), 0.0);
+  double top = 0.0;
+  const double deg2 = (180.0 / kPi) * (180.0 / kPi);
+  for (int i = 0; i < alt_bins; ++i)
+    for (int j = 0; j < az_bins; ++j) {
+      const double a0 = 90.0 * i / alt_bins * kPi / 180.0, a1 = 90.0 * (i + 1) / alt_bins * kPi / 180.0;
+      const double sr = (std::sin(a1) - std::sin(a0)) * (2 * kPi / az_bins);
+      const double d = counts[static_cast<std::size_t>(i) * az_bins + j] / (sr * deg2);
+      density[static_cast<std::size_t>(i) * az_bins + j] = d;
+      top = std::max(top, d);
+    }
+  const double vm = vmax > 0.0 ? vmax : (top > 0.0 ? top : 1.0);
+  for (int i = 0; i < alt_bins; ++i)
+    for (int j = 0; j < az_bins; ++j) {
+      const double d = density[static_cast<std::size_t>(i) * az_bins + j];
+      const Rgb c = d > 0.0 ? viridis(d / vm) : Rgb{0.96, 0.96, 0.96};
+      cairo_set_source_rgb(s.cr, c.r, c.g, c.b);
+      const double alt0 = 90.0 * i / alt_bins, alt1 = 90.0 * (i + 1) / alt_bins;
+      const double az0 = 360.0 * j / az_bins, az1 = 360.0 * (j + 1) / az_bins;
+      // The wedge's outline through polar_xy (screen y grows downwards).
+      const int steps = 4;
+      for (int k = 0; k <= steps; ++k) {
+        const PolarXY p = polar_xy(alt0, az0 + (az1 - az0) * k / steps);
+        k == 0 ? cairo_move_to(s.cr, cx + R * p.x, cy - R * p.y)
+               : cairo_line_to(s.cr, cx + R * p.x, cy - R * p.y);
+      }
+      for (int k = steps; k >= 0; --k) {
+        const PolarXY p = polar_xy(alt1, az0 + (az1 - az0) * k / steps);
+        cairo_line_to(s.cr, cx + R * p.x, cy - R * p.y);
+      }
+      cairo_close_path(s.cr);
+      cairo_fill_preserve(s.cr);
+      cairo_set_line_width(s.cr, 0.6);
+      cairo_stroke(s.cr);
+    }
+  // Altitude circles every 30 deg and the cardinal points.
+  cairo_set_source_rgba(s.cr, 0.3, 0.3, 0.3, 0.8);
+  cairo_set_line_width(s.cr, 0.8);
+  for (int alt = 0; alt < 90; alt += 30) {
+    cairo_set_source_rgba(s.cr, 0.3, 0.3, 0.3, 0.8);
+    cairo_new_path(s.cr);
+    cairo_arc(s.cr, cx, cy, R * (90.0 - alt) / 90.0, 0, 2 * kPi);
+    cairo_stroke(s.cr);
+    text(s.cr, cx + 3, cy - R * (90.0 - alt) / 90.0 + 11, fmt::format("{}\u00b0", alt), 9);
+  }
+  cairo_new_path(s.cr);
+  for (const auto& [az, name] :
+       std::vector<std::pair<double, const char*>>{{0, "N"}, {90, "E"}, {180, "S"}, {270, "W"}}) {
+    const PolarXY p = polar_xy(-8.0, az);
+    text(s.cr, cx + R * p.x, cy - R * p.y + 5, name, 13, 0.5);
+  }
+  text(s.cr, width / 2.0, 18, title, 14, 0.5);
+  text(s.cr, 8, height - 48, "zenith at the centre, north up, east left (as seen looking up)", 9);
+  colour_bar(s.cr, width * 0.15, height - 40, width * 0.6, 12, 0.0, vm, unit);
+  s.save(path);
+}
 
 Rgb viridis(double t) {
   static const Rgb a[] = {{0.267, 0.005, 0.329}, {0.283, 0.141, 0.458}, {0.254, 0.265, 0.530},
@@ -169,6 +256,42 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
       }
     }
   cairo_surface_mark_dirty(s.s);
+  // Graticule every 30 deg in Dec and 60 deg in RA, labelled (RA along the equator, Dec at the left limb).
+  auto to_px = [&](double lon, double lat, double* px, double* py) {
+    const MollweideXY p = mollweide_xy(lon, lat);
+    *px = (p.x / (2.0 * std::sqrt(2.0))) * (map_w / 2.0) + map_w / 2.0;
+    *py = top + map_h / 2.0 - (p.y / std::sqrt(2.0)) * (map_h / 2.0);
+  };
+  cairo_set_source_rgba(s.cr, 1, 1, 1, 0.55);
+  cairo_set_line_width(s.cr, 0.8);
+  for (int dec = -60; dec <= 60; dec += 30) {
+    for (int k = 0; k <= 360; ++k) {
+      double px = 0, py = 0;
+      // Just inside the limb at RA 180 so that the line does not wrap across the map.
+      to_px(kPi + 1e-6 + (2 * kPi - 2e-6) * k / 360.0, dec * kPi / 180.0, &px, &py);
+      k == 0 ? cairo_move_to(s.cr, px, py) : cairo_line_to(s.cr, px, py);
+    }
+    cairo_stroke(s.cr);
+  }
+  for (int ra = 0; ra < 360; ra += 60) {
+    for (int k = 0; k <= 180; ++k) {
+      double px = 0, py = 0;
+      to_px(ra * kPi / 180.0, (-90.0 + k) * kPi / 180.0, &px, &py);
+      k == 0 ? cairo_move_to(s.cr, px, py) : cairo_line_to(s.cr, px, py);
+    }
+    cairo_stroke(s.cr);
+  }
+  for (int ra = 0; ra < 360; ra += 60) {
+    double px = 0, py = 0;
+    to_px(ra * kPi / 180.0, 0.0, &px, &py);
+    text(s.cr, px + 2, py - 3, fmt::format("{}\u00b0", ra), 10);
+  }
+  for (int dec = -60; dec <= 60; dec += 30) {
+    double px = 0, py = 0;
+    to_px(kPi - 1e-6, dec * kPi / 180.0, &px, &py);
+    text(s.cr, px - 4, py + 4, fmt::format("{:+d}\u00b0", dec), 10, 1.0);
+  }
+  text(s.cr, 8, top + map_h - 4, "RA increases to the left; Dec at the limb", 9);
   text(s.cr, width / 2.0, 20, title, 14, 0.5);
   colour_bar(s.cr, width * 0.2, top + map_h + 12, width * 0.6, 14, vmin, vmax, unit);
   s.save(path);

@@ -107,10 +107,13 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
   for (int b = 0; b <= sky::kNumBands; ++b) {
     const std::string tag = b < sky::kNumBands ? std::string(1, sky::kBandNames[b]) : "all";
     const std::string name = "altaz_" + tag + ".png";
-    heat_map(out(name), "visits by altitude and azimuth, " + tag, m.altaz[b],
-             metrics::SurveyMetrics::kAltBins, metrics::SurveyMetrics::kAzBins, 0, 360, 0, 90,
-             "azimuth (deg)", "altitude (deg)");
-    figure(name, "Alt/az density of visits, " + tag + " (log colour scale)");
+    polar_density(out(name), "visits by altitude and azimuth, " + tag, m.altaz[b],
+                  metrics::SurveyMetrics::kAltBins, metrics::SurveyMetrics::kAzBins, "visits / deg\u00b2");
+    figure(name,
+           "Where the visits were made, " + tag +
+               ": visits per square degree of sky in 5 deg altitude x 10 deg azimuth bins, zenith at the "
+               "centre, "
+               "north up and east to the left (the sky seen looking up), altitude circles every 30 deg.");
   }
   histogram(out("airmass_hist.png"), "airmass", "airmass", {{"all", t.airmass}}, 1.0, 2.5, 60);
   figure("airmass_hist.png", "Airmass of the visits");

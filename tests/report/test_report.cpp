@@ -46,6 +46,9 @@ TEST(Report, FiguresDecodeAndTheHtmlIsSelfContained) {
     } else if (name == "visits_per_night.png") {
       EXPECT_EQ(w, 900);
       EXPECT_EQ(h, 320);
+    } else if (name.rfind("altaz_", 0) == 0) {
+      EXPECT_EQ(w, 460) << name;  // polar plots
+      EXPECT_EQ(h, 530) << name;
     } else {
       EXPECT_EQ(w, 640) << name;
     }

@@ -14,6 +14,24 @@ struct Rgb {
 // A perceptually uniform map (viridis, by interpolation of 9 anchors), t in [0, 1].
 Rgb viridis(double t);
 
+// The Mollweide projection of (RA, Dec) in radians: x in [-2 sqrt2, 2 sqrt2], y in [-sqrt2, sqrt2]; RA 0 at
+// the centre and increasing to the left (the astronomical convention), RA 180 deg on both limbs.
+struct MollweideXY {
+  double x, y;
+};
+MollweideXY mollweide_xy(double lon_rad, double lat_rad);
+
+// An alt/az polar plot's coordinates of a direction, in units of the horizon's radius: the zenith at (0, 0),
+// north up (+y), east to the left (-x), as the sky is seen looking up from below.
+struct PolarXY {
+  double x, y;
+};
+PolarXY polar_xy(double alt_deg, double az_deg);
+// Visits per square degree in altitude (rows from the horizon up) x azimuth (from north through east) bins
+// as a polar plot with a colour bar; vmax <= 0: the largest density.
+void polar_density(const std::string& path, const std::string& title, const std::vector<long>& counts,
+                   int alt_bins, int az_bins, const std::string& unit, double vmax = 0.0, int size = 460);
+
 // value(lon_rad, lat_rad) -> value (NaN: no data, drawn grey); region(lon, lat) -> id (outlines where it
 // changes).
 void mollweide_map(const std::string& path, const std::string& title, const std::string& unit,
