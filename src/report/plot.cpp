@@ -552,4 +552,106 @@ void strip_plot(const std::string& path, const std::string& title, const std::st
   s.save(path);
 }
 
+Rgb diverging(double t) {
+  // Blue - white - orange (the ends of Okabe-Ito's blue and vermillion): safe for colour-blind readers.
+  t = std::clamp(t, 0.0, 1.0);
+  const Rgb lo{0.00, 0.35, 0.65}, mid{0.97, 0.97, 0.97}, hi{0.80, 0.33, 0.00};
+  const Rgb& a = t < 0.5 ? lo : mid;
+  const Rgb& b = t < 0.5 ? mid : hi;
+  const double f = t < 0.5 ? 2 * t : 2 * t - 1;
+  return {a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b)};
+}
+
+void night_plot(const std::string& path, const std::string& title, const std::vector<double>& visits,
+                const std::vector<int>& status, int median_nights, int width, int height) {
+  Surface s(width, height);
+  double ymax = 1.0;
+  for (double v : visits) ymax = std::max(ymax, v);
+  const double n = static_cast<double>(std::max<std::size_t>(1, visits.size()));
+  const Frame f = axes(s.cr, width, height, 0, n, 0, ymax * 1.1, title, "night", "visits");
+  // Nights lost to weather (grey) and to scheduled downtime (orange) behind the bars.
+  for (std::size_t i = 0; i < status.size() && i < visits.size(); ++i) {
+    if (status[i] == 0) continue;
+    const Rgb c = status[i] == 1 ? Rgb{0.85, 0.85, 0.85} : Rgb{0.98, 0.80, 0.55};
+    cairo_set_source_rgb(s.cr, c.r, c.g, c.b);
+    cairo_rectangle(s.cr, f.px(static_cast<double>(i)), f.y0,
+                    std::max(1.0, f.px(i + 1.0) - f.px(static_cast<double>(i))), f.h);
+    cairo_fill(s.cr);
+  }
+  cairo_set_source_rgb(s.cr, 0.34, 0.71, 0.91);
+  cairo_set_line_width(s.cr, 1);
+  for (std::size_t i = 0; i < visits.size(); ++i) {
+    cairo_move_to(s.cr, f.px(i + 0.5), f.py(0));
+    cairo_line_to(s.cr, f.px(i + 0.5), f.py(visits[i]));
+  }
+  cairo_stroke(s.cr);
+  // The running median over the observed nights of a centred window.
+  const int half = std::max(1, median_nights / 2);
+  cairo_set_source_rgb(s.cr, 0.0, 0.30, 0.55);
+  cairo_set_line_width(s.cr, 2);
+  bool pen = false;
+  std::vector<double> w;
+  for (std::size_t i = 0; i < visits.size(); ++i) {
+    w.clear();
+    for (long k = static_cast<long>(i) - half; k <= static_cast<long>(i) + half; ++k)
+      if (k >= 0 && k < static_cast<long>(visits.size()) &&
+          (k >= static_cast<long>(status.size()) || status[k] == 0))
+        w.push_back(visits[k]);
+    if (w.empty()) {
+      pen = false;
+      continue;
+    }
+    std::nth_element(w.begin(), w.begin() + w.size() / 2, w.end());
+    const double y = f.py(w[w.size() / 2]);
+    pen ? cairo_line_to(s.cr, f.px(i + 0.5), y) : cairo_move_to(s.cr, f.px(i + 0.5), y);
+    pen = true;
+  }
+  cairo_stroke(s.cr);
+  legend_entry(s.cr, f.x0 + 8, f.y0 + 16, {0.34, 0.71, 0.91}, "visits");
+  legend_entry(s.cr, f.x0 + 78, f.y0 + 16, {0.0, 0.30, 0.55},
+               fmt::format("running median ({} nights)", 2 * half + 1));
+  legend_entry(s.cr, f.x0 + 268, f.y0 + 16, {0.85, 0.85, 0.85}, "closed by weather");
+  legend_entry(s.cr, f.x0 + 408, f.y0 + 16, {0.98, 0.80, 0.55}, "scheduled downtime");
+  s.save(path);
+}
+
+void gap_histogram(const std::string& path, const std::string& title, const std::vector<double>& edges_min,
+                   const std::vector<long>& counts, double window_lo_min, double window_hi_min, int width,
+                   int height) {
+  Surface s(width, height);
+  if (edges_min.size() < 2 || counts.size() + 1 < edges_min.size()) throw Error("gap_histogram: bad edges");
+  const double x0 = std::log10(std::max(1e-3, edges_min.front())), x1 = std::log10(edges_min.back());
+  long ymax = 1;
+  for (long c : counts) ymax = std::max(ymax, c);
+  const Frame f = axes(s.cr, width, height, x0, x1, 0, ymax * 1.1, title,
+                       "gap between visits to a cell (minutes, log scale)", "pairs of visits", false);
+  // The pair window behind the bars.
+  cairo_set_source_rgba(s.cr, 0.0, 0.62, 0.45, 0.18);
+  const double wa = f.px(std::clamp(std::log10(window_lo_min), x0, x1)),
+               wb = f.px(std::clamp(std::log10(window_hi_min), x0, x1));
+  cairo_rectangle(s.cr, wa, f.y0, wb - wa, f.h);
+  cairo_fill(s.cr);
+  text(s.cr, (wa + wb) / 2, f.y0 + 14, fmt::format("pair window {:g}-{:g} min", window_lo_min, window_hi_min),
+       10, 0.5);
+  cairo_set_source_rgb(s.cr, 0.0, 0.45, 0.70);
+  for (std::size_t k = 0; k + 1 < edges_min.size() && k < counts.size(); ++k) {
+    const double a = f.px(std::log10(std::max(1e-3, edges_min[k]))), b = f.px(std::log10(edges_min[k + 1]));
+    cairo_rectangle(s.cr, a + 0.5, f.py(static_cast<double>(counts[k])), std::max(1.0, b - a - 1.0),
+                    f.py(0) - f.py(static_cast<double>(counts[k])));
+    cairo_fill(s.cr);
+  }
+  // Log-axis ticks at 1, 2, 5 x 10^k minutes.
+  cairo_set_source_rgb(s.cr, 0.2, 0.2, 0.2);
+  for (double dec = std::pow(10.0, std::floor(x0)); dec <= std::pow(10.0, x1) * 1.0001; dec *= 10.0)
+    for (double m : {1.0, 2.0, 5.0}) {
+      const double v = m * dec, lx = std::log10(v);
+      if (lx < x0 - 1e-9 || lx > x1 + 1e-9) continue;
+      cairo_move_to(s.cr, f.px(lx), f.y0 + f.h);
+      cairo_line_to(s.cr, f.px(lx), f.y0 + f.h + 4);
+      cairo_stroke(s.cr);
+      text(s.cr, f.px(lx), f.y0 + f.h + 16, fmt::format("{:g}", v), 10, 0.5);
+    }
+  s.save(path);
+}
+
 }  // namespace fbsched::report

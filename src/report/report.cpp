@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "fbsched/io/opsim_db.hpp"
 #include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/metrics/paper.hpp"
+#include "fbsched/report/flags.hpp"
 #include "fbsched/report/html.hpp"
 #include "fbsched/report/plot.hpp"
 #include "fbsched/sky/grid.hpp"
@@ -101,8 +103,36 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
       region_at, 0.0, 1.0);
   figure("pair_fraction.png", "Pair fraction per cell");
   std::vector<double> per_night(m.visits_per_night.begin(), m.visits_per_night.end());
-  line_plot(out("visits_per_night.png"), "visits per night", "night", "visits", per_night);
-  figure("visits_per_night.png", "Visits per night over the survey");
+  // Night status from our `nights` table (a rubin_scheduler database has none: no shading then).
+  std::vector<int> status(per_night.size(), 0);
+  int cloudy = 0, down = 0;
+  try {
+    for (const io::NightRow& n : io::OpsimDb::open(db_path, false).nights())
+      if (n.night >= 0 && n.night < static_cast<int>(status.size())) {
+        status[n.night] = n.status == "cloudy" ? 1 : (n.status == "downtime" ? 2 : 0);
+        cloudy += status[n.night] == 1;
+        down += status[n.night] == 2;
+      }
+  } catch (const Error&) {
+  }
+  night_plot(out("visits_per_night.png"), "visits per night", per_night, status);
+  figure("visits_per_night.png",
+         fmt::format(
+             "Visits per night (bars) and their running median over 15 nights (line); {} nights closed by "
+             "weather (grey) and {} of scheduled downtime (orange) are shaded.",
+             cloudy, down));
+  {
+    std::vector<double> edges = m.revisit_gap_edges_min;
+    if (!edges.empty()) edges.front() = std::max(1.0, edges.front());
+    edges.push_back(1440.0);  // the last bin holds everything beyond the last edge, drawn up to a day
+    gap_histogram(out("revisit_gaps.png"), "same-night revisit gaps", edges, m.revisit_gap_counts,
+                  params.pair_min_min, params.pair_max_min);
+    figure(
+        "revisit_gaps.png",
+        fmt::format("Gaps between consecutive visits to the same evaluation cell within a night (log scale); "
+                    "the shaded band is the pair window, {:g}-{:g} minutes, whose visits count as pairs.",
+                    params.pair_min_min, params.pair_max_min));
+  }
   figures += "<h2>Where and in what conditions</h2>\n";
   for (int b = 0; b <= sky::kNumBands; ++b) {
     const std::string tag = b < sky::kNumBands ? std::string(1, sky::kBandNames[b]) : "all";
@@ -180,17 +210,38 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
       "(shaded). Source: {}</p>\n",
       cmp["table6_short"].get<int>(), cmp["table6_cells"].get<int>(), cmp["tolerance_mag"].get<double>(),
       html_escape(cmp["source"].get<std::string>()));
+  // What looks wrong, in words, before any table.
+  std::string summary;
+  const std::vector<std::string> flags =
+      survey_flags(j, static_cast<int>(m.visits_per_night.size()), t.skipped_rows);
+  if (flags.empty()) {
+    summary =
+        "<p class=\"ok\">Nothing looks wrong: every band and every region the paper observes has visits; "
+        "open-shutter fraction, airmass and pairs are in the expected range.</p>\n";
+  } else {
+    summary = "<div class=\"flags\"><b>Look at:</b><ul>";
+    for (const auto& f : flags) summary += "<li>" + html_escape(f) + "</li>";
+    summary += "</ul></div>\n";
+  }
+  if (m.visits_per_night.size() < 3000)
+    summary += fmt::format(
+        "<p>This survey is {} nights long; the paper's values are for ten years (3,653 nights), "
+        "so depths are shallower by about 1.25 log10(3653 / nights) mag = {:.2f} mag.</p>\n",
+        m.visits_per_night.size(),
+        1.25 * std::log10(3653.0 / std::max<double>(1.0, static_cast<double>(m.visits_per_night.size()))));
   const std::string html = fmt::format(
       R"(<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>fbsched survey report</title>
 <style>
 body {{ font-family: sans-serif; margin: 2em auto; max-width: 1000px; color: #222; }}
 table {{ border-collapse: collapse; margin: 1em 0; }} td, th {{ border: 1px solid #bbb; padding: 4px 8px; text-align: right; }}
-th {{ background: #eee; }} figure {{ margin: 1.5em 0; }} img {{ max-width: 100%; }} figcaption {{ color: #555; font-size: 90%; }}
+th {{ background: #eee; }} .flags {{ background: #fdeed9; border: 1px solid #e0a060; padding: 0.5em 1em; }}
+.ok {{ background: #e3f3ec; padding: 0.5em 1em; }} figure {{ margin: 1.5em 0; }} img {{ max-width: 100%; }} figcaption {{ color: #555; font-size: 90%; }}
 </style></head><body>
 <h1>Survey report</h1>
 <p>Database: <code>{}</code>. {} visits over {} nights; open-shutter fraction {}, median airmass {}, median FWHMeff {}".
 Evaluation grid HEALPix nside {}; a visit counts for every cell whose centre lies in its field of view.</p>
+{}
 <h2>Survey (paper Table 5 layout)</h2>
 {}
 <h2>Co-added depth median / variance per region and band (paper Table 6 layout)</h2>
@@ -201,7 +252,7 @@ Evaluation grid HEALPix nside {}; a visit counts for every cell whose centre lie
 </body></html>
 )",
       html_escape(db_path), m.visits, m.visits_per_night.size(), fmt_num(j["open_shutter_fraction"]),
-      fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, t5, t6, tp, figures);
+      fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, summary, t5, t6, tp, figures);
   std::ofstream f(out("index.html"));
   f << html;
   if (!f) throw Error(fmt::format("cannot write {}/index.html", out_dir));

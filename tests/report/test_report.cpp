@@ -45,7 +45,7 @@ TEST(Report, FiguresDecodeAndTheHtmlIsSelfContained) {
       EXPECT_EQ(w, 900);
     } else if (name == "visits_per_night.png") {
       EXPECT_EQ(w, 900);
-      EXPECT_EQ(h, 320);
+      EXPECT_EQ(h, 340);
     } else if (name.rfind("altaz_", 0) == 0) {
       EXPECT_EQ(w, 460) << name;  // polar plots
       EXPECT_EQ(h, 530) << name;
@@ -56,7 +56,8 @@ TEST(Report, FiguresDecodeAndTheHtmlIsSelfContained) {
     ++images;
   }
   EXPECT_EQ(images,
-            6 + 5 + 1 + 1 + 7 + 2);  // maps, region histograms, pairs, per night, alt/az, airmass + seeing
+            6 + 5 + 1 + 1 + 1 + 7 +
+                2);  // maps, region histograms, pairs, per night, gaps, alt/az, airmass + seeing
   EXPECT_EQ(run("report /nonexistent.db --out " + dir + "/x").status, 1);
 }
 

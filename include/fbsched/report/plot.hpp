@@ -74,4 +74,15 @@ void strip_plot(const std::string& path, const std::string& title, const std::st
                 const std::vector<Series>& series, double reference, const std::string& reference_label,
                 int width = 640);
 
+// A diverging map for differences (blue - white - orange), t in [0, 1] with 0.5 white.
+Rgb diverging(double t);
+// Visits per night as bars with their running median over observed nights; nights closed by weather
+// (status 1) and scheduled downtime (status 2) shaded behind.
+void night_plot(const std::string& path, const std::string& title, const std::vector<double>& visits,
+                const std::vector<int>& status, int median_nights = 15, int width = 900, int height = 340);
+// The same-night revisit gaps over log-spaced edges (minutes) with the pair window shaded.
+void gap_histogram(const std::string& path, const std::string& title, const std::vector<double>& edges_min,
+                   const std::vector<long>& counts, double window_lo_min, double window_hi_min,
+                   int width = 640, int height = 400);
+
 }  // namespace fbsched::report
