@@ -25,23 +25,6 @@ struct MetricsArgs {
   bool skip_bad_rows = false;
 };
 
-// Numeric leaves of b - a, for comparisons.
-nlohmann::json difference(const nlohmann::json& a, const nlohmann::json& b) {
-  if (a.is_object() && b.is_object()) {
-    nlohmann::json d = nlohmann::json::object();
-    for (auto it = a.begin(); it != a.end(); ++it)
-      if (b.contains(it.key())) d[it.key()] = difference(it.value(), b[it.key()]);
-    return d;
-  }
-  if (a.is_array() && b.is_array() && a.size() == b.size()) {
-    nlohmann::json d = nlohmann::json::array();
-    for (std::size_t i = 0; i < a.size(); ++i) d.push_back(difference(a[i], b[i]));
-    return d;
-  }
-  if (a.is_number() && b.is_number()) return b.get<double>() - a.get<double>();
-  return nullptr;
-}
-
 std::string cell(const nlohmann::json& v, const char* f = "{:.3f}") {
   if (v.is_null()) return "-";
   if (v.is_number_integer()) return std::to_string(v.get<long>());
@@ -147,7 +130,7 @@ void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
       nlohmann::json j;
       j["runs"] = {{{"database", a.dbs[0]}, {"metrics", runs[0]}},
                    {{"database", a.dbs[1]}, {"metrics", runs[1]}}};
-      j["difference"] = difference(runs[0], runs[1]);
+      j["difference"] = metrics::difference(runs[0], runs[1]);
       fmt::print("{}\n", j.dump(2));
     }
     return;

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "fbsched/io/model_config.hpp"
+#include "fbsched/report/compare_report.hpp"
 #include "fbsched/report/ensemble_report.hpp"
 #include "fbsched/report/report.hpp"
 #include "fbsched/train/validate.hpp"
@@ -13,14 +14,15 @@ namespace fbsched::app {
 namespace {
 
 struct ReportArgs {
-  std::string db, out, ensemble;
+  std::string db, out, ensemble, compare;
   int nside = 64;
   bool skip_bad_rows = false;
 };
 
 void run_report(const GlobalOptions& global, const ReportArgs& a) {
   if (!a.ensemble.empty()) {
-    if (!a.db.empty()) throw Error("give a survey database or --ensemble DIR, not both");
+    if (!a.db.empty() || !a.compare.empty())
+      throw Error("give a survey database or --ensemble DIR, not both");
     const auto files = report::write_ensemble_report(a.ensemble, a.out);
     fmt::print("wrote {}/index.html and {} figures\n", a.out, files.size() - 1);
     return;
@@ -28,6 +30,11 @@ void run_report(const GlobalOptions& global, const ReportArgs& a) {
   if (a.db.empty()) throw Error("give a survey database (or --ensemble DIR)");
   const io::Config config = train::load_validated_config(global.config_path);
   const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
+  if (!a.compare.empty()) {
+    const auto files = report::write_compare_report(a.db, a.compare, a.out, p, {a.skip_bad_rows});
+    fmt::print("wrote {}/index.html, compare.json and {} figures\n", a.out, files.size() - 2);
+    return;
+  }
   const auto files = report::write_report(a.db, a.out, p, {a.skip_bad_rows});
   fmt::print("wrote {}/index.html and {} figures\n", a.out, files.size() - 1);
 }
@@ -38,6 +45,7 @@ void add_report_command(CLI::App& app, const GlobalOptions& global) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand("report", "HTML report with PNG figures of a survey database");
   cmd->add_option("db", args->db, "Survey database");
+  cmd->add_option("--compare", args->compare, "A second survey database B: both side by side, with B - A");
   cmd->add_option("--ensemble", args->ensemble,
                   "The --out of fbsched ensemble: a report of its realisations");
   cmd->add_option("--out", args->out, "Output directory")->required();

@@ -48,4 +48,20 @@ nlohmann::json to_json(const SurveyMetrics& m) {
   return j;
 }
 
+nlohmann::json difference(const nlohmann::json& a, const nlohmann::json& b) {
+  if (a.is_object() && b.is_object()) {
+    nlohmann::json d = nlohmann::json::object();
+    for (auto it = a.begin(); it != a.end(); ++it)
+      if (b.contains(it.key())) d[it.key()] = difference(it.value(), b[it.key()]);
+    return d;
+  }
+  if (a.is_array() && b.is_array() && a.size() == b.size()) {
+    nlohmann::json d = nlohmann::json::array();
+    for (std::size_t i = 0; i < a.size(); ++i) d.push_back(difference(a[i], b[i]));
+    return d;
+  }
+  if (a.is_number() && b.is_number()) return b.get<double>() - a.get<double>();
+  return nullptr;
+}
+
 }  // namespace fbsched::metrics

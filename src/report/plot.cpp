@@ -43,9 +43,9 @@ void text(cairo_t* cr, double x, double y, const std::string& t, double size = 1
 }
 
 void colour_bar(cairo_t* cr, double x, double y, double w, double h, double vmin, double vmax,
-                const std::string& unit) {
+                const std::string& unit, Rgb (*colour)(double) = viridis) {
   for (int i = 0; i < static_cast<int>(w); ++i) {
-    const Rgb c = viridis(i / w);
+    const Rgb c = colour(i / w);
     cairo_set_source_rgb(cr, c.r, c.g, c.b);
     cairo_rectangle(cr, x + i, y, 1.5, h);
     cairo_fill(cr);
@@ -214,7 +214,8 @@ Rgb viridis(double t) {
 
 void mollweide_map(const std::string& path, const std::string& title, const std::string& unit,
                    const std::function<double(double, double)>& value,
-                   const std::function<int(double, double)>& region, double vmin, double vmax, int width) {
+                   const std::function<int(double, double)>& region, double vmin, double vmax, int width,
+                   Rgb (*colour)(double)) {
   const int map_w = width, map_h = width / 2, height = map_h + 90;
   Surface s(width, height);
   cairo_surface_flush(s.s);
@@ -237,7 +238,7 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
       lon = std::fmod(lon + 2 * kPi, 2 * kPi);
       const double v = value(lon, lat);
       reg[static_cast<std::size_t>(y) * map_w + x] = region(lon, lat);
-      Rgb col = std::isfinite(v) ? viridis((v - vmin) / (vmax - vmin)) : Rgb{0.85, 0.85, 0.85};
+      Rgb col = std::isfinite(v) ? colour((v - vmin) / (vmax - vmin)) : Rgb{0.85, 0.85, 0.85};
       unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * x;
       px[0] = static_cast<unsigned char>(255 * col.b);
       px[1] = static_cast<unsigned char>(255 * col.g);
@@ -293,7 +294,7 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
   }
   text(s.cr, 8, top + map_h - 4, "RA increases to the left; Dec at the limb", 9);
   text(s.cr, width / 2.0, 20, title, 14, 0.5);
-  colour_bar(s.cr, width * 0.2, top + map_h + 12, width * 0.6, 14, vmin, vmax, unit);
+  colour_bar(s.cr, width * 0.2, top + map_h + 12, width * 0.6, 14, vmin, vmax, unit, colour);
   s.save(path);
 }
 

@@ -18,7 +18,11 @@
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::report {
+namespace fs = std::filesystem;
 namespace {
+
+// Chart.js as Debian's libjs-chart.js installs it (a UMD build that defines window.Chart).
+constexpr const char* kChartJs = "/usr/share/javascript/chart.js/chart.min.js";
 
 std::pair<double, double> range_of(std::vector<double> v, double fallback_lo, double fallback_hi) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
@@ -210,6 +214,65 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
       "(shaded). Source: {}</p>\n",
       cmp["table6_short"].get<int>(), cmp["table6_cells"].get<int>(), cmp["tolerance_mag"].get<double>(),
       html_escape(cmp["source"].get<std::string>()));
+  // Interactive versions of the time series and the gap histogram (value under the cursor, a zoomable night
+  // range) on Chart.js from Debian's libjs-chart.js, copied beside the page so that it needs nothing but its
+  // directory. Without the package the page says so and keeps the PNGs.
+  std::string interactive;
+  {
+    const fs::path chart_js = kChartJs;
+    std::error_code cec;
+    if (fs::exists(chart_js, cec)) {
+      fs::copy_file(chart_js, fs::path(out_dir) / "chart.min.js", fs::copy_options::overwrite_existing, cec);
+      if (cec)
+        throw Error(fmt::format("cannot copy {} into {}: {}", chart_js.string(), out_dir, cec.message()));
+      files.push_back("chart.min.js");
+      nlohmann::json nights = nlohmann::json::array(), gaps = nlohmann::json::array(),
+                     gap_labels = nlohmann::json::array();
+      for (int v : m.visits_per_night) nights.push_back(v);
+      for (std::size_t k = 0; k < m.revisit_gap_counts.size(); ++k) {
+        gaps.push_back(m.revisit_gap_counts[k]);
+        gap_labels.push_back(
+            k + 1 < m.revisit_gap_edges_min.size()
+                ? fmt::format("{:g}-{:g}", m.revisit_gap_edges_min[k], m.revisit_gap_edges_min[k + 1])
+                : fmt::format("> {:g}", m.revisit_gap_edges_min[k]));
+      }
+      interactive = fmt::format(
+          R"(<h2>Interactive</h2>
+<p>Hover for the value under the cursor; choose the nights shown with the two sliders.</p>
+<canvas id="nights" height="110"></canvas>
+<p>nights from <input type="range" id="from" min="0" max="{0}" value="0"> to <input type="range" id="to" min="0" max="{0}" value="{0}"> <span id="range"></span></p>
+<p class="caption">Visits per night, as in the figure of that name above.</p>
+<canvas id="gaps" height="110"></canvas>
+<p class="caption">Same-night revisit gaps in minutes, as in the figure of that name above.</p>
+<script src="chart.min.js"></script>
+<script>
+const nights = {1}, gaps = {2}, gapLabels = {3};
+const nightChart = new Chart(document.getElementById('nights'), {{type: 'bar',
+  data: {{labels: nights.map((_, i) => i), datasets: [{{label: 'visits per night', data: nights, backgroundColor: '#56b4e9'}}]}},
+  options: {{animation: false, scales: {{x: {{title: {{display: true, text: 'night'}}}}, y: {{title: {{display: true, text: 'visits'}}}}}}}}}});
+new Chart(document.getElementById('gaps'), {{type: 'bar',
+  data: {{labels: gapLabels, datasets: [{{label: 'pairs of visits', data: gaps, backgroundColor: '#0072b2'}}]}},
+  options: {{animation: false, scales: {{x: {{title: {{display: true, text: 'gap (minutes)'}}}}}}}}}});
+function zoom() {{
+  let a = +document.getElementById('from').value, b = +document.getElementById('to').value;
+  if (a > b) [a, b] = [b, a];
+  nightChart.options.scales.x.min = a; nightChart.options.scales.x.max = b; nightChart.update();
+  document.getElementById('range').textContent = a + ' - ' + b;
+}}
+document.getElementById('from').addEventListener('input', zoom);
+document.getElementById('to').addEventListener('input', zoom);
+zoom();
+</script>
+)",
+          std::max<std::size_t>(1, m.visits_per_night.size()) - 1, nights.dump(), gaps.dump(),
+          gap_labels.dump());
+    } else {
+      interactive = fmt::format(
+          "<p>(Interactive charts need Debian's libjs-chart.js ({}); the PNG figures are "
+          "complete without it.)</p>\n",
+          kChartJs);
+    }
+  }
   // What looks wrong, in words, before any table.
   std::string summary;
   const std::vector<std::string> flags =
@@ -236,7 +299,7 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
 body {{ font-family: sans-serif; margin: 2em auto; max-width: 1000px; color: #222; }}
 table {{ border-collapse: collapse; margin: 1em 0; }} td, th {{ border: 1px solid #bbb; padding: 4px 8px; text-align: right; }}
 th {{ background: #eee; }} .flags {{ background: #fdeed9; border: 1px solid #e0a060; padding: 0.5em 1em; }}
-.ok {{ background: #e3f3ec; padding: 0.5em 1em; }} figure {{ margin: 1.5em 0; }} img {{ max-width: 100%; }} figcaption {{ color: #555; font-size: 90%; }}
+.ok {{ background: #e3f3ec; padding: 0.5em 1em; }} figure {{ margin: 1.5em 0; }} img {{ max-width: 100%; }} figcaption, .caption {{ color: #555; font-size: 90%; }}
 </style></head><body>
 <h1>Survey report</h1>
 <p>Database: <code>{}</code>. {} visits over {} nights; open-shutter fraction {}, median airmass {}, median FWHMeff {}".
@@ -249,10 +312,12 @@ Evaluation grid HEALPix nside {}; a visit counts for every cell whose centre lie
 <h2>Beside the paper (Naghib et al. 2019, Tables 5 and 6, Modified Feature-Based)</h2>
 {}
 {}
+{}
 </body></html>
 )",
       html_escape(db_path), m.visits, m.visits_per_night.size(), fmt_num(j["open_shutter_fraction"]),
-      fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, summary, t5, t6, tp, figures);
+      fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, summary, t5, t6, tp, figures,
+      interactive);
   std::ofstream f(out("index.html"));
   f << html;
   if (!f) throw Error(fmt::format("cannot write {}/index.html", out_dir));

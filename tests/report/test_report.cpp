@@ -34,6 +34,7 @@ TEST(Report, FiguresDecodeAndTheHtmlIsSelfContained) {
   for (auto it = std::sregex_iterator(html.begin(), html.end(), src); it != std::sregex_iterator(); ++it) {
     const std::string file = dir + "/report/" + (*it)[1].str();
     ASSERT_TRUE(std::filesystem::exists(file)) << file;
+    if (file.size() > 3 && file.compare(file.size() - 3, 3, ".js") == 0) continue;  // the chart library
     cairo_surface_t* s = cairo_image_surface_create_from_png(file.c_str());
     ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS) << file;
     const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);

@@ -8,4 +8,7 @@ namespace fbsched::metrics {
 
 nlohmann::json to_json(const SurveyMetrics& m);
 
+// The numeric leaves of b - a where both have them (null elsewhere): two surveys compared figure by figure.
+nlohmann::json difference(const nlohmann::json& a, const nlohmann::json& b);
+
 }  // namespace fbsched::metrics

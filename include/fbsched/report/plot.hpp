@@ -37,7 +37,7 @@ void polar_density(const std::string& path, const std::string& title, const std:
 void mollweide_map(const std::string& path, const std::string& title, const std::string& unit,
                    const std::function<double(double, double)>& value,
                    const std::function<int(double, double)>& region, double vmin, double vmax,
-                   int width = 900);
+                   int width = 900, Rgb (*colour)(double) = viridis);
 
 struct Series {
   std::string label;
