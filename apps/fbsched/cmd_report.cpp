@@ -16,7 +16,7 @@ namespace {
 struct ReportArgs {
   std::string db, out, ensemble, compare;
   int nside = 64;
-  bool skip_bad_rows = false;
+  bool skip_bad_rows = false, same_scale = false;
 };
 
 void run_report(const GlobalOptions& global, const ReportArgs& a) {
@@ -35,7 +35,9 @@ void run_report(const GlobalOptions& global, const ReportArgs& a) {
     fmt::print("wrote {}/index.html, compare.json and {} figures\n", a.out, files.size() - 2);
     return;
   }
-  const auto files = report::write_report(a.db, a.out, p, {a.skip_bad_rows});
+  report::ReportOptions ro;
+  ro.same_scale = a.same_scale;
+  const auto files = report::write_report(a.db, a.out, p, {a.skip_bad_rows}, ro);
   fmt::print("wrote {}/index.html and {} figures\n", a.out, files.size() - 1);
 }
 
@@ -50,6 +52,8 @@ void add_report_command(CLI::App& app, const GlobalOptions& global) {
                   "The --out of fbsched ensemble: a report of its realisations");
   cmd->add_option("--out", args->out, "Output directory")->required();
   cmd->add_option("--nside", args->nside, "Evaluation HEALPix nside, a power of two up to 512 (default 64)");
+  cmd->add_flag("--same-scale", args->same_scale,
+                "One colour scale for the co-added depth maps of every band");
   cmd->add_flag("--skip-bad-rows", args->skip_bad_rows,
                 "Leave out visits with a bad value (NULL, text, out of range) and say how many");
   cmd->callback([&global, args] { run_report(global, *args); });

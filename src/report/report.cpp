@@ -35,8 +35,8 @@ std::pair<double, double> range_of(std::vector<double> v, double fallback_lo, do
 }  // namespace
 
 std::vector<std::string> write_report(const std::string& db_path, const std::string& out_dir,
-                                      const metrics::MetricsParams& params,
-                                      const metrics::ReadOptions& read) {
+                                      const metrics::MetricsParams& params, const metrics::ReadOptions& read,
+                                      const ReportOptions& options) {
   const metrics::VisitTable t = metrics::read_visit_table(db_path, read);
   if (t.skipped_rows > 0)
     std::fprintf(stderr, "fbsched: warning: %s: skipped %zu bad rows (first: %s)\n", db_path.c_str(),
@@ -62,9 +62,13 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
                            html_escape(caption), html_escape(caption));
   };
   figures += "<h2>Co-added depth</h2>\n";
+  std::vector<double> every_band;
+  for (int b = 0; b < sky::kNumBands; ++b)
+    every_band.insert(every_band.end(), m.coadd_map[b].begin(), m.coadd_map[b].end());
+  const auto common = range_of(every_band, 22.0, 27.0);
   for (int b = 0; b < sky::kNumBands; ++b) {
     const std::vector<double> vals(m.coadd_map[b].begin(), m.coadd_map[b].end());
-    const auto [lo, hi] = range_of(vals, 24.0, 27.0);
+    const auto [lo, hi] = options.same_scale ? common : range_of(vals, 24.0, 27.0);
     const std::string name = fmt::format("coadd_{}.png", sky::kBandNames[b]);
     mollweide_map(
         out(name), fmt::format("co-added depth, {} ({} visits)", sky::kBandNames[b], m.bands[b].visits),
@@ -76,9 +80,12 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
         region_at, lo, hi);
     figure(
         name,
-        fmt::format("Co-added 5-sigma depth in {} (Mollweide, RA increasing to the left; white lines: region "
-                    "boundaries)",
-                    sky::kBandNames[b]));
+        fmt::format(
+            "Co-added 5-sigma depth in {} per cell (Mollweide, RA increasing to the left, graticule every 30 "
+            "deg in Dec and 60 deg in RA; white lines: region boundaries; grey: no visit). Colour scale "
+            "{:.2f}-{:.2f} mag{}.",
+            sky::kBandNames[b], lo, hi,
+            options.same_scale ? ", the same for every band" : ", this band's 2nd-98th percentile"));
   }
   figures += "<h2>Depth distribution by region</h2>\n";
   for (std::size_t r = 0; r < m.region_names.size(); ++r) {

@@ -10,6 +10,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "../apps/cli_run.hpp"
@@ -86,6 +87,22 @@ TEST(CompareReport, AnotherSeedDiffers) {
   const nlohmann::json c = nlohmann::json::parse(slurp(out + "/compare.json"));
   EXPECT_NE(c["difference"]["visits"].get<double>(), 0.0);
   EXPECT_NE(slurp(out + "/index.html").find("class=\"diff\""), std::string::npos);
+}
+
+TEST(Report, SameScaleGivesEveryBandsDepthMapOneColourScale) {
+  const Surveys& s = surveys();
+  auto scales = [&](const std::string& flag) {
+    const std::string out = s.dir + "/scale" + flag;
+    EXPECT_EQ(run("report " + s.a + " --out " + out + " " + flag).status, 0);
+    const std::string html = slurp(out + "/index.html");
+    std::set<std::string> found;
+    const std::regex re("Colour scale ([0-9.]+-[0-9.]+) mag");
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), re); it != std::sregex_iterator(); ++it)
+      found.insert((*it)[1].str());
+    return found;
+  };
+  EXPECT_EQ(scales("--same-scale").size(), 1u);
+  EXPECT_GT(scales("").size(), 1u);
 }
 
 TEST(ReportInBrowser, LoadsEveryImageWithNoConsoleErrorAndIsNotBlank) {

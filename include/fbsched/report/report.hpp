@@ -10,9 +10,16 @@
 
 namespace fbsched::report {
 
+struct ReportOptions {
+  // The co-added depth maps of every band on one colour scale (the 2nd-98th percentile over all bands)
+  // instead of one per band.
+  bool same_scale = false;
+};
+
 // Writes the report of the database at db_path into out_dir (created if needed); returns the files written.
 std::vector<std::string> write_report(const std::string& db_path, const std::string& out_dir,
                                       const metrics::MetricsParams& params,
-                                      const metrics::ReadOptions& read = {});
+                                      const metrics::ReadOptions& read = {},
+                                      const ReportOptions& options = {});
 
 }  // namespace fbsched::report
