@@ -51,14 +51,8 @@ std::vector<std::string> write_compare_report(const std::string& a_db, const std
   const metrics::SurveyMetrics ma = metrics::compute_metrics(ta, params),
                                mb = metrics::compute_metrics(tb, params);
   const nlohmann::json ja = metrics::to_json(ma), jb = metrics::to_json(mb);
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw Error(fmt::format("cannot create {}: {}", out_dir, ec.message()));
-  std::vector<std::string> files;
-  auto out = [&](const std::string& name) {
-    files.push_back(name);
-    return (fs::path(out_dir) / name).string();
-  };
+  PageFiles page(out_dir);
+  auto out = [&](const std::string& name) { return page.path(name); };
   util::write_file_atomically(out("compare.json"),
                               nlohmann::json{{"a", {{"database", a_db}, {"metrics", ja}}},
                                              {"b", {{"database", b_db}, {"metrics", jb}}},
@@ -96,11 +90,7 @@ std::vector<std::string> write_compare_report(const std::string& a_db, const std
   t6 += "</table>\n";
 
   // Difference maps on one symmetric scale for every band (the 98th percentile of |B - A| over all bands).
-  std::string figures;
-  auto figure = [&](const std::string& file, const std::string& caption) {
-    figures += fmt::format("<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>\n", file,
-                           html_escape(caption), html_escape(caption));
-  };
+  auto figure = [&](const std::string& file, const std::string& caption) { page.figure(file, caption); };
   const sky::SkyGrid grid = sky::SkyGrid::healpix(ma.nside);
   std::vector<double> all;
   for (int b = 0; b < sky::kNumBands; ++b)
@@ -116,7 +106,7 @@ std::vector<std::string> write_compare_report(const std::string& a_db, const std
   auto region_at = [&](double lon, double lat) {
     return static_cast<int>(ma.region_of_cell[grid.cell_at(lon, lat)]);
   };
-  figures += "<h2>Co-added depth, B - A</h2>\n";
+  page.raw("<h2>Co-added depth, B - A</h2>\n");
   for (int b = 0; b < sky::kNumBands; ++b) {
     const std::string name = fmt::format("coadd_diff_{}.png", sky::kBandNames[b]);
     mollweide_map(
@@ -131,17 +121,16 @@ std::vector<std::string> write_compare_report(const std::string& a_db, const std
                      "band: orange where B is deeper, blue where A is; grey where either has no visit.",
                      sky::kBandNames[b], scale));
   }
-  figures += "<h2>Where the visits were made</h2>\n<div class=\"row\">";
+  page.raw("<h2>Where the visits were made</h2>\n<div class=\"row\">");
   for (const auto& [tag, m] : {std::pair<const char*, const metrics::SurveyMetrics*>{"A", &ma}, {"B", &mb}}) {
     const std::string name = fmt::format("altaz_all_{}.png", tag);
     polar_density(out(name), fmt::format("{}: visits by altitude and azimuth", tag), m->altaz[sky::kNumBands],
                   metrics::SurveyMetrics::kAltBins, metrics::SurveyMetrics::kAzBins, "visits / deg\u00b2");
-    figures +=
-        fmt::format("<img src=\"{}\" alt=\"alt/az density of {}\" style=\"max-width:49%\">", name, tag);
+    page.raw(fmt::format("<img src=\"{}\" alt=\"alt/az density of {}\" style=\"max-width:49%\">", name, tag));
   }
-  figures +=
+  page.raw(
       "</div><p class=\"caption\">Alt/az density of all visits of A (left) and B (right), visits per square "
-      "degree, zenith at the centre, north up, east to the left (the sky seen looking up).</p>\n";
+      "degree, zenith at the centre, north up, east to the left (the sky seen looking up).</p>\n");
 
   const std::string html = fmt::format(
       R"(<!DOCTYPE html>
@@ -169,11 +158,8 @@ shaded cells differ. One survey weather realisation each: for how large a differ
       mb.visits_per_night.size(),
       flags_html(survey_flags(ja, static_cast<int>(ma.visits_per_night.size()), ta.skipped_rows), "A"),
       flags_html(survey_flags(jb, static_cast<int>(mb.visits_per_night.size()), tb.skipped_rows), "B"), t5,
-      t6, figures);
-  std::ofstream f(out("index.html"));
-  f << html;
-  if (!f) throw Error(fmt::format("cannot write {}/index.html", out_dir));
-  return files;
+      t6, page.figures());
+  return page.write_index(html);
 }
 
 }  // namespace fbsched::report

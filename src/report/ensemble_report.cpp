@@ -81,19 +81,9 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
               .string();
       runs[label].push_back(ensemble::Realisation::from_json(read_json(path, "realisation record")));
     }
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw Error(fmt::format("cannot create {}: {}", out_dir, ec.message()));
-  std::vector<std::string> files;
-  auto out = [&](const std::string& name) {
-    files.push_back(name);
-    return (fs::path(out_dir) / name).string();
-  };
-  std::string figures;
-  auto figure = [&](const std::string& file, const std::string& caption) {
-    figures += fmt::format("<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>\n", file,
-                           html_escape(caption), html_escape(caption));
-  };
+  PageFiles page(out_dir);
+  auto out = [&](const std::string& name) { return page.path(name); };
+  auto figure = [&](const std::string& file, const std::string& caption) { page.figure(file, caption); };
   const auto& fa = s["figures"];
   const nlohmann::json fb = two ? s["figures_compare"] : nlohmann::json::object();
 
@@ -228,11 +218,8 @@ realisations{}. Ensemble directory: <code>{}</code>.</p>
       html_escape(dir), configs, table,
       "<p>The standard deviation across seeds is the weather's noise: a difference between two single runs "
       "smaller than about twice it means nothing.</p>",
-      figures);
-  std::ofstream f(out("index.html"));
-  f << html;
-  if (!f) throw Error(fmt::format("cannot write {}/index.html", out_dir));
-  return files;
+      page.figures());
+  return page.write_index(html);
 }
 
 }  // namespace fbsched::report

@@ -330,23 +330,6 @@ void histogram(const std::string& path, const std::string& title, const std::str
   s.save(path);
 }
 
-void line_plot(const std::string& path, const std::string& title, const std::string& xlabel,
-               const std::string& ylabel, const std::vector<double>& y, int width, int height) {
-  Surface s(width, height);
-  double ymax = 1.0;
-  for (double v : y) ymax = std::max(ymax, v);
-  const Frame f =
-      axes(s.cr, width, height, 0, std::max<double>(1, y.size()), 0, ymax * 1.05, title, xlabel, ylabel);
-  cairo_set_source_rgb(s.cr, 0.0, 0.45, 0.70);
-  cairo_set_line_width(s.cr, 1);
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    cairo_move_to(s.cr, f.px(i + 0.5), f.py(0));
-    cairo_line_to(s.cr, f.px(i + 0.5), f.py(y[i]));
-  }
-  cairo_stroke(s.cr);
-  s.save(path);
-}
-
 void xy_plot(const std::string& path, const std::string& title, const std::string& xlabel,
              const std::string& ylabel, const std::vector<double>& x, const std::vector<double>& y, int width,
              int height) {
@@ -388,28 +371,6 @@ void xy_plot(const std::string& path, const std::string& title, const std::strin
   for (std::size_t i = 0; i < x.size(); ++i)
     if (std::isfinite(x[i]) && std::isfinite(y[i])) {
       cairo_arc(s.cr, f.px(x[i]), f.py(y[i]), 2.5, 0, 2 * 3.14159265358979);
-      cairo_fill(s.cr);
-    }
-  s.save(path);
-}
-
-void heat_map(const std::string& path, const std::string& title, const std::vector<long>& counts, int rows,
-              int cols, double x0, double x1, double y0, double y1, const std::string& xlabel,
-              const std::string& ylabel, int width, int height) {
-  Surface s(width, height);
-  const Frame f = axes(s.cr, width, height, x0, x1, y0, y1, title, xlabel, ylabel);
-  long mx = 1;
-  for (long c : counts) mx = std::max(mx, c);
-  for (int r = 0; r < rows; ++r)
-    for (int c = 0; c < cols; ++c) {
-      const long v = counts[static_cast<std::size_t>(r) * cols + c];
-      const Rgb col = v > 0
-                          ? viridis(std::log1p(static_cast<double>(v)) / std::log1p(static_cast<double>(mx)))
-                          : Rgb{0.95, 0.95, 0.95};
-      cairo_set_source_rgb(s.cr, col.r, col.g, col.b);
-      const double xa = f.px(x0 + (x1 - x0) * c / cols), xb = f.px(x0 + (x1 - x0) * (c + 1) / cols);
-      const double ya = f.py(y0 + (y1 - y0) * (r + 1) / rows), yb = f.py(y0 + (y1 - y0) * r / rows);
-      cairo_rectangle(s.cr, xa, ya, xb - xa + 0.5, yb - ya + 0.5);
       cairo_fill(s.cr);
     }
   s.save(path);

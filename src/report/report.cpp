@@ -43,25 +43,15 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
                  t.skipped_rows, t.first_skipped.c_str());
   const metrics::SurveyMetrics m = metrics::compute_metrics(t, params);
   const nlohmann::json j = metrics::to_json(m);
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) throw Error(fmt::format("cannot create {}: {}", out_dir, ec.message()));
+  PageFiles page(out_dir);
   const sky::SkyGrid grid = sky::SkyGrid::healpix(m.nside);
-  std::vector<std::string> files;
-  auto out = [&](const std::string& name) {
-    files.push_back(name);
-    return (std::filesystem::path(out_dir) / name).string();
-  };
+  auto out = [&](const std::string& name) { return page.path(name); };
   auto region_at = [&](double lon, double lat) {
     return static_cast<int>(m.region_of_cell[grid.cell_at(lon, lat)]);
   };
 
-  std::string figures;
-  auto figure = [&](const std::string& file, const std::string& caption) {
-    figures += fmt::format("<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>\n", file,
-                           html_escape(caption), html_escape(caption));
-  };
-  figures += "<h2>Co-added depth</h2>\n";
+  auto figure = [&](const std::string& file, const std::string& caption) { page.figure(file, caption); };
+  page.raw("<h2>Co-added depth</h2>\n");
   std::vector<double> every_band;
   for (int b = 0; b < sky::kNumBands; ++b)
     every_band.insert(every_band.end(), m.coadd_map[b].begin(), m.coadd_map[b].end());
@@ -87,7 +77,7 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
             sky::kBandNames[b], lo, hi,
             options.same_scale ? ", the same for every band" : ", this band's 2nd-98th percentile"));
   }
-  figures += "<h2>Depth distribution by region</h2>\n";
+  page.raw("<h2>Depth distribution by region</h2>\n");
   for (std::size_t r = 0; r < m.region_names.size(); ++r) {
     std::vector<Series> series;
     std::vector<double> all;
@@ -105,7 +95,7 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
               hi + 0.2, 60);
     figure(name, fmt::format("Co-added depth of the {} cells, per band", m.region_names[r]));
   }
-  figures += "<h2>Cadence</h2>\n";
+  page.raw("<h2>Cadence</h2>\n");
   mollweide_map(
       out("pair_fraction.png"), "pair fraction (g, r, i visits with another 15-90 min away)", "",
       [&](double lon, double lat) {
@@ -144,7 +134,7 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
                     "the shaded band is the pair window, {:g}-{:g} minutes, whose visits count as pairs.",
                     params.pair_min_min, params.pair_max_min));
   }
-  figures += "<h2>Where and in what conditions</h2>\n";
+  page.raw("<h2>Where and in what conditions</h2>\n");
   for (int b = 0; b <= sky::kNumBands; ++b) {
     const std::string tag = b < sky::kNumBands ? std::string(1, sky::kBandNames[b]) : "all";
     const std::string name = "altaz_" + tag + ".png";
@@ -232,7 +222,7 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
       fs::copy_file(chart_js, fs::path(out_dir) / "chart.min.js", fs::copy_options::overwrite_existing, cec);
       if (cec)
         throw Error(fmt::format("cannot copy {} into {}: {}", chart_js.string(), out_dir, cec.message()));
-      files.push_back("chart.min.js");
+      (void)page.path("chart.min.js");
       nlohmann::json nights = nlohmann::json::array(), gaps = nlohmann::json::array(),
                      gap_labels = nlohmann::json::array();
       for (int v : m.visits_per_night) nights.push_back(v);
@@ -323,12 +313,9 @@ Evaluation grid HEALPix nside {}; a visit counts for every cell whose centre lie
 </body></html>
 )",
       html_escape(db_path), m.visits, m.visits_per_night.size(), fmt_num(j["open_shutter_fraction"]),
-      fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, summary, t5, t6, tp, figures,
-      interactive);
-  std::ofstream f(out("index.html"));
-  f << html;
-  if (!f) throw Error(fmt::format("cannot write {}/index.html", out_dir));
-  return files;
+      fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, summary, t5, t6, tp,
+      page.figures(), interactive);
+  return page.write_index(html);
 }
 
 }  // namespace fbsched::report

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace fbsched::report {
 
@@ -30,5 +31,24 @@ inline std::string fmt_num(const nlohmann::json& v, const char* f = "{:.3f}") {
   if (v.is_number_integer()) return std::to_string(v.get<long>());
   return fmt::format(fmt::runtime(f), v.get<double>());
 }
+
+// A report page's directory: created on construction, every file written into it recorded, the figures'
+// markup (an image with its caption under it) gathered, and index.html written last.
+class PageFiles {
+ public:
+  explicit PageFiles(std::string dir);
+  // The path of a new file in the directory (recorded).
+  std::string path(const std::string& name);
+  void figure(const std::string& file, const std::string& caption);
+  void heading(const std::string& text) { figures_ += "<h2>" + html_escape(text) + "</h2>\n"; }
+  void raw(const std::string& html) { figures_ += html; }
+  const std::string& figures() const { return figures_; }
+  // Writes index.html and returns every file written.
+  std::vector<std::string> write_index(const std::string& html);
+
+ private:
+  std::string dir_, figures_;
+  std::vector<std::string> files_;
+};
 
 }  // namespace fbsched::report

@@ -47,18 +47,10 @@ struct Series {
 void histogram(const std::string& path, const std::string& title, const std::string& xlabel,
                const std::vector<Series>& series, double lo, double hi, int nbins, int width = 640,
                int height = 400);
-// y against x (e.g. visits per night).
-void line_plot(const std::string& path, const std::string& title, const std::string& xlabel,
-               const std::string& ylabel, const std::vector<double>& y, int width = 900, int height = 320);
 // y against x as a line with markers (the controllability slices); non-finite points are skipped.
 void xy_plot(const std::string& path, const std::string& title, const std::string& xlabel,
              const std::string& ylabel, const std::vector<double>& x, const std::vector<double>& y,
              int width = 640, int height = 400);
-// A rows x cols heat map (row 0 at the bottom) with axis ranges.
-void heat_map(const std::string& path, const std::string& title, const std::vector<long>& counts, int rows,
-              int cols, double x0, double x1, double y0, double y1, const std::string& xlabel,
-              const std::string& ylabel, int width = 640, int height = 360);
-
 // Per category (e.g. region and band), each series' mean with its interval as an error bar, side by side;
 // a reference (the paper's values) as open diamonds. NaN entries are not drawn.
 struct ErrorSeries {
