@@ -14,7 +14,7 @@ namespace fbsched::app {
 namespace {
 
 struct ReportArgs {
-  std::string db, out, ensemble, compare;
+  std::string db, out, ensemble, compare, format = "png";
   int nside = 64;
   bool skip_bad_rows = false, same_scale = false;
 };
@@ -37,6 +37,7 @@ void run_report(const GlobalOptions& global, const ReportArgs& a) {
   }
   report::ReportOptions ro;
   ro.same_scale = a.same_scale;
+  ro.format = a.format;
   const auto files = report::write_report(a.db, a.out, p, {a.skip_bad_rows}, ro);
   fmt::print("wrote {}/index.html and {} figures\n", a.out, files.size() - 1);
 }
@@ -52,6 +53,7 @@ void add_report_command(CLI::App& app, const GlobalOptions& global) {
                   "The --out of fbsched ensemble: a report of its realisations");
   cmd->add_option("--out", args->out, "Output directory")->required();
   cmd->add_option("--nside", args->nside, "Evaluation HEALPix nside, a power of two up to 512 (default 64)");
+  cmd->add_option("--format", args->format, "Figures as png (default), svg or pdf (vector, through cairo)");
   cmd->add_flag("--same-scale", args->same_scale,
                 "One colour scale for the co-added depth maps of every band");
   cmd->add_flag("--skip-bad-rows", args->skip_bad_rows,

@@ -19,6 +19,12 @@ std::string PageFiles::path(const std::string& name) {
 }
 
 void PageFiles::figure(const std::string& file, const std::string& caption) {
+  if (file.size() > 4 &&
+      file.compare(file.size() - 4, 4, ".pdf") == 0) {  // browsers do not show a PDF as an image
+    figures_ += fmt::format("<figure><a href=\"{}\">{} (PDF)</a><figcaption>{}</figcaption></figure>\n", file,
+                            file, html_escape(caption));
+    return;
+  }
   figures_ += fmt::format("<figure><img src=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>\n", file,
                           html_escape(caption), html_escape(caption));
 }

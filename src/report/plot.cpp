@@ -1,5 +1,7 @@
 #include "fbsched/report/plot.hpp"
 
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
 #include <cairo.h>
 #include <fmt/format.h>
 
@@ -14,18 +16,65 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// A figure's canvas, by the file's extension: .png (an image), .svg or .pdf (vector, through cairo; a sky
+// map's pixels are an embedded image under vector lines and text).
 struct Surface {
-  cairo_surface_t* s;
-  cairo_t* cr;
-  Surface(int w, int h) : s(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h)), cr(cairo_create(s)) {
+  cairo_surface_t* s = nullptr;
+  cairo_surface_t* image =
+      nullptr;  // the pixels of a raster layer (the PNG itself, or one under the vectors)
+  cairo_t* cr = nullptr;
+  std::string path;
+  bool vector = false;
+  Surface(std::string p, int w, int h) : path(std::move(p)) {
+    auto ends = [&](const char* e) {
+      const std::string x(e);
+      return path.size() >= x.size() && path.compare(path.size() - x.size(), x.size(), x) == 0;
+    };
+    if (ends(".svg")) {
+      s = cairo_svg_surface_create(path.c_str(), w, h);
+      vector = true;
+    } else if (ends(".pdf")) {
+      s = cairo_pdf_surface_create(path.c_str(), w, h);
+      vector = true;
+    } else {
+      s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    }
+    if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) throw Error(fmt::format("cannot write {}", path));
+    cr = cairo_create(s);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
+    if (!vector) image = s;
   }
   ~Surface() {
     cairo_destroy(cr);
+    if (image && image != s) cairo_surface_destroy(image);
     cairo_surface_destroy(s);
   }
-  void save(const std::string& path) {
+  // The raster layer's pixels (RGB24), white to start with.
+  cairo_surface_t* raster(int w, int h) {
+    if (!image) {
+      image = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+      cairo_t* c = cairo_create(image);
+      cairo_set_source_rgb(c, 1, 1, 1);
+      cairo_paint(c);
+      cairo_destroy(c);
+    }
+    return image;
+  }
+  // After writing into raster(): the pixels go under whatever is drawn next.
+  void commit_raster() {
+    cairo_surface_mark_dirty(image);
+    if (vector) {
+      cairo_set_source_surface(cr, image, 0, 0);
+      cairo_paint(cr);
+    }
+  }
+  void save() {
+    if (vector) {
+      cairo_surface_finish(s);
+      if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) throw Error(fmt::format("cannot write {}", path));
+      return;
+    }
     cairo_surface_flush(s);
     if (cairo_surface_write_to_png(s, path.c_str()) != CAIRO_STATUS_SUCCESS)
       throw Error(fmt::format("cannot write {}", path));
@@ -140,7 +189,7 @@ PolarXY polar_xy(double alt_deg, double az_deg) {
 void polar_density(const std::string& path, const std::string& title, const std::vector<long>& counts,
                    int alt_bins, int az_bins, const std::string& unit, double vmax, int size) {
   const int width = size, height = size + 70;
-  Surface s(width, height);
+  Surface s(path, width, height);
   const double cx = width / 2.0, cy = 30 + size / 2.0 - 10, R = size / 2.0 - 40;
   // Density per square degree: a bin's visits over its solid angle (the bins near the zenith are small).
   std::vector<double> density(counts.size(), 0.0);
@@ -197,7 +246,7 @@ void polar_density(const std::string& path, const std::string& title, const std:
   text(s.cr, width / 2.0, 18, title, 14, 0.5);
   text(s.cr, 8, height - 48, "zenith at the centre, north up, east left (as seen looking up)", 9);
   colour_bar(s.cr, width * 0.15, height - 40, width * 0.6, 12, 0.0, vm, unit);
-  s.save(path);
+  s.save();
 }
 
 Rgb viridis(double t) {
@@ -217,10 +266,11 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
                    const std::function<int(double, double)>& region, double vmin, double vmax, int width,
                    Rgb (*colour)(double)) {
   const int map_w = width, map_h = width / 2, height = map_h + 90;
-  Surface s(width, height);
-  cairo_surface_flush(s.s);
-  unsigned char* data = cairo_image_surface_get_data(s.s);
-  const int stride = cairo_image_surface_get_stride(s.s);
+  Surface s(path, width, height);
+  cairo_surface_t* raster = s.raster(width, height);
+  cairo_surface_flush(raster);
+  unsigned char* data = cairo_image_surface_get_data(raster);
+  const int stride = cairo_image_surface_get_stride(raster);
   std::vector<int> reg(static_cast<std::size_t>(map_w) * map_h, -2);
   const double top = 30;
   for (int y = 0; y < map_h; ++y)
@@ -256,7 +306,7 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
         px[0] = px[1] = px[2] = 255;
       }
     }
-  cairo_surface_mark_dirty(s.s);
+  s.commit_raster();
   // Graticule every 30 deg in Dec and 60 deg in RA, labelled (RA along the equator, Dec at the left limb).
   auto to_px = [&](double lon, double lat, double* px, double* py) {
     const MollweideXY p = mollweide_xy(lon, lat);
@@ -295,12 +345,12 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
   text(s.cr, 8, top + map_h - 4, "RA increases to the left; Dec at the limb", 9);
   text(s.cr, width / 2.0, 20, title, 14, 0.5);
   colour_bar(s.cr, width * 0.2, top + map_h + 12, width * 0.6, 14, vmin, vmax, unit, colour);
-  s.save(path);
+  s.save();
 }
 
 void histogram(const std::string& path, const std::string& title, const std::string& xlabel,
                const std::vector<Series>& series, double lo, double hi, int nbins, int width, int height) {
-  Surface s(width, height);
+  Surface s(path, width, height);
   std::vector<std::vector<double>> h(series.size(), std::vector<double>(nbins, 0.0));
   double ymax = 1.0;
   for (std::size_t k = 0; k < series.size(); ++k) {
@@ -327,14 +377,14 @@ void histogram(const std::string& path, const std::string& title, const std::str
     cairo_fill(s.cr);
     text(s.cr, f.x0 + f.w - 72, f.y0 + 17 + 16 * k, series[k].label, 11);
   }
-  s.save(path);
+  s.save();
 }
 
 void xy_plot(const std::string& path, const std::string& title, const std::string& xlabel,
              const std::string& ylabel, const std::vector<double>& x, const std::vector<double>& y, int width,
              int height) {
   if (x.size() != y.size()) throw Error("xy_plot: x and y differ in length");
-  Surface s(width, height);
+  Surface s(path, width, height);
   double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
   for (std::size_t i = 0; i < x.size(); ++i)
     if (std::isfinite(x[i]) && std::isfinite(y[i])) {
@@ -373,7 +423,7 @@ void xy_plot(const std::string& path, const std::string& title, const std::strin
       cairo_arc(s.cr, f.px(x[i]), f.py(y[i]), 2.5, 0, 2 * 3.14159265358979);
       cairo_fill(s.cr);
     }
-  s.save(path);
+  s.save();
 }
 
 namespace {
@@ -406,7 +456,7 @@ void legend_entry(cairo_t* cr, double x, double y, const Rgb& c, const std::stri
 void errorbar_plot(const std::string& path, const std::string& title, const std::string& ylabel,
                    const std::vector<std::string>& categories, const std::vector<ErrorSeries>& series,
                    const Series* reference, int width, int height) {
-  Surface s(width, height);
+  Surface s(path, width, height);
   std::vector<const std::vector<double>*> all;
   for (const auto& e : series) {
     all.push_back(&e.lo);
@@ -459,14 +509,14 @@ void errorbar_plot(const std::string& path, const std::string& title, const std:
     }
     text(s.cr, f.x0 + 8 + 150.0 * k + 17, f.y0 + 16, reference->label + " (open diamonds)", 11);
   }
-  s.save(path);
+  s.save();
 }
 
 void strip_plot(const std::string& path, const std::string& title, const std::string& xlabel,
                 const std::vector<Series>& series, double reference, const std::string& reference_label,
                 int width) {
   const int height = 95 + 42 * static_cast<int>(std::max<std::size_t>(1, series.size()));
-  Surface s(width, height);
+  Surface s(path, width, height);
   std::vector<const std::vector<double>*> all;
   for (const auto& e : series) all.push_back(&e.values);
   const std::vector<double> ref = {reference};
@@ -511,7 +561,7 @@ void strip_plot(const std::string& path, const std::string& title, const std::st
     cairo_set_dash(s.cr, nullptr, 0, 0);
     text(s.cr, f.px(reference) + 4, f.y0 + 12, reference_label, 10);
   }
-  s.save(path);
+  s.save();
 }
 
 Rgb diverging(double t) {
@@ -526,7 +576,7 @@ Rgb diverging(double t) {
 
 void night_plot(const std::string& path, const std::string& title, const std::vector<double>& visits,
                 const std::vector<int>& status, int median_nights, int width, int height) {
-  Surface s(width, height);
+  Surface s(path, width, height);
   double ymax = 1.0;
   for (double v : visits) ymax = std::max(ymax, v);
   const double n = static_cast<double>(std::max<std::size_t>(1, visits.size()));
@@ -574,13 +624,13 @@ void night_plot(const std::string& path, const std::string& title, const std::ve
                fmt::format("running median ({} nights)", 2 * half + 1));
   legend_entry(s.cr, f.x0 + 268, f.y0 + 16, {0.85, 0.85, 0.85}, "closed by weather");
   legend_entry(s.cr, f.x0 + 408, f.y0 + 16, {0.98, 0.80, 0.55}, "scheduled downtime");
-  s.save(path);
+  s.save();
 }
 
 void gap_histogram(const std::string& path, const std::string& title, const std::vector<double>& edges_min,
                    const std::vector<long>& counts, double window_lo_min, double window_hi_min, int width,
                    int height) {
-  Surface s(width, height);
+  Surface s(path, width, height);
   if (edges_min.size() < 2 || counts.size() + 1 < edges_min.size()) throw Error("gap_histogram: bad edges");
   const double x0 = std::log10(std::max(1e-3, edges_min.front())), x1 = std::log10(edges_min.back());
   long ymax = 1;
@@ -613,7 +663,7 @@ void gap_histogram(const std::string& path, const std::string& title, const std:
       cairo_stroke(s.cr);
       text(s.cr, f.px(lx), f.y0 + f.h + 16, fmt::format("{:g}", v), 10, 0.5);
     }
-  s.save(path);
+  s.save();
 }
 
 }  // namespace fbsched::report

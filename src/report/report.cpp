@@ -37,12 +37,15 @@ std::pair<double, double> range_of(std::vector<double> v, double fallback_lo, do
 std::vector<std::string> write_report(const std::string& db_path, const std::string& out_dir,
                                       const metrics::MetricsParams& params, const metrics::ReadOptions& read,
                                       const ReportOptions& options) {
+  if (options.format != "png" && options.format != "svg" && options.format != "pdf")
+    throw Error(fmt::format("--format '{}': png, svg or pdf", options.format));
   const metrics::VisitTable t = metrics::read_visit_table(db_path, read);
   if (t.skipped_rows > 0)
     std::fprintf(stderr, "fbsched: warning: %s: skipped %zu bad rows (first: %s)\n", db_path.c_str(),
                  t.skipped_rows, t.first_skipped.c_str());
   const metrics::SurveyMetrics m = metrics::compute_metrics(t, params);
   const nlohmann::json j = metrics::to_json(m);
+  const std::string ext = "." + options.format;  // vector figures through cairo's SVG and PDF surfaces
   PageFiles page(out_dir);
   const sky::SkyGrid grid = sky::SkyGrid::healpix(m.nside);
   auto out = [&](const std::string& name) { return page.path(name); };
@@ -59,7 +62,7 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
   for (int b = 0; b < sky::kNumBands; ++b) {
     const std::vector<double> vals(m.coadd_map[b].begin(), m.coadd_map[b].end());
     const auto [lo, hi] = options.same_scale ? common : range_of(vals, 24.0, 27.0);
-    const std::string name = fmt::format("coadd_{}.png", sky::kBandNames[b]);
+    const std::string name = fmt::format("coadd_{}{}", sky::kBandNames[b], ext);
     mollweide_map(
         out(name), fmt::format("co-added depth, {} ({} visits)", sky::kBandNames[b], m.bands[b].visits),
         "mag",
@@ -90,19 +93,19 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
       series.push_back(std::move(s));
     }
     const auto [lo, hi] = range_of(all, 22.0, 28.0);
-    const std::string name = fmt::format("coadd_hist_{}.png", m.region_names[r]);
+    const std::string name = fmt::format("coadd_hist_{}{}", m.region_names[r], ext);
     histogram(out(name), fmt::format("co-added depth in {}", m.region_names[r]), "mag", series, lo - 0.2,
               hi + 0.2, 60);
     figure(name, fmt::format("Co-added depth of the {} cells, per band", m.region_names[r]));
   }
   page.raw("<h2>Cadence</h2>\n");
   mollweide_map(
-      out("pair_fraction.png"), "pair fraction (g, r, i visits with another 15-90 min away)", "",
+      out("pair_fraction" + ext), "pair fraction (g, r, i visits with another 15-90 min away)", "",
       [&](double lon, double lat) {
         return static_cast<double>(m.pair_fraction_map[grid.cell_at(lon, lat)]);
       },
       region_at, 0.0, 1.0);
-  figure("pair_fraction.png", "Pair fraction per cell");
+  figure("pair_fraction" + ext, "Pair fraction per cell");
   std::vector<double> per_night(m.visits_per_night.begin(), m.visits_per_night.end());
   // Night status from our `nights` table (a rubin_scheduler database has none: no shading then).
   std::vector<int> status(per_night.size(), 0);
@@ -116,8 +119,8 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
       }
   } catch (const Error&) {
   }
-  night_plot(out("visits_per_night.png"), "visits per night", per_night, status);
-  figure("visits_per_night.png",
+  night_plot(out("visits_per_night" + ext), "visits per night", per_night, status);
+  figure("visits_per_night" + ext,
          fmt::format(
              "Visits per night (bars) and their running median over 15 nights (line); {} nights closed by "
              "weather (grey) and {} of scheduled downtime (orange) are shaded.",
@@ -126,10 +129,10 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
     std::vector<double> edges = m.revisit_gap_edges_min;
     if (!edges.empty()) edges.front() = std::max(1.0, edges.front());
     edges.push_back(1440.0);  // the last bin holds everything beyond the last edge, drawn up to a day
-    gap_histogram(out("revisit_gaps.png"), "same-night revisit gaps", edges, m.revisit_gap_counts,
+    gap_histogram(out("revisit_gaps" + ext), "same-night revisit gaps", edges, m.revisit_gap_counts,
                   params.pair_min_min, params.pair_max_min);
     figure(
-        "revisit_gaps.png",
+        "revisit_gaps" + ext,
         fmt::format("Gaps between consecutive visits to the same evaluation cell within a night (log scale); "
                     "the shaded band is the pair window, {:g}-{:g} minutes, whose visits count as pairs.",
                     params.pair_min_min, params.pair_max_min));
@@ -137,7 +140,7 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
   page.raw("<h2>Where and in what conditions</h2>\n");
   for (int b = 0; b <= sky::kNumBands; ++b) {
     const std::string tag = b < sky::kNumBands ? std::string(1, sky::kBandNames[b]) : "all";
-    const std::string name = "altaz_" + tag + ".png";
+    const std::string name = "altaz_" + tag + ext;
     polar_density(out(name), "visits by altitude and azimuth, " + tag, m.altaz[b],
                   metrics::SurveyMetrics::kAltBins, metrics::SurveyMetrics::kAzBins, "visits / deg\u00b2");
     figure(name,
@@ -146,10 +149,10 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
                "centre, "
                "north up and east to the left (the sky seen looking up), altitude circles every 30 deg.");
   }
-  histogram(out("airmass_hist.png"), "airmass", "airmass", {{"all", t.airmass}}, 1.0, 2.5, 60);
-  figure("airmass_hist.png", "Airmass of the visits");
-  histogram(out("seeing_hist.png"), "seeing FWHMeff", "arcsec", {{"all", t.fwhm_eff}}, 0.3, 2.5, 60);
-  figure("seeing_hist.png", "Delivered seeing (FWHMeff) of the visits");
+  histogram(out("airmass_hist" + ext), "airmass", "airmass", {{"all", t.airmass}}, 1.0, 2.5, 60);
+  figure("airmass_hist" + ext, "Airmass of the visits");
+  histogram(out("seeing_hist" + ext), "seeing FWHMeff", "arcsec", {{"all", t.fwhm_eff}}, 0.3, 2.5, 60);
+  figure("seeing_hist" + ext, "Delivered seeing (FWHMeff) of the visits");
 
   // Tables (paper Tables 5 and 6 layouts).
   std::string t5 =

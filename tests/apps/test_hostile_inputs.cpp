@@ -120,6 +120,7 @@ const std::vector<Case> kCases = {
   {"ensemble_compare_bad_key", {{"b.yaml", "site: {colour: 1}\n"}}, nullptr, "ensemble --out {dir}/e --realisations 1 --nights 1 --compare {dir}/b.yaml", "unknown config key 'site.colour'"},
   {"ensemble_out_not_empty", {{"e/x.txt", "x"}}, nullptr, "ensemble --out {dir}/e --realisations 1 --nights 1", "not empty and holds no ensemble"},
   {"report_ensemble_not_one", {}, nullptr, "report --ensemble {dir} --out {dir}/r", "summary.json"},
+  {"report_bad_format", {}, "", "report {db} --out {dir}/r --format gif", "--format 'gif': png, svg or pdf"},
   {"report_ensemble_and_db", {}, "", "report {db} --ensemble {dir} --out {dir}/r", "not both"},
   {"ensemble_out_is_a_file", {{"e", "x"}}, nullptr, "ensemble --out {dir}/e --realisations 1 --nights 1", "exists and is not a directory"},
 };

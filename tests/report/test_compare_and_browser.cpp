@@ -105,6 +105,24 @@ TEST(Report, SameScaleGivesEveryBandsDepthMapOneColourScale) {
   EXPECT_GT(scales("").size(), 1u);
 }
 
+TEST(Report, VectorFiguresAreOneOptionAway) {
+  const Surveys& s = surveys();
+  for (const std::string fmt : {"svg", "pdf"}) {
+    const std::string out = s.dir + "/vector_" + fmt;
+    ASSERT_EQ(run("report " + s.a + " --out " + out + " --format " + fmt).status, 0);
+    const std::string html = slurp(out + "/index.html");
+    EXPECT_NE(html.find("coadd_r." + fmt), std::string::npos);
+    EXPECT_EQ(html.find(".png"), std::string::npos) << fmt;
+    for (const std::string name : {"coadd_r", "altaz_all", "visits_per_night", "revisit_gaps"}) {
+      const std::string head = slurp(out + "/" + name + "." + fmt).substr(0, 200);
+      if (fmt == "svg")
+        EXPECT_NE(head.find("<svg"), std::string::npos) << name;
+      else
+        EXPECT_EQ(head.rfind("%PDF-", 0), 0u) << name;
+    }
+  }
+}
+
 TEST(ReportInBrowser, LoadsEveryImageWithNoConsoleErrorAndIsNotBlank) {
   if (std::system("command -v chromium > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "chromium not found (scripts/setup.sh installs it)";

@@ -14,6 +14,8 @@ struct ReportOptions {
   // The co-added depth maps of every band on one colour scale (the 2nd-98th percentile over all bands)
   // instead of one per band.
   bool same_scale = false;
+  // The figures' format: png (default), svg or pdf (vector, for papers; the page links PDFs).
+  std::string format = "png";
 };
 
 // Writes the report of the database at db_path into out_dir (created if needed); returns the files written.
