@@ -161,7 +161,12 @@ int main(int argc, char** argv) {
           const auto q0 = Clock::now();
           const auto r = cli.Post("/v1/next", body.dump(), "application/json");
           const double ms = std::chrono::duration<double, std::milli>(Clock::now() - q0).count();
-          if (!r || r->status != 200) ++failures;
+          if (!r || r->status != 200) {
+            if (failures++ < 3)
+              std::fprintf(stderr, "  client %d: %s\n", c,
+                           r ? fmt::format("HTTP {} {}", r->status, r->body).c_str()
+                             : httplib::to_string(r.error()).c_str());
+          }
           lat[c].add(ms);
         }
       });

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <chrono>
 #include <cstdio>
@@ -137,6 +138,15 @@ HttpServer::~HttpServer() = default;
 
 void HttpServer::bind() {
   httplib::Server& s = *server_;
+  // Debian's cpp-httplib is built with a listen backlog of 5: 64 clients connecting at once overflowed it and
+  // the kernel dropped their SYNs, which cost them a 1 s retransmission. The socket is kept here so that the
+  // backlog can be raised after the bind (listen() on a listening socket updates it).
+  int fd = -1;
+  s.set_socket_options([&fd](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+    fd = sock;
+  });
   if (o_.port == 0) {
     port_ = s.bind_to_any_port(o_.host.c_str());
     if (port_ < 0) throw Error(fmt::format("cannot listen on {}: no free port", o_.host));
@@ -146,6 +156,7 @@ void HttpServer::bind() {
                               o_.port));
     port_ = o_.port;
   }
+  if (fd >= 0) ::listen(fd, 256);
 }
 
 void HttpServer::serve() {
