@@ -70,9 +70,10 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
   return out;
 }
 
-// Memory per realisation in progress at nside 32 (simulator, feature state, database connection), measured:
-// see the README's ensemble figures. The models and sky snapshots are shared.
-constexpr std::size_t kRealisationBytes = 60u << 20;
+// Memory per realisation in progress at nside 32 (simulator, feature state, database connection), with a
+// margin: 16 one-year realisations peaked at 258 MB in all (bench/ensemble_bench.sh), models and sky
+// snapshots shared.
+constexpr std::size_t kRealisationBytes = 32u << 20;
 
 void run_ensemble(const GlobalOptions& global, const EnsembleArgs& a, const train::MpiSession& mpi) {
   const auto wall0 = std::chrono::steady_clock::now();
