@@ -248,8 +248,8 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
 <script>
 const nights = {1}, gaps = {2}, gapLabels = {3};
 const nightChart = new Chart(document.getElementById('nights'), {{type: 'bar',
-  data: {{labels: nights.map((_, i) => i), datasets: [{{label: 'visits per night', data: nights, backgroundColor: '#56b4e9'}}]}},
-  options: {{animation: false, scales: {{x: {{title: {{display: true, text: 'night'}}}}, y: {{title: {{display: true, text: 'visits'}}}}}}}}}});
+  data: {{datasets: [{{label: 'visits per night', data: nights.map((v, i) => ({{x: i, y: v}})), backgroundColor: '#56b4e9'}}]}},
+  options: {{animation: false, scales: {{x: {{type: 'linear', title: {{display: true, text: 'night'}}}}, y: {{title: {{display: true, text: 'visits'}}}}}}}}}});
 new Chart(document.getElementById('gaps'), {{type: 'bar',
   data: {{labels: gapLabels, datasets: [{{label: 'pairs of visits', data: gaps, backgroundColor: '#0072b2'}}]}},
   options: {{animation: false, scales: {{x: {{title: {{display: true, text: 'gap (minutes)'}}}}}}}}}});
