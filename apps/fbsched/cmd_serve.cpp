@@ -2,6 +2,7 @@
 // plays the telescope through it from the simulator's models.
 #include <fmt/format.h>
 #include <pthread.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <csignal>
@@ -19,11 +20,19 @@
 namespace fbsched::app {
 namespace {
 
+// A token others can read is no secret: said on stderr (as ssh says of a shared key), not refused.
+void warn_if_shared(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && (st.st_mode & (S_IRGRP | S_IROTH)))
+    std::fprintf(stderr, "fbsched: warning: --token-file %s is readable by other users (chmod 600 %s)\n",
+                 path.c_str(), path.c_str());
+}
+
 struct ServeArgs {
   std::string db, listen = "127.0.0.1:8080", token_file;
   std::optional<std::string> start;
   std::uint64_t seed = 1;
-  int threads = 64;
+  int threads = 256;
   bool quiet = false;
 };
 
@@ -31,9 +40,12 @@ void run_serve(const GlobalOptions& g, const ServeArgs& a) {
   const io::Config config = train::load_validated_config(g.config_path);
   ops::ServerOptions so;
   ops::parse_listen(a.listen, so.host, so.port);
-  if (!a.token_file.empty()) so.token = ops::read_token_file(a.token_file);
-  if (a.threads < 1 || a.threads > 1024)
-    throw Error(fmt::format("--threads {} is out of range [1, 1024]", a.threads));
+  if (!a.token_file.empty()) {
+    so.token = ops::read_token_file(a.token_file);
+    warn_if_shared(a.token_file);
+  }
+  if (a.threads < 1 || a.threads > 4096)
+    throw Error(fmt::format("--threads {} is out of range [1, 4096]", a.threads));
   so.threads = a.threads;
   so.log = !a.quiet;
   const double start = a.start ? astro::parse_time_mjd(*a.start) : NAN;
@@ -44,9 +56,11 @@ void run_serve(const GlobalOptions& g, const ServeArgs& a) {
   sigaddset(&stop_signals, SIGINT);
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
-  ops::Service service(config, a.seed, a.db, start);
-  ops::HttpServer server(service, so);
+  // Bound before the database is created or opened: a port in use or a foreign address leaves nothing.
+  ops::HttpServer server(so);
   server.bind();
+  ops::Service service(config, a.seed, a.db, start);
+  server.attach(service);
   std::fprintf(stderr, "fbsched serve: http://%s:%d  survey %s  (writes %s)\n", so.host.c_str(),
                server.port(), a.db.c_str(),
                so.token.empty() ? "disabled: no --token-file" : "need the bearer token");
@@ -73,7 +87,10 @@ void run_replay(const GlobalOptions& g, const ReplayArgs& a) {
   const io::Config config = train::load_validated_config(g.config_path);
   ops::ReplayOptions o;
   o.url = a.url;
-  if (!a.token_file.empty()) o.token = ops::read_token_file(a.token_file);
+  if (!a.token_file.empty()) {
+    o.token = ops::read_token_file(a.token_file);
+    warn_if_shared(a.token_file);
+  }
   if (a.nights < 1 || a.nights > 36525)
     throw Error(fmt::format("--nights {} is out of range [1, 36525]", a.nights));
   o.nights = a.nights;
@@ -100,7 +117,7 @@ void add_serve_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--token-file", a->token_file,
                   "File whose first line is the bearer token writes need (without it writes are refused)");
   cmd->add_option("--seed", a->seed, "Seed of the weather models (as simulate's)")->check(seed_value());
-  cmd->add_option("--threads", a->threads, "Connections served at once (default 64)");
+  cmd->add_option("--threads", a->threads, "Connections served at once (default 256; beyond it 503)");
   cmd->add_flag("--quiet", a->quiet, "No request log");
   cmd->callback([&global, a] { run_serve(global, *a); });
 
@@ -112,7 +129,8 @@ void add_serve_command(CLI::App& app, const GlobalOptions& global) {
   rc->add_option("--nights", r->nights, "Nights to play (default 1)");
   rc->add_option("--start", r->start, "Survey start (MJD or ISO date; default: the configuration's)");
   rc->add_option("--seed", r->seed, "Weather seed (the service's)")->check(seed_value());
-  rc->add_option("--retry-for", r->retry_s, "Seconds to keep retrying an unanswered request (default 120)");
+  rc->add_option("--retry-for", r->retry_s, "Seconds to keep retrying an unanswered request (default 120)")
+      ->check(CLI::Range(0.0, 86400.0));
   rc->add_flag("--quiet", r->quiet, "No progress");
   rc->callback([&global, r] { run_replay(global, *r); });
 }

@@ -6,8 +6,10 @@
 #include <cstring>
 #include <filesystem>
 #include <string_view>
+#include <algorithm>
 
 #include "fbsched/io/row_reader.hpp"
+#include "fbsched/io/visit_rules.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::io {
@@ -127,9 +129,9 @@ OpsimDb OpsimDb::open(const std::string& path, bool writable) {
   sqlite3_busy_timeout(db, 10000);
   OpsimDb out(db, path);
   try {
-    Stmt s(db, "SELECT count(*) FROM sqlite_master WHERE type='table' AND name='observations'");
-    s.step(db);
-    if (s.i(0) != 1) throw Error("no observations table");
+    Stmt s(db, "SELECT type FROM sqlite_master WHERE name='observations'");
+    if (!s.step(db)) throw Error("no observations table");
+    if (s.t(0) != "table") throw Error(fmt::format("observations is a {}, not a table", s.t(0)));
   } catch (const Error& e) {
     throw Error(fmt::format("{} is not an OpSim database ({})", path, e.what()));
   }
@@ -218,8 +220,14 @@ void OpsimDb::rollback() noexcept {
 }
 
 void OpsimDb::add_visit(const VisitRow& v) {
+  // What every reader accepts, and nothing else, is stored (issue 23).
+  try {
+    check_visit_row(v);
+  } catch (const Error& e) {
+    throw Error(fmt::format("database {}: visit {} not stored: {}", path_, v.id, e.what()));
+  }
   if (!visit_stmt_) {
-    std::string sql = "INSERT INTO observations VALUES (?";
+    std::string sql = fmt::format("INSERT INTO observations ({}) VALUES (?", fmt::join(kObservationColumns, ", "));
     for (int k = 1; k < kVisitColumns; ++k) sql += ",?";
     sql += ")";
     check(sqlite3_prepare_v2(db_, sql.c_str(), -1, &visit_stmt_, nullptr), db_, "prepare insert");
@@ -246,8 +254,14 @@ void OpsimDb::add_visit(const VisitRow& v) {
 }
 
 void OpsimDb::add_explanation(const ExplanationRow& e) {
+  try {
+    check_explanation_row(e);
+  } catch (const Error& x) {
+    throw Error(fmt::format("database {}: explanation of visit {} not stored: {}", path_, e.id, x.what()));
+  }
   if (!expl_stmt_)
-    check(sqlite3_prepare_v2(db_, "INSERT INTO explanations VALUES (?,?,?,?,?,?,?,?,?)", -1, &expl_stmt_,
+    check(sqlite3_prepare_v2(db_, "INSERT INTO explanations (observationId, kind, cell, dd_field, cost, phi, features, excluded, "
+                             "candidates) VALUES (?,?,?,?,?,?,?,?,?)", -1, &expl_stmt_,
                              nullptr),
           db_, "prepare insert");
   sqlite3_stmt* s = expl_stmt_;
@@ -282,7 +296,12 @@ void OpsimDb::write_night(const std::vector<VisitRow>& visits,
 }
 
 void OpsimDb::add_night(const NightRow& n) {
-  Stmt s(db_, "INSERT INTO nights VALUES (?,?,?,?,?,?)");
+  try {
+    check_night_row(n);
+  } catch (const Error& e) {
+    throw Error(fmt::format("database {}: night {} not stored: {}", path_, n.night, e.what()));
+  }
+  Stmt s(db_, "INSERT INTO nights (night, start_mjd, end_mjd, status, visits, open_s) VALUES (?,?,?,?,?,?)");
   sqlite3_bind_int(s.s, 1, n.night);
   sqlite3_bind_double(s.s, 2, n.start_mjd);
   sqlite3_bind_double(s.s, 3, n.end_mjd);
@@ -292,55 +311,81 @@ void OpsimDb::add_night(const NightRow& n) {
   s.step(db_);
 }
 
+namespace {
+
+// The columns of a table, by name, in its order.
+std::vector<std::string> table_columns(sqlite3* db, const char* table) {
+  std::vector<std::string> out;
+  Stmt s(db, fmt::format("SELECT name FROM pragma_table_info('{}')", table).c_str());
+  while (s.step(db)) out.push_back(s.t(0));
+  return out;
+}
+
+// SELECT of the named columns (never by position: a table with its columns in another order reads the
+// same, and a missing column is an error that names it).
+std::string select_named(sqlite3* db, const std::string& path, const char* table,
+                         const std::vector<std::string_view>& names, const char* tail) {
+  const std::vector<std::string> have = table_columns(db, table);
+  for (const std::string_view n : names)
+    if (std::find(have.begin(), have.end(), n) == have.end())
+      throw Error(fmt::format("{}: table {} has no column {}", path, table, n));
+  return fmt::format("SELECT {} FROM {} {}", fmt::join(names, ", "), table, tail);
+}
+
+}  // namespace
+
 std::vector<VisitRow> OpsimDb::visits() const {
   std::vector<VisitRow> out;
-  Stmt s(db_, "SELECT * FROM observations ORDER BY observationId");
+  const std::string sql = select_named(
+      db_, path_, "observations", {kObservationColumns.begin(), kObservationColumns.end()},
+      "ORDER BY observationId");
+  Stmt s(db_, sql.c_str());
   RowReader r(s.s, path_, "observations");
-  // Ranges as for any OpSim database (metrics/visit_table.cpp); angles of the Sun and Moon as computed.
+  // Ranges: the shared column rules (visit_rules.hpp), as every writer checks them.
   while (s.step(db_)) {
     VisitRow v;
     int k = 0;
     v.id = r.integer(k++, "observationId", 0, INT64_MAX);
     r.at_row(v.id);
-    v.ra_deg = r.real(k++, "fieldRA", 0.0, 360.0);
-    v.dec_deg = r.real(k++, "fieldDec", -90.0, 90.0);
-    v.mjd = r.real(k++, "observationStartMJD", -100000.0, 200000.0);
-    v.exposure_s = r.real(k++, "visitExposureTime", 0.0, 1e5);
+    v.ra_deg = r.real(k++, rule("fieldRA"));
+    v.dec_deg = r.real(k++, rule("fieldDec"));
+    v.mjd = r.real(k++, rule("observationStartMJD"));
+    v.exposure_s = r.real(k++, rule("visitExposureTime"));
     const std::string band = r.text(k++, "band", false);
     if (band.size() != 1 || std::string_view("ugrizy").find(band[0]) == std::string_view::npos)
       r.fail("band", fmt::format("unknown band '{:.20}'", band));
     v.band = band[0];
     ++k;  // filter
-    v.rot_sky_deg = r.real(k++, "rotSkyPos", -720.0, 720.0);
+    v.rot_sky_deg = r.real(k++, rule("rotSkyPos"));
     v.nexp = r.integer32(k++, "numExposures", 1, 1000);
-    v.airmass = r.real(k++, "airmass", 0.99, 100.0);
-    v.fwhm500 = r.real(k++, "seeingFwhm500", 0.0, 100.0);
-    v.fwhm_eff = r.real(k++, "seeingFwhmEff", 0.0, 100.0);
-    v.fwhm_geom = r.real(k++, "seeingFwhmGeom", 0.0, 100.0);
-    v.sky_mag = r.real(k++, "skyBrightness", 0.0, 40.0);
+    v.airmass = r.real(k++, rule("airmass"));
+    v.fwhm500 = r.real(k++, rule("seeingFwhm500"));
+    v.fwhm_eff = r.real(k++, rule("seeingFwhmEff"));
+    v.fwhm_geom = r.real(k++, rule("seeingFwhmGeom"));
+    v.sky_mag = r.real(k++, rule("skyBrightness"));
     v.night = r.integer32(k++, "night", 0, 10000000);
-    v.slew_s = r.real(k++, "slewTime", 0.0, 1e6);
-    v.visit_s = r.real(k++, "visitTime", 0.0, 1e6);
-    v.slew_distance_deg = r.real(k++, "slewDistance", 0.0, 360.0);
-    v.m5 = r.real(k++, "fiveSigmaDepth", 0.0, 40.0);
-    v.alt_deg = r.real(k++, "altitude", -90.0, 90.0);
-    v.az_deg = r.real(k++, "azimuth", -360.0, 720.0);
-    v.pa_deg = r.real(k++, "paraAngle", -360.0, 360.0);
-    v.cloud = r.real(k++, "cloud", 0.0, 1.0);
-    v.moon_alt = r.real(k++, "moonAlt", -90.0, 90.0);
-    v.sun_alt = r.real(k++, "sunAlt", -90.0, 90.0);
-    v.moon_az = r.real(k++, "moonAz", -360.0, 720.0);
-    v.sun_az = r.real(k++, "sunAz", -360.0, 720.0);
-    v.moon_ra = r.real(k++, "moonRA", -360.0, 720.0);
-    v.moon_dec = r.real(k++, "moonDec", -90.0, 90.0);
-    v.sun_ra = r.real(k++, "sunRA", -360.0, 720.0);
-    v.sun_dec = r.real(k++, "sunDec", -90.0, 90.0);
-    v.moon_distance = r.real(k++, "moonDistance", 0.0, 180.0);
-    v.solar_elong = r.real(k++, "solarElong", 0.0, 180.0);
-    v.moon_phase = r.real(k++, "moonPhase", 0.0, 100.0);
-    v.lst_deg = r.real(k++, "observationStartLST", -360.0, 720.0);
-    v.cum_tel_az_deg = r.real(k++, "cummTelAz", -1e4, 1e4);
-    v.rot_tel_deg = r.real(k++, "rotTelPos", -720.0, 720.0);
+    v.slew_s = r.real(k++, rule("slewTime"));
+    v.visit_s = r.real(k++, rule("visitTime"));
+    v.slew_distance_deg = r.real(k++, rule("slewDistance"));
+    v.m5 = r.real(k++, rule("fiveSigmaDepth"));
+    v.alt_deg = r.real(k++, rule("altitude"));
+    v.az_deg = r.real(k++, rule("azimuth"));
+    v.pa_deg = r.real(k++, rule("paraAngle"));
+    v.cloud = r.real(k++, rule("cloud"));
+    v.moon_alt = r.real(k++, rule("moonAlt"));
+    v.sun_alt = r.real(k++, rule("sunAlt"));
+    v.moon_az = r.real(k++, rule("moonAz"));
+    v.sun_az = r.real(k++, rule("sunAz"));
+    v.moon_ra = r.real(k++, rule("moonRA"));
+    v.moon_dec = r.real(k++, rule("moonDec"));
+    v.sun_ra = r.real(k++, rule("sunRA"));
+    v.sun_dec = r.real(k++, rule("sunDec"));
+    v.moon_distance = r.real(k++, rule("moonDistance"));
+    v.solar_elong = r.real(k++, rule("solarElong"));
+    v.moon_phase = r.real(k++, rule("moonPhase"));
+    v.lst_deg = r.real(k++, rule("observationStartLST"));
+    v.cum_tel_az_deg = r.real(k++, rule("cummTelAz"));
+    v.rot_tel_deg = r.real(k++, rule("rotTelPos"));
     v.note = r.text(k++, "scheduler_note"), v.target_name = r.text(k++, "target_name");
     v.reason = r.text(k++, "observation_reason"), v.program = r.text(k++, "science_program");
     out.push_back(std::move(v));
@@ -349,6 +394,9 @@ std::vector<VisitRow> OpsimDb::visits() const {
 }
 
 namespace {
+const std::vector<std::string_view> kExplanationColumns = {
+    "observationId", "kind", "cell", "dd_field", "cost", "phi", "features", "excluded", "candidates"};
+
 ExplanationRow read_expl(const Stmt& s, RowReader& r) {
   ExplanationRow e;
   e.id = r.integer(0, "observationId", 0, INT64_MAX);
@@ -368,14 +416,14 @@ ExplanationRow read_expl(const Stmt& s, RowReader& r) {
 
 std::vector<ExplanationRow> OpsimDb::explanations() const {
   std::vector<ExplanationRow> out;
-  Stmt s(db_, "SELECT * FROM explanations ORDER BY observationId");
+  Stmt s(db_, select_named(db_, path_, "explanations", kExplanationColumns, "ORDER BY observationId").c_str());
   RowReader r(s.s, path_, "explanations");
   while (s.step(db_)) out.push_back(read_expl(s, r));
   return out;
 }
 
 std::optional<ExplanationRow> OpsimDb::explanation(std::int64_t id) const {
-  Stmt s(db_, "SELECT * FROM explanations WHERE observationId = ?");
+  Stmt s(db_, select_named(db_, path_, "explanations", kExplanationColumns, "WHERE observationId = ?").c_str());
   sqlite3_bind_int64(s.s, 1, id);
   RowReader r(s.s, path_, "explanations");
   if (s.step(db_)) return read_expl(s, r);
@@ -384,17 +432,22 @@ std::optional<ExplanationRow> OpsimDb::explanation(std::int64_t id) const {
 
 std::vector<NightRow> OpsimDb::nights() const {
   std::vector<NightRow> out;
-  Stmt s(db_, "SELECT * FROM nights ORDER BY night");
+  Stmt s(db_, select_named(db_, path_, "nights", {"night", "start_mjd", "end_mjd", "status", "visits", "open_s"},
+                           "ORDER BY night")
+                  .c_str());
   RowReader r(s.s, path_, "nights");
   while (s.step(db_)) {
     NightRow n;
     n.night = r.integer32(0, "night", 0, 10000000);
     r.at_row(n.night);
-    n.start_mjd = r.real(1, "start_mjd", -100000.0, 200000.0);
-    n.end_mjd = r.real(2, "end_mjd", n.start_mjd, n.start_mjd + 1.0);
     n.status = r.text(3, "status", false);
-    if (n.status != "observed" && n.status != "cloudy" && n.status != "downtime")
-      r.fail("status", fmt::format("'{:.20}' is not observed, cloudy or downtime", n.status));
+    if (n.status != "observed" && n.status != "cloudy" && n.status != "downtime" && n.status != "no_night")
+      r.fail("status", fmt::format("'{:.20}' is not observed, cloudy, downtime or no_night", n.status));
+    // A night without an astronomical night (a polar summer) has no start or end.
+    const bool none = n.status == "no_night";
+    n.start_mjd = r.real(1, rule("start_mjd"), none);
+    n.end_mjd = none ? r.real(2, "end_mjd", kMinMjd, kMaxMjd, true)
+                     : r.real(2, "end_mjd", n.start_mjd, n.start_mjd + 1.0);
     n.visits = r.integer32(4, "visits", 0, 100000);
     n.open_s = r.real(5, "open_s", 0.0, 86400.0);
     out.push_back(n);
@@ -403,24 +456,30 @@ std::vector<NightRow> OpsimDb::nights() const {
 }
 
 void OpsimDb::ensure_reports_table() {
-  exec("CREATE TABLE IF NOT EXISTS service_reports (client_id TEXT PRIMARY KEY, observationId INTEGER)");
+  exec("CREATE TABLE IF NOT EXISTS service_reports (client_id TEXT PRIMARY KEY, observationId INTEGER, content "
+       "TEXT)");
+  const std::vector<std::string> cols = table_columns(db_, "service_reports");
+  if (std::find(cols.begin(), cols.end(), "content") == cols.end())
+    exec("ALTER TABLE service_reports ADD COLUMN content TEXT");
 }
 
-std::optional<std::int64_t> OpsimDb::reported_visit(const std::string& client_id) const {
-  Stmt s(db_, "SELECT observationId FROM service_reports WHERE client_id = ?");
+std::optional<OpsimDb::Reported> OpsimDb::reported_visit(const std::string& client_id) const {
+  Stmt s(db_, "SELECT observationId, content FROM service_reports WHERE client_id = ?");
   sqlite3_bind_text(s.s, 1, client_id.c_str(), -1, SQLITE_TRANSIENT);
   if (!s.step(db_)) return std::nullopt;
-  return s.l(0);
+  return Reported{s.l(0), s.t(1)};
 }
 
-void OpsimDb::write_reported(const VisitRow& v, const ExplanationRow& e, const std::string& client_id) {
+void OpsimDb::write_reported(const VisitRow& v, const ExplanationRow& e, const std::string& client_id,
+                             const std::string& content) {
   begin();
   try {
     add_visit(v);
     add_explanation(e);
-    Stmt s(db_, "INSERT INTO service_reports VALUES (?, ?)");
+    Stmt s(db_, "INSERT INTO service_reports (client_id, observationId, content) VALUES (?, ?, ?)");
     sqlite3_bind_text(s.s, 1, client_id.c_str(), -1, SQLITE_TRANSIENT);
     sqlite3_bind_int64(s.s, 2, v.id);
+    sqlite3_bind_text(s.s, 3, content.c_str(), -1, SQLITE_TRANSIENT);
     s.step(db_);
     commit();
   } catch (...) {

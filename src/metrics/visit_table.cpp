@@ -26,6 +26,23 @@ VisitTable read_visit_table(const std::string& path, const ReadOptions& options)
     sqlite3* db;
     ~Closer() { sqlite3_close(db); }
   } closer{db};
+  // A table, not a view: a view can compute rows without end (a recursive one hung metrics), and no
+  // scheduler writes its visits as one.
+  {
+    sqlite3_stmt* s = nullptr;
+    if (sqlite3_prepare_v2(db, "SELECT type FROM sqlite_master WHERE name = 'observations'", -1, &s, nullptr) !=
+        SQLITE_OK) {
+      const std::string msg = sqlite3_errmsg(db);
+      throw Error(fmt::format("{} is not a readable database: {}", path, msg));
+    }
+    const int rc = sqlite3_step(s);
+    const std::string type = rc == SQLITE_ROW && sqlite3_column_text(s, 0)
+                                 ? reinterpret_cast<const char*>(sqlite3_column_text(s, 0))
+                                 : "";
+    sqlite3_finalize(s);
+    if (type.empty()) throw Error(fmt::format("{} has no observations table", path));
+    if (type != "table") throw Error(fmt::format("{}: observations is a {}, not a table", path, type));
+  }
   std::set<std::string> cols;
   {
     sqlite3_stmt* s = nullptr;
@@ -62,9 +79,9 @@ VisitTable read_visit_table(const std::string& path, const ReadOptions& options)
     row.at_row(sqlite3_column_int64(s, 0));
     // Ranges: OpSim conventions (REFERENCE.md section 11); MJD as for dates everywhere in fbsched.
     try {
-      const double ra = row.real(1, "fieldRA", 0.0, 360.0), dec = row.real(2, "fieldDec", -90.0, 90.0);
-      const double mjd = row.real(3, "observationStartMJD", -100000.0, 200000.0);
-      const double exposure = row.real(4, "visitExposureTime", 0.0, 1e5);
+      const double ra = row.real(1, io::rule("fieldRA")), dec = row.real(2, io::rule("fieldDec"));
+      const double mjd = row.real(3, io::rule("observationStartMJD"));
+      const double exposure = row.real(4, io::rule("visitExposureTime"));
       const std::string name = row.text(5, band_col.c_str(), false);
       int band = -1;
       try {
@@ -72,14 +89,14 @@ VisitTable read_visit_table(const std::string& path, const ReadOptions& options)
       } catch (const Error&) {
         row.fail(band_col.c_str(), fmt::format("unknown band '{:.20}'", name));
       }
-      const double airmass = row.real(6, "airmass", 0.99, 100.0);
-      const double m5 = row.real(7, "fiveSigmaDepth", 0.0, 40.0);
+      const double airmass = row.real(6, io::rule("airmass"));
+      const double m5 = row.real(7, io::rule("fiveSigmaDepth"));
       const int night = row.integer32(8, "night", 0, 10000000);
-      const double fwhm = row.real(9, "seeingFwhmEff", 0.0, 100.0, true);
-      const double alt = row.real(10, "altitude", -90.0, 90.0, true);
-      const double az = row.real(11, "azimuth", -360.0, 720.0, true);
-      const double slew = row.real(12, "slewTime", 0.0, 1e6, true);
-      const double visit = row.real(13, "visitTime", 0.0, 1e6, true);
+      const double fwhm = row.real(9, io::rule("seeingFwhmEff"), true);
+      const double alt = row.real(10, io::rule("altitude"), true);
+      const double az = row.real(11, io::rule("azimuth"), true);
+      const double slew = row.real(12, io::rule("slewTime"), true);
+      const double visit = row.real(13, io::rule("visitTime"), true);
       t.ra_deg.push_back(ra);
       t.dec_deg.push_back(dec);
       t.mjd.push_back(mjd);

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "fbsched/ops/request.hpp"
+#include "guarded_server.hpp"
 
 namespace fbsched::ops {
 namespace {
@@ -65,15 +66,37 @@ std::string read_token_file(const std::string& path) {
   return token;
 }
 
-HttpServer::HttpServer(Service& service, ServerOptions options)
-    : service_(service), o_(std::move(options)), server_(std::make_unique<httplib::Server>()) {
+namespace {
+ConnectionLimits limits_of(const ServerOptions& o) {
+  if (!(o.request_timeout_s > 0.0 && o.request_timeout_s <= 3600.0 && o.idle_timeout_s > 0.0 &&
+        o.idle_timeout_s <= 3600.0))
+    throw Error("the service's request and idle timeouts must be in (0, 3600] s");
+  if (o.threads < 1 || o.threads > 4096) throw Error(fmt::format("--threads {} is out of range [1, 4096]", o.threads));
+  ConnectionLimits l;
+  l.max_connections = o.threads;
+  l.request_timeout = std::chrono::milliseconds(static_cast<long>(o.request_timeout_s * 1000.0));
+  l.idle_timeout = std::chrono::milliseconds(static_cast<long>(o.idle_timeout_s * 1000.0));
+  return l;
+}
+}  // namespace
+
+HttpServer::HttpServer(Service& service, ServerOptions options) : HttpServer(std::move(options)) {
+  service_ = &service;
+}
+
+Service& HttpServer::service() {
+  if (!service_) throw Error("the service is not attached yet");
+  return *service_;
+}
+
+HttpServer::HttpServer(ServerOptions options)
+    : o_(std::move(options)), server_(std::make_unique<GuardedServer>(limits_of(o_))) {
   httplib::Server& s = *server_;
   s.set_payload_max_length(o_.max_body_bytes);
   s.set_tcp_nodelay(true);  // a request and its answer are one small write each: no Nagle delay
-  s.set_read_timeout(5, 0);
-  s.set_write_timeout(5, 0);
   s.set_keep_alive_max_count(100000);
-  const int threads = o_.threads;
+  // Threads beyond the bound answer "503, at the bound" at once instead of queueing connections.
+  const int threads = o_.threads + 16;
   s.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
 
   // Every handler: parse, call, and turn every failure into a one-line JSON error.
@@ -106,21 +129,21 @@ HttpServer::HttpServer(Service& service, ServerOptions options)
   };
 
   s.Post("/v1/next", handle([this, body](const httplib::Request& req, httplib::Response& res) {
-           reply(res, 200, service_.next(body(req)));
+           reply(res, 200, service().next(body(req)));
          }));
   s.Post("/v1/observed",
          handle([this, body, authorised](const httplib::Request& req, httplib::Response& res) {
            authorised(req);
-           reply(res, 200, service_.observed(body(req)));
+           reply(res, 200, service().observed(body(req)));
          }));
   s.Get("/v1/status", handle([this](const httplib::Request&, httplib::Response& res) {
-          reply(res, 200, service_.status());
+          reply(res, 200, service().status());
         }));
   s.Get("/v1/health", handle([](const httplib::Request&, httplib::Response& res) {
           reply(res, 200, {{"ok", true}});
         }));
   s.Get(R"(/v1/explain/(-?\d{1,18}))", handle([this](const httplib::Request& req, httplib::Response& res) {
-          reply(res, 200, service_.explain(std::stoll(req.matches[1].str())));
+          reply(res, 200, service().explain(std::stoll(req.matches[1].str())));
         }));
   // What no route took: a JSON error (and for an oversized body, the limit).
   s.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {

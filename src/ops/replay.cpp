@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <string_view>
 #include <thread>
 
 #include "fbsched/io/opsim_columns.hpp"
@@ -19,9 +20,12 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
+// The visit as the telescope reports it: every OpSim column but those the service assigns.
 json visit_json(const io::VisitRow& v) {
   json j;
-  io::for_each_column([&](const char* name, auto get) { j[name] = get(v); });
+  io::for_each_column([&](const char* name, auto get) {
+    if (std::string_view(name) != "observationId" && std::string_view(name) != "night") j[name] = get(v);
+  });
   return j;
 }
 
@@ -43,13 +47,20 @@ class Caller {
     if (!o.token.empty()) client_.set_bearer_token_auth(o.token.c_str());
   }
 
+  // GETs path (retried as post is).
+  json get(const std::string& path) { return call(path, nullptr); }
+
   // POSTs body to path until it gets an answer that is not a failure of the transport or the server.
-  json post(const std::string& path, const json& body) {
-    const std::string text = body.dump();
+  json post(const std::string& path, const json& body) { return call(path, &body); }
+
+ private:
+  json call(const std::string& path, const json* body) {
+    const std::string text = body ? body->dump() : "";
     const auto t0 = Clock::now();
     for (int attempt = 0;; ++attempt) {
       ++st_.requests;
-      const httplib::Result r = client_.Post(path.c_str(), text, "application/json");
+      const httplib::Result r =
+          body ? client_.Post(path.c_str(), text, "application/json") : client_.Get(path.c_str());
       if (r && r->status < 500) {
         json answer;
         try {
@@ -72,7 +83,6 @@ class Caller {
     }
   }
 
- private:
   const ReplayOptions& o_;
   ReplayStats& st_;
   httplib::Client client_;
@@ -84,13 +94,28 @@ ReplayStats replay(const io::Config& config, const ReplayOptions& o,
                    const std::function<void(int, long)>& progress) {
   ReplayStats st;
   const auto t0 = Clock::now();
+  if (!(o.retry_for_s >= 0.0 && o.retry_for_s <= 86400.0))
+    throw Error(fmt::format("--retry-for {} is out of range [0, 86400] s", o.retry_for_s));
   auto model = io::SurveyModel::build(config);
-  if (std::isfinite(o.start_mjd)) model->start_mjd = o.start_mjd;
+  Caller call(o, st);
+  // The service's survey, continued (issue 23: a replay with a later start reported its visits under ids
+  // already used, and they were dropped as "already stored"; one on a new database wrote the nights before
+  // its start as cloudy). The replay plays the service's survey from the night after its latest report.
+  const json status = call.get("/v1/status");
+  const double service_start = status.at("survey_start_mjd").get<double>();
+  if (std::isfinite(o.start_mjd) && std::fabs(o.start_mjd - service_start) > 1.0 / 86400.0)
+    throw Error(fmt::format("--start MJD {:.5f}: the service's survey starts at MJD {:.5f}; a replay plays "
+                            "that survey from the night after its latest report (leave --start out)",
+                            o.start_mjd, service_start));
+  model->start_mjd = service_start;
   sim::SimParams sp = sim::sim_params_from(config);
   sp.explanations = false;
   sim::Simulator sim(*model, o.seed, sp);
-  Caller call(o, st);
-  for (int night = 0; night < o.nights; ++night) {
+  const int first = status.at("last_visit_mjd").is_null()
+                        ? 0
+                        : sim.night_of(status.at("last_visit_mjd").get<double>()) + 1;
+  st.first_night = first;
+  for (int night = first; night < first + o.nights; ++night) {
     if (sim.begin_night(night)) {
       while (sim.advance()) {
         const observatory::TelescopeState& t = sim.telescope();
@@ -117,7 +142,9 @@ ReplayStats replay(const io::Config& config, const ReplayOptions& o,
         }
         if (!sim.execute(d)) continue;
         const io::VisitRow& row = sim.night_so_far().visits.back();
-        json report = {{"id", fmt::format("replay-{}-{}", o.seed, row.id)}, {"visit", visit_json(row)}};
+        // An id of the visit itself (seed, time, band): a retry has the same, another visit never does.
+        json report = {{"id", fmt::format("replay-{}-{:.9f}-{}", o.seed, row.mjd, row.band)},
+                       {"visit", visit_json(row)}};
         if (v.contains("decision_id")) report["decision_id"] = v["decision_id"];
         const json stored = call.post("/v1/observed", report);
         ++st.visits;
@@ -125,7 +152,7 @@ ReplayStats replay(const io::Config& config, const ReplayOptions& o,
       }
     }
     sim.end_night();
-    if (progress) progress(night, st.visits);
+    if (progress) progress(night - first, st.visits);
   }
   st.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return st;

@@ -67,14 +67,15 @@ struct Column {
   const char* name;
   double io::VisitRow::*member;
   double lo, hi;
+  bool lo_open = false;  // the range excludes lo
 };
 
 // The OpSim columns a report may give (REFERENCE.md section 11), with their ranges.
 const std::vector<Column>& columns() {
   using R = io::VisitRow;
   static const std::vector<Column> c = {
-      {"visitExposureTime", &R::exposure_s, 0.0, 3600.0},
-      {"visitTime", &R::visit_s, 0.0, 7200.0},
+      {"visitExposureTime", &R::exposure_s, 0.0, 3600.0, true},  // an exposure takes time
+      {"visitTime", &R::visit_s, 0.0, 7200.0, true},
       {"fiveSigmaDepth", &R::m5, 0.0, 40.0},
       {"seeingFwhm500", &R::fwhm500, 0.0, 20.0},
       {"seeingFwhmEff", &R::fwhm_eff, 0.0, 20.0},
@@ -257,9 +258,12 @@ std::optional<std::string> Object::optional_text(const std::string& key, std::si
 }
 
 ReportedVisit Object::reported_visit() const {
-  std::vector<std::string> allowed = {
-      "observationStartMJD", "mjd",           "time", "fieldRA", "fieldDec", "band", "filter",
-      "numExposures",        "observationId", "night"};
+  // observationId and night are the service's to assign (the database's next id, the survey's night of the
+  // time): given, they would be ignored, so they are refused.
+  for (const char* k : {"observationId", "night"})
+    if (j_.contains(k)) bad(field(k), "assigned by the service; leave it out");
+  std::vector<std::string> allowed = {"observationStartMJD", "mjd",    "time",        "fieldRA",
+                                      "fieldDec",            "band",   "filter",      "numExposures"};
   for (const Column& c : columns()) allowed.emplace_back(c.name);
   for (const auto& [n, m] : text_columns()) allowed.emplace_back(n);
   only(allowed);
@@ -281,8 +285,10 @@ ReportedVisit Object::reported_visit() const {
   const char* band_key = j_.contains("band") ? "band" : "filter";
   if (!j_.contains(band_key)) bad(field("band"), "required");
   v.band = sky::kBandNames[band_of(field(band_key), j_[band_key])];
+  if (j_.contains("band") && j_.contains("filter") && band_of(field("filter"), j_["filter"]) != sky::band_index(sky::band_from_name(std::string(1, v.band))))
+    bad(field("filter"), "differs from band");
   for (const Column& c : columns())
-    if (auto x = number(c.name, c.lo, c.hi)) v.numbers.emplace_back(c.member, *x);
+    if (auto x = number(c.name, c.lo, c.hi, c.lo_open)) v.numbers.emplace_back(c.member, *x);
   if (auto n = number("numExposures", 1.0, 1000.0)) {
     if (*n != std::floor(*n)) bad(field("numExposures"), "expected an integer");
     v.nexp = static_cast<int>(*n);

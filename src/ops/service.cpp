@@ -2,12 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/astro/frame.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/explain.hpp"
+#include "fbsched/io/visit_rules.hpp"
 #include "fbsched/ops/request.hpp"
 #include "fbsched/sim/run_info.hpp"
 #include "fbsched/util/files.hpp"
@@ -58,7 +60,61 @@ json decision_explanation(const scheduler::Decision& d, const std::vector<float>
   return j;
 }
 
+// Two reports' contents (canonical JSON objects): "" when equal, else the first field that differs.
+std::string first_difference(const json& a, const json& b, const std::string& path = "") {
+  if (a.is_object() && b.is_object()) {
+    std::vector<std::string> keys;
+    for (auto it = a.begin(); it != a.end(); ++it) keys.push_back(it.key());
+    for (auto it = b.begin(); it != b.end(); ++it)
+      if (!a.contains(it.key())) keys.push_back(it.key());
+    std::sort(keys.begin(), keys.end());
+    for (const std::string& k : keys) {
+      const std::string p = path.empty() ? k : path + "." + k;
+      if (!a.contains(k) || !b.contains(k)) return p;
+      if (std::string d = first_difference(a[k], b[k], p); !d.empty()) return d;
+    }
+    return "";
+  }
+  if (a.is_number() && b.is_number()) return a.get<double>() == b.get<double>() ? "" : path;
+  return a == b ? "" : path;
+}
+
 }  // namespace
+
+// "night:mjd:cell:band:kind:dd:check": everything the stored visit's explanation needs, and a check over it
+// keyed by this survey's configuration and seed, so that an id this service did not make is refused, and one
+// it made is recognised after a restart (when the decision itself is no longer remembered).
+std::string Service::decision_id(int night, double mjd, const scheduler::Decision& d) const {
+  const std::string body = fmt::format("{}:{:.9f}:{}:{}:{}:{}", night, mjd, d.cell, sky::kBandNames[d.band],
+                                       scheduler::kind_name(d.kind), d.dd_field);
+  return body + ":" + util::fnv1a_hex(config_hash_ + std::to_string(seed_) + body).substr(0, 8);
+}
+
+std::optional<Service::ParsedDecisionId> Service::parse_decision_id(const std::string& id) const {
+  std::vector<std::string> parts;
+  for (std::size_t b = 0;;) {
+    const std::size_t e = id.find(':', b);
+    parts.push_back(id.substr(b, e == std::string::npos ? std::string::npos : e - b));
+    if (e == std::string::npos) break;
+    b = e + 1;
+  }
+  if (parts.size() != 7) return std::nullopt;
+  const std::string body = id.substr(0, id.rfind(':'));
+  if (util::fnv1a_hex(config_hash_ + std::to_string(seed_) + body).substr(0, 8) != parts[6]) return std::nullopt;
+  try {
+    ParsedDecisionId p;
+    p.night = std::stoi(parts[0]);
+    p.mjd = std::stod(parts[1]);
+    p.cell = std::stoi(parts[2]);
+    if (parts[3].size() != 1) return std::nullopt;
+    p.band = sky::band_index(sky::band_from_name(parts[3]));
+    p.kind = parts[4];
+    p.dd_field = std::stoi(parts[5]);
+    return p;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
 
 Service::Service(const io::Config& config, std::uint64_t seed, const std::string& db_path, double start_mjd)
     : config_(config), seed_(seed), model_(io::SurveyModel::build(config)) {
@@ -141,8 +197,7 @@ json Service::next(const json& request) {
   const observatory::Observatory& obs = model_->observatory;
   // The expected visit: the models' conditions where and when the exposure would start.
   const sky::PointConditions pc = model_->conditions.at(t_start, d.ra_rad, d.dec_rad, fw, cl);
-  const std::string id =
-      fmt::format("{}:{:.9f}:{}:{}", out["night"].get<int>(), mjd, d.cell, sky::kBandNames[d.band]);
+  const std::string id = decision_id(out["night"].get<int>(), mjd, d);
   json v;
   v["decision_id"] = id;
   v["kind"] = scheduler::kind_name(d.kind);
@@ -183,10 +238,37 @@ json Service::observed(const json& request) {
   const sim::Simulator::Measured measured{};
   const ReportedVisit rv = vj.reported_visit();
   const int band = sky::band_index(sky::band_from_name(std::string(1, rv.band)));
+  // A decision id must be one this service made (issue 23: "garbage" was accepted).
+  std::optional<ParsedDecisionId> decided_id;
+  if (decision_id) {
+    decided_id = parse_decision_id(*decision_id);
+    if (!decided_id)
+      throw RequestError(422, fmt::format("field 'decision_id': '{:.40}' is not a decision id this service "
+                                          "made (leave it out for a visit the scheduler did not choose)",
+                                          *decision_id));
+  }
+  // The report's content, canonical (sorted keys), for telling a retry from another visit under the same id.
+  const std::string content = json{{"visit", request.at("visit")},
+                                   {"decision_id", decision_id ? json(*decision_id) : json(nullptr)}}
+                                  .dump(-1, ' ', false, json::error_handler_t::replace);
 
   std::lock_guard db_lock(db_mutex_);
   io::OpsimDb& db = out_->db();
-  if (const auto known = db.reported_visit(client_id)) return {{"observationId", *known}, {"stored", false}};
+  if (const auto known = db.reported_visit(client_id)) {
+    if (!known->content.empty()) {
+      json old;
+      try {
+        old = json::parse(known->content);
+      } catch (const json::exception&) {
+        old = json();
+      }
+      if (const std::string d = first_difference(old, json::parse(content)); !d.empty())
+        throw RequestError(409, fmt::format("field 'id': '{:.40}' was stored as visit {} with another "
+                                            "content (field '{}' differs); a report's id names one visit",
+                                            client_id, known->visit, d));
+    }
+    return {{"observationId", known->visit}, {"stored", false}};
+  }
   io::VisitRow row;
   scheduler::Decision decided;
   bool have_decision = false;
@@ -198,18 +280,20 @@ json Service::observed(const json& request) {
                                      "reported visit (MJD {:.6f}): time runs one way",
                                      rv.mjd, last_visit_mjd_));
     const sim::Simulator::Moment mo = sim_->moment(rv.mjd, sim::Simulator::Measured{NAN, NAN, 1});
-    // Asking about a later night moved the feature state on to it (found by fuzz/fuzz_service.cpp: this was
-    // a 500 after the visit was stored).
-    if (const int asked = sim_->feature_state().night_index(); mo.night >= 0 && mo.night < asked)
-      throw RequestError(409, fmt::format("field 'visit.observationStartMJD': MJD {:.6f} is in night {}, but "
-                                          "the service was already asked about night {}: time runs one way",
-                                          rv.mjd, mo.night, asked));
+    if (const int latest = sim_->feature_state().night_index(); mo.night >= 0 && mo.night < latest)
+      throw RequestError(409, fmt::format("field 'visit.observationStartMJD': MJD {:.6f} is in night {}, "
+                                          "before night {}, the survey's latest: time runs one way",
+                                          rv.mjd, mo.night, latest));
     if (mo.night < 0 || !std::isfinite(mo.night_start_mjd) || rv.mjd < mo.night_start_mjd - 1.0 / 24.0 ||
         rv.mjd > mo.night_end_mjd + 1.0 / 24.0)
       throw RequestError(422,
                          fmt::format("field 'visit.observationStartMJD': MJD {:.6f} is not within a night "
                                      "of the survey",
                                      rv.mjd));
+    const observatory::BandMask loaded = sim_->loaded_for(mo.night);
+    if (!observatory::has_band(loaded, band))
+      throw RequestError(422, fmt::format("field 'visit.band': filter {} is not in the camera on night {}",
+                                          rv.band, mo.night));
     row = sim_->model_visit(rv.mjd, rv.ra_deg, rv.dec_deg, band, measured);
     std::lock_guard recent_lock(recent_mutex_);
     if (decision_id)
@@ -220,9 +304,32 @@ json Service::observed(const json& request) {
           break;
         }
   }
+  // The pointing against the mount's limits at the visit's time (issue 23: a pointing below the horizon was
+  // stored with airmass inf, and the database then refused by every reader).
+  const observatory::ObservatoryParams& op = model_->observatory.params();
+  if (!(row.alt_deg >= op.altitude_min_deg && row.alt_deg <= 90.0))
+    throw RequestError(422, fmt::format("field 'visit.fieldDec': (RA {:.4f}, Dec {:.4f}) is at altitude {:.2f} "
+                                        "deg at MJD {:.6f}, below the mount's limit of {:g} deg",
+                                        rv.ra_deg, rv.dec_deg, row.alt_deg, rv.mjd, op.altitude_min_deg));
+  // A remembered decision gives the explanation; a decision the service made but no longer remembers (it
+  // restarted) still gives the kind, cell and field.
+  if (!have_decision && decided_id && decided_id->band == band) {
+    decided = scheduler::Decision{};
+    decided.cell = decided_id->cell;
+    decided.band = band;
+    decided.dd_field = decided_id->dd_field;
+    const std::string& k = decided_id->kind;
+    decided.kind = k == "pair"            ? scheduler::DecisionKind::pair
+                   : k == "deep_drilling" ? scheduler::DecisionKind::deep_drilling
+                                          : scheduler::DecisionKind::survey;
+    if (decided.cell < 0 || decided.cell >= model_->grid.size() || decided.dd_field < -1 ||
+        decided.dd_field >= model_->footprint.num_dd_fields())
+      throw RequestError(422, "field 'decision_id': names a cell or field outside this survey");
+    have_decision = true;
+  }
   // What the scheduler chose, unless the telescope says otherwise.
   row.reason = have_decision ? scheduler::kind_name(decided.kind) : "observed";
-  if (have_decision && decided.kind == scheduler::DecisionKind::deep_drilling) {
+  if (have_decision && decided.kind == scheduler::DecisionKind::deep_drilling && decided.dd_field >= 0) {
     row.program = "DD";
     row.note = decided.note;
     row.target_name = model_->footprint.dd_field(decided.dd_field).name;
@@ -232,6 +339,16 @@ json Service::observed(const json& request) {
   rv.apply(row);
   row.id = db.next_visit_id();
   row.night = sim_->night_of(row.mjd);
+  // The row as every reader will read it: anything they would refuse is refused here, naming the field.
+  try {
+    io::check_visit_row(row);
+  } catch (const Error& e) {
+    std::string what = e.what();
+    const auto colon = what.find(':');
+    if (what.rfind("column ", 0) == 0 && colon != std::string::npos)
+      what = fmt::format("field 'visit.{}'{}", what.substr(7, colon - 7), what.substr(colon));
+    throw RequestError(422, fmt::format("{} (the stored visit would not be readable)", what));
+  }
   io::ExplanationRow e;
   e.id = row.id;
   if (have_decision) {
@@ -253,7 +370,7 @@ json Service::observed(const json& request) {
     e.phi = e.features = e.excluded = "[]";
   }
   close_nights_before(row.night);
-  db.write_reported(row, e, client_id);
+  db.write_reported(row, e, client_id, content);
   {
     std::lock_guard lock(state_mutex_);
     sim_->record_reported(row, e.cell, e.dd_field);
@@ -288,7 +405,7 @@ void Service::close_nights_before(int night) {
                : count > 0                                               ? "observed"
                : downtime                                                ? "downtime"
                                                                          : "cloudy";
-    if (r.status == "no_night") r.start_mjd = r.end_mjd = 0.0;
+    if (r.status == "no_night") r.start_mjd = r.end_mjd = NAN;
     db.begin();
     try {
       db.add_night(r);

@@ -81,7 +81,25 @@ scheduler::Decision Simulator::decide_at(double mjd, const observatory::Telescop
                                          const Measured& measured, double* retry_mjd) {
   const Moment mo = moment(mjd, measured);
   if (!mo.observable) throw Error(fmt::format("nothing can be observed at MJD {:.6f}: {}", mjd, mo.why));
-  ensure_state_night(mo.night);
+  if (state_.night_index() > mo.night)
+    throw Error(fmt::format("night {} is before night {}, the survey's latest: time runs one way", mo.night,
+                            state_.night_index()));
+  // A later night than the state's: decided on a copy that has begun it, so that asking never moves the
+  // state on (only a reported visit does). The copy is what the state becomes when that night's first visit
+  // is reported, so the answer is the same as it will be then.
+  const scheduler::FeatureState* state = &state_;
+  if (state_.night_index() < mo.night) {
+    if (!(lookahead_ && lookahead_night_ == mo.night && lookahead_version_ == state_.version())) {
+      if (lookahead_)
+        *lookahead_ = state_;  // the same object: the basis functions' caches follow its versions
+      else
+        lookahead_.emplace(state_);
+      lookahead_->start_night(mo.night, night_times(mo.night).evening_night_mjd);
+      lookahead_night_ = mo.night;
+      lookahead_version_ = state_.version();
+    }
+    state = &*lookahead_;
+  }
   // The night loop's snapshot for this moment: start + k step, with the weather at that time.
   const double step = params_.conditions_step_min / 1440.0;
   const long long k = static_cast<long long>(std::floor((mjd - mo.night_start_mjd) / step));
@@ -96,8 +114,8 @@ scheduler::Decision Simulator::decide_at(double mjd, const observatory::Telescop
     ops_key_[2] = cl;
     ++snapshot_id_;
   }
-  const scheduler::DecisionInput in{&ops_cond_,       &state_, telescope,   mjd,
-                                    mo.night_end_mjd, true,    snapshot_id_};
+  const scheduler::DecisionInput in{&ops_cond_,       state, telescope,   mjd,
+                                    mo.night_end_mjd, true,  snapshot_id_};
   scheduler::Decision d = scheduler_.decide(in);
   if (retry_mjd) {
     const double next_refresh = mo.night_start_mjd + static_cast<double>(k + 1) * step;

@@ -10,6 +10,7 @@
 #include <map>
 #include <unordered_set>
 
+#include "fbsched/io/visit_rules.hpp"
 #include "fbsched/sim/run_info.hpp"
 #include "fbsched/util/error.hpp"
 
@@ -70,7 +71,8 @@ int check_resumable(const io::OpsimDb& db, const Simulator& sim, int nights) {
       throw Error(fmt::format("cannot resume {}: table nights has night {} where night {} belongs", db.path(),
                               r.night, i));
     const double expected = sim.night_times(r.night).evening_night_mjd;
-    if (!(std::fabs(r.start_mjd - expected) < 1.0 / 86400.0))
+    const bool both_none = std::isnan(r.start_mjd) && std::isnan(expected);  // no astronomical night
+    if (!both_none && !(std::fabs(r.start_mjd - expected) < 1.0 / 86400.0))
       throw Error(
           fmt::format("cannot resume {}: night {} starts at MJD {:.6f}, not at {:.6f} as this "
                       "configuration gives",
@@ -95,6 +97,12 @@ SurveyOutput::SurveyOutput(const std::string& out, const io::Config& config, con
   if (out.empty()) throw Error("--out is required");
   if (o.adjust && !o.resume) throw Error("--adjust needs --resume");
   if (o.resume && o.force) throw Error("give --resume or --force, not both");
+  // The survey's nights inside the dates a database holds (a start in the year 1000 was simulated and then
+  // refused by its own reader).
+  if (!(model.start_mjd >= io::kMinMjd && model.start_mjd + o.nights <= io::kMaxMjd))
+    throw Error(fmt::format("the survey start MJD {:.1f} is outside the supported dates (MJD {:g} to {:g}, "
+                            "1585 to 2406)",
+                            model.start_mjd, io::kMinMjd, io::kMaxMjd - o.nights));
   const auto info = run_info(config, seed, model.start_mjd, sim.scheduler());
   check_output_directory(out);
   // One writer per output for the whole run; then nothing at the output changes until a night is committed.

@@ -11,6 +11,7 @@
 
 #include "common/db_rows.hpp"
 #include "common/scratch.hpp"
+#include "service_fixture.hpp"
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/ops/http_server.hpp"
@@ -24,70 +25,6 @@ namespace {
 
 using fbsched::test::rows;
 using nlohmann::json;
-
-constexpr const char* kToken = "a-test-token-42";
-
-// A service on db, served on a free port until the object goes.
-struct Running {
-  explicit Running(const std::string& db, std::uint64_t seed = 1, io::Config config = io::Config())
-      : service(config, seed, db, NAN), server(service, options()) {
-    server.bind();
-    thread = std::thread([this] { server.serve(); });
-    client = std::make_unique<httplib::Client>("127.0.0.1", server.port());
-    client->set_read_timeout(30, 0);
-  }
-  ~Running() {
-    server.stop();
-    thread.join();
-  }
-  static ServerOptions options() {
-    ServerOptions o;
-    o.port = 0;
-    o.token = kToken;
-    o.log = false;
-    o.max_body_bytes = 16 * 1024;
-    return o;
-  }
-  std::pair<int, json> post(const std::string& path, const std::string& body, const char* token = kToken) {
-    httplib::Headers h;
-    if (token) h.emplace("Authorization", std::string("Bearer ") + token);
-    const auto r = client->Post(path.c_str(), h, body, "application/json");
-    EXPECT_TRUE(r) << path;
-    return {r->status, json::parse(r->body)};
-  }
-  std::pair<int, json> get(const std::string& path) {
-    const auto r = client->Get(path.c_str());
-    EXPECT_TRUE(r) << path;
-    return {r->status, json::parse(r->body)};
-  }
-  Service service;
-  HttpServer server;
-  std::thread thread;
-  std::unique_ptr<httplib::Client> client;
-};
-
-// A moment inside night 0 with the dome open, and the telescope parked as the night loop parks it.
-struct Moment {
-  double mjd;
-  json telescope;
-};
-Moment first_moment() {
-  const auto model = io::SurveyModel::build(io::Config());
-  sim::Simulator s(*model, 1, sim::sim_params_from(model->config));
-  for (int n = 0;; ++n) {
-    if (s.begin_night(n) && s.advance()) {
-      const auto& t = s.telescope();
-      Moment m{s.now_mjd(), {{"alt_rad", t.alt_rad}, {"az_rad", t.az_rad}, {"cum_az_rad", t.cumaz_rad}}};
-      s.end_night();
-      return m;
-    }
-    s.end_night();
-  }
-}
-
-std::string next_body(const Moment& m, double dt_s = 0.0) {
-  return json{{"mjd", m.mjd + dt_s / 86400.0}, {"telescope", m.telescope}}.dump();
-}
 
 TEST(Service, NextAnswersTheSameTwiceAndObservedIsStoredOnce) {
   const std::string db = fbsched::test::scratch("survey.db");
@@ -228,24 +165,28 @@ TEST(Service, BadRequestsGetAFourHundredNamingTheFieldAndChangeNothing) {
   EXPECT_EQ(rows(db, "SELECT count(*) FROM observations")[0], "1");
 }
 
-// Found by fuzz/fuzz_service.cpp: asking about a later night moves the feature state on; a visit reported
-// afterwards in the earlier night was stored and then failed (a 500, the database ahead of the state).
-TEST(Service, AVisitInANightBeforeTheOneAskedAboutIsRefusedAndNotStored) {
+// Found by fuzz/fuzz_service.cpp and issue 23: asking about a later night moved the feature state on, and
+// every report for tonight then got 409 "time runs one way". A question never changes the state.
+TEST(Service, AskingAboutALaterNightChangesNothing) {
   const std::string db = fbsched::test::scratch("survey.db");
   Running s(db);
   const Moment m = first_moment();
-  // The next night, an hour after its start.
+  const auto [st0, before] = s.post("/v1/next", next_body(m), nullptr);
+  ASSERT_EQ(st0, 200) << before.dump();
+  // Thirty nights ahead, an hour after the evening.
   const auto [st, a] =
-      s.post("/v1/next", json{{"mjd", m.mjd + 1.04}, {"telescope", m.telescope}}.dump(), nullptr);
+      s.post("/v1/next", json{{"mjd", m.mjd + 30.04}, {"telescope", m.telescope}}.dump(), nullptr);
   ASSERT_EQ(st, 200) << a.dump();
-  ASSERT_EQ(a["night"], 1) << a.dump();
+  ASSERT_EQ(a["night"], 30) << a.dump();
+  EXPECT_EQ(s.get("/v1/status").second["night"], -1);
+  // Tonight's answer is the one before, and tonight's report is stored.
+  EXPECT_EQ(s.post("/v1/next", next_body(m), nullptr).second, before);
   const json v = {
       {"observationStartMJD", m.mjd + 60.0 / 86400.0}, {"fieldRA", 10.0}, {"fieldDec", -30.0}, {"band", "r"}};
-  const auto [st2, b] = s.post("/v1/observed", json{{"id", "late"}, {"visit", v}}.dump());
-  EXPECT_EQ(st2, 409) << b.dump();
-  EXPECT_NE(b["error"].get<std::string>().find("time runs one way"), std::string::npos) << b.dump();
-  EXPECT_EQ(rows(db, "SELECT count(*) FROM observations")[0], "0");
-  EXPECT_EQ(s.get("/v1/status").second["visits"], 0);
+  const auto [st2, b] = s.post("/v1/observed", json{{"id", "tonight"}, {"visit", v}}.dump());
+  EXPECT_EQ(st2, 200) << b.dump();
+  EXPECT_EQ(rows(db, "SELECT count(*) FROM observations")[0], "1");
+  EXPECT_EQ(s.get("/v1/status").second["visits"], 1);
 }
 
 TEST(Service, ResumesADatabaseSimulateWroteAndRefusesAnotherConfiguration) {

@@ -89,10 +89,17 @@ class OpsimDb {
   int last_night() const;
   // The operations service (issue 15): reported visits keyed by the client's id, so a report retried after
   // a timeout is stored once. The table (service_reports) is created on first use.
+  // Each id keeps the report's content (canonical JSON), so the same id with other content is told apart
+  // from a retry (issue 23).
   void ensure_reports_table();
-  std::optional<std::int64_t> reported_visit(const std::string& client_id) const;
+  struct Reported {
+    std::int64_t visit = 0;
+    std::string content;  // "" for a report stored before contents were kept
+  };
+  std::optional<Reported> reported_visit(const std::string& client_id) const;
   // One reported visit, its explanation and its client id, in one transaction (rolled back on any error).
-  void write_reported(const VisitRow& v, const ExplanationRow& e, const std::string& client_id);
+  void write_reported(const VisitRow& v, const ExplanationRow& e, const std::string& client_id,
+                      const std::string& content);
   // max(observationId) + 1 (0 for none).
   std::int64_t next_visit_id() const;
   // Visits of one night, and their slew and visit time (s).

@@ -21,24 +21,35 @@ struct ServerOptions {
   int port = 8080;    // 0: any free port (see HttpServer::port)
   std::string token;  // "" : writes are refused
   std::size_t max_body_bytes = 64 * 1024;
-  int threads = 64;  // connections served at once (a keep-alive client holds one)
+  // Connections served at once (a keep-alive client holds one); beyond it a connection gets 503 at once.
+  int threads = 256;
+  // A whole request (line, headers, body) must arrive within this of its first byte (issue 23: slow
+  // clients held threads for ever); a kept-alive connection may idle this long between requests.
+  double request_timeout_s = 2.0, idle_timeout_s = 5.0;
   bool log = true;   // one line per request on stderr (never the token)
 };
 
+class GuardedServer;
+
 class HttpServer {
  public:
+  // Without a service: bind first (issue 23: a service that could not bind left an empty database behind),
+  // then attach the service and serve.
+  explicit HttpServer(ServerOptions options);
   HttpServer(Service& service, ServerOptions options);
   ~HttpServer();
   // Binds (throws Error naming the address when it cannot), then serves until stop().
   void bind();
+  void attach(Service& service) { service_ = &service; }
   void serve();
   void stop();
   int port() const { return port_; }
 
  private:
-  Service& service_;
+  Service& service();
+  Service* service_ = nullptr;
   ServerOptions o_;
-  std::unique_ptr<httplib::Server> server_;
+  std::unique_ptr<GuardedServer> server_;
   int port_ = 0;
 };
 

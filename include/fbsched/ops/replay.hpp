@@ -24,6 +24,7 @@ struct ReplayOptions {
 
 struct ReplayStats {
   long requests = 0, visits = 0, retries = 0, duplicates = 0;
+  int first_night = 0;  // the survey night the replay began with
   double wall_s = 0.0;
 };
 

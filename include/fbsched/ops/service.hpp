@@ -58,6 +58,13 @@ class Service {
     scheduler::Decision d;
   };
   void close_nights_before(int night);  // night rows for the nights that are over
+  struct ParsedDecisionId {
+    int night = 0, cell = -1, band = 0, dd_field = -1;
+    double mjd = 0.0;
+    std::string kind;
+  };
+  std::string decision_id(int night, double mjd, const scheduler::Decision& d) const;
+  std::optional<ParsedDecisionId> parse_decision_id(const std::string& id) const;
 
   io::Config config_;
   std::uint64_t seed_;

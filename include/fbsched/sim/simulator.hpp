@@ -11,6 +11,7 @@
 #include <future>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -179,6 +180,11 @@ class Simulator {
   // The operations service's conditions snapshot and what it was computed for.
   sky::Conditions ops_cond_;
   double ops_key_[3] = {NAN, NAN, NAN};
+  // A decision about a later night than the state's is made on a copy that has begun that night (issue 23:
+  // a read never changes the state the reports depend on); kept while the state does not change.
+  std::optional<scheduler::FeatureState> lookahead_;
+  int lookahead_night_ = -1;
+  std::uint64_t lookahead_version_ = 0;
   void ensure_state_night(int night);
 };
 
