@@ -1,4 +1,6 @@
 #pragma once
+#include "fbsched/util/error.hpp"
+#include <fmt/format.h>
 // Shared by the Python bindings (issue 14): registration of each part, and the conversions between the
 // library's values and Python's.
 #include <pybind11/pybind11.h>
@@ -34,6 +36,19 @@ py::dict visit_arrays(const std::vector<io::VisitRow>& v);
 py::dict visit_dict(const io::VisitRow& v);
 // The survey length from nights or years (365 when neither), checked as the command line does.
 int survey_nights(const py::object& nights, const py::object& years);
+// A seed: an int from 0 to 2^63 - 1, as the command line's (issue 23: 2**63 was taken); an Error naming the
+// argument otherwise.
+std::uint64_t seed_arg(const py::object& seed);
+// An argument converted, or an Error naming it and what was given (not pybind11's "Unable to cast").
+template <typename T>
+T arg_as(const py::object& o, const char* name, const char* expected) {
+  try {
+    return o.cast<T>();
+  } catch (const py::cast_error&) {
+    throw Error(fmt::format("{}: expected {}, got {}", name, expected,
+                            py::str(py::type::of(o).attr("__name__")).cast<std::string>()));
+  }
+}
 // A survey's summary (`fbsched simulate`'s) as a dict.
 py::dict summary_dict(const sim::Summary& s);
 

@@ -144,10 +144,16 @@ class PyConstraint final : public scheduler::Constraint {
       a = py::array_t<bool, py::array::c_style | py::array::forcecast>::ensure(r);
     } catch (const py::error_already_set&) {
     }
-    if (!a || a.size() != static_cast<py::ssize_t>(excluded.size()))
+    // (6, cells) or flat; (cells, 6) has the same size and would be misread (issue 23), so shapes are
+    // checked, not only sizes.
+    const bool shape_ok = a && ((a.ndim() == 1 && a.size() == static_cast<py::ssize_t>(excluded.size())) ||
+                                (a.ndim() == 2 && a.shape(0) == sky::kNumBands && a.shape(1) == ctx.num_cells()));
+    if (!shape_ok)
       throw Error(
           fmt::format("constraint '{}' must return a boolean mask of shape (bands, cells) = ({}, {}), got {}",
-                      name_, sky::kNumBands, ctx.num_cells(), py::repr(r).cast<std::string>().substr(0, 80)));
+                      name_, sky::kNumBands, ctx.num_cells(),
+                      a && a.ndim() == 2 ? fmt::format("shape ({}, {})", a.shape(0), a.shape(1))
+                                         : py::repr(r).cast<std::string>().substr(0, 80)));
     const bool* ok = a.data();
     for (std::size_t p = 0; p < excluded.size(); ++p)
       if (!ok[p] && excluded[p] == 0) excluded[p] = code;
@@ -248,31 +254,33 @@ void add_plugins(py::module_& m) {
 
   m.def(
       "register_basis_function",
-      [](const std::string& name, const py::function& fn) {
+      [](const std::string& name, const py::function& fn, bool replace) {
         if (name.empty()) throw Error("a basis function needs a name");
         PyObject* f = hold("bf", name, fn);
-        scheduler::register_basis_function(name, [name, f](const scheduler::SchedulerModel&) {
-          return std::make_unique<PyBasisFunction>(name, f);
-        });
+        scheduler::register_basis_function(
+            name, [name, f](const scheduler::SchedulerModel&) { return std::make_unique<PyBasisFunction>(name, f); },
+            replace);
       },
-      py::arg("name"), py::arg("fn"),
-      "register_basis_function(name, fn)\n\n"
-      "Registers fn as the basis function `name` (replacing one of that name), usable in "
+      py::arg("name"), py::arg("fn"), py::arg("replace") = false,
+      "register_basis_function(name, fn, replace=False)\n\n"
+      "Registers fn as the basis function `name` (a name taken already, a built-in's included, is an error "
+      "unless replace=True), usable in "
       "scheduler.basis_functions like a built-in. fn(ctx: DecisionContext) returns one finite cost per "
       "evaluated pair (ctx.pairs), as a sequence or numpy array of that length; lower is preferred. It is "
       "called once per decision with the GIL held.");
   m.def(
       "register_constraint",
-      [](const std::string& name, const py::function& fn) {
+      [](const std::string& name, const py::function& fn, bool replace) {
         if (name.empty()) throw Error("a constraint needs a name");
         PyObject* f = hold("constraint", name, fn);
-        scheduler::register_constraint(name, [name, f](const scheduler::SchedulerModel&) {
-          return std::make_unique<PyConstraint>(name, f);
-        });
+        scheduler::register_constraint(
+            name, [name, f](const scheduler::SchedulerModel&) { return std::make_unique<PyConstraint>(name, f); },
+            replace);
       },
-      py::arg("name"), py::arg("fn"),
-      "register_constraint(name, fn)\n\n"
-      "Registers fn as the feasibility constraint `name`, usable in scheduler.constraints like a built-in. "
+      py::arg("name"), py::arg("fn"), py::arg("replace") = false,
+      "register_constraint(name, fn, replace=False)\n\n"
+      "Registers fn as the feasibility constraint `name` (a name taken already is an error unless "
+      "replace=True), usable in scheduler.constraints like a built-in. "
       "fn(ctx: DecisionContext) returns a boolean mask of shape (6, num_cells) (bands u..y by cells, or the "
       "same flattened): False excludes the pair. Called once per decision with the GIL held.");
 }

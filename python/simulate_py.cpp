@@ -92,7 +92,9 @@ struct Run {
 };
 
 Run simulate(const py::object& config, const py::object& start, const py::object& nights,
-             const py::object& years, std::uint64_t seed, const py::object& out, bool resume, bool force) {
+             const py::object& years, const py::object& seed_obj, const py::object& out, bool resume,
+             bool force) {
+  const std::uint64_t seed = seed_arg(seed_obj);
   const io::Config c = config_from(config);
   auto model = io::SurveyModel::build(c);
   if (!start.is_none()) model->start_mjd = astro::parse_time_mjd(py::str(start).cast<std::string>());
@@ -144,18 +146,32 @@ Run simulate(const py::object& config, const py::object& start, const py::object
 int survey_nights(const py::object& nights, const py::object& years) {
   if (!nights.is_none() && !years.is_none()) throw Error("give nights or years, not both");
   if (!nights.is_none()) {
-    const int n = nights.cast<int>();
+    if (py::isinstance<py::bool_>(nights) || !py::isinstance<py::int_>(nights))
+      throw Error(fmt::format("nights: expected an int, got {}",
+                              py::str(py::type::of(nights).attr("__name__")).cast<std::string>()));
+    const long long n = arg_as<long long>(nights, "nights", "an int");
     if (n < 1 || n > limits::kMaxNights)
       throw Error(fmt::format("nights {} is out of range [1, {}]", n, limits::kMaxNights));
-    return n;
+    return static_cast<int>(n);
   }
   if (!years.is_none()) {
-    const double y = years.cast<double>();
+    const double y = arg_as<double>(years, "years", "a number");
     if (!(y > 0.0 && y <= limits::kMaxNights / 365.25))
       throw Error(fmt::format("years {} is out of range (0, {:g}]", y, limits::kMaxNights / 365.25));
-    return std::max(1, static_cast<int>(std::lround(y * 365.25)));
+    if (y * 365.25 < 0.5) throw Error(fmt::format("years {:g} is less than one night", y));
+    return static_cast<int>(std::lround(y * 365.25));
   }
   return 365;
+}
+
+std::uint64_t seed_arg(const py::object& seed) {
+  if (py::isinstance<py::bool_>(seed) || !py::isinstance<py::int_>(seed))
+    throw Error(fmt::format("seed: expected an int, got {}",
+                            py::str(py::type::of(seed).attr("__name__")).cast<std::string>()));
+  const py::int_ v = seed;
+  if (v < py::int_(0) || v > py::int_(INT64_MAX))
+    throw Error(fmt::format("seed {} is out of range [0, 9223372036854775807]", py::str(seed).cast<std::string>()));
+  return seed.cast<std::uint64_t>();
 }
 
 void add_simulate(py::module_& m) {

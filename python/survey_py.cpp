@@ -70,8 +70,9 @@ struct PyDecision {
 class Survey {
  public:
   Survey(const py::object& config, const py::object& start, const py::object& nights, const py::object& years,
-         std::uint64_t seed, const py::object& out, bool resume, bool force, int explain)
+         const py::object& seed_obj, const py::object& out, bool resume, bool force, int explain)
       : config_(config_from(config)), model_(io::SurveyModel::build(config_)) {
+    const std::uint64_t seed = seed_arg(seed_obj);
     if (!start.is_none()) model_->start_mjd = astro::parse_time_mjd(py::str(start).cast<std::string>());
     nights_ = survey_nights(nights, years);
     if (explain < 0 || explain > limits::kMaxExplainTopK)
@@ -385,7 +386,7 @@ void add_survey(py::module_& m) {
       "Nights without observing (downtime, no astronomical night) are passed over by next(); with out, "
       "every night is committed to the OpSim database there as it ends (resume/force as fbsched.simulate). "
       "Every array returned is a copy owned by Python.")
-      .def(py::init<const py::object&, const py::object&, const py::object&, const py::object&, std::uint64_t,
+      .def(py::init<const py::object&, const py::object&, const py::object&, const py::object&, const py::object&,
                     const py::object&, bool, bool, int>(),
            py::arg("config") = py::none(), py::arg("start") = py::none(), py::arg("nights") = py::none(),
            py::arg("years") = py::none(), py::arg("seed") = 1, py::arg("out") = py::none(),

@@ -95,6 +95,10 @@ void run_ensemble(const GlobalOptions& global, const EnsembleArgs& a, const trai
     throw Error(fmt::format("--nights {} is out of range [1, {}]", *a.nights, limits::kMaxNights));
   if (a.years && !(*a.years > 0.0 && *a.years <= kMaxYears))
     throw Error(fmt::format("--years {} is out of range (0, {:g}]", *a.years, kMaxYears));
+  // Less than half a night is no survey (1e-9 years ran one night in silence).
+  if (a.years && *a.years * 365.25 < 0.5)
+    throw Error(fmt::format("--years {:g} is less than one night (give --nights N or at least --years 0.0014)",
+                            *a.years));
   const int threads = a.threads > 0 ? a.threads : train::hardware_threads();
   if (threads > 256) throw Error(fmt::format("--threads {} is out of range [1, 256]", threads));
 
@@ -177,7 +181,8 @@ void add_ensemble_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--nights", args->nights, "Survey length in nights (default 365)");
   cmd->add_option("--years", args->years, "Survey length in years");
   cmd->add_option("--start", args->start, "Survey start (MJD or ISO date; default: the configuration's)");
-  cmd->add_option("--threads", args->threads, "Threads (default: all hardware threads)");
+  cmd->add_option("--threads", args->threads, "Threads, 1 to 256 (default: all hardware threads)")
+      ->check(CLI::Range(1, 256));
   cmd->add_option("--nside", args->nside, "Metrics evaluation grid, as fbsched metrics (default 64)");
   cmd->add_option("--ci", args->ci, "Interval method: student_t (default) or bootstrap");
   cmd->add_flag("--keep-db", args->keep_db, "Keep each realisation's survey database (DIR/db/)");

@@ -49,6 +49,10 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
     throw Error(fmt::format("--nights {} is out of range [1, {}]", *a.nights, limits::kMaxNights));
   if (a.years && !(*a.years > 0.0 && *a.years <= kMaxYears))
     throw Error(fmt::format("--years {} is out of range (0, {:g}]", *a.years, kMaxYears));
+  // Less than half a night is no survey (1e-9 years ran one night in silence).
+  if (a.years && *a.years * 365.25 < 0.5)
+    throw Error(fmt::format("--years {:g} is less than one night (give --nights N or at least --years 0.0014)",
+                            *a.years));
   const int nights =
       a.nights ? *a.nights : (a.years ? std::max(1, static_cast<int>(std::lround(*a.years * 365.25))) : 365);
   if (a.explain < 0 || a.explain > limits::kMaxExplainTopK)

@@ -31,7 +31,8 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
   const double mjd = astro::parse_time_mjd(a.time_text);
   if (!(a.dec_deg >= -90.0 && a.dec_deg <= 90.0))
     throw Error(fmt::format("--dec {} is out of range [-90, 90]", a.dec_deg));
-  if (!std::isfinite(a.ra_deg)) throw Error("--ra must be a finite number of degrees");
+  if (!(a.ra_deg >= 0.0 && a.ra_deg < 360.0))
+    throw Error(fmt::format("--ra {} is out of range [0, 360)", a.ra_deg));
   const sky::ConditionsParams params = io::conditions_params_from(config);
   // A one-cell grid: conditions at the requested point only.
   const sky::SkyGrid grid = sky::SkyGrid::fields({0}, {a.ra_deg}, {a.dec_deg});
@@ -44,6 +45,11 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
   const double cloud = wx.cloud_fraction(mjd);
   const sky::PointConditions p =
       model.at(mjd, astro::deg2rad(a.ra_deg), astro::deg2rad(a.dec_deg), fwhm500, cloud);
+  // The twilight fits hold for the Sun up to +15 deg (REFERENCE.md section 5, rubin_sim twilight_func.py):
+  // above it (daylight) there is no sky brightness and no depth to give (it printed -65.8 mag and m5 -20).
+  constexpr double kSkyModelMaxSunAltDeg = 15.0;
+  const bool daylight = deg(p.sun_moon.sun.alt_rad) > kSkyModelMaxSunAltDeg;
+  const bool shown = p.alt_rad > 0.0 && !daylight;
 
   if (a.json) {
     nlohmann::json j;
@@ -62,8 +68,11 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
     j["fwhm500_arcsec"] = fwhm500;
     j["cloud"] = cloud;
     j["dome_open"] = cloud < wx.params().clouds.close_fraction;
+    if (daylight) j["note"] = "daylight: the Sun is above the sky model's range (+15 deg)";
     for (int b = 0; b < sky::kNumBands; ++b) {
-      auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+      auto num = [&](double v) {
+        return std::isfinite(v) && shown ? nlohmann::json(v) : nlohmann::json(nullptr);
+      };
       j["bands"][std::string(1, sky::kBandNames[b])] = {{"sky_mag", num(p.sky_mag[b])},
                                                         {"fwhm_eff_arcsec", num(p.fwhm_eff_arcsec[b])},
                                                         {"fwhm_geom_arcsec", num(p.fwhm_geom_arcsec[b])},
@@ -86,7 +95,7 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
   fmt::print("{:<5} {:>12} {:>14} {:>15} {:>8}\n", "band", "sky (mag/\")", "FWHMeff (\")", "FWHMgeom (\")",
              "m5");
   for (int b = 0; b < sky::kNumBands; ++b) {
-    if (!(p.alt_rad > 0.0)) {
+    if (!shown) {
       fmt::print("{:<5} {:>12} {:>14} {:>15} {:>8}\n", sky::kBandNames[b], "-", "-", "-", "-");
       continue;
     }
@@ -94,6 +103,9 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
                p.fwhm_eff_arcsec[b], p.fwhm_geom_arcsec[b], p.m5[b]);
   }
   if (!(p.alt_rad > 0.0)) fmt::print("(target below the horizon)\n");
+  else if (daylight)
+    fmt::print("(daylight: the Sun is at {:.1f} deg, above the sky model's range of -20 to +{:g} deg)\n",
+               deg(p.sun_moon.sun.alt_rad), kSkyModelMaxSunAltDeg);
 }
 
 }  // namespace

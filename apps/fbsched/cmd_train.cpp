@@ -36,11 +36,9 @@ io::Config load_config(const GlobalOptions& g) {
   return train::load_validated_config(g.config_path);
 }
 
+// Before a run: every output writable (not a directory, in a directory that exists).
 void check_output(const std::string& path) {
-  const std::filesystem::path p(path);
-  const std::filesystem::path dir = p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path();
-  if (!std::filesystem::is_directory(dir))
-    throw Error(fmt::format("output directory {} does not exist", dir.string()));
+  util::check_output_path(path);
 }
 
 struct TdArgs {

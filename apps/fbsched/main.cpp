@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <regex>
 #include <string>
 
 #include "commands.hpp"
@@ -26,6 +27,31 @@ std::string one_line(const std::string& text) {
   while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
 }
+// No silent defaults (issue 23): a value given explicitly is used or refused, never taken as "not given".
+// Every option of every command refuses an empty value, and a numeric one anything but a plain decimal
+// number (nan, inf and hexadecimal were read as numbers or as defaults).
+bool plain_decimal(const std::string& t) {
+  static const std::regex number(R"(^[+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?$)");
+  return std::regex_match(t, number);
+}
+
+void refuse_silent_defaults(CLI::App& app) {
+  for (CLI::Option* o : app.get_options()) {
+    if (o->get_type_size() == 0) continue;  // a flag
+    const std::string type = o->get_type_name();
+    const bool numeric = type.find("FLOAT") != std::string::npos || type.find("INT") != std::string::npos ||
+                         type.find("NUMBER") != std::string::npos;
+    o->check(CLI::Validator(
+        [numeric](std::string& text) -> std::string {
+          if (text.empty()) return "an empty value (give a value or leave the option out)";
+          if (numeric && !plain_decimal(text)) return "'" + text + "' is not a finite decimal number";
+          return "";
+        },
+        ""));
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) refuse_silent_defaults(*sub);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -50,6 +76,7 @@ int main(int argc, char** argv) {
   fbsched::app::add_slices_command(app, global);
   fbsched::app::add_serve_command(app, global);
   fbsched::app::add_ensemble_command(app, global);
+  refuse_silent_defaults(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

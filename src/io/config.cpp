@@ -223,6 +223,28 @@ void flatten_into(const YAML::Node& n, const std::string& path,
   }
 }
 
+// YAML aliases share nodes, so a few hundred bytes of nested anchors expand into billions of nodes that every
+// walk over the tree visits (issue 23: a 377-byte file hung every loader). The tree as walked, aliases
+// expanded, is bounded in nodes and depth before anything else reads it; the walk stops at the bound.
+constexpr long kMaxConfigNodes = 200000;
+constexpr int kMaxConfigDepth = 64;
+
+void check_size(const YAML::Node& n, int depth, long& budget, const std::string& source) {
+  if (--budget < 0)
+    throw Error(fmt::format("config file {}: more than {} values once aliases are expanded (an alias bomb?)",
+                            source, kMaxConfigNodes));
+  if (depth > kMaxConfigDepth)
+    throw Error(fmt::format("config file {}: nested deeper than {} levels", source, kMaxConfigDepth));
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      check_size(kv.first, depth + 1, budget, source);
+      check_size(kv.second, depth + 1, budget, source);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& x : n) check_size(x, depth + 1, budget, source);
+  }
+}
+
 }  // namespace
 
 Config::Config() {
@@ -247,11 +269,16 @@ void Config::merge_text(const std::string& text, const std::string& source) {
     throw Error(fmt::format("config file {}:{}: invalid YAML: {}", source, e.mark.line + 1, e.msg));
   }
   if (user.IsNull()) return;  // an empty file overrides nothing
+  long budget = kMaxConfigNodes;
+  check_size(user, 0, budget, source);
   merge(user, source);
 }
 
 Config Config::from_file(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw Error(fmt::format("config file '{}' not found", path));
+  // A configuration is a few kilobytes; a bound keeps a wrong file (a database, a log) from being parsed.
+  if (std::filesystem::file_size(path) > 16u << 20)
+    throw Error(fmt::format("config file '{}' is over 16 MB: not a configuration", path));
   std::ifstream in(path);
   std::stringstream ss;
   ss << in.rdbuf();

@@ -1,5 +1,6 @@
 #include "fbsched/report/html.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -8,14 +9,28 @@
 namespace fbsched::report {
 
 PageFiles::PageFiles(std::string dir) : dir_(std::move(dir)) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  std::filesystem::create_directories(dir_, ec);
+  if (fs::exists(dir_, ec) && !fs::is_directory(dir_, ec))
+    throw Error(fmt::format("--out {} exists and is not a directory", dir_));
+  created_dir_ = !fs::exists(dir_, ec);
+  fs::create_directories(dir_, ec);
   if (ec) throw Error(fmt::format("cannot create {}: {}", dir_, ec.message()));
+  staging_ = (fs::path(dir_) / ".fbsched-report.partial").string();
+  fs::remove_all(staging_, ec);  // a killed run's
+  fs::create_directory(staging_, ec);
+  if (ec) throw Error(fmt::format("cannot create {}: {}", staging_, ec.message()));
+}
+
+PageFiles::~PageFiles() {
+  std::error_code ec;
+  std::filesystem::remove_all(staging_, ec);
+  if (!done_ && created_dir_) std::filesystem::remove(dir_, ec);  // only if empty
 }
 
 std::string PageFiles::path(const std::string& name) {
   files_.push_back(name);
-  return (std::filesystem::path(dir_) / name).string();
+  return (std::filesystem::path(staging_) / name).string();
 }
 
 void PageFiles::figure(const std::string& file, const std::string& caption) {
@@ -30,10 +45,22 @@ void PageFiles::figure(const std::string& file, const std::string& caption) {
 }
 
 std::vector<std::string> PageFiles::write_index(const std::string& html) {
-  std::ofstream f(path("index.html"));
-  f << html;
-  f.close();
-  if (!f) throw Error(fmt::format("cannot write {}/index.html", dir_));
+  {
+    std::ofstream f(path("index.html"));
+    f << html;
+    f.close();
+    if (!f) throw Error(fmt::format("cannot write {}/index.html", dir_));
+  }
+  // Everything written: into place, each file by a rename (no copy, so no space is needed).
+  std::vector<std::string> names = files_;
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  for (const std::string& name : names) {
+    std::error_code ec;
+    std::filesystem::rename(std::filesystem::path(staging_) / name, std::filesystem::path(dir_) / name, ec);
+    if (ec) throw Error(fmt::format("cannot move {} into {}: {}", name, dir_, ec.message()));
+  }
+  done_ = true;
   return files_;
 }
 

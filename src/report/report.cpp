@@ -222,10 +222,9 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
     const fs::path chart_js = kChartJs;
     std::error_code cec;
     if (fs::exists(chart_js, cec)) {
-      fs::copy_file(chart_js, fs::path(out_dir) / "chart.min.js", fs::copy_options::overwrite_existing, cec);
+      fs::copy_file(chart_js, page.path("chart.min.js"), fs::copy_options::overwrite_existing, cec);
       if (cec)
         throw Error(fmt::format("cannot copy {} into {}: {}", chart_js.string(), out_dir, cec.message()));
-      (void)page.path("chart.min.js");
       nlohmann::json nights = nlohmann::json::array(), gaps = nlohmann::json::array(),
                      gap_labels = nlohmann::json::array();
       for (int v : m.visits_per_night) nights.push_back(v);

@@ -21,13 +21,30 @@ Registry& registry() {
   return r;
 }
 
-// The built-ins register themselves through the public functions, so the lock is taken around this call.
+// The built-ins register themselves through the public functions (marked, so that they neither wait for
+// themselves nor count as duplicates).
+thread_local bool registering_builtins = false;
 void ensure_builtins() {
   static std::once_flag once;
   std::call_once(once, [] {
+    registering_builtins = true;
     register_builtin_basis_functions();
     register_builtin_constraints();
+    registering_builtins = false;
   });
+}
+
+// A name taken already is an error unless replacing is asked for (issue 23: a Python basis function named
+// "slew" replaced the built-in one in silence).
+template <typename Map, typename F>
+void add(Map& m, const char* kind, const std::string& name, F&& factory, bool replace) {
+  if (!registering_builtins) ensure_builtins();
+  Registry& r = registry();
+  std::lock_guard lock(r.mutex);
+  if (!replace && !registering_builtins && m.count(name))
+    throw Error(fmt::format("a {} named '{}' is registered already (pass replace=True to replace it)", kind,
+                            name));
+  m[name] = std::forward<F>(factory);
 }
 
 template <typename Map>
@@ -39,16 +56,12 @@ std::vector<std::string> names_of(const Map& m) {
 
 }  // namespace
 
-void register_basis_function(const std::string& name, BasisFunctionFactory factory) {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  r.basis[name] = std::move(factory);
+void register_basis_function(const std::string& name, BasisFunctionFactory factory, bool replace) {
+  add(registry().basis, "basis function", name, std::move(factory), replace);
 }
 
-void register_constraint(const std::string& name, ConstraintFactory factory) {
-  Registry& r = registry();
-  std::lock_guard lock(r.mutex);
-  r.constraints[name] = std::move(factory);
+void register_constraint(const std::string& name, ConstraintFactory factory, bool replace) {
+  add(registry().constraints, "constraint", name, std::move(factory), replace);
 }
 
 std::unique_ptr<BasisFunction> make_basis_function(const std::string& name, const SchedulerModel& model) {

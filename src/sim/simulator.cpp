@@ -1,5 +1,7 @@
 #include "fbsched/sim/simulator.hpp"
 
+#include "fbsched/io/visit_rules.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -464,6 +466,15 @@ const io::VisitRow& Simulator::observe(io::VisitRow v) {
   row.reason = "observed";
   row.program = v.program.empty() ? "FBS" : v.program;
   d.note = v.note;
+  // What is recorded must be what every reader accepts (issue 23: m5=inf or exposure_s=-30 were recorded,
+  // and the database then refused by metrics, explain and resume).
+  if (!(row.exposure_s > 0.0 && row.exposure_s <= 3600.0))
+    throw Error(fmt::format("observed visit: exposure_s {} is not in (0, 3600] s", row.exposure_s));
+  try {
+    io::check_visit_row(row);
+  } catch (const Error& e) {
+    throw Error(fmt::format("observed visit: {}", e.what()));
+  }
   record(d, std::move(row), aa.alt_rad, aa.az_rad, s, t_start + visit_s / 86400.0);
   n.r.explanations.back().kind = "observed";
   return n.r.visits.back();

@@ -124,6 +124,23 @@ SurveyOutput::SurveyOutput(const std::string& out, const io::Config& config, con
     return;
   }
   in_place_ = true;
+  // A resume that fails (a truncated or damaged database) leaves no -wal or -shm files it made (issue 23).
+  bool had_side_files = false;
+  for (const char* ext : {"-wal", "-shm"}) had_side_files |= std::filesystem::exists(out + ext);
+  try {
+    resume_existing(out, sim, o, info);
+  } catch (...) {
+    db_.reset();
+    if (!had_side_files) {
+      std::error_code ec;
+      for (const char* ext : {"-wal", "-shm"}) std::filesystem::remove(out + ext, ec);
+    }
+    throw;
+  }
+}
+
+void SurveyOutput::resume_existing(const std::string& out, Simulator& sim, const SurveyOutputOptions& o,
+                                   const std::vector<std::pair<std::string, std::string>>& info) {
   db_.emplace(io::OpsimDb::open(out, true));
   // Everything but the survey length must match; with adjust, the policy may change.
   std::vector<std::string> differ;

@@ -33,10 +33,15 @@ inline std::string fmt_num(const nlohmann::json& v, const char* f = "{:.3f}") {
 }
 
 // A report page's directory: created on construction, every file written into it recorded, the figures'
-// markup (an image with its caption under it) gathered, and index.html written last.
+// markup (an image with its caption under it) gathered, and index.html written last. Files are written into
+// a hidden staging directory inside it and moved into place only once index.html is written (issue 23: a
+// full disk left a truncated figure and no index); a page that fails leaves the directory as it was.
 class PageFiles {
  public:
   explicit PageFiles(std::string dir);
+  ~PageFiles();
+  PageFiles(const PageFiles&) = delete;
+  PageFiles& operator=(const PageFiles&) = delete;
   // The path of a new file in the directory (recorded).
   std::string path(const std::string& name);
   void figure(const std::string& file, const std::string& caption);
@@ -47,8 +52,9 @@ class PageFiles {
   std::vector<std::string> write_index(const std::string& html);
 
  private:
-  std::string dir_, figures_;
+  std::string dir_, staging_, figures_;
   std::vector<std::string> files_;
+  bool created_dir_ = false, done_ = false;
 };
 
 }  // namespace fbsched::report

@@ -42,8 +42,9 @@ using BasisFunctionFactory = std::function<std::unique_ptr<BasisFunction>(const 
 using ConstraintFactory = std::function<std::unique_ptr<Constraint>(const SchedulerModel&)>;
 
 // Registration (a name already taken is replaced). The built-ins are registered on first use.
-void register_basis_function(const std::string& name, BasisFunctionFactory factory);
-void register_constraint(const std::string& name, ConstraintFactory factory);
+// A name registered already is an Error unless replace is true.
+void register_basis_function(const std::string& name, BasisFunctionFactory factory, bool replace = false);
+void register_constraint(const std::string& name, ConstraintFactory factory, bool replace = false);
 // Throws Error naming the unknown plug-in and the registered ones.
 std::unique_ptr<BasisFunction> make_basis_function(const std::string& name, const SchedulerModel& model);
 std::unique_ptr<Constraint> make_constraint(const std::string& name, const SchedulerModel& model);

@@ -54,6 +54,9 @@ class SurveyOutput {
 
  private:
   void place();  // the new database under its own name
+  // Opens, checks and replays an existing database (the constructor's resume half).
+  void resume_existing(const std::string& out, Simulator& sim, const SurveyOutputOptions& o,
+                       const std::vector<std::pair<std::string, std::string>>& info);
   std::string out_, partial_;
   std::optional<util::FileLock> lock_;
   std::optional<io::OpsimDb> db_;

@@ -9,6 +9,10 @@ namespace fbsched::util {
 // half-written, e.g. by a killed run). Throws Error naming the path.
 void write_file_atomically(const std::string& path, const std::string& text);
 
+// An output can be written: not a directory, in a directory that exists (checked before a long run, so that
+// it does not fail at its end after writing other outputs).
+void check_output_path(const std::string& path);
+
 // The 64-bit FNV-1a hash of s as 16 hex digits (a configuration's fingerprint in status and summaries).
 std::string fnv1a_hex(std::string_view s);
 
