@@ -148,8 +148,16 @@ HttpServer::HttpServer(ServerOptions options)
   // What no route took: a JSON error (and for an oversized body, the limit).
   s.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return;
-    if (res.status == 413)
-      error(res, 413, fmt::format("request body over the limit of {} bytes", o_.max_body_bytes));
+    // cpp-httplib 0.11 answers a chunked body of any size with 413: said as it is (a 9 KB chunked body was
+    // told it was over the 64 KB limit).
+    if (res.status == 413 && req.get_header_value("Transfer-Encoding").find("chunked") != std::string::npos)
+      error(res, 411, fmt::format("chunked request bodies are not accepted: send the body with a "
+                                  "Content-Length (up to {} bytes)", o_.max_body_bytes));
+    else if (res.status == 413)
+      error(res, 413, fmt::format("request body of {} bytes is over the limit of {} bytes",
+                                  req.get_header_value("Content-Length"), o_.max_body_bytes));
+    else if (res.status == 400)
+      error(res, 400, "malformed HTTP request (a request line or header over 8 KB, or not HTTP/1.1)");
     else if (res.status == 404)
       error(res, 404, fmt::format("no such endpoint: {} {}", req.method, req.path));
     else

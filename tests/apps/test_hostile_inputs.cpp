@@ -59,19 +59,19 @@ const std::vector<Case> kCases = {
   // --- command-line values: ranges, no "not given" by accident
   {"nights_negative", {}, nullptr, "simulate --nights -1 --out {dir}/x.db", "--nights -1 is out of range"},
   {"nights_too_many", {}, nullptr, "simulate --nights 99999999 --out {dir}/x.db", "--nights 99999999 is out of range"},
-  {"years_nan", {}, nullptr, "simulate --years nan --out {dir}/x.db", "--years nan is out of range"},
+  {"years_nan", {}, nullptr, "simulate --years nan --out {dir}/x.db", "--years: 'nan' is not a finite decimal number"},
   {"years_and_nights", {}, nullptr, "simulate --years 1 --nights 3 --out {dir}/x.db", "not both"},
   {"seed_negative", {}, nullptr, "simulate --seed -1 --nights 1 --out {dir}/x.db", "seed '-1' is not an integer"},
   {"seed_text", {}, nullptr, "simulate --seed abc --nights 1 --out {dir}/x.db", "seed 'abc'"},
   {"explain_too_many", {}, nullptr, "simulate --explain 5000 --nights 1 --out {dir}/x.db", "--explain 5000 is out of range"},
-  {"start_empty", {}, nullptr, "simulate --start '' --nights 1 --out {dir}/x.db", "malformed date ''"},
+  {"start_empty", {}, nullptr, "simulate --start '' --nights 1 --out {dir}/x.db", "--start: an empty value"},
   {"out_missing_directory", {}, nullptr, "simulate --nights 1 --out {dir}/no/such/x.db", "output directory .* does not exist"},
   {"out_is_a_directory", {}, nullptr, "simulate --nights 1 --out {dir}", "is a directory"},
   {"unknown_option", {}, nullptr, "simulate --bogus 1 --out {dir}/x.db", "bogus"},
   {"missing_subcommand", {}, nullptr, "", "subcommand"},
   {"td_decisions_huge", {}, nullptr, "train td --decisions 1e12 --out {dir}/t.yaml", "--decisions.*not in range"},
   {"slices_too_many_points", {}, nullptr, "slices --param 1 --range 0:10:100000 --out {dir}/s.csv", "N must be in \\[1, 1000\\]"},
-  {"ephem_empty_date", {}, nullptr, "ephem --mjd ''", "malformed date ''"},
+  {"ephem_empty_date", {}, nullptr, "ephem --mjd ''", "--mjd,--date: an empty value|--mjd: an empty value"},
   {"ephem_leap_second_that_is_not", {}, nullptr, "ephem --mjd 2025-11-01T23:59:60", "impossible date"},
   {"ephem_february_30", {}, nullptr, "ephem --mjd 2025-02-30", "impossible date"},
   {"slew_speed_nan", {{"s.csv", "alt1_deg,az1_deg,band1,alt2_deg,az2_deg,band2\n50,10,r,60,20,r\n"}}, nullptr, "slew --csv {dir}/s.csv --speed-scale nan", "speed-scale.*not a number from 1 to 1000"},
@@ -97,6 +97,29 @@ const std::vector<Case> kCases = {
   {"resume_other_seed", {}, "", "simulate --resume --seed 9 --nights 3 --quiet --out {db}", "different configuration \\(seed\\)"},
   {"new_run_over_existing", {}, "", "simulate --nights 1 --quiet --out {db}", "exists \\(use --force"},
   {"explain_unknown_visit", {}, "", "explain {db} --visit 99999999", "no visit 99999999"},
+  // --- issue 23: stored means readable; no silent defaults; nothing left behind
+  {"alias_bomb_config", {{"c.yaml", "a: &a [x,x,x,x,x,x,x,x,x]\nb: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]\nc: &c [*b,*b,*b,*b,*b,*b,*b,*b,*b]\nd: &d [*c,*c,*c,*c,*c,*c,*c,*c,*c]\ne: &e [*d,*d,*d,*d,*d,*d,*d,*d,*d]\nf: &f [*e,*e,*e,*e,*e,*e,*e,*e,*e]\ng: &g [*f,*f,*f,*f,*f,*f,*f,*f,*f]\nh: &h [*g,*g,*g,*g,*g,*g,*g,*g,*g]\ni: &i [*h,*h,*h,*h,*h,*h,*h,*h,*h]\n"}}, nullptr, "--config {dir}/c.yaml config", "more than 200000 values once aliases are expanded"},
+  {"alias_bomb_simulate", {{"c.yaml", "a: &a [x,x,x,x,x,x,x,x,x]\nb: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]\nc: &c [*b,*b,*b,*b,*b,*b,*b,*b,*b]\nd: &d [*c,*c,*c,*c,*c,*c,*c,*c,*c]\ne: &e [*d,*d,*d,*d,*d,*d,*d,*d,*d]\nf: &f [*e,*e,*e,*e,*e,*e,*e,*e,*e]\ng: &g [*f,*f,*f,*f,*f,*f,*f,*f,*f]\nh: &h [*g,*g,*g,*g,*g,*g,*g,*g,*g]\ni: &i [*h,*h,*h,*h,*h,*h,*h,*h,*h]\n"}}, nullptr, "--config {dir}/c.yaml simulate --nights 1 --out {dir}/x.db", "alias"},
+  {"alias_bomb_ensemble_compare", {{"b.yaml", "a: &a [x,x,x,x,x,x,x,x,x]\nb: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]\nc: &c [*b,*b,*b,*b,*b,*b,*b,*b,*b]\nd: &d [*c,*c,*c,*c,*c,*c,*c,*c,*c]\ne: &e [*d,*d,*d,*d,*d,*d,*d,*d,*d]\nf: &f [*e,*e,*e,*e,*e,*e,*e,*e,*e]\ng: &g [*f,*f,*f,*f,*f,*f,*f,*f,*f]\nh: &h [*g,*g,*g,*g,*g,*g,*g,*g,*g]\ni: &i [*h,*h,*h,*h,*h,*h,*h,*h,*h]\n"}}, nullptr, "ensemble --out {dir}/e --realisations 1 --nights 1 --compare {dir}/b.yaml", "alias"},
+  {"start_in_the_year_1000", {}, nullptr, "simulate --start 1000-01-01 --nights 2 --quiet --out {dir}/x.db", "survey start MJD -313\\d+\\.\\d is outside the supported dates"},
+  {"seeds_empty", {}, nullptr, "ensemble --out {dir}/e --seeds '' --nights 1", "--seeds: an empty value"},
+  {"objective_empty", {}, nullptr, "train de --objective '' --out {dir}/t.yaml --hours 0.1 --pop 5 --generations 1", "--objective: an empty value"},
+  {"hours_nan", {}, nullptr, "train de --hours nan --out {dir}/t.yaml --pop 5 --generations 1", "--hours: 'nan' is not a finite decimal number"},
+  {"fwhm500_nan", {}, nullptr, "sky --mjd 60980.2 --ra 10 --dec -30 --fwhm500 nan", "--fwhm500: 'nan' is not a finite"},
+  {"nights_hex", {}, nullptr, "simulate --nights 0x10 --out {dir}/x.db", "--nights: '0x10' is not a finite decimal number"},
+  {"nights_inf", {}, nullptr, "simulate --years inf --out {dir}/x.db", "--years: 'inf' is not a finite"},
+  {"sky_ra_out_of_range", {}, nullptr, "sky --mjd 60980.2 --ra 400 --dec -30", "--ra 400 is out of range \\[0, 360\\)"},
+  {"years_under_a_night", {}, nullptr, "simulate --years 1e-9 --out {dir}/x.db", "--years 1e-09 is less than one night"},
+  {"ensemble_years_under_a_night", {}, nullptr, "ensemble --out {dir}/e --years 1e-9", "less than one night"},
+  {"ensemble_threads_negative", {}, nullptr, "ensemble --out {dir}/e --threads -2 --realisations 1 --nights 1", "--threads: Value -2 not in range 1 to 256"},
+  {"replay_retry_nan", {}, nullptr, "replay --retry-for nan --url http://127.0.0.1:1", "--retry-for: 'nan' is not a finite"},
+  {"td_out_is_a_directory", {{"o/x", "x"}}, nullptr, "train td --decisions 50 --out {dir}/o", "is a directory, not a file"},
+  {"report_out_is_a_file", {{"r", "x"}}, "", "report {db} --out {dir}/r", "exists and is not a directory"},
+  {"serve_foreign_address", {}, nullptr, "serve --db {dir}/s.db --listen 192.0.2.1:8080 --quiet", "cannot listen on 192.0.2.1:8080"},
+  {"metrics_infinite_view", {}, "ALTER TABLE observations RENAME TO o2; CREATE VIEW observations AS WITH RECURSIVE r(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM r) SELECT o2.* FROM r, o2", "metrics {db}", "observations is a view, not a table"},
+  {"resume_columns_reordered_missing", {}, "ALTER TABLE observations DROP COLUMN cloud", "simulate --resume --nights 3 --quiet --out {db}", "table observations has no column cloud"},
+  {"explain_missing_column", {}, "ALTER TABLE observations DROP COLUMN moonPhase", "explain {db} --visit 3", "no column moonPhase"},
+  {"resume_truncated_database", {}, "TRUNCATE", "simulate --resume --nights 3 --quiet --out {db}", "database|not an OpSim|malformed"},
   // --- output safety: --force replaces the old file only once the new run has a committed night
   {"force_then_runtime_error", {{"seeing.csv", "mjd,fwhm500\n60980.0,0.7\n60980.5,0.8\n"}, {"c.yaml", "seeing: {model: csv, csv: {dir}/seeing.csv}\n"}}, "",
    "--config {dir}/c.yaml simulate --force --nights 2 --quiet --out {db}", "seeing series .* covers MJD"},
@@ -180,7 +203,9 @@ TEST_P(HostileInput, FailsInOneLineAndChangesNoFile) {
   }
   if (c.sql) {
     std::filesystem::copy_file(base_db_, db);
-    if (*c.sql) {
+    if (std::string(c.sql) == "TRUNCATE") {
+      std::filesystem::resize_file(db, std::filesystem::file_size(db) / 3);  // a damaged copy
+    } else if (*c.sql) {
       sqlite3* h = nullptr;
       ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
       char* err = nullptr;

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cstdlib>
 #include <random>
 #include <string>
@@ -239,6 +240,24 @@ TEST(ServiceIntegrity, ASecondReplayContinuesAndALaterStartIsRefused) {
   EXPECT_EQ(b.duplicates, 0);
   EXPECT_GT(b.visits, 0);
   EXPECT_EQ(rows(db, "SELECT count(*) FROM observations")[0], std::to_string(a.visits + b.visits));
+}
+
+}  // namespace
+}  // namespace fbsched::ops
+
+namespace fbsched::ops {
+namespace {
+
+// A service that cannot bind (the port in use) leaves no database behind: it binds before it creates one.
+TEST(ServiceIntegrity, APortInUseLeavesNoDatabase) {
+  const std::string db = fbsched::test::scratch("first.db");
+  Running s(db);
+  const std::string other = fbsched::test::scratch("second.db");
+  const std::string cmd = fmt::format("{} serve --db {} --listen 127.0.0.1:{} --quiet 2>/dev/null", FBSCHED_CLI,
+                                      other, s.server.port());
+  EXPECT_NE(std::system(cmd.c_str()), 0);
+  EXPECT_FALSE(std::filesystem::exists(other));
+  EXPECT_FALSE(std::filesystem::exists(other + "-wal"));
 }
 
 }  // namespace
