@@ -107,7 +107,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       body = {{"id", "c" + std::to_string(b.u8() % 32)}, {"visit", v}};
       if (op & 4) body["decision_id"] = last_decision.empty() ? std::string("0:1:2:r:survey:-1:abcd") : last_decision;
       // Through the text form, as the server gets it.
-      const json a = f.service->observed(fbsched::ops::parse_body(body.dump()));
+      const json a = f.service->observed(
+          fbsched::ops::parse_body(body.dump(-1, ' ', false, json::error_handler_t::replace)));
       if (a.value("stored", false)) {
         ++f.stored;
         check_readers(f, a["observationId"].get<std::int64_t>());

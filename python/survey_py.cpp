@@ -134,25 +134,31 @@ class Survey {
     return last_visit();
   }
 
-  py::object observe(double ra_deg, double dec_deg, const std::string& band, const py::object& mjd,
-                     const py::object& exposure_s, const py::object& visit_s, const py::object& m5,
-                     const py::object& fwhm500, const py::object& note, const py::object& target_name) {
+  py::object observe(const py::object& ra_obj, const py::object& dec_obj, const py::object& band_obj,
+                     const py::object& mjd, const py::object& exposure_s, const py::object& visit_s,
+                     const py::object& m5, const py::object& fwhm500, const py::object& note,
+                     const py::object& target_name) {
     if (!pending_ && !sim_->in_night()) throw Error("no night in progress: call next() first");
+    // Arguments converted with their names in the message (not pybind11's signature dump).
+    const double ra_deg = arg_as<double>(ra_obj, "ra_deg", "a number");
+    const double dec_deg = arg_as<double>(dec_obj, "dec_deg", "a number");
+    const std::string band = arg_as<std::string>(band_obj, "band", "a band name such as 'r'");
     if (band.size() != 1) throw Error(fmt::format("band '{}' is not one of u g r i z y", band));
     io::VisitRow v;
-    auto opt = [](const py::object& o) { return o.is_none() ? NAN : o.cast<double>(); };
+    const char* opt_name = "";
+    auto opt = [&](const py::object& o) { return o.is_none() ? NAN : arg_as<double>(o, opt_name, "a number or None"); };
     v.ra_deg = ra_deg;
     v.dec_deg = dec_deg;
     v.band = band[0];
-    v.mjd = opt(mjd);
-    v.exposure_s = opt(exposure_s);
-    v.visit_s = opt(visit_s);
-    v.m5 = opt(m5);
-    v.fwhm500 = opt(fwhm500);
+    opt_name = "mjd", v.mjd = opt(mjd);
+    opt_name = "exposure_s", v.exposure_s = opt(exposure_s);
+    opt_name = "visit_s", v.visit_s = opt(visit_s);
+    opt_name = "m5", v.m5 = opt(m5);
+    opt_name = "fwhm500", v.fwhm500 = opt(fwhm500);
     v.fwhm_eff = v.fwhm_geom = v.sky_mag = v.rot_sky_deg = v.cloud = NAN;
     v.nexp = 0;
-    v.note = note.is_none() ? "" : note.cast<std::string>();
-    v.target_name = target_name.is_none() ? "" : target_name.cast<std::string>();
+    v.note = note.is_none() ? "" : arg_as<std::string>(note, "note", "text or None");
+    v.target_name = target_name.is_none() ? "" : arg_as<std::string>(target_name, "target_name", "text or None");
     sim_->observe(std::move(v));
     pending_ = false;
     return last_visit();

@@ -73,7 +73,7 @@ Figures flatten_figures(const nlohmann::json& metrics) {
 nlohmann::json Realisation::to_json() const {
   nlohmann::json f = nlohmann::json::object();
   for (const auto& [k, v] : figures) f[k] = num(v);
-  return {{"configuration", label}, {"seed", seed}, {"wall_s", wall_s}, {"figures", f}};
+  return {{"configuration", label}, {"seed", seed}, {"ensemble", ensemble}, {"wall_s", wall_s}, {"figures", f}};
 }
 
 Realisation Realisation::from_json(const nlohmann::json& j) {
@@ -81,6 +81,7 @@ Realisation Realisation::from_json(const nlohmann::json& j) {
   r.label = j.at("configuration").get<std::string>();
   r.seed = j.at("seed").get<std::uint64_t>();
   r.wall_s = j.value("wall_s", 0.0);
+  r.ensemble = j.value("ensemble", std::string());
   for (auto it = j.at("figures").begin(); it != j.at("figures").end(); ++it)
     r.figures[it.key()] = it.value().is_number() ? it.value().get<double>() : std::nan("");
   return r;

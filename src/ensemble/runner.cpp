@@ -91,6 +91,10 @@ nlohmann::json Runner::manifest() const {
           {"metrics_nside", o_.metrics_nside}};
 }
 
+std::string Runner::fingerprint() const {
+  return util::fnv1a_hex(manifest().dump());
+}
+
 std::string Runner::record_path(const Strategy& s, std::uint64_t seed) const {
   return (fs::path(o_.out_dir) / "realisations" / fmt::format("{}_seed{}.json", s.label, seed)).string();
 }
@@ -118,6 +122,10 @@ std::vector<Realisation> Runner::run(int rank, int ranks) {
       Realisation r = Realisation::from_json(read_json(record));
       if (r.label != s.label || r.seed != seed)
         throw Error(fmt::format("{} is not the record of {} seed {}", record, s.label, seed));
+      if (r.ensemble != fingerprint())
+        throw Error(fmt::format("{} is the record of another ensemble (another configuration, length, start or "
+                                "metrics grid): remove it or give another --out",
+                                record));
       say(fmt::format("{} seed {}: finished before, kept", s.label, seed));
       records.push_back(std::move(r));
       continue;
@@ -187,6 +195,7 @@ std::vector<Realisation> Runner::run(int rank, int ranks) {
     Realisation& r = fresh[static_cast<std::size_t>(j)];
     r.label = s.label;
     r.seed = l.seed;
+    r.ensemble = fingerprint();
     r.figures = flatten_figures(metrics::to_json(m));
     r.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
     util::write_file_atomically(l.record, r.to_json().dump(1) + "\n");

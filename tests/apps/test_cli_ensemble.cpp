@@ -168,3 +168,25 @@ TEST(CliEnsemble, ProgressAndTable) {
   EXPECT_NE(r.out.find("regions.WFD.pair_fraction_median"), std::string::npos);
   EXPECT_NE(r.out.find("2 realisations (seeds [1,2]), student_t"), std::string::npos);
 }
+
+// Issue 23: a realisation record from another ensemble (another configuration) copied into a killed one is
+// refused on --resume, never mixed into its summary.
+TEST(CliEnsemble, ARecordFromAnotherEnsembleIsRefusedOnResume) {
+  namespace fs = std::filesystem;
+  const std::string dir = fbsched::test::scratch_dir();
+  std::ofstream(dir + "/strict.yaml") << "scheduler: {airmass_max: 1.3}\n";
+  ASSERT_EQ(run("ensemble --out " + dir + "/a --seeds 1..2 --nights 1 --nside 16 --quiet").status, 0);
+  ASSERT_EQ(run("--config " + dir + "/strict.yaml ensemble --out " + dir +
+                "/b --seeds 1..2 --nights 1 --nside 16 --quiet")
+                .status,
+            0);
+  std::vector<fs::path> records;
+  for (const auto& e : fs::directory_iterator(dir + "/a/realisations")) records.push_back(e.path());
+  ASSERT_EQ(records.size(), 2u);
+  const fs::path foreign = fs::path(dir) / "b" / "realisations" / records[1].filename();
+  ASSERT_TRUE(fs::exists(foreign));
+  fs::copy_file(foreign, records[1], fs::copy_options::overwrite_existing);
+  const auto r = run("ensemble --out " + dir + "/a --seeds 1..2 --nights 1 --nside 16 --quiet --resume");
+  EXPECT_NE(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("is the record of another ensemble"), std::string::npos) << r.out;
+}

@@ -93,3 +93,11 @@ def test_an_alias_bomb_is_refused_at_once(tmp_path):
     (tmp_path / "bomb.yaml").write_text("\n".join(lines) + "\n")
     with pytest.raises(fbsched.Error, match="alias"):
         fbsched.Config(str(tmp_path / "bomb.yaml"))
+
+
+def test_a_wrong_argument_type_names_the_argument(tmp_path):
+    s, d = first_decision(tmp_path)
+    with pytest.raises(fbsched.Error, match="ra_deg: expected a number, got str"):
+        s.observe(ra_deg="ten", dec_deg=d.dec_deg, band=d.band)
+    with pytest.raises(fbsched.Error, match="m5: expected a number or None, got str"):
+        s.observe(ra_deg=d.ra_deg, dec_deg=d.dec_deg, band=d.band, m5="deep")

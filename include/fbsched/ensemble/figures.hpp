@@ -23,6 +23,9 @@ struct Realisation {
   std::uint64_t seed = 0;
   Figures figures;
   double wall_s = 0.0;  // this run's share of the ensemble's wall time (not part of the summary)
+  // The fingerprint of the ensemble it belongs to (its manifest: configurations, nights, start, metrics
+  // grid), so a record copied from another ensemble is never mixed in on a resume (issue 23).
+  std::string ensemble;
   nlohmann::json to_json() const;
   static Realisation from_json(const nlohmann::json& j);
 };

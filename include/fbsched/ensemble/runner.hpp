@@ -52,6 +52,8 @@ class Runner {
   std::vector<Realisation> run(int rank = 0, int ranks = 1);
   // The manifest's extra summary keys (nights, start, metrics grid).
   nlohmann::json manifest() const;
+  // A hash of the manifest: what a realisation record must carry to be resumed into this ensemble.
+  std::string fingerprint() const;
 
  private:
   std::string record_path(const Strategy& s, std::uint64_t seed) const;
