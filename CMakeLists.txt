@@ -52,30 +52,61 @@ configure_file(${CMAKE_SOURCE_DIR}/src/io/defaults.cpp.in ${CMAKE_BINARY_DIR}/ge
 # The paper's published Tables 5 and 6 (config/paper_results.json), for `metrics --paper` and the report.
 file(READ ${CMAKE_SOURCE_DIR}/config/paper_results.json FBSCHED_PAPER_JSON)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/config/paper_results.json)
-configure_file(${CMAKE_SOURCE_DIR}/src/io/paper_results.cpp.in ${CMAKE_BINARY_DIR}/generated/paper_results.cpp @ONLY)
+configure_file(${CMAKE_SOURCE_DIR}/src/metrics/paper_results.cpp.in ${CMAKE_BINARY_DIR}/generated/paper_results.cpp @ONLY)
 
-file(GLOB_RECURSE FBSCHED_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
-add_library(fbsched ${FBSCHED_SOURCES} ${CMAKE_BINARY_DIR}/generated/defaults.cpp
-                    ${CMAKE_BINARY_DIR}/generated/paper_results.cpp)
-add_library(fbsched::fbsched ALIAS fbsched)
-target_include_directories(fbsched PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_compile_definitions(fbsched PUBLIC FBSCHED_VERSION="${PROJECT_VERSION}")
-# healpix_cxx's pkg-config adds -fopenmp; we do not use OpenMP, so take only its include dir and library.
-target_include_directories(fbsched SYSTEM PUBLIC ${HEALPIX_INCLUDE_DIRS})
-target_link_libraries(fbsched PUBLIC PkgConfig::ERFA ${HEALPIX_LINK_LIBRARIES} SQLite::SQLite3 PkgConfig::CAIRO yaml-cpp fmt::fmt
-                      nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
-if(MPI_CXX_FOUND)
-  target_compile_definitions(fbsched PRIVATE FBSCHED_HAVE_MPI=1)
-  target_link_libraries(fbsched PUBLIC MPI::MPI_CXX)
+# One library a layer (DESIGN.md, Layers; the README's architecture section), each linking only the layers it
+# may use, so a low layer cannot link against a high one; tests/util/test_layers.cpp checks every #include
+# against the same table. cairo, cpp-httplib and MPI are linked only where they are used.
+if(FBSCHED_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the layers go into the Python module's shared object too
 endif()
+function(fbsched_layer name)
+  cmake_parse_arguments(L "" "" "USES;PUBLIC_LIBS;PRIVATE_LIBS;EXTRA_SOURCES" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(fbsched_${name} STATIC ${sources} ${L_EXTRA_SOURCES})
+  target_include_directories(fbsched_${name} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  foreach(dep ${L_USES})
+    target_link_libraries(fbsched_${name} PUBLIC fbsched_${dep})
+  endforeach()
+  target_link_libraries(fbsched_${name} PUBLIC ${L_PUBLIC_LIBS} PRIVATE ${L_PRIVATE_LIBS})
+endfunction()
+
 find_package(Threads REQUIRED)
-target_link_libraries(fbsched PUBLIC Threads::Threads)
+fbsched_layer(util PUBLIC_LIBS fmt::fmt Threads::Threads)
+target_compile_definitions(fbsched_util PUBLIC FBSCHED_VERSION="${PROJECT_VERSION}")
+if(MPI_CXX_FOUND)
+  target_compile_definitions(fbsched_util PRIVATE FBSCHED_HAVE_MPI=1)
+  target_link_libraries(fbsched_util PRIVATE MPI::MPI_CXX)
+endif()
+fbsched_layer(astro USES util PUBLIC_LIBS PkgConfig::ERFA)
+# healpix_cxx's pkg-config adds -fopenmp; we do not use OpenMP, so take only its include dir and library.
+fbsched_layer(sky USES astro util PUBLIC_LIBS ${HEALPIX_LINK_LIBRARIES})
+target_include_directories(fbsched_sky SYSTEM PUBLIC ${HEALPIX_INCLUDE_DIRS})
+fbsched_layer(weather USES astro util)
+fbsched_layer(observatory USES sky astro util)
+fbsched_layer(scheduler USES observatory sky weather astro util)
+fbsched_layer(sim USES scheduler observatory sky weather astro util PUBLIC_LIBS nlohmann_json::nlohmann_json)
+fbsched_layer(metrics USES sim sky astro util PUBLIC_LIBS nlohmann_json::nlohmann_json
+              EXTRA_SOURCES ${CMAKE_BINARY_DIR}/generated/paper_results.cpp)
+fbsched_layer(io USES metrics sim scheduler observatory sky weather astro util
+              PUBLIC_LIBS SQLite::SQLite3 yaml-cpp nlohmann_json::nlohmann_json
+              EXTRA_SOURCES ${CMAKE_BINARY_DIR}/generated/defaults.cpp)
+fbsched_layer(train USES io metrics sim util)
+fbsched_layer(ensemble USES io metrics sim util)
+fbsched_layer(ops USES io sim util PRIVATE_LIBS PkgConfig::HTTPLIB)
+fbsched_layer(report USES io metrics util PRIVATE_LIBS PkgConfig::CAIRO)
+fbsched_layer(setup USES train io sim)
+# The whole library, as one target for the tool, the Python module, tests and benchmarks.
+add_library(fbsched INTERFACE)
+target_link_libraries(fbsched INTERFACE fbsched_setup fbsched_train fbsched_ensemble fbsched_ops fbsched_report)
+add_library(fbsched::fbsched ALIAS fbsched)
 
 add_executable(fbsched_cli ${CMAKE_SOURCE_DIR}/apps/fbsched/main.cpp)
 file(GLOB FBSCHED_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/fbsched/cmd_*.cpp)
 target_sources(fbsched_cli PRIVATE ${FBSCHED_APP_SOURCES})
 set_target_properties(fbsched_cli PROPERTIES OUTPUT_NAME fbsched RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(fbsched_cli PRIVATE fbsched::fbsched CLI11::CLI11)
+# The tool starts MPI sessions for `train de` and `ensemble` under mpirun (util/mpi.hpp needs no MPI header).
 
 if(FBSCHED_BUILD_PYTHON AND NOT FBSCHED_SANITIZE AND NOT FBSCHED_FUZZ)
   add_subdirectory(python)

@@ -17,4 +17,4 @@ endif()
 
 # The service's latency under concurrent clients (issue 15).
 add_executable(serve_latency ${CMAKE_CURRENT_SOURCE_DIR}/serve_latency.cpp)
-target_link_libraries(serve_latency PRIVATE fbsched::fbsched)
+target_link_libraries(serve_latency PRIVATE fbsched::fbsched PkgConfig::HTTPLIB)

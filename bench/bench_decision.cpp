@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/sim/simulator.hpp"
 
@@ -17,7 +18,7 @@ using namespace fbsched;
 
 void BM_DecisionsOfNights(benchmark::State& state) {
   auto model = io::SurveyModel::build(io::Config());
-  const sim::SimParams params = sim::sim_params_from(model->config);
+  const sim::SimParams params = io::sim_params_from(model->config);
   double decide_s = 0.0;
   std::vector<float> all;
   for (auto _ : state) {

@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/ops/http_server.hpp"
 #include "fbsched/ops/service.hpp"
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
   double t0 = NAN, t1 = NAN;
   {
     const auto model = io::SurveyModel::build(config);
-    sim::Simulator s(*model, 1, sim::sim_params_from(config));
+    sim::Simulator s(*model, 1, io::sim_params_from(config));
     for (int n = 0; std::isnan(t0); ++n) {
       if (s.begin_night(n) && s.advance()) {
         t0 = s.now_mjd();

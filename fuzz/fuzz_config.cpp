@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)fbsched::io::weather_params_from(c);
     (void)fbsched::io::observatory_params_from(c);
     (void)fbsched::io::scheduler_params_from(c);
-    (void)fbsched::sim::sim_params_from(c);
+    (void)fbsched::io::sim_params_from(c);
     (void)fbsched::train::td_params_from(c);
     (void)fbsched::train::objective_params_from(c);
     (void)fbsched::train::de_params_from(c, 6);

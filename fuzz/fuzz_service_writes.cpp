@@ -6,19 +6,24 @@
 // is not a 2xx or a 4xx RequestError.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/explain.hpp"
 #include "fbsched/io/opsim_db.hpp"
-#include "fbsched/metrics/visit_table.hpp"
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/ops/request.hpp"
 #include "fbsched/ops/service.hpp"
+#include "fbsched/sim/simulator.hpp"
 
 namespace {
 
@@ -27,7 +32,7 @@ using nlohmann::json;
 struct Fixture {
   std::string db;
   std::unique_ptr<fbsched::ops::Service> service;
-  double night0_mjd = 0.0;
+  std::unique_ptr<fbsched::sim::Simulator> clock;  // the survey's night times
   long stored = 0, checked = 0;
 };
 
@@ -41,7 +46,7 @@ Fixture& fixture() {
     x.db = (d / "fuzz.db").string();
     static const fbsched::io::Config config = fbsched::io::Config::from_text("sky_grid:\n  nside: 16\n", "f");
     x.service = std::make_unique<fbsched::ops::Service>(config, 1, x.db, NAN);
-    x.night0_mjd = x.service->model().start_mjd;
+    x.clock = std::make_unique<fbsched::sim::Simulator>(x.service->model(), 1, fbsched::io::sim_params_from(config));
     std::atexit([] {
       std::fprintf(stderr, "fuzz_service_writes: %ld visits stored, %ld reader checks, 0 unreadable\n",
                    fixture().stored, fixture().checked);
@@ -66,7 +71,7 @@ void check_readers(Fixture& f, std::int64_t id) {
     (void)d.nights();
     (void)d.explanations();
     (void)fbsched::io::explain_visit(d, id);
-    (void)fbsched::metrics::read_visit_table(f.db);
+    (void)fbsched::io::read_visit_table(f.db);
     ++f.checked;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "unreadable after storing visit %lld: %s\n", static_cast<long long>(id), e.what());
@@ -84,25 +89,42 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                    "rotSkyPos",      "rotTelPos",    "altitude",      "azimuth",
                                    "moonPhase",      "slewTime",     "cummTelAz",     "paraAngle"};
   static double clock_s = 0.0;  // the reports' time runs on over the run, mostly forward
-  std::string last_decision;
+  static std::string last_decision;
+  static double last_ra = 0.0, last_dec = -30.0;
   for (int step = 0; step < 8 && b.i < b.n; ++step) {
     const unsigned op = b.u8();
-    clock_s += 600.0 * b.unit() - (op & 0x80 ? 300.0 : 0.0);
-    // Nights 0..~40 from the survey start, at any hour.
-    const double mjd = f.night0_mjd + std::fmod(std::max(clock_s, 0.0) / 86400.0, 40.0) + b.unit();
+    // The reports' time runs on through the survey's nights (20,000 s of the clock a night, a few hundred
+    // nights an hour), now and then a little back, or anywhere in the night and its twilights.
+    clock_s += 10.0 * b.unit() - (op & 0x80 ? 3.0 : 0.0);
+    const int night = static_cast<int>(std::max(clock_s, 0.0) / 20000.0);
+    const auto nt = f.clock->night_times(night);
+    const double evening = nt.evening_night_mjd, morning = nt.morning_night_mjd;
+    if (!(morning > evening)) continue;
+    const double mjd = (op & 0x70) == 0x70 ? evening - 0.1 + (morning - evening + 0.2) * b.unit()
+                                   : evening + std::fmod(std::max(clock_s, 0.0), 20000.0) / 20000.0 * (morning - evening);
     json body;
     try {
       if ((op & 3) == 0) {
         body = {{"mjd", mjd}, {"telescope", {{"alt_deg", 20.0 + 66.0 * b.unit()}, {"az_deg", 359.0 * b.unit()}}}};
         const json a = f.service->next(body);
-        if (a.contains("visit") && a["visit"].is_object()) last_decision = a["visit"]["decision_id"];
+        if (a.contains("visit") && a["visit"].is_object()) {
+          last_decision = a["visit"]["decision_id"];
+          last_ra = a["visit"]["fieldRA"];
+          last_dec = a["visit"]["fieldDec"];
+        }
         continue;
       }
+      // The last decision's pointing (nudged), or anywhere on the sky.
+      const bool near = b.u8() % 4 != 0;
       json v = {{"observationStartMJD", mjd},
-                {"fieldRA", 359.999 * b.unit()},
-                {"fieldDec", -90.0 + 180.0 * b.unit()},
+                {"fieldRA", near ? std::fmod(last_ra + 2.0 * b.unit(), 360.0) : 359.999 * b.unit()},
+                {"fieldDec", near ? std::clamp(last_dec - 1.0 + 2.0 * b.unit(), -90.0, 90.0) : -90.0 + 180.0 * b.unit()},
                 {"band", std::string(1, "ugrizyq"[b.u8() % 7])}};
-      for (unsigned k = b.u8() % 5; k > 0; --k) v[kColumns[b.u8() % 16]] = -500.0 + 1000.0 * b.unit();
+      // Measured columns: mostly plausible values, now and then wild ones.
+      for (unsigned k = b.u8() % 4; k > 0; --k) {
+        const unsigned sel = b.u8();
+        v[kColumns[sel % 16]] = (sel & 0x80) ? -500.0 + 1000.0 * b.unit() : 40.0 * b.unit();
+      }
       if (b.u8() % 8 == 0) v["scheduler_note"] = std::string(b.u8() % 4, static_cast<char>(b.u8()));
       body = {{"id", "c" + std::to_string(b.u8() % 32)}, {"visit", v}};
       if (op & 4) body["decision_id"] = last_decision.empty() ? std::string("0:1:2:r:survey:-1:abcd") : last_decision;

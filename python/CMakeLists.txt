@@ -17,8 +17,7 @@ file(GLOB FBSCHED_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 pybind11_add_module(fbsched_python NO_EXTRAS ${FBSCHED_PY_SOURCES})
 set_target_properties(fbsched_python PROPERTIES OUTPUT_NAME fbsched LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(fbsched_python PRIVATE fbsched::fbsched)
-# The static library goes into a shared object.
-set_target_properties(fbsched PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The static layer libraries go into a shared object: built position-independent (CMakeLists.txt).
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
                 OUTPUT_VARIABLE FBSCHED_PY_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
 install(TARGETS fbsched_python LIBRARY DESTINATION ${FBSCHED_PY_SITE})

@@ -31,9 +31,9 @@ py::object to_python(const nlohmann::json& j);
 io::Config config_from(const py::object& config);
 
 // OpSim columns (REFERENCE.md section 11) as numpy arrays keyed by column name: copies, owned by Python.
-py::dict visit_arrays(const std::vector<io::VisitRow>& v);
+py::dict visit_arrays(const std::vector<sim::VisitRow>& v);
 // One visit's columns as a dict of Python numbers and strings.
-py::dict visit_dict(const io::VisitRow& v);
+py::dict visit_dict(const sim::VisitRow& v);
 // The survey length from nights or years (365 when neither), checked as the command line does.
 int survey_nights(const py::object& nights, const py::object& years);
 // A seed: an int from 0 to 2^63 - 1, as the command line's (issue 23: 2**63 was taken); an Error naming the

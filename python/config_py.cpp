@@ -2,24 +2,24 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
-#include "fbsched/train/validate.hpp"
+#include "fbsched/setup/validate.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::python {
 
 io::Config config_from(const py::object& config) {
-  if (config.is_none()) return train::load_validated_config("");
+  if (config.is_none()) return setup::load_validated_config("");
   if (py::isinstance<io::Config>(config)) {
     io::Config c = config.cast<io::Config>();
-    train::validate_config(c);
+    setup::validate_config(c);
     return c;
   }
-  if (py::isinstance<py::str>(config)) return train::load_validated_config(config.cast<std::string>());
+  if (py::isinstance<py::str>(config)) return setup::load_validated_config(config.cast<std::string>());
   if (py::isinstance<py::dict>(config)) {
     // A dict is JSON, and JSON is YAML: merged over the defaults like a file, with the same checks.
     const std::string text = py::module_::import("json").attr("dumps")(config).cast<std::string>();
     io::Config c = io::Config::from_text(text, "<dict>");
-    train::validate_config(c);
+    setup::validate_config(c);
     return c;
   }
   throw Error("config must be None, an fbsched.Config, a path to a YAML file, or a dict of overrides");
@@ -39,7 +39,7 @@ void add_config(py::module_& m) {
                    py::module_::import("json").attr("dumps")(overrides).cast<std::string>();
                c.merge_text(text, "<dict>");
              }
-             train::validate_config(c);
+             setup::validate_config(c);
              return c;
            }),
            py::arg("path") = py::none(), py::arg("overrides") = py::none(),

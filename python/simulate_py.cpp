@@ -9,23 +9,25 @@
 #include <optional>
 
 #include "bindings.hpp"
+#include "fbsched/io/model_config.hpp"
+#include "fbsched/sim/survey_run.hpp"
 #include "fbsched/astro/time.hpp"
-#include "fbsched/io/opsim_columns.hpp"
+#include "fbsched/sim/record_columns.hpp"
 #include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/survey_model.hpp"
-#include "fbsched/sim/run_info.hpp"
+#include "fbsched/io/run_info.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/sim/summary.hpp"
-#include "fbsched/sim/survey_output.hpp"
+#include "fbsched/io/survey_output.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/file_lock.hpp"
 #include "fbsched/util/limits.hpp"
 
 namespace fbsched::python {
-py::dict visit_arrays(const std::vector<io::VisitRow>& v) {
+py::dict visit_arrays(const std::vector<sim::VisitRow>& v) {
   py::dict d;
-  io::for_each_column([&](const char* name, auto get) {
-    using T = decltype(get(std::declval<const io::VisitRow&>()));
+  sim::for_each_column([&](const char* name, auto get) {
+    using T = decltype(get(std::declval<const sim::VisitRow&>()));
     if constexpr (std::is_same_v<T, std::string>) {
       py::list l;
       for (const auto& x : v) l.append(get(x));
@@ -40,9 +42,9 @@ py::dict visit_arrays(const std::vector<io::VisitRow>& v) {
   return d;
 }
 
-py::dict visit_dict(const io::VisitRow& v) {
+py::dict visit_dict(const sim::VisitRow& v) {
   py::dict d;
-  io::for_each_column([&](const char* name, auto get) { d[name] = get(v); });
+  sim::for_each_column([&](const char* name, auto get) { d[name] = get(v); });
   return d;
 }
 
@@ -94,74 +96,55 @@ struct Run {
 Run simulate(const py::object& config, const py::object& start, const py::object& nights,
              const py::object& years, const py::object& seed_obj, const py::object& out, bool resume,
              bool force) {
-  const std::uint64_t seed = seed_arg(seed_obj);
   const io::Config c = config_from(config);
   auto model = io::SurveyModel::build(c);
-  if (!start.is_none()) model->start_mjd = astro::parse_time_mjd(py::str(start).cast<std::string>());
-  const int n = survey_nights(nights, years);
-  limits::check_memory(limits::simulation_bytes(model->grid.size(), n, 0), "the simulation");
+  sim::RunOptions ro;
+  ro.seed = seed_arg(seed_obj);
+  ro.nights = survey_nights(nights, years);
+  ro.keep_records = true;
+  if (!start.is_none()) ro.start_mjd = astro::parse_time_mjd(py::str(start).cast<std::string>());
   if ((resume || force) && out.is_none()) throw Error("resume and force need out, a database path");
-  sim::Simulator s(*model, seed, sim::sim_params_from(c));
-  std::optional<sim::SurveyOutput> output;
+  sim::SurveyRun::StoreFactory store;
   if (!out.is_none()) {
-    sim::SurveyOutputOptions o;
-    o.nights = n;
+    io::SurveyOutputOptions o;
+    o.nights = ro.nights;
     o.resume = resume;
     o.force = force;
-    output.emplace(py::str(out).cast<std::string>(), c, *model, s, seed, o);
+    store = io::database_store(py::str(out).cast<std::string>(), c, *model, ro.seed, o);
   }
-  const int first = output ? output->first_night() : 0;
-  std::vector<io::VisitRow> visits;
-  std::vector<io::NightRow> night_rows;
-  for (int k = first; k < n; ++k) {
-    sim::NightResult r;
+  sim::SurveyRun run(*model, io::sim_params_from(c), ro, store);
+  while (!run.done()) {
     {
       py::gil_scoped_release release;
-      r = s.run_night(k);
-      if (output) output->write_night(r);
+      run.step();
     }
-    visits.insert(visits.end(), r.visits.begin(), r.visits.end());
-    night_rows.push_back(r.row);
     // Ctrl-C: KeyboardInterrupt within a night's simulation (well under a second).
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   }
-  Run run;
-  if (output) {
-    output->finish();
-    // A resumed survey's summary and visits are the whole survey's, as `fbsched simulate --resume` prints.
-    if (first > 0) {
-      visits = output->db().visits();
-      night_rows = output->db().nights();
-    }
-    run.out = output->path();
-  }
-  run.visits = visit_arrays(visits);
-  run.summary = summary_dict(sim::summarize(visits, night_rows, *model));
-  run.nights = n;
-  return run;
+  run.finish();
+  Run result;
+  // A resumed survey's summary and visits are the whole survey's, as `fbsched simulate --resume` prints.
+  const std::vector<sim::VisitRow> visits = run.visits();
+  result.visits = visit_arrays(visits);
+  result.summary = summary_dict(run.summary());
+  result.nights = ro.nights;
+  if (run.store()) result.out = dynamic_cast<io::SurveyOutput&>(*run.store()).path();
+  return result;
 }
 
 }  // namespace
 
 int survey_nights(const py::object& nights, const py::object& years) {
-  if (!nights.is_none() && !years.is_none()) throw Error("give nights or years, not both");
+  std::optional<long long> n;
+  std::optional<double> y;
   if (!nights.is_none()) {
     if (py::isinstance<py::bool_>(nights) || !py::isinstance<py::int_>(nights))
       throw Error(fmt::format("nights: expected an int, got {}",
                               py::str(py::type::of(nights).attr("__name__")).cast<std::string>()));
-    const long long n = arg_as<long long>(nights, "nights", "an int");
-    if (n < 1 || n > limits::kMaxNights)
-      throw Error(fmt::format("nights {} is out of range [1, {}]", n, limits::kMaxNights));
-    return static_cast<int>(n);
+    n = arg_as<long long>(nights, "nights", "an int");
   }
-  if (!years.is_none()) {
-    const double y = arg_as<double>(years, "years", "a number");
-    if (!(y > 0.0 && y <= limits::kMaxNights / 365.25))
-      throw Error(fmt::format("years {} is out of range (0, {:g}]", y, limits::kMaxNights / 365.25));
-    if (y * 365.25 < 0.5) throw Error(fmt::format("years {:g} is less than one night", y));
-    return static_cast<int>(std::lround(y * 365.25));
-  }
-  return 365;
+  if (!years.is_none()) y = arg_as<double>(years, "years", "a number");
+  return sim::RunOptions::nights_from(n, y);
 }
 
 std::uint64_t seed_arg(const py::object& seed) {

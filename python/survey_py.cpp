@@ -10,11 +10,12 @@
 #include <optional>
 
 #include "bindings.hpp"
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/sim/simulator.hpp"
-#include "fbsched/sim/survey_output.hpp"
+#include "fbsched/io/survey_output.hpp"
 #include "fbsched/sky/depth.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/limits.hpp"
@@ -78,11 +79,11 @@ class Survey {
     if (explain < 0 || explain > limits::kMaxExplainTopK)
       throw Error(fmt::format("explain {} is out of range [0, {}]", explain, limits::kMaxExplainTopK));
     if ((resume || force) && out.is_none()) throw Error("resume and force need out, a database path");
-    sim::SimParams sp = sim::sim_params_from(config_);
+    sim::SimParams sp = io::sim_params_from(config_);
     sp.explain_top_k = explain;
     sim_.emplace(*model_, seed, sp);
     if (!out.is_none()) {
-      sim::SurveyOutputOptions o;
+      io::SurveyOutputOptions o;
       o.nights = nights_;
       o.resume = resume;
       o.force = force;
@@ -144,7 +145,7 @@ class Survey {
     const double dec_deg = arg_as<double>(dec_obj, "dec_deg", "a number");
     const std::string band = arg_as<std::string>(band_obj, "band", "a band name such as 'r'");
     if (band.size() != 1) throw Error(fmt::format("band '{}' is not one of u g r i z y", band));
-    io::VisitRow v;
+    sim::VisitRow v;
     const char* opt_name = "";
     auto opt = [&](const py::object& o) { return o.is_none() ? NAN : arg_as<double>(o, opt_name, "a number or None"); };
     v.ra_deg = ra_deg;
@@ -335,13 +336,13 @@ class Survey {
   io::Config config_;
   std::unique_ptr<io::SurveyModel> model_;
   std::optional<sim::Simulator> sim_;
-  std::optional<sim::SurveyOutput> output_;
+  std::optional<io::SurveyOutput> output_;
   int nights_ = 365, night_ = 0;
   bool pending_ = false, finished_ = false, closed_ = false;
   PyDecision decision_;
   std::shared_ptr<const std::vector<std::string>> bf_names_, constraint_names_;
-  std::vector<io::VisitRow> visits_;
-  std::vector<io::NightRow> night_rows_;
+  std::vector<sim::VisitRow> visits_;
+  std::vector<sim::NightRow> night_rows_;
 };
 
 }  // namespace

@@ -81,7 +81,7 @@ py::dict train_de(const py::object& objective, const py::object& config, const p
     throw Error("generations and max_evaluations must be non-negative");
   if (dp.generations == 0 && dp.max_evaluations == 0)
     throw Error("give a budget: generations or max_evaluations above 0");
-  const int n_threads = threads.is_none() ? train::hardware_threads() : threads.cast<int>();
+  const int n_threads = threads.is_none() ? util::hardware_threads() : threads.cast<int>();
   if (n_threads < 1 || n_threads > 256)
     throw Error(fmt::format("threads {} is out of range [1, 256]", n_threads));
   {

@@ -5,7 +5,7 @@ foreach(module util astro sky weather io observatory scheduler sim metrics repor
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(TEST_SOURCES)
     add_executable(test_${module} ${TEST_SOURCES})
-    target_link_libraries(test_${module} PRIVATE fbsched::fbsched GTest::gtest GTest::gtest_main)
+    target_link_libraries(test_${module} PRIVATE fbsched::fbsched GTest::gtest GTest::gtest_main PkgConfig::HTTPLIB PkgConfig::CAIRO)
     target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(test_${module} PRIVATE FBSCHED_CLI="$<TARGET_FILE:fbsched_cli>"
                                FBSCHED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -2,7 +2,7 @@
 
 #include "commands.hpp"
 #include "fbsched/io/config.hpp"
-#include "fbsched/train/validate.hpp"
+#include "fbsched/setup/validate.hpp"
 
 namespace fbsched::app {
 
@@ -11,7 +11,7 @@ void add_config_command(CLI::App& app, const GlobalOptions& global) {
   auto dump = std::make_shared<bool>(false);
   cmd->add_flag("--dump", *dump, "Print the complete effective configuration (YAML)");
   cmd->callback([&global, dump] {
-    const io::Config config = train::load_validated_config(global.config_path);
+    const io::Config config = setup::load_validated_config(global.config_path);
     if (*dump) {
       fmt::print("{}", config.dump());
     } else {

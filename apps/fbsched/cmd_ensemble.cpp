@@ -14,9 +14,9 @@
 #include "fbsched/ensemble/runner.hpp"
 #include "fbsched/ensemble/stats.hpp"
 #include "fbsched/io/model_config.hpp"
-#include "fbsched/train/mpi.hpp"
+#include "fbsched/util/mpi.hpp"
 #include "fbsched/train/parallel.hpp"
-#include "fbsched/train/validate.hpp"
+#include "fbsched/setup/validate.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/files.hpp"
 #include "fbsched/util/limits.hpp"
@@ -75,7 +75,7 @@ std::vector<std::uint64_t> parse_seeds(const std::string& text) {
 // snapshots shared.
 constexpr std::size_t kRealisationBytes = 32u << 20;
 
-void run_ensemble(const GlobalOptions& global, const EnsembleArgs& a, const train::MpiSession& mpi) {
+void run_ensemble(const GlobalOptions& global, const EnsembleArgs& a, const util::MpiSession& mpi) {
   const auto wall0 = std::chrono::steady_clock::now();
   const bool root = mpi.rank() == 0;
   if (a.out.empty()) throw Error("--out is required");
@@ -99,15 +99,15 @@ void run_ensemble(const GlobalOptions& global, const EnsembleArgs& a, const trai
   if (a.years && *a.years * 365.25 < 0.5)
     throw Error(fmt::format("--years {:g} is less than one night (give --nights N or at least --years 0.0014)",
                             *a.years));
-  const int threads = a.threads > 0 ? a.threads : train::hardware_threads();
+  const int threads = a.threads > 0 ? a.threads : util::hardware_threads();
   if (threads > 256) throw Error(fmt::format("--threads {} is out of range [1, 256]", threads));
 
   std::vector<ensemble::Strategy> strategies;
-  strategies.push_back({"A", global.config_path, train::load_validated_config(global.config_path)});
+  strategies.push_back({"A", global.config_path, setup::load_validated_config(global.config_path)});
   if (!a.compare.empty()) {
     if (!std::filesystem::is_regular_file(a.compare))
       throw Error(fmt::format("--compare {}: no such file", a.compare));
-    strategies.push_back({"B", a.compare, train::load_validated_config(a.compare)});
+    strategies.push_back({"B", a.compare, setup::load_validated_config(a.compare)});
   }
   for (const auto& s : strategies) (void)io::metrics_params_from(s.config, a.nside);  // checks --nside now
   ensemble::RunOptions o;
@@ -190,7 +190,7 @@ void add_ensemble_command(CLI::App& app, const GlobalOptions& global) {
                 "Continue an ensemble in --out: keep finished realisations, resume the rest");
   cmd->add_flag("--quiet", args->quiet, "No progress or table");
   cmd->callback([&global, args] {
-    train::MpiSession mpi;
+    util::MpiSession mpi;
     try {
       run_ensemble(global, *args, mpi);
     } catch (const std::exception& e) {

@@ -9,7 +9,7 @@
 #include "fbsched/astro/ephemeris.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/model_config.hpp"
-#include "fbsched/train/validate.hpp"
+#include "fbsched/setup/validate.hpp"
 
 namespace fbsched::app {
 namespace {
@@ -24,7 +24,7 @@ std::string when(double mjd) {
 }
 
 void run_ephem(const GlobalOptions& global, const std::optional<std::string>& time_text, bool json) {
-  const io::Config config = train::load_validated_config(global.config_path);
+  const io::Config config = setup::load_validated_config(global.config_path);
   const astro::Site site = io::site_from(config);
   const astro::AlmanacOptions opts = io::almanac_options_from(config);
   const double mjd = time_text ? astro::parse_time_mjd(*time_text) : io::survey_start_from(config);

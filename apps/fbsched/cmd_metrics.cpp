@@ -7,11 +7,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/metrics/metrics.hpp"
 #include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/metrics/paper.hpp"
-#include "fbsched/train/validate.hpp"
+#include "fbsched/setup/validate.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::app {
@@ -110,11 +111,11 @@ void print_paper(const nlohmann::json& cmp, const std::string& name) {
 
 void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
   if (a.dbs.empty() || a.dbs.size() > 2) throw Error("give one database, or two to compare");
-  const io::Config config = train::load_validated_config(global.config_path);
+  const io::Config config = setup::load_validated_config(global.config_path);
   const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
   std::vector<nlohmann::json> runs;
   for (const auto& db : a.dbs) {
-    const metrics::VisitTable t = metrics::read_visit_table(db, {a.skip_bad_rows});
+    const metrics::VisitTable t = io::read_visit_table(db, {a.skip_bad_rows});
     if (t.skipped_rows > 0)
       fmt::print(stderr, "fbsched: warning: {}: skipped {} bad rows (first: {})\n", db, t.skipped_rows,
                  t.first_skipped);

@@ -7,7 +7,7 @@
 #include "fbsched/report/compare_report.hpp"
 #include "fbsched/report/ensemble_report.hpp"
 #include "fbsched/report/report.hpp"
-#include "fbsched/train/validate.hpp"
+#include "fbsched/setup/validate.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::app {
@@ -28,7 +28,7 @@ void run_report(const GlobalOptions& global, const ReportArgs& a) {
     return;
   }
   if (a.db.empty()) throw Error("give a survey database (or --ensemble DIR)");
-  const io::Config config = train::load_validated_config(global.config_path);
+  const io::Config config = setup::load_validated_config(global.config_path);
   const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
   if (!a.compare.empty()) {
     const auto files = report::write_compare_report(a.db, a.compare, a.out, p, {a.skip_bad_rows});

@@ -14,7 +14,7 @@
 #include "fbsched/ops/http_server.hpp"
 #include "fbsched/ops/replay.hpp"
 #include "fbsched/ops/service.hpp"
-#include "fbsched/train/validate.hpp"
+#include "fbsched/setup/validate.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::app {
@@ -37,7 +37,7 @@ struct ServeArgs {
 };
 
 void run_serve(const GlobalOptions& g, const ServeArgs& a) {
-  const io::Config config = train::load_validated_config(g.config_path);
+  const io::Config config = setup::load_validated_config(g.config_path);
   ops::ServerOptions so;
   ops::parse_listen(a.listen, so.host, so.port);
   if (!a.token_file.empty()) {
@@ -84,7 +84,7 @@ struct ReplayArgs {
 };
 
 void run_replay(const GlobalOptions& g, const ReplayArgs& a) {
-  const io::Config config = train::load_validated_config(g.config_path);
+  const io::Config config = setup::load_validated_config(g.config_path);
   ops::ReplayOptions o;
   o.url = a.url;
   if (!a.token_file.empty()) {

@@ -13,14 +13,16 @@
 #include <unordered_set>
 
 #include "commands.hpp"
+#include "fbsched/io/model_config.hpp"
+#include "fbsched/sim/survey_run.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/survey_model.hpp"
-#include "fbsched/sim/run_info.hpp"
+#include "fbsched/io/run_info.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/sim/summary.hpp"
-#include "fbsched/sim/survey_output.hpp"
-#include "fbsched/train/validate.hpp"
+#include "fbsched/io/survey_output.hpp"
+#include "fbsched/setup/validate.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/file_lock.hpp"
 #include "fbsched/util/limits.hpp"
@@ -31,7 +33,7 @@ namespace {
 struct SimArgs {
   std::string out;
   std::optional<std::string> start;  // given empty is an error, not the default
-  std::optional<int> nights;
+  std::optional<long long> nights;
   std::optional<double> years;
   std::uint64_t seed = 1;
   int explain = 0;
@@ -40,76 +42,50 @@ struct SimArgs {
 
 void run_simulate(const GlobalOptions& global, const SimArgs& a) {
   const auto wall0 = std::chrono::steady_clock::now();
-  io::Config config = train::load_validated_config(global.config_path);
+  io::Config config = setup::load_validated_config(global.config_path);
   auto model = io::SurveyModel::build(config);
-  if (a.start) model->start_mjd = astro::parse_time_mjd(*a.start);
-  if (a.nights && a.years) throw Error("give --nights or --years, not both");
-  constexpr double kMaxYears = limits::kMaxNights / 365.25;
-  if (a.nights && !(*a.nights >= 1 && *a.nights <= limits::kMaxNights))
-    throw Error(fmt::format("--nights {} is out of range [1, {}]", *a.nights, limits::kMaxNights));
-  if (a.years && !(*a.years > 0.0 && *a.years <= kMaxYears))
-    throw Error(fmt::format("--years {} is out of range (0, {:g}]", *a.years, kMaxYears));
-  // Less than half a night is no survey (1e-9 years ran one night in silence).
-  if (a.years && *a.years * 365.25 < 0.5)
-    throw Error(fmt::format("--years {:g} is less than one night (give --nights N or at least --years 0.0014)",
-                            *a.years));
-  const int nights =
-      a.nights ? *a.nights : (a.years ? std::max(1, static_cast<int>(std::lround(*a.years * 365.25))) : 365);
-  if (a.explain < 0 || a.explain > limits::kMaxExplainTopK)
-    throw Error(fmt::format("--explain {} is out of range [0, {}]", a.explain, limits::kMaxExplainTopK));
-  limits::check_memory(limits::simulation_bytes(model->grid.size(), nights, a.explain),
-                       fmt::format("a {}-night simulation", nights).c_str());
+  sim::RunOptions ro;
+  ro.nights = sim::RunOptions::nights_from(a.nights, a.years, "--");
+  ro.seed = a.seed;
+  ro.explain_top_k = a.explain;
+  if (a.start) ro.start_mjd = astro::parse_time_mjd(*a.start);
+  if (const std::string e = ro.validate("--"); !e.empty()) throw Error(e);
   if (a.out.empty()) throw Error("--out is required");
   if (a.adjust && !a.resume) throw Error("--adjust needs --resume");
-
-  sim::SimParams sp = sim::sim_params_from(config);
-  sp.explain_top_k = a.explain;
-  sim::Simulator sim(*model, a.seed, sp);
-  sim::SurveyOutputOptions oo;
-  oo.nights = nights;
+  io::SurveyOutputOptions oo;
+  oo.nights = ro.nights;
   oo.resume = a.resume;
   oo.force = a.force;
   oo.adjust = a.adjust;
-  sim::SurveyOutput output(a.out, config, *model, sim, a.seed, oo);
-  const int first = output.first_night();
+  sim::SurveyRun run(*model, io::sim_params_from(config), ro, io::database_store(a.out, config, *model, a.seed, oo));
+  auto& output = dynamic_cast<io::SurveyOutput&>(*run.store());
   if (!output.adjusted().empty() && !a.quiet)
-    fmt::print(stderr, "adjusted from night {}: {}\n", first, fmt::join(output.adjusted(), ", "));
+    fmt::print(stderr, "adjusted from night {}: {}\n", run.first_night(), fmt::join(output.adjusted(), ", "));
 
   const bool tty = isatty(STDERR_FILENO);
-  const int every = std::max(1, (nights - first) / 20);
-  std::int64_t visits = 0, decisions = 0;
-  double decide_s = 0.0;
-  {
-    for (int n = first; n < nights; ++n) {
-      const sim::NightResult r = sim.run_night(n);
-      output.write_night(r);
-      visits += static_cast<std::int64_t>(r.visits.size());
-      decisions += r.decisions;
-      decide_s += r.decide_s;
-      if (!a.quiet) {
-        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-        const int done = n - first + 1, total = nights - first;
-        const double eta = el / done * (total - done);
-        if (tty) {
-          const int width = 30, fill = width * done / total;
-          fmt::print(stderr, "\r[{}{}] night {}/{}  {} visits  {:.0f}/night  ETA {:.0f} s   ",
-                     std::string(fill, '#'), std::string(width - fill, '.'), n + 1, nights, visits,
-                     static_cast<double>(visits) / done, eta);
-          if (n + 1 == nights) fmt::print(stderr, "\n");
-        } else if (done % every == 0 || n + 1 == nights) {
-          fmt::print(stderr, "night {}/{}: {} visits, {:.0f} per night, {:.0f} s elapsed, ETA {:.0f} s\n",
-                     n + 1, nights, visits, static_cast<double>(visits) / done, el, eta);
-        }
-      }
+  const int nights = ro.nights, every = std::max(1, (nights - run.first_night()) / 20);
+  run.run([&](const sim::RunProgress& p) {
+    if (a.quiet) return;
+    const int done = p.night - p.first_night + 1, total = nights - p.first_night;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const double eta = el / done * (total - done);
+    if (tty) {
+      const int width = 30, fill = width * done / total;
+      fmt::print(stderr, "\r[{}{}] night {}/{}  {} visits  {:.0f}/night  ETA {:.0f} s   ", std::string(fill, '#'),
+                 std::string(width - fill, '.'), p.night + 1, nights, p.visits,
+                 static_cast<double>(p.visits) / done, eta);
+      if (p.night + 1 == nights) fmt::print(stderr, "\n");
+    } else if (done % every == 0 || p.night + 1 == nights) {
+      fmt::print(stderr, "night {}/{}: {} visits, {:.0f} per night, {:.0f} s elapsed, ETA {:.0f} s\n", p.night + 1,
+                 nights, p.visits, static_cast<double>(p.visits) / done, el, eta);
     }
-    output.finish();
-  }
-  const sim::Summary s = sim::summarize(output.db(), *model);
+  });
+  const sim::Summary s = run.summary();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!a.quiet) {
     fmt::print("{}", sim::format_summary(s));
-    fmt::print("wall time              {:.1f} s ({} decisions this run, {:.3f} ms each in the scheduler)\n",
-               wall, decisions, decisions ? 1e3 * decide_s / decisions : 0.0);
+    fmt::print("wall time              {:.1f} s ({} decisions this run, {:.3f} ms each in the scheduler)\n", wall,
+               run.decisions(), run.decisions() ? 1e3 * run.decide_s() / run.decisions() : 0.0);
   }
   output.db().close();
 }

@@ -7,7 +7,7 @@
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/sky/conditions.hpp"
-#include "fbsched/train/validate.hpp"
+#include "fbsched/setup/validate.hpp"
 #include "fbsched/weather/weather.hpp"
 
 namespace fbsched::app {
@@ -27,7 +27,7 @@ struct SkyArgs {
 };
 
 void run_sky(const GlobalOptions& global, const SkyArgs& a) {
-  const io::Config config = train::load_validated_config(global.config_path);
+  const io::Config config = setup::load_validated_config(global.config_path);
   const double mjd = astro::parse_time_mjd(a.time_text);
   if (!(a.dec_deg >= -90.0 && a.dec_deg <= 90.0))
     throw Error(fmt::format("--dec {} is out of range [-90, 90]", a.dec_deg));

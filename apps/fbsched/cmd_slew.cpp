@@ -11,7 +11,7 @@
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/observatory/observatory.hpp"
-#include "fbsched/train/validate.hpp"
+#include "fbsched/setup/validate.hpp"
 #include "fbsched/util/csv.hpp"
 #include "fbsched/util/error.hpp"
 
@@ -39,7 +39,7 @@ observatory::BandMask parse_bands(const std::string& text) {
 }
 
 void run_slew(const GlobalOptions& global, const SlewArgs& a) {
-  const io::Config config = train::load_validated_config(global.config_path);
+  const io::Config config = setup::load_validated_config(global.config_path);
   observatory::ObservatoryParams params = io::observatory_params_from(config);
   if (!a.dome.empty())
     params.dome_model = a.dome == "full" ? observatory::DomeModel::full : observatory::DomeModel::lax;

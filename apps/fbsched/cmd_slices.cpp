@@ -14,7 +14,7 @@
 #include "fbsched/report/plot.hpp"
 #include "fbsched/train/parallel.hpp"
 #include "fbsched/train/trainer.hpp"
-#include "fbsched/train/validate.hpp"
+#include "fbsched/setup/validate.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/limits.hpp"
 #include "train_output.hpp"
@@ -70,7 +70,7 @@ void run_slices(const GlobalOptions& g, const SlicesArgs& a) {
   if (!std::filesystem::is_directory(dir))
     throw Error(fmt::format("output directory {} does not exist", dir.string()));
   const std::string png = sibling_path(a.out, ".png");
-  const io::Config config = train::load_validated_config(g.config_path);
+  const io::Config config = setup::load_validated_config(g.config_path);
   auto model = io::SurveyModel::build(config);
   const std::vector<double> theta = model->scheduler.theta;
   if (a.param < 1 || a.param > static_cast<int>(theta.size()))
@@ -85,8 +85,8 @@ void run_slices(const GlobalOptions& g, const SlicesArgs& a) {
   for (int i = 0; i < range.n; ++i)
     xs[i] = range.n == 1 ? range.lo : range.lo + (range.hi - range.lo) * i / (range.n - 1);
   std::vector<long> visits(range.n, 0);
-  const int threads = a.threads > 0 ? a.threads : train::hardware_threads();
-  const std::vector<double> ys = train::parallel_map(range.n, threads, [&](int i) {
+  const int threads = a.threads > 0 ? a.threads : util::hardware_threads();
+  const std::vector<double> ys = util::parallel_map(range.n, threads, [&](int i) {
     std::vector<double> t = theta;
     t[a.param - 1] = xs[i];
     return f.score(0, t, &visits[i]);

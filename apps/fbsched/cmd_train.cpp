@@ -14,11 +14,11 @@
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/train/calibrate.hpp"
 #include "fbsched/train/de.hpp"
-#include "fbsched/train/mpi.hpp"
+#include "fbsched/util/mpi.hpp"
 #include "fbsched/train/parallel.hpp"
 #include "fbsched/train/td.hpp"
 #include "fbsched/train/trainer.hpp"
-#include "fbsched/train/validate.hpp"
+#include "fbsched/setup/validate.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/limits.hpp"
 #include "train_output.hpp"
@@ -33,7 +33,7 @@ double seconds_since(Clock::time_point t0) {
 }
 
 io::Config load_config(const GlobalOptions& g) {
-  return train::load_validated_config(g.config_path);
+  return setup::load_validated_config(g.config_path);
 }
 
 // Before a run: every output writable (not a directory, in a directory that exists).
@@ -100,10 +100,10 @@ struct DeArgs {
   bool seed_given = false, quiet = false, no_holdout = false;
 };
 
-void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const train::MpiSession& mpi);
+void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const util::MpiSession& mpi);
 
 void run_de(const GlobalOptions& g, const DeArgs& a) {
-  train::MpiSession mpi;
+  util::MpiSession mpi;
   if (!mpi.active()) return run_de_ranked(g, a, mpi);
   try {
     run_de_ranked(g, a, mpi);
@@ -114,7 +114,7 @@ void run_de(const GlobalOptions& g, const DeArgs& a) {
   }
 }
 
-void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const train::MpiSession& mpi) {
+void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const util::MpiSession& mpi) {
   const bool root = mpi.rank() == 0;
   if (root) check_output(a.out);
   const std::string history = a.history.empty() ? sibling_path(a.out, "_history.csv") : a.history;
@@ -150,7 +150,7 @@ void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const train::MpiSess
                              fmt::join(model->scheduler.basis_functions, ","));
   }
   const train::DifferentialEvolution de(dp);
-  const int threads = a.threads > 0 ? a.threads : train::hardware_threads();
+  const int threads = a.threads > 0 ? a.threads : util::hardware_threads();
 
   const train::ThetaObjective f(*model, episodes, objective);
   // DE minimises; objectives are maximised.
@@ -213,7 +213,7 @@ void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const train::MpiSess
     // theta0: the paper's mid-range start, one 5 per basis function.
     const std::vector<double> theta0(base.size(), 5.0);
     const std::vector<std::vector<double>> thetas = {theta0, base, best.best_x};
-    const std::vector<double> v = train::parallel_map(3, threads, [&](int i) { return h(thetas[i]); });
+    const std::vector<double> v = util::parallel_map(3, threads, [&](int i) { return h(thetas[i]); });
     std::printf(
         "held-out    %s on %zu episode(s) of %d nights from MJD %.5f: theta0 %s %.6g, configured %s %.6g, "
         "trained %.6g\n",

@@ -12,17 +12,6 @@
 namespace fbsched::ensemble {
 namespace {
 
-void flatten_into(const nlohmann::json& j, const std::string& prefix, Figures& out) {
-  if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it)
-      flatten_into(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
-  } else if (j.is_number()) {
-    out[prefix] = j.get<double>();
-  } else if (j.is_null()) {
-    out[prefix] = std::nan("");
-  }  // arrays (histograms), strings and booleans are not figures
-}
-
 nlohmann::json num(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
 }
@@ -63,29 +52,6 @@ std::string csv_number(double v) {
 }
 
 }  // namespace
-
-Figures flatten_figures(const nlohmann::json& metrics) {
-  Figures f;
-  flatten_into(metrics, "", f);
-  return f;
-}
-
-nlohmann::json Realisation::to_json() const {
-  nlohmann::json f = nlohmann::json::object();
-  for (const auto& [k, v] : figures) f[k] = num(v);
-  return {{"configuration", label}, {"seed", seed}, {"ensemble", ensemble}, {"wall_s", wall_s}, {"figures", f}};
-}
-
-Realisation Realisation::from_json(const nlohmann::json& j) {
-  Realisation r;
-  r.label = j.at("configuration").get<std::string>();
-  r.seed = j.at("seed").get<std::uint64_t>();
-  r.wall_s = j.value("wall_s", 0.0);
-  r.ensemble = j.value("ensemble", std::string());
-  for (auto it = j.at("figures").begin(); it != j.at("figures").end(); ++it)
-    r.figures[it.key()] = it.value().is_number() ? it.value().get<double>() : std::nan("");
-  return r;
-}
 
 nlohmann::json summarize(const std::vector<Configuration>& configurations,
                          const std::vector<std::uint64_t>& seeds,
@@ -151,21 +117,6 @@ std::string realisations_csv(const std::vector<Realisation>& rs) {
     out += "\n";
   }
   return out;
-}
-
-std::vector<std::string> headline_figures(const nlohmann::json& figures) {
-  std::vector<std::string> names = {"visits", "open_shutter_fraction", "median_airmass", "median_fwhm_eff"};
-  for (char b : sky::kBandNames) names.push_back(fmt::format("bands.{}.visits", b));
-  for (const char* r : {"WFD", "NES", "SCP", "GP"}) {
-    names.push_back(fmt::format("regions.{}.pair_fraction_median", r));
-    names.push_back(fmt::format("regions.{}.internight_gap_median_days", r));
-  }
-  for (const char* r : {"WFD", "NES", "SCP", "GP"})
-    for (char b : sky::kBandNames) names.push_back(fmt::format("regions.{}.{}.coadd_median", r, b));
-  std::vector<std::string> present;
-  for (const auto& n : names)
-    if (figures.contains(n) && figures[n]["n"].get<int>() > 0) present.push_back(n);
-  return present;
 }
 
 std::string format_summary_table(const nlohmann::json& s) {

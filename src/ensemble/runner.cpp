@@ -1,3 +1,4 @@
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/ensemble/runner.hpp"
 
 #include <fmt/format.h>
@@ -16,8 +17,9 @@
 #include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/sim/conditions_cache.hpp"
 #include "fbsched/sim/simulator.hpp"
-#include "fbsched/sim/survey_output.hpp"
-#include "fbsched/train/parallel.hpp"
+#include "fbsched/io/survey_output.hpp"
+#include "fbsched/sim/survey_run.hpp"
+#include "fbsched/util/parallel.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/files.hpp"
 
@@ -42,8 +44,7 @@ struct Live {
   std::size_t strategy = 0;
   std::uint64_t seed = 0;
   std::string db, record;
-  std::unique_ptr<sim::Simulator> sim;
-  std::unique_ptr<sim::SurveyOutput> out;
+  std::unique_ptr<sim::SurveyRun> run;  // the simulator and its database (sim/survey_run.hpp)
   long visits = 0;
 };
 
@@ -140,30 +141,31 @@ std::vector<Realisation> Runner::run(int rank, int ranks) {
     l.seed = seed;
     l.db = db_path(s, seed);
     l.record = record;
-    l.sim = std::make_unique<sim::Simulator>(*models[k], seed, sim::sim_params_from(s.config));
-    l.sim->use_sky_cache(caches[k]);
-    sim::SurveyOutputOptions oo;
+    io::SurveyOutputOptions oo;
     oo.nights = o_.nights;
     oo.resume = o_.resume;  // a database left by a killed run continues from its last night
-    l.out = std::make_unique<sim::SurveyOutput>(l.db, s.config, *models[k], *l.sim, seed, oo);
-    if (o_.resume && l.out->first_night() > 0)
-      say(fmt::format("{} seed {}: resumed at night {}", s.label, seed, l.out->first_night()));
+    sim::RunOptions ro;
+    ro.nights = o_.nights;
+    ro.seed = seed;
+    l.run = std::make_unique<sim::SurveyRun>(*models[k], io::sim_params_from(s.config), ro,
+                                             io::database_store(l.db, s.config, *models[k], seed, oo));
+    l.run->simulator().use_sky_cache(caches[k]);
+    if (o_.resume && l.run->first_night() > 0)
+      say(fmt::format("{} seed {}: resumed at night {}", s.label, seed, l.run->first_night()));
     live.push_back(std::move(l));
   }
 
   // Night by night, every live realisation on the threads; the night's sky snapshots are then dropped.
   int first = o_.nights;
-  for (const Live& l : live) first = std::min(first, l.out->first_night());
+  for (const Live& l : live) first = std::min(first, l.run->first_night());
   const int every = std::max(1, (o_.nights - first) / 20);
   for (int n = first; n < o_.nights; ++n) {
     std::vector<Live*> active;
     for (Live& l : live)
-      if (l.out->first_night() <= n) active.push_back(&l);
-    train::parallel_map(static_cast<int>(active.size()), o_.threads, [&](int j) {
+      if (l.run->next_night() == n) active.push_back(&l);
+    util::parallel_map(static_cast<int>(active.size()), o_.threads, [&](int j) {
       Live& l = *active[static_cast<std::size_t>(j)];
-      const sim::NightResult r = l.sim->run_night(n);
-      l.out->write_night(r);
-      l.visits += static_cast<long>(r.visits.size());
+      l.visits += static_cast<long>(l.run->step().visits.size());
       return 0.0;
     });
     for (auto& c : caches)
@@ -180,18 +182,17 @@ std::vector<Realisation> Runner::run(int rank, int ranks) {
     }
   }
   for (Live& l : live) {
-    l.out->finish();
-    l.out.reset();  // closes the database and releases its lock
-    l.sim.reset();
+    l.run->finish();
+    l.run.reset();  // closes the database and releases its lock
   }
 
   // Each realisation's metrics, as `fbsched metrics` computes them, on the threads.
   std::vector<Realisation> fresh(live.size());
-  train::parallel_map(static_cast<int>(live.size()), o_.threads, [&](int j) {
+  util::parallel_map(static_cast<int>(live.size()), o_.threads, [&](int j) {
     const Live& l = live[static_cast<std::size_t>(j)];
     const Strategy& s = strategies_[l.strategy];
     const metrics::SurveyMetrics m = metrics::compute_metrics(
-        metrics::read_visit_table(l.db), io::metrics_params_from(s.config, o_.metrics_nside));
+        io::read_visit_table(l.db), io::metrics_params_from(s.config, o_.metrics_nside));
     Realisation& r = fresh[static_cast<std::size_t>(j)];
     r.label = s.label;
     r.seed = l.seed;

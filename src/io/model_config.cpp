@@ -379,4 +379,18 @@ metrics::MetricsParams metrics_params_from(const Config& c, int nside) {
   return p;
 }
 
+sim::SimParams sim_params_from(const io::Config& c) {
+  const io::ConfigView s = c["sim"];
+  sim::SimParams p;
+  p.conditions_step_min = s.number("conditions_step_min", 0.1, 60.0);
+  p.idle_step_min = s.number("idle_step_min", 0.1, 60.0);
+  const std::string first = s.text("first_band");
+  try {
+    p.first_band = first.empty() ? observatory::kNoBand : sky::band_index(sky::band_from_name(first));
+  } catch (const Error& e) {
+    s.fail("first_band", e.what());
+  }
+  return p;
+}
+
 }  // namespace fbsched::io

@@ -9,11 +9,19 @@
 #include <algorithm>
 
 #include "fbsched/io/row_reader.hpp"
-#include "fbsched/io/visit_rules.hpp"
+#include "fbsched/sim/record_rules.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::io {
 namespace {
+
+using sim::check_explanation_row;
+using sim::check_night_row;
+using sim::check_visit_row;
+using sim::kMaxMjd;
+using sim::kMinMjd;
+using sim::kObservationColumns;
+using sim::rule;
 
 // The observations table (REFERENCE.md section 11), in the column order of rubin_scheduler's output.
 constexpr const char* kObservationsSchema = R"(CREATE TABLE observations (

@@ -1,5 +1,7 @@
 #include "fbsched/ops/replay.hpp"
 
+#include "fbsched/io/model_config.hpp"
+
 #include <fmt/format.h>
 #include <httplib.h>
 
@@ -9,7 +11,7 @@
 #include <string_view>
 #include <thread>
 
-#include "fbsched/io/opsim_columns.hpp"
+#include "fbsched/sim/record_columns.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/util/error.hpp"
@@ -21,9 +23,9 @@ using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
 // The visit as the telescope reports it: every OpSim column but those the service assigns.
-json visit_json(const io::VisitRow& v) {
+json visit_json(const sim::VisitRow& v) {
   json j;
-  io::for_each_column([&](const char* name, auto get) {
+  sim::for_each_column([&](const char* name, auto get) {
     if (std::string_view(name) != "observationId" && std::string_view(name) != "night") j[name] = get(v);
   });
   return j;
@@ -108,7 +110,7 @@ ReplayStats replay(const io::Config& config, const ReplayOptions& o,
                             "that survey from the night after its latest report (leave --start out)",
                             o.start_mjd, service_start));
   model->start_mjd = service_start;
-  sim::SimParams sp = sim::sim_params_from(config);
+  sim::SimParams sp = io::sim_params_from(config);
   sp.explanations = false;
   sim::Simulator sim(*model, o.seed, sp);
   const int first = status.at("last_visit_mjd").is_null()
@@ -141,7 +143,7 @@ ReplayStats replay(const io::Config& config, const ReplayOptions& o,
           d.note = v.at("scheduler_note").get<std::string>();
         }
         if (!sim.execute(d)) continue;
-        const io::VisitRow& row = sim.night_so_far().visits.back();
+        const sim::VisitRow& row = sim.night_so_far().visits.back();
         // An id of the visit itself (seed, time, band): a retry has the same, another visit never does.
         json report = {{"id", fmt::format("replay-{}-{:.9f}-{}", o.seed, row.mjd, row.band)},
                        {"visit", visit_json(row)}};

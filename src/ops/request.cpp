@@ -65,14 +65,14 @@ int band_of(const std::string& field, const json& v) {
 
 struct Column {
   const char* name;
-  double io::VisitRow::*member;
+  double sim::VisitRow::*member;
   double lo, hi;
   bool lo_open = false;  // the range excludes lo
 };
 
 // The OpSim columns a report may give (REFERENCE.md section 11), with their ranges.
 const std::vector<Column>& columns() {
-  using R = io::VisitRow;
+  using R = sim::VisitRow;
   static const std::vector<Column> c = {
       {"visitExposureTime", &R::exposure_s, 0.0, 3600.0, true},  // an exposure takes time
       {"visitTime", &R::visit_s, 0.0, 7200.0, true},
@@ -107,8 +107,8 @@ const std::vector<Column>& columns() {
   return c;
 }
 
-const std::vector<std::pair<const char*, std::string io::VisitRow::*>>& text_columns() {
-  using R = io::VisitRow;
+const std::vector<std::pair<const char*, std::string sim::VisitRow::*>>& text_columns() {
+  using R = sim::VisitRow;
   static const std::vector<std::pair<const char*, std::string R::*>> c = {{"scheduler_note", &R::note},
                                                                           {"target_name", &R::target_name},
                                                                           {"observation_reason", &R::reason},
@@ -118,7 +118,7 @@ const std::vector<std::pair<const char*, std::string io::VisitRow::*>>& text_col
 
 }  // namespace
 
-void ReportedVisit::apply(io::VisitRow& row) const {
+void ReportedVisit::apply(sim::VisitRow& row) const {
   row.mjd = mjd;
   row.ra_deg = ra_deg;
   row.dec_deg = dec_deg;

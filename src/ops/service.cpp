@@ -1,5 +1,7 @@
 #include "fbsched/ops/service.hpp"
 
+#include "fbsched/io/model_config.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -9,9 +11,9 @@
 #include "fbsched/astro/frame.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/explain.hpp"
-#include "fbsched/io/visit_rules.hpp"
+#include "fbsched/sim/record_rules.hpp"
 #include "fbsched/ops/request.hpp"
-#include "fbsched/sim/run_info.hpp"
+#include "fbsched/io/run_info.hpp"
 #include "fbsched/util/files.hpp"
 #include "fbsched/util/limits.hpp"
 
@@ -79,7 +81,66 @@ std::string first_difference(const json& a, const json& b, const std::string& pa
   return a == b ? "" : path;
 }
 
+// A report under an id stored before: the same content is a retry ({"stored": false}); other content is a
+// 409 naming the first field that differs (issue 23: the new content was dropped in silence). None: a new id.
+std::optional<json> retry_answer(const io::OpsimDb& db, const std::string& client_id, const std::string& content) {
+  const auto known = db.reported_visit(client_id);
+  if (!known) return std::nullopt;
+  {
+    if (!known->content.empty()) {
+      json old;
+      try {
+        old = json::parse(known->content);
+      } catch (const json::exception&) {
+        old = json();
+      }
+      if (const std::string d = first_difference(old, json::parse(content)); !d.empty())
+        throw RequestError(409, fmt::format("field 'id': '{:.40}' was stored as visit {} with another "
+                                            "content (field '{}' differs); a report's id names one visit",
+                                            client_id, known->visit, d));
+    }
+    return json{{"observationId", known->visit}, {"stored", false}};
+  }
+}
+
+// The pointing against the mount's limits at the visit's time (issue 23: a pointing below the horizon was
+// stored with airmass inf, and the database then refused by every reader).
+void check_pointing(const sim::VisitRow& row, const ReportedVisit& rv, const observatory::ObservatoryParams& op) {
+  if (!(row.alt_deg >= op.altitude_min_deg && row.alt_deg <= 90.0))
+    throw RequestError(422, fmt::format("field 'visit.fieldDec': (RA {:.4f}, Dec {:.4f}) is at altitude {:.2f} "
+                                        "deg at MJD {:.6f}, below the mount's limit of {:g} deg",
+                                        rv.ra_deg, rv.dec_deg, row.alt_deg, rv.mjd, op.altitude_min_deg));
+}
+
+// The row as every reader will read it: anything they would refuse is refused here, naming the field.
+void check_readable(const sim::VisitRow& row) {
+  try {
+    sim::check_visit_row(row);
+  } catch (const Error& e) {
+    std::string what = e.what();
+    const auto colon = what.find(':');
+    if (what.rfind("column ", 0) == 0 && colon != std::string::npos)
+      what = fmt::format("field 'visit.{}'{}", what.substr(7, colon - 7), what.substr(colon));
+    throw RequestError(422, fmt::format("{} (the stored visit would not be readable)", what));
+  }
+}
+
 }  // namespace
+
+// A decision the service made but no longer remembers (it restarted): its id still gives the kind, cell and
+// field (the explanation's values are not kept).
+scheduler::Decision Service::decision_from_id(const ParsedDecisionId& id) const {
+  scheduler::Decision d;
+  d.cell = id.cell;
+  d.band = id.band;
+  d.dd_field = id.dd_field;
+  d.kind = id.kind == "pair"            ? scheduler::DecisionKind::pair
+           : id.kind == "deep_drilling" ? scheduler::DecisionKind::deep_drilling
+                                        : scheduler::DecisionKind::survey;
+  if (d.cell < 0 || d.cell >= model_->grid.size() || d.dd_field < -1 || d.dd_field >= model_->footprint.num_dd_fields())
+    throw RequestError(422, "field 'decision_id': names a cell or field outside this survey");
+  return d;
+}
 
 // "night:mjd:cell:band:kind:dd:check": everything the stored visit's explanation needs, and a check over it
 // keyed by this survey's configuration and seed, so that an id this service did not make is refused, and one
@@ -119,19 +180,19 @@ std::optional<Service::ParsedDecisionId> Service::parse_decision_id(const std::s
 Service::Service(const io::Config& config, std::uint64_t seed, const std::string& db_path, double start_mjd)
     : config_(config), seed_(seed), model_(io::SurveyModel::build(config)) {
   if (std::isfinite(start_mjd)) model_->start_mjd = start_mjd;
-  sim::SimParams sp = sim::sim_params_from(config_);
+  sim::SimParams sp = io::sim_params_from(config_);
   sp.prefetch = false;
   sim_ = std::make_unique<sim::Simulator>(*model_, seed, sp);
-  sim::SurveyOutputOptions o;
+  io::SurveyOutputOptions o;
   o.nights = limits::kMaxNights;
   o.resume = true;  // an existing database is continued (refused if made with another configuration)
   o.keep_partial_night = true;
   o.place_now = true;
-  out_ = std::make_unique<sim::SurveyOutput>(db_path, config_, *model_, *sim_, seed, o);
+  out_ = std::make_unique<io::SurveyOutput>(db_path, config_, *model_, *sim_, seed, o);
   io::OpsimDb& db = out_->db();
   db.ensure_reports_table();
   next_night_row_ = db.last_night() + 1;
-  const std::vector<io::VisitRow> visits = db.visits();
+  const std::vector<sim::VisitRow> visits = db.visits();
   visits_ = static_cast<std::int64_t>(visits.size());
   if (!visits.empty()) last_visit_mjd_ = visits.back().mjd;
   config_hash_ = util::fnv1a_hex(config_.dump());
@@ -188,7 +249,7 @@ json Service::next(const json& request) {
     const astro::AltAz aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
     s = model_->observatory.slew(tel, aa.alt_rad, aa.az_rad, d.band);
     t_start = mjd + (s.reachable() ? s.slew_s : 0.0) / 86400.0;
-    const io::VisitRow w = sim_->model_visit_weather(t_start, measured);
+    const sim::VisitRow w = sim_->model_visit_weather(t_start, measured);
     fw = w.fwhm500;
     cl = w.cloud;
     theta = sim_->scheduler().theta();
@@ -254,22 +315,8 @@ json Service::observed(const json& request) {
 
   std::lock_guard db_lock(db_mutex_);
   io::OpsimDb& db = out_->db();
-  if (const auto known = db.reported_visit(client_id)) {
-    if (!known->content.empty()) {
-      json old;
-      try {
-        old = json::parse(known->content);
-      } catch (const json::exception&) {
-        old = json();
-      }
-      if (const std::string d = first_difference(old, json::parse(content)); !d.empty())
-        throw RequestError(409, fmt::format("field 'id': '{:.40}' was stored as visit {} with another "
-                                            "content (field '{}' differs); a report's id names one visit",
-                                            client_id, known->visit, d));
-    }
-    return {{"observationId", known->visit}, {"stored", false}};
-  }
-  io::VisitRow row;
+  if (const auto answer = retry_answer(db, client_id, content)) return *answer;
+  sim::VisitRow row;
   scheduler::Decision decided;
   bool have_decision = false;
   {
@@ -304,27 +351,11 @@ json Service::observed(const json& request) {
           break;
         }
   }
-  // The pointing against the mount's limits at the visit's time (issue 23: a pointing below the horizon was
-  // stored with airmass inf, and the database then refused by every reader).
-  const observatory::ObservatoryParams& op = model_->observatory.params();
-  if (!(row.alt_deg >= op.altitude_min_deg && row.alt_deg <= 90.0))
-    throw RequestError(422, fmt::format("field 'visit.fieldDec': (RA {:.4f}, Dec {:.4f}) is at altitude {:.2f} "
-                                        "deg at MJD {:.6f}, below the mount's limit of {:g} deg",
-                                        rv.ra_deg, rv.dec_deg, row.alt_deg, rv.mjd, op.altitude_min_deg));
+  check_pointing(row, rv, model_->observatory.params());
   // A remembered decision gives the explanation; a decision the service made but no longer remembers (it
   // restarted) still gives the kind, cell and field.
   if (!have_decision && decided_id && decided_id->band == band) {
-    decided = scheduler::Decision{};
-    decided.cell = decided_id->cell;
-    decided.band = band;
-    decided.dd_field = decided_id->dd_field;
-    const std::string& k = decided_id->kind;
-    decided.kind = k == "pair"            ? scheduler::DecisionKind::pair
-                   : k == "deep_drilling" ? scheduler::DecisionKind::deep_drilling
-                                          : scheduler::DecisionKind::survey;
-    if (decided.cell < 0 || decided.cell >= model_->grid.size() || decided.dd_field < -1 ||
-        decided.dd_field >= model_->footprint.num_dd_fields())
-      throw RequestError(422, "field 'decision_id': names a cell or field outside this survey");
+    decided = decision_from_id(*decided_id);
     have_decision = true;
   }
   // What the scheduler chose, unless the telescope says otherwise.
@@ -339,29 +370,11 @@ json Service::observed(const json& request) {
   rv.apply(row);
   row.id = db.next_visit_id();
   row.night = sim_->night_of(row.mjd);
-  // The row as every reader will read it: anything they would refuse is refused here, naming the field.
-  try {
-    io::check_visit_row(row);
-  } catch (const Error& e) {
-    std::string what = e.what();
-    const auto colon = what.find(':');
-    if (what.rfind("column ", 0) == 0 && colon != std::string::npos)
-      what = fmt::format("field 'visit.{}'{}", what.substr(7, colon - 7), what.substr(colon));
-    throw RequestError(422, fmt::format("{} (the stored visit would not be readable)", what));
-  }
-  io::ExplanationRow e;
+  check_readable(row);
+  sim::ExplanationRow e;
   e.id = row.id;
   if (have_decision) {
-    e.kind = scheduler::kind_name(decided.kind);
-    e.cell = decided.cell;
-    e.dd_field = decided.dd_field;
-    e.cost = decided.explanation.chosen.cost;
-    e.phi = array_of(decided.explanation.chosen.phi).dump();
-    json f = json::array();
-    if (decided.kind != scheduler::DecisionKind::deep_drilling)
-      for (float x : decided.explanation.chosen.features) f.push_back(finite_or_null(x));
-    e.features = f.dump();
-    e.excluded = json(decided.explanation.excluded).dump();
+    e = sim::explanation_row(decided, row.id);
   } else {
     e.kind = "observed";
     e.cell = model_->grid.cell_at(astro::deg2rad(row.ra_deg), astro::deg2rad(row.dec_deg));
@@ -385,7 +398,7 @@ void Service::close_nights_before(int night) {
   for (; next_night_row_ < night; ++next_night_row_) {
     const int n = next_night_row_;
     const astro::NightTimes nt = sim_->night_times(n);
-    io::NightRow r;
+    sim::NightRow r;
     r.night = n;
     r.start_mjd = nt.evening_night_mjd;
     r.end_mjd = nt.morning_night_mjd;

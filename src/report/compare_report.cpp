@@ -1,3 +1,4 @@
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/report/compare_report.hpp"
 
 #include <fmt/format.h>
@@ -45,9 +46,9 @@ std::string flags_html(const std::vector<std::string>& flags, const std::string&
 std::vector<std::string> write_compare_report(const std::string& a_db, const std::string& b_db,
                                               const std::string& out_dir,
                                               const metrics::MetricsParams& params,
-                                              const metrics::ReadOptions& read) {
-  const metrics::VisitTable ta = metrics::read_visit_table(a_db, read),
-                            tb = metrics::read_visit_table(b_db, read);
+                                              const io::ReadOptions& read) {
+  const metrics::VisitTable ta = io::read_visit_table(a_db, read),
+                            tb = io::read_visit_table(b_db, read);
   const metrics::SurveyMetrics ma = metrics::compute_metrics(ta, params),
                                mb = metrics::compute_metrics(tb, params);
   const nlohmann::json ja = metrics::to_json(ma), jb = metrics::to_json(mb);

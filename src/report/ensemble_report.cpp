@@ -7,7 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "fbsched/ensemble/figures.hpp"
+#include "fbsched/metrics/figures.hpp"
 #include "fbsched/metrics/paper.hpp"
 #include "fbsched/report/html.hpp"
 #include "fbsched/report/plot.hpp"
@@ -73,13 +73,13 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
   for (auto it = s["configurations"].begin(); it != s["configurations"].end(); ++it)
     labels.push_back(it.key());
   // Each configuration's realisations, in the summary's seed order.
-  std::map<std::string, std::vector<ensemble::Realisation>> runs;
+  std::map<std::string, std::vector<metrics::Realisation>> runs;
   for (const auto& label : labels)
     for (const auto& seed : s["seeds"]) {
       const std::string path =
           (fs::path(dir) / "realisations" / fmt::format("{}_seed{}.json", label, seed.get<std::uint64_t>()))
               .string();
-      runs[label].push_back(ensemble::Realisation::from_json(read_json(path, "realisation record")));
+      runs[label].push_back(metrics::Realisation::from_json(read_json(path, "realisation record")));
     }
   PageFiles page(out_dir);
   auto out = [&](const std::string& name) { return page.path(name); };
@@ -91,7 +91,7 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
   std::string table = "<table><tr><th>figure</th><th>A mean</th><th>A 95% interval</th><th>A std</th>";
   if (two) table += "<th>B mean</th><th>B 95% interval</th><th>B - A</th><th>B - A 95% interval</th>";
   table += "<th>paper</th></tr>\n";
-  const std::vector<std::string> headline = ensemble::headline_figures(fa);
+  const std::vector<std::string> headline = metrics::headline_figures(fa);
   for (const auto& name : headline) {
     const char* f = format_for(name);
     const auto& e = fa[name];

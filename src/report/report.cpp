@@ -1,3 +1,4 @@
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/report/report.hpp"
 
 #include <fmt/format.h>
@@ -35,11 +36,11 @@ std::pair<double, double> range_of(std::vector<double> v, double fallback_lo, do
 }  // namespace
 
 std::vector<std::string> write_report(const std::string& db_path, const std::string& out_dir,
-                                      const metrics::MetricsParams& params, const metrics::ReadOptions& read,
+                                      const metrics::MetricsParams& params, const io::ReadOptions& read,
                                       const ReportOptions& options) {
   if (options.format != "png" && options.format != "svg" && options.format != "pdf")
     throw Error(fmt::format("--format '{}': png, svg or pdf", options.format));
-  const metrics::VisitTable t = metrics::read_visit_table(db_path, read);
+  const metrics::VisitTable t = io::read_visit_table(db_path, read);
   if (t.skipped_rows > 0)
     std::fprintf(stderr, "fbsched: warning: %s: skipped %zu bad rows (first: %s)\n", db_path.c_str(),
                  t.skipped_rows, t.first_skipped.c_str());
@@ -111,7 +112,7 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
   std::vector<int> status(per_night.size(), 0);
   int cloudy = 0, down = 0;
   try {
-    for (const io::NightRow& n : io::OpsimDb::open(db_path, false).nights())
+    for (const sim::NightRow& n : io::OpsimDb::open(db_path, false).nights())
       if (n.night >= 0 && n.night < static_cast<int>(status.size())) {
         status[n.night] = n.status == "cloudy" ? 1 : (n.status == "downtime" ? 2 : 0);
         cloudy += status[n.night] == 1;

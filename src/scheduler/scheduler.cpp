@@ -10,9 +10,10 @@
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/sky/depth.hpp"
 #include "fbsched/util/error.hpp"
-#include "fbsched/weather/random.hpp"
+#include "fbsched/util/random.hpp"
 
 namespace fbsched::scheduler {
+
 
 namespace {
 
@@ -225,8 +226,8 @@ void Scheduler::dither(int cell, Decision& d) const {
   const std::int64_t index = (static_cast<std::int64_t>(ctx_.state->night_index()) + 1) *
                                  static_cast<std::int64_t>(model_.grid->size()) +
                              cell;
-  const double u = weather::key_uniform(weather::stream_key(seed_, weather::Stream::kDither, 2 * index));
-  const double v = weather::key_uniform(weather::stream_key(seed_, weather::Stream::kDither, 2 * index + 1));
+  const double u = util::key_uniform(util::stream_key(seed_, util::Stream::kDither, 2 * index));
+  const double v = util::key_uniform(util::stream_key(seed_, util::Stream::kDither, 2 * index + 1));
   const double r = astro::deg2rad(model_.params.dither_radius_deg) * std::sqrt(u);
   const double pa = 2.0 * astro::kPi * v;
   const double sd = std::sin(d.dec_rad), cd = std::cos(d.dec_rad);

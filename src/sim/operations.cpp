@@ -127,7 +127,7 @@ scheduler::Decision Simulator::decide_at(double mjd, const observatory::Telescop
   return d;
 }
 
-void Simulator::record_reported(const io::VisitRow& v, int cell, int dd_field) {
+void Simulator::record_reported(const sim::VisitRow& v, int cell, int dd_field) {
   ensure_state_night(v.night);
   fov_.clear();
   m_.grid.query_disc(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg),
@@ -137,14 +137,14 @@ void Simulator::record_reported(const io::VisitRow& v, int cell, int dd_field) {
   next_id_ = std::max(next_id_, v.id + 1);
 }
 
-io::VisitRow Simulator::model_visit_weather(double mjd, const Measured& measured) {
-  io::VisitRow v;
+sim::VisitRow Simulator::model_visit_weather(double mjd, const Measured& measured) {
+  sim::VisitRow v;
   v.fwhm500 = std::isfinite(measured.fwhm500_arcsec) ? measured.fwhm500_arcsec : weather_.fwhm500_arcsec(mjd);
   v.cloud = std::isfinite(measured.cloud) ? measured.cloud : weather_.cloud_fraction(mjd);
   return v;
 }
 
-io::VisitRow Simulator::model_visit(double mjd, double ra_deg, double dec_deg, int band,
+sim::VisitRow Simulator::model_visit(double mjd, double ra_deg, double dec_deg, int band,
                                     const Measured& measured) {
   const observatory::Observatory& obs = m_.observatory;
   const double ra = astro::deg2rad(ra_deg), dec = astro::deg2rad(dec_deg);
@@ -152,7 +152,7 @@ io::VisitRow Simulator::model_visit(double mjd, double ra_deg, double dec_deg, i
       std::isfinite(measured.fwhm500_arcsec) ? measured.fwhm500_arcsec : weather_.fwhm500_arcsec(mjd);
   const double cl = std::isfinite(measured.cloud) ? measured.cloud : weather_.cloud_fraction(mjd);
   const sky::PointConditions pc = m_.conditions.at(mjd, ra, dec, fw, cl);
-  io::VisitRow v;
+  sim::VisitRow v;
   v.ra_deg = ra_deg;
   v.dec_deg = dec_deg;
   v.mjd = mjd;

@@ -1,6 +1,6 @@
 #include "fbsched/sim/simulator.hpp"
 
-#include "fbsched/io/visit_rules.hpp"
+#include "fbsched/sim/record_rules.hpp"
 
 #include <fmt/format.h>
 
@@ -24,6 +24,10 @@ double deg(double rad) {
   return astro::rad2deg(rad);
 }
 
+}  // namespace
+
+namespace {
+
 std::string json_array(const float* v, std::size_t n) {
   nlohmann::json j = nlohmann::json::array();
   for (std::size_t i = 0; i < n; ++i)
@@ -40,24 +44,30 @@ nlohmann::json candidate_json(const scheduler::Candidate& c) {
 
 }  // namespace
 
-SimParams sim_params_from(const io::Config& c) {
-  const io::ConfigView s = c["sim"];
-  SimParams p;
-  p.conditions_step_min = s.number("conditions_step_min", 0.1, 60.0);
-  p.idle_step_min = s.number("idle_step_min", 0.1, 60.0);
-  const std::string first = s.text("first_band");
-  try {
-    p.first_band = first.empty() ? observatory::kNoBand : sky::band_index(sky::band_from_name(first));
-  } catch (const Error& e) {
-    s.fail("first_band", e.what());
+ExplanationRow explanation_row(const scheduler::Decision& d, std::int64_t visit_id, bool details) {
+  ExplanationRow e;
+  e.id = visit_id;
+  e.kind = scheduler::kind_name(d.kind);
+  e.cell = d.cell;
+  e.dd_field = d.dd_field;
+  e.cost = d.explanation.chosen.cost;
+  if (details) {
+    e.phi = json_array(d.explanation.chosen.phi.data(), d.explanation.chosen.phi.size());
+    e.features = json_array(d.explanation.chosen.features.data(), d.explanation.chosen.features.size());
+    e.excluded = nlohmann::json(d.explanation.excluded).dump();
+    if (!d.explanation.candidates.empty()) {
+      nlohmann::json c = nlohmann::json::array();
+      for (const scheduler::Candidate& x : d.explanation.candidates) c.push_back(candidate_json(x));
+      e.candidates = c.dump();
+    }
   }
-  return p;
+  return e;
 }
 
-Simulator::Simulator(const io::SurveyModel& model, std::uint64_t seed, SimParams params)
+Simulator::Simulator(const sim::SurveyModel& model, std::uint64_t seed, SimParams params)
     : Simulator(model, seed, params, model.scheduler) {}
 
-Simulator::Simulator(const io::SurveyModel& model, std::uint64_t seed, SimParams params,
+Simulator::Simulator(const sim::SurveyModel& model, std::uint64_t seed, SimParams params,
                      const scheduler::SchedulerParams& policy)
     : m_(model),
       seed_(seed),
@@ -99,12 +109,12 @@ astro::NightTimes Simulator::night_times(int night) const {
   return t;
 }
 
-void Simulator::replay(const std::vector<io::VisitRow>& visits, const std::vector<io::ExplanationRow>& ex) {
+void Simulator::replay(const std::vector<sim::VisitRow>& visits, const std::vector<sim::ExplanationRow>& ex) {
   if (visits.size() != ex.size()) throw Error("database: visits and explanations do not match");
   const double fov = astro::deg2rad(m_.observatory.params().fov_radius_deg);
   int night = -1;
   for (std::size_t i = 0; i < visits.size(); ++i) {
-    const io::VisitRow& v = visits[i];
+    const sim::VisitRow& v = visits[i];
     if (ex[i].id != v.id) throw Error("database: visits and explanations do not match");
     if (v.night != night) {
       night = v.night;
@@ -118,7 +128,7 @@ void Simulator::replay(const std::vector<io::VisitRow>& visits, const std::vecto
   }
 }
 
-void fill_conditions(io::VisitRow& v, const sky::PointConditions& pc, const astro::Frame& frame,
+void fill_conditions(sim::VisitRow& v, const sky::PointConditions& pc, const astro::Frame& frame,
                      double ra_rad, double dec_rad, int band) {
   v.airmass = pc.airmass;
   v.fwhm500 = pc.fwhm500_arcsec;
@@ -333,7 +343,7 @@ bool Simulator::execute(scheduler::Decision& d) {
   return true;
 }
 
-io::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observatory::Slew& s, double t_start,
+sim::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observatory::Slew& s, double t_start,
                                   double visit_s) {
   const observatory::Observatory& obs = m_.observatory;
   const Night& n = night_;
@@ -341,7 +351,7 @@ io::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observator
   const sky::PointConditions pc =
       m_.conditions.at(f_start, d.ra_rad, d.dec_rad, weather_.fwhm500_arcsec(t_start),
                        weather_.cloud_fraction(t_start), cur_->sun_moon);
-  io::VisitRow v;
+  sim::VisitRow v;
   v.ra_deg = deg(d.ra_rad);
   v.dec_deg = deg(d.dec_rad);
   v.mjd = t_start;
@@ -368,27 +378,12 @@ io::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observator
 }
 
 // The visit into the night's rows and the feature state; the telescope ends where it tracked the target to.
-void Simulator::record(const scheduler::Decision& d, io::VisitRow v, double alt_rad, double az_rad,
+void Simulator::record(const scheduler::Decision& d, sim::VisitRow v, double alt_rad, double az_rad,
                        const observatory::Slew& s, double t_end) {
   Night& n = night_;
   const observatory::Observatory& obs = m_.observatory;
   v.id = next_id_++;
-  io::ExplanationRow e;
-  e.id = v.id;
-  e.kind = scheduler::kind_name(d.kind);
-  e.cell = d.cell;
-  e.dd_field = d.dd_field;
-  e.cost = d.explanation.chosen.cost;
-  if (params_.explanations) {
-    e.phi = json_array(d.explanation.chosen.phi.data(), d.explanation.chosen.phi.size());
-    e.features = json_array(d.explanation.chosen.features.data(), d.explanation.chosen.features.size());
-    e.excluded = nlohmann::json(d.explanation.excluded).dump();
-    if (!d.explanation.candidates.empty()) {
-      nlohmann::json c = nlohmann::json::array();
-      for (const scheduler::Candidate& x : d.explanation.candidates) c.push_back(candidate_json(x));
-      e.candidates = c.dump();
-    }
-  }
+  const sim::ExplanationRow e = explanation_row(d, v.id, params_.explanations);
   fov_.clear();
   m_.grid.query_disc(d.ra_rad, d.dec_rad, astro::deg2rad(obs.params().fov_radius_deg), fov_);
   state_.add_visit(v.mjd, d.band, v.m5, fov_, d.cell, d.dd_field);
@@ -408,7 +403,7 @@ void Simulator::record(const scheduler::Decision& d, io::VisitRow v, double alt_
   n.t = t_end;
 }
 
-const io::VisitRow& Simulator::observe(io::VisitRow v) {
+const sim::VisitRow& Simulator::observe(sim::VisitRow v) {
   Night& n = night_;
   if (!n.active || n.over) throw Error("no visit can be recorded: the night is over or was not begun");
   const observatory::Observatory& obs = m_.observatory;
@@ -447,7 +442,7 @@ const io::VisitRow& Simulator::observe(io::VisitRow v) {
         fmt::format("observed visit: RA {:.4f} Dec {:.4f} in band {} cannot be observed from the "
                     "telescope's state at MJD {:.6f} ({})",
                     v.ra_deg, v.dec_deg, v.band, t_start, observatory::reason_name(s.reason)));
-  io::VisitRow row = visit_row(d, s, t_start, visit_s);
+  sim::VisitRow row = visit_row(d, s, t_start, visit_s);
   // What the telescope measured replaces the models'.
   auto keep = [](double given, double& model) {
     if (!std::isnan(given)) model = given;
@@ -471,7 +466,7 @@ const io::VisitRow& Simulator::observe(io::VisitRow v) {
   if (!(row.exposure_s > 0.0 && row.exposure_s <= 3600.0))
     throw Error(fmt::format("observed visit: exposure_s {} is not in (0, 3600] s", row.exposure_s));
   try {
-    io::check_visit_row(row);
+    sim::check_visit_row(row);
   } catch (const Error& e) {
     throw Error(fmt::format("observed visit: {}", e.what()));
   }

@@ -11,12 +11,8 @@
 
 namespace fbsched::sim {
 
-Summary summarize(const io::OpsimDb& db, const io::SurveyModel& model) {
-  return summarize(db.visits(), db.nights(), model);
-}
-
-Summary summarize(const std::vector<io::VisitRow>& visits, const std::vector<io::NightRow>& nights,
-                  const io::SurveyModel& model) {
+Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<sim::NightRow>& nights,
+                  const sim::SurveyModel& model) {
   Summary s;
   std::vector<double> airmass;
   airmass.reserve(visits.size());
@@ -28,7 +24,7 @@ Summary summarize(const std::vector<io::VisitRow>& visits, const std::vector<io:
     s.region_cells.push_back(fp.num_cells_in(r));
   }
   s.region_band_visits.assign(fp.num_regions(), {});
-  for (const io::VisitRow& v : visits) {
+  for (const sim::VisitRow& v : visits) {
     if (v.program != "DD") {
       const int r = fp.region_of(model.grid.cell_at(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg)));
       if (r != sky::Footprint::kNone)
@@ -40,7 +36,7 @@ Summary summarize(const std::vector<io::VisitRow>& visits, const std::vector<io:
     airmass.push_back(v.airmass);
     dd += v.program == "DD";
   }
-  for (const io::NightRow& n : nights) {
+  for (const sim::NightRow& n : nights) {
     ++s.nights;
     s.open_s += n.open_s;
     if (n.status == "downtime")
@@ -74,7 +70,7 @@ Summary summarize(const std::vector<io::VisitRow>& visits, const std::vector<io:
     }
     touched.clear();
   };
-  for (const io::VisitRow& v : visits) {
+  for (const sim::VisitRow& v : visits) {
     if (v.night != night) {
       close_night();
       night = v.night;

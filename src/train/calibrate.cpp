@@ -9,12 +9,12 @@
 
 namespace fbsched::train {
 
-S1Calibration calibrate_s1(const std::vector<io::VisitRow>& visits, double quantile) {
+S1Calibration calibrate_s1(const std::vector<sim::VisitRow>& visits, double quantile) {
   if (!(quantile > 0.0 && quantile < 1.0))
     throw Error(fmt::format("s1 calibration: quantile {} is not in (0, 1)", quantile));
   std::vector<double> slew_s;
   slew_s.reserve(visits.size());
-  for (const io::VisitRow& v : visits)
+  for (const sim::VisitRow& v : visits)
     if (v.program != "DD" && std::isfinite(v.slew_s) && v.slew_s >= 0.0) slew_s.push_back(v.slew_s);
   if (slew_s.empty()) throw Error("s1 calibration: no survey visits");
   std::sort(slew_s.begin(), slew_s.end());

@@ -13,12 +13,12 @@
 
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/files.hpp"
-#include "fbsched/weather/random.hpp"
+#include "fbsched/util/random.hpp"
 
 namespace fbsched::train {
 namespace {
 
-using weather::uniform01;
+using util::uniform01;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -121,7 +121,7 @@ DeGeneration DifferentialEvolution::summarize(const DeState& s, bool reseeded) c
 
 DeState DifferentialEvolution::initial(const BatchEvaluator& evaluate) const {
   DeState s;
-  std::mt19937_64 g = weather::make_stream(p_.seed, weather::Stream::kOptimizer, 0);
+  std::mt19937_64 g = util::make_stream(p_.seed, util::Stream::kOptimizer, 0);
   for (int i = 0; i < p_.population; ++i) s.population.push_back(random_point(p_, g));
   // Given points replace the first random ones (drawn all the same, so the others do not depend on them).
   for (std::size_t i = 0; i < p_.initial.size() && i < s.population.size(); ++i)
@@ -146,7 +146,7 @@ bool DifferentialEvolution::done(const DeState& s) const {
 void DifferentialEvolution::step(DeState& s, const BatchEvaluator& evaluate) const {
   const int np = p_.population;
   const std::size_t dim = p_.lower.size();
-  std::mt19937_64 g = weather::make_stream(p_.seed, weather::Stream::kOptimizer, s.generation + 1);
+  std::mt19937_64 g = util::make_stream(p_.seed, util::Stream::kOptimizer, s.generation + 1);
 
   // Ranks for the p-best choice (ties by index: deterministic).
   std::vector<int> order(np);
@@ -158,7 +158,7 @@ void DifferentialEvolution::step(DeState& s, const BatchEvaluator& evaluate) con
   for (int i = 0; i < np; ++i) {
     const int r = uniform_int(g, p_.memory_size);
     // CR ~ N(M_CR, 0.1) clipped to [0, 1]; F ~ Cauchy(M_F, 0.1), redrawn while <= 0, truncated at 1.
-    cr[i] = std::clamp(s.memory_cr[r] + 0.1 * weather::standard_normal(g), 0.0, 1.0);
+    cr[i] = std::clamp(s.memory_cr[r] + 0.1 * util::standard_normal(g), 0.0, 1.0);
     double fi = 0.0;
     for (int tries = 0; tries < 100 && fi <= 0.0; ++tries) fi = cauchy(g, s.memory_f[r], 0.1);
     f[i] = std::clamp(fi, 1e-3, 1.0);

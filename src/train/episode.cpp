@@ -1,5 +1,7 @@
 #include "fbsched/train/episode.hpp"
 
+#include "fbsched/io/model_config.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -22,9 +24,9 @@ EpisodeRunner::EpisodeRunner(const io::SurveyModel& model, scheduler::SchedulerP
 
 EpisodeResult EpisodeRunner::run(
     std::size_t i, const std::vector<double>& theta,
-    const std::function<void(sim::Simulator&, const scheduler::Decision&, const io::VisitRow&)>& hook) const {
+    const std::function<void(sim::Simulator&, const scheduler::Decision&, const sim::VisitRow&)>& hook) const {
   const Episode& e = episodes_.at(i);
-  sim::SimParams sp = sim::sim_params_from(m_.config);
+  sim::SimParams sp = io::sim_params_from(m_.config);
   sp.start_mjd = e.start_mjd;
   sp.explanations = false;
   sp.prefetch = false;  // the episodes of a population already fill the cores
@@ -37,7 +39,7 @@ EpisodeResult EpisodeRunner::run(
   if (caches_[i]) sim.use_conditions_cache(caches_[i]);
   EpisodeResult r;
   r.episode = e;
-  sim.on_visit([&](const scheduler::Decision& d, const io::VisitRow& v) {
+  sim.on_visit([&](const scheduler::Decision& d, const sim::VisitRow& v) {
     r.phi.push_back(d.explanation.chosen.phi);
     r.kinds.push_back(static_cast<int>(d.kind));
     if (hook) hook(sim, d, v);
@@ -48,7 +50,7 @@ EpisodeResult EpisodeRunner::run(
     if (sim.night_times(night).evening_night_mjd >= stop) break;
     sim::NightResult n = sim.run_night(night, stop);
     if (!n.visits.empty()) ++r.nights_observed;
-    for (io::VisitRow& v : n.visits) r.visits.push_back(std::move(v));
+    for (sim::VisitRow& v : n.visits) r.visits.push_back(std::move(v));
   }
   return r;
 }

@@ -29,7 +29,7 @@ class U1 final : public Objective {
   std::string name() const override { return "U1"; }
   double score(const EpisodeResult& e) const override {
     double s = 0.0;
-    for (const io::VisitRow& v : e.visits) s -= v.slew_s + w_ * v.airmass;
+    for (const sim::VisitRow& v : e.visits) s -= v.slew_s + w_ * v.airmass;
     return s;
   }
 
@@ -53,7 +53,7 @@ class DiscountedReward final : public Objective {
   std::string name() const override { return "discounted_reward"; }
   double score(const EpisodeResult& e) const override {
     double s = 0.0, g = 1.0;
-    for (const io::VisitRow& v : e.visits) {
+    for (const sim::VisitRow& v : e.visits) {
       s += g * reward_.reward(v);
       g *= gamma_;
     }
@@ -67,7 +67,7 @@ class DiscountedReward final : public Objective {
 
 metrics::VisitTable table_of(const EpisodeResult& e) {
   metrics::VisitTable t;
-  for (const io::VisitRow& v : e.visits) {
+  for (const sim::VisitRow& v : e.visits) {
     t.ra_deg.push_back(v.ra_deg);
     t.dec_deg.push_back(v.dec_deg);
     t.mjd.push_back(v.mjd);

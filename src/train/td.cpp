@@ -1,5 +1,7 @@
 #include "fbsched/train/td.hpp"
 
+#include "fbsched/io/model_config.hpp"
+
 #include <fmt/format.h>
 
 #include <chrono>
@@ -79,7 +81,7 @@ bool TdLearner::observe(const std::vector<double>& phi, double reward) {
 TdResult train_td(const io::SurveyModel& model, const TdParams& params, const Episode& episode) {
   const auto t0 = std::chrono::steady_clock::now();
   TdLearner learner(params);
-  sim::SimParams sp = sim::sim_params_from(model.config);
+  sim::SimParams sp = io::sim_params_from(model.config);
   sp.start_mjd = episode.start_mjd;
   sp.explanations = false;
   scheduler::SchedulerParams policy = model.scheduler;
@@ -89,7 +91,7 @@ TdResult train_td(const io::SurveyModel& model, const TdParams& params, const Ep
   policy.theta = params.theta0;
   sim::Simulator sim(model, episode.seed, sp, policy);
   std::vector<double> phi;
-  sim.on_visit([&](const scheduler::Decision& d, const io::VisitRow& v) {
+  sim.on_visit([&](const scheduler::Decision& d, const sim::VisitRow& v) {
     if (d.kind != scheduler::DecisionKind::survey || learner.done()) return;
     phi.assign(d.explanation.chosen.phi.begin(), d.explanation.chosen.phi.end());
     if (learner.observe(phi, params.reward.reward(v))) sim.set_theta(learner.theta());

@@ -7,9 +7,14 @@
 
 #include "fbsched/util/csv.hpp"
 #include "fbsched/util/error.hpp"
-#include "fbsched/weather/random.hpp"
+#include "fbsched/util/random.hpp"
 
 namespace fbsched::weather {
+
+using util::Stream;
+using util::make_stream;
+using util::uniform01;
+using util::exponential;
 
 void CloudModelParams::validate() const {
   if (!(usable_fraction > 0.0 && usable_fraction < 1.0))

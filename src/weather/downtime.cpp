@@ -5,9 +5,13 @@
 #include <algorithm>
 
 #include "fbsched/util/error.hpp"
-#include "fbsched/weather/random.hpp"
+#include "fbsched/util/random.hpp"
 
 namespace fbsched::weather {
+
+using util::Stream;
+using util::stream_key;
+using util::key_uniform;
 
 void DowntimeParams::validate() const {
   double total = 0.0;

@@ -7,9 +7,13 @@
 
 #include "fbsched/util/csv.hpp"
 #include "fbsched/util/error.hpp"
-#include "fbsched/weather/random.hpp"
+#include "fbsched/util/random.hpp"
 
 namespace fbsched::weather {
+
+using util::Stream;
+using util::make_stream;
+using util::standard_normal;
 
 void SeeingModelParams::validate() const {
   if (!(median_fwhm500_arcsec > 0.0 && median_fwhm500_arcsec < 10.0))

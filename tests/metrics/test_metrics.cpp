@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "common/scratch.hpp"
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/model_config.hpp"
@@ -143,7 +144,7 @@ TEST(Metrics, ReadsOtherSchedulersDatabases) {
       "visitExposureTime REAL, filter TEXT, airmass REAL, fiveSigmaDepth REAL, night INT, note TEXT)",
       "INSERT INTO observations VALUES (0, 10, -30, 60000.2, 30, 'r', 1.1, 24.2, 0, 'x'), "
       "(1, 10, -30, 60000.1, 30, 'g', 1.2, 24.9, 0, 'y')");
-  const VisitTable t = read_visit_table(path);
+  const VisitTable t = io::read_visit_table(path);
   ASSERT_EQ(t.size(), 2u);
   EXPECT_EQ(t.band[0], 1);  // time order: g first
   EXPECT_TRUE(std::isnan(t.slew_s[0]));
@@ -154,12 +155,12 @@ TEST(Metrics, ReadsOtherSchedulersDatabases) {
               "visitExposureTime REAL, band TEXT, airmass REAL, night INT)",
               "");
   try {
-    read_visit_table(bad);
+    io::read_visit_table(bad);
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("fiveSigmaDepth"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(read_visit_table("/nonexistent.db"), Error);
+  EXPECT_THROW(io::read_visit_table("/nonexistent.db"), Error);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/ops/http_server.hpp"
@@ -67,7 +68,7 @@ struct Moment {
 };
 inline Moment first_moment() {
   const auto model = io::SurveyModel::build(io::Config());
-  sim::Simulator s(*model, 1, sim::sim_params_from(model->config));
+  sim::Simulator s(*model, 1, io::sim_params_from(model->config));
   for (int n = 0;; ++n) {
     if (s.begin_night(n) && s.advance()) {
       const auto& t = s.telescope();

@@ -12,6 +12,7 @@
 #include "common/db_rows.hpp"
 #include "common/scratch.hpp"
 #include "service_fixture.hpp"
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/ops/http_server.hpp"
@@ -214,10 +215,10 @@ TEST(Service, ResumesADatabaseSimulateWroteAndRefusesAnotherConfiguration) {
 
 TEST(Service, ReplayThroughTheServiceIsTheSimulatedSurveyVisitForVisit) {
   const std::string db = fbsched::test::scratch("served.db");
-  std::vector<io::VisitRow> simulated;
+  std::vector<sim::VisitRow> simulated;
   {
     const auto model = io::SurveyModel::build(io::Config());
-    sim::Simulator sim(*model, 3, sim::sim_params_from(model->config));
+    sim::Simulator sim(*model, 3, io::sim_params_from(model->config));
     for (int n = 0; n < 2; ++n) {
       const sim::NightResult r = sim.run_night(n);
       simulated.insert(simulated.end(), r.visits.begin(), r.visits.end());
@@ -236,7 +237,7 @@ TEST(Service, ReplayThroughTheServiceIsTheSimulatedSurveyVisitForVisit) {
     EXPECT_EQ(st.duplicates, 0);
   }
   ASSERT_EQ(rows(db, "SELECT count(*) FROM observations")[0], std::to_string(simulated.size()));
-  for (const io::VisitRow& v : simulated) {
+  for (const sim::VisitRow& v : simulated) {
     // The stored doubles equal the simulated ones exactly (17 significant digits read back as the same
     // double).
     const auto n = rows(

@@ -20,7 +20,7 @@
 #include "fbsched/io/explain.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/io/opsim_db.hpp"
-#include "fbsched/metrics/visit_table.hpp"
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/ops/replay.hpp"
 #include "fbsched/util/error.hpp"
 #include "service_fixture.hpp"
@@ -46,7 +46,7 @@ void expect_readable_by_every_reader(const std::string& db) {
     (void)d.nights();
     (void)d.explanations();
     for (const auto& v : visits) (void)io::explain_visit(d, v.id);
-    const metrics::VisitTable t = metrics::read_visit_table(db);
+    const metrics::VisitTable t = io::read_visit_table(db);
     EXPECT_EQ(t.size(), visits.size());
   } catch (const Error& e) {
     ADD_FAILURE() << "unreadable: " << e.what();

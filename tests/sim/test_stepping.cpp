@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/util/error.hpp"
@@ -64,7 +65,7 @@ TEST(Stepping, AVisitObservedInsteadIsRecordedAndTheNightGoesOnFromIt) {
   ASSERT_TRUE(d.ok());
   const double t0 = s.now_mjd();
   const int visits_before = s.feature_state().visits(d.cell, d.band == 1 ? 2 : 1);
-  io::VisitRow v;
+  sim::VisitRow v;
   v.ra_deg = d.ra_rad * 180.0 / M_PI;
   v.dec_deg = d.dec_rad * 180.0 / M_PI;
   v.band = d.band == 1 ? 'r' : 'g';
@@ -73,7 +74,7 @@ TEST(Stepping, AVisitObservedInsteadIsRecordedAndTheNightGoesOnFromIt) {
       v.cloud = NAN;
   v.nexp = 0;
   v.note = "ToO";
-  const io::VisitRow& row = s.observe(v);
+  const sim::VisitRow& row = s.observe(v);
   EXPECT_EQ(row.reason, "observed");
   EXPECT_EQ(row.note, "ToO");
   EXPECT_DOUBLE_EQ(row.mjd, t0 + 120.0 / 86400.0);
@@ -84,15 +85,15 @@ TEST(Stepping, AVisitObservedInsteadIsRecordedAndTheNightGoesOnFromIt) {
   EXPECT_GT(s.now_mjd(), row.mjd);
   EXPECT_EQ(s.night_so_far().explanations.back().kind, "observed");
   // Time runs one way, and nothing impossible is recorded.
-  io::VisitRow early = v;
+  sim::VisitRow early = v;
   early.mjd = t0;
   EXPECT_THROW(s.observe(early), Error);
-  io::VisitRow below = v;
+  sim::VisitRow below = v;
   below.mjd = NAN;
   below.dec_deg = -v.dec_deg;
   below.ra_deg = std::fmod(v.ra_deg + 180.0, 360.0);
   EXPECT_THROW(s.observe(below), Error);
-  io::VisitRow bad = v;
+  sim::VisitRow bad = v;
   bad.mjd = NAN;
   bad.dec_deg = 91.0;
   EXPECT_THROW(s.observe(bad), Error);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <set>
 
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/sim/summary.hpp"
@@ -16,8 +17,8 @@ namespace {
 
 struct SurveyRun {
   std::unique_ptr<io::SurveyModel> model;
-  std::vector<io::VisitRow> visits;
-  std::vector<io::NightRow> nights;
+  std::vector<sim::VisitRow> visits;
+  std::vector<sim::NightRow> nights;
   Summary summary;
 };
 
@@ -85,7 +86,7 @@ TEST(SurveyBalance, FirstFilterOfANightIsThePolicysChoice) {
   const SurveyRun& run = thirty_nights();
   std::set<char> first_bands;
   int night = -1;
-  for (const io::VisitRow& v : run.visits) {
+  for (const sim::VisitRow& v : run.visits) {
     if (v.night == night) continue;
     night = v.night;
     first_bands.insert(v.band);

@@ -8,8 +8,8 @@
 namespace fbsched::train {
 namespace {
 
-std::vector<io::VisitRow> visits_with_slews(int n, const char* program = "FBS") {
-  std::vector<io::VisitRow> v(n);
+std::vector<sim::VisitRow> visits_with_slews(int n, const char* program = "FBS") {
+  std::vector<sim::VisitRow> v(n);
   for (int i = 0; i < n; ++i) {
     v[i].slew_s = 1.0 + i;  // 1, 2, ..., n seconds (in reverse order, to check the sort)
     v[i].program = program;
@@ -26,14 +26,14 @@ TEST(CalibrateS1, EightyPercentOfVisitedPhi1InUnitInterval) {
   EXPECT_EQ(c.visits, 100);
   // The rule itself: with Phi1 = s1 * slew_min, exactly 80 percent of the visits have Phi1 <= 1.
   int inside = 0;
-  for (const io::VisitRow& v : visits_with_slews(100))
+  for (const sim::VisitRow& v : visits_with_slews(100))
     inside += c.s1_per_min * v.slew_s / 60.0 <= 1.0 + 1e-12;
   EXPECT_EQ(inside, 80);
   EXPECT_DOUBLE_EQ(calibrate_s1(visits_with_slews(100), 0.5).quantile_s, 50.0);
 }
 
 TEST(CalibrateS1, DeepDrillingLeftOutAndErrors) {
-  std::vector<io::VisitRow> v = visits_with_slews(10);
+  std::vector<sim::VisitRow> v = visits_with_slews(10);
   const auto dd = visits_with_slews(50, "DD");
   v.insert(v.end(), dd.begin(), dd.end());
   EXPECT_EQ(calibrate_s1(v).visits, 10);

@@ -20,7 +20,7 @@ const io::SurveyModel& model() {
 EpisodeResult hand_episode() {
   EpisodeResult e;
   for (auto [slew, x] : {std::pair{5.0, 1.1}, std::pair{120.0, 1.3}, std::pair{30.0, 1.0}}) {
-    io::VisitRow v;
+    sim::VisitRow v;
     v.slew_s = slew;
     v.airmass = x;
     v.band = 'r';
@@ -56,8 +56,8 @@ TEST(Objective, CappedTermsCountUpToTheirCap) {
   EXPECT_THROW(make_objective("U2@:1", ctx()), Error);
 }
 
-io::VisitRow visit_at(double ra, double dec, char band, double mjd, int night = 0) {
-  io::VisitRow v;
+sim::VisitRow visit_at(double ra, double dec, char band, double mjd, int night = 0) {
+  sim::VisitRow v;
   v.ra_deg = ra;
   v.dec_deg = dec;
   v.band = band;
@@ -159,7 +159,7 @@ TEST(Episode, HoursCutTheFirstNight) {
   const EpisodeResult e = r.run(0, model().scheduler.theta);
   ASSERT_FALSE(e.visits.empty());
   const double first = e.visits.front().mjd;
-  for (const io::VisitRow& v : e.visits) EXPECT_LE(v.mjd, first + 2.0 / 24.0 + 1e-3);
+  for (const sim::VisitRow& v : e.visits) EXPECT_LE(v.mjd, first + 2.0 / 24.0 + 1e-3);
   EXPECT_LT(e.visits.size(), 260u);  // ~2 h at ~40 s a visit
 }
 

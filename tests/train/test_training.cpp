@@ -31,7 +31,7 @@ TEST(Training, TrainedThetaBeatsTheta0OnHeldOutEpisodes) {
   const ThetaObjective held(
       *model, {{model->start_mjd + 120, 2, 0.0, 101}, {model->start_mjd + 200, 2, 0.0, 102}}, "U2");
   const std::vector<double> theta0(model->scheduler.theta.size(), 5.0);
-  const std::vector<double> v = parallel_map(2, 2, [&](int i) { return held(i == 0 ? theta0 : best); });
+  const std::vector<double> v = util::parallel_map(2, 2, [&](int i) { return held(i == 0 ? theta0 : best); });
   EXPECT_GT(v[1], v[0]) << "theta0 " << v[0] << " trained " << v[1];
 }
 

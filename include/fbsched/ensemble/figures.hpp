@@ -9,26 +9,15 @@
 #include <vector>
 
 #include "fbsched/ensemble/stats.hpp"
+#include "fbsched/metrics/figures.hpp"
 
 namespace fbsched::ensemble {
 
-using Figures = std::map<std::string, double>;  // NaN: the realisation does not have it (e.g. no visit)
-
-// The numeric leaves of a metrics document (arrays, i.e. histograms, are left out; null is NaN).
-Figures flatten_figures(const nlohmann::json& metrics);
-
-// One simulated survey of the ensemble: a configuration (by its label, "A" or "B") under one weather seed.
-struct Realisation {
-  std::string label;
-  std::uint64_t seed = 0;
-  Figures figures;
-  double wall_s = 0.0;  // this run's share of the ensemble's wall time (not part of the summary)
-  // The fingerprint of the ensemble it belongs to (its manifest: configurations, nights, start, metrics
-  // grid), so a record copied from another ensemble is never mixed in on a resume (issue 23).
-  std::string ensemble;
-  nlohmann::json to_json() const;
-  static Realisation from_json(const nlohmann::json& j);
-};
+// The record of one realisation and its figures (metrics/figures.hpp, where the report reads them too).
+using metrics::Figures;
+using metrics::flatten_figures;
+using metrics::headline_figures;
+using metrics::Realisation;
 
 struct Configuration {
   std::string label, path, hash;  // path "" for the built-in defaults
@@ -48,8 +37,5 @@ std::string realisations_csv(const std::vector<Realisation>& realisations);
 
 // The headline figures of a summary as a text table (means with their intervals, and B - A).
 std::string format_summary_table(const nlohmann::json& summary);
-
-// The figures a table or report leads with: Table 5, pairs, gaps, visits per band, Table 6 cells.
-std::vector<std::string> headline_figures(const nlohmann::json& figures);
 
 }  // namespace fbsched::ensemble

@@ -8,6 +8,7 @@
 #include "fbsched/scheduler/params.hpp"
 #include "fbsched/sky/conditions.hpp"
 #include "fbsched/sky/footprint.hpp"
+#include "fbsched/sim/simulator.hpp"
 #include "fbsched/sky/grid.hpp"
 #include "fbsched/weather/weather.hpp"
 
@@ -28,6 +29,8 @@ weather::WeatherParams weather_params_from(const Config& c);
 observatory::ObservatoryParams observatory_params_from(const Config& c);
 // The scheduler and deep_drilling sections; plug-in names are checked against the registry.
 scheduler::SchedulerParams scheduler_params_from(const Config& c);
+// Section sim: the night loop's steps and first filter.
+sim::SimParams sim_params_from(const Config& c);
 // Metrics on a HEALPix evaluation grid of the given nside (a power of two, 1-1024) with the configuration's
 // field of view, footprint and reference depths.
 metrics::MetricsParams metrics_params_from(const Config& c, int nside);

@@ -11,40 +11,14 @@
 #include <utility>
 #include <vector>
 
+#include "fbsched/sim/records.hpp"
+
 namespace fbsched::io {
 
-struct VisitRow {
-  std::int64_t id = 0;
-  double ra_deg = 0, dec_deg = 0, mjd = 0, exposure_s = 0;
-  char band = 'r';
-  double rot_sky_deg = 0;
-  int nexp = 2;
-  double airmass = 0, fwhm500 = 0, fwhm_eff = 0, fwhm_geom = 0, sky_mag = 0;
-  int night = 0;
-  double slew_s = 0, visit_s = 0, slew_distance_deg = 0, m5 = 0, alt_deg = 0, az_deg = 0, pa_deg = 0,
-         cloud = 0;
-  double moon_alt = 0, sun_alt = 0, moon_az = 0, sun_az = 0, moon_ra = 0, moon_dec = 0, sun_ra = 0,
-         sun_dec = 0;
-  double moon_distance = 0, solar_elong = 0, moon_phase = 0, lst_deg = 0, cum_tel_az_deg = 0, rot_tel_deg = 0;
-  std::string note, target_name, reason, program;
-};
-
-struct ExplanationRow {
-  std::int64_t id = 0;
-  std::string kind;
-  int cell = -1;
-  int dd_field = -1;
-  double cost = 0;
-  std::string phi, features, excluded, candidates;  // JSON arrays ("" for candidates when not kept)
-};
-
-struct NightRow {
-  int night = 0;
-  double start_mjd = 0, end_mjd = 0;
-  std::string status;  // observed, cloudy, downtime
-  int visits = 0;
-  double open_s = 0;  // night time with the dome open
-};
+// The records stored (sim/records.hpp), by their storage's names too.
+using sim::ExplanationRow;
+using sim::NightRow;
+using sim::VisitRow;
 
 class OpsimDb {
  public:

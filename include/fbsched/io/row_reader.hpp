@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "fbsched/io/visit_rules.hpp"
+#include "fbsched/sim/record_rules.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::io {
@@ -28,7 +28,7 @@ class RowReader {
   // A finite number in [lo, hi]; NULL gives NaN when nullable, else an error.
   double real(int col, const char* name, double lo, double hi, bool nullable = false) const;
   // The same with the column's rule from the shared table (visit_rules.hpp).
-  double real(int col, const ColumnRule& r, bool nullable = false) const {
+  double real(int col, const sim::ColumnRule& r, bool nullable = false) const {
     return real(col, r.name.data(), r.lo, r.hi, nullable);
   }
   // An integer in [lo, hi] (a REAL holding an integral value is accepted).

@@ -1,5 +1,6 @@
 #pragma once
-// The visits of any OpSim-format database (ours or rubin_scheduler's), column by column, for the metrics.
+// The visits of any OpSim-format database (ours or rubin_scheduler's), column by column, for the metrics
+// (read by io::read_visit_table: the metrics know nothing of SQLite).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -16,16 +17,5 @@ struct VisitTable {
   std::string first_skipped;
   std::size_t size() const { return mjd.size(); }
 };
-
-struct ReadOptions {
-  // A row with a bad value (NULL, text or non-finite where a number belongs, out of range, unknown band) is
-  // an error naming its table, row and column; with skip_bad_rows it is left out and counted instead.
-  bool skip_bad_rows = false;
-};
-
-// Reads the observations table, in time order. Accepts `filter` when `band` is absent; a missing needed
-// column is an error naming it. Optional columns (seeingFwhmEff, altitude, azimuth, slewTime, visitTime) read
-// as NaN.
-VisitTable read_visit_table(const std::string& path, const ReadOptions& options = {});
 
 }  // namespace fbsched::metrics

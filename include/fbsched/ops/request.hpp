@@ -17,11 +17,11 @@ namespace fbsched::ops {
 struct ReportedVisit {
   double mjd = 0.0, ra_deg = 0.0, dec_deg = 0.0;
   char band = 'r';
-  std::vector<std::pair<double io::VisitRow::*, double>> numbers;  // given columns
+  std::vector<std::pair<double sim::VisitRow::*, double>> numbers;  // given columns
   std::optional<int> nexp;
-  std::vector<std::pair<std::string io::VisitRow::*, std::string>> texts;
+  std::vector<std::pair<std::string sim::VisitRow::*, std::string>> texts;
   // The given columns over the models' row.
-  void apply(io::VisitRow& row) const;
+  void apply(sim::VisitRow& row) const;
 };
 
 // A request body as JSON: anything that is not (bad syntax, a number out of double's range such as 1e400,

@@ -22,7 +22,7 @@
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/ops/decision_thread.hpp"
 #include "fbsched/sim/simulator.hpp"
-#include "fbsched/sim/survey_output.hpp"
+#include "fbsched/io/survey_output.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::ops {
@@ -65,6 +65,7 @@ class Service {
   };
   std::string decision_id(int night, double mjd, const scheduler::Decision& d) const;
   std::optional<ParsedDecisionId> parse_decision_id(const std::string& id) const;
+  scheduler::Decision decision_from_id(const ParsedDecisionId& id) const;
 
   io::Config config_;
   std::uint64_t seed_;
@@ -72,7 +73,7 @@ class Service {
   std::mutex state_mutex_, db_mutex_, recent_mutex_;
   DecisionThread decisions_;
   std::unique_ptr<sim::Simulator> sim_;
-  std::unique_ptr<sim::SurveyOutput> out_;
+  std::unique_ptr<io::SurveyOutput> out_;
   std::deque<Remembered> recent_;
   int next_night_row_ = 0;          // the first night without a row in table nights
   double last_visit_mjd_ = -1e300;  // the latest reported visit's start

@@ -7,13 +7,13 @@
 #include <vector>
 
 #include "fbsched/metrics/metrics.hpp"
-#include "fbsched/metrics/visit_table.hpp"
+#include "fbsched/io/visit_table_reader.hpp"
 
 namespace fbsched::report {
 
 std::vector<std::string> write_compare_report(const std::string& a_db, const std::string& b_db,
                                               const std::string& out_dir,
                                               const metrics::MetricsParams& params,
-                                              const metrics::ReadOptions& read = {});
+                                              const io::ReadOptions& read = {});
 
 }  // namespace fbsched::report

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "fbsched/metrics/metrics.hpp"
-#include "fbsched/metrics/visit_table.hpp"
+#include "fbsched/io/visit_table_reader.hpp"
 
 namespace fbsched::report {
 
@@ -21,7 +21,7 @@ struct ReportOptions {
 // Writes the report of the database at db_path into out_dir (created if needed); returns the files written.
 std::vector<std::string> write_report(const std::string& db_path, const std::string& out_dir,
                                       const metrics::MetricsParams& params,
-                                      const metrics::ReadOptions& read = {},
+                                      const io::ReadOptions& read = {},
                                       const ReportOptions& options = {});
 
 }  // namespace fbsched::report

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "fbsched/astro/almanac.hpp"
-#include "fbsched/io/opsim_db.hpp"
-#include "fbsched/io/survey_model.hpp"
+#include "fbsched/sim/records.hpp"
+#include "fbsched/sim/survey_model.hpp"
 #include "fbsched/scheduler/scheduler.hpp"
 #include "fbsched/sim/conditions_cache.hpp"
 #include "fbsched/weather/weather.hpp"
@@ -37,9 +37,9 @@ struct SimParams {
 };
 
 struct NightResult {
-  io::NightRow row;
-  std::vector<io::VisitRow> visits;
-  std::vector<io::ExplanationRow> explanations;
+  sim::NightRow row;
+  std::vector<sim::VisitRow> visits;
+  std::vector<sim::ExplanationRow> explanations;
   double decide_s = 0.0;  // wall time in the scheduler
   int decisions = 0;
   std::vector<float> decision_ms;  // each decision's time in the scheduler
@@ -47,9 +47,9 @@ struct NightResult {
 
 class Simulator {
  public:
-  Simulator(const io::SurveyModel& model, std::uint64_t seed, SimParams params);
+  Simulator(const sim::SurveyModel& model, std::uint64_t seed, SimParams params);
   // The same with another policy (theta, basis functions, constraints) than the model's.
-  Simulator(const io::SurveyModel& model, std::uint64_t seed, SimParams params,
+  Simulator(const sim::SurveyModel& model, std::uint64_t seed, SimParams params,
             const scheduler::SchedulerParams& policy);
 
   // Conditions snapshots from (and into) a cache shared with other simulations of the same nights.
@@ -59,13 +59,13 @@ class Simulator {
   // visits are the same as without it, bit for bit. No prefetch then (the other cores run the others).
   void use_sky_cache(std::shared_ptr<SkyCache> cache) { sky_cache_ = std::move(cache); }
   // Called after every visit, before the next decision (training updates theta here).
-  using VisitHook = std::function<void(const scheduler::Decision&, const io::VisitRow&)>;
+  using VisitHook = std::function<void(const scheduler::Decision&, const sim::VisitRow&)>;
   void on_visit(VisitHook hook) { hook_ = std::move(hook); }
   // Replaces theta from the next decision on.
   void set_theta(const std::vector<double>& theta) { scheduler_.set_theta(theta); }
 
   // Rebuilds the feature state from recorded visits (a resumed run) and sets the next visit id.
-  void replay(const std::vector<io::VisitRow>& visits, const std::vector<io::ExplanationRow>& explanations);
+  void replay(const std::vector<sim::VisitRow>& visits, const std::vector<sim::ExplanationRow>& explanations);
 
   // One night, or its part before stop_mjd: begin_night, then next_decision and execute until next_decision
   // says the night is over, then end_night.
@@ -87,7 +87,7 @@ class Simulator {
   // Records a visit the telescope made instead of the last decision: at v.mjd (not before the current time)
   // in band v.band at (v.ra_deg, v.dec_deg) for v.exposure_s; the simulator fills in the rest of the row from
   // its models (fields given as NaN), updates the feature state and the telescope, and returns the row.
-  const io::VisitRow& observe(io::VisitRow v);
+  const sim::VisitRow& observe(sim::VisitRow v);
   NightResult end_night();
   bool in_night() const { return night_.active; }
   double now_mjd() const { return night_.t; }
@@ -126,11 +126,11 @@ class Simulator {
   scheduler::Decision decide_at(double mjd, const observatory::TelescopeState& telescope,
                                 const Measured& measured, double* retry_mjd);
   // A reported visit into the feature state, beginning its night if it is a new one (night order only).
-  void record_reported(const io::VisitRow& v, int cell, int dd_field);
+  void record_reported(const sim::VisitRow& v, int cell, int dd_field);
   // The models' row for a visit at mjd of (ra, dec) in band: conditions, depth, Sun and Moon (slew fields 0).
-  io::VisitRow model_visit(double mjd, double ra_deg, double dec_deg, int band, const Measured& measured);
+  sim::VisitRow model_visit(double mjd, double ra_deg, double dec_deg, int band, const Measured& measured);
   // The seeing and cloud the models give at mjd (fwhm500 and cloud of the row; measured values win).
-  io::VisitRow model_visit_weather(double mjd, const Measured& measured);
+  sim::VisitRow model_visit_weather(double mjd, const Measured& measured);
   // The filters in the camera on a night (swapped in daytime by the Moon's illumination at sunset).
   observatory::BandMask loaded_for(int night) const;
   // The night index of a moment.
@@ -150,12 +150,12 @@ class Simulator {
   };
   void refresh_conditions();
   void wait_for_next();
-  io::VisitRow visit_row(const scheduler::Decision& d, const observatory::Slew& s, double t_start,
+  sim::VisitRow visit_row(const scheduler::Decision& d, const observatory::Slew& s, double t_start,
                          double visit_s);
-  void record(const scheduler::Decision& d, io::VisitRow v, double alt_rad, double az_rad,
+  void record(const scheduler::Decision& d, sim::VisitRow v, double alt_rad, double az_rad,
               const observatory::Slew& s, double t_end);
 
-  const io::SurveyModel& m_;
+  const sim::SurveyModel& m_;
   std::uint64_t seed_;
   SimParams params_;
   astro::Almanac almanac_;
@@ -188,10 +188,14 @@ class Simulator {
   void ensure_state_night(int night);
 };
 
+// The explanation row of a decision, for visit visit_id (one conversion for the simulator and the service):
+// kind, cell, field and cost, and with details the basis-function values, features, exclusions by
+// constraint and the kept candidates, as JSON arrays.
+ExplanationRow explanation_row(const scheduler::Decision& d, std::int64_t visit_id, bool details = true);
+
 // A visit's conditions columns (airmass, seeing, sky, m5, alt/az, Sun and Moon, LST) from the models.
-void fill_conditions(io::VisitRow& v, const sky::PointConditions& pc, const astro::Frame& frame,
+void fill_conditions(sim::VisitRow& v, const sky::PointConditions& pc, const astro::Frame& frame,
                      double ra_rad, double dec_rad, int band);
 
-SimParams sim_params_from(const io::Config& c);
 
 }  // namespace fbsched::sim

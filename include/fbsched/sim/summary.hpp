@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "fbsched/io/opsim_db.hpp"
-#include "fbsched/io/survey_model.hpp"
+#include "fbsched/sim/records.hpp"
+#include "fbsched/sim/survey_model.hpp"
 
 namespace fbsched::sim {
 
@@ -42,9 +42,8 @@ struct Summary {
   double footprint_balance() const;
 };
 
-Summary summarize(const io::OpsimDb& db, const io::SurveyModel& model);
-Summary summarize(const std::vector<io::VisitRow>& visits, const std::vector<io::NightRow>& nights,
-                  const io::SurveyModel& model);
+Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<sim::NightRow>& nights,
+                  const sim::SurveyModel& model);
 std::string format_summary(const Summary& s);
 
 }  // namespace fbsched::sim

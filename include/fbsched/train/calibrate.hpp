@@ -17,6 +17,6 @@ struct S1Calibration {
 };
 
 // From the visits of a simulated survey; quantile in (0, 1). Throws Error without survey visits.
-S1Calibration calibrate_s1(const std::vector<io::VisitRow>& visits, double quantile = 0.8);
+S1Calibration calibrate_s1(const std::vector<sim::VisitRow>& visits, double quantile = 0.8);
 
 }  // namespace fbsched::train

@@ -20,7 +20,7 @@ struct Episode {
 
 struct EpisodeResult {
   Episode episode;
-  std::vector<io::VisitRow> visits;
+  std::vector<sim::VisitRow> visits;
   std::vector<std::vector<float>> phi;  // the chosen pair's basis functions, per visit
   std::vector<int> kinds;               // scheduler::DecisionKind per visit
   int nights_observed = 0;
@@ -42,7 +42,7 @@ class EpisodeRunner {
   // change theta through the simulator (TD learning).
   EpisodeResult run(std::size_t i, const std::vector<double>& theta,
                     const std::function<void(sim::Simulator&, const scheduler::Decision&,
-                                             const io::VisitRow&)>& hook = {}) const;
+                                             const sim::VisitRow&)>& hook = {}) const;
 
  private:
   const io::SurveyModel& m_;

@@ -18,7 +18,7 @@ namespace fbsched::train {
 struct RewardParams {
   double slew_per_min = 1.0;
   double airmass = 1.0;
-  double reward(const io::VisitRow& v) const {
+  double reward(const sim::VisitRow& v) const {
     return -(slew_per_min * v.slew_s / 60.0 + airmass * v.airmass);
   }
 };

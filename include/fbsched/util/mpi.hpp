@@ -1,14 +1,17 @@
 #pragma once
-// Distributed evaluation over MPI ranks (Debian Open MPI): `mpirun -np K fbsched train de ...` starts K
+// Distributed evaluation over MPI ranks (Debian Open MPI): `mpirun -np K fbsched train de ...` (or `fbsched ensemble`) starts K
 // copies of the same command line; rank 0 runs the optimizer and every rank evaluates its share of each batch
 // (point i on rank i mod K, on its own threads). Values go back to rank 0 in their slots, so the result is
 // the same for any K. Without mpirun (or in a build without MPI) the session is inactive: one process.
 #include <string>
 #include <vector>
 
-#include "fbsched/train/de.hpp"
+#include <functional>
 
-namespace fbsched::train {
+namespace fbsched::util {
+
+// Evaluates a batch of points (each a vector of numbers) into one value each.
+using BatchEvaluator = std::function<std::vector<double>(const std::vector<std::vector<double>>&)>;
 
 class MpiSession {
  public:
@@ -41,4 +44,4 @@ class MpiSession {
   int rank_ = 0, size_ = 1;
 };
 
-}  // namespace fbsched::train
+}  // namespace fbsched::util

@@ -1,4 +1,4 @@
-#include "fbsched/train/mpi.hpp"
+#include "fbsched/util/mpi.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,7 +9,9 @@
 #include <mpi.h>
 #endif
 
-namespace fbsched::train {
+namespace fbsched::util {
+
+using Vector = std::vector<double>;
 
 #ifdef FBSCHED_HAVE_MPI
 namespace {
@@ -159,4 +161,4 @@ void MpiSession::abort(int code) const {
 
 #endif
 
-}  // namespace fbsched::train
+}  // namespace fbsched::util

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <random>
 
-namespace fbsched::weather {
+namespace fbsched::util {
 
 // Component identifiers: one independent stream family per model.
 enum class Stream : std::uint64_t { kSeeing = 1, kClouds = 2, kDowntime = 3, kDither = 4, kOptimizer = 5 };
@@ -45,4 +45,4 @@ inline double exponential(std::mt19937_64& g, double mean) {
   return -mean * std::log(1.0 - uniform01(g));
 }
 
-}  // namespace fbsched::weather
+}  // namespace fbsched::util

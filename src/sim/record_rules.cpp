@@ -1,4 +1,4 @@
-#include "fbsched/io/visit_rules.hpp"
+#include "fbsched/sim/record_rules.hpp"
 
 #include <fmt/format.h>
 
@@ -6,10 +6,10 @@
 #include <string>
 #include <type_traits>
 
-#include "fbsched/io/opsim_columns.hpp"
+#include "fbsched/sim/record_columns.hpp"
 #include "fbsched/util/error.hpp"
 
-namespace fbsched::io {
+namespace fbsched::sim {
 namespace {
 
 void check_number(const ColumnRule& r, double v) {
@@ -63,4 +63,4 @@ void check_explanation_row(const ExplanationRow& e) {
   for (const auto* t : {&e.kind, &e.phi, &e.features, &e.excluded, &e.candidates}) check_text("explanation", *t);
 }
 
-}  // namespace fbsched::io
+}  // namespace fbsched::sim

@@ -1,4 +1,4 @@
-#include "fbsched/sim/survey_output.hpp"
+#include "fbsched/io/survey_output.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -10,11 +10,11 @@
 #include <map>
 #include <unordered_set>
 
-#include "fbsched/io/visit_rules.hpp"
-#include "fbsched/sim/run_info.hpp"
+#include "fbsched/sim/record_rules.hpp"
+#include "fbsched/io/run_info.hpp"
 #include "fbsched/util/error.hpp"
 
-namespace fbsched::sim {
+namespace fbsched::io {
 namespace {
 
 // Keys an adjusted resume may change: the policy (paper: adjustability), i.e. the scheduler and deep
@@ -63,10 +63,10 @@ std::string partial_path(const std::string& out) {
 // Resume trusts nothing read back (issue 13): the nights are 0..N-1 with the times this configuration
 // gives them, every visit belongs to one of them, and the run is not being shortened. Returns the first
 // night to simulate.
-int check_resumable(const io::OpsimDb& db, const Simulator& sim, int nights) {
-  const std::vector<io::NightRow> rows = db.nights();
+int check_resumable(const io::OpsimDb& db, const sim::Simulator& sim, int nights) {
+  const std::vector<sim::NightRow> rows = db.nights();
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const io::NightRow& r = rows[i];
+    const sim::NightRow& r = rows[i];
     if (r.night != static_cast<int>(i))
       throw Error(fmt::format("cannot resume {}: table nights has night {} where night {} belongs", db.path(),
                               r.night, i));
@@ -91,18 +91,18 @@ int check_resumable(const io::OpsimDb& db, const Simulator& sim, int nights) {
 
 }  // namespace
 
-SurveyOutput::SurveyOutput(const std::string& out, const io::Config& config, const io::SurveyModel& model,
-                           Simulator& sim, std::uint64_t seed, const SurveyOutputOptions& o)
+SurveyOutput::SurveyOutput(const std::string& out, const io::Config& config, const sim::SurveyModel& model,
+                           sim::Simulator& sim, std::uint64_t seed, const SurveyOutputOptions& o)
     : out_(out), partial_(partial_path(out)) {
   if (out.empty()) throw Error("--out is required");
   if (o.adjust && !o.resume) throw Error("--adjust needs --resume");
   if (o.resume && o.force) throw Error("give --resume or --force, not both");
   // The survey's nights inside the dates a database holds (a start in the year 1000 was simulated and then
   // refused by its own reader).
-  if (!(model.start_mjd >= io::kMinMjd && model.start_mjd + o.nights <= io::kMaxMjd))
+  if (!(model.start_mjd >= sim::kMinMjd && model.start_mjd + o.nights <= sim::kMaxMjd))
     throw Error(fmt::format("the survey start MJD {:.1f} is outside the supported dates (MJD {:g} to {:g}, "
                             "1585 to 2406)",
-                            model.start_mjd, io::kMinMjd, io::kMaxMjd - o.nights));
+                            model.start_mjd, sim::kMinMjd, sim::kMaxMjd - o.nights));
   const auto info = run_info(config, seed, model.start_mjd, sim.scheduler());
   check_output_directory(out);
   // One writer per output for the whole run; then nothing at the output changes until a night is committed.
@@ -139,7 +139,7 @@ SurveyOutput::SurveyOutput(const std::string& out, const io::Config& config, con
   }
 }
 
-void SurveyOutput::resume_existing(const std::string& out, Simulator& sim, const SurveyOutputOptions& o,
+void SurveyOutput::resume_existing(const std::string& out, sim::Simulator& sim, const SurveyOutputOptions& o,
                                    const std::vector<std::pair<std::string, std::string>>& info) {
   db_.emplace(io::OpsimDb::open(out, true));
   // Everything but the survey length must match; with adjust, the policy may change.
@@ -171,12 +171,12 @@ void SurveyOutput::resume_existing(const std::string& out, Simulator& sim, const
   // The state of the completed nights, checked (rows, then cells and fields against this grid) before
   // anything is written back.
   {
-    std::vector<io::VisitRow> done = db_->visits();
-    std::vector<io::ExplanationRow> why = db_->explanations();
-    if (!o.keep_partial_night) std::erase_if(done, [&](const io::VisitRow& v) { return v.night >= first_; });
+    std::vector<sim::VisitRow> done = db_->visits();
+    std::vector<sim::ExplanationRow> why = db_->explanations();
+    if (!o.keep_partial_night) std::erase_if(done, [&](const sim::VisitRow& v) { return v.night >= first_; });
     std::unordered_set<std::int64_t> ids;
-    for (const io::VisitRow& v : done) ids.insert(v.id);
-    std::erase_if(why, [&](const io::ExplanationRow& e) { return !ids.count(e.id); });
+    for (const sim::VisitRow& v : done) ids.insert(v.id);
+    std::erase_if(why, [&](const sim::ExplanationRow& e) { return !ids.count(e.id); });
     try {
       sim.replay(done, why);
     } catch (const Error& e) {
@@ -211,7 +211,7 @@ SurveyOutput::~SurveyOutput() {
   for (const char* ext : {"", "-journal"}) std::filesystem::remove(partial_ + ext, ec);
 }
 
-void SurveyOutput::write_night(const NightResult& r) {
+void SurveyOutput::write_night(const sim::NightResult& r) {
   db_->write_night(r.visits, r.explanations, r.row);
   if (!in_place_) place();
 }
@@ -231,4 +231,11 @@ void SurveyOutput::finish() {
   db_->finish();
 }
 
-}  // namespace fbsched::sim
+sim::SurveyRun::StoreFactory database_store(std::string out, const Config& config, const sim::SurveyModel& model,
+                                            std::uint64_t seed, SurveyOutputOptions options) {
+  return [out = std::move(out), &config, &model, seed, options](sim::Simulator& sim) {
+    return std::make_unique<SurveyOutput>(out, config, model, sim, seed, options);
+  };
+}
+
+}  // namespace fbsched::io

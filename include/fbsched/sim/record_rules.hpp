@@ -6,9 +6,9 @@
 #include <array>
 #include <string_view>
 
-#include "fbsched/io/opsim_db.hpp"
+#include "fbsched/sim/records.hpp"
 
-namespace fbsched::io {
+namespace fbsched::sim {
 
 struct ColumnRule {
   std::string_view name;
@@ -89,4 +89,4 @@ inline constexpr std::array<std::string_view, 41> kObservationColumns = {
     "cummTelAz",      "rotTelPos",     "scheduler_note", "target_name",         "observation_reason",
     "science_program"};
 
-}  // namespace fbsched::io
+}  // namespace fbsched::sim

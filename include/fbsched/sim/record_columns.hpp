@@ -5,15 +5,15 @@
 #include <cstdint>
 #include <string>
 
-#include "fbsched/io/opsim_db.hpp"
+#include "fbsched/sim/records.hpp"
 
-namespace fbsched::io {
+namespace fbsched::sim {
 
 // Every OpSim column (REFERENCE.md section 11) of a visit: f(name, getter) in the schema's order, the
 // getter returning the column's C++ value (a number of the column's numpy type, or a string).
 template <typename F>
 void for_each_column(F&& f) {
-  using R = io::VisitRow;
+  using R = sim::VisitRow;
   f("observationId", [](const R& r) { return static_cast<std::int64_t>(r.id); });
   f("fieldRA", [](const R& r) { return static_cast<double>(r.ra_deg); });
   f("fieldDec", [](const R& r) { return static_cast<double>(r.dec_deg); });
@@ -57,4 +57,4 @@ void for_each_column(F&& f) {
   f("science_program", [](const R& r) { return r.program; });
 }
 
-}  // namespace fbsched::io
+}  // namespace fbsched::sim

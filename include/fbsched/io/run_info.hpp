@@ -9,7 +9,7 @@
 #include "fbsched/io/config.hpp"
 #include "fbsched/scheduler/scheduler.hpp"
 
-namespace fbsched::sim {
+namespace fbsched::io {
 
 using InfoRows = std::vector<std::pair<std::string, std::string>>;
 
@@ -21,4 +21,4 @@ InfoRows run_info(const io::Config& config, std::uint64_t seed, double start_mjd
 // The policy in force from a night on (policy.from_night.NNNNNN.*), for `fbsched explain` after an --adjust.
 InfoRows policy_info(int night, const scheduler::Scheduler& s);
 
-}  // namespace fbsched::sim
+}  // namespace fbsched::io

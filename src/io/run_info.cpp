@@ -1,10 +1,10 @@
-#include "fbsched/sim/run_info.hpp"
+#include "fbsched/io/run_info.hpp"
 
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
-namespace fbsched::sim {
+namespace fbsched::io {
 
 InfoRows run_info(const io::Config& config, std::uint64_t seed, double start_mjd,
                   const scheduler::Scheduler& s) {
@@ -26,4 +26,4 @@ InfoRows policy_info(int night, const scheduler::Scheduler& s) {
           {p + "constraints", nlohmann::json(s.constraint_names()).dump()}};
 }
 
-}  // namespace fbsched::sim
+}  // namespace fbsched::io

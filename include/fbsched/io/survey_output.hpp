@@ -13,11 +13,12 @@
 
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/opsim_db.hpp"
-#include "fbsched/io/survey_model.hpp"
+#include "fbsched/sim/survey_model.hpp"
 #include "fbsched/sim/simulator.hpp"
+#include "fbsched/sim/survey_run.hpp"
 #include "fbsched/util/file_lock.hpp"
 
-namespace fbsched::sim {
+namespace fbsched::io {
 
 struct SurveyOutputOptions {
   int nights = 365;     // the survey's length (a resume never shortens it)
@@ -30,32 +31,34 @@ struct SurveyOutputOptions {
   bool place_now = false;
 };
 
-class SurveyOutput {
+class SurveyOutput : public sim::SurveyStore {
  public:
   // Checks the output (directory, lock, existing file against the options), then creates the database or
   // opens, checks and replays it into sim. Throws Error naming what is wrong; nothing at out changes then.
-  SurveyOutput(const std::string& out, const io::Config& config, const io::SurveyModel& model, Simulator& sim,
+  SurveyOutput(const std::string& out, const io::Config& config, const sim::SurveyModel& model, sim::Simulator& sim,
                std::uint64_t seed, const SurveyOutputOptions& options);
   // A database not yet in place (no night committed) is discarded.
-  ~SurveyOutput();
+  ~SurveyOutput() override;
   SurveyOutput(const SurveyOutput&) = delete;
   SurveyOutput& operator=(const SurveyOutput&) = delete;
 
   // The first night still to simulate (0 for a new database).
-  int first_night() const { return first_; }
+  int first_night() const override { return first_; }
   // The configuration keys an adjusted resume changed ("" when none).
   const std::vector<std::string>& adjusted() const { return adjusted_; }
   // One night, in one transaction; the first one moves a new database into place.
-  void write_night(const NightResult& r);
+  void write_night(const sim::NightResult& r) override;
   // Merges the write-ahead log and leaves the database complete and self-contained.
-  void finish();
+  void finish() override;
+  std::vector<sim::VisitRow> stored_visits() const override { return db_->visits(); }
+  std::vector<sim::NightRow> stored_nights() const override { return db_->nights(); }
   io::OpsimDb& db() { return *db_; }
   const std::string& path() const { return out_; }
 
  private:
   void place();  // the new database under its own name
   // Opens, checks and replays an existing database (the constructor's resume half).
-  void resume_existing(const std::string& out, Simulator& sim, const SurveyOutputOptions& o,
+  void resume_existing(const std::string& out, sim::Simulator& sim, const SurveyOutputOptions& o,
                        const std::vector<std::pair<std::string, std::string>>& info);
   std::string out_, partial_;
   std::optional<util::FileLock> lock_;
@@ -65,4 +68,8 @@ class SurveyOutput {
   std::vector<std::string> adjusted_;
 };
 
-}  // namespace fbsched::sim
+// The store of a survey run (sim::SurveyRun) in the OpSim database at out.
+sim::SurveyRun::StoreFactory database_store(std::string out, const Config& config, const sim::SurveyModel& model,
+                                            std::uint64_t seed, SurveyOutputOptions options);
+
+}  // namespace fbsched::io

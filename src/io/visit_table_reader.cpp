@@ -1,4 +1,4 @@
-#include "fbsched/metrics/visit_table.hpp"
+#include "fbsched/io/visit_table_reader.hpp"
 
 #include <fmt/format.h>
 #include <sqlite3.h>
@@ -12,9 +12,9 @@
 #include "fbsched/sky/bands.hpp"
 #include "fbsched/util/error.hpp"
 
-namespace fbsched::metrics {
+namespace fbsched::io {
 
-VisitTable read_visit_table(const std::string& path, const ReadOptions& options) {
+metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions& options) {
   if (!std::filesystem::exists(path)) throw Error(fmt::format("{}: no such database", path));
   sqlite3* db = nullptr;
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
@@ -72,16 +72,16 @@ VisitTable read_visit_table(const std::string& path, const ReadOptions& options)
     sqlite3_stmt* s;
     ~Finalizer() { sqlite3_finalize(s); }
   } finalizer{s};
-  VisitTable t;
-  io::RowReader row(s, path, "observations");
+  metrics::VisitTable t;
+  RowReader row(s, path, "observations");
   int rc;
   while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
     row.at_row(sqlite3_column_int64(s, 0));
     // Ranges: OpSim conventions (REFERENCE.md section 11); MJD as for dates everywhere in fbsched.
     try {
-      const double ra = row.real(1, io::rule("fieldRA")), dec = row.real(2, io::rule("fieldDec"));
-      const double mjd = row.real(3, io::rule("observationStartMJD"));
-      const double exposure = row.real(4, io::rule("visitExposureTime"));
+      const double ra = row.real(1, sim::rule("fieldRA")), dec = row.real(2, sim::rule("fieldDec"));
+      const double mjd = row.real(3, sim::rule("observationStartMJD"));
+      const double exposure = row.real(4, sim::rule("visitExposureTime"));
       const std::string name = row.text(5, band_col.c_str(), false);
       int band = -1;
       try {
@@ -89,14 +89,14 @@ VisitTable read_visit_table(const std::string& path, const ReadOptions& options)
       } catch (const Error&) {
         row.fail(band_col.c_str(), fmt::format("unknown band '{:.20}'", name));
       }
-      const double airmass = row.real(6, io::rule("airmass"));
-      const double m5 = row.real(7, io::rule("fiveSigmaDepth"));
+      const double airmass = row.real(6, sim::rule("airmass"));
+      const double m5 = row.real(7, sim::rule("fiveSigmaDepth"));
       const int night = row.integer32(8, "night", 0, 10000000);
-      const double fwhm = row.real(9, io::rule("seeingFwhmEff"), true);
-      const double alt = row.real(10, io::rule("altitude"), true);
-      const double az = row.real(11, io::rule("azimuth"), true);
-      const double slew = row.real(12, io::rule("slewTime"), true);
-      const double visit = row.real(13, io::rule("visitTime"), true);
+      const double fwhm = row.real(9, sim::rule("seeingFwhmEff"), true);
+      const double alt = row.real(10, sim::rule("altitude"), true);
+      const double az = row.real(11, sim::rule("azimuth"), true);
+      const double slew = row.real(12, sim::rule("slewTime"), true);
+      const double visit = row.real(13, sim::rule("visitTime"), true);
       t.ra_deg.push_back(ra);
       t.dec_deg.push_back(dec);
       t.mjd.push_back(mjd);
@@ -110,7 +110,7 @@ VisitTable read_visit_table(const std::string& path, const ReadOptions& options)
       t.az_deg.push_back(az);
       t.slew_s.push_back(slew);
       t.visit_s.push_back(visit);
-    } catch (const io::BadRow& e) {
+    } catch (const BadRow& e) {
       if (!options.skip_bad_rows) throw;
       if (t.skipped_rows++ == 0) t.first_skipped = e.what();
     }
@@ -119,4 +119,4 @@ VisitTable read_visit_table(const std::string& path, const ReadOptions& options)
   return t;
 }
 
-}  // namespace fbsched::metrics
+}  // namespace fbsched::io

@@ -1,0 +1,104 @@
+#pragma once
+// One survey run (issue 24: the one place a run is assembled; `fbsched simulate`, Python's simulate and
+// Survey, the ensemble runner and the service use it): the simulator over a read-only model, the store its
+// nights go to (an OpSim database from io, or none), the night loop, progress and the summary. In the spirit
+// of ceres' Solver::Options / Summary: RunOptions validates itself, the Summary comes back at the end.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fbsched/sim/records.hpp"
+#include "fbsched/sim/simulator.hpp"
+#include "fbsched/sim/summary.hpp"
+#include "fbsched/sim/survey_model.hpp"
+
+namespace fbsched::sim {
+
+// Where a run's nights go: io::SurveyOutput (the OpSim database), created once the simulator exists because
+// it replays a resumed database into it. Nothing here knows how it stores.
+class SurveyStore {
+ public:
+  virtual ~SurveyStore() = default;
+  // The first night still to simulate (0 for a new survey; the next one for a resumed survey).
+  virtual int first_night() const = 0;
+  // One completed night, whole (a transaction).
+  virtual void write_night(const NightResult& r) = 0;
+  // The run is over: leave the store complete and self-contained.
+  virtual void finish() = 0;
+  // The whole survey's records (a resumed run's earlier nights included).
+  virtual std::vector<VisitRow> stored_visits() const = 0;
+  virtual std::vector<NightRow> stored_nights() const = 0;
+};
+
+struct RunOptions {
+  int nights = 365;                // the survey's length
+  std::uint64_t seed = 1;          // the weather (and dithering) seed
+  int explain_top_k = 0;           // candidates kept per decision in the explanations
+  bool keep_records = false;       // keep this run's visits and nights in memory (Python's visits)
+  std::optional<double> start_mjd;  // the survey's night 0 (none: the model's)
+
+  // "" when valid, else the problem in one line (arguments named by `prefix`, "--" for the command line).
+  std::string validate(const std::string& prefix = "") const;
+  // The survey length from --nights or --years (neither: 365 nights), checked: one of them, in range, at
+  // least one night. Throws Error naming the argument.
+  static int nights_from(std::optional<long long> nights, std::optional<double> years,
+                         const std::string& prefix = "");
+};
+
+struct RunProgress {
+  int night = 0, first_night = 0, nights = 0;  // the night just done, where the run began, the survey's length
+  std::int64_t visits = 0;                     // visits this run so far
+  double elapsed_s = 0.0;
+};
+
+class SurveyRun {
+ public:
+  using StoreFactory = std::function<std::unique_ptr<SurveyStore>(Simulator&)>;
+  // Throws Error when the options are invalid (RunOptions::validate) or the store refuses (e.g. a database
+  // made with another configuration). store empty: nothing is stored.
+  SurveyRun(SurveyModel& model, SimParams params, RunOptions options, const StoreFactory& store = {});
+
+  int first_night() const { return first_; }
+  int next_night() const { return next_; }
+  int nights() const { return o_.nights; }
+  bool done() const { return next_ >= o_.nights; }
+
+  // The next night, simulated and stored.
+  const NightResult& step();
+  // A night stepped through elsewhere (Python's Survey, on simulator()), stored as step() stores it.
+  void store(const NightResult& r);
+  // Every remaining night, calling progress after each; then finish().
+  void run(const std::function<void(const RunProgress&)>& progress = {});
+  // The store completed (idempotent).
+  void finish();
+
+  // The whole survey's summary (a resumed run's earlier nights included).
+  Summary summary() const;
+  // The whole survey's records: from the store when there is one, else this run's (keep_records).
+  std::vector<VisitRow> visits() const;
+  std::vector<NightRow> night_rows() const;
+
+  Simulator& simulator() { return *sim_; }
+  SurveyStore* store() { return store_.get(); }
+  std::int64_t decisions() const { return decisions_; }
+  double decide_s() const { return decide_s_; }
+  std::int64_t visits_this_run() const { return visits_; }
+
+ private:
+  SurveyModel& model_;
+  RunOptions o_;
+  std::unique_ptr<Simulator> sim_;
+  std::unique_ptr<SurveyStore> store_;
+  int first_ = 0, next_ = 0;
+  bool finished_ = false;
+  NightResult last_;
+  std::vector<VisitRow> kept_visits_;
+  std::vector<NightRow> kept_nights_;
+  std::int64_t decisions_ = 0, visits_ = 0;
+  double decide_s_ = 0.0;
+};
+
+}  // namespace fbsched::sim
