@@ -11,16 +11,13 @@
 #include "fbsched/sim/summary.hpp"
 #include "fbsched/sky/bands.hpp"
 #include "fbsched/util/error.hpp"
+#include "fbsched/util/registry.hpp"
 #include "fbsched/util/files.hpp"
 
 namespace fbsched::train {
 namespace {
 
-std::mutex& registry_mutex() {
-  static std::mutex m;
-  return m;
-}
-std::map<std::string, ObjectiveFactory>& registry();
+util::Registry<ObjectiveFactory>& objectives();
 
 // U1 = -sum over visits of (slew seconds + w airmass).
 class U1 final : public Objective {
@@ -194,26 +191,24 @@ ObjectiveFactory metric(const std::string& name, MetricObjective::Fn fn) {
   return [name, fn](const ObjectiveContext& c) { return std::make_unique<MetricObjective>(c, name, fn); };
 }
 
-std::map<std::string, ObjectiveFactory>& registry() {
-  static std::map<std::string, ObjectiveFactory> r = [] {
-    std::map<std::string, ObjectiveFactory> m;
-    m["U1"] = factory<U1>();
-    m["U2"] = factory<U2>();
-    m["discounted_reward"] = factory<DiscountedReward>();
-    m["footprint_balance"] = [](const ObjectiveContext& c) {
+util::Registry<ObjectiveFactory>& objectives() {
+  static util::Registry<ObjectiveFactory> r("objective", [] {
+    register_objective("U1", factory<U1>());
+    register_objective("U2", factory<U2>());
+    register_objective("discounted_reward", factory<DiscountedReward>());
+    register_objective("footprint_balance", [](const ObjectiveContext& c) {
       return std::make_unique<SummaryObjective>(c, "footprint_balance", &sim::Summary::footprint_balance);
-    };
-    m["wfd_pair_success"] = [](const ObjectiveContext& c) {
-      return std::make_unique<SummaryObjective>(c, "wfd_pair_success", &sim::Summary::wfd_pair_success);
-    };
-    m["wfd_pair_fraction"] = metric("wfd_pair_fraction", wfd_pair_fraction);
-    m["wfd_coverage"] = metric("wfd_coverage", wfd_coverage);
-    m["wfd_depth_uniformity"] = metric("wfd_depth_uniformity", wfd_depth_uniformity);
-    m["open_shutter_fraction"] = metric("open_shutter_fraction", [](const metrics::SurveyMetrics& s) {
-      return std::isfinite(s.open_shutter_fraction) ? s.open_shutter_fraction : 0.0;
     });
-    return m;
-  }();
+    register_objective("wfd_pair_success", [](const ObjectiveContext& c) {
+      return std::make_unique<SummaryObjective>(c, "wfd_pair_success", &sim::Summary::wfd_pair_success);
+    });
+    register_objective("wfd_pair_fraction", metric("wfd_pair_fraction", wfd_pair_fraction));
+    register_objective("wfd_coverage", metric("wfd_coverage", wfd_coverage));
+    register_objective("wfd_depth_uniformity", metric("wfd_depth_uniformity", wfd_depth_uniformity));
+    register_objective("open_shutter_fraction", metric("open_shutter_fraction", [](const metrics::SurveyMetrics& s) {
+      return std::isfinite(s.open_shutter_fraction) ? s.open_shutter_fraction : 0.0;
+    }));
+  });
   return r;
 }
 
@@ -230,16 +225,12 @@ ObjectiveParams objective_params_from(const io::Config& c) {
   return p;
 }
 
-void register_objective(const std::string& name, ObjectiveFactory factory) {
-  std::lock_guard<std::mutex> lock(registry_mutex());
-  registry()[name] = std::move(factory);
+void register_objective(const std::string& name, ObjectiveFactory factory, bool replace) {
+  objectives().add(name, std::move(factory), replace);
 }
 
 std::vector<std::string> objective_names() {
-  std::lock_guard<std::mutex> lock(registry_mutex());
-  std::vector<std::string> names;
-  for (const auto& [n, f] : registry()) names.push_back(n);
-  return names;
+  return objectives().names();
 }
 
 std::unique_ptr<Objective> make_objective(const std::string& spec, const ObjectiveContext& ctx) {
@@ -271,17 +262,7 @@ std::unique_ptr<Objective> make_objective(const std::string& spec, const Objecti
     };
     const double w = colon == std::string::npos ? 1.0 : number(term.substr(colon + 1), "weight");
     const double cap = at == std::string::npos ? INFINITY : number(head.substr(at + 1), "cap");
-    ObjectiveFactory f;
-    {
-      std::lock_guard<std::mutex> lock(registry_mutex());
-      auto it = registry().find(name);
-      if (it != registry().end()) f = it->second;
-    }
-    if (!f) {
-      std::string known;
-      for (const std::string& n : objective_names()) known += (known.empty() ? "" : ", ") + n;
-      throw Error(fmt::format("unknown objective '{}' (known: {})", name, known));
-    }
+    const ObjectiveFactory f = objectives().get(name);
     terms.push_back({f(ctx), w, cap});
     pos = comma + 1;
   }

@@ -2,83 +2,56 @@
 
 #include <fmt/format.h>
 
-#include <map>
-#include <mutex>
 
 #include "fbsched/util/error.hpp"
+#include "fbsched/util/registry.hpp"
 
 namespace fbsched::weather {
 namespace {
 
-template <typename Factory>
-struct Registry {
-  std::mutex mutex;
-  std::map<std::string, Factory> factories;
-};
-
-Registry<SeeingFactory>& seeing_registry() {
-  static Registry<SeeingFactory> reg;
-  static std::once_flag once;
-  std::call_once(once, [] {
-    reg.factories["lognormal"] = [](const SeeingModelParams& p, std::uint64_t seed, double noon) {
+util::Registry<SeeingFactory>& seeing_registry() {
+  static util::Registry<SeeingFactory> reg("seeing model", [] {
+    register_seeing_model("lognormal", [](const SeeingModelParams& p, std::uint64_t seed, double noon) {
       return std::unique_ptr<SeeingSource>(new LogNormalSeeing(p, seed, noon));
-    };
-    reg.factories["csv"] = [](const SeeingModelParams& p, std::uint64_t, double) {
+    });
+    register_seeing_model("csv", [](const SeeingModelParams& p, std::uint64_t, double) {
       if (p.csv.empty()) throw Error("seeing.model is csv but seeing.csv names no file");
       return std::unique_ptr<SeeingSource>(new ReplaySeeing(p.csv));
-    };
+    });
   });
   return reg;
 }
 
-Registry<CloudFactory>& cloud_registry() {
-  static Registry<CloudFactory> reg;
-  static std::once_flag once;
-  std::call_once(once, [] {
-    reg.factories["markov"] = [](const CloudModelParams& p, std::uint64_t seed) {
+util::Registry<CloudFactory>& cloud_registry() {
+  static util::Registry<CloudFactory> reg("cloud model", [] {
+    register_cloud_model("markov", [](const CloudModelParams& p, std::uint64_t seed) {
       return std::unique_ptr<CloudSource>(new MarkovClouds(p, seed));
-    };
-    reg.factories["csv"] = [](const CloudModelParams& p, std::uint64_t) {
+    });
+    register_cloud_model("csv", [](const CloudModelParams& p, std::uint64_t) {
       if (p.csv.empty()) throw Error("clouds.model is csv but clouds.csv names no file");
       return std::unique_ptr<CloudSource>(new ReplayClouds(p.csv));
-    };
+    });
   });
   return reg;
-}
-
-template <typename Factory>
-const Factory& lookup(Registry<Factory>& reg, const std::string& kind, const std::string& name) {
-  std::lock_guard lock(reg.mutex);
-  auto it = reg.factories.find(name);
-  if (it == reg.factories.end()) {
-    std::string known;
-    for (const auto& [k, v] : reg.factories) known += (known.empty() ? "" : ", ") + k;
-    throw Error(fmt::format("unknown {} model '{}' (known: {})", kind, name, known));
-  }
-  return it->second;
 }
 
 }  // namespace
 
-void register_seeing_model(const std::string& name, SeeingFactory factory) {
-  auto& reg = seeing_registry();
-  std::lock_guard lock(reg.mutex);
-  reg.factories[name] = std::move(factory);
+void register_seeing_model(const std::string& name, SeeingFactory factory, bool replace) {
+  seeing_registry().add(name, std::move(factory), replace);
 }
 
-void register_cloud_model(const std::string& name, CloudFactory factory) {
-  auto& reg = cloud_registry();
-  std::lock_guard lock(reg.mutex);
-  reg.factories[name] = std::move(factory);
+void register_cloud_model(const std::string& name, CloudFactory factory, bool replace) {
+  cloud_registry().add(name, std::move(factory), replace);
 }
 
 std::unique_ptr<SeeingSource> make_seeing(const SeeingModelParams& p, std::uint64_t seed,
                                           double noon_fraction) {
-  return lookup(seeing_registry(), "seeing", p.model)(p, seed, noon_fraction);
+  return seeing_registry().get(p.model)(p, seed, noon_fraction);
 }
 
 std::unique_ptr<CloudSource> make_clouds(const CloudModelParams& p, std::uint64_t seed) {
-  return lookup(cloud_registry(), "cloud", p.model)(p, seed);
+  return cloud_registry().get(p.model)(p, seed);
 }
 
 Weather::Weather(const WeatherParams& params, std::uint64_t seed, double noon_fraction)

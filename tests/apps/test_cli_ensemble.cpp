@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "apps/cli_run.hpp"
+#include "common/files.hpp"
 #include "common/scratch.hpp"
 
 using fbsched::test::run;
@@ -22,12 +23,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fbsched::test::slurp;
 
 json summary_of(const std::string& dir) {
   return json::parse(slurp(dir + "/summary.json"));

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli_run.hpp"
+#include "common/files.hpp"
 #include "common/scratch.hpp"
 #include "fbsched/io/config.hpp"
 
@@ -21,12 +22,7 @@ std::string tmp(const std::string& name) {
   return p;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fbsched::test::slurp;
 
 // The history CSV written beside an output fragment (removed first, like the fragment).
 std::string history_of(const std::string& yaml) {

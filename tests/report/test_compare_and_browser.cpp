@@ -14,18 +14,14 @@
 #include <sstream>
 
 #include "../apps/cli_run.hpp"
+#include "common/files.hpp"
 #include "common/scratch.hpp"
 
 namespace {
 
 using fbsched::test::run;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using fbsched::test::slurp;
 
 // Every numeric leaf of a difference document, with its path.
 void leaves(const nlohmann::json& j, const std::string& path,

@@ -46,7 +46,8 @@ struct ObjectiveContext {
 };
 
 using ObjectiveFactory = std::function<std::unique_ptr<Objective>(const ObjectiveContext&)>;
-void register_objective(const std::string& name, ObjectiveFactory factory);
+// A name taken already is an Error unless replace is true.
+void register_objective(const std::string& name, ObjectiveFactory factory, bool replace = false);
 std::vector<std::string> objective_names();
 // A single name or a weighted sum "name:w,name:w"; a term "name@cap:w" counts only up to cap (w min(U, cap)).
 // Throws Error naming an unknown objective or a bad number.

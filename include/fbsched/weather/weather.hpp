@@ -21,8 +21,9 @@ struct WeatherParams {
 using SeeingFactory = std::function<std::unique_ptr<SeeingSource>(const SeeingModelParams&,
                                                                   std::uint64_t seed, double noon_fraction)>;
 using CloudFactory = std::function<std::unique_ptr<CloudSource>(const CloudModelParams&, std::uint64_t seed)>;
-void register_seeing_model(const std::string& name, SeeingFactory factory);
-void register_cloud_model(const std::string& name, CloudFactory factory);
+// A name taken already is an Error unless replace is true.
+void register_seeing_model(const std::string& name, SeeingFactory factory, bool replace = false);
+void register_cloud_model(const std::string& name, CloudFactory factory, bool replace = false);
 std::unique_ptr<SeeingSource> make_seeing(const SeeingModelParams& p, std::uint64_t seed,
                                           double noon_fraction);
 std::unique_ptr<CloudSource> make_clouds(const CloudModelParams& p, std::uint64_t seed);
