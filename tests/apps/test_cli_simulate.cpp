@@ -171,6 +171,34 @@ TEST(CliSimulate, ResumeEqualsAnUninterruptedRun) {
   EXPECT_EQ(rows(part, "SELECT * FROM nights"), rows(full, "SELECT * FROM nights"));
 }
 
+// Issue 23: resume reads the observations table by column name. A database whose columns are in another
+// order (another tool rewrote it) resumes into the same survey; before, it was read by position and resumed
+// silently into a different one.
+TEST(CliSimulate, ResumeReadsColumnsByName) {
+  const std::string part = tmp("reordered.db"), full = tmp("straight.db");
+  ASSERT_EQ(run("simulate --nights 2 --seed 2 --quiet --out " + part).status, 0);
+  {
+    sqlite3* h = nullptr;
+    ASSERT_EQ(sqlite3_open(part.c_str(), &h), SQLITE_OK);
+    std::vector<std::string> cols = rows(part, "SELECT name FROM pragma_table_info('observations')");
+    std::reverse(cols.begin(), cols.end());
+    std::string list;
+    for (const auto& c : cols) list += (list.empty() ? "" : ", ") + c;
+    const std::string sql = "CREATE TABLE o2 AS SELECT " + list +
+                            " FROM observations; DROP TABLE observations; ALTER TABLE o2 RENAME TO observations;";
+    char* err = nullptr;
+    ASSERT_EQ(sqlite3_exec(h, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
+    sqlite3_close(h);
+  }
+  ASSERT_EQ(run("simulate --nights 3 --seed 2 --quiet --resume --out " + part).status, 0);
+  ASSERT_EQ(run("simulate --nights 3 --seed 2 --quiet --out " + full).status, 0);
+  std::string named;
+  for (const auto& c : rows(full, "SELECT name FROM pragma_table_info('observations')"))
+    named += (named.empty() ? "" : ", ") + c;
+  const std::string q = "SELECT " + named + " FROM observations ORDER BY observationId";
+  EXPECT_EQ(rows(part, q), rows(full, q));
+}
+
 TEST(CliSimulate, KilledRunResumesToTheSameSurvey) {
   const std::string killed = tmp("killed.db"), full = tmp("whole.db");
   const std::string args = " simulate --nights 8 --seed 4 --quiet --out ";
