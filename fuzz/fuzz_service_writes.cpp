@@ -16,9 +16,9 @@
 #include <utility>
 #include <vector>
 
-#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/explain.hpp"
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/ops/request.hpp"
@@ -46,7 +46,8 @@ Fixture& fixture() {
     x.db = (d / "fuzz.db").string();
     static const fbsched::io::Config config = fbsched::io::Config::from_text("sky_grid:\n  nside: 16\n", "f");
     x.service = std::make_unique<fbsched::ops::Service>(config, 1, x.db, NAN);
-    x.clock = std::make_unique<fbsched::sim::Simulator>(x.service->model(), 1, fbsched::io::sim_params_from(config));
+    x.clock = std::make_unique<fbsched::sim::Simulator>(x.service->model(), 1,
+                                                        fbsched::io::sim_params_from(config));
     std::atexit([] {
       std::fprintf(stderr, "fuzz_service_writes: %ld visits stored, %ld reader checks, 0 unreadable\n",
                    fixture().stored, fixture().checked);
@@ -84,10 +85,10 @@ void check_readers(Fixture& f, std::int64_t id) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   Fixture& f = fixture();
   Bytes b{data, size};
-  static const char* kColumns[] = {"fiveSigmaDepth", "airmass",      "seeingFwhmEff", "seeingFwhm500",
-                                   "skyBrightness",  "cloud",        "visitExposureTime", "visitTime",
-                                   "rotSkyPos",      "rotTelPos",    "altitude",      "azimuth",
-                                   "moonPhase",      "slewTime",     "cummTelAz",     "paraAngle"};
+  static const char* kColumns[] = {"fiveSigmaDepth", "airmass",   "seeingFwhmEff",     "seeingFwhm500",
+                                   "skyBrightness",  "cloud",     "visitExposureTime", "visitTime",
+                                   "rotSkyPos",      "rotTelPos", "altitude",          "azimuth",
+                                   "moonPhase",      "slewTime",  "cummTelAz",         "paraAngle"};
   static double clock_s = 0.0;  // the reports' time runs on over the run, mostly forward
   static std::string last_decision;
   static double last_ra = 0.0, last_dec = -30.0;
@@ -101,11 +102,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const double evening = nt.evening_night_mjd, morning = nt.morning_night_mjd;
     if (!(morning > evening)) continue;
     const double mjd = (op & 0x70) == 0x70 ? evening - 0.1 + (morning - evening + 0.2) * b.unit()
-                                   : evening + std::fmod(std::max(clock_s, 0.0), 20000.0) / 20000.0 * (morning - evening);
+                                           : evening + std::fmod(std::max(clock_s, 0.0), 20000.0) / 20000.0 *
+                                                           (morning - evening);
     json body;
     try {
       if ((op & 3) == 0) {
-        body = {{"mjd", mjd}, {"telescope", {{"alt_deg", 20.0 + 66.0 * b.unit()}, {"az_deg", 359.0 * b.unit()}}}};
+        body = {{"mjd", mjd},
+                {"telescope", {{"alt_deg", 20.0 + 66.0 * b.unit()}, {"az_deg", 359.0 * b.unit()}}}};
         const json a = f.service->next(body);
         if (a.contains("visit") && a["visit"].is_object()) {
           last_decision = a["visit"]["decision_id"];
@@ -118,7 +121,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const bool near = b.u8() % 4 != 0;
       json v = {{"observationStartMJD", mjd},
                 {"fieldRA", near ? std::fmod(last_ra + 2.0 * b.unit(), 360.0) : 359.999 * b.unit()},
-                {"fieldDec", near ? std::clamp(last_dec - 1.0 + 2.0 * b.unit(), -90.0, 90.0) : -90.0 + 180.0 * b.unit()},
+                {"fieldDec",
+                 near ? std::clamp(last_dec - 1.0 + 2.0 * b.unit(), -90.0, 90.0) : -90.0 + 180.0 * b.unit()},
                 {"band", std::string(1, "ugrizyq"[b.u8() % 7])}};
       // Measured columns: mostly plausible values, now and then wild ones.
       for (unsigned k = b.u8() % 4; k > 0; --k) {
@@ -127,7 +131,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       if (b.u8() % 8 == 0) v["scheduler_note"] = std::string(b.u8() % 4, static_cast<char>(b.u8()));
       body = {{"id", "c" + std::to_string(b.u8() % 32)}, {"visit", v}};
-      if (op & 4) body["decision_id"] = last_decision.empty() ? std::string("0:1:2:r:survey:-1:abcd") : last_decision;
+      if (op & 4)
+        body["decision_id"] = last_decision.empty() ? std::string("0:1:2:r:survey:-1:abcd") : last_decision;
       // Through the text form, as the server gets it.
       const json a = f.service->observed(
           fbsched::ops::parse_body(body.dump(-1, ' ', false, json::error_handler_t::replace)));

@@ -9,16 +9,16 @@
 #include <optional>
 
 #include "bindings.hpp"
-#include "fbsched/io/model_config.hpp"
-#include "fbsched/sim/survey_run.hpp"
 #include "fbsched/astro/time.hpp"
-#include "fbsched/sim/record_columns.hpp"
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/opsim_db.hpp"
-#include "fbsched/io/survey_model.hpp"
 #include "fbsched/io/run_info.hpp"
+#include "fbsched/io/survey_model.hpp"
+#include "fbsched/io/survey_output.hpp"
+#include "fbsched/sim/record_columns.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/sim/summary.hpp"
-#include "fbsched/io/survey_output.hpp"
+#include "fbsched/sim/survey_run.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/file_lock.hpp"
 #include "fbsched/util/limits.hpp"
@@ -153,7 +153,8 @@ std::uint64_t seed_arg(const py::object& seed) {
                             py::str(py::type::of(seed).attr("__name__")).cast<std::string>()));
   const py::int_ v = seed;
   if (v < py::int_(0) || v > py::int_(INT64_MAX))
-    throw Error(fmt::format("seed {} is out of range [0, 9223372036854775807]", py::str(seed).cast<std::string>()));
+    throw Error(
+        fmt::format("seed {} is out of range [0, 9223372036854775807]", py::str(seed).cast<std::string>()));
   return seed.cast<std::uint64_t>();
 }
 

@@ -13,16 +13,16 @@
 #include <unordered_set>
 
 #include "commands.hpp"
-#include "fbsched/io/model_config.hpp"
-#include "fbsched/sim/survey_run.hpp"
 #include "fbsched/astro/time.hpp"
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/opsim_db.hpp"
-#include "fbsched/io/survey_model.hpp"
 #include "fbsched/io/run_info.hpp"
-#include "fbsched/sim/simulator.hpp"
-#include "fbsched/sim/summary.hpp"
+#include "fbsched/io/survey_model.hpp"
 #include "fbsched/io/survey_output.hpp"
 #include "fbsched/setup/validate.hpp"
+#include "fbsched/sim/simulator.hpp"
+#include "fbsched/sim/summary.hpp"
+#include "fbsched/sim/survey_run.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/file_lock.hpp"
 #include "fbsched/util/limits.hpp"
@@ -57,7 +57,8 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
   oo.resume = a.resume;
   oo.force = a.force;
   oo.adjust = a.adjust;
-  sim::SurveyRun run(*model, io::sim_params_from(config), ro, io::database_store(a.out, config, *model, a.seed, oo));
+  sim::SurveyRun run(*model, io::sim_params_from(config), ro,
+                     io::database_store(a.out, config, *model, a.seed, oo));
   auto& output = dynamic_cast<io::SurveyOutput&>(*run.store());
   if (!output.adjusted().empty() && !a.quiet)
     fmt::print(stderr, "adjusted from night {}: {}\n", run.first_night(), fmt::join(output.adjusted(), ", "));
@@ -71,21 +72,21 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
     const double eta = el / done * (total - done);
     if (tty) {
       const int width = 30, fill = width * done / total;
-      fmt::print(stderr, "\r[{}{}] night {}/{}  {} visits  {:.0f}/night  ETA {:.0f} s   ", std::string(fill, '#'),
-                 std::string(width - fill, '.'), p.night + 1, nights, p.visits,
+      fmt::print(stderr, "\r[{}{}] night {}/{}  {} visits  {:.0f}/night  ETA {:.0f} s   ",
+                 std::string(fill, '#'), std::string(width - fill, '.'), p.night + 1, nights, p.visits,
                  static_cast<double>(p.visits) / done, eta);
       if (p.night + 1 == nights) fmt::print(stderr, "\n");
     } else if (done % every == 0 || p.night + 1 == nights) {
-      fmt::print(stderr, "night {}/{}: {} visits, {:.0f} per night, {:.0f} s elapsed, ETA {:.0f} s\n", p.night + 1,
-                 nights, p.visits, static_cast<double>(p.visits) / done, el, eta);
+      fmt::print(stderr, "night {}/{}: {} visits, {:.0f} per night, {:.0f} s elapsed, ETA {:.0f} s\n",
+                 p.night + 1, nights, p.visits, static_cast<double>(p.visits) / done, el, eta);
     }
   });
   const sim::Summary s = run.summary();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!a.quiet) {
     fmt::print("{}", sim::format_summary(s));
-    fmt::print("wall time              {:.1f} s ({} decisions this run, {:.3f} ms each in the scheduler)\n", wall,
-               run.decisions(), run.decisions() ? 1e3 * run.decide_s() / run.decisions() : 0.0);
+    fmt::print("wall time              {:.1f} s ({} decisions this run, {:.3f} ms each in the scheduler)\n",
+               wall, run.decisions(), run.decisions() ? 1e3 * run.decide_s() / run.decisions() : 0.0);
   }
   output.db().close();
 }

@@ -1,4 +1,3 @@
-#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/ensemble/runner.hpp"
 
 #include <fmt/format.h>
@@ -13,15 +12,16 @@
 
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/io/survey_model.hpp"
+#include "fbsched/io/survey_output.hpp"
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/metrics/metrics.hpp"
 #include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/sim/conditions_cache.hpp"
 #include "fbsched/sim/simulator.hpp"
-#include "fbsched/io/survey_output.hpp"
 #include "fbsched/sim/survey_run.hpp"
-#include "fbsched/util/parallel.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/files.hpp"
+#include "fbsched/util/parallel.hpp"
 
 namespace fbsched::ensemble {
 namespace fs = std::filesystem;
@@ -124,9 +124,10 @@ std::vector<Realisation> Runner::run(int rank, int ranks) {
       if (r.label != s.label || r.seed != seed)
         throw Error(fmt::format("{} is not the record of {} seed {}", record, s.label, seed));
       if (r.ensemble != fingerprint())
-        throw Error(fmt::format("{} is the record of another ensemble (another configuration, length, start or "
-                                "metrics grid): remove it or give another --out",
-                                record));
+        throw Error(
+            fmt::format("{} is the record of another ensemble (another configuration, length, start or "
+                        "metrics grid): remove it or give another --out",
+                        record));
       say(fmt::format("{} seed {}: finished before, kept", s.label, seed));
       records.push_back(std::move(r));
       continue;

@@ -2,11 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <string_view>
-#include <algorithm>
 
 #include "fbsched/io/row_reader.hpp"
 #include "fbsched/sim/record_rules.hpp"
@@ -235,7 +235,8 @@ void OpsimDb::add_visit(const VisitRow& v) {
     throw Error(fmt::format("database {}: visit {} not stored: {}", path_, v.id, e.what()));
   }
   if (!visit_stmt_) {
-    std::string sql = fmt::format("INSERT INTO observations ({}) VALUES (?", fmt::join(kObservationColumns, ", "));
+    std::string sql =
+        fmt::format("INSERT INTO observations ({}) VALUES (?", fmt::join(kObservationColumns, ", "));
     for (int k = 1; k < kVisitColumns; ++k) sql += ",?";
     sql += ")";
     check(sqlite3_prepare_v2(db_, sql.c_str(), -1, &visit_stmt_, nullptr), db_, "prepare insert");
@@ -268,9 +269,11 @@ void OpsimDb::add_explanation(const ExplanationRow& e) {
     throw Error(fmt::format("database {}: explanation of visit {} not stored: {}", path_, e.id, x.what()));
   }
   if (!expl_stmt_)
-    check(sqlite3_prepare_v2(db_, "INSERT INTO explanations (observationId, kind, cell, dd_field, cost, phi, features, excluded, "
-                             "candidates) VALUES (?,?,?,?,?,?,?,?,?)", -1, &expl_stmt_,
-                             nullptr),
+    check(sqlite3_prepare_v2(
+              db_,
+              "INSERT INTO explanations (observationId, kind, cell, dd_field, cost, phi, features, excluded, "
+              "candidates) VALUES (?,?,?,?,?,?,?,?,?)",
+              -1, &expl_stmt_, nullptr),
           db_, "prepare insert");
   sqlite3_stmt* s = expl_stmt_;
   sqlite3_bind_int64(s, 1, e.id);
@@ -344,9 +347,9 @@ std::string select_named(sqlite3* db, const std::string& path, const char* table
 
 std::vector<VisitRow> OpsimDb::visits() const {
   std::vector<VisitRow> out;
-  const std::string sql = select_named(
-      db_, path_, "observations", {kObservationColumns.begin(), kObservationColumns.end()},
-      "ORDER BY observationId");
+  const std::string sql =
+      select_named(db_, path_, "observations", {kObservationColumns.begin(), kObservationColumns.end()},
+                   "ORDER BY observationId");
   Stmt s(db_, sql.c_str());
   RowReader r(s.s, path_, "observations");
   // Ranges: the shared column rules (visit_rules.hpp), as every writer checks them.
@@ -424,14 +427,16 @@ ExplanationRow read_expl(const Stmt& s, RowReader& r) {
 
 std::vector<ExplanationRow> OpsimDb::explanations() const {
   std::vector<ExplanationRow> out;
-  Stmt s(db_, select_named(db_, path_, "explanations", kExplanationColumns, "ORDER BY observationId").c_str());
+  Stmt s(db_,
+         select_named(db_, path_, "explanations", kExplanationColumns, "ORDER BY observationId").c_str());
   RowReader r(s.s, path_, "explanations");
   while (s.step(db_)) out.push_back(read_expl(s, r));
   return out;
 }
 
 std::optional<ExplanationRow> OpsimDb::explanation(std::int64_t id) const {
-  Stmt s(db_, select_named(db_, path_, "explanations", kExplanationColumns, "WHERE observationId = ?").c_str());
+  Stmt s(db_,
+         select_named(db_, path_, "explanations", kExplanationColumns, "WHERE observationId = ?").c_str());
   sqlite3_bind_int64(s.s, 1, id);
   RowReader r(s.s, path_, "explanations");
   if (s.step(db_)) return read_expl(s, r);
@@ -440,8 +445,8 @@ std::optional<ExplanationRow> OpsimDb::explanation(std::int64_t id) const {
 
 std::vector<NightRow> OpsimDb::nights() const {
   std::vector<NightRow> out;
-  Stmt s(db_, select_named(db_, path_, "nights", {"night", "start_mjd", "end_mjd", "status", "visits", "open_s"},
-                           "ORDER BY night")
+  Stmt s(db_, select_named(db_, path_, "nights",
+                           {"night", "start_mjd", "end_mjd", "status", "visits", "open_s"}, "ORDER BY night")
                   .c_str());
   RowReader r(s.s, path_, "nights");
   while (s.step(db_)) {
@@ -464,8 +469,10 @@ std::vector<NightRow> OpsimDb::nights() const {
 }
 
 void OpsimDb::ensure_reports_table() {
-  exec("CREATE TABLE IF NOT EXISTS service_reports (client_id TEXT PRIMARY KEY, observationId INTEGER, content "
-       "TEXT)");
+  exec(
+      "CREATE TABLE IF NOT EXISTS service_reports (client_id TEXT PRIMARY KEY, observationId INTEGER, "
+      "content "
+      "TEXT)");
   const std::vector<std::string> cols = table_columns(db_, "service_reports");
   if (std::find(cols.begin(), cols.end(), "content") == cols.end())
     exec("ALTER TABLE service_reports ADD COLUMN content TEXT");

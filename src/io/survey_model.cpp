@@ -20,7 +20,8 @@ sim::SurveyModel::Parts parts_from(const Config& c) {
 
 }  // namespace
 
-SurveyModel::SurveyModel(Config c, sky::SkyGrid g) : sim::SurveyModel(parts_from(c), std::move(g)), config(std::move(c)) {}
+SurveyModel::SurveyModel(Config c, sky::SkyGrid g)
+    : sim::SurveyModel(parts_from(c), std::move(g)), config(std::move(c)) {}
 
 std::unique_ptr<SurveyModel> SurveyModel::build(Config config) {
   sky::SkyGrid g = grid_from(config);

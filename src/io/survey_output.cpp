@@ -10,8 +10,8 @@
 #include <map>
 #include <unordered_set>
 
-#include "fbsched/sim/record_rules.hpp"
 #include "fbsched/io/run_info.hpp"
+#include "fbsched/sim/record_rules.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::io {
@@ -100,9 +100,10 @@ SurveyOutput::SurveyOutput(const std::string& out, const io::Config& config, con
   // The survey's nights inside the dates a database holds (a start in the year 1000 was simulated and then
   // refused by its own reader).
   if (!(model.start_mjd >= sim::kMinMjd && model.start_mjd + o.nights <= sim::kMaxMjd))
-    throw Error(fmt::format("the survey start MJD {:.1f} is outside the supported dates (MJD {:g} to {:g}, "
-                            "1585 to 2406)",
-                            model.start_mjd, sim::kMinMjd, sim::kMaxMjd - o.nights));
+    throw Error(
+        fmt::format("the survey start MJD {:.1f} is outside the supported dates (MJD {:g} to {:g}, "
+                    "1585 to 2406)",
+                    model.start_mjd, sim::kMinMjd, sim::kMaxMjd - o.nights));
   const auto info = run_info(config, seed, model.start_mjd, sim.scheduler());
   check_output_directory(out);
   // One writer per output for the whole run; then nothing at the output changes until a night is committed.
@@ -231,8 +232,9 @@ void SurveyOutput::finish() {
   db_->finish();
 }
 
-sim::SurveyRun::StoreFactory database_store(std::string out, const Config& config, const sim::SurveyModel& model,
-                                            std::uint64_t seed, SurveyOutputOptions options) {
+sim::SurveyRun::StoreFactory database_store(std::string out, const Config& config,
+                                            const sim::SurveyModel& model, std::uint64_t seed,
+                                            SurveyOutputOptions options) {
   return [out = std::move(out), &config, &model, seed, options](sim::Simulator& sim) {
     return std::make_unique<SurveyOutput>(out, config, model, sim, seed, options);
   };

@@ -35,7 +35,8 @@ Figures flatten_figures(const nlohmann::json& metrics) {
 nlohmann::json Realisation::to_json() const {
   nlohmann::json f = nlohmann::json::object();
   for (const auto& [k, v] : figures) f[k] = num(v);
-  return {{"configuration", label}, {"seed", seed}, {"ensemble", ensemble}, {"wall_s", wall_s}, {"figures", f}};
+  return {
+      {"configuration", label}, {"seed", seed}, {"ensemble", ensemble}, {"wall_s", wall_s}, {"figures", f}};
 }
 
 Realisation Realisation::from_json(const nlohmann::json& j) {

@@ -71,7 +71,8 @@ ConnectionLimits limits_of(const ServerOptions& o) {
   if (!(o.request_timeout_s > 0.0 && o.request_timeout_s <= 3600.0 && o.idle_timeout_s > 0.0 &&
         o.idle_timeout_s <= 3600.0))
     throw Error("the service's request and idle timeouts must be in (0, 3600] s");
-  if (o.threads < 1 || o.threads > 4096) throw Error(fmt::format("--threads {} is out of range [1, 4096]", o.threads));
+  if (o.threads < 1 || o.threads > 4096)
+    throw Error(fmt::format("--threads {} is out of range [1, 4096]", o.threads));
   ConnectionLimits l;
   l.max_connections = o.threads;
   l.request_timeout = std::chrono::milliseconds(static_cast<long>(o.request_timeout_s * 1000.0));
@@ -151,11 +152,14 @@ HttpServer::HttpServer(ServerOptions options)
     // cpp-httplib 0.11 answers a chunked body of any size with 413: said as it is (a 9 KB chunked body was
     // told it was over the 64 KB limit).
     if (res.status == 413 && req.get_header_value("Transfer-Encoding").find("chunked") != std::string::npos)
-      error(res, 411, fmt::format("chunked request bodies are not accepted: send the body with a "
-                                  "Content-Length (up to {} bytes)", o_.max_body_bytes));
+      error(res, 411,
+            fmt::format("chunked request bodies are not accepted: send the body with a "
+                        "Content-Length (up to {} bytes)",
+                        o_.max_body_bytes));
     else if (res.status == 413)
-      error(res, 413, fmt::format("request body of {} bytes is over the limit of {} bytes",
-                                  req.get_header_value("Content-Length"), o_.max_body_bytes));
+      error(res, 413,
+            fmt::format("request body of {} bytes is over the limit of {} bytes",
+                        req.get_header_value("Content-Length"), o_.max_body_bytes));
     else if (res.status == 400)
       error(res, 400, "malformed HTTP request (a request line or header over 8 KB, or not HTTP/1.1)");
     else if (res.status == 404)

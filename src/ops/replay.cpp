@@ -1,7 +1,5 @@
 #include "fbsched/ops/replay.hpp"
 
-#include "fbsched/io/model_config.hpp"
-
 #include <fmt/format.h>
 #include <httplib.h>
 
@@ -11,8 +9,9 @@
 #include <string_view>
 #include <thread>
 
-#include "fbsched/sim/record_columns.hpp"
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/survey_model.hpp"
+#include "fbsched/sim/record_columns.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/util/error.hpp"
 
@@ -106,16 +105,16 @@ ReplayStats replay(const io::Config& config, const ReplayOptions& o,
   const json status = call.get("/v1/status");
   const double service_start = status.at("survey_start_mjd").get<double>();
   if (std::isfinite(o.start_mjd) && std::fabs(o.start_mjd - service_start) > 1.0 / 86400.0)
-    throw Error(fmt::format("--start MJD {:.5f}: the service's survey starts at MJD {:.5f}; a replay plays "
-                            "that survey from the night after its latest report (leave --start out)",
-                            o.start_mjd, service_start));
+    throw Error(
+        fmt::format("--start MJD {:.5f}: the service's survey starts at MJD {:.5f}; a replay plays "
+                    "that survey from the night after its latest report (leave --start out)",
+                    o.start_mjd, service_start));
   model->start_mjd = service_start;
   sim::SimParams sp = io::sim_params_from(config);
   sp.explanations = false;
   sim::Simulator sim(*model, o.seed, sp);
-  const int first = status.at("last_visit_mjd").is_null()
-                        ? 0
-                        : sim.night_of(status.at("last_visit_mjd").get<double>()) + 1;
+  const int first =
+      status.at("last_visit_mjd").is_null() ? 0 : sim.night_of(status.at("last_visit_mjd").get<double>()) + 1;
   st.first_night = first;
   for (int night = first; night < first + o.nights; ++night) {
     if (sim.begin_night(night)) {

@@ -262,8 +262,8 @@ ReportedVisit Object::reported_visit() const {
   // time): given, they would be ignored, so they are refused.
   for (const char* k : {"observationId", "night"})
     if (j_.contains(k)) bad(field(k), "assigned by the service; leave it out");
-  std::vector<std::string> allowed = {"observationStartMJD", "mjd",    "time",        "fieldRA",
-                                      "fieldDec",            "band",   "filter",      "numExposures"};
+  std::vector<std::string> allowed = {
+      "observationStartMJD", "mjd", "time", "fieldRA", "fieldDec", "band", "filter", "numExposures"};
   for (const Column& c : columns()) allowed.emplace_back(c.name);
   for (const auto& [n, m] : text_columns()) allowed.emplace_back(n);
   only(allowed);
@@ -285,7 +285,8 @@ ReportedVisit Object::reported_visit() const {
   const char* band_key = j_.contains("band") ? "band" : "filter";
   if (!j_.contains(band_key)) bad(field("band"), "required");
   v.band = sky::kBandNames[band_of(field(band_key), j_[band_key])];
-  if (j_.contains("band") && j_.contains("filter") && band_of(field("filter"), j_["filter"]) != sky::band_index(sky::band_from_name(std::string(1, v.band))))
+  if (j_.contains("band") && j_.contains("filter") &&
+      band_of(field("filter"), j_["filter"]) != sky::band_index(sky::band_from_name(std::string(1, v.band))))
     bad(field("filter"), "differs from band");
   for (const Column& c : columns())
     if (auto x = number(c.name, c.lo, c.hi, c.lo_open)) v.numbers.emplace_back(c.member, *x);

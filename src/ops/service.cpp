@@ -1,7 +1,5 @@
 #include "fbsched/ops/service.hpp"
 
-#include "fbsched/io/model_config.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,9 +9,10 @@
 #include "fbsched/astro/frame.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/explain.hpp"
-#include "fbsched/sim/record_rules.hpp"
-#include "fbsched/ops/request.hpp"
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/run_info.hpp"
+#include "fbsched/ops/request.hpp"
+#include "fbsched/sim/record_rules.hpp"
 #include "fbsched/util/files.hpp"
 #include "fbsched/util/limits.hpp"
 
@@ -83,7 +82,8 @@ std::string first_difference(const json& a, const json& b, const std::string& pa
 
 // A report under an id stored before: the same content is a retry ({"stored": false}); other content is a
 // 409 naming the first field that differs (issue 23: the new content was dropped in silence). None: a new id.
-std::optional<json> retry_answer(const io::OpsimDb& db, const std::string& client_id, const std::string& content) {
+std::optional<json> retry_answer(const io::OpsimDb& db, const std::string& client_id,
+                                 const std::string& content) {
   const auto known = db.reported_visit(client_id);
   if (!known) return std::nullopt;
   {
@@ -105,11 +105,13 @@ std::optional<json> retry_answer(const io::OpsimDb& db, const std::string& clien
 
 // The pointing against the mount's limits at the visit's time (issue 23: a pointing below the horizon was
 // stored with airmass inf, and the database then refused by every reader).
-void check_pointing(const sim::VisitRow& row, const ReportedVisit& rv, const observatory::ObservatoryParams& op) {
+void check_pointing(const sim::VisitRow& row, const ReportedVisit& rv,
+                    const observatory::ObservatoryParams& op) {
   if (!(row.alt_deg >= op.altitude_min_deg && row.alt_deg <= 90.0))
-    throw RequestError(422, fmt::format("field 'visit.fieldDec': (RA {:.4f}, Dec {:.4f}) is at altitude {:.2f} "
-                                        "deg at MJD {:.6f}, below the mount's limit of {:g} deg",
-                                        rv.ra_deg, rv.dec_deg, row.alt_deg, rv.mjd, op.altitude_min_deg));
+    throw RequestError(422,
+                       fmt::format("field 'visit.fieldDec': (RA {:.4f}, Dec {:.4f}) is at altitude {:.2f} "
+                                   "deg at MJD {:.6f}, below the mount's limit of {:g} deg",
+                                   rv.ra_deg, rv.dec_deg, row.alt_deg, rv.mjd, op.altitude_min_deg));
 }
 
 // The row as every reader will read it: anything they would refuse is refused here, naming the field.
@@ -137,7 +139,8 @@ scheduler::Decision Service::decision_from_id(const ParsedDecisionId& id) const 
   d.kind = id.kind == "pair"            ? scheduler::DecisionKind::pair
            : id.kind == "deep_drilling" ? scheduler::DecisionKind::deep_drilling
                                         : scheduler::DecisionKind::survey;
-  if (d.cell < 0 || d.cell >= model_->grid.size() || d.dd_field < -1 || d.dd_field >= model_->footprint.num_dd_fields())
+  if (d.cell < 0 || d.cell >= model_->grid.size() || d.dd_field < -1 ||
+      d.dd_field >= model_->footprint.num_dd_fields())
     throw RequestError(422, "field 'decision_id': names a cell or field outside this survey");
   return d;
 }
@@ -161,7 +164,8 @@ std::optional<Service::ParsedDecisionId> Service::parse_decision_id(const std::s
   }
   if (parts.size() != 7) return std::nullopt;
   const std::string body = id.substr(0, id.rfind(':'));
-  if (util::fnv1a_hex(config_hash_ + std::to_string(seed_) + body).substr(0, 8) != parts[6]) return std::nullopt;
+  if (util::fnv1a_hex(config_hash_ + std::to_string(seed_) + body).substr(0, 8) != parts[6])
+    return std::nullopt;
   try {
     ParsedDecisionId p;
     p.night = std::stoi(parts[0]);
@@ -309,9 +313,9 @@ json Service::observed(const json& request) {
                                           *decision_id));
   }
   // The report's content, canonical (sorted keys), for telling a retry from another visit under the same id.
-  const std::string content = json{{"visit", request.at("visit")},
-                                   {"decision_id", decision_id ? json(*decision_id) : json(nullptr)}}
-                                  .dump(-1, ' ', false, json::error_handler_t::replace);
+  const std::string content =
+      json{{"visit", request.at("visit")}, {"decision_id", decision_id ? json(*decision_id) : json(nullptr)}}
+          .dump(-1, ' ', false, json::error_handler_t::replace);
 
   std::lock_guard db_lock(db_mutex_);
   io::OpsimDb& db = out_->db();

@@ -1,17 +1,15 @@
-#include <fmt/format.h>
+#include "fbsched/util/registry.hpp"
 
+#include <fmt/format.h>
 
 #include "fbsched/scheduler/plugins.hpp"
 #include "fbsched/util/error.hpp"
-#include "fbsched/util/registry.hpp"
 
 namespace fbsched::scheduler {
 namespace {
 
 util::Registry<BasisFunctionFactory>& basis_registry() {
-  static util::Registry<BasisFunctionFactory> r("basis function", [] {
-    register_builtin_basis_functions();
-  });
+  static util::Registry<BasisFunctionFactory> r("basis function", [] { register_builtin_basis_functions(); });
   return r;
 }
 

@@ -114,8 +114,7 @@ scheduler::Decision Simulator::decide_at(double mjd, const observatory::Telescop
     ops_key_[2] = cl;
     ++snapshot_id_;
   }
-  const scheduler::DecisionInput in{&ops_cond_,       state, telescope,   mjd,
-                                    mo.night_end_mjd, true,  snapshot_id_};
+  const scheduler::DecisionInput in{&ops_cond_, state, telescope, mjd, mo.night_end_mjd, true, snapshot_id_};
   scheduler::Decision d = scheduler_.decide(in);
   if (retry_mjd) {
     const double next_refresh = mo.night_start_mjd + static_cast<double>(k + 1) * step;
@@ -145,7 +144,7 @@ sim::VisitRow Simulator::model_visit_weather(double mjd, const Measured& measure
 }
 
 sim::VisitRow Simulator::model_visit(double mjd, double ra_deg, double dec_deg, int band,
-                                    const Measured& measured) {
+                                     const Measured& measured) {
   const observatory::Observatory& obs = m_.observatory;
   const double ra = astro::deg2rad(ra_deg), dec = astro::deg2rad(dec_deg);
   const double fw =

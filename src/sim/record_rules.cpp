@@ -48,8 +48,8 @@ void check_night_row(const NightRow& n) {
   }
   check_number(rule("start_mjd"), n.start_mjd);
   if (!(std::isfinite(n.end_mjd) && n.end_mjd >= n.start_mjd && n.end_mjd <= n.start_mjd + 1.0))
-    throw Error(fmt::format("column end_mjd: {} is not within a day after start_mjd {}", n.end_mjd,
-                            n.start_mjd));
+    throw Error(
+        fmt::format("column end_mjd: {} is not within a day after start_mjd {}", n.end_mjd, n.start_mjd));
   if (n.status != "observed" && n.status != "cloudy" && n.status != "downtime")
     throw Error(fmt::format("column status: '{:.20}' is not observed, cloudy or downtime", n.status));
   check_number(rule("visits"), n.visits);
@@ -60,7 +60,8 @@ void check_explanation_row(const ExplanationRow& e) {
   check_number(rule("observationId"), static_cast<double>(e.id));
   check_number(rule("cell"), e.cell);
   check_number(rule("cell"), e.dd_field);
-  for (const auto* t : {&e.kind, &e.phi, &e.features, &e.excluded, &e.candidates}) check_text("explanation", *t);
+  for (const auto* t : {&e.kind, &e.phi, &e.features, &e.excluded, &e.candidates})
+    check_text("explanation", *t);
 }
 
 }  // namespace fbsched::sim

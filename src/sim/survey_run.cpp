@@ -15,12 +15,14 @@ std::string RunOptions::validate(const std::string& prefix) const {
   if (nights < 1 || nights > limits::kMaxNights)
     return fmt::format("{}nights {} is out of range [1, {}]", prefix, nights, limits::kMaxNights);
   if (explain_top_k < 0 || explain_top_k > limits::kMaxExplainTopK)
-    return fmt::format("{}explain {} is out of range [0, {}]", prefix, explain_top_k, limits::kMaxExplainTopK);
+    return fmt::format("{}explain {} is out of range [0, {}]", prefix, explain_top_k,
+                       limits::kMaxExplainTopK);
   if (seed > static_cast<std::uint64_t>(INT64_MAX))
     return fmt::format("{}seed {} is out of range [0, 9223372036854775807]", prefix, seed);
   if (start_mjd && !(*start_mjd >= kMinMjd && *start_mjd + nights <= kMaxMjd))
-    return fmt::format("the survey start MJD {:.1f} is outside the supported dates (MJD {:g} to {:g}, 1585 to 2406)",
-                       *start_mjd, kMinMjd, kMaxMjd - nights);
+    return fmt::format(
+        "the survey start MJD {:.1f} is outside the supported dates (MJD {:g} to {:g}, 1585 to 2406)",
+        *start_mjd, kMinMjd, kMaxMjd - nights);
   return "";
 }
 
@@ -38,8 +40,9 @@ int RunOptions::nights_from(std::optional<long long> nights, std::optional<doubl
       throw Error(fmt::format("{}years {} is out of range (0, {:g}]", prefix, *years, kMaxYears));
     // Less than half a night is no survey (1e-9 years ran one night in silence).
     if (*years * 365.25 < 0.5)
-      throw Error(fmt::format("{}years {:g} is less than one night (give {}nights N or at least {}years 0.0014)",
-                              prefix, *years, prefix, prefix));
+      throw Error(
+          fmt::format("{}years {:g} is less than one night (give {}nights N or at least {}years 0.0014)",
+                      prefix, *years, prefix, prefix));
     return static_cast<int>(std::lround(*years * 365.25));
   }
   return 365;

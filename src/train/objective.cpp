@@ -11,8 +11,8 @@
 #include "fbsched/sim/summary.hpp"
 #include "fbsched/sky/bands.hpp"
 #include "fbsched/util/error.hpp"
-#include "fbsched/util/registry.hpp"
 #include "fbsched/util/files.hpp"
+#include "fbsched/util/registry.hpp"
 
 namespace fbsched::train {
 namespace {
@@ -205,9 +205,10 @@ util::Registry<ObjectiveFactory>& objectives() {
     register_objective("wfd_pair_fraction", metric("wfd_pair_fraction", wfd_pair_fraction));
     register_objective("wfd_coverage", metric("wfd_coverage", wfd_coverage));
     register_objective("wfd_depth_uniformity", metric("wfd_depth_uniformity", wfd_depth_uniformity));
-    register_objective("open_shutter_fraction", metric("open_shutter_fraction", [](const metrics::SurveyMetrics& s) {
-      return std::isfinite(s.open_shutter_fraction) ? s.open_shutter_fraction : 0.0;
-    }));
+    register_objective("open_shutter_fraction",
+                       metric("open_shutter_fraction", [](const metrics::SurveyMetrics& s) {
+                         return std::isfinite(s.open_shutter_fraction) ? s.open_shutter_fraction : 0.0;
+                       }));
   });
   return r;
 }

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/registry.hpp"
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <thread>
 
-#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/config.hpp"
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/ops/http_server.hpp"
 #include "fbsched/ops/service.hpp"

@@ -8,8 +8,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
 #include <random>
 #include <string>
 #include <thread>
@@ -31,8 +31,8 @@ namespace {
 using fbsched::test::rows;
 
 json report(const Moment& m, double dt_s, json extra = json::object(), const char* id = "r") {
-  json v = {{"observationStartMJD", m.mjd + dt_s / 86400.0}, {"fieldRA", 10.0}, {"fieldDec", -30.0},
-            {"band", "r"}};
+  json v = {
+      {"observationStartMJD", m.mjd + dt_s / 86400.0}, {"fieldRA", 10.0}, {"fieldDec", -30.0}, {"band", "r"}};
   for (auto it = extra.begin(); it != extra.end(); ++it) v[it.key()] = it.value();
   return json{{"id", id}, {"visit", v}};
 }
@@ -80,27 +80,32 @@ TEST(ServiceIntegrity, AnImpossibleVisitIsRefusedNamingTheFieldAndNothingIsStore
          "field 'visit.observationId': assigned by the service"},
         {"night given", report(m, 30, {{"night", 3}}), 400, "field 'visit.night': assigned by the service"},
         {"band and filter differ", report(m, 30, {{"filter", "g"}}), 400, "field 'visit.filter'"},
-        {"garbage decision id", [&] {
+        {"garbage decision id",
+         [&] {
            json r = report(m, 30);
            r["decision_id"] = "garbage";
            return r;
-         }(), 422, "field 'decision_id': 'garbage' is not a decision id this service made"},
-        {"forged decision id", [&] {
+         }(),
+         422, "field 'decision_id': 'garbage' is not a decision id this service made"},
+        {"forged decision id",
+         [&] {
            json r = report(m, 30);
            r["decision_id"] = "0:60980.1:10:r:survey:-1:00000000";
            return r;
-         }(), 422, "not a decision id this service made"},
+         }(),
+         422, "not a decision id this service made"},
     };
     for (const Case& c : cases) {
       const auto [status, j] = s.post("/v1/observed", c.body.dump());
       EXPECT_EQ(status, c.status) << c.name << ": " << j.dump();
-      EXPECT_NE(j.value("error", std::string()).find(c.message), std::string::npos) << c.name << ": " << j.dump();
+      EXPECT_NE(j.value("error", std::string()).find(c.message), std::string::npos)
+          << c.name << ": " << j.dump();
     }
     // An infinite depth cannot be sent: 1e400 is malformed JSON (a 400), never a stored inf.
-    const auto [st, j] = s.post("/v1/observed",
-                                fmt::format(R"({{"id": "r", "visit": {{"observationStartMJD": {:.9f}, "fieldRA": 10,
+    const auto [st, j] = s.post(
+        "/v1/observed", fmt::format(R"({{"id": "r", "visit": {{"observationStartMJD": {:.9f}, "fieldRA": 10,
                                   "fieldDec": -30, "band": "r", "fiveSigmaDepth": 1e400}}}})",
-                                            m.mjd));
+                                    m.mjd));
     EXPECT_EQ(st, 400) << j.dump();
     EXPECT_EQ(rows(db, "SELECT count(*) FROM observations")[0], "0");
   }
@@ -133,9 +138,9 @@ TEST(ServiceIntegrity, AnIdNamesOneVisitAndADecisionIdIsRecognisedAfterARestart)
   }
   {
     Running s(db);  // restarted: the decision is no longer remembered, but its id is still recognised
-    json r = report(m, 160, {{"fieldRA", decided["fieldRA"]}, {"fieldDec", decided["fieldDec"]},
-                              {"band", decided["band"]}},
-                    "b");
+    json r = report(
+        m, 160,
+        {{"fieldRA", decided["fieldRA"]}, {"fieldDec", decided["fieldDec"]}, {"band", decided["band"]}}, "b");
     r["decision_id"] = decided["decision_id"];
     // An infinite depth cannot be sent: 1e400 is malformed JSON (a 400), never a stored inf.
     const auto [st, j] = s.post("/v1/observed", r.dump());
@@ -156,11 +161,12 @@ TEST(ServiceIntegrity, WhateverRandomReportsStoreEveryReaderReads) {
   {
     Running s(db);
     double t_s = 0.0;
-    const char* columns[] = {"fiveSigmaDepth", "airmass", "seeingFwhmEff", "skyBrightness", "cloud",
-                             "visitExposureTime", "rotSkyPos", "altitude", "moonPhase", "slewTime"};
+    const char* columns[] = {"fiveSigmaDepth",    "airmass",   "seeingFwhmEff", "skyBrightness", "cloud",
+                             "visitExposureTime", "rotSkyPos", "altitude",      "moonPhase",     "slewTime"};
     for (int i = 0; i < 150; ++i) {
       t_s += 40.0 * u(rng);
-      json extra = {{"fieldRA", 360.0 * u(rng)}, {"fieldDec", -90.0 + 180.0 * u(rng)},
+      json extra = {{"fieldRA", 360.0 * u(rng)},
+                    {"fieldDec", -90.0 + 180.0 * u(rng)},
                     {"band", std::string(1, "ugrizy"[rng() % 6])}};
       for (int k = 0; k < 3; ++k) extra[columns[rng() % 10]] = -100.0 + 200.0 * u(rng);
       // A fresh id each time.
@@ -253,8 +259,8 @@ TEST(ServiceIntegrity, APortInUseLeavesNoDatabase) {
   const std::string db = fbsched::test::scratch("first.db");
   Running s(db);
   const std::string other = fbsched::test::scratch("second.db");
-  const std::string cmd = fmt::format("{} serve --db {} --listen 127.0.0.1:{} --quiet 2>/dev/null", FBSCHED_CLI,
-                                      other, s.server.port());
+  const std::string cmd = fmt::format("{} serve --db {} --listen 127.0.0.1:{} --quiet 2>/dev/null",
+                                      FBSCHED_CLI, other, s.server.port());
   EXPECT_NE(std::system(cmd.c_str()), 0);
   EXPECT_FALSE(std::filesystem::exists(other));
   EXPECT_FALSE(std::filesystem::exists(other + "-wal"));

@@ -47,10 +47,11 @@ const std::map<std::string, std::set<std::string>>& allowed() {
 
 // Third-party headers with one home layer.
 const std::vector<std::pair<std::regex, std::string>>& homes() {
-  static const std::vector<std::pair<std::regex, std::string>> h = {
-      {std::regex(R"(^<sqlite3\.h>$)"), "io"},    {std::regex(R"(^<yaml-cpp/)"), "io"},
-      {std::regex(R"(^<httplib\.h>$)"), "ops"},   {std::regex(R"(^<cairo)"), "report"},
-      {std::regex(R"(^<mpi\.h>$)"), "util"}};
+  static const std::vector<std::pair<std::regex, std::string>> h = {{std::regex(R"(^<sqlite3\.h>$)"), "io"},
+                                                                    {std::regex(R"(^<yaml-cpp/)"), "io"},
+                                                                    {std::regex(R"(^<httplib\.h>$)"), "ops"},
+                                                                    {std::regex(R"(^<cairo)"), "report"},
+                                                                    {std::regex(R"(^<mpi\.h>$)"), "util"}};
   return h;
 }
 
@@ -110,8 +111,8 @@ std::vector<std::string> upward_includes(const std::map<std::string, std::vector
       } else if (i.target.front() == '<') {
         for (const auto& [re, home] : homes())
           if (std::regex_search(i.target, re) && layer != home)
-            bad.push_back(i.file + ":" + std::to_string(i.line) + ": " + i.target + " belongs in layer " + home +
-                          " only, not " + layer);
+            bad.push_back(i.file + ":" + std::to_string(i.line) + ": " + i.target + " belongs in layer " +
+                          home + " only, not " + layer);
       }
     }
   }
@@ -130,7 +131,8 @@ TEST(Layers, NoIncludeRunsUpTheTable) {
 // The check itself: an include of ops from sim, or SQLite from sim, is caught.
 TEST(Layers, AnUpwardIncludeIsCaught) {
   std::map<std::string, std::vector<Include>> fake;
-  fake["sim"] = {{"src/sim/x.cpp", 3, "fbsched/ops/service.hpp"}, {"src/sim/x.cpp", 4, "<sqlite3.h>"},
+  fake["sim"] = {{"src/sim/x.cpp", 3, "fbsched/ops/service.hpp"},
+                 {"src/sim/x.cpp", 4, "<sqlite3.h>"},
                  {"src/sim/x.cpp", 5, "fbsched/scheduler/scheduler.hpp"}};
   const auto bad = upward_includes(fake);
   ASSERT_EQ(bad.size(), 2u);
@@ -146,7 +148,8 @@ TEST(Layers, TheBuildsLayerLibrariesFollowTheTable) {
   const std::string text = ss.str();
   const std::regex layer_call(R"(fbsched_layer\((\w+)([^)]*)\))");
   int seen = 0;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), layer_call); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), layer_call); it != std::sregex_iterator();
+       ++it) {
     const std::string name = (*it)[1].str(), args = (*it)[2].str();
     if (name == "name") continue;  // the function's definition
     ++seen;
@@ -160,7 +163,9 @@ TEST(Layers, TheBuildsLayerLibrariesFollowTheTable) {
         continue;
       }
       if (w == "PUBLIC_LIBS" || w == "PRIVATE_LIBS" || w == "EXTRA_SOURCES") uses = false;
-      if (uses) EXPECT_TRUE(allowed().at(name).count(w)) << "layer " << name << " links layer " << w;
+      if (uses) {
+        EXPECT_TRUE(allowed().at(name).count(w)) << "layer " << name << " links layer " << w;
+      }
     }
   }
   EXPECT_EQ(seen, static_cast<int>(allowed().size()));

@@ -1,12 +1,12 @@
 // The one registry template (issue 24) behind basis functions, constraints, seeing and cloud models and
 // objectives: built-ins registered on first use, a name taken already refused unless replacing (issue 23),
 // an unknown name's error listing the known ones.
-#include "fbsched/util/registry.hpp"
-
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <string>
+
+#include "fbsched/util/registry.hpp"
 
 namespace fbsched::util {
 namespace {
@@ -32,7 +32,8 @@ TEST(Registry, BuiltinsFirstDuplicatesRefusedUnlessReplacingUnknownNamesListed) 
     EXPECT_NE(std::string(e.what()).find("a widget named 'one' is registered already"), std::string::npos);
   }
   EXPECT_EQ(r.get("one")(), 1);
-  r.add("one", [] { return 11; }, true);
+  r.add(
+      "one", [] { return 11; }, true);
   EXPECT_EQ(r.get("one")(), 11);
   r.add("three", [] { return 3; });
   EXPECT_EQ(r.names(), (std::vector<std::string>{"one", "three", "two"}));

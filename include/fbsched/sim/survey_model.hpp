@@ -1,7 +1,7 @@
 #pragma once
 // Every read-only model of a survey (DESIGN.md: a read-only Model beside the changing state): site, grid,
-// footprint, conditions, observatory, scheduler parameters and weather parameters. Held by pointer (the models
-// refer to each other). Built from a configuration by io (sim::SurveyModel::build), which keeps the
+// footprint, conditions, observatory, scheduler parameters and weather parameters. Held by pointer (the
+// models refer to each other). Built from a configuration by io (sim::SurveyModel::build), which keeps the
 // configuration beside it; nothing here knows how it was configured.
 #include <array>
 

@@ -34,10 +34,10 @@ class SurveyStore {
 };
 
 struct RunOptions {
-  int nights = 365;                // the survey's length
-  std::uint64_t seed = 1;          // the weather (and dithering) seed
-  int explain_top_k = 0;           // candidates kept per decision in the explanations
-  bool keep_records = false;       // keep this run's visits and nights in memory (Python's visits)
+  int nights = 365;                 // the survey's length
+  std::uint64_t seed = 1;           // the weather (and dithering) seed
+  int explain_top_k = 0;            // candidates kept per decision in the explanations
+  bool keep_records = false;        // keep this run's visits and nights in memory (Python's visits)
   std::optional<double> start_mjd;  // the survey's night 0 (none: the model's)
 
   // "" when valid, else the problem in one line (arguments named by `prefix`, "--" for the command line).
@@ -49,8 +49,9 @@ struct RunOptions {
 };
 
 struct RunProgress {
-  int night = 0, first_night = 0, nights = 0;  // the night just done, where the run began, the survey's length
-  std::int64_t visits = 0;                     // visits this run so far
+  int night = 0, first_night = 0,
+      nights = 0;           // the night just done, where the run began, the survey's length
+  std::int64_t visits = 0;  // visits this run so far
   double elapsed_s = 0.0;
 };
 

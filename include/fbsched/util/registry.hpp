@@ -21,7 +21,8 @@ class Registry {
  public:
   // kind names the entries in messages ("basis function"); builtins registers the built-in entries (through
   // add, which then neither waits for itself nor counts them as duplicates).
-  Registry(std::string kind, std::function<void()> builtins) : kind_(std::move(kind)), builtins_(std::move(builtins)) {}
+  Registry(std::string kind, std::function<void()> builtins)
+      : kind_(std::move(kind)), builtins_(std::move(builtins)) {}
 
   void add(const std::string& name, Factory factory, bool replace = false) {
     const bool loading = loader_ == std::this_thread::get_id();
@@ -29,8 +30,8 @@ class Registry {
     if (name.empty()) throw Error(fmt::format("a {} needs a name", kind_));
     std::lock_guard lock(mutex_);
     if (!replace && !loading && factories_.count(name))
-      throw Error(fmt::format("a {} named '{}' is registered already (pass replace=True to replace it)", kind_,
-                              name));
+      throw Error(fmt::format("a {} named '{}' is registered already (pass replace=True to replace it)",
+                              kind_, name));
     factories_[name] = std::move(factory);
   }
 
