@@ -130,7 +130,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         v[kColumns[sel % 16]] = (sel & 0x80) ? -500.0 + 1000.0 * b.unit() : 40.0 * b.unit();
       }
       if (b.u8() % 8 == 0) v["scheduler_note"] = std::string(b.u8() % 4, static_cast<char>(b.u8()));
-      body = {{"id", "c" + std::to_string(b.u8() % 32)}, {"visit", v}};
+      // Mostly a fresh id; one in eight repeats a recent one (a retry, or another visit under a used id).
+      static long next_id = 0;
+      const unsigned pick = b.u8();
+      const long id = (pick & 7) == 0 && next_id > 0
+                          ? next_id - 1 - static_cast<long>(pick >> 3) % std::min(next_id, 16L)
+                          : next_id++;
+      body = {{"id", "c" + std::to_string(id)}, {"visit", v}};
       if (op & 4)
         body["decision_id"] = last_decision.empty() ? std::string("0:1:2:r:survey:-1:abcd") : last_decision;
       // Through the text form, as the server gets it.
