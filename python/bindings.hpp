@@ -1,6 +1,7 @@
 #pragma once
-#include "fbsched/util/error.hpp"
 #include <fmt/format.h>
+
+#include "fbsched/util/error.hpp"
 // Shared by the Python bindings (issue 14): registration of each part, and the conversions between the
 // library's values and Python's.
 #include <pybind11/pybind11.h>

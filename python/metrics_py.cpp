@@ -1,10 +1,10 @@
 // fbsched.metrics: the metrics of a database as the dict of `fbsched metrics --json`.
 #include "bindings.hpp"
 #include "fbsched/io/model_config.hpp"
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/metrics/metrics.hpp"
 #include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/metrics/paper.hpp"
-#include "fbsched/io/visit_table_reader.hpp"
 
 namespace fbsched::python {
 

@@ -146,8 +146,9 @@ class PyConstraint final : public scheduler::Constraint {
     }
     // (6, cells) or flat; (cells, 6) has the same size and would be misread (issue 23), so shapes are
     // checked, not only sizes.
-    const bool shape_ok = a && ((a.ndim() == 1 && a.size() == static_cast<py::ssize_t>(excluded.size())) ||
-                                (a.ndim() == 2 && a.shape(0) == sky::kNumBands && a.shape(1) == ctx.num_cells()));
+    const bool shape_ok =
+        a && ((a.ndim() == 1 && a.size() == static_cast<py::ssize_t>(excluded.size())) ||
+              (a.ndim() == 2 && a.shape(0) == sky::kNumBands && a.shape(1) == ctx.num_cells()));
     if (!shape_ok)
       throw Error(
           fmt::format("constraint '{}' must return a boolean mask of shape (bands, cells) = ({}, {}), got {}",
@@ -258,7 +259,10 @@ void add_plugins(py::module_& m) {
         if (name.empty()) throw Error("a basis function needs a name");
         PyObject* f = hold("bf", name, fn);
         scheduler::register_basis_function(
-            name, [name, f](const scheduler::SchedulerModel&) { return std::make_unique<PyBasisFunction>(name, f); },
+            name,
+            [name, f](const scheduler::SchedulerModel&) {
+              return std::make_unique<PyBasisFunction>(name, f);
+            },
             replace);
       },
       py::arg("name"), py::arg("fn"), py::arg("replace") = false,
@@ -274,7 +278,8 @@ void add_plugins(py::module_& m) {
         if (name.empty()) throw Error("a constraint needs a name");
         PyObject* f = hold("constraint", name, fn);
         scheduler::register_constraint(
-            name, [name, f](const scheduler::SchedulerModel&) { return std::make_unique<PyConstraint>(name, f); },
+            name,
+            [name, f](const scheduler::SchedulerModel&) { return std::make_unique<PyConstraint>(name, f); },
             replace);
       },
       py::arg("name"), py::arg("fn"), py::arg("replace") = false,

@@ -10,12 +10,12 @@
 #include <optional>
 
 #include "bindings.hpp"
-#include "fbsched/io/model_config.hpp"
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/astro/time.hpp"
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/survey_model.hpp"
-#include "fbsched/sim/simulator.hpp"
 #include "fbsched/io/survey_output.hpp"
+#include "fbsched/sim/simulator.hpp"
 #include "fbsched/sky/depth.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/limits.hpp"
@@ -147,7 +147,9 @@ class Survey {
     if (band.size() != 1) throw Error(fmt::format("band '{}' is not one of u g r i z y", band));
     sim::VisitRow v;
     const char* opt_name = "";
-    auto opt = [&](const py::object& o) { return o.is_none() ? NAN : arg_as<double>(o, opt_name, "a number or None"); };
+    auto opt = [&](const py::object& o) {
+      return o.is_none() ? NAN : arg_as<double>(o, opt_name, "a number or None");
+    };
     v.ra_deg = ra_deg;
     v.dec_deg = dec_deg;
     v.band = band[0];
@@ -159,7 +161,8 @@ class Survey {
     v.fwhm_eff = v.fwhm_geom = v.sky_mag = v.rot_sky_deg = v.cloud = NAN;
     v.nexp = 0;
     v.note = note.is_none() ? "" : arg_as<std::string>(note, "note", "text or None");
-    v.target_name = target_name.is_none() ? "" : arg_as<std::string>(target_name, "target_name", "text or None");
+    v.target_name =
+        target_name.is_none() ? "" : arg_as<std::string>(target_name, "target_name", "text or None");
     sim_->observe(std::move(v));
     pending_ = false;
     return last_visit();
@@ -393,8 +396,8 @@ void add_survey(py::module_& m) {
       "Nights without observing (downtime, no astronomical night) are passed over by next(); with out, "
       "every night is committed to the OpSim database there as it ends (resume/force as fbsched.simulate). "
       "Every array returned is a copy owned by Python.")
-      .def(py::init<const py::object&, const py::object&, const py::object&, const py::object&, const py::object&,
-                    const py::object&, bool, bool, int>(),
+      .def(py::init<const py::object&, const py::object&, const py::object&, const py::object&,
+                    const py::object&, const py::object&, bool, bool, int>(),
            py::arg("config") = py::none(), py::arg("start") = py::none(), py::arg("nights") = py::none(),
            py::arg("years") = py::none(), py::arg("seed") = 1, py::arg("out") = py::none(),
            py::arg("resume") = false, py::arg("force") = false, py::arg("explain") = 0,

@@ -14,12 +14,12 @@
 #include "fbsched/ensemble/runner.hpp"
 #include "fbsched/ensemble/stats.hpp"
 #include "fbsched/io/model_config.hpp"
-#include "fbsched/util/mpi.hpp"
-#include "fbsched/train/parallel.hpp"
 #include "fbsched/setup/validate.hpp"
+#include "fbsched/train/parallel.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/files.hpp"
 #include "fbsched/util/limits.hpp"
+#include "fbsched/util/mpi.hpp"
 
 namespace fbsched::app {
 namespace {
@@ -97,8 +97,8 @@ void run_ensemble(const GlobalOptions& global, const EnsembleArgs& a, const util
     throw Error(fmt::format("--years {} is out of range (0, {:g}]", *a.years, kMaxYears));
   // Less than half a night is no survey (1e-9 years ran one night in silence).
   if (a.years && *a.years * 365.25 < 0.5)
-    throw Error(fmt::format("--years {:g} is less than one night (give --nights N or at least --years 0.0014)",
-                            *a.years));
+    throw Error(fmt::format(
+        "--years {:g} is less than one night (give --nights N or at least --years 0.0014)", *a.years));
   const int threads = a.threads > 0 ? a.threads : util::hardware_threads();
   if (threads > 256) throw Error(fmt::format("--threads {} is out of range [1, 256]", threads));
 

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/io/model_config.hpp"
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/metrics/metrics.hpp"
 #include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/metrics/paper.hpp"

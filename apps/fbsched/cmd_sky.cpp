@@ -6,8 +6,8 @@
 #include "commands.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/model_config.hpp"
-#include "fbsched/sky/conditions.hpp"
 #include "fbsched/setup/validate.hpp"
+#include "fbsched/sky/conditions.hpp"
 #include "fbsched/weather/weather.hpp"
 
 namespace fbsched::app {
@@ -102,7 +102,8 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
     fmt::print("{:<5} {:>12.3f} {:>14.3f} {:>15.3f} {:>8.3f}\n", sky::kBandNames[b], p.sky_mag[b],
                p.fwhm_eff_arcsec[b], p.fwhm_geom_arcsec[b], p.m5[b]);
   }
-  if (!(p.alt_rad > 0.0)) fmt::print("(target below the horizon)\n");
+  if (!(p.alt_rad > 0.0))
+    fmt::print("(target below the horizon)\n");
   else if (daylight)
     fmt::print("(daylight: the Sun is at {:.1f} deg, above the sky model's range of -20 to +{:g} deg)\n",
                deg(p.sun_moon.sun.alt_rad), kSkyModelMaxSunAltDeg);

@@ -12,15 +12,15 @@
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/survey_model.hpp"
+#include "fbsched/setup/validate.hpp"
 #include "fbsched/train/calibrate.hpp"
 #include "fbsched/train/de.hpp"
-#include "fbsched/util/mpi.hpp"
 #include "fbsched/train/parallel.hpp"
 #include "fbsched/train/td.hpp"
 #include "fbsched/train/trainer.hpp"
-#include "fbsched/setup/validate.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/limits.hpp"
+#include "fbsched/util/mpi.hpp"
 #include "train_output.hpp"
 
 namespace fbsched::app {

@@ -9,18 +9,29 @@
 #include <string_view>
 
 #include "fbsched/io/row_reader.hpp"
+#include "fbsched/sim/record_columns.hpp"
 #include "fbsched/sim/record_rules.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::io {
 namespace {
 
+// The observations columns by name, in the schema's order: sim::for_each_column's list, the one every
+// place that names them uses.
+const std::vector<std::string_view>& observation_columns() {
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> n;
+    sim::for_each_column([&](const char* name, auto) { n.emplace_back(name); });
+    return n;
+  }();
+  return names;
+}
+
 using sim::check_explanation_row;
 using sim::check_night_row;
 using sim::check_visit_row;
 using sim::kMaxMjd;
 using sim::kMinMjd;
-using sim::kObservationColumns;
 using sim::rule;
 
 // The observations table (REFERENCE.md section 11), in the column order of rubin_scheduler's output.
@@ -236,7 +247,7 @@ void OpsimDb::add_visit(const VisitRow& v) {
   }
   if (!visit_stmt_) {
     std::string sql =
-        fmt::format("INSERT INTO observations ({}) VALUES (?", fmt::join(kObservationColumns, ", "));
+        fmt::format("INSERT INTO observations ({}) VALUES (?", fmt::join(observation_columns(), ", "));
     for (int k = 1; k < kVisitColumns; ++k) sql += ",?";
     sql += ")";
     check(sqlite3_prepare_v2(db_, sql.c_str(), -1, &visit_stmt_, nullptr), db_, "prepare insert");
@@ -348,8 +359,7 @@ std::string select_named(sqlite3* db, const std::string& path, const char* table
 std::vector<VisitRow> OpsimDb::visits() const {
   std::vector<VisitRow> out;
   const std::string sql =
-      select_named(db_, path_, "observations", {kObservationColumns.begin(), kObservationColumns.end()},
-                   "ORDER BY observationId");
+      select_named(db_, path_, "observations", observation_columns(), "ORDER BY observationId");
   Stmt s(db_, sql.c_str());
   RowReader r(s.s, path_, "observations");
   // Ranges: the shared column rules (visit_rules.hpp), as every writer checks them.

@@ -30,8 +30,8 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
   // scheduler writes its visits as one.
   {
     sqlite3_stmt* s = nullptr;
-    if (sqlite3_prepare_v2(db, "SELECT type FROM sqlite_master WHERE name = 'observations'", -1, &s, nullptr) !=
-        SQLITE_OK) {
+    if (sqlite3_prepare_v2(db, "SELECT type FROM sqlite_master WHERE name = 'observations'", -1, &s,
+                           nullptr) != SQLITE_OK) {
       const std::string msg = sqlite3_errmsg(db);
       throw Error(fmt::format("{} is not a readable database: {}", path, msg));
     }

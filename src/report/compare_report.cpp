@@ -1,4 +1,3 @@
-#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/report/compare_report.hpp"
 
 #include <fmt/format.h>
@@ -9,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/report/flags.hpp"
 #include "fbsched/report/html.hpp"
@@ -47,8 +47,7 @@ std::vector<std::string> write_compare_report(const std::string& a_db, const std
                                               const std::string& out_dir,
                                               const metrics::MetricsParams& params,
                                               const io::ReadOptions& read) {
-  const metrics::VisitTable ta = io::read_visit_table(a_db, read),
-                            tb = io::read_visit_table(b_db, read);
+  const metrics::VisitTable ta = io::read_visit_table(a_db, read), tb = io::read_visit_table(b_db, read);
   const metrics::SurveyMetrics ma = metrics::compute_metrics(ta, params),
                                mb = metrics::compute_metrics(tb, params);
   const nlohmann::json ja = metrics::to_json(ma), jb = metrics::to_json(mb);

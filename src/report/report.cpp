@@ -1,4 +1,3 @@
-#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/report/report.hpp"
 
 #include <fmt/format.h>
@@ -10,6 +9,7 @@
 #include <fstream>
 
 #include "fbsched/io/opsim_db.hpp"
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/metrics/paper.hpp"
 #include "fbsched/report/flags.hpp"

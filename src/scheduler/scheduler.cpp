@@ -14,7 +14,6 @@
 
 namespace fbsched::scheduler {
 
-
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();

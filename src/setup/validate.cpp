@@ -8,7 +8,6 @@
 
 namespace fbsched::setup {
 
-
 void validate_config(const io::Config& config) {
   auto model = io::SurveyModel::build(config);  // site, almanac, grid, footprint, conditions, observatory,
                                                 // scheduler parameters, weather
@@ -22,7 +21,8 @@ void validate_config(const io::Config& config) {
   (void)train::de_params_from(config, model->scheduler.theta.size());
   (void)train::episodes_from(t["episodes"], model->start_mjd);
   (void)train::episodes_from(t["holdout"], model->start_mjd);
-  (void)train::make_objective(t.text("objective"), train::ObjectiveContext{model.get(), train::objective_params_from(config)});
+  (void)train::make_objective(t.text("objective"),
+                              train::ObjectiveContext{model.get(), train::objective_params_from(config)});
   (void)io::metrics_params_from(config, train::objective_params_from(config).metrics_nside);
 }
 

@@ -1,7 +1,5 @@
 #include "fbsched/sim/simulator.hpp"
 
-#include "fbsched/sim/record_rules.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -15,6 +13,7 @@
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/astro/ephemeris.hpp"
 #include "fbsched/astro/frame.hpp"
+#include "fbsched/sim/record_rules.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::sim {
@@ -344,7 +343,7 @@ bool Simulator::execute(scheduler::Decision& d) {
 }
 
 sim::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observatory::Slew& s, double t_start,
-                                  double visit_s) {
+                                   double visit_s) {
   const observatory::Observatory& obs = m_.observatory;
   const Night& n = night_;
   const astro::Frame f_start = astro::advance_frame(cur_->frame, t_start);

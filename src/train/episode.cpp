@@ -1,11 +1,10 @@
 #include "fbsched/train/episode.hpp"
 
-#include "fbsched/io/model_config.hpp"
-
 #include <fmt/format.h>
 
 #include <cmath>
 
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::train {
@@ -22,9 +21,9 @@ EpisodeRunner::EpisodeRunner(const io::SurveyModel& model, scheduler::SchedulerP
   }
 }
 
-EpisodeResult EpisodeRunner::run(
-    std::size_t i, const std::vector<double>& theta,
-    const std::function<void(sim::Simulator&, const scheduler::Decision&, const sim::VisitRow&)>& hook) const {
+EpisodeResult EpisodeRunner::run(std::size_t i, const std::vector<double>& theta,
+                                 const std::function<void(sim::Simulator&, const scheduler::Decision&,
+                                                          const sim::VisitRow&)>& hook) const {
   const Episode& e = episodes_.at(i);
   sim::SimParams sp = io::sim_params_from(m_.config);
   sp.start_mjd = e.start_mjd;

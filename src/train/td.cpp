@@ -1,12 +1,11 @@
 #include "fbsched/train/td.hpp"
 
-#include "fbsched/io/model_config.hpp"
-
 #include <fmt/format.h>
 
 #include <chrono>
 #include <cmath>
 
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/limits.hpp"
 

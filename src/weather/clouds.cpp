@@ -11,10 +11,10 @@
 
 namespace fbsched::weather {
 
-using util::Stream;
-using util::make_stream;
-using util::uniform01;
 using util::exponential;
+using util::make_stream;
+using util::Stream;
+using util::uniform01;
 
 void CloudModelParams::validate() const {
   if (!(usable_fraction > 0.0 && usable_fraction < 1.0))

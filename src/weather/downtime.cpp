@@ -9,9 +9,9 @@
 
 namespace fbsched::weather {
 
+using util::key_uniform;
 using util::Stream;
 using util::stream_key;
-using util::key_uniform;
 
 void DowntimeParams::validate() const {
   double total = 0.0;

@@ -11,9 +11,9 @@
 
 namespace fbsched::weather {
 
-using util::Stream;
 using util::make_stream;
 using util::standard_normal;
+using util::Stream;
 
 void SeeingModelParams::validate() const {
   if (!(median_fwhm500_arcsec > 0.0 && median_fwhm500_arcsec < 10.0))

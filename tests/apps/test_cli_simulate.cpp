@@ -184,8 +184,9 @@ TEST(CliSimulate, ResumeReadsColumnsByName) {
     std::reverse(cols.begin(), cols.end());
     std::string list;
     for (const auto& c : cols) list += (list.empty() ? "" : ", ") + c;
-    const std::string sql = "CREATE TABLE o2 AS SELECT " + list +
-                            " FROM observations; DROP TABLE observations; ALTER TABLE o2 RENAME TO observations;";
+    const std::string sql =
+        "CREATE TABLE o2 AS SELECT " + list +
+        " FROM observations; DROP TABLE observations; ALTER TABLE o2 RENAME TO observations;";
     char* err = nullptr;
     ASSERT_EQ(sqlite3_exec(h, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
     sqlite3_close(h);

@@ -7,10 +7,10 @@
 #include <filesystem>
 
 #include "common/scratch.hpp"
-#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/model_config.hpp"
+#include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/metrics/metrics.hpp"
 #include "fbsched/sky/grid.hpp"
 #include "fbsched/util/error.hpp"

@@ -11,15 +11,15 @@
 
 #include "common/db_rows.hpp"
 #include "common/scratch.hpp"
-#include "service_fixture.hpp"
-#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/config.hpp"
+#include "fbsched/io/model_config.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/ops/http_server.hpp"
 #include "fbsched/ops/replay.hpp"
 #include "fbsched/ops/service.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/util/error.hpp"
+#include "service_fixture.hpp"
 
 namespace fbsched::ops {
 namespace {

@@ -219,10 +219,10 @@ TEST(ParallelMap, ResultsInTheirSlotsAndErrorsPropagate) {
   const std::vector<double> v = util::parallel_map(100, 3, [](int i) { return i * 2.0; });
   for (int i = 0; i < 100; ++i) EXPECT_EQ(v[i], i * 2.0);
   EXPECT_THROW(util::parallel_map(10, 2,
-                            [](int i) -> double {
-                              if (i == 7) throw Error("boom");
-                              return i;
-                            }),
+                                  [](int i) -> double {
+                                    if (i == 7) throw Error("boom");
+                                    return i;
+                                  }),
                Error);
 }
 

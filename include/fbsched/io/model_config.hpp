@@ -6,9 +6,9 @@
 #include "fbsched/metrics/metrics.hpp"
 #include "fbsched/observatory/params.hpp"
 #include "fbsched/scheduler/params.hpp"
+#include "fbsched/sim/simulator.hpp"
 #include "fbsched/sky/conditions.hpp"
 #include "fbsched/sky/footprint.hpp"
-#include "fbsched/sim/simulator.hpp"
 #include "fbsched/sky/grid.hpp"
 #include "fbsched/weather/weather.hpp"
 

@@ -13,8 +13,8 @@
 
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/opsim_db.hpp"
-#include "fbsched/sim/survey_model.hpp"
 #include "fbsched/sim/simulator.hpp"
+#include "fbsched/sim/survey_model.hpp"
 #include "fbsched/sim/survey_run.hpp"
 #include "fbsched/util/file_lock.hpp"
 
@@ -35,8 +35,8 @@ class SurveyOutput : public sim::SurveyStore {
  public:
   // Checks the output (directory, lock, existing file against the options), then creates the database or
   // opens, checks and replays it into sim. Throws Error naming what is wrong; nothing at out changes then.
-  SurveyOutput(const std::string& out, const io::Config& config, const sim::SurveyModel& model, sim::Simulator& sim,
-               std::uint64_t seed, const SurveyOutputOptions& options);
+  SurveyOutput(const std::string& out, const io::Config& config, const sim::SurveyModel& model,
+               sim::Simulator& sim, std::uint64_t seed, const SurveyOutputOptions& options);
   // A database not yet in place (no night committed) is discarded.
   ~SurveyOutput() override;
   SurveyOutput(const SurveyOutput&) = delete;
@@ -69,7 +69,8 @@ class SurveyOutput : public sim::SurveyStore {
 };
 
 // The store of a survey run (sim::SurveyRun) in the OpSim database at out.
-sim::SurveyRun::StoreFactory database_store(std::string out, const Config& config, const sim::SurveyModel& model,
-                                            std::uint64_t seed, SurveyOutputOptions options);
+sim::SurveyRun::StoreFactory database_store(std::string out, const Config& config,
+                                            const sim::SurveyModel& model, std::uint64_t seed,
+                                            SurveyOutputOptions options);
 
 }  // namespace fbsched::io

@@ -26,7 +26,7 @@ struct ServerOptions {
   // A whole request (line, headers, body) must arrive within this of its first byte (issue 23: slow
   // clients held threads for ever); a kept-alive connection may idle this long between requests.
   double request_timeout_s = 2.0, idle_timeout_s = 5.0;
-  bool log = true;   // one line per request on stderr (never the token)
+  bool log = true;  // one line per request on stderr (never the token)
 };
 
 class GuardedServer;

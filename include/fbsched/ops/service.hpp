@@ -20,9 +20,9 @@
 
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/survey_model.hpp"
+#include "fbsched/io/survey_output.hpp"
 #include "fbsched/ops/decision_thread.hpp"
 #include "fbsched/sim/simulator.hpp"
-#include "fbsched/io/survey_output.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::ops {

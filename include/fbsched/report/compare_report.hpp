@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "fbsched/metrics/metrics.hpp"
 #include "fbsched/io/visit_table_reader.hpp"
+#include "fbsched/metrics/metrics.hpp"
 
 namespace fbsched::report {
 

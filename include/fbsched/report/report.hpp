@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "fbsched/metrics/metrics.hpp"
 #include "fbsched/io/visit_table_reader.hpp"
+#include "fbsched/metrics/metrics.hpp"
 
 namespace fbsched::report {
 
@@ -20,8 +20,7 @@ struct ReportOptions {
 
 // Writes the report of the database at db_path into out_dir (created if needed); returns the files written.
 std::vector<std::string> write_report(const std::string& db_path, const std::string& out_dir,
-                                      const metrics::MetricsParams& params,
-                                      const io::ReadOptions& read = {},
+                                      const metrics::MetricsParams& params, const io::ReadOptions& read = {},
                                       const ReportOptions& options = {});
 
 }  // namespace fbsched::report

@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "fbsched/astro/almanac.hpp"
-#include "fbsched/sim/records.hpp"
-#include "fbsched/sim/survey_model.hpp"
 #include "fbsched/scheduler/scheduler.hpp"
 #include "fbsched/sim/conditions_cache.hpp"
+#include "fbsched/sim/records.hpp"
+#include "fbsched/sim/survey_model.hpp"
 #include "fbsched/weather/weather.hpp"
 
 namespace fbsched::sim {
@@ -151,7 +151,7 @@ class Simulator {
   void refresh_conditions();
   void wait_for_next();
   sim::VisitRow visit_row(const scheduler::Decision& d, const observatory::Slew& s, double t_start,
-                         double visit_s);
+                          double visit_s);
   void record(const scheduler::Decision& d, sim::VisitRow v, double alt_rad, double az_rad,
               const observatory::Slew& s, double t_end);
 
@@ -196,6 +196,5 @@ ExplanationRow explanation_row(const scheduler::Decision& d, std::int64_t visit_
 // A visit's conditions columns (airmass, seeing, sky, m5, alt/az, Sun and Moon, LST) from the models.
 void fill_conditions(sim::VisitRow& v, const sky::PointConditions& pc, const astro::Frame& frame,
                      double ra_rad, double dec_rad, int band);
-
 
 }  // namespace fbsched::sim

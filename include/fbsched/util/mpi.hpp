@@ -1,12 +1,12 @@
 #pragma once
-// Distributed evaluation over MPI ranks (Debian Open MPI): `mpirun -np K fbsched train de ...` (or `fbsched ensemble`) starts K
-// copies of the same command line; rank 0 runs the optimizer and every rank evaluates its share of each batch
-// (point i on rank i mod K, on its own threads). Values go back to rank 0 in their slots, so the result is
-// the same for any K. Without mpirun (or in a build without MPI) the session is inactive: one process.
+// Distributed evaluation over MPI ranks (Debian Open MPI): `mpirun -np K fbsched train de ...` (or `fbsched
+// ensemble`) starts K copies of the same command line; rank 0 runs the optimizer and every rank evaluates its
+// share of each batch (point i on rank i mod K, on its own threads). Values go back to rank 0 in their slots,
+// so the result is the same for any K. Without mpirun (or in a build without MPI) the session is inactive:
+// one process.
+#include <functional>
 #include <string>
 #include <vector>
-
-#include <functional>
 
 namespace fbsched::util {
 
