@@ -73,23 +73,25 @@ class Survey {
   Survey(const py::object& config, const py::object& start, const py::object& nights, const py::object& years,
          const py::object& seed_obj, const py::object& out, bool resume, bool force, int explain)
       : config_(config_from(config)), model_(io::SurveyModel::build(config_)) {
-    const std::uint64_t seed = seed_arg(seed_obj);
-    if (!start.is_none()) model_->start_mjd = astro::parse_time_mjd(py::str(start).cast<std::string>());
-    nights_ = survey_nights(nights, years);
-    if (explain < 0 || explain > limits::kMaxExplainTopK)
-      throw Error(fmt::format("explain {} is out of range [0, {}]", explain, limits::kMaxExplainTopK));
+    sim::RunOptions ro;
+    ro.seed = seed_arg(seed_obj);
+    if (!start.is_none()) ro.start_mjd = astro::parse_time_mjd(py::str(start).cast<std::string>());
+    ro.nights = survey_nights(nights, years);
+    ro.explain_top_k = explain;
+    ro.keep_records = true;
     if ((resume || force) && out.is_none()) throw Error("resume and force need out, a database path");
-    sim::SimParams sp = io::sim_params_from(config_);
-    sp.explain_top_k = explain;
-    sim_.emplace(*model_, seed, sp);
+    sim::SurveyRun::StoreFactory store;
     if (!out.is_none()) {
       io::SurveyOutputOptions o;
-      o.nights = nights_;
+      o.nights = ro.nights;
       o.resume = resume;
       o.force = force;
-      output_.emplace(py::str(out).cast<std::string>(), config_, *model_, *sim_, seed, o);
-      night_ = output_->first_night();
+      store = io::database_store(py::str(out).cast<std::string>(), config_, *model_, ro.seed, o);
     }
+    run_.emplace(*model_, io::sim_params_from(config_), ro, store);
+    sim_ = &run_->simulator();
+    nights_ = ro.nights;
+    night_ = run_->first_night();
     bf_names_ = std::make_shared<const std::vector<std::string>>(sim_->scheduler().basis_function_names());
     constraint_names_ =
         std::make_shared<const std::vector<std::string>>(sim_->scheduler().constraint_names());
@@ -258,7 +260,7 @@ class Survey {
     if (closed_) throw Error("the survey was closed");
     int todo = nights.is_none() ? nights_ : nights.cast<int>();
     if (todo < 0) throw Error("nights must be non-negative");
-    const int before = static_cast<int>(visits_.size());
+    const int before = static_cast<int>(run_->kept_visits().size());
     if (sim_->in_night()) {  // the rest of this night
       scheduler::Decision d;
       {
@@ -280,11 +282,14 @@ class Survey {
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
     }
     if (night_ >= nights_) finish();
-    return static_cast<int>(visits_.size()) - before;
+    return static_cast<int>(run_->kept_visits().size()) - before;
   }
 
-  py::dict visits() const { return visit_arrays(visits_); }
-  py::dict summary() const { return summary_dict(sim::summarize(visits_, night_rows_, *model_)); }
+  // This run's visits and summary (a resumed survey's earlier nights are in its database).
+  py::dict visits() const { return visit_arrays(run_->kept_visits()); }
+  py::dict summary() const {
+    return summary_dict(sim::summarize(run_->kept_visits(), run_->kept_nights(), *model_));
+  }
   int night() const { return night_; }
   bool done() const { return finished_; }
   double mjd() const { return sim_->in_night() ? sim_->now_mjd() : NAN; }
@@ -310,20 +315,15 @@ class Survey {
   }
   py::dict last_visit() const { return visit_dict(sim_->night_so_far().visits.back()); }
   void close_night() { store(sim_->end_night()); }
-  void store(sim::NightResult r) {
-    if (output_) output_->write_night(r);
-    visits_.insert(visits_.end(), r.visits.begin(), r.visits.end());
-    night_rows_.push_back(r.row);
+  void store(const sim::NightResult& r) {
+    run_->store(r);
     ++night_;
   }
   void finish() {
     if (finished_) return;
     finished_ = true;
-    if (output_) {
-      output_->finish();
-      output_->db().close();
-      output_.reset();  // and the lock with it
-    }
+    run_->finish();
+    run_->release_store();  // and the database's lock with it
   }
 
  public:
@@ -332,20 +332,18 @@ class Survey {
     if (sim_ && sim_->in_night()) sim_->end_night();
     pending_ = false;
     finished_ = closed_ = true;
-    output_.reset();
+    if (run_) run_->release_store();
   }
 
  private:
   io::Config config_;
   std::unique_ptr<io::SurveyModel> model_;
-  std::optional<sim::Simulator> sim_;
-  std::optional<io::SurveyOutput> output_;
+  std::optional<sim::SurveyRun> run_;  // the survey: its simulator and its database
+  sim::Simulator* sim_ = nullptr;      // run_'s
   int nights_ = 365, night_ = 0;
   bool pending_ = false, finished_ = false, closed_ = false;
   PyDecision decision_;
   std::shared_ptr<const std::vector<std::string>> bf_names_, constraint_names_;
-  std::vector<sim::VisitRow> visits_;
-  std::vector<sim::NightRow> night_rows_;
 };
 
 }  // namespace

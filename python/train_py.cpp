@@ -10,7 +10,7 @@
 
 #include "bindings.hpp"
 #include "fbsched/io/survey_model.hpp"
-#include "fbsched/train/de.hpp"
+#include "fbsched/train/de_job.hpp"
 #include "fbsched/train/parallel.hpp"
 #include "fbsched/train/trainer.hpp"
 #include "fbsched/util/error.hpp"
@@ -48,22 +48,20 @@ py::dict train_de(const py::object& objective, const py::object& config, const p
                   const py::object& max_evaluations, const py::object& seed, const py::object& checkpoint,
                   const py::object& progress) {
   const io::Config c = config_from(config);
-  auto model = io::SurveyModel::build(c);
-  const io::ConfigView tc = c["train"];
-  const std::vector<train::Episode> episodes = train::episodes_from(tc["episodes"], model->start_mjd);
-  std::string spec;
+  train::DeJobOptions jo;
   // A callable is registered under a name of its own for this call; the callable is held (never released:
   // the objective registry outlives the interpreter) by a reference taken here.
   if (objective.is_none()) {
-    spec = tc.text("objective");
+    jo.objective = "";
   } else if (py::isinstance<py::str>(objective)) {
-    spec = objective.cast<std::string>();
+    jo.objective = objective.cast<std::string>();
   } else if (PyCallable_Check(objective.ptr())) {
     static std::atomic<int> serial{0};
-    spec = fmt::format("python{}", ++serial);
+    jo.objective = fmt::format("python{}", ++serial);
+    jo.objective_label = "python";
     PyObject* fn = objective.ptr();
     Py_INCREF(fn);
-    const std::string name = spec;
+    const std::string name = jo.objective;
     train::register_objective(
         name, [name, fn](const train::ObjectiveContext&) { return std::make_unique<PyObjective>(name, fn); });
   } else {
@@ -71,37 +69,21 @@ py::dict train_de(const py::object& objective, const py::object& config, const p
         "objective must be None, a spec string such as 'U2' or 'footprint_balance:3,U2:1', or a "
         "callable scoring an episode's visits");
   }
-  const std::size_t dim = model->scheduler.theta.size();
-  train::DeParams dp = train::de_params_from(c, dim);
-  if (!population.is_none()) dp.population = population.cast<int>();
-  if (!generations.is_none()) dp.generations = generations.cast<int>();
-  if (!max_evaluations.is_none()) dp.max_evaluations = max_evaluations.cast<long>();
-  if (!seed.is_none()) dp.seed = seed.cast<std::uint64_t>();
-  if (dp.generations < 0 || dp.max_evaluations < 0)
-    throw Error("generations and max_evaluations must be non-negative");
-  if (dp.generations == 0 && dp.max_evaluations == 0)
-    throw Error("give a budget: generations or max_evaluations above 0");
-  const int n_threads = threads.is_none() ? util::hardware_threads() : threads.cast<int>();
-  if (n_threads < 1 || n_threads > 256)
-    throw Error(fmt::format("threads {} is out of range [1, 256]", n_threads));
-  {
-    std::string eps;
-    for (const train::Episode& e : episodes)
-      eps +=
-          fmt::format("{}{:.6f}/{}/{:g}/{}", eps.empty() ? "" : ",", e.start_mjd, e.nights, e.hours, e.seed);
-    dp.context = fmt::format("objective {}; episodes {}; basis functions {}",
-                             py::isinstance<py::str>(objective) || objective.is_none() ? spec : "python", eps,
-                             fmt::join(model->scheduler.basis_functions, ","));
+  if (!population.is_none()) jo.population = population.cast<int>();
+  if (!generations.is_none()) jo.generations = generations.cast<int>();
+  if (!max_evaluations.is_none()) jo.max_evaluations = max_evaluations.cast<long>();
+  if (!seed.is_none()) jo.seed = seed.cast<std::uint64_t>();
+  if (!threads.is_none()) {
+    jo.threads = threads.cast<int>();
+    if (jo.threads < 1) throw Error(fmt::format("threads {} is out of range [1, 256]", jo.threads));
   }
-  const train::ThetaObjective f(*model, episodes, spec);
-  const train::DifferentialEvolution de(dp);
-  const train::BatchEvaluator evaluate =
-      train::threaded_evaluator([&](const train::Vector& x) { return -f(x); }, n_threads);
+  const train::DeJob job(c, jo);
+  const train::BatchEvaluator evaluate = job.local_evaluator();
   const std::string cp = checkpoint.is_none() ? std::string() : py::str(checkpoint).cast<std::string>();
   train::DeState s;
   {
     py::gil_scoped_release release;
-    s = de.run(evaluate, cp, [&](const train::DeGeneration& g) {
+    s = job.run(evaluate, cp, [&](const train::DeGeneration& g) {
       py::gil_scoped_acquire gil;
       if (!progress.is_none())
         progress(py::dict(py::arg("generation") = g.generation, py::arg("evaluations") = g.evaluations,
@@ -121,7 +103,7 @@ py::dict train_de(const py::object& objective, const py::object& config, const p
   out["objective"] = -best.best;
   out["evaluations"] = best.evaluations;
   out["generations"] = best.generation;
-  out["basis_functions"] = model->scheduler.basis_functions;
+  out["basis_functions"] = job.model().scheduler.basis_functions;
   out["history"] = history;
   return out;
 }

@@ -14,7 +14,7 @@
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/setup/validate.hpp"
 #include "fbsched/train/calibrate.hpp"
-#include "fbsched/train/de.hpp"
+#include "fbsched/train/de_job.hpp"
 #include "fbsched/train/parallel.hpp"
 #include "fbsched/train/td.hpp"
 #include "fbsched/train/trainer.hpp"
@@ -120,42 +120,25 @@ void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const util::MpiSessi
   const std::string history = a.history.empty() ? sibling_path(a.out, "_history.csv") : a.history;
   if (root) check_output(history);
   const io::Config config = load_config(g);
-  auto model = io::SurveyModel::build(config);
+  train::DeJobOptions jo;
+  jo.objective = a.objective;
+  if (a.start) jo.start_mjd = astro::parse_time_mjd(*a.start);
+  jo.nights = a.nights;
+  jo.hours = a.hours;
+  jo.seeds = a.seeds;
+  if (a.pop > 0) jo.population = a.pop;
+  if (a.generations >= 0) jo.generations = a.generations;
+  if (a.max_evals >= 0) jo.max_evaluations = a.max_evals;
+  if (a.seed_given) jo.seed = a.seed;
+  jo.threads = a.threads;
+  const train::DeJob job(config, jo);
+  const io::SurveyModel* model = &job.model();
+  const std::vector<train::Episode>& episodes = job.episodes();
+  const std::string& objective = job.objective();
+  const train::DeParams& dp = job.params();
   const io::ConfigView tc = config["train"];
-  std::vector<train::Episode> episodes = train::episodes_from(tc["episodes"], model->start_mjd);
-  if (a.start)
-    for (auto& e : episodes) e.start_mjd = astro::parse_time_mjd(*a.start);
-  if (a.nights > 0)
-    for (auto& e : episodes) e.nights = a.nights;
-  if (a.hours >= 0.0)
-    for (auto& e : episodes) e.hours = a.hours;
-  if (!a.seeds.empty()) {
-    const train::Episode e0 = episodes[0];
-    episodes.clear();
-    for (std::uint64_t s : a.seeds) episodes.push_back({e0.start_mjd, e0.nights, e0.hours, s});
-  }
-  const std::string objective = a.objective.empty() ? tc.text("objective") : a.objective;
-  const std::size_t dim = model->scheduler.theta.size();
-  train::DeParams dp = train::de_params_from(config, dim);
-  if (a.pop > 0) dp.population = a.pop;
-  if (a.generations >= 0) dp.generations = a.generations;
-  if (a.max_evals >= 0) dp.max_evaluations = a.max_evals;
-  if (a.seed_given) dp.seed = a.seed;
-  {
-    std::string eps;
-    for (const train::Episode& e : episodes)
-      eps +=
-          fmt::format("{}{:.6f}/{}/{:g}/{}", eps.empty() ? "" : ",", e.start_mjd, e.nights, e.hours, e.seed);
-    dp.context = fmt::format("objective {}; episodes {}; basis functions {}", objective, eps,
-                             fmt::join(model->scheduler.basis_functions, ","));
-  }
-  const train::DifferentialEvolution de(dp);
-  const int threads = a.threads > 0 ? a.threads : util::hardware_threads();
-
-  const train::ThetaObjective f(*model, episodes, objective);
-  // DE minimises; objectives are maximised.
-  const train::BatchEvaluator local =
-      train::threaded_evaluator([&](const train::Vector& x) { return -f(x); }, threads);
+  const int threads = job.threads();
+  const train::BatchEvaluator local = job.local_evaluator();
   if (!root) {
     mpi.serve(local);
     return;
@@ -165,7 +148,7 @@ void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const util::MpiSessi
   long evals_before = 0;
   bool first = true;
   const bool tty = isatty(fileno(stderr)) != 0;
-  const train::DeState s = de.run(evaluate, a.checkpoint, [&](const train::DeGeneration& gen) {
+  const train::DeState s = job.run(evaluate, a.checkpoint, [&](const train::DeGeneration& gen) {
     if (first) {
       evals_before = gen.generation > 0 ? gen.evaluations : 0;
       first = false;
@@ -181,15 +164,7 @@ void run_de_ranked(const GlobalOptions& g, const DeArgs& a, const util::MpiSessi
   const double wall = seconds_since(t0);
   const train::DeGeneration& best = s.history.back();
 
-  std::string csv = "generation,evaluations,best,mean,diversity,reseeded";
-  for (std::size_t k = 0; k < dim; ++k) csv += fmt::format(",theta{}", k + 1);
-  csv += "\n";
-  for (const train::DeGeneration& h : s.history) {
-    csv += fmt::format("{},{},{:.9g},{:.9g},{:.6f},{}", h.generation, h.evaluations, -h.best, -h.mean,
-                       h.diversity, h.reseeded ? 1 : 0);
-    for (double t : h.best_x) csv += fmt::format(",{:.9g}", t);
-    csv += "\n";
-  }
+  const std::string csv = job.history_csv(s);
   const std::string frag = theta_fragment(
       {fmt::format(
            "fbsched train de: objective {} = {:.6g} (mean over {} episode(s) of {} nights from MJD {:.5f})",

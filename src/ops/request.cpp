@@ -224,8 +224,8 @@ observatory::TelescopeState Object::telescope(observatory::BandMask default_load
   return t;
 }
 
-sim::Simulator::Measured Object::measured() const {
-  sim::Simulator::Measured m;
+sim::Measured Object::measured() const {
+  sim::Measured m;
   const Object c = object("conditions", false);
   c.only({"fwhm500", "cloud", "dome_open"});
   if (auto v = c.number("fwhm500", 0.1, 10.0)) m.fwhm500_arcsec = *v;

@@ -183,16 +183,26 @@ std::optional<Service::ParsedDecisionId> Service::parse_decision_id(const std::s
 
 Service::Service(const io::Config& config, std::uint64_t seed, const std::string& db_path, double start_mjd)
     : config_(config), seed_(seed), model_(io::SurveyModel::build(config)) {
-  if (std::isfinite(start_mjd)) model_->start_mjd = start_mjd;
   sim::SimParams sp = io::sim_params_from(config_);
   sp.prefetch = false;
-  sim_ = std::make_unique<sim::Simulator>(*model_, seed, sp);
+  sim::RunOptions ro;
+  ro.nights = limits::kMaxNights;
+  ro.open_ended = true;
+  ro.seed = seed;
+  if (std::isfinite(start_mjd)) ro.start_mjd = start_mjd;
   io::SurveyOutputOptions o;
   o.nights = limits::kMaxNights;
   o.resume = true;  // an existing database is continued (refused if made with another configuration)
   o.keep_partial_night = true;
   o.place_now = true;
-  out_ = std::make_unique<io::SurveyOutput>(db_path, config_, *model_, *sim_, seed, o);
+  const sim::SurveyRun::StoreFactory store = io::database_store(db_path, config_, *model_, seed, o);
+  run_ = std::make_unique<sim::SurveyRun>(*model_, sp, ro, [&](sim::Simulator& s) {
+    auto made = store(s);
+    out_ = static_cast<io::SurveyOutput*>(made.get());  // database_store makes a SurveyOutput
+    return made;
+  });
+  sim_ = &run_->simulator();
+  ops_ = std::make_unique<sim::Operations>(*sim_);
   io::OpsimDb& db = out_->db();
   db.ensure_reports_table();
   next_night_row_ = db.last_night() + 1;
@@ -209,7 +219,7 @@ json Service::next(const json& request) {
   const double mjd = req.time();
   const observatory::TelescopeState tel =
       req.object("telescope", true).telescope(sim_->loaded_for(sim_->night_of(mjd)));
-  const sim::Simulator::Measured measured = req.measured();
+  const sim::Measured measured = req.measured();
   json out;
   out["mjd"] = mjd;
   scheduler::Decision d;
@@ -225,7 +235,7 @@ json Service::next(const json& request) {
       throw RequestError(409, fmt::format("field 'mjd': MJD {:.6f} is before the latest reported visit (MJD "
                                           "{:.6f}): time runs one way",
                                           mjd, last_visit_mjd_));
-    const sim::Simulator::Moment mo = sim_->moment(mjd, measured);
+    const sim::Moment mo = ops_->moment(mjd, measured);
     out["night"] = mo.night;
     if (!mo.observable) {
       out["visit"] = nullptr;
@@ -236,7 +246,7 @@ json Service::next(const json& request) {
     }
     double retry = NAN;
     try {
-      d = sim_->decide_at(mjd, tel, measured, &retry);
+      d = ops_->decide_at(mjd, tel, measured, &retry);
     } catch (const RequestError&) {
       throw;
     } catch (const Error& e) {
@@ -253,7 +263,7 @@ json Service::next(const json& request) {
     const astro::AltAz aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
     s = model_->observatory.slew(tel, aa.alt_rad, aa.az_rad, d.band);
     t_start = mjd + (s.reachable() ? s.slew_s : 0.0) / 86400.0;
-    const sim::VisitRow w = sim_->model_visit_weather(t_start, measured);
+    const sim::VisitRow w = ops_->model_visit_weather(t_start, measured);
     fw = w.fwhm500;
     cl = w.cloud;
     theta = sim_->scheduler().theta();
@@ -300,7 +310,7 @@ json Service::observed(const json& request) {
   const std::string client_id = req.client_id();
   const Object vj = req.object("visit", true);
   const std::optional<std::string> decision_id = req.optional_text("decision_id", 200);
-  const sim::Simulator::Measured measured{};
+  const sim::Measured measured{};
   const ReportedVisit rv = vj.reported_visit();
   const int band = sky::band_index(sky::band_from_name(std::string(1, rv.band)));
   // A decision id must be one this service made (issue 23: "garbage" was accepted).
@@ -330,7 +340,7 @@ json Service::observed(const json& request) {
                          fmt::format("field 'visit.observationStartMJD': MJD {:.6f} is before the latest "
                                      "reported visit (MJD {:.6f}): time runs one way",
                                      rv.mjd, last_visit_mjd_));
-    const sim::Simulator::Moment mo = sim_->moment(rv.mjd, sim::Simulator::Measured{NAN, NAN, 1});
+    const sim::Moment mo = ops_->moment(rv.mjd, sim::Measured{NAN, NAN, 1});
     if (const int latest = sim_->feature_state().night_index(); mo.night >= 0 && mo.night < latest)
       throw RequestError(409, fmt::format("field 'visit.observationStartMJD': MJD {:.6f} is in night {}, "
                                           "before night {}, the survey's latest: time runs one way",
@@ -345,7 +355,7 @@ json Service::observed(const json& request) {
     if (!observatory::has_band(loaded, band))
       throw RequestError(422, fmt::format("field 'visit.band': filter {} is not in the camera on night {}",
                                           rv.band, mo.night));
-    row = sim_->model_visit(rv.mjd, rv.ra_deg, rv.dec_deg, band, measured);
+    row = ops_->model_visit(rv.mjd, rv.ra_deg, rv.dec_deg, band, measured);
     std::lock_guard recent_lock(recent_mutex_);
     if (decision_id)
       for (auto it = recent_.rbegin(); it != recent_.rend(); ++it)
@@ -390,7 +400,7 @@ json Service::observed(const json& request) {
   db.write_reported(row, e, client_id, content);
   {
     std::lock_guard lock(state_mutex_);
-    sim_->record_reported(row, e.cell, e.dd_field);
+    ops_->record_reported(row, e.cell, e.dd_field);
     last_visit_mjd_ = row.mjd;
     ++visits_;
   }
@@ -416,7 +426,7 @@ void Service::close_nights_before(int night) {
       // The simulator's weather is shared with the decisions: read under their lock (db, then state: the
       // order observed() takes them in).
       std::lock_guard lock(state_mutex_);
-      downtime = sim_->moment(0.5 * (r.start_mjd + r.end_mjd), {}).downtime;
+      downtime = ops_->moment(0.5 * (r.start_mjd + r.end_mjd), {}).downtime;
     }
     r.status = !(std::isfinite(r.start_mjd) && std::isfinite(r.end_mjd)) ? "no_night"
                : count > 0                                               ? "observed"

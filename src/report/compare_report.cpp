@@ -132,17 +132,8 @@ std::vector<std::string> write_compare_report(const std::string& a_db, const std
       "</div><p class=\"caption\">Alt/az density of all visits of A (left) and B (right), visits per square "
       "degree, zenith at the centre, north up, east to the left (the sky seen looking up).</p>\n");
 
-  const std::string html = fmt::format(
-      R"(<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>fbsched survey comparison</title>
-<style>
-body {{ font-family: sans-serif; margin: 2em auto; max-width: 1000px; color: #222; }}
-table {{ border-collapse: collapse; margin: 1em 0; }} td, th {{ border: 1px solid #bbb; padding: 4px 8px; text-align: right; }}
-th {{ background: #eee; }} td.diff {{ background: #fdeed9; }} .flags {{ background: #fdeed9; border: 1px solid #e0a060; padding: 0.5em 1em; }}
-.ok {{ background: #e3f3ec; padding: 0.5em 1em; }} figure {{ margin: 1.5em 0; }} img {{ max-width: 100%; }}
-figcaption, .caption {{ color: #555; font-size: 90%; }} .row {{ display: flex; gap: 1%; }}
-</style></head><body>
-<h1>Two surveys side by side</h1>
+  const std::string body = fmt::format(
+      R"(<h1>Two surveys side by side</h1>
 <p>A: <code>{}</code> ({} visits over {} nights). B: <code>{}</code> ({} visits over {} nights). Differences are B - A;
 shaded cells differ. One survey weather realisation each: for how large a difference must be to mean anything, run
 <code>fbsched ensemble --compare</code>.</p>
@@ -152,14 +143,13 @@ shaded cells differ. One survey weather realisation each: for how large a differ
 <h2>Co-added depth, pairs and gaps per region (paper Table 6 layout)</h2>
 {}
 {}
-</body></html>
 )",
       html_escape(a_db), ma.visits, ma.visits_per_night.size(), html_escape(b_db), mb.visits,
       mb.visits_per_night.size(),
       flags_html(survey_flags(ja, static_cast<int>(ma.visits_per_night.size()), ta.skipped_rows), "A"),
       flags_html(survey_flags(jb, static_cast<int>(mb.visits_per_night.size()), tb.skipped_rows), "B"), t5,
       t6, page.figures());
-  return page.write_index(html);
+  return page.write_index(page_html({"fbsched survey comparison"}, body));
 }
 
 }  // namespace fbsched::report

@@ -192,16 +192,8 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
     configs += fmt::format("<li>{}: <code>{}</code> (hash {})</li>", label,
                            html_escape(s["configurations"][label]["config"].get<std::string>()),
                            html_escape(s["configurations"][label]["hash"].get<std::string>()));
-  const std::string html = fmt::format(
-      R"(<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>fbsched ensemble report</title>
-<style>
-body {{ font-family: sans-serif; margin: 2em auto; max-width: 1100px; color: #222; }}
-table {{ border-collapse: collapse; margin: 1em 0; }} td, th {{ border: 1px solid #bbb; padding: 4px 8px; text-align: right; }}
-td, th {{ white-space: nowrap; }} th {{ background: #eee; }} td.sig {{ background: #fde0c5; font-weight: bold; }} figure {{ margin: 1.5em 0; }}
-img {{ max-width: 100%; }} figcaption {{ color: #555; font-size: 90%; }}
-</style></head><body>
-<h1>Ensemble report</h1>
+  const std::string body = fmt::format(
+      R"(<h1>Ensemble report</h1>
 <p>{} realisations (weather seeds {}) of {} nights from MJD {:.1f}; {} 95 percent intervals for the mean over
 realisations{}. Ensemble directory: <code>{}</code>.</p>
 <ul>{}</ul>
@@ -210,7 +202,6 @@ realisations{}. Ensemble directory: <code>{}</code>.</p>
 {}
 <h2>Figures</h2>
 {}
-</body></html>
 )",
       s["realisations"].get<int>(), html_escape(s["seeds"].dump()), s.value("nights", 0),
       s.value("start_mjd", 0.0), s["method"].get<std::string>() == "student_t" ? "Student t" : "bootstrap",
@@ -219,7 +210,7 @@ realisations{}. Ensemble directory: <code>{}</code>.</p>
       "<p>The standard deviation across seeds is the weather's noise: a difference between two single runs "
       "smaller than about twice it means nothing.</p>",
       page.figures());
-  return page.write_index(html);
+  return page.write_index(page_html({"fbsched ensemble report", 1100, true}, body));
 }
 
 }  // namespace fbsched::report

@@ -8,6 +8,24 @@
 
 namespace fbsched::report {
 
+std::string page_html(const PageLayout& layout, const std::string& body) {
+  return fmt::format(
+      R"(<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{}</title>
+<style>
+body {{ font-family: sans-serif; margin: 2em auto; max-width: {}px; color: #222; }}
+table {{ border-collapse: collapse; margin: 1em 0; }} td, th {{ border: 1px solid #bbb; padding: 4px 8px; text-align: right; }}
+{}th {{ background: #eee; }} td.diff {{ background: #fdeed9; }} td.sig {{ background: #fde0c5; font-weight: bold; }}
+.flags {{ background: #fdeed9; border: 1px solid #e0a060; padding: 0.5em 1em; }}
+.ok {{ background: #e3f3ec; padding: 0.5em 1em; }} figure {{ margin: 1.5em 0; }} img {{ max-width: 100%; }}
+figcaption, .caption {{ color: #555; font-size: 90%; }} .row {{ display: flex; gap: 1%; }}
+</style></head><body>
+{}</body></html>
+)",
+      html_escape(layout.title), layout.max_width_px,
+      layout.nowrap_cells ? "td, th { white-space: nowrap; } " : "", body);
+}
+
 PageFiles::PageFiles(std::string dir) : dir_(std::move(dir)) {
   namespace fs = std::filesystem;
   std::error_code ec;

@@ -2,38 +2,16 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 
-#include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/metrics/metrics_json.hpp"
-#include "fbsched/metrics/paper.hpp"
-#include "fbsched/report/flags.hpp"
 #include "fbsched/report/html.hpp"
-#include "fbsched/report/plot.hpp"
+#include "fbsched/report/survey_sections.hpp"
 #include "fbsched/sky/grid.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::report {
-namespace fs = std::filesystem;
-namespace {
-
-// Chart.js as Debian's libjs-chart.js installs it (a UMD build that defines window.Chart).
-constexpr const char* kChartJs = "/usr/share/javascript/chart.js/chart.min.js";
-
-std::pair<double, double> range_of(std::vector<double> v, double fallback_lo, double fallback_hi) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  if (v.size() < 2) return {fallback_lo, fallback_hi};
-  std::sort(v.begin(), v.end());
-  const double lo = v[v.size() * 2 / 100], hi = v[v.size() * 98 / 100];
-  return hi > lo ? std::make_pair(lo, hi) : std::make_pair(lo - 0.5, lo + 0.5);
-}
-
-}  // namespace
 
 std::vector<std::string> write_report(const std::string& db_path, const std::string& out_dir,
                                       const metrics::MetricsParams& params, const io::ReadOptions& read,
@@ -46,262 +24,17 @@ std::vector<std::string> write_report(const std::string& db_path, const std::str
                  t.skipped_rows, t.first_skipped.c_str());
   const metrics::SurveyMetrics m = metrics::compute_metrics(t, params);
   const nlohmann::json j = metrics::to_json(m);
-  const std::string ext = "." + options.format;  // vector figures through cairo's SVG and PDF surfaces
   PageFiles page(out_dir);
   const sky::SkyGrid grid = sky::SkyGrid::healpix(m.nside);
-  auto out = [&](const std::string& name) { return page.path(name); };
-  auto region_at = [&](double lon, double lat) {
-    return static_cast<int>(m.region_of_cell[grid.cell_at(lon, lat)]);
-  };
-
-  auto figure = [&](const std::string& file, const std::string& caption) { page.figure(file, caption); };
-  page.raw("<h2>Co-added depth</h2>\n");
-  std::vector<double> every_band;
-  for (int b = 0; b < sky::kNumBands; ++b)
-    every_band.insert(every_band.end(), m.coadd_map[b].begin(), m.coadd_map[b].end());
-  const auto common = range_of(every_band, 22.0, 27.0);
-  for (int b = 0; b < sky::kNumBands; ++b) {
-    const std::vector<double> vals(m.coadd_map[b].begin(), m.coadd_map[b].end());
-    const auto [lo, hi] = options.same_scale ? common : range_of(vals, 24.0, 27.0);
-    const std::string name = fmt::format("coadd_{}{}", sky::kBandNames[b], ext);
-    mollweide_map(
-        out(name), fmt::format("co-added depth, {} ({} visits)", sky::kBandNames[b], m.bands[b].visits),
-        "mag",
-        [&](double lon, double lat) {
-          const float v = m.coadd_map[b][grid.cell_at(lon, lat)];
-          return std::isfinite(v) ? static_cast<double>(v) : NAN;
-        },
-        region_at, lo, hi);
-    figure(
-        name,
-        fmt::format(
-            "Co-added 5-sigma depth in {} per cell (Mollweide, RA increasing to the left, graticule every 30 "
-            "deg in Dec and 60 deg in RA; white lines: region boundaries; grey: no visit). Colour scale "
-            "{:.2f}-{:.2f} mag{}.",
-            sky::kBandNames[b], lo, hi,
-            options.same_scale ? ", the same for every band" : ", this band's 2nd-98th percentile"));
-  }
-  page.raw("<h2>Depth distribution by region</h2>\n");
-  for (std::size_t r = 0; r < m.region_names.size(); ++r) {
-    std::vector<Series> series;
-    std::vector<double> all;
-    for (int b = 0; b < sky::kNumBands; ++b) {
-      Series s{std::string(1, sky::kBandNames[b]), {}};
-      for (int c = 0; c < grid.size(); ++c)
-        if (m.region_of_cell[c] == static_cast<int>(r) && std::isfinite(m.coadd_map[b][c]))
-          s.values.push_back(m.coadd_map[b][c]);
-      all.insert(all.end(), s.values.begin(), s.values.end());
-      series.push_back(std::move(s));
-    }
-    const auto [lo, hi] = range_of(all, 22.0, 28.0);
-    const std::string name = fmt::format("coadd_hist_{}{}", m.region_names[r], ext);
-    histogram(out(name), fmt::format("co-added depth in {}", m.region_names[r]), "mag", series, lo - 0.2,
-              hi + 0.2, 60);
-    figure(name, fmt::format("Co-added depth of the {} cells, per band", m.region_names[r]));
-  }
-  page.raw("<h2>Cadence</h2>\n");
-  mollweide_map(
-      out("pair_fraction" + ext), "pair fraction (g, r, i visits with another 15-90 min away)", "",
-      [&](double lon, double lat) {
-        return static_cast<double>(m.pair_fraction_map[grid.cell_at(lon, lat)]);
-      },
-      region_at, 0.0, 1.0);
-  figure("pair_fraction" + ext, "Pair fraction per cell");
-  std::vector<double> per_night(m.visits_per_night.begin(), m.visits_per_night.end());
-  // Night status from our `nights` table (a rubin_scheduler database has none: no shading then).
-  std::vector<int> status(per_night.size(), 0);
-  int cloudy = 0, down = 0;
-  try {
-    for (const sim::NightRow& n : io::OpsimDb::open(db_path, false).nights())
-      if (n.night >= 0 && n.night < static_cast<int>(status.size())) {
-        status[n.night] = n.status == "cloudy" ? 1 : (n.status == "downtime" ? 2 : 0);
-        cloudy += status[n.night] == 1;
-        down += status[n.night] == 2;
-      }
-  } catch (const Error&) {
-  }
-  night_plot(out("visits_per_night" + ext), "visits per night", per_night, status);
-  figure("visits_per_night" + ext,
-         fmt::format(
-             "Visits per night (bars) and their running median over 15 nights (line); {} nights closed by "
-             "weather (grey) and {} of scheduled downtime (orange) are shaded.",
-             cloudy, down));
-  {
-    std::vector<double> edges = m.revisit_gap_edges_min;
-    if (!edges.empty()) edges.front() = std::max(1.0, edges.front());
-    edges.push_back(1440.0);  // the last bin holds everything beyond the last edge, drawn up to a day
-    gap_histogram(out("revisit_gaps" + ext), "same-night revisit gaps", edges, m.revisit_gap_counts,
-                  params.pair_min_min, params.pair_max_min);
-    figure(
-        "revisit_gaps" + ext,
-        fmt::format("Gaps between consecutive visits to the same evaluation cell within a night (log scale); "
-                    "the shaded band is the pair window, {:g}-{:g} minutes, whose visits count as pairs.",
-                    params.pair_min_min, params.pair_max_min));
-  }
-  page.raw("<h2>Where and in what conditions</h2>\n");
-  for (int b = 0; b <= sky::kNumBands; ++b) {
-    const std::string tag = b < sky::kNumBands ? std::string(1, sky::kBandNames[b]) : "all";
-    const std::string name = "altaz_" + tag + ext;
-    polar_density(out(name), "visits by altitude and azimuth, " + tag, m.altaz[b],
-                  metrics::SurveyMetrics::kAltBins, metrics::SurveyMetrics::kAzBins, "visits / deg\u00b2");
-    figure(name,
-           "Where the visits were made, " + tag +
-               ": visits per square degree of sky in 5 deg altitude x 10 deg azimuth bins, zenith at the "
-               "centre, "
-               "north up and east to the left (the sky seen looking up), altitude circles every 30 deg.");
-  }
-  histogram(out("airmass_hist" + ext), "airmass", "airmass", {{"all", t.airmass}}, 1.0, 2.5, 60);
-  figure("airmass_hist" + ext, "Airmass of the visits");
-  histogram(out("seeing_hist" + ext), "seeing FWHMeff", "arcsec", {{"all", t.fwhm_eff}}, 0.3, 2.5, 60);
-  figure("seeing_hist" + ext, "Delivered seeing (FWHMeff) of the visits");
-
-  // Tables (paper Tables 5 and 6 layouts).
-  std::string t5 =
-      "<table><tr><th>band</th><th>visits</th><th>median throughput</th><th>co-added depth "
-      "median</th><th>variance</th></tr>\n";
-  for (char b : sky::kBandNames) {
-    const auto& x = j["bands"][std::string(1, b)];
-    t5 += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", b,
-                      fmt_num(x["visits"]), fmt_num(x["median_throughput"]), fmt_num(x["coadd_median"]),
-                      fmt_num(x["coadd_variance"], "{:.4f}"));
-  }
-  t5 += "</table>\n";
-  std::string t6 = "<table><tr><th>region</th>";
-  for (char b : sky::kBandNames) t6 += fmt::format("<th>{}</th>", b);
-  t6 += "<th>pair fraction</th><th>inter-night gap (d)</th></tr>\n";
-  for (const auto& r : m.region_names) {
-    const auto& x = j["regions"][r];
-    t6 += "<tr><td>" + r + "</td>";
-    for (char b : sky::kBandNames) {
-      const auto& y = x[std::string(1, b)];
-      t6 += fmt::format("<td>{} / {}<br><small>{} visits</small></td>", fmt_num(y["coadd_median"], "{:.2f}"),
-                        fmt_num(y["coadd_variance"], "{:.3f}"), fmt_num(y["visits_median"], "{:.0f}"));
-    }
-    t6 += fmt::format("<td>{}</td><td>{}</td></tr>\n", fmt_num(x["pair_fraction_median"]),
-                      fmt_num(x["internight_gap_median_days"], "{:.1f}"));
-  }
-  t6 += "</table>\n";
-  // Beside the paper's published Tables 5 and 6 (config/paper_results.json).
-  const nlohmann::json cmp = metrics::paper_comparison(j);
-  std::string tp =
-      "<table><tr><th>Table 5</th><th>ours</th><th>paper</th><th>ours - paper</th><th>OpSim V4</th></tr>\n";
-  for (auto it = cmp["table5"].begin(); it != cmp["table5"].end(); ++it)
-    tp += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", it.key(),
-                      fmt_num(it.value()["ours"]), fmt_num(it.value()["paper"]),
-                      fmt_num(it.value()["difference"], "{:+.3f}"), fmt_num(it.value()["opsim_v4"]));
-  tp += "</table>\n<table><tr><th>co-added depth median</th>";
-  for (char b : sky::kBandNames) tp += fmt::format("<th>{}</th>", b);
-  tp += "</tr>\n";
-  for (const char* r : {"WFD", "GP", "SCP", "NES"}) {
-    if (!cmp["table6"].contains(r)) continue;
-    tp += fmt::format("<tr><td>{}</td>", r);
-    for (char b : sky::kBandNames) {
-      const std::string k(1, b);
-      if (!cmp["table6"][r].contains(k)) {
-        tp += "<td>-</td>";
-        continue;
-      }
-      const nlohmann::json& v = cmp["table6"][r][k];
-      const bool short_of =
-          !v["difference"].is_number() || v["difference"].get<double>() < -cmp["tolerance_mag"].get<double>();
-      tp += fmt::format("<td{}>{} <small>vs {}</small><br>{}</td>",
-                        short_of ? R"( style="background:#fdd")" : "", fmt_num(v["ours_median"], "{:.2f}"),
-                        fmt_num(v["paper_median"], "{:.2f}"), fmt_num(v["difference"], "{:+.2f}"));
-    }
-    tp += "</tr>\n";
-  }
-  tp += fmt::format(
-      "</table>\n<p>{} of {} region-band cells more than {:.1f} mag shallower than the paper "
-      "(shaded). Source: {}</p>\n",
-      cmp["table6_short"].get<int>(), cmp["table6_cells"].get<int>(), cmp["tolerance_mag"].get<double>(),
-      html_escape(cmp["source"].get<std::string>()));
-  // Interactive versions of the time series and the gap histogram (value under the cursor, a zoomable night
-  // range) on Chart.js from Debian's libjs-chart.js, copied beside the page so that it needs nothing but its
-  // directory. Without the package the page says so and keeps the PNGs.
-  std::string interactive;
-  {
-    const fs::path chart_js = kChartJs;
-    std::error_code cec;
-    if (fs::exists(chart_js, cec)) {
-      fs::copy_file(chart_js, page.path("chart.min.js"), fs::copy_options::overwrite_existing, cec);
-      if (cec)
-        throw Error(fmt::format("cannot copy {} into {}: {}", chart_js.string(), out_dir, cec.message()));
-      nlohmann::json nights = nlohmann::json::array(), gaps = nlohmann::json::array(),
-                     gap_labels = nlohmann::json::array();
-      for (int v : m.visits_per_night) nights.push_back(v);
-      for (std::size_t k = 0; k < m.revisit_gap_counts.size(); ++k) {
-        gaps.push_back(m.revisit_gap_counts[k]);
-        gap_labels.push_back(
-            k + 1 < m.revisit_gap_edges_min.size()
-                ? fmt::format("{:g}-{:g}", m.revisit_gap_edges_min[k], m.revisit_gap_edges_min[k + 1])
-                : fmt::format("> {:g}", m.revisit_gap_edges_min[k]));
-      }
-      interactive = fmt::format(
-          R"(<h2>Interactive</h2>
-<p>Hover for the value under the cursor; choose the nights shown with the two sliders.</p>
-<canvas id="nights" height="110"></canvas>
-<p>nights from <input type="range" id="from" min="0" max="{0}" value="0"> to <input type="range" id="to" min="0" max="{0}" value="{0}"> <span id="range"></span></p>
-<p class="caption">Visits per night, as in the figure of that name above.</p>
-<canvas id="gaps" height="110"></canvas>
-<p class="caption">Same-night revisit gaps in minutes, as in the figure of that name above.</p>
-<script src="chart.min.js"></script>
-<script>
-const nights = {1}, gaps = {2}, gapLabels = {3};
-const nightChart = new Chart(document.getElementById('nights'), {{type: 'bar',
-  data: {{datasets: [{{label: 'visits per night', data: nights.map((v, i) => ({{x: i, y: v}})), backgroundColor: '#56b4e9'}}]}},
-  options: {{animation: false, scales: {{x: {{type: 'linear', title: {{display: true, text: 'night'}}}}, y: {{title: {{display: true, text: 'visits'}}}}}}}}}});
-new Chart(document.getElementById('gaps'), {{type: 'bar',
-  data: {{labels: gapLabels, datasets: [{{label: 'pairs of visits', data: gaps, backgroundColor: '#0072b2'}}]}},
-  options: {{animation: false, scales: {{x: {{title: {{display: true, text: 'gap (minutes)'}}}}}}}}}});
-function zoom() {{
-  let a = +document.getElementById('from').value, b = +document.getElementById('to').value;
-  if (a > b) [a, b] = [b, a];
-  nightChart.options.scales.x.min = a; nightChart.options.scales.x.max = b; nightChart.update();
-  document.getElementById('range').textContent = a + ' - ' + b;
-}}
-document.getElementById('from').addEventListener('input', zoom);
-document.getElementById('to').addEventListener('input', zoom);
-zoom();
-</script>
-)",
-          std::max<std::size_t>(1, m.visits_per_night.size()) - 1, nights.dump(), gaps.dump(),
-          gap_labels.dump());
-    } else {
-      interactive = fmt::format(
-          "<p>(Interactive charts need Debian's libjs-chart.js ({}); the PNG figures are "
-          "complete without it.)</p>\n",
-          kChartJs);
-    }
-  }
-  // What looks wrong, in words, before any table.
-  std::string summary;
-  const std::vector<std::string> flags =
-      survey_flags(j, static_cast<int>(m.visits_per_night.size()), t.skipped_rows);
-  if (flags.empty()) {
-    summary =
-        "<p class=\"ok\">Nothing looks wrong: every band and every region the paper observes has visits; "
-        "open-shutter fraction, airmass and pairs are in the expected range.</p>\n";
-  } else {
-    summary = "<div class=\"flags\"><b>Look at:</b><ul>";
-    for (const auto& f : flags) summary += "<li>" + html_escape(f) + "</li>";
-    summary += "</ul></div>\n";
-  }
-  if (m.visits_per_night.size() < 3000)
-    summary += fmt::format(
-        "<p>This survey is {} nights long; the paper's values are for ten years (3,653 nights), "
-        "so depths are shallower by about 1.25 log10(3653 / nights) mag = {:.2f} mag.</p>\n",
-        m.visits_per_night.size(),
-        1.25 * std::log10(3653.0 / std::max<double>(1.0, static_cast<double>(m.visits_per_night.size()))));
-  const std::string html = fmt::format(
-      R"(<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>fbsched survey report</title>
-<style>
-body {{ font-family: sans-serif; margin: 2em auto; max-width: 1000px; color: #222; }}
-table {{ border-collapse: collapse; margin: 1em 0; }} td, th {{ border: 1px solid #bbb; padding: 4px 8px; text-align: right; }}
-th {{ background: #eee; }} .flags {{ background: #fdeed9; border: 1px solid #e0a060; padding: 0.5em 1em; }}
-.ok {{ background: #e3f3ec; padding: 0.5em 1em; }} figure {{ margin: 1.5em 0; }} img {{ max-width: 100%; }} figcaption, .caption {{ color: #555; font-size: 90%; }}
-</style></head><body>
-<h1>Survey report</h1>
+  const SurveyPage p{db_path, t, m, j, params, options, grid, page};
+  // The figures in page order; the tables and the words around them go into the template below.
+  add_depth_maps(p);
+  add_depth_histograms(p);
+  add_cadence(p);
+  add_conditions(p);
+  const std::string interactive = interactive_html(p);  // copies chart.min.js beside the page
+  const std::string body = fmt::format(
+      R"(<h1>Survey report</h1>
 <p>Database: <code>{}</code>. {} visits over {} nights; open-shutter fraction {}, median airmass {}, median FWHMeff {}".
 Evaluation grid HEALPix nside {}; a visit counts for every cell whose centre lies in its field of view.</p>
 {}
@@ -313,12 +46,11 @@ Evaluation grid HEALPix nside {}; a visit counts for every cell whose centre lie
 {}
 {}
 {}
-</body></html>
 )",
       html_escape(db_path), m.visits, m.visits_per_night.size(), fmt_num(j["open_shutter_fraction"]),
-      fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, summary, t5, t6, tp,
-      page.figures(), interactive);
-  return page.write_index(html);
+      fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, summary_html(p), table5_html(p),
+      table6_html(p), paper_tables_html(p), page.figures(), interactive);
+  return page.write_index(page_html({"fbsched survey report"}, body));
 }
 
 }  // namespace fbsched::report

@@ -1,26 +1,35 @@
-// The simulator's side of the operations service (issue 15): decisions at a moment and a telescope state
-// the caller gives, and the visits the telescope reports. The snapshot times, the closed-dome rule and the
-// wait after "no visit" are the night loop's (simulator.cpp), so a client that plays the telescope with the
-// same models and asks at the moments the loop would decide gets the simulated survey visit for visit.
+// The operations side of a survey (operations.hpp): decisions at a moment and a telescope state the caller
+// gives, and the visits the telescope reports. The snapshot times, the closed-dome rule and the wait after
+// "no visit" are the night loop's (simulator.cpp), so a client that plays the telescope with the same models
+// and asks at the moments the loop would decide gets the simulated survey visit for visit.
+#include "fbsched/sim/operations.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
 
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/astro/frame.hpp"
-#include "fbsched/sim/simulator.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::sim {
 
-Simulator::Moment Simulator::moment(double mjd, const Measured& measured) {
+double Operations::fwhm500_at(double mjd, const Measured& m) const {
+  return std::isfinite(m.fwhm500_arcsec) ? m.fwhm500_arcsec : sim_.weather_.fwhm500_arcsec(mjd);
+}
+
+double Operations::cloud_at(double mjd, const Measured& m) const {
+  return std::isfinite(m.cloud) ? m.cloud : sim_.weather_.cloud_fraction(mjd);
+}
+
+Moment Operations::moment(double mjd, const Measured& measured) const {
   Moment m;
   if (!std::isfinite(mjd)) throw Error("the time is not finite");
-  m.night = night_of(mjd);
+  m.night = sim_.night_of(mjd);
   // The next night with an astronomical night, for "ask again" (a polar summer can have none for weeks).
   auto next_start = [&](int from) -> double {
     for (int k = from; k < from + 400; ++k) {
-      const astro::NightTimes nt = night_times(k);
+      const astro::NightTimes nt = sim_.night_times(k);
       if (std::isfinite(nt.evening_night_mjd) && std::isfinite(nt.morning_night_mjd) &&
           nt.morning_night_mjd > nt.evening_night_mjd && nt.morning_night_mjd > mjd)
         return std::max(nt.evening_night_mjd, mjd);
@@ -32,7 +41,7 @@ Simulator::Moment Simulator::moment(double mjd, const Measured& measured) {
     m.retry_mjd = next_start(0);
     return m;
   }
-  const astro::NightTimes nt = night_times(m.night);
+  const astro::NightTimes nt = sim_.night_times(m.night);
   m.night_start_mjd = nt.evening_night_mjd;
   m.night_end_mjd = nt.morning_night_mjd;
   if (!(std::isfinite(nt.evening_night_mjd) && std::isfinite(nt.morning_night_mjd))) {
@@ -50,19 +59,19 @@ Simulator::Moment Simulator::moment(double mjd, const Measured& measured) {
     m.retry_mjd = next_start(m.night + 1);
     return m;
   }
-  if (weather_.downtime(m.night) != weather::DowntimeReason::kNone) {
+  if (sim_.weather_.downtime(m.night) != weather::DowntimeReason::kNone) {
     m.why = "downtime tonight";
     m.downtime = true;
     m.retry_mjd = next_start(m.night + 1);
     return m;
   }
-  const double idle = params_.idle_step_min / 1440.0;
-  const double cloud = std::isfinite(measured.cloud) ? measured.cloud : weather_.cloud_fraction(mjd);
-  if (measured.dome_open == 0 || (measured.dome_open < 0 && cloud >= m_.weather.clouds.close_fraction)) {
+  const double idle = sim_.params_.idle_step_min / 1440.0;
+  const double cloud = cloud_at(mjd, measured);
+  if (measured.dome_open == 0 || (measured.dome_open < 0 && cloud >= sim_.m_.weather.clouds.close_fraction)) {
     m.why = measured.dome_open == 0
                 ? std::string("the dome is closed (reported)")
                 : fmt::format("the dome is closed: cloud fraction {:.2f} (closes at {:.2f})", cloud,
-                              m_.weather.clouds.close_fraction);
+                              sim_.m_.weather.clouds.close_fraction);
     m.retry_mjd = std::min(mjd + idle, nt.morning_night_mjd);
     return m;
   }
@@ -70,55 +79,56 @@ Simulator::Moment Simulator::moment(double mjd, const Measured& measured) {
   return m;
 }
 
-void Simulator::ensure_state_night(int night) {
-  if (state_.night_index() > night)
+void Operations::ensure_state_night(int night) {
+  scheduler::FeatureState& state = sim_.state_;
+  if (state.night_index() > night)
     throw Error(fmt::format("night {} is before night {}, the survey's latest: time runs one way", night,
-                            state_.night_index()));
-  if (state_.night_index() < night) state_.start_night(night, night_times(night).evening_night_mjd);
+                            state.night_index()));
+  if (state.night_index() < night) state.start_night(night, sim_.night_times(night).evening_night_mjd);
 }
 
-scheduler::Decision Simulator::decide_at(double mjd, const observatory::TelescopeState& telescope,
-                                         const Measured& measured, double* retry_mjd) {
+scheduler::Decision Operations::decide_at(double mjd, const observatory::TelescopeState& telescope,
+                                          const Measured& measured, double* retry_mjd) {
+  const scheduler::FeatureState& live = sim_.state_;  // what the reports have made it
   const Moment mo = moment(mjd, measured);
   if (!mo.observable) throw Error(fmt::format("nothing can be observed at MJD {:.6f}: {}", mjd, mo.why));
-  if (state_.night_index() > mo.night)
+  if (live.night_index() > mo.night)
     throw Error(fmt::format("night {} is before night {}, the survey's latest: time runs one way", mo.night,
-                            state_.night_index()));
+                            live.night_index()));
   // A later night than the state's: decided on a copy that has begun it, so that asking never moves the
   // state on (only a reported visit does). The copy is what the state becomes when that night's first visit
   // is reported, so the answer is the same as it will be then.
-  const scheduler::FeatureState* state = &state_;
-  if (state_.night_index() < mo.night) {
-    if (!(lookahead_ && lookahead_night_ == mo.night && lookahead_version_ == state_.version())) {
+  const scheduler::FeatureState* state = &live;
+  if (live.night_index() < mo.night) {
+    if (!(lookahead_ && lookahead_night_ == mo.night && lookahead_version_ == live.version())) {
       if (lookahead_)
-        *lookahead_ = state_;  // the same object: the basis functions' caches follow its versions
+        *lookahead_ = live;  // the same object: the basis functions' caches follow its versions
       else
-        lookahead_.emplace(state_);
-      lookahead_->start_night(mo.night, night_times(mo.night).evening_night_mjd);
+        lookahead_.emplace(live);
+      lookahead_->start_night(mo.night, sim_.night_times(mo.night).evening_night_mjd);
       lookahead_night_ = mo.night;
-      lookahead_version_ = state_.version();
+      lookahead_version_ = live.version();
     }
     state = &*lookahead_;
   }
   // The night loop's snapshot for this moment: start + k step, with the weather at that time.
-  const double step = params_.conditions_step_min / 1440.0;
+  const double step = sim_.params_.conditions_step_min / 1440.0;
   const long long k = static_cast<long long>(std::floor((mjd - mo.night_start_mjd) / step));
   const double tk = mo.night_start_mjd + static_cast<double>(k) * step;
-  const double fw =
-      std::isfinite(measured.fwhm500_arcsec) ? measured.fwhm500_arcsec : weather_.fwhm500_arcsec(tk);
-  const double cl = std::isfinite(measured.cloud) ? measured.cloud : weather_.cloud_fraction(tk);
-  if (!(ops_key_[0] == tk && ops_key_[1] == fw && ops_key_[2] == cl)) {
-    m_.conditions.compute(tk, fw, cl, ops_cond_, static_cast<float>(m_.scheduler.airmass_max));
-    ops_key_[0] = tk;
-    ops_key_[1] = fw;
-    ops_key_[2] = cl;
-    ++snapshot_id_;
+  const double fw = fwhm500_at(tk, measured);
+  const double cl = cloud_at(tk, measured);
+  if (!(key_[0] == tk && key_[1] == fw && key_[2] == cl)) {
+    sim_.m_.conditions.compute(tk, fw, cl, cond_, static_cast<float>(sim_.m_.scheduler.airmass_max));
+    key_[0] = tk;
+    key_[1] = fw;
+    key_[2] = cl;
+    ++sim_.snapshot_id_;  // the simulator's counter: the scheduler's per-snapshot work is keyed by it
   }
-  const scheduler::DecisionInput in{&ops_cond_, state, telescope, mjd, mo.night_end_mjd, true, snapshot_id_};
-  scheduler::Decision d = scheduler_.decide(in);
+  const scheduler::DecisionInput in{&cond_, state, telescope, mjd, mo.night_end_mjd, true, sim_.snapshot_id_};
+  scheduler::Decision d = sim_.scheduler_.decide(in);
   if (retry_mjd) {
     const double next_refresh = mo.night_start_mjd + static_cast<double>(k + 1) * step;
-    const double idle = params_.idle_step_min / 1440.0;
+    const double idle = sim_.params_.idle_step_min / 1440.0;
     *retry_mjd =
         d.ok() ? NAN
                : std::min(mjd + std::min(idle, std::max(next_refresh - mjd, 1.0 / 1440.0)), mo.night_end_mjd);
@@ -126,32 +136,33 @@ scheduler::Decision Simulator::decide_at(double mjd, const observatory::Telescop
   return d;
 }
 
-void Simulator::record_reported(const sim::VisitRow& v, int cell, int dd_field) {
+void Operations::record_reported(const VisitRow& v, int cell, int dd_field) {
   ensure_state_night(v.night);
+  const SurveyModel& m = sim_.m_;
   fov_.clear();
-  m_.grid.query_disc(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg),
-                     astro::deg2rad(m_.observatory.params().fov_radius_deg), fov_);
-  state_.add_visit(v.mjd, sky::band_index(sky::band_from_name(std::string(1, v.band))), v.m5, fov_, cell,
-                   dd_field);
-  next_id_ = std::max(next_id_, v.id + 1);
+  m.grid.query_disc(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg),
+                    astro::deg2rad(m.observatory.params().fov_radius_deg), fov_);
+  sim_.state_.add_visit(v.mjd, sky::band_index(sky::band_from_name(std::string(1, v.band))), v.m5, fov_, cell,
+                        dd_field);
+  sim_.next_id_ = std::max(sim_.next_id_, v.id + 1);
 }
 
-sim::VisitRow Simulator::model_visit_weather(double mjd, const Measured& measured) {
-  sim::VisitRow v;
-  v.fwhm500 = std::isfinite(measured.fwhm500_arcsec) ? measured.fwhm500_arcsec : weather_.fwhm500_arcsec(mjd);
-  v.cloud = std::isfinite(measured.cloud) ? measured.cloud : weather_.cloud_fraction(mjd);
+VisitRow Operations::model_visit_weather(double mjd, const Measured& measured) const {
+  VisitRow v;
+  v.fwhm500 = fwhm500_at(mjd, measured);
+  v.cloud = cloud_at(mjd, measured);
   return v;
 }
 
-sim::VisitRow Simulator::model_visit(double mjd, double ra_deg, double dec_deg, int band,
-                                     const Measured& measured) {
-  const observatory::Observatory& obs = m_.observatory;
+VisitRow Operations::model_visit(double mjd, double ra_deg, double dec_deg, int band,
+                                 const Measured& measured) const {
+  const SurveyModel& model = sim_.m_;
+  const observatory::Observatory& obs = model.observatory;
   const double ra = astro::deg2rad(ra_deg), dec = astro::deg2rad(dec_deg);
-  const double fw =
-      std::isfinite(measured.fwhm500_arcsec) ? measured.fwhm500_arcsec : weather_.fwhm500_arcsec(mjd);
-  const double cl = std::isfinite(measured.cloud) ? measured.cloud : weather_.cloud_fraction(mjd);
-  const sky::PointConditions pc = m_.conditions.at(mjd, ra, dec, fw, cl);
-  sim::VisitRow v;
+  const double fw = fwhm500_at(mjd, measured);
+  const double cl = cloud_at(mjd, measured);
+  const sky::PointConditions pc = model.conditions.at(mjd, ra, dec, fw, cl);
+  VisitRow v;
   v.ra_deg = ra_deg;
   v.dec_deg = dec_deg;
   v.mjd = mjd;
@@ -159,8 +170,8 @@ sim::VisitRow Simulator::model_visit(double mjd, double ra_deg, double dec_deg, 
   v.exposure_s = obs.exposure_time_s(band);
   v.nexp = obs.params().nexp[band];
   v.visit_s = obs.visit_time_s(band);
-  v.night = night_of(mjd);
-  fill_conditions(v, pc, astro::make_frame(m_.site, mjd, m_.almanac.dut1_s), ra, dec, band);
+  v.night = sim_.night_of(mjd);
+  fill_conditions(v, pc, astro::make_frame(model.site, mjd, model.almanac.dut1_s), ra, dec, band);
   v.rot_sky_deg = 0.0;
   v.slew_s = v.slew_distance_deg = v.cum_tel_az_deg = v.rot_tel_deg = 0.0;
   v.reason = "observed";

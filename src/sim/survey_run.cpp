@@ -52,8 +52,9 @@ SurveyRun::SurveyRun(SurveyModel& model, SimParams params, RunOptions options, c
     : model_(model), o_(std::move(options)) {
   if (const std::string e = o_.validate(); !e.empty()) throw Error(e);
   if (o_.start_mjd) model_.start_mjd = *o_.start_mjd;
-  limits::check_memory(limits::simulation_bytes(model_.grid.size(), o_.nights, o_.explain_top_k),
-                       fmt::format("a {}-night simulation", o_.nights).c_str());
+  if (!o_.open_ended)
+    limits::check_memory(limits::simulation_bytes(model_.grid.size(), o_.nights, o_.explain_top_k),
+                         fmt::format("a {}-night simulation", o_.nights).c_str());
   params.explain_top_k = o_.explain_top_k;
   sim_ = std::make_unique<Simulator>(model_, o_.seed, params);
   if (store) store_ = store(*sim_);

@@ -9,7 +9,7 @@
 
 #include "fbsched/io/opsim_db.hpp"
 #include "fbsched/observatory/observatory.hpp"
-#include "fbsched/sim/simulator.hpp"
+#include "fbsched/sim/operations.hpp"
 
 namespace fbsched::ops {
 
@@ -38,7 +38,7 @@ class Object {
   double time() const;
   observatory::TelescopeState telescope(observatory::BandMask default_loaded) const;
   // "conditions": fwhm500, cloud, dome_open, each optional.
-  sim::Simulator::Measured measured() const;
+  sim::Measured measured() const;
   std::string client_id() const;  // "id": a non-empty string or an integer
   std::optional<std::string> optional_text(const std::string& key, std::size_t max_length) const;
   ReportedVisit reported_visit() const;

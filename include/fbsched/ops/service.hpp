@@ -3,8 +3,8 @@
 // database is the one `fbsched simulate` writes (same schema, same info rows): created with the
 // configuration recorded, or resumed (refused when the configuration differs) with its visits replayed into
 // the feature state, including those of a night in progress. Decisions come from the simulator's operations
-// side (sim::Simulator::decide_at), so a client that plays the telescope with the simulator's models gets
-// the simulated survey visit for visit.
+// side (sim::Operations, over the survey run's simulator), so a client that plays the telescope with the
+// simulator's models gets the simulated survey visit for visit.
 //
 // Thread safety: any number of threads may call every method. Decisions and the feature state are guarded
 // by one lock held only while computing (a decision is ~0.1 ms); database writes by another, so a decision
@@ -22,7 +22,8 @@
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/io/survey_output.hpp"
 #include "fbsched/ops/decision_thread.hpp"
-#include "fbsched/sim/simulator.hpp"
+#include "fbsched/sim/operations.hpp"
+#include "fbsched/sim/survey_run.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::ops {
@@ -72,8 +73,10 @@ class Service {
   std::unique_ptr<io::SurveyModel> model_;
   std::mutex state_mutex_, db_mutex_, recent_mutex_;
   DecisionThread decisions_;
-  std::unique_ptr<sim::Simulator> sim_;
-  std::unique_ptr<io::SurveyOutput> out_;
+  std::unique_ptr<sim::SurveyRun> run_;   // the survey: its simulator and its database
+  sim::Simulator* sim_ = nullptr;         // run_'s
+  io::SurveyOutput* out_ = nullptr;       // run_'s store
+  std::unique_ptr<sim::Operations> ops_;  // decisions and reports on sim_
   std::deque<Remembered> recent_;
   int next_night_row_ = 0;          // the first night without a row in table nights
   double last_visit_mjd_ = -1e300;  // the latest reported visit's start

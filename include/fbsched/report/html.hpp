@@ -32,6 +32,16 @@ inline std::string fmt_num(const nlohmann::json& v, const char* f = "{:.3f}") {
   return fmt::format(fmt::runtime(f), v.get<double>());
 }
 
+// The one page template of the survey, compare and ensemble pages (issue 24: each wrote its own head): a
+// self-contained HTML page (no external resource) with the reports' shared stylesheet. body is the markup
+// after <body>, starting with its <h1>; wide pages (many columns) ask for a wider column and unwrapped cells.
+struct PageLayout {
+  std::string title;  // the <title>
+  int max_width_px = 1000;
+  bool nowrap_cells = false;
+};
+std::string page_html(const PageLayout& layout, const std::string& body);
+
 // A report page's directory: created on construction, every file written into it recorded, the figures'
 // markup (an image with its caption under it) gathered, and index.html written last. Files are written into
 // a hidden staging directory inside it and moved into place only once index.html is written (issue 23: a
@@ -48,6 +58,7 @@ class PageFiles {
   void heading(const std::string& text) { figures_ += "<h2>" + html_escape(text) + "</h2>\n"; }
   void raw(const std::string& html) { figures_ += html; }
   const std::string& figures() const { return figures_; }
+  const std::string& dir() const { return dir_; }
   // Writes index.html and returns every file written.
   std::vector<std::string> write_index(const std::string& html);
 

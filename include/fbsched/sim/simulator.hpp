@@ -103,34 +103,6 @@ class Simulator {
   const scheduler::Scheduler& scheduler() const { return scheduler_; }
   std::int64_t next_visit_id() const { return next_id_; }
 
-  // The operations service (issue 15; src/sim/operations.cpp): a decision at any moment of the survey for
-  // a telescope state the caller gives, from the conditions snapshot the night loop would use at that moment
-  // (so a client that plays the telescope with this simulator's models gets the simulated survey), with
-  // measured seeing and cloud, when given, in place of the weather model's; and the visits the telescope
-  // reports, into the feature state.
-  struct Measured {
-    double fwhm500_arcsec = NAN;  // zenith seeing at 500 nm
-    double cloud = NAN;           // cloud fraction
-    int dome_open = -1;           // 1 open, 0 closed, -1 as the weather model says
-  };
-  struct Moment {
-    int night = -1;
-    bool observable = false;  // inside the night, no downtime, the dome open
-    bool downtime = false;    // scheduled or unscheduled downtime tonight
-    std::string why;          // why not
-    double retry_mjd = NAN;   // when asking again makes sense
-    double night_start_mjd = NAN, night_end_mjd = NAN;
-  };
-  Moment moment(double mjd, const Measured& measured);
-  // Decides at mjd, which moment() says is observable. With no visit, retry_mjd says when to ask again.
-  scheduler::Decision decide_at(double mjd, const observatory::TelescopeState& telescope,
-                                const Measured& measured, double* retry_mjd);
-  // A reported visit into the feature state, beginning its night if it is a new one (night order only).
-  void record_reported(const sim::VisitRow& v, int cell, int dd_field);
-  // The models' row for a visit at mjd of (ra, dec) in band: conditions, depth, Sun and Moon (slew fields 0).
-  sim::VisitRow model_visit(double mjd, double ra_deg, double dec_deg, int band, const Measured& measured);
-  // The seeing and cloud the models give at mjd (fwhm500 and cloud of the row; measured values win).
-  sim::VisitRow model_visit_weather(double mjd, const Measured& measured);
   // The filters in the camera on a night (swapped in daytime by the Moon's illumination at sunset).
   observatory::BandMask loaded_for(int night) const;
   // The night index of a moment.
@@ -177,15 +149,7 @@ class Simulator {
   mutable std::array<std::pair<int, astro::NightTimes>, 4> night_cache_{
       {{INT32_MIN, {}}, {INT32_MIN, {}}, {INT32_MIN, {}}, {INT32_MIN, {}}}};
   mutable std::size_t night_cache_next_ = 0;
-  // The operations service's conditions snapshot and what it was computed for.
-  sky::Conditions ops_cond_;
-  double ops_key_[3] = {NAN, NAN, NAN};
-  // A decision about a later night than the state's is made on a copy that has begun that night (issue 23:
-  // a read never changes the state the reports depend on); kept while the state does not change.
-  std::optional<scheduler::FeatureState> lookahead_;
-  int lookahead_night_ = -1;
-  std::uint64_t lookahead_version_ = 0;
-  void ensure_state_night(int night);
+  friend class Operations;  // the operations side (operations.hpp) decides on this state
 };
 
 // The explanation row of a decision, for visit visit_id (one conversion for the simulator and the service):

@@ -39,6 +39,9 @@ struct RunOptions {
   int explain_top_k = 0;            // candidates kept per decision in the explanations
   bool keep_records = false;        // keep this run's visits and nights in memory (Python's visits)
   std::optional<double> start_mjd;  // the survey's night 0 (none: the model's)
+  // The survey has no set length (the next-visit service, which stores what the telescope reports): nights is
+  // an upper bound, not a plan, so no memory is set aside for it.
+  bool open_ended = false;
 
   // "" when valid, else the problem in one line (arguments named by `prefix`, "--" for the command line).
   std::string validate(const std::string& prefix = "") const;
@@ -75,6 +78,9 @@ class SurveyRun {
   void run(const std::function<void(const RunProgress&)>& progress = {});
   // The store completed (idempotent).
   void finish();
+  // The store closed and let go (its database's lock with it), finished or not: a database keeps the nights
+  // stored so far (resumable). The run can still summarise what it kept.
+  void release_store() { store_.reset(); }
 
   // The whole survey's summary (a resumed run's earlier nights included).
   Summary summary() const;
@@ -87,6 +93,9 @@ class SurveyRun {
   std::int64_t decisions() const { return decisions_; }
   double decide_s() const { return decide_s_; }
   std::int64_t visits_this_run() const { return visits_; }
+  // This run's records (keep_records), a resumed survey's earlier nights not included.
+  const std::vector<VisitRow>& kept_visits() const { return kept_visits_; }
+  const std::vector<NightRow>& kept_nights() const { return kept_nights_; }
 
  private:
   SurveyModel& model_;

@@ -1,0 +1,318 @@
+// The survey report's sections (survey_sections.hpp).
+#include "fbsched/report/survey_sections.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "fbsched/io/opsim_db.hpp"
+#include "fbsched/metrics/paper.hpp"
+#include "fbsched/report/flags.hpp"
+#include "fbsched/report/plot.hpp"
+#include "fbsched/util/error.hpp"
+
+namespace fbsched::report {
+namespace fs = std::filesystem;
+namespace {
+
+// Chart.js as Debian's libjs-chart.js installs it (a UMD build that defines window.Chart).
+constexpr const char* kChartJs = "/usr/share/javascript/chart.js/chart.min.js";
+
+std::pair<double, double> range_of(std::vector<double> v, double fallback_lo, double fallback_hi) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.size() < 2) return {fallback_lo, fallback_hi};
+  std::sort(v.begin(), v.end());
+  const double lo = v[v.size() * 2 / 100], hi = v[v.size() * 98 / 100];
+  return hi > lo ? std::make_pair(lo, hi) : std::make_pair(lo - 0.5, lo + 0.5);
+}
+
+}  // namespace
+
+int SurveyPage::region_at(double lon_rad, double lat_rad) const {
+  return static_cast<int>(m.region_of_cell[grid.cell_at(lon_rad, lat_rad)]);
+}
+
+void add_depth_maps(const SurveyPage& p) {
+  const metrics::SurveyMetrics& m = p.m;
+  p.page.raw("<h2>Co-added depth</h2>\n");
+  std::vector<double> every_band;
+  for (int b = 0; b < sky::kNumBands; ++b)
+    every_band.insert(every_band.end(), m.coadd_map[b].begin(), m.coadd_map[b].end());
+  const auto common = range_of(every_band, 22.0, 27.0);
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    const std::vector<double> vals(m.coadd_map[b].begin(), m.coadd_map[b].end());
+    const auto [lo, hi] = p.options.same_scale ? common : range_of(vals, 24.0, 27.0);
+    const std::string name = fmt::format("coadd_{}{}", sky::kBandNames[b], p.ext());
+    mollweide_map(
+        p.page.path(name),
+        fmt::format("co-added depth, {} ({} visits)", sky::kBandNames[b], m.bands[b].visits), "mag",
+        [&](double lon, double lat) {
+          const float v = m.coadd_map[b][p.grid.cell_at(lon, lat)];
+          return std::isfinite(v) ? static_cast<double>(v) : NAN;
+        },
+        [&](double lon, double lat) { return p.region_at(lon, lat); }, lo, hi);
+    p.page.figure(
+        name,
+        fmt::format(
+            "Co-added 5-sigma depth in {} per cell (Mollweide, RA increasing to the left, graticule every 30 "
+            "deg in Dec and 60 deg in RA; white lines: region boundaries; grey: no visit). Colour scale "
+            "{:.2f}-{:.2f} mag{}.",
+            sky::kBandNames[b], lo, hi,
+            p.options.same_scale ? ", the same for every band" : ", this band's 2nd-98th percentile"));
+  }
+}
+
+void add_depth_histograms(const SurveyPage& p) {
+  const metrics::SurveyMetrics& m = p.m;
+  p.page.raw("<h2>Depth distribution by region</h2>\n");
+  for (std::size_t r = 0; r < m.region_names.size(); ++r) {
+    std::vector<Series> series;
+    std::vector<double> all;
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      Series s{std::string(1, sky::kBandNames[b]), {}};
+      for (int c = 0; c < p.grid.size(); ++c)
+        if (m.region_of_cell[c] == static_cast<int>(r) && std::isfinite(m.coadd_map[b][c]))
+          s.values.push_back(m.coadd_map[b][c]);
+      all.insert(all.end(), s.values.begin(), s.values.end());
+      series.push_back(std::move(s));
+    }
+    const auto [lo, hi] = range_of(all, 22.0, 28.0);
+    const std::string name = fmt::format("coadd_hist_{}{}", m.region_names[r], p.ext());
+    histogram(p.page.path(name), fmt::format("co-added depth in {}", m.region_names[r]), "mag", series,
+              lo - 0.2, hi + 0.2, 60);
+    p.page.figure(name, fmt::format("Co-added depth of the {} cells, per band", m.region_names[r]));
+  }
+}
+
+void add_cadence(const SurveyPage& p) {
+  const metrics::SurveyMetrics& m = p.m;
+  p.page.raw("<h2>Cadence</h2>\n");
+  mollweide_map(
+      p.page.path("pair_fraction" + p.ext()), "pair fraction (g, r, i visits with another 15-90 min away)",
+      "",
+      [&](double lon, double lat) {
+        return static_cast<double>(m.pair_fraction_map[p.grid.cell_at(lon, lat)]);
+      },
+      [&](double lon, double lat) { return p.region_at(lon, lat); }, 0.0, 1.0);
+  p.page.figure("pair_fraction" + p.ext(), "Pair fraction per cell");
+  std::vector<double> per_night(m.visits_per_night.begin(), m.visits_per_night.end());
+  // Night status from our `nights` table (a rubin_scheduler database has none: no shading then).
+  std::vector<int> status(per_night.size(), 0);
+  int cloudy = 0, down = 0;
+  try {
+    for (const sim::NightRow& n : io::OpsimDb::open(p.db_path, false).nights())
+      if (n.night >= 0 && n.night < static_cast<int>(status.size())) {
+        status[n.night] = n.status == "cloudy" ? 1 : (n.status == "downtime" ? 2 : 0);
+        cloudy += status[n.night] == 1;
+        down += status[n.night] == 2;
+      }
+  } catch (const Error&) {
+  }
+  night_plot(p.page.path("visits_per_night" + p.ext()), "visits per night", per_night, status);
+  p.page.figure(
+      "visits_per_night" + p.ext(),
+      fmt::format(
+          "Visits per night (bars) and their running median over 15 nights (line); {} nights closed by "
+          "weather (grey) and {} of scheduled downtime (orange) are shaded.",
+          cloudy, down));
+  {
+    std::vector<double> edges = m.revisit_gap_edges_min;
+    if (!edges.empty()) edges.front() = std::max(1.0, edges.front());
+    edges.push_back(1440.0);  // the last bin holds everything beyond the last edge, drawn up to a day
+    gap_histogram(p.page.path("revisit_gaps" + p.ext()), "same-night revisit gaps", edges,
+                  m.revisit_gap_counts, p.params.pair_min_min, p.params.pair_max_min);
+    p.page.figure(
+        "revisit_gaps" + p.ext(),
+        fmt::format("Gaps between consecutive visits to the same evaluation cell within a night (log scale); "
+                    "the shaded band is the pair window, {:g}-{:g} minutes, whose visits count as pairs.",
+                    p.params.pair_min_min, p.params.pair_max_min));
+  }
+}
+
+void add_conditions(const SurveyPage& p) {
+  const metrics::SurveyMetrics& m = p.m;
+  p.page.raw("<h2>Where and in what conditions</h2>\n");
+  for (int b = 0; b <= sky::kNumBands; ++b) {
+    const std::string tag = b < sky::kNumBands ? std::string(1, sky::kBandNames[b]) : "all";
+    const std::string name = "altaz_" + tag + p.ext();
+    polar_density(p.page.path(name), "visits by altitude and azimuth, " + tag, m.altaz[b],
+                  metrics::SurveyMetrics::kAltBins, metrics::SurveyMetrics::kAzBins, "visits / deg\u00b2");
+    p.page.figure(
+        name, "Where the visits were made, " + tag +
+                  ": visits per square degree of sky in 5 deg altitude x 10 deg azimuth bins, zenith at the "
+                  "centre, "
+                  "north up and east to the left (the sky seen looking up), altitude circles every 30 deg.");
+  }
+  histogram(p.page.path("airmass_hist" + p.ext()), "airmass", "airmass", {{"all", p.table.airmass}}, 1.0, 2.5,
+            60);
+  p.page.figure("airmass_hist" + p.ext(), "Airmass of the visits");
+  histogram(p.page.path("seeing_hist" + p.ext()), "seeing FWHMeff", "arcsec", {{"all", p.table.fwhm_eff}},
+            0.3, 2.5, 60);
+  p.page.figure("seeing_hist" + p.ext(), "Delivered seeing (FWHMeff) of the visits");
+}
+
+std::string table5_html(const SurveyPage& p) {
+  const nlohmann::json& j = p.j;
+  std::string t5 =
+      "<table><tr><th>band</th><th>visits</th><th>median throughput</th><th>co-added depth "
+      "median</th><th>variance</th></tr>\n";
+  for (char b : sky::kBandNames) {
+    const auto& x = j["bands"][std::string(1, b)];
+    t5 += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", b,
+                      fmt_num(x["visits"]), fmt_num(x["median_throughput"]), fmt_num(x["coadd_median"]),
+                      fmt_num(x["coadd_variance"], "{:.4f}"));
+  }
+  t5 += "</table>\n";
+  return t5;
+}
+
+std::string table6_html(const SurveyPage& p) {
+  const metrics::SurveyMetrics& m = p.m;
+  const nlohmann::json& j = p.j;
+  std::string t6 = "<table><tr><th>region</th>";
+  for (char b : sky::kBandNames) t6 += fmt::format("<th>{}</th>", b);
+  t6 += "<th>pair fraction</th><th>inter-night gap (d)</th></tr>\n";
+  for (const auto& r : m.region_names) {
+    const auto& x = j["regions"][r];
+    t6 += "<tr><td>" + r + "</td>";
+    for (char b : sky::kBandNames) {
+      const auto& y = x[std::string(1, b)];
+      t6 += fmt::format("<td>{} / {}<br><small>{} visits</small></td>", fmt_num(y["coadd_median"], "{:.2f}"),
+                        fmt_num(y["coadd_variance"], "{:.3f}"), fmt_num(y["visits_median"], "{:.0f}"));
+    }
+    t6 += fmt::format("<td>{}</td><td>{}</td></tr>\n", fmt_num(x["pair_fraction_median"]),
+                      fmt_num(x["internight_gap_median_days"], "{:.1f}"));
+  }
+  t6 += "</table>\n";
+  return t6;
+}
+
+std::string paper_tables_html(const SurveyPage& p) {
+  // Beside the paper's published Tables 5 and 6 (config/paper_results.json).
+  const nlohmann::json cmp = metrics::paper_comparison(p.j);
+  std::string tp =
+      "<table><tr><th>Table 5</th><th>ours</th><th>paper</th><th>ours - paper</th><th>OpSim V4</th></tr>\n";
+  for (auto it = cmp["table5"].begin(); it != cmp["table5"].end(); ++it)
+    tp += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", it.key(),
+                      fmt_num(it.value()["ours"]), fmt_num(it.value()["paper"]),
+                      fmt_num(it.value()["difference"], "{:+.3f}"), fmt_num(it.value()["opsim_v4"]));
+  tp += "</table>\n<table><tr><th>co-added depth median</th>";
+  for (char b : sky::kBandNames) tp += fmt::format("<th>{}</th>", b);
+  tp += "</tr>\n";
+  for (const char* r : {"WFD", "GP", "SCP", "NES"}) {
+    if (!cmp["table6"].contains(r)) continue;
+    tp += fmt::format("<tr><td>{}</td>", r);
+    for (char b : sky::kBandNames) {
+      const std::string k(1, b);
+      if (!cmp["table6"][r].contains(k)) {
+        tp += "<td>-</td>";
+        continue;
+      }
+      const nlohmann::json& v = cmp["table6"][r][k];
+      const bool short_of =
+          !v["difference"].is_number() || v["difference"].get<double>() < -cmp["tolerance_mag"].get<double>();
+      tp += fmt::format("<td{}>{} <small>vs {}</small><br>{}</td>",
+                        short_of ? R"( style="background:#fdd")" : "", fmt_num(v["ours_median"], "{:.2f}"),
+                        fmt_num(v["paper_median"], "{:.2f}"), fmt_num(v["difference"], "{:+.2f}"));
+    }
+    tp += "</tr>\n";
+  }
+  tp += fmt::format(
+      "</table>\n<p>{} of {} region-band cells more than {:.1f} mag shallower than the paper "
+      "(shaded). Source: {}</p>\n",
+      cmp["table6_short"].get<int>(), cmp["table6_cells"].get<int>(), cmp["tolerance_mag"].get<double>(),
+      html_escape(cmp["source"].get<std::string>()));
+  return tp;
+}
+
+std::string interactive_html(const SurveyPage& p) {
+  const metrics::SurveyMetrics& m = p.m;
+  // Interactive versions of the time series and the gap histogram (value under the cursor, a zoomable night
+  // range) on Chart.js from Debian's libjs-chart.js, copied beside the page so that it needs nothing but its
+  // directory. Without the package the page says so and keeps the PNGs.
+  std::string interactive;
+  {
+    const fs::path chart_js = kChartJs;
+    std::error_code cec;
+    if (fs::exists(chart_js, cec)) {
+      fs::copy_file(chart_js, p.page.path("chart.min.js"), fs::copy_options::overwrite_existing, cec);
+      if (cec)
+        throw Error(
+            fmt::format("cannot copy {} into {}: {}", chart_js.string(), p.page.dir(), cec.message()));
+      nlohmann::json nights = nlohmann::json::array(), gaps = nlohmann::json::array(),
+                     gap_labels = nlohmann::json::array();
+      for (int v : m.visits_per_night) nights.push_back(v);
+      for (std::size_t k = 0; k < m.revisit_gap_counts.size(); ++k) {
+        gaps.push_back(m.revisit_gap_counts[k]);
+        gap_labels.push_back(
+            k + 1 < m.revisit_gap_edges_min.size()
+                ? fmt::format("{:g}-{:g}", m.revisit_gap_edges_min[k], m.revisit_gap_edges_min[k + 1])
+                : fmt::format("> {:g}", m.revisit_gap_edges_min[k]));
+      }
+      interactive = fmt::format(
+          R"(<h2>Interactive</h2>
+<p>Hover for the value under the cursor; choose the nights shown with the two sliders.</p>
+<canvas id="nights" height="110"></canvas>
+<p>nights from <input type="range" id="from" min="0" max="{0}" value="0"> to <input type="range" id="to" min="0" max="{0}" value="{0}"> <span id="range"></span></p>
+<p class="caption">Visits per night, as in the figure of that name above.</p>
+<canvas id="gaps" height="110"></canvas>
+<p class="caption">Same-night revisit gaps in minutes, as in the figure of that name above.</p>
+<script src="chart.min.js"></script>
+<script>
+const nights = {1}, gaps = {2}, gapLabels = {3};
+const nightChart = new Chart(document.getElementById('nights'), {{type: 'bar',
+  data: {{datasets: [{{label: 'visits per night', data: nights.map((v, i) => ({{x: i, y: v}})), backgroundColor: '#56b4e9'}}]}},
+  options: {{animation: false, scales: {{x: {{type: 'linear', title: {{display: true, text: 'night'}}}}, y: {{title: {{display: true, text: 'visits'}}}}}}}}}});
+new Chart(document.getElementById('gaps'), {{type: 'bar',
+  data: {{labels: gapLabels, datasets: [{{label: 'pairs of visits', data: gaps, backgroundColor: '#0072b2'}}]}},
+  options: {{animation: false, scales: {{x: {{title: {{display: true, text: 'gap (minutes)'}}}}}}}}}});
+function zoom() {{
+  let a = +document.getElementById('from').value, b = +document.getElementById('to').value;
+  if (a > b) [a, b] = [b, a];
+  nightChart.options.scales.x.min = a; nightChart.options.scales.x.max = b; nightChart.update();
+  document.getElementById('range').textContent = a + ' - ' + b;
+}}
+document.getElementById('from').addEventListener('input', zoom);
+document.getElementById('to').addEventListener('input', zoom);
+zoom();
+</script>
+)",
+          std::max<std::size_t>(1, m.visits_per_night.size()) - 1, nights.dump(), gaps.dump(),
+          gap_labels.dump());
+    } else {
+      interactive = fmt::format(
+          "<p>(Interactive charts need Debian's libjs-chart.js ({}); the PNG figures are "
+          "complete without it.)</p>\n",
+          kChartJs);
+    }
+  }
+  return interactive;
+}
+
+std::string summary_html(const SurveyPage& p) {
+  const metrics::SurveyMetrics& m = p.m;
+  // What looks wrong, in words, before any table.
+  std::string summary;
+  const std::vector<std::string> flags =
+      survey_flags(p.j, static_cast<int>(m.visits_per_night.size()), p.table.skipped_rows);
+  if (flags.empty()) {
+    summary =
+        "<p class=\"ok\">Nothing looks wrong: every band and every region the paper observes has visits; "
+        "open-shutter fraction, airmass and pairs are in the expected range.</p>\n";
+  } else {
+    summary = "<div class=\"flags\"><b>Look at:</b><ul>";
+    for (const auto& f : flags) summary += "<li>" + html_escape(f) + "</li>";
+    summary += "</ul></div>\n";
+  }
+  if (m.visits_per_night.size() < 3000)
+    summary += fmt::format(
+        "<p>This survey is {} nights long; the paper's values are for ten years (3,653 nights), "
+        "so depths are shallower by about 1.25 log10(3653 / nights) mag = {:.2f} mag.</p>\n",
+        m.visits_per_night.size(),
+        1.25 * std::log10(3653.0 / std::max<double>(1.0, static_cast<double>(m.visits_per_night.size()))));
+  return summary;
+}
+
+}  // namespace fbsched::report
