@@ -187,15 +187,29 @@ footprint:
   # 0.26 0.26 0.26 0.093, SCP 0.1 0.175 0.1 0.135 0.046 0.047; REFERENCE.md section 7) describe today's
   # footprint, not the paper's 2018 survey, and leave SCP z/y and GP u/y 0.3-0.6 mag short of its Table 6; they
   # are kept in config/footprint_rubin.yaml. NES takes no u or y (paper Table 4, constraint 9).
+  # Optional limits of a rule (issue 25; each "no limit" when left out, ~ below marks them optional):
+  # abs_gal_lat_min_deg (|b| >= this), gal_lat_min_deg / gal_lat_max_deg and ecl_lat_min_deg / ecl_lat_max_deg
+  # (signed b and beta in [min, max)), ra_min_deg / ra_max_deg and gal_lon_min_deg / gal_lon_max_deg ([min,
+  # max) in [0, 360], through 0 when min > max), gal_lat_centre_width_deg with gal_lat_end_width_deg (|b| below
+  # a width falling linearly from the longitude range's middle to its ends: rubin's bulge), and discs (a list
+  # of {ra_deg, dec_deg, radius_deg}; inside any one). Several rules may name one region (their union); a
+  # later one may leave its weights out. config/footprint_baseline.yaml uses them all.
   regions:
     - {name: SCP, dec_min_deg: -90.0, dec_max_deg: -62.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
-       weights: [0.161, 0.204, 0.215, 0.118, 0.120, 0.167]}
+       weights: [0.161, 0.204, 0.215, 0.118, 0.120, 0.167],
+       abs_gal_lat_min_deg: ~, gal_lat_min_deg: ~, gal_lat_max_deg: ~, ecl_lat_min_deg: ~, ecl_lat_max_deg: ~,
+       ra_min_deg: ~, ra_max_deg: ~, gal_lon_min_deg: ~, gal_lon_max_deg: ~, gal_lat_centre_width_deg: ~,
+       gal_lat_end_width_deg: ~, discs: ~}
     - {name: GP, dec_min_deg: -90.0, dec_max_deg: 10.0, abs_gal_lat_max_deg: 10.0, abs_ecl_lat_max_deg: 90.0,
        weights: [0.215, 0.252, 0.221, 0.181, 0.183, 0.186]}
     - {name: WFD, dec_min_deg: -62.0, dec_max_deg: 2.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
        weights: [0.303, 0.450, 1.0, 0.701, 0.568, 0.795]}
     - {name: NES, dec_min_deg: 2.0, dec_max_deg: 90.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 10.0,
        weights: [0.0, 0.117, 0.292, 0.207, 0.173, 0.0]}
+  # The weights from a HEALPix map instead (FITS: one column per band u g r i z y, as HEALPix writes it; or CSV
+  # with columns hpid (RING), u, g, r, i, z, y), at any nside, resampled onto the grid; the rules above still
+  # name each cell's region. `fbsched footprint --out FILE` writes the configured footprint as such a map.
+  map: ""
   # Deep drilling fields (RA, Dec in deg); cells within the field of view of a centre are flagged DD.
   dd_fields:
     - {name: ELAISS1, ra_deg: 9.45, dec_deg: -44.025}

@@ -10,7 +10,9 @@
 
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/opsim_db.hpp"
+#include "fbsched/io/survey_model.hpp"
 #include "fbsched/sim/summary.hpp"
+#include "fbsched/sim/survey_run.hpp"
 
 namespace fbsched::python {
 
@@ -37,6 +39,15 @@ py::dict visit_arrays(const std::vector<sim::VisitRow>& v);
 py::dict visit_dict(const sim::VisitRow& v);
 // The survey length from nights or years (365 when neither), checked as the command line does.
 int survey_nights(const py::object& nights, const py::object& years);
+// A survey run's options and store from the arguments simulate() and Survey() share (start, nights or
+// years, seed, out with resume or force), checked as the command line checks them.
+struct RunArgs {
+  sim::RunOptions options;
+  sim::SurveyRun::StoreFactory store;  // empty: no database
+};
+RunArgs run_args(const io::Config& config, const io::SurveyModel& model, const py::object& start,
+                 const py::object& nights, const py::object& years, const py::object& seed,
+                 const py::object& out, bool resume, bool force);
 // A seed: an int from 0 to 2^63 - 1, as the command line's (issue 23: 2**63 was taken); an Error naming the
 // argument otherwise.
 std::uint64_t seed_arg(const py::object& seed);

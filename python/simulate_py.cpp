@@ -98,21 +98,9 @@ Run simulate(const py::object& config, const py::object& start, const py::object
              bool force) {
   const io::Config c = config_from(config);
   auto model = io::SurveyModel::build(c);
-  sim::RunOptions ro;
-  ro.seed = seed_arg(seed_obj);
-  ro.nights = survey_nights(nights, years);
-  ro.keep_records = true;
-  if (!start.is_none()) ro.start_mjd = astro::parse_time_mjd(py::str(start).cast<std::string>());
-  if ((resume || force) && out.is_none()) throw Error("resume and force need out, a database path");
-  sim::SurveyRun::StoreFactory store;
-  if (!out.is_none()) {
-    io::SurveyOutputOptions o;
-    o.nights = ro.nights;
-    o.resume = resume;
-    o.force = force;
-    store = io::database_store(py::str(out).cast<std::string>(), c, *model, ro.seed, o);
-  }
-  sim::SurveyRun run(*model, io::sim_params_from(c), ro, store);
+  RunArgs ra = run_args(c, *model, start, nights, years, seed_obj, out, resume, force);
+  const sim::RunOptions& ro = ra.options;
+  sim::SurveyRun run(*model, io::sim_params_from(c), ro, ra.store);
   while (!run.done()) {
     {
       py::gil_scoped_release release;
@@ -145,6 +133,26 @@ int survey_nights(const py::object& nights, const py::object& years) {
   }
   if (!years.is_none()) y = arg_as<double>(years, "years", "a number");
   return sim::RunOptions::nights_from(n, y);
+}
+
+RunArgs run_args(const io::Config& config, const io::SurveyModel& model, const py::object& start,
+                 const py::object& nights, const py::object& years, const py::object& seed,
+                 const py::object& out, bool resume, bool force) {
+  RunArgs ra;
+  sim::RunOptions& ro = ra.options;
+  ro.seed = seed_arg(seed);
+  if (!start.is_none()) ro.start_mjd = astro::parse_time_mjd(py::str(start).cast<std::string>());
+  ro.nights = survey_nights(nights, years);
+  ro.keep_records = true;
+  if ((resume || force) && out.is_none()) throw Error("resume and force need out, a database path");
+  if (!out.is_none()) {
+    io::SurveyOutputOptions o;
+    o.nights = ro.nights;
+    o.resume = resume;
+    o.force = force;
+    ra.store = io::database_store(py::str(out).cast<std::string>(), config, model, ro.seed, o);
+  }
+  return ra;
 }
 
 std::uint64_t seed_arg(const py::object& seed) {

@@ -73,21 +73,10 @@ class Survey {
   Survey(const py::object& config, const py::object& start, const py::object& nights, const py::object& years,
          const py::object& seed_obj, const py::object& out, bool resume, bool force, int explain)
       : config_(config_from(config)), model_(io::SurveyModel::build(config_)) {
-    sim::RunOptions ro;
-    ro.seed = seed_arg(seed_obj);
-    if (!start.is_none()) ro.start_mjd = astro::parse_time_mjd(py::str(start).cast<std::string>());
-    ro.nights = survey_nights(nights, years);
-    ro.explain_top_k = explain;
-    ro.keep_records = true;
-    if ((resume || force) && out.is_none()) throw Error("resume and force need out, a database path");
-    sim::SurveyRun::StoreFactory store;
-    if (!out.is_none()) {
-      io::SurveyOutputOptions o;
-      o.nights = ro.nights;
-      o.resume = resume;
-      o.force = force;
-      store = io::database_store(py::str(out).cast<std::string>(), config_, *model_, ro.seed, o);
-    }
+    RunArgs ra = run_args(config_, *model_, start, nights, years, seed_obj, out, resume, force);
+    ra.options.explain_top_k = explain;
+    const sim::RunOptions& ro = ra.options;
+    const sim::SurveyRun::StoreFactory& store = ra.store;
     run_.emplace(*model_, io::sim_params_from(config_), ro, store);
     sim_ = &run_->simulator();
     nights_ = ro.nights;

@@ -179,12 +179,18 @@ YAML::Node merge_node(const YAML::Node& def, const YAML::Node& user, const std::
         if (schema.IsMap() && element.IsMap()) {
           for (const auto& kv : schema) {
             const std::string key = kv.first.as<std::string>();
-            if (!element[key]) {
+            // A key whose schema value is null (~) is optional; its reader gives the default.
+            if (!element[key] && !kv.second.IsNull()) {
               throw Error(fmt::format("config key '{}.{}' ({}): missing", sub, key, where(source, element)));
             }
           }
         }
-        merged.push_back(merge_node(schema, element, sub, source, origins));
+        YAML::Node m = merge_node(schema, element, sub, source, origins);
+        // An optional key left out stays out (not a null copied from the schema): the element reads as given.
+        if (schema.IsMap() && element.IsMap())
+          for (const auto& kv : schema)
+            if (kv.second.IsNull() && !element[kv.first.as<std::string>()]) m.remove(kv.first.as<std::string>());
+        merged.push_back(m);
       }
       return merged;
     }
@@ -337,6 +343,10 @@ YAML::Node ConfigView::child(const std::string& key) const {
 
 bool ConfigView::has(const std::string& key) const {
   return node_.IsMap() && node_[key];
+}
+
+bool ConfigView::given(const std::string& key) const {
+  return has(key) && !node_[key].IsNull();
 }
 
 ConfigView ConfigView::operator[](const std::string& key) const {

@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <bit>
 #include <cmath>
 
 #include "fbsched/astro/time.hpp"
+#include "fbsched/io/footprint_map.hpp"
 #include "fbsched/scheduler/plugins.hpp"
 #include "fbsched/scheduler/scheduler.hpp"
 #include "fbsched/util/error.hpp"
@@ -132,6 +135,7 @@ sky::SkyGrid grid_from(const Config& c) {
 sky::FootprintSpec footprint_from(const Config& c) {
   const ConfigView f = c["footprint"];
   sky::FootprintSpec spec;
+  std::map<std::string, std::array<double, sky::kNumBands>> weights_of;
   for (const ConfigView& r : f.items("regions")) {
     sky::RegionRule rule;
     rule.name = r.text("name");
@@ -139,10 +143,35 @@ sky::FootprintSpec footprint_from(const Config& c) {
     rule.dec_max_deg = r.number("dec_max_deg", -90.0, 90.0);
     rule.abs_gal_lat_max_deg = r.number("abs_gal_lat_max_deg", 0.0, 90.0);
     rule.abs_ecl_lat_max_deg = r.number("abs_ecl_lat_max_deg", 0.0, 90.0);
-    const auto w = r.numbers("weights", sky::kNumBands);
-    for (int b = 0; b < sky::kNumBands; ++b) {
-      if (w[b] < 0.0) r.fail("weights", "weights must not be negative");
-      rule.weights[b] = w[b];
+    // The optional limits (issue 25; schema value ~ in defaults.yaml), each at "no limit" when not given.
+    rule.abs_gal_lat_min_deg = r.number_or("abs_gal_lat_min_deg", 0.0, 90.0, 0.0);
+    rule.gal_lat_min_deg = r.number_or("gal_lat_min_deg", -90.0, 90.0, -90.0);
+    rule.gal_lat_max_deg = r.number_or("gal_lat_max_deg", -90.0, 90.0, 90.0);
+    rule.ecl_lat_min_deg = r.number_or("ecl_lat_min_deg", -90.0, 90.0, -90.0);
+    rule.ecl_lat_max_deg = r.number_or("ecl_lat_max_deg", -90.0, 90.0, 90.0);
+    rule.ra_min_deg = r.number_or("ra_min_deg", 0.0, 360.0, 0.0);
+    rule.ra_max_deg = r.number_or("ra_max_deg", 0.0, 360.0, 360.0);
+    rule.gal_lon_min_deg = r.number_or("gal_lon_min_deg", 0.0, 360.0, 0.0);
+    rule.gal_lon_max_deg = r.number_or("gal_lon_max_deg", 0.0, 360.0, 360.0);
+    rule.gal_lat_centre_width_deg = r.number_or("gal_lat_centre_width_deg", 0.0, 90.0, NAN);
+    rule.gal_lat_end_width_deg = r.number_or("gal_lat_end_width_deg", 0.0, 90.0, NAN);
+    if (r.given("discs"))
+      for (const ConfigView& d : r.items("discs", {"ra_deg", "dec_deg", "radius_deg"}))
+        rule.discs.push_back(
+            {d.number("ra_deg", 0.0, 360.0), d.number("dec_deg", -90.0, 90.0), d.number("radius_deg", 0.0, 180.0)});
+    // A later rule of a region named before may leave its weights out: they are the region's.
+    const auto known = weights_of.find(rule.name);
+    if (!r.given("weights") && known != weights_of.end()) {
+      rule.weights = known->second;
+    } else {
+      const auto w = r.numbers("weights", sky::kNumBands);
+      for (int b = 0; b < sky::kNumBands; ++b) {
+        if (w[b] < 0.0) r.fail("weights", "weights must not be negative");
+        rule.weights[b] = w[b];
+      }
+      if (known != weights_of.end() && known->second != rule.weights)
+        r.fail("weights", fmt::format("region '{}' was given other weights by an earlier rule", rule.name));
+      weights_of.emplace(rule.name, rule.weights);
     }
     if (rule.dec_min_deg >= rule.dec_max_deg) r.fail("dec_max_deg", "must be above dec_min_deg");
     // An upper limit of 90 on the pole means "up to and including the pole".
@@ -154,6 +183,7 @@ sky::FootprintSpec footprint_from(const Config& c) {
         {d.text("name"), d.number("ra_deg", -360.0, 360.0), d.number("dec_deg", -90.0, 90.0)});
   }
   spec.fov_radius_deg = fov_radius_deg_from(c);
+  if (const std::string map = f.text("map"); !map.empty()) spec.map = read_footprint_map(map);
   spec.validate();
   return spec;
 }

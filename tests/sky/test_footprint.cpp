@@ -54,11 +54,27 @@ TEST_F(DefaultFootprint, DeepDrillingFieldsCoverTheirFieldOfView) {
 TEST(Footprint, RejectsBadSpecs) {
   const SkyGrid grid = SkyGrid::healpix(16);
   FootprintSpec spec;
-  spec.regions.push_back({"A", 0.0, -10.0, 90.0, 90.0, {}});
-  EXPECT_THROW(Footprint(grid, spec), Error);
-  spec.regions[0] = {"A", -10.0, 10.0, 90.0, 90.0, {}};
+  RegionRule a;
+  a.name = "A";
+  a.dec_min_deg = 0.0;
+  a.dec_max_deg = -10.0;
+  spec.regions.push_back(a);
+  EXPECT_THROW(Footprint(grid, spec), Error);  // an inverted range
+  spec.regions[0].dec_min_deg = -10.0;
+  spec.regions[0].dec_max_deg = 10.0;
   spec.regions.push_back(spec.regions[0]);
-  EXPECT_THROW(Footprint(grid, spec), Error);  // duplicate name
+  EXPECT_NO_THROW(Footprint(grid, spec));  // one region, two rules
+  spec.regions[1].weights[2] = 1.0;
+  EXPECT_THROW(Footprint(grid, spec), Error);  // one region, other weights
+  spec.regions.pop_back();
+  spec.regions[0].ra_min_deg = 400.0;
+  EXPECT_THROW(Footprint(grid, spec), Error);
+  spec.regions[0].ra_min_deg = 0.0;
+  spec.regions[0].gal_lat_centre_width_deg = 12.0;  // without its end width
+  EXPECT_THROW(Footprint(grid, spec), Error);
+  spec.regions[0].gal_lat_centre_width_deg = NAN;
+  spec.regions[0].discs.push_back({10.0, 0.0, -1.0});
+  EXPECT_THROW(Footprint(grid, spec), Error);
 }
 
 }  // namespace

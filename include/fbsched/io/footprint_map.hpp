@@ -1,0 +1,22 @@
+#pragma once
+// A footprint as a HEALPix map per band (issue 25): read from FITS (a HEALPix binary table, one column per
+// band u g r i z y, RING or NESTED as its ORDERING keyword says; read with HEALPix C++'s own reader) or from
+// CSV (columns hpid, u, g, r, i, z, y; hpid in RING order, every pixel of one nside once), at any nside;
+// and written in either form from a configured footprint, so a footprint drawn by rules can be edited as a
+// map (`fbsched footprint --out`).
+#include <string>
+
+#include "fbsched/sky/footprint.hpp"
+#include "fbsched/sky/grid.hpp"
+
+namespace fbsched::io {
+
+// Throws Error naming the file and the problem (missing, not a HEALPix table, wrong columns, a pixel twice
+// or missing, a negative or non-finite weight).
+sky::WeightMap read_footprint_map(const std::string& path);
+
+// The footprint's weights on a HEALPix grid of nside, as FITS (.fits, .fit, .fits.gz) or CSV (anything else),
+// written atomically.
+void write_footprint_map(const std::string& path, const sky::Footprint& footprint, const sky::SkyGrid& grid);
+
+}  // namespace fbsched::io

@@ -1,0 +1,158 @@
+#include "fbsched/io/footprint_map.hpp"
+
+#include <fitshandle.h>
+#include <fmt/format.h>
+#include <healpix_map.h>
+#include <healpix_map_fitsio.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "fbsched/util/csv.hpp"
+#include "fbsched/util/error.hpp"
+#include "fbsched/util/files.hpp"
+#include "fbsched/util/limits.hpp"
+
+namespace fbsched::io {
+namespace {
+
+bool is_fits(const std::string& path) {
+  for (const char* ext : {".fits", ".fit", ".fits.gz", ".FITS", ".fts"})
+    if (path.size() >= std::char_traits<char>::length(ext) &&
+        path.compare(path.size() - std::char_traits<char>::length(ext), std::string::npos, ext) == 0)
+      return true;
+  return false;
+}
+
+// nside from a pixel count (12 nside^2, nside a power of two up to 8192), or 0.
+int nside_of(std::size_t npix) {
+  for (int nside = 1; nside <= 8192; nside *= 2)
+    if (12ull * static_cast<std::size_t>(nside) * static_cast<std::size_t>(nside) == npix) return nside;
+  return 0;
+}
+
+sky::WeightMap read_fits(const std::string& path) {
+  sky::WeightMap m;
+  m.source = path;
+  try {
+    fitshandle in;
+    in.open(path);
+    in.goto_hdu(2);
+    if (in.ncols() < sky::kNumBands)
+      throw Error(fmt::format("footprint map {}: {} columns, expected one per band (u g r i z y)", path,
+                              in.ncols()));
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      Healpix_Map<double> map;
+      read_Healpix_map_from_fits(in, map, b + 1);
+      if (map.Scheme() == NEST) map.swap_scheme();
+      if (b == 0) m.nside = map.Nside();
+      if (map.Nside() != m.nside)
+        throw Error(fmt::format("footprint map {}: columns of different nside", path));
+      const arr<double>& v = map.Map();
+      m.weights[b].assign(&v[0], &v[0] + v.size());
+    }
+  } catch (const PlanckError& e) {
+    std::string what = e.what();
+    while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
+    for (char& c : what)
+      if (c == '\n') c = ' ';
+    throw Error(fmt::format("footprint map {}: not a readable HEALPix FITS table ({})", path, what));
+  }
+  // HEALPix's "unseen" (-1.6375e30) marks a pixel outside the map: outside the footprint.
+  for (auto& band : m.weights)
+    for (double& w : band)
+      if (w <= -1e30) w = 0.0;
+  return m;
+}
+
+sky::WeightMap read_csv_map(const std::string& path) {
+  const util::CsvTable t = util::read_csv(path);
+  const int hpid = t.column("hpid");
+  int col[sky::kNumBands];
+  for (int b = 0; b < sky::kNumBands; ++b) col[b] = t.column(std::string(1, sky::kBandNames[b]));
+  const int nside = nside_of(t.rows.size());
+  if (nside == 0)
+    throw Error(fmt::format("footprint map {}: {} rows is not a whole HEALPix map (12 nside^2 rows, one per "
+                            "pixel, nside a power of two)",
+                            path, t.rows.size()));
+  sky::WeightMap m;
+  m.source = path;
+  m.nside = nside;
+  for (auto& band : m.weights) band.assign(t.rows.size(), NAN);
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const double id = t.number(r, hpid);
+    if (!(id >= 0.0 && id < static_cast<double>(t.rows.size()) && id == std::floor(id)))
+      t.fail_row(r, fmt::format("hpid {} is not a pixel of an nside {} map", id, nside));
+    const auto p = static_cast<std::size_t>(id);
+    if (!std::isnan(m.weights[0][p])) t.fail_row(r, fmt::format("pixel {} given twice", p));
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      const double w = t.number(r, col[b]);
+      if (!(w >= 0.0 && std::isfinite(w)))
+        t.fail_row(r, fmt::format("band {} weight {} is not a finite non-negative number", sky::kBandNames[b], w));
+      m.weights[b][p] = w;
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+sky::WeightMap read_footprint_map(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("footprint map {}: no such file", path));
+  sky::WeightMap m = is_fits(path) ? read_fits(path) : read_csv_map(path);
+  if (static_cast<std::size_t>(m.weights[0].size()) > limits::kMaxGridCells * 64)
+    throw Error(fmt::format("footprint map {}: nside {} is larger than this tool reads", path, m.nside));
+  return m;
+}
+
+void write_footprint_map(const std::string& path, const sky::Footprint& footprint, const sky::SkyGrid& grid) {
+  if (!grid.is_healpix()) throw Error("a footprint map is written on a HEALPix grid (grid.type healpix)");
+  const int n = grid.size();
+  if (!is_fits(path)) {
+    std::string text = "# fbsched footprint map: target weight per band, HEALPix RING order\nhpid";
+    for (char b : sky::kBandNames) text += fmt::format(",{}", b);
+    text += "\n";
+    for (int c = 0; c < n; ++c) {
+      text += std::to_string(c);
+      for (int b = 0; b < sky::kNumBands; ++b)
+        text += fmt::format(",{}", footprint.weight(c, static_cast<sky::Band>(b)));
+      text += "\n";
+    }
+    util::write_file_atomically(path, text);
+    return;
+  }
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  std::string hidden = ".";  // built in steps: GCC 12 warns (-Wrestrict, falsely) on the one-line sum
+  hidden += target.filename().string();
+  hidden += ".tmp";
+  const fs::path tmp = target.parent_path() / hidden;
+  std::error_code ec;
+  fs::remove(tmp, ec);
+  try {
+    fitshandle out;
+    out.create(tmp.string());
+    const Healpix_Base base(grid.nside(), RING, SET_NSIDE);
+    arr<std::string> names(sky::kNumBands);
+    for (int b = 0; b < sky::kNumBands; ++b) names[b] = std::string(1, sky::kBandNames[b]);
+    prepare_Healpix_fitsmap(out, base, PLANCK_FLOAT64, names);
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      std::vector<double> v(n);
+      for (int c = 0; c < n; ++c) v[c] = footprint.weight(c, static_cast<sky::Band>(b));
+      out.write_column(b + 1, v);
+    }
+    out.close();
+  } catch (const PlanckError& e) {
+    fs::remove(tmp, ec);
+    throw Error(fmt::format("cannot write {}: {}", path, e.what()));
+  }
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error(fmt::format("cannot write {}: {}", path, ec.message()));
+  }
+}
+
+}  // namespace fbsched::io
