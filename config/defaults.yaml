@@ -192,8 +192,8 @@ footprint:
   # (signed b and beta in [min, max)), ra_min_deg / ra_max_deg and gal_lon_min_deg / gal_lon_max_deg ([min,
   # max) in [0, 360], through 0 when min > max), gal_lat_centre_width_deg with gal_lat_end_width_deg (|b| below
   # a width falling linearly from the longitude range's middle to its ends: rubin's bulge), and discs (a list
-  # of {ra_deg, dec_deg, radius_deg}; inside any one). Several rules may name one region (their union); a
-  # later one may leave its weights out. config/footprint_baseline.yaml uses them all.
+  # of {ra_deg, dec_deg, radius_deg}; inside any one). Several rules may name one region (their union, with the
+  # same weights). config/footprint_baseline.yaml uses them all.
   regions:
     - {name: SCP, dec_min_deg: -90.0, dec_max_deg: -62.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
        weights: [0.161, 0.204, 0.215, 0.118, 0.120, 0.167],

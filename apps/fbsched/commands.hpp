@@ -33,5 +33,6 @@ void add_train_command(CLI::App& app, const GlobalOptions& global);
 void add_slices_command(CLI::App& app, const GlobalOptions& global);
 void add_serve_command(CLI::App& app, const GlobalOptions& global);  // serve and replay
 void add_ensemble_command(CLI::App& app, const GlobalOptions& global);
+void add_footprint_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace fbsched::app

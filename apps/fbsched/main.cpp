@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
   fbsched::app::add_slices_command(app, global);
   fbsched::app::add_serve_command(app, global);
   fbsched::app::add_ensemble_command(app, global);
+  fbsched::app::add_footprint_command(app, global);
   refuse_silent_defaults(app);
   try {
     app.parse(argc, argv);

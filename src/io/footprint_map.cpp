@@ -5,9 +5,13 @@
 #include <healpix_map.h>
 #include <healpix_map_fitsio.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "fbsched/util/csv.hpp"
 #include "fbsched/util/error.hpp"
@@ -32,9 +36,59 @@ int nside_of(std::size_t npix) {
   return 0;
 }
 
+// HEALPix C++ and cfitsio write their diagnostics to stderr before they throw; while they run, stderr goes to
+// a scratch file, so that a failure is one line (with cfitsio's reason in it) and a success prints nothing.
+class CapturedStderr {
+ public:
+  CapturedStderr() {
+    std::fflush(stderr);
+    file_ = std::tmpfile();
+    saved_ = dup(2);
+    if (file_ != nullptr && saved_ >= 0) dup2(fileno(file_), 2);
+  }
+  ~CapturedStderr() {
+    restore();
+    if (file_ != nullptr) std::fclose(file_);
+  }
+  CapturedStderr(const CapturedStderr&) = delete;
+  CapturedStderr& operator=(const CapturedStderr&) = delete;
+  // What was written, as one line (the lines that say why, joined).
+  std::string reason() {
+    restore();
+    if (file_ == nullptr) return "";
+    std::rewind(file_);
+    std::string text, line;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, file_) != nullptr) {
+      line = buf;
+      while (!line.empty() && (line.back() == '\n' || line.back() == ' ')) line.pop_back();
+      if (line.empty() || line.rfind("Error encountered at", 0) == 0 || line.rfind("(function", 0) == 0 ||
+          line.find('/') != std::string::npos)
+        continue;
+      if (!text.empty()) text += "; ";
+      text += line;
+      if (text.size() > 200) break;
+    }
+    return text;
+  }
+
+ private:
+  void restore() {
+    if (saved_ >= 0) {
+      std::fflush(stderr);
+      dup2(saved_, 2);
+      close(saved_);
+      saved_ = -1;
+    }
+  }
+  std::FILE* file_ = nullptr;
+  int saved_ = -1;
+};
+
 sky::WeightMap read_fits(const std::string& path) {
   sky::WeightMap m;
   m.source = path;
+  CapturedStderr quiet;
   try {
     fitshandle in;
     in.open(path);
@@ -53,11 +107,11 @@ sky::WeightMap read_fits(const std::string& path) {
       m.weights[b].assign(&v[0], &v[0] + v.size());
     }
   } catch (const PlanckError& e) {
-    std::string what = e.what();
-    while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
-    for (char& c : what)
+    std::string why = quiet.reason();
+    if (why.empty()) why = e.what();
+    for (char& c : why)
       if (c == '\n') c = ' ';
-    throw Error(fmt::format("footprint map {}: not a readable HEALPix FITS table ({})", path, what));
+    throw Error(fmt::format("footprint map {}: not a readable HEALPix FITS table ({})", path, why));
   }
   // HEALPix's "unseen" (-1.6375e30) marks a pixel outside the map: outside the footprint.
   for (auto& band : m.weights)
@@ -109,6 +163,12 @@ sky::WeightMap read_footprint_map(const std::string& path) {
 
 void write_footprint_map(const std::string& path, const sky::Footprint& footprint, const sky::SkyGrid& grid) {
   if (!grid.is_healpix()) throw Error("a footprint map is written on a HEALPix grid (grid.type healpix)");
+  {
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    std::error_code ec;
+    if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+      throw Error(fmt::format("cannot write {}: no such directory {}", path, parent.string()));
+  }
   const int n = grid.size();
   if (!is_fits(path)) {
     std::string text = "# fbsched footprint map: target weight per band, HEALPix RING order\nhpid";
@@ -131,6 +191,7 @@ void write_footprint_map(const std::string& path, const sky::Footprint& footprin
   const fs::path tmp = target.parent_path() / hidden;
   std::error_code ec;
   fs::remove(tmp, ec);
+  CapturedStderr quiet;
   try {
     fitshandle out;
     out.create(tmp.string());
@@ -146,7 +207,8 @@ void write_footprint_map(const std::string& path, const sky::Footprint& footprin
     out.close();
   } catch (const PlanckError& e) {
     fs::remove(tmp, ec);
-    throw Error(fmt::format("cannot write {}: {}", path, e.what()));
+    std::string why = quiet.reason();
+    throw Error(fmt::format("cannot write {}: {}", path, why.empty() ? std::string(e.what()) : why));
   }
   fs::rename(tmp, target, ec);
   if (ec) {

@@ -159,20 +159,15 @@ sky::FootprintSpec footprint_from(const Config& c) {
       for (const ConfigView& d : r.items("discs", {"ra_deg", "dec_deg", "radius_deg"}))
         rule.discs.push_back(
             {d.number("ra_deg", 0.0, 360.0), d.number("dec_deg", -90.0, 90.0), d.number("radius_deg", 0.0, 180.0)});
-    // A later rule of a region named before may leave its weights out: they are the region's.
-    const auto known = weights_of.find(rule.name);
-    if (!r.given("weights") && known != weights_of.end()) {
-      rule.weights = known->second;
-    } else {
-      const auto w = r.numbers("weights", sky::kNumBands);
-      for (int b = 0; b < sky::kNumBands; ++b) {
-        if (w[b] < 0.0) r.fail("weights", "weights must not be negative");
-        rule.weights[b] = w[b];
-      }
-      if (known != weights_of.end() && known->second != rule.weights)
-        r.fail("weights", fmt::format("region '{}' was given other weights by an earlier rule", rule.name));
-      weights_of.emplace(rule.name, rule.weights);
+    const auto w = r.numbers("weights", sky::kNumBands);
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      if (w[b] < 0.0) r.fail("weights", "weights must not be negative");
+      rule.weights[b] = w[b];
     }
+    // Several rules of one region (their union) carry the region's one set of weights.
+    if (const auto known = weights_of.find(rule.name); known != weights_of.end() && known->second != rule.weights)
+      r.fail("weights", fmt::format("region '{}' was given other weights by an earlier rule", rule.name));
+    weights_of.emplace(rule.name, rule.weights);
     if (rule.dec_min_deg >= rule.dec_max_deg) r.fail("dec_max_deg", "must be above dec_min_deg");
     // An upper limit of 90 on the pole means "up to and including the pole".
     if (rule.dec_max_deg >= 90.0) rule.dec_max_deg = 90.0 + 1e-9;

@@ -17,6 +17,7 @@
 
 #include "cli_run.hpp"
 #include "common/db_rows.hpp"
+#include "common/files.hpp"
 #include "common/scratch.hpp"
 #include "fbsched/io/config.hpp"
 #include "fbsched/io/model_config.hpp"
@@ -431,3 +432,32 @@ TEST(CliSimulate, MountLimitsHoldWithNoConstraintsAtAll) {
 }
 
 }  // namespace
+
+namespace fbsched {
+namespace {
+
+// Issue 25: the baseline footprint written as a HEALPix map (FITS) and read back through footprint.map
+// schedules the same survey as the rules it was made from.
+TEST(CliFootprint, AMapOfTheRulesSchedulesTheSameSurvey) {
+  const std::string dir = test::scratch("footprint_map");
+  std::filesystem::create_directories(dir);
+  const std::string rules = std::string(FBSCHED_SOURCE_DIR) + "/config/footprint_baseline.yaml";
+  const auto f = test::run("--config " + rules + " footprint --out " + dir + "/fp.fits");
+  ASSERT_EQ(f.status, 0) << f.out;
+  EXPECT_NE(f.out.find("WFD"), std::string::npos);
+  // The same file with footprint.map added: the rules name the regions, the map gives the weights.
+  std::string text = test::slurp(rules);
+  const std::string key = "footprint:\n  regions:";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), "footprint:\n  map: " + dir + "/fp.fits\n  regions:");
+  const std::string map_cfg = test::write_temp("footprint_map/map.yaml", text);
+  ASSERT_EQ(test::run("--config " + rules + " simulate --nights 2 --quiet --out " + dir + "/a.db").status, 0);
+  const auto b = test::run("--config " + map_cfg + " simulate --nights 2 --quiet --out " + dir + "/b.db");
+  ASSERT_EQ(b.status, 0) << b.out;
+  EXPECT_GT(std::stoi(test::rows(dir + "/a.db", "SELECT count(*) FROM observations")[0]), 100);
+  EXPECT_EQ(test::rows(dir + "/a.db", "SELECT * FROM observations"),
+            test::rows(dir + "/b.db", "SELECT * FROM observations"));
+}
+
+}  // namespace
+}  // namespace fbsched
