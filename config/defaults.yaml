@@ -283,6 +283,14 @@ scheduler:
   dither_radius_deg: 0.7
   pair_tracking: false
   pair_tracking_gap_min: 33.0
+  # Colour pairs (issue 25): band pairs as "b1b2" (a cell first visited tonight in b1 is revisited in b2, the
+  # constraint pair_bands, which must then be in the constraints list) with relative weights (among several
+  # partners of b1, a partner of lower weight w costs 1 - w / the highest in Phi2). The pair's gap is the
+  # pair window above (and pair_tracking_gap_min when tracked). Empty: the paper's free second band.
+  # config/baseline.yaml sets rubin's u+g, u+r, g+r, r+i, i+z, z+y, y+y (example/lsst_surveys.py).
+  pairs:
+    bands: []
+    weights: []
 
 deep_drilling:
   # DD fields (footprint.dd_fields) as interruptions (paper section 4.2): a scripted sequence, due when the
@@ -309,6 +317,11 @@ sim:
   # among the loaded filters (the camera is set up in daytime, so no filter change is charged); a band letter
   # fixes it when that filter is loaded (issue 12: a hard-coded r made whole nights single-band).
   first_band: ""
+  # Rotator dithers (issue 25; rubin_scheduler detailers/dither_detailer.py CameraRotDetailer): the rotator
+  # angle (rotTelPos) drawn uniformly in [min_deg, max_deg] from a seeded stream, once a night ("night", rubin's
+  # default) or at every filter change ("filter"); "none" keeps it at 0. The slews include the rotator's move.
+  # rubin's limits are -80 to +80 deg, inside the rotator's own (observatory.rotator).
+  rotator_dither: {mode: none, min_deg: -80.0, max_deg: 80.0}
 
 # Training (issue 7; paper sections 3 and 5.3, REFERENCE.md section 9).
 train:

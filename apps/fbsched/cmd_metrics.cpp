@@ -60,6 +60,24 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
     row(k + " median throughput", [k](const auto& j) { return j["bands"][k]["median_throughput"]; });
     row(k + " co-added depth median", [k](const auto& j) { return j["bands"][k]["coadd_median"]; });
   }
+  fmt::print("\nStrategy: pairs, the SRD's area and depth, deep drilling\n");
+  row("same-night pairs in window", [](const auto& j) { return j["pairs"]["window_pairs"]; });
+  row("pairs in two bands (share)", [](const auto& j) { return j["pairs"]["two_band_share"]; });
+  row("pair gap median (min)", [](const auto& j) { return j["pairs"]["gap_median_min"]; }, "{:.1f}");
+  row("fOArea (deg2, >= 825 visits)", [](const auto& j) { return j["srd"]["fo_area_deg2"]; }, "{:.0f}");
+  row("fONv (median, best 18000 deg2)", [](const auto& j) { return j["srd"]["fo_nv"]; }, "{:.0f}");
+  for (auto it = runs[0]["dd_visits"].begin(); it != runs[0]["dd_visits"].end(); ++it) {
+    const std::string f = it.key();
+    row("DD " + f + " visits", [f](const auto& j) {
+      return j["dd_visits"].contains(f) ? j["dd_visits"][f]["total"] : nlohmann::json(nullptr);
+    });
+    row("DD " + f + " bands with visits", [f](const auto& j) {
+      if (!j["dd_visits"].contains(f)) return nlohmann::json(nullptr);
+      int bands = 0;
+      for (char b : sky::kBandNames) bands += j["dd_visits"][f][std::string(1, b)].template get<long>() > 0;
+      return nlohmann::json(bands);
+    });
+  }
   fmt::print("\nCo-added depth by region, median / variance (paper Table 6 layout)\n");
   for (auto it = runs[0]["regions"].begin(); it != runs[0]["regions"].end(); ++it) {
     const std::string r = it.key();

@@ -370,6 +370,29 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
                        "tracked)",
                        p.pair_tracking_gap_min, p.w2_min));
 
+  {
+    const ConfigView pc = s["pairs"];
+    const std::vector<std::string> bands = pc.texts("bands");
+    const std::vector<double> weights = pc.numbers("weights", 0);
+    if (weights.size() != bands.size())
+      pc.fail("weights", fmt::format("{} weights for {} band pairs", weights.size(), bands.size()));
+    for (std::size_t k = 0; k < bands.size(); ++k) {
+      const std::string& bp = bands[k];
+      if (bp.size() != 2 || std::string(sky::kBandNames.begin(), sky::kBandNames.end()).find(bp[0]) == std::string::npos ||
+          std::string(sky::kBandNames.begin(), sky::kBandNames.end()).find(bp[1]) == std::string::npos)
+        pc.fail("bands", fmt::format("'{}' is not a band pair such as \"ug\" (first band, then its partner)", bp));
+      if (!(weights[k] > 0.0 && weights[k] <= 1e6))
+        pc.fail("weights", fmt::format("{} is not a positive relative weight", weights[k]));
+      const int b1 = sky::band_index(sky::band_from_name(std::string(1, bp[0])));
+      const int b2 = sky::band_index(sky::band_from_name(std::string(1, bp[1])));
+      if (p.pair_partner_weight[b1][b2] > 0.0f) pc.fail("bands", fmt::format("'{}' given twice", bp));
+      p.pair_partner_weight[b1][b2] = static_cast<float>(weights[k]);
+    }
+    if (p.colour_pairs() &&
+        std::find(p.constraints.begin(), p.constraints.end(), "pair_bands") == p.constraints.end())
+      pc.fail("bands", "colour pairs need the constraint pair_bands in scheduler.constraints");
+  }
+
   const ConfigView d = c["deep_drilling"];
   p.deep_drilling.enabled = d.flag("enabled");
   p.deep_drilling.cadence_nights = d.integer("cadence_nights", 1, 3650);
@@ -415,6 +438,16 @@ sim::SimParams sim_params_from(const io::Config& c) {
   } catch (const Error& e) {
     s.fail("first_band", e.what());
   }
+  const io::ConfigView rd = s["rotator_dither"];
+  const std::string mode = rd.choice("mode", {"none", "night", "filter"});
+  p.rotator_dither = mode == "night"    ? sim::SimParams::RotatorDither::kPerNight
+                     : mode == "filter" ? sim::SimParams::RotatorDither::kPerFilterChange
+                                        : sim::SimParams::RotatorDither::kNone;
+  const observatory::ObservatoryParams op = observatory_params_from(c);
+  p.rotator_dither_min_deg = rd.number("min_deg", op.rotator_min_deg, op.rotator_max_deg);
+  p.rotator_dither_max_deg = rd.number("max_deg", op.rotator_min_deg, op.rotator_max_deg);
+  if (!(p.rotator_dither_min_deg < p.rotator_dither_max_deg))
+    rd.fail("max_deg", fmt::format("{} is not above min_deg {}", p.rotator_dither_max_deg, p.rotator_dither_min_deg));
   return p;
 }
 

@@ -80,8 +80,11 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     count[b].assign(n, 0);
   }
   std::vector<int> gri_visits(n, 0), gri_paired(n, 0);
-  std::vector<int> last_night(n, -1);
+  std::vector<int> last_night(n, -1), last_band(n, -1);
   std::vector<double> last_mjd(n, NAN);
+  std::vector<double> window_gaps;
+  long two_band = 0;
+  for (int d = 0; d < fp.num_dd_fields(); ++d) m.dd_visits[fp.dd_field(d).name] = {};
   std::vector<std::vector<double>> internight(n);
   // Tonight's g/r/i visits per cell: (mjd, paired).
   std::vector<std::vector<std::pair<double, bool>>> tonight(n);
@@ -124,11 +127,16 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
             std::upper_bound(m.revisit_gap_edges_min.begin(), m.revisit_gap_edges_min.end(), gap_min) -
             m.revisit_gap_edges_min.begin() - 1;
         ++m.revisit_gap_counts[std::max<long>(0, k)];
+        if (gap_min >= p.pair_min_min && gap_min <= p.pair_max_min) {
+          window_gaps.push_back(gap_min);
+          two_band += last_band[c] != b;
+        }
       } else if (last_night[c] >= 0) {
         internight[c].push_back(night - last_night[c]);
       }
       last_night[c] = night;
       last_mjd[c] = t.mjd[i];
+      last_band[c] = b;
       if (gri) {
         auto& list = tonight[c];
         if (list.empty()) touched.push_back(c);
@@ -143,6 +151,9 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
         list.emplace_back(t.mjd[i], paired);
       }
     }
+    if (const int d = fp.dd_of(grid.cell_at(astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i])));
+        d != sky::Footprint::kNone)
+      ++m.dd_visits[fp.dd_field(d).name][b];
     if (std::isfinite(t.alt_deg[i]) && std::isfinite(t.az_deg[i])) {
       const int ai = std::clamp(static_cast<int>(t.alt_deg[i] / 5.0), 0, SurveyMetrics::kAltBins - 1);
       const int zi = std::clamp(static_cast<int>(std::fmod(t.az_deg[i] + 360.0, 360.0) / 10.0), 0,
@@ -156,6 +167,25 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   for (int nt : t.night)
     if (nt >= 0) ++m.visits_per_night[nt];
 
+  m.window_pairs = static_cast<long>(window_gaps.size());
+  if (!window_gaps.empty()) m.two_band_pair_share = static_cast<double>(two_band) / window_gaps.size();
+  m.pair_gap_median_min = median_of(window_gaps);
+  {
+    // fOArea and fONv over every cell's visits in all bands.
+    std::vector<double> total(n, 0.0);
+    for (int b = 0; b < sky::kNumBands; ++b)
+      for (int c = 0; c < n; ++c) total[c] += count[b][c];
+    const double cell_deg2 = 129600.0 / astro::kPi / n;  // 4 pi sr in deg2 over the cells
+    long above = 0;
+    for (double v : total) above += v >= p.srd_visits;
+    m.fo_area_deg2 = above * cell_deg2;
+    const auto best = static_cast<std::size_t>(std::lround(p.srd_area_deg2 / cell_deg2));
+    if (best > 0 && best <= total.size()) {
+      std::sort(total.begin(), total.end(), std::greater<>());
+      total.resize(best);
+      m.fo_nv = median_of(total);
+    }
+  }
   // Maps and per-band / per-region distributions.
   m.pair_fraction_map.assign(n, NAN);
   for (int c = 0; c < n; ++c)

@@ -45,6 +45,22 @@ nlohmann::json to_json(const SurveyMetrics& m) {
   for (std::size_t k = 0; k < m.revisit_gap_counts.size(); ++k)
     gaps.push_back({{"from_min", m.revisit_gap_edges_min[k]}, {"count", m.revisit_gap_counts[k]}});
   j["same_night_revisit_gaps"] = gaps;
+  j["pairs"] = {{"window_pairs", m.window_pairs},
+                {"two_band_share", num(m.two_band_pair_share)},
+                {"gap_median_min", num(m.pair_gap_median_min)}};
+  j["srd"] = {{"fo_area_deg2", num(m.fo_area_deg2)}, {"fo_nv", num(m.fo_nv)}};
+  nlohmann::json dd = nlohmann::json::object();
+  for (const auto& [name, per_band] : m.dd_visits) {
+    nlohmann::json f;
+    long total = 0;
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      f[std::string(1, sky::kBandNames[b])] = per_band[b];
+      total += per_band[b];
+    }
+    f["total"] = total;
+    dd[name] = f;
+  }
+  j["dd_visits"] = dd;
   return j;
 }
 

@@ -28,7 +28,18 @@ class SlewCost final : public BasisFunction {
 // preferred, and so is one about to set.
 class Revisit final : public BasisFunction {
  public:
-  explicit Revisit(const SchedulerModel& m) : w2_min_(static_cast<float>(m.params.w2_min)) {}
+  explicit Revisit(const SchedulerModel& m)
+      : w2_min_(static_cast<float>(m.params.w2_min)), colour_(m.params.colour_pairs()) {
+    // Colour pairs: a partner's extra cost 1 - w / the first band's highest partner weight.
+    for (int b1 = 0; b1 < sky::kNumBands; ++b1) {
+      float best = 0.0f;
+      for (float w : m.params.pair_partner_weight[b1]) best = std::max(best, w);
+      for (int b2 = 0; b2 < sky::kNumBands; ++b2) {
+        const float w = m.params.pair_partner_weight[b1][b2];
+        partner_cost_[b1][b2] = best > 0.0f && w > 0.0f ? 1.0f - w / best : 1.0f;
+      }
+    }
+  }
   std::string name() const override { return "revisit"; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
     const SchedulerModel& m = *ctx.model;
@@ -40,6 +51,10 @@ class Revisit final : public BasisFunction {
         const float f3 = ctx.since_last_tonight_min[c];
         const float phi_pair = f3 < 0.5f * w2_min_ ? std::exp(-f3 / w2_min_) : 0.0f;
         out[i] = ctx.time_to_set_min[c] > w2_min_ ? phi_pair : 0.0f;
+        if (colour_) {
+          const int first = ctx.state->cell_first_band_tonight(c);
+          if (first >= 0) out[i] += partner_cost_[first][ctx.band_of(pairs[i])];
+        }
       } else {
         out[i] = n == 0 ? 0.5f : (n == 2 ? 1.0f : 0.0f);
       }
@@ -48,6 +63,8 @@ class Revisit final : public BasisFunction {
 
  private:
   float w2_min_;
+  bool colour_;
+  std::array<std::array<float, sky::kNumBands>, sky::kNumBands> partner_cost_{};
 };
 
 // Phi3, the long-term priority: (f5 / w) / max over pairs of (f5 / w), the pair's co-added depth relative to

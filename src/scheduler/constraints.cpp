@@ -257,6 +257,30 @@ class PairNoUY final : public Constraint {
   std::string describe(const DecisionContext&) const override { return "u or y for a second visit"; }
 };
 
+// Colour pairs (issue 25; scheduler.pairs): in a pair region, a cell first visited tonight in b1 takes its
+// second visit in a partner band of b1.
+class PairBands final : public Constraint {
+ public:
+  explicit PairBands(const SchedulerModel& m) : w_(m.params.pair_partner_weight) {}
+  std::string name() const override { return "pair_bands"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    const SchedulerModel& m = *ctx.model;
+    exclude_pairs(ctx, code, ex, [&](int c, int b) {
+      if (ctx.state->cell_visits_tonight(c) != 1) return false;
+      const RegionRules* r = m.rules(c);
+      if (r == nullptr || !r->pairs) return false;
+      const int first = ctx.state->cell_first_band_tonight(c);
+      return first >= 0 && !(w_[first][b] > 0.0f);
+    });
+  }
+  std::string describe(const DecisionContext&) const override {
+    return "not a partner band of the pair's first visit";
+  }
+
+ private:
+  std::array<std::array<float, sky::kNumBands>, sky::kNumBands> w_;
+};
+
 // Table 4 (9), NES: no u or y at all.
 class NoUY final : public Constraint {
  public:
@@ -309,6 +333,7 @@ void register_builtin_constraints() {
   register_constraint("first_visit_window", factory<FirstVisitWindow>());
   register_constraint("pair_window", factory<PairWindow>());
   register_constraint("pair_no_uy", factory<PairNoUY>());
+  register_constraint("pair_bands", factory<PairBands>());
   register_constraint("no_uy", factory<NoUY>());
   register_constraint("mount_limits", factory<MountLimits>());
 }

@@ -19,6 +19,7 @@ FeatureState::FeatureState(int num_cells, const std::array<double, sky::kNumBand
       coadd_(tonight_.size(), 0.0f),
       cell_tonight_(num_cells, 0),
       cell_last_tonight_(num_cells, kNever),
+      cell_first_band_(num_cells, -1),
       dd_last_night_(num_dd, INT_MIN),
       dd_tonight_(num_dd, std::array<int, sky::kNumBands>{}) {}
 
@@ -27,6 +28,7 @@ void FeatureState::start_night(int night_index, double night_start_mjd) {
     tonight_[p] = 0;
     cell_tonight_[p % num_cells_] = 0;
     cell_last_tonight_[p % num_cells_] = kNever;
+    cell_first_band_[p % num_cells_] = -1;
   }
   touched_.clear();
   // "Before tonight" is the last visit before this night began: everything so far.
@@ -60,6 +62,7 @@ void FeatureState::add_visit(double mjd, int band, double m5, std::span<const in
     const int p = pair(c, band);
     if (tonight_[p] == 0) touched_.push_back(p);
     if (tonight_[p] < 255) ++tonight_[p];
+    if (cell_tonight_[c] == 0) cell_first_band_[c] = static_cast<std::int8_t>(band);
     if (cell_tonight_[c] < 255) ++cell_tonight_[c];
     ++visits_[p];
     last_[p] = mjd;

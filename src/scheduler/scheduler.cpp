@@ -408,21 +408,53 @@ void Scheduler::collect_feasible() {
 bool Scheduler::track_pair(const DecisionInput& in) {
   if (!model_.params.pair_tracking || pairs_.empty()) return false;
   // The oldest first visit of tonight that is due for its second, among the feasible pairs.
+  // With colour pairs, a due pair whose second band is the filter in the beam goes first (no filter change):
+  // the seconds are taken in runs of one band, as rubin's blobs take theirs.
   int due_cell = -1;
   const float gap = static_cast<float>(model_.params.pair_tracking_gap_min);
+  const bool colour = model_.params.colour_pairs();
+  const int beam = in.telescope.band;
   float oldest = 0.0f;
+  bool oldest_in_beam = false;
   for (int p : pairs_) {
     const int c = ctx_.cell_of(p);
     const RegionRules* r = model_.rules(c);
     if (r == nullptr || !r->pairs || in.state->cell_visits_tonight(c) != 1) continue;
     const float age = ctx_.since_last_tonight_min[c];
-    if (age >= gap && (due_cell < 0 || age > oldest)) {
+    if (age < gap) continue;
+    const bool in_beam = colour && ctx_.band_of(p) == beam;
+    if (due_cell < 0 || (in_beam && !oldest_in_beam) || (in_beam == oldest_in_beam && age > oldest)) {
       due_cell = c;
       oldest = age;
+      oldest_in_beam = in_beam;
     }
   }
   if (due_cell < 0) return false;
-  std::erase_if(pairs_, [&](int p) { return ctx_.cell_of(p) != due_cell; });
+  // A filter change for the seconds is worth it once the run it starts repays it: at least as many seconds
+  // due in the new band as visits fit in a filter change (120 s over a ~34 s visit: 4 for LSST), or the
+  // oldest half way from the gap to the window's end (then it goes now or never).
+  if (colour && !oldest_in_beam) {
+    const observatory::Observatory& obs = *model_.observatory;
+    int due_in_band = 0;
+    const int band = [&] {
+      for (int p : pairs_)
+        if (ctx_.cell_of(p) == due_cell) return ctx_.band_of(p);
+      return -1;
+    }();
+    for (int p : pairs_) {
+      const int c = ctx_.cell_of(p);
+      if (ctx_.band_of(p) != band || in.state->cell_visits_tonight(c) != 1) continue;
+      const RegionRules* r = model_.rules(c);
+      due_in_band += r != nullptr && r->pairs && ctx_.since_last_tonight_min[c] >= gap;
+    }
+    const double run_needed = std::ceil(obs.params().filter_change_s / obs.visit_time_s(band < 0 ? 0 : band));
+    if (due_in_band < run_needed && oldest < 0.5f * (gap + static_cast<float>(model_.params.w2_min)))
+      return false;
+  }
+  if (oldest_in_beam)
+    std::erase_if(pairs_, [&](int p) { return ctx_.cell_of(p) != due_cell || ctx_.band_of(p) != beam; });
+  else
+    std::erase_if(pairs_, [&](int p) { return ctx_.cell_of(p) != due_cell; });
   return true;
 }
 

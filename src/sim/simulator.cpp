@@ -15,6 +15,7 @@
 #include "fbsched/astro/frame.hpp"
 #include "fbsched/sim/record_rules.hpp"
 #include "fbsched/util/error.hpp"
+#include "fbsched/util/random.hpp"
 
 namespace fbsched::sim {
 namespace {
@@ -158,6 +159,13 @@ NightResult Simulator::run_night(int night, double stop_mjd) {
   return end_night();
 }
 
+double Simulator::draw_rotator_rad(int night, int k) const {
+  const double u = util::key_uniform(
+      util::stream_key(seed_, util::Stream::kRotator, static_cast<std::int64_t>(night) * 4096 + k));
+  return astro::deg2rad(params_.rotator_dither_min_deg +
+                        u * (params_.rotator_dither_max_deg - params_.rotator_dither_min_deg));
+}
+
 bool Simulator::begin_night(int night, double stop_mjd) {
   if (night_.active) throw Error(fmt::format("night {} has not been ended", night_.r.row.night));
   if (night_.pending.valid()) night_.pending.get();
@@ -178,6 +186,8 @@ bool Simulator::begin_night(int night, double stop_mjd) {
     return false;
   }
   state_.start_night(night, start);
+  if (params_.rotator_dither != SimParams::RotatorDither::kNone)
+    night_.rot_target_rad = draw_rotator_rad(night, night_.rot_draws++);
   if (weather_.downtime(night) != weather::DowntimeReason::kNone) {
     r.row.status = "downtime";
     return false;
@@ -306,12 +316,20 @@ bool Simulator::execute(scheduler::Decision& d) {
   // Frames from the snapshot's, advanced in sidereal time (no ephemeris per visit).
   const astro::Frame f = astro::advance_frame(cur_->frame, n.t);
   astro::AltAz aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
-  observatory::Slew s = obs.slew(n.tel, aa.alt_rad, aa.az_rad, d.band);
+  // Rotator dithers: the night's angle, or a new one with each filter change (rubin's CameraRotDetailer).
+  std::optional<double> rot;
+  if (params_.rotator_dither != SimParams::RotatorDither::kNone) {
+    if (params_.rotator_dither == SimParams::RotatorDither::kPerFilterChange && n.tel.band != d.band &&
+        n.tel.band != observatory::kNoBand)
+      n.rot_target_rad = draw_rotator_rad(n.r.row.night, n.rot_draws++);
+    rot = n.rot_target_rad;
+  }
+  observatory::Slew s = obs.slew(n.tel, aa.alt_rad, aa.az_rad, d.band, rot);
   if (!s.reachable()) {  // a dithered pointing over a limit: take the cell centre
     d.ra_rad = m_.grid.ra_rad(d.cell);
     d.dec_rad = m_.grid.dec_rad(d.cell);
     aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
-    s = obs.slew(n.tel, aa.alt_rad, aa.az_rad, d.band);
+    s = obs.slew(n.tel, aa.alt_rad, aa.az_rad, d.band, rot);
     if (!s.reachable()) {
       wait_for_next();
       return false;
@@ -356,7 +374,8 @@ sim::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observato
   v.mjd = t_start;
   v.exposure_s = obs.exposure_time_s(d.band);
   v.band = sky::kBandNames[d.band];
-  v.rot_sky_deg = deg(observatory::Observatory::rot_sky_for_tel(n.tel.rot_tel_rad, pc.parallactic_rad));
+  // The rotator where the slew leaves it (the same as before it without rotator dithers).
+  v.rot_sky_deg = deg(observatory::Observatory::rot_sky_for_tel(s.rot_tel_rad, pc.parallactic_rad));
   v.nexp = obs.params().nexp[d.band];
   fill_conditions(v, pc, f_start, d.ra_rad, d.dec_rad, d.band);
   v.night = n.r.row.night;
@@ -365,7 +384,7 @@ sim::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observato
   v.slew_distance_deg =
       std::isnan(n.prev_ra) ? 0.0 : deg(astro::separation(n.prev_ra, n.prev_dec, d.ra_rad, d.dec_rad));
   v.cum_tel_az_deg = deg(s.cumaz_rad);
-  v.rot_tel_deg = deg(n.tel.rot_tel_rad);
+  v.rot_tel_deg = deg(s.rot_tel_rad);
   v.note = d.kind == scheduler::DecisionKind::deep_drilling ? d.note
            : d.kind == scheduler::DecisionKind::pair        ? "pair"
                                                             : "";

@@ -17,6 +17,8 @@ struct MetricsParams {
   int nside = 64;                                   // evaluation grid, finer than the decision grid
   double fov_radius_deg = 1.75;                     // a visit counts for every cell whose centre is inside
   double pair_min_min = 15.0, pair_max_min = 90.0;  // REFERENCE.md section 10
+  // The SRD's fO (REFERENCE.md section 12): 825 visits over 18,000 deg2 (design).
+  double srd_visits = 825.0, srd_area_deg2 = 18000.0;
   sky::FootprintSpec footprint;                     // regions (and DD fields) on the evaluation grid
   std::array<double, sky::kNumBands> m5_best{};     // for the throughput
 };
@@ -63,6 +65,15 @@ struct SurveyMetrics {
   std::vector<std::int8_t> region_of_cell;  // index into region_names, -1 none
   // Visits per night.
   std::vector<int> visits_per_night;
+  // Same-night pairs (issue 25): consecutive visits of a cell whose gap is inside the pair window
+  // [pair_min_min, pair_max_min], how many, the share of them in two different bands, and their median gap.
+  long window_pairs = 0;
+  double two_band_pair_share = NAN, pair_gap_median_min = NAN;
+  // The SRD's figures (LSST SRD, LPM-17, table 22; MAF's fOArea / fONv): the area with at least
+  // srd_visits visits (all bands), and the median visits over the best srd_area_deg2 (cells ranked by visits).
+  double fo_area_deg2 = NAN, fo_nv = NAN;
+  // Deep drilling visits per field (by the field whose field of view holds the visit's centre) and band.
+  std::map<std::string, std::array<long, sky::kNumBands>> dd_visits;
 };
 
 SurveyMetrics compute_metrics(const VisitTable& visits, const MetricsParams& params);

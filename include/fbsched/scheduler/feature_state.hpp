@@ -64,6 +64,8 @@ class FeatureState {
   // Per cell, all bands.
   int cell_visits_tonight(int cell) const { return cell_tonight_[cell]; }
   double cell_last_tonight_mjd(int cell) const { return cell_last_tonight_[cell]; }  // kNever if none
+  // The band of the first visit covering the cell tonight (-1: none): colour pairs pick the second's.
+  int cell_first_band_tonight(int cell) const { return cell_first_band_[cell]; }
   const std::vector<std::uint8_t>& cell_visits_tonight() const { return cell_tonight_; }
   const std::vector<double>& cell_last_tonight_mjd() const { return cell_last_tonight_; }
 
@@ -93,6 +95,7 @@ class FeatureState {
   std::vector<float> coadd_;
   std::vector<std::uint8_t> cell_tonight_;
   std::vector<double> cell_last_tonight_;
+  std::vector<std::int8_t> cell_first_band_;
   std::vector<int> touched_;  // pairs visited tonight, for a cheap reset
   std::vector<int> dd_last_night_;
   std::vector<std::array<int, sky::kNumBands>> dd_tonight_;

@@ -55,6 +55,18 @@ struct SchedulerParams {
   double dither_radius_deg = 0.7;
   bool pair_tracking = false;           // second visits scheduled by their own process (paper section 6)
   double pair_tracking_gap_min = 33.0;  // ... when the first visit is at least this old
+  // Colour pairs (issue 25; rubin_scheduler example/lsst_surveys.py generate_blobs: u+g, u+r, g+r, r+i, i+z,
+  // z+y, y+y): pair_partner_weight[b1][b2] > 0 makes b2 a partner of b1, so that in a pair region a cell
+  // first visited tonight in b1 takes its second visit in a partner band (constraint pair_bands); among
+  // several partners, one of lower relative weight w costs 1 - w / (b1's highest) more in Phi2. All zero:
+  // the second visit's band is free (the paper).
+  std::array<std::array<float, sky::kNumBands>, sky::kNumBands> pair_partner_weight{};
+  bool colour_pairs() const {
+    for (const auto& row : pair_partner_weight)
+      for (float w : row)
+        if (w > 0.0f) return true;
+    return false;
+  }
   int explain_top_k = 0;  // candidates kept in each decision's explanation besides the chosen one
   DeepDrillingParams deep_drilling;
 

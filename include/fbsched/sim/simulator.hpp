@@ -34,6 +34,10 @@ struct SimParams {
   double start_mjd = NAN;    // the survey's night 0 (NaN: the model's start)
   bool explanations = true;  // build each visit's explanation row (JSON); training needs none
   bool prefetch = true;      // compute the next conditions snapshot on another thread
+  // Rotator dithers (sim.rotator_dither): none, a random angle per night, or one per filter change.
+  enum class RotatorDither { kNone, kPerNight, kPerFilterChange };
+  RotatorDither rotator_dither = RotatorDither::kNone;
+  double rotator_dither_min_deg = -80.0, rotator_dither_max_deg = 80.0;
 };
 
 struct NightResult {
@@ -119,7 +123,11 @@ class Simulator {
     std::future<void> pending;
     double pending_t = NAN;
     double prev_ra = NAN, prev_dec = NAN;
+    double rot_target_rad = 0.0;  // the rotator angle the slews go to (rotator dithers)
+    int rot_draws = 0;            // draws tonight (one per filter change)
   };
+  // The next rotator angle of the night (rotator dithers): uniform in the limits, keyed by (seed, night, k).
+  double draw_rotator_rad(int night, int k) const;
   void refresh_conditions();
   void wait_for_next();
   sim::VisitRow visit_row(const scheduler::Decision& d, const observatory::Slew& s, double t_start,
