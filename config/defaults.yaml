@@ -305,6 +305,11 @@ deep_drilling:
     - {band: r, visits: 4}
     - {band: i, visits: 4}
     - {band: z, visits: 4}
+  # Per-field plans (issue 25), by footprint.dd_fields name: a sequence of its own ({band, visits}, any band:
+  # u and y too), a cadence of its own, and "with": a field observed right after another (EDFS_b with EDFS_a,
+  # due when that one was observed tonight). Fields not listed use the sequence and cadence above.
+  # config/baseline.yaml gives every field rubin's six bands.
+  fields: []
 
 sim:
   # Conditions (alt/az, sky brightness, m5 of every cell) are refreshed when this much time has passed; the

@@ -410,6 +410,52 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
       if (other.band == step.band) st.fail("band", "appears twice in the sequence");
     p.deep_drilling.sequence.push_back(step);
   }
+  // Per-field plans (issue 25): by the footprint's DD field names.
+  auto read_sequence = [](const ConfigView& owner) {
+    std::vector<scheduler::DDStep> seq;
+    for (const ConfigView& st : owner.items("sequence", {"band", "visits"})) {
+      scheduler::DDStep step;
+      try {
+        step.band = sky::band_index(sky::band_from_name(st.text("band")));
+      } catch (const Error& e) {
+        st.fail("band", e.what());
+      }
+      step.visits = st.integer("visits", 1, 1000);
+      for (const auto& other : seq)
+        if (other.band == step.band) st.fail("band", "appears twice in the sequence");
+      seq.push_back(step);
+    }
+    return seq;
+  };
+  auto dd_index = [&](const ConfigView& v, const std::string& key) {
+    const std::string name = v.text(key);
+    for (std::size_t k = 0; k < fp.dd_fields.size(); ++k)
+      if (fp.dd_fields[k].name == name) return static_cast<int>(k);
+    v.fail(key, fmt::format("'{}' is not a deep drilling field of footprint.dd_fields", name));
+  };
+  if (d.given("fields")) {
+    p.deep_drilling.fields.assign(fp.dd_fields.size(), {});
+    std::vector<bool> seen(fp.dd_fields.size(), false);
+    for (const ConfigView& f : d.items("fields", {"name", "sequence", "cadence_nights", "with"})) {
+      const int k = dd_index(f, "name");
+      if (seen[k]) f.fail("name", "given twice");
+      seen[k] = true;
+      scheduler::DDFieldPlan& plan = p.deep_drilling.fields[k];
+      if (f.given("sequence")) plan.sequence = read_sequence(f);
+      if (f.given("cadence_nights")) plan.cadence_nights = f.integer("cadence_nights", 1, 3650);
+      if (f.given("with")) {
+        plan.with = dd_index(f, "with");
+        if (plan.with == k) f.fail("with", "a field cannot follow itself");
+      }
+    }
+    for (std::size_t k = 0; k < p.deep_drilling.fields.size(); ++k) {
+      const int w = p.deep_drilling.fields[k].with;
+      if (w >= 0 && p.deep_drilling.fields[w].with >= 0)
+        throw Error(fmt::format("config key 'deep_drilling.fields': {} follows {}, which follows another: one "
+                                "field leads a group",
+                                fp.dd_fields[k].name, fp.dd_fields[w].name));
+    }
+  }
   p.validate();
   return p;
 }

@@ -256,7 +256,7 @@ bool Scheduler::deep_drilling(const DecisionInput& in, Decision& out) {
     // The next step of the sequence with its filter loaded, and the time the rest of it takes.
     int next = -1;
     double rest_s = 0.0;
-    for (const DDStep& s : dd.sequence) {
+    for (const DDStep& s : dd.sequence_of(d)) {
       if (!observatory::has_band(in.telescope.loaded, s.band)) continue;
       const int left = s.visits - st.dd_visits_tonight(d, s.band);
       if (left <= 0) continue;
@@ -266,8 +266,11 @@ bool Scheduler::deep_drilling(const DecisionInput& in, Decision& out) {
     }
     if (next < 0) continue;  // done tonight
     const bool in_progress = st.dd_total_tonight(d) > 0;
-    const bool due = st.dd_last_night(d) == std::numeric_limits<int>::min() ||
-                     st.night_index() - st.dd_last_night(d) >= dd.cadence_nights;
+    // A field observed with another is due once that one has been observed tonight; the others by cadence.
+    const int with = dd.with_of(d);
+    const bool due = with >= 0 ? st.dd_total_tonight(with) > 0
+                               : st.dd_last_night(d) == std::numeric_limits<int>::min() ||
+                                     st.night_index() - st.dd_last_night(d) >= dd.cadence_of(d);
     if (!in_progress && (!due || rest_s > night_left_s)) continue;
     const observatory::Slew s = model_.observatory->slew(in.telescope, cond.alt_rad[c], cond.az_rad[c], next);
     if (!s.reachable()) continue;

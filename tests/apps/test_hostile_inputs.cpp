@@ -64,6 +64,18 @@ const std::vector<Case> kCases = {
   {"footprint_disc_unknown_key", {{"c.yaml", "footprint: {regions: [{name: A, dec_min_deg: -90, dec_max_deg: 90, abs_gal_lat_max_deg: 90, abs_ecl_lat_max_deg: 90, weights: [1,1,1,1,1,1], discs: [{ra_deg: 10, dec_deg: 0, r: 1}]}]}\nscheduler: {regions: [{region: A, nightly_cap: 3, pairs: true, no_uy: false, no_uy_second_visit: false}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "discs.*unknown key 'r'"},
   {"footprint_ra_range_out", {{"c.yaml", "footprint: {regions: [{name: A, dec_min_deg: -90, dec_max_deg: 90, abs_gal_lat_max_deg: 90, abs_ecl_lat_max_deg: 90, weights: [1,1,1,1,1,1], ra_min_deg: 400}]}\nscheduler: {regions: [{region: A, nightly_cap: 3, pairs: true, no_uy: false, no_uy_second_visit: false}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "ra_min_deg.*out of range"},
   {"footprint_out_not_healpix", {{"c.yaml", "sky_grid: {type: fields, fields_csv: {dir}/f.csv}\n"}, {"f.csv", "id,ra_deg,dec_deg\n1,10,-30\n2,20,-30\n"}}, nullptr, "--config {dir}/c.yaml footprint --nside 3 --out {dir}/m.csv", "nside"},
+  // --- strategies (issue 25): colour pairs, per-field deep drilling, rotator dithers
+  {"pairs_not_a_band_pair", {{"c.yaml", "scheduler: {pairs: {bands: [uq], weights: [1]}}\n"}}, nullptr, "--config {dir}/c.yaml config", "scheduler.pairs.bands.*'uq' is not a band pair"},
+  {"pairs_without_constraint", {{"c.yaml", "scheduler: {pairs: {bands: [gr], weights: [1]}}\n"}}, nullptr, "--config {dir}/c.yaml config", "need the constraint pair_bands"},
+  {"pairs_weights_count", {{"c.yaml", "scheduler: {pairs: {bands: [gr, ri], weights: [1]}}\n"}}, nullptr, "--config {dir}/c.yaml config", "1 weights for 2 band pairs"},
+  {"pairs_weight_zero", {{"c.yaml", "scheduler: {pairs: {bands: [gr], weights: [0]}}\n"}}, nullptr, "--config {dir}/c.yaml config", "not a positive relative weight"},
+  {"dd_field_unknown", {{"c.yaml", "deep_drilling: {fields: [{name: NOPE, cadence_nights: 2}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "'NOPE' is not a deep drilling field"},
+  {"dd_field_follows_itself", {{"c.yaml", "deep_drilling: {fields: [{name: COSMOS, with: COSMOS}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "cannot follow itself"},
+  {"dd_field_unknown_key", {{"c.yaml", "deep_drilling: {fields: [{name: COSMOS, every: 2}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "unknown key 'every'"},
+  {"dd_field_band_twice", {{"c.yaml", "deep_drilling: {fields: [{name: COSMOS, sequence: [{band: u, visits: 2}, {band: u, visits: 1}]}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "appears twice"},
+  {"rotator_dither_mode", {{"c.yaml", "sim: {rotator_dither: {mode: sometimes}}\n"}}, nullptr, "--config {dir}/c.yaml config", "rotator_dither.mode"},
+  {"rotator_dither_beyond_rotator", {{"c.yaml", "sim: {rotator_dither: {mode: night, min_deg: -100}}\n"}}, nullptr, "--config {dir}/c.yaml config", "rotator_dither.min_deg.*out of range"},
+  {"rotator_dither_inverted", {{"c.yaml", "sim: {rotator_dither: {mode: night, min_deg: 10, max_deg: -10}}\n"}}, nullptr, "--config {dir}/c.yaml config", "rotator_dither.max_deg.*not above"},
   {"config_is_a_directory", {}, nullptr, "--config {dir} config", "--config.*directory"},
   {"config_missing", {}, nullptr, "--config {dir}/none.yaml config", "--config"},
   // --- command-line values: ranges, no "not given" by accident

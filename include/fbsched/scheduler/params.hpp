@@ -23,12 +23,32 @@ struct DDStep {
   int visits = 0;
 };
 
+// One field's own plan (issue 25; rubin_scheduler example/lsst_ddf_gen.py gives each field its sequences).
+struct DDFieldPlan {
+  std::vector<DDStep> sequence;  // empty: the global sequence
+  int cadence_nights = 0;        // 0: the global cadence
+  // The field whose sequence this one continues (EDFS_b after EDFS_a, observed together): due when that
+  // field has been observed tonight, never on its own cadence. -1: none.
+  int with = -1;
+};
+
 struct DeepDrillingParams {
   bool enabled = true;
   int cadence_nights = 3;    // a sequence is due when the last one began at least this many nights ago
   double airmass_max = 1.4;  // well placed: at most this airmass ...
   double moon_avoidance_deg = 30.0;  // ... and this far from the Moon
   std::vector<DDStep> sequence;
+  std::vector<DDFieldPlan> fields;  // per footprint DD field (empty, or one per field)
+  const std::vector<DDStep>& sequence_of(int field) const {
+    return field < static_cast<int>(fields.size()) && !fields[field].sequence.empty() ? fields[field].sequence
+                                                                                         : sequence;
+  }
+  int cadence_of(int field) const {
+    return field < static_cast<int>(fields.size()) && fields[field].cadence_nights > 0
+               ? fields[field].cadence_nights
+               : cadence_nights;
+  }
+  int with_of(int field) const { return field < static_cast<int>(fields.size()) ? fields[field].with : -1; }
 };
 
 struct SchedulerParams {

@@ -1,0 +1,108 @@
+# The closest this model gets to the Rubin baseline (v4/v5) by configuration (issue 25): its footprint
+# (config/footprint_baseline.yaml, repeated here verbatim: one --config file; a test keeps the two equal),
+# pairs in two bands, the pair gap, per-field deep-drilling sequences and rotator dithers.
+#   build/fbsched --config config/baseline.yaml simulate --years 10 --out baseline.db
+#   bench/baseline.sh            (ten years and the figures issue 25 asks for)
+# Every number's source is written beside it; none is fitted to the figures the survey is judged by.
+# Not modelled: rolling cadence (footprint.rolling is not built yet), the twilight near-Sun survey and targets
+# of opportunity (issue 26), rubin's per-sequence exposure times (the bands' exposures are used).
+footprint:
+  regions:
+    # LMC (80.894, -69.756) r 6 deg and SMC (13.187, -72.829) r 4 deg (Phase3AreaMap), and rubin's bridge
+    # between them: RA between the two centres, dec within the discs' extent (-76.83 to -63.76 deg).
+    - {name: MC, dec_min_deg: -90.0, dec_max_deg: 90.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
+       weights: [0.65, 0.65, 1.1, 1.1, 0.34, 0.35],
+       discs: [{ra_deg: 80.893860, dec_deg: -69.756126, radius_deg: 6.0},
+               {ra_deg: 13.186588, dec_deg: -72.828599, radius_deg: 4.0}]}
+    - {name: MC, dec_min_deg: -76.83, dec_max_deg: -63.76, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
+       ra_min_deg: 13.186588, ra_max_deg: 80.893860, weights: [0.65, 0.65, 1.1, 1.1, 0.34, 0.35]}
+    # Low-dust WFD: dec -70 to +15, and with adjust_halves 12 only to +3 in the southern galactic half.
+    - {name: WFD, dec_min_deg: -70.0, dec_max_deg: 15.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
+       abs_gal_lat_min_deg: 12.0, gal_lat_min_deg: 0.0, weights: [0.35, 0.4, 1.0, 1.0, 0.9, 0.9]}
+    - {name: WFD, dec_min_deg: -70.0, dec_max_deg: 3.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
+       abs_gal_lat_min_deg: 12.0, gal_lat_max_deg: 0.0, weights: [0.35, 0.4, 1.0, 1.0, 0.9, 0.9]}
+    # Virgo (186.75, 12.717) r 8.75 deg, at WFD's weights.
+    - {name: Virgo, dec_min_deg: -90.0, dec_max_deg: 90.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
+       weights: [0.35, 0.4, 1.0, 1.0, 0.9, 0.9], discs: [{ra_deg: 186.75, dec_deg: 12.717, radius_deg: 8.75}]}
+    # The "bulgy" Galactic plane of v3.0 and later (Phase3AreaMap.add_bulgy): eleven discs chosen to match the
+    # SMWLV working group's map. (The older bulge, SkyAreaGenerator's diamond between l 335 and 25 deg, 12 deg
+    # wide at l = 0 and 4 at the ends, is gal_lon_min_deg: 335, gal_lon_max_deg: 25, gal_lat_centre_width_deg:
+    # 12, gal_lat_end_width_deg: 4.)
+    - {name: bulge, dec_min_deg: -90.0, dec_max_deg: 90.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
+       weights: [0.17, 0.93, 0.98, 0.98, 0.93, 0.21],
+       discs: [{ra_deg: 100.90, dec_deg: 9.55, radius_deg: 3.0}, {ra_deg: 84.92, dec_deg: -5.71, radius_deg: 3.0},
+               {ra_deg: 266.3, dec_deg: -29.0, radius_deg: 17.0}, {ra_deg: 279.0, dec_deg: -13.0, radius_deg: 10.0},
+               {ra_deg: 256.0, dec_deg: -45.0, radius_deg: 11.0}, {ra_deg: 155.0, dec_deg: -56.5, radius_deg: 6.5},
+               {ra_deg: 172.0, dec_deg: -62.0, radius_deg: 5.0}, {ra_deg: 190.0, dec_deg: -65.0, radius_deg: 5.0},
+               {ra_deg: 210.0, dec_deg: -64.0, radius_deg: 5.0}, {ra_deg: 242.0, dec_deg: -58.0, radius_deg: 6.5},
+               {ra_deg: 225.0, dec_deg: -60.0, radius_deg: 6.5}]}
+    # NES: ecliptic latitude -10 to +10, or north of dec 0 below +10, away from the Galactic centre (galactic
+    # longitude 45 to 315 deg); no u or y.
+    - {name: NES, dec_min_deg: -90.0, dec_max_deg: 90.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 10.0,
+       gal_lon_min_deg: 45.0, gal_lon_max_deg: 315.0, weights: [0.0, 0.255, 0.33, 0.33, 0.23, 0.0]}
+    - {name: NES, dec_min_deg: 0.0, dec_max_deg: 90.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
+       ecl_lat_max_deg: 10.0, gal_lon_min_deg: 45.0, gal_lon_max_deg: 315.0,
+       weights: [0.0, 0.255, 0.33, 0.33, 0.23, 0.0]}
+    # The dusty plane (dec up to +15, the rest of |b| < 12), under the paper's name for it.
+    - {name: GP, dec_min_deg: -90.0, dec_max_deg: 15.0, abs_gal_lat_max_deg: 12.0, abs_ecl_lat_max_deg: 90.0,
+       weights: [0.093, 0.26, 0.26, 0.26, 0.26, 0.093]}
+    # The south celestial pole cap, dec below -60.
+    - {name: SCP, dec_min_deg: -90.0, dec_max_deg: -60.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
+       weights: [0.1, 0.175, 0.1, 0.135, 0.046, 0.047]}
+scheduler:
+  constraints: [airmass_horizon, clouds, moon_avoidance, loaded_filter, footprint, quality, no_uy, night_cap,
+                not_last_field, first_visit_window, pair_window, pair_no_uy, pair_bands, mount_limits]
+  # rubin's blobs (example/lsst_surveys.py generate_blobs): band1s u u g r i z y, band2s g r r i z y y; every
+  # pair the same weight (each blob survey has the same basis-function weights there).
+  pairs:
+    bands: [ug, ur, gr, ri, iz, zy, yy]
+    weights: [1, 1, 1, 1, 1, 1, 1]
+  # The second visit 33 min after the first (generate_blobs pair_time 33), tracked by its own process (the
+  # paper's Modified scheduler, section 6) inside the pair window [15, 60] min.
+  pair_tracking: true
+  pair_tracking_gap_min: 33.0
+  # Every region its rules: the WFD-like regions (MC, Virgo, bulge) as WFD (nightly cap 3, pairs, no u/y
+  # second visit); NES as in the paper (no u/y); GP and SCP one visit a night.
+  regions:
+    - {region: WFD, nightly_cap: 3, pairs: true, no_uy: false, no_uy_second_visit: true}
+    - {region: MC, nightly_cap: 3, pairs: true, no_uy: false, no_uy_second_visit: true}
+    - {region: Virgo, nightly_cap: 3, pairs: true, no_uy: false, no_uy_second_visit: true}
+    - {region: bulge, nightly_cap: 3, pairs: true, no_uy: false, no_uy_second_visit: true}
+    - {region: NES, nightly_cap: 3, pairs: true, no_uy: true, no_uy_second_visit: false}
+    - {region: GP, nightly_cap: 1, pairs: false, no_uy: false, no_uy_second_visit: false}
+    - {region: SCP, nightly_cap: 1, pairs: false, no_uy: false, no_uy_second_visit: false}
+deep_drilling:
+  # Per-field sequences from rubin's (example/lsst_ddf_gen.py define_ddf_seq): its "shallow" sequences take
+  # u 3, y 2, g 2 + i 2 and r 2 + z 2 visits; here one sequence of all six a night (steps whose filter is not
+  # loaded are skipped). Cadences from the per-field totals of v4.3.1 (REFERENCE.md section 12): ELAISS1,
+  # XMM_LSS and ECDFS ~23,000 visits in ten years, ~2,300 a season, more than one 13-visit sequence every
+  # usable night gives, so every night; COSMOS ~45,600, twice the visits a night; EDFS_a and EDFS_b ~11,800
+  # each, every second night, observed together (EDFS_b right after EDFS_a).
+  fields:
+    - name: ELAISS1
+      cadence_nights: 1
+      sequence: [{band: u, visits: 3}, {band: g, visits: 2}, {band: r, visits: 2}, {band: i, visits: 2},
+                 {band: z, visits: 2}, {band: y, visits: 2}]
+    - name: XMM_LSS
+      cadence_nights: 1
+      sequence: [{band: u, visits: 3}, {band: g, visits: 2}, {band: r, visits: 2}, {band: i, visits: 2},
+                 {band: z, visits: 2}, {band: y, visits: 2}]
+    - name: ECDFS
+      cadence_nights: 1
+      sequence: [{band: u, visits: 3}, {band: g, visits: 2}, {band: r, visits: 2}, {band: i, visits: 2},
+                 {band: z, visits: 2}, {band: y, visits: 2}]
+    - name: COSMOS
+      cadence_nights: 1
+      sequence: [{band: u, visits: 6}, {band: g, visits: 4}, {band: r, visits: 4}, {band: i, visits: 4},
+                 {band: z, visits: 4}, {band: y, visits: 4}]
+    - name: EDFS_a
+      cadence_nights: 2
+      sequence: [{band: u, visits: 3}, {band: g, visits: 2}, {band: r, visits: 2}, {band: i, visits: 2},
+                 {band: z, visits: 2}, {band: y, visits: 2}]
+    - name: EDFS_b
+      with: EDFS_a
+      sequence: [{band: u, visits: 3}, {band: g, visits: 2}, {band: r, visits: 2}, {band: i, visits: 2},
+                 {band: z, visits: 2}, {band: y, visits: 2}]
+sim:
+  # rubin's CameraRotDetailer: a random rotator angle each night within -80 to +80 deg.
+  rotator_dither: {mode: night, min_deg: -80.0, max_deg: 80.0}

@@ -1,0 +1,173 @@
+// Today's survey strategies (issue 25) end to end through the command line: colour pairs, per-field deep
+// drilling, rotator dithers, config/baseline.yaml, and the default configuration's survey unchanged by them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "cli_run.hpp"
+#include "common/db_rows.hpp"
+#include "fbsched/io/model_config.hpp"
+
+namespace fbsched {
+namespace {
+
+const std::string kBaseline = std::string(FBSCHED_SOURCE_DIR) + "/config/baseline.yaml";
+
+std::string dir_for(const std::string& name) {
+  const std::string dir = test::scratch(name);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// FNV-1a 64 of the rows as sqlite3's shell prints them ('|' between columns, a newline after each row).
+std::uint64_t table_hash(const std::string& db, const std::string& sql) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const std::string& row : test::rows(db, sql))
+    for (char c : row + "\n") {
+      h ^= static_cast<unsigned char>(c);
+      h *= 0x100000001b3ull;
+    }
+  return h;
+}
+
+// The default configuration's 30-night survey is the one it was before issue 25 (hashes of the tables of
+// a run at commit ad9a8e3, `sqlite3 db "select * from observations"`): the new keys, off by default, change
+// nothing; and setting them explicitly to their defaults changes nothing either.
+TEST(CliStrategy, TheDefaultSurveyIsUnchanged) {
+  const std::string dir = dir_for("unchanged");
+  ASSERT_EQ(test::run("simulate --nights 30 --quiet --out " + dir + "/a.db").status, 0);
+  EXPECT_EQ(table_hash(dir + "/a.db", "SELECT * FROM observations"), 0x8558315af42cfd74ull);
+  EXPECT_EQ(table_hash(dir + "/a.db", "SELECT * FROM nights"), 0x64020b046620905full);
+  const std::string off = test::write_temp(
+      "unchanged/off.yaml",
+      "scheduler: {pairs: {bands: [], weights: []}}\nsim: {rotator_dither: {mode: none, min_deg: -80.0, "
+      "max_deg: 80.0}}\ndeep_drilling: {fields: []}\nfootprint: {map: \"\"}\n");
+  ASSERT_EQ(test::run("--config " + off + " simulate --nights 3 --quiet --out " + dir + "/b.db").status, 0);
+  ASSERT_EQ(test::run("simulate --nights 3 --quiet --out " + dir + "/c.db").status, 0);
+  EXPECT_EQ(test::rows(dir + "/b.db", "SELECT * FROM observations"),
+            test::rows(dir + "/c.db", "SELECT * FROM observations"));
+}
+
+// The baseline's footprint is config/footprint_baseline.yaml's, rule for rule.
+TEST(CliStrategy, TheBaselineCarriesTheBaselineFootprint) {
+  const sky::FootprintSpec a = io::footprint_from(io::Config::from_file(kBaseline));
+  const sky::FootprintSpec b = io::footprint_from(
+      io::Config::from_file(std::string(FBSCHED_SOURCE_DIR) + "/config/footprint_baseline.yaml"));
+  ASSERT_EQ(a.regions.size(), b.regions.size());
+  for (std::size_t k = 0; k < a.regions.size(); ++k) {
+    EXPECT_EQ(a.regions[k].name, b.regions[k].name);
+    EXPECT_EQ(a.regions[k].weights, b.regions[k].weights);
+    EXPECT_EQ(a.regions[k].discs.size(), b.regions[k].discs.size());
+    EXPECT_EQ(a.regions[k].abs_gal_lat_min_deg, b.regions[k].abs_gal_lat_min_deg);
+  }
+}
+
+class Baseline : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string(dir_for("baseline"));
+    const auto r = test::run("--config " + kBaseline + " simulate --nights 12 --quiet --out " + *dir_ + "/b.db");
+    ASSERT_EQ(r.status, 0) << r.out;
+    const auto m = test::run("--config " + kBaseline + " metrics --json " + *dir_ + "/b.db");
+    ASSERT_EQ(m.status, 0) << m.out;
+    metrics_ = new nlohmann::json(nlohmann::json::parse(m.out));
+  }
+  static std::string db() { return *dir_ + "/b.db"; }
+  static std::string* dir_;
+  static nlohmann::json* metrics_;
+};
+std::string* Baseline::dir_ = nullptr;
+nlohmann::json* Baseline::metrics_ = nullptr;
+
+// Colour pairs: most same-night pairs are in two bands, and the second visit of each tracked pair is in a
+// partner band of its first (u+g, u+r, g+r, r+i, i+z, z+y, y+y).
+TEST_F(Baseline, PairsAreInPartnerBands) {
+  const nlohmann::json& p = (*metrics_)["pairs"];
+  EXPECT_GT(p["window_pairs"].get<long>(), 1000);
+  EXPECT_GE(p["two_band_share"].get<double>(), 0.8);
+  EXPECT_NEAR(p["gap_median_min"].get<double>(), 33.0, 10.0);  // the configured gap, within 10 min
+  // Each tracked second visit against the last earlier visit of the same pointing cell tonight.
+  const std::set<std::string> partners = {"ug", "ur", "gr", "ri", "iz", "zy", "yy"};
+  const auto rows = test::rows(db(),
+                               "SELECT s.band, (SELECT f.band FROM observations f WHERE f.night = s.night AND "
+                               "f.observationStartMJD < s.observationStartMJD AND abs(f.fieldDec - s.fieldDec) "
+                               "< 0.05 AND abs(f.fieldRA - s.fieldRA) < 0.05 ORDER BY f.observationStartMJD "
+                               "DESC LIMIT 1) FROM observations s WHERE s.scheduler_note = 'pair'");
+  ASSERT_GT(rows.size(), 500u);
+  int in_partner = 0, known = 0;
+  for (const std::string& r : rows) {
+    const auto bar = r.find('|');
+    const std::string second = r.substr(0, bar), first = r.substr(bar + 1);
+    if (first == "NULL") continue;  // the first visit was dithered elsewhere in the cell
+    ++known;
+    in_partner += partners.count(first + second) > 0;
+  }
+  ASSERT_GT(known, 300);
+  EXPECT_GE(in_partner, known * 95 / 100);
+}
+
+// Deep drilling per field: every band at the shallow fields, EDFS_b only on nights EDFS_a was observed, no
+// more visits a night in a band than its sequence asks.
+TEST_F(Baseline, DeepDrillingFieldsFollowTheirOwnSequences) {
+  const nlohmann::json& dd = (*metrics_)["dd_visits"];
+  for (const char* f : {"ELAISS1", "XMM_LSS", "ECDFS"}) {
+    int bands = 0;
+    for (const char* b : {"u", "g", "r", "i", "z", "y"}) bands += dd[f][b].get<long>() > 0;
+    EXPECT_GE(bands, 5) << f;  // u and y each need their Moon phase: 12 nights may miss one
+  }
+  const auto a_nights = test::rows(db(), "SELECT DISTINCT night FROM observations WHERE target_name = 'EDFS_a'");
+  const auto b_nights = test::rows(db(), "SELECT DISTINCT night FROM observations WHERE target_name = 'EDFS_b'");
+  ASSERT_FALSE(b_nights.empty());
+  for (const std::string& n : b_nights)
+    EXPECT_NE(std::find(a_nights.begin(), a_nights.end(), n), a_nights.end()) << "night " << n;
+  // EDFS_a every second night at most (cadence 2): consecutive observed nights differ by 2 or more.
+  for (std::size_t k = 1; k < a_nights.size(); ++k)
+    EXPECT_GE(std::stoi(a_nights[k]) - std::stoi(a_nights[k - 1]), 2);
+  // ELAISS1's sequence: u 3, g 2, r 2, i 2, z 2, y 2 a night at most.
+  const std::map<std::string, int> seq = {{"u", 3}, {"g", 2}, {"r", 2}, {"i", 2}, {"z", 2}, {"y", 2}};
+  for (const std::string& r : test::rows(db(), "SELECT band, count(*) FROM observations WHERE target_name = "
+                                               "'ELAISS1' GROUP BY night, band")) {
+    const auto bar = r.find('|');
+    EXPECT_LE(std::stoi(r.substr(bar + 1)), seq.at(r.substr(0, bar))) << r;
+  }
+  // Deep drilling's share of visits: rubin's is 6-7 percent; a few weeks of autumn (when the southern fields
+  // are up all night) give somewhat more.
+  const double share = std::stod(test::rows(db(), "SELECT avg(observation_reason = 'deep_drilling') FROM observations")[0]);
+  EXPECT_GT(share, 0.03);
+  EXPECT_LT(share, 0.12);
+}
+
+// Rotator dithers: one angle a night, inside -80..+80, different from night to night, rotSkyPos = pa -
+// rotTelPos, and the same seed gives the same angles.
+TEST_F(Baseline, RotatorAnglesPerNightWithinLimits) {
+  const auto per_night = test::rows(db(), "SELECT night, min(rotTelPos), max(rotTelPos) FROM observations GROUP BY night");
+  ASSERT_GE(per_night.size(), 8u);
+  std::set<std::string> angles;
+  for (const std::string& r : per_night) {
+    const auto a = r.find('|'), b = r.rfind('|');
+    const double lo = std::stod(r.substr(a + 1, b - a - 1)), hi = std::stod(r.substr(b + 1));
+    EXPECT_DOUBLE_EQ(lo, hi) << r;
+    EXPECT_GE(lo, -80.0);
+    EXPECT_LE(lo, 80.0);
+    angles.insert(r.substr(a + 1, b - a - 1));
+  }
+  EXPECT_EQ(angles.size(), per_night.size());
+  for (const std::string& r : test::rows(db(), "SELECT paraAngle, rotTelPos, rotSkyPos FROM observations LIMIT 300")) {
+    const auto a = r.find('|'), b = r.rfind('|');
+    const double pa = std::stod(r.substr(0, a)), tel = std::stod(r.substr(a + 1, b - a - 1));
+    const double sky = std::stod(r.substr(b + 1));
+    const double d = std::fmod(std::fmod(pa - tel - sky, 360.0) + 540.0, 360.0) - 180.0;
+    EXPECT_LT(std::fabs(d), 1e-6) << r;
+  }
+  const std::string again = *dir_ + "/again.db";
+  ASSERT_EQ(test::run("--config " + kBaseline + " simulate --nights 2 --quiet --out " + again).status, 0);
+  EXPECT_EQ(test::rows(again, "SELECT DISTINCT night, rotTelPos FROM observations"),
+            test::rows(db(), "SELECT DISTINCT night, rotTelPos FROM observations WHERE night < 2"));
+}
+
+}  // namespace
+}  // namespace fbsched
