@@ -4,9 +4,13 @@
 #   build/fbsched --config config/baseline.yaml simulate --years 10 --out baseline.db
 #   bench/baseline.sh            (ten years and the figures issue 25 asks for)
 # Every number's source is written beside it; none is fitted to the figures the survey is judged by.
-# Not modelled: rolling cadence (footprint.rolling is not built yet), the twilight near-Sun survey and targets
-# of opportunity (issue 26), rubin's per-sequence exposure times (the bands' exposures are used).
+# Not modelled: the twilight near-Sun survey and targets of opportunity (issue 26), rubin's per-sequence
+# exposure times (the bands' exposures are used).
 footprint:
+  # Rolling as in the v4/v5 baseline (make_rolling_footprints: nslice 2, scale 0.9, 3 cycles, 2 uniform
+  # seasons first and 6 last, uniform seasons between cycles; REFERENCE.md section 12).
+  rolling: {enabled: true, region: WFD, nslice: 2, strength: 0.9, n_constant_start: 2, n_constant_end: 6,
+            n_cycles: 3, uniform: true}
   regions:
     # LMC (80.894, -69.756) r 6 deg and SMC (13.187, -72.829) r 4 deg (Phase3AreaMap), and rubin's bridge
     # between them: RA between the two centres, dec within the discs' extent (-76.83 to -63.76 deg).

@@ -210,6 +210,14 @@ footprint:
   # with columns hpid (RING), u, g, r, i, z, y), at any nside, resampled onto the grid; the rules above still
   # name each cell's region. `fbsched footprint --out FILE` writes the configured footprint as such a map.
   map: ""
+  # Rolling cadence (issue 25; rubin_scheduler utils/footprints.py make_rolling_footprints): the region's
+  # cells in nslice strips of equal area whose targets rise faster in their high seasons (rate nslice - D
+  # (nslice - 1)) and slower in their low ones (D = 1 - strength), after n_constant_start uniform seasons and
+  # before n_constant_end, n_cycles cycles with a uniform season between them (uniform), seasons per cell from
+  # the Sun's RA at the survey's start. The baseline's values are below (rubin: strength 0.9 in the v4/v5
+  # baseline, 0.8 by default); enabled false keeps the paper's constant targets.
+  rolling: {enabled: false, region: WFD, nslice: 2, strength: 0.9, n_constant_start: 2, n_constant_end: 6,
+            n_cycles: 3, uniform: true}
   # Deep drilling fields (RA, Dec in deg); cells within the field of view of a centre are flagged DD.
   dd_fields:
     - {name: ELAISS1, ra_deg: 9.45, dec_deg: -44.025}

@@ -63,9 +63,12 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
   fmt::print("\nStrategy: pairs, the SRD's area and depth, deep drilling\n");
   row("same-night pairs in window", [](const auto& j) { return j["pairs"]["window_pairs"]; });
   row("pairs in two bands (share)", [](const auto& j) { return j["pairs"]["two_band_share"]; });
-  row("pair gap median (min)", [](const auto& j) { return j["pairs"]["gap_median_min"]; }, "{:.1f}");
-  row("fOArea (deg2, >= 825 visits)", [](const auto& j) { return j["srd"]["fo_area_deg2"]; }, "{:.0f}");
-  row("fONv (median, best 18000 deg2)", [](const auto& j) { return j["srd"]["fo_nv"]; }, "{:.0f}");
+  row(
+      "pair gap median (min)", [](const auto& j) { return j["pairs"]["gap_median_min"]; }, "{:.1f}");
+  row(
+      "fOArea (deg2, >= 825 visits)", [](const auto& j) { return j["srd"]["fo_area_deg2"]; }, "{:.0f}");
+  row(
+      "fONv (median, best 18000 deg2)", [](const auto& j) { return j["srd"]["fo_nv"]; }, "{:.0f}");
   for (auto it = runs[0]["dd_visits"].begin(); it != runs[0]["dd_visits"].end(); ++it) {
     const std::string f = it.key();
     row("DD " + f + " visits", [f](const auto& j) {
@@ -77,6 +80,16 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
       for (char b : sky::kBandNames) bands += j["dd_visits"][f][std::string(1, b)].template get<long>() > 0;
       return nlohmann::json(bands);
     });
+  }
+  if (runs[0].contains("rolling")) {
+    auto rolling = [](const char* k) {
+      return [k](const nlohmann::json& j) {
+        return j.contains("rolling") ? j["rolling"][k] : nlohmann::json(nullptr);
+      };
+    };
+    row("rolling: high / uniform season", rolling("high_to_uniform"));
+    row("rolling: low / uniform season", rolling("low_to_uniform"));
+    row("rolling: strips' r depth spread", rolling("strip_r_coadd_spread"));
   }
   fmt::print("\nCo-added depth by region, median / variance (paper Table 6 layout)\n");
   for (auto it = runs[0]["regions"].begin(); it != runs[0]["regions"].end(); ++it) {

@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <bit>
 #include <cmath>
+#include <map>
 
+#include "fbsched/astro/ephemeris.hpp"
+#include "fbsched/astro/frame.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/footprint_map.hpp"
 #include "fbsched/scheduler/plugins.hpp"
@@ -157,15 +159,16 @@ sky::FootprintSpec footprint_from(const Config& c) {
     rule.gal_lat_end_width_deg = r.number_or("gal_lat_end_width_deg", 0.0, 90.0, NAN);
     if (r.given("discs"))
       for (const ConfigView& d : r.items("discs", {"ra_deg", "dec_deg", "radius_deg"}))
-        rule.discs.push_back(
-            {d.number("ra_deg", 0.0, 360.0), d.number("dec_deg", -90.0, 90.0), d.number("radius_deg", 0.0, 180.0)});
+        rule.discs.push_back({d.number("ra_deg", 0.0, 360.0), d.number("dec_deg", -90.0, 90.0),
+                              d.number("radius_deg", 0.0, 180.0)});
     const auto w = r.numbers("weights", sky::kNumBands);
     for (int b = 0; b < sky::kNumBands; ++b) {
       if (w[b] < 0.0) r.fail("weights", "weights must not be negative");
       rule.weights[b] = w[b];
     }
     // Several rules of one region (their union) carry the region's one set of weights.
-    if (const auto known = weights_of.find(rule.name); known != weights_of.end() && known->second != rule.weights)
+    if (const auto known = weights_of.find(rule.name);
+        known != weights_of.end() && known->second != rule.weights)
       r.fail("weights", fmt::format("region '{}' was given other weights by an earlier rule", rule.name));
     weights_of.emplace(rule.name, rule.weights);
     if (rule.dec_min_deg >= rule.dec_max_deg) r.fail("dec_max_deg", "must be above dec_min_deg");
@@ -378,9 +381,11 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
       pc.fail("weights", fmt::format("{} weights for {} band pairs", weights.size(), bands.size()));
     for (std::size_t k = 0; k < bands.size(); ++k) {
       const std::string& bp = bands[k];
-      if (bp.size() != 2 || std::string(sky::kBandNames.begin(), sky::kBandNames.end()).find(bp[0]) == std::string::npos ||
+      if (bp.size() != 2 ||
+          std::string(sky::kBandNames.begin(), sky::kBandNames.end()).find(bp[0]) == std::string::npos ||
           std::string(sky::kBandNames.begin(), sky::kBandNames.end()).find(bp[1]) == std::string::npos)
-        pc.fail("bands", fmt::format("'{}' is not a band pair such as \"ug\" (first band, then its partner)", bp));
+        pc.fail("bands",
+                fmt::format("'{}' is not a band pair such as \"ug\" (first band, then its partner)", bp));
       if (!(weights[k] > 0.0 && weights[k] <= 1e6))
         pc.fail("weights", fmt::format("{} is not a positive relative weight", weights[k]));
       const int b1 = sky::band_index(sky::band_from_name(std::string(1, bp[0])));
@@ -409,6 +414,21 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
     for (const auto& other : p.deep_drilling.sequence)
       if (other.band == step.band) st.fail("band", "appears twice in the sequence");
     p.deep_drilling.sequence.push_back(step);
+  }
+  {
+    const ConfigView r = c["footprint"]["rolling"];
+    p.rolling.enabled = r.flag("enabled");
+    p.rolling.region = r.text("region");
+    p.rolling.nslice = r.integer("nslice", 1, 12);
+    p.rolling.strength = r.number("strength", 0.0, 1.0);
+    p.rolling.n_constant_start = r.integer("n_constant_start", 0, 100);
+    p.rolling.n_constant_end = r.integer("n_constant_end", 0, 100);
+    p.rolling.n_cycles = r.integer("n_cycles", 0, 100);
+    p.rolling.uniform = r.flag("uniform");
+    if (p.rolling.enabled &&
+        std::none_of(fp.regions.begin(), fp.regions.end(),
+                     [&](const sky::RegionRule& x) { return x.name == p.rolling.region; }))
+      r.fail("region", fmt::format("'{}' is not a footprint region", p.rolling.region));
   }
   // Per-field plans (issue 25): by the footprint's DD field names.
   auto read_sequence = [](const ConfigView& owner) {
@@ -451,9 +471,10 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
     for (std::size_t k = 0; k < p.deep_drilling.fields.size(); ++k) {
       const int w = p.deep_drilling.fields[k].with;
       if (w >= 0 && p.deep_drilling.fields[w].with >= 0)
-        throw Error(fmt::format("config key 'deep_drilling.fields': {} follows {}, which follows another: one "
-                                "field leads a group",
-                                fp.dd_fields[k].name, fp.dd_fields[w].name));
+        throw Error(
+            fmt::format("config key 'deep_drilling.fields': {} follows {}, which follows another: one "
+                        "field leads a group",
+                        fp.dd_fields[k].name, fp.dd_fields[w].name));
     }
   }
   p.validate();
@@ -470,6 +491,14 @@ metrics::MetricsParams metrics_params_from(const Config& c, int nside) {
   p.footprint = footprint_from(c);
   p.m5_best =
       scheduler::reference_m5(conditions_params_from(c), weather_params_from(c).seeing.median_fwhm500_arcsec);
+  // Rolling seasons as the survey counted them: from the configured start and the Sun's RA then.
+  p.rolling = scheduler_params_from(c).rolling;
+  if (p.rolling.enabled) {
+    p.rolling.mjd_start = survey_start_from(c);
+    p.rolling.sun_ra_start_rad =
+        astro::sun_position(astro::make_frame(site_from(c), p.rolling.mjd_start, c["time"].number("dut1_s")))
+            .geo_ra_rad;
+  }
   return p;
 }
 
@@ -493,7 +522,8 @@ sim::SimParams sim_params_from(const io::Config& c) {
   p.rotator_dither_min_deg = rd.number("min_deg", op.rotator_min_deg, op.rotator_max_deg);
   p.rotator_dither_max_deg = rd.number("max_deg", op.rotator_min_deg, op.rotator_max_deg);
   if (!(p.rotator_dither_min_deg < p.rotator_dither_max_deg))
-    rd.fail("max_deg", fmt::format("{} is not above min_deg {}", p.rotator_dither_max_deg, p.rotator_dither_min_deg));
+    rd.fail("max_deg",
+            fmt::format("{} is not above min_deg {}", p.rotator_dither_max_deg, p.rotator_dither_min_deg));
   return p;
 }
 

@@ -40,6 +40,84 @@ double median_of(std::vector<double> v) {
 
 }  // namespace
 
+// Season figures of a rolling survey (issue 25): visits per cell of the rolling region in its high, low and
+// uniform seasons, by each cell's own season (sky::RollingTargets), complete seasons only, the first (which
+// starts mid-way for most cells) left out.
+SurveyMetrics::Rolling rolling_figures(const VisitTable& t, const MetricsParams& p, const sky::SkyGrid& grid,
+                                       const sky::Footprint& fp,
+                                       const std::array<std::vector<int>, sky::kNumBands>& count,
+                                       const SurveyMetrics& m) {
+  SurveyMetrics::Rolling out;
+  const sky::RollingTargets r(grid, fp, p.rolling);
+  const int n = grid.size();
+  double last_day = 0.0;
+  for (double mjd : t.mjd) last_day = std::max(last_day, mjd - p.rolling.mjd_start);
+  constexpr int kSeasons = 24;
+  std::vector<std::array<int, kSeasons>> per_season(n);
+  std::vector<std::array<double, kSeasons>> last_mjd(n);
+  for (auto& a : per_season) a.fill(0);
+  for (auto& a : last_mjd) a.fill(NAN);
+  std::vector<double> gaps_high, gaps_low;
+  std::vector<int> cells;
+  const double fov = astro::deg2rad(p.fov_radius_deg);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    cells.clear();
+    grid.query_disc(astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i]), fov, cells);
+    for (int c : cells) {
+      const int s = r.strip_of(c);
+      if (s < 0) continue;
+      const int k = r.season_of(c, t.mjd[i]);
+      if (k < 0 || k >= kSeasons) continue;
+      ++per_season[c][k];
+      double& prev = last_mjd[c][k];
+      if (std::isfinite(prev) && t.mjd[i] - prev > 0.5) {
+        const double rate = r.rates(s, r.delayed(c))[std::min<std::size_t>(k, r.rates(s, false).size() - 1)];
+        if (rate > 1.0) gaps_high.push_back(t.mjd[i] - prev);
+        if (rate < 1.0) gaps_low.push_back(t.mjd[i] - prev);
+      }
+      prev = t.mjd[i];
+    }
+  }
+  double sum[3] = {0, 0, 0};
+  long num[3] = {0, 0, 0};
+  for (int c = 0; c < n; ++c) {
+    const int s = r.strip_of(c);
+    if (s < 0) continue;
+    const std::vector<double>& rates = r.rates(s, r.delayed(c));
+    for (int k = 1; k < kSeasons && k < static_cast<int>(rates.size()); ++k) {
+      if (r.season_end_day(c, k) > last_day) break;  // incomplete
+      const int kind = rates[k] > 1.0 ? 0 : rates[k] < 1.0 ? 1 : 2;
+      sum[kind] += per_season[c][k];
+      ++num[kind];
+    }
+  }
+  if (num[0] > 0) out.high = sum[0] / num[0];
+  if (num[1] > 0) out.low = sum[1] / num[1];
+  if (num[2] > 0) out.uniform = sum[2] / num[2];
+  if (out.uniform > 0.0) {
+    out.high_to_uniform = out.high / out.uniform;
+    out.low_to_uniform = out.low / out.uniform;
+  }
+  out.high_internight_gap_d = median_of(gaps_high);
+  out.low_internight_gap_d = median_of(gaps_low);
+  const int rb = sky::band_index(sky::Band::r);
+  out.strip_r_depth.assign(r.nslice(), NAN);
+  double lo = INFINITY, hi = -INFINITY;
+  for (int s = 0; s < r.nslice(); ++s) {
+    std::vector<double> depth;
+    for (int c = 0; c < n; ++c)
+      if (r.strip_of(c) == s && count[rb][c] > 0 && std::isfinite(m.coadd_map[rb][c]))
+        depth.push_back(m.coadd_map[rb][c]);
+    out.strip_r_depth[s] = median_of(depth);
+    if (std::isfinite(out.strip_r_depth[s])) {
+      lo = std::min(lo, out.strip_r_depth[s]);
+      hi = std::max(hi, out.strip_r_depth[s]);
+    }
+  }
+  if (hi >= lo) out.strip_r_depth_spread = hi - lo;
+  return out;
+}
+
 SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   SurveyMetrics m;
   const sky::SkyGrid grid = sky::SkyGrid::healpix(p.nside);
@@ -223,6 +301,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     rs.internight_gap_median_d = median_of(gaps);
     m.regions[m.region_names[r]] = rs;
   }
+  if (p.rolling.enabled) m.rolling = rolling_figures(t, p, grid, fp, count, m);
   return m;
 }
 

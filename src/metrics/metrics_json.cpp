@@ -61,6 +61,20 @@ nlohmann::json to_json(const SurveyMetrics& m) {
     dd[name] = f;
   }
   j["dd_visits"] = dd;
+  if (m.rolling) {
+    const auto& r = *m.rolling;
+    nlohmann::json depth = nlohmann::json::array();
+    for (double d : r.strip_r_depth) depth.push_back(num(d));
+    j["rolling"] = {{"high_season_visits_per_cell", num(r.high)},
+                    {"low_season_visits_per_cell", num(r.low)},
+                    {"uniform_season_visits_per_cell", num(r.uniform)},
+                    {"high_to_uniform", num(r.high_to_uniform)},
+                    {"low_to_uniform", num(r.low_to_uniform)},
+                    {"high_season_internight_gap_median_days", num(r.high_internight_gap_d)},
+                    {"low_season_internight_gap_median_days", num(r.low_internight_gap_d)},
+                    {"strip_r_coadd_median", depth},
+                    {"strip_r_coadd_spread", num(r.strip_r_depth_spread)}};
+  }
   return j;
 }
 

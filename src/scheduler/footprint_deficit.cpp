@@ -12,9 +12,11 @@
 // Both are costs: negative (a reward) when behind the target.
 #include <algorithm>
 #include <array>
+#include <memory>
 
 #include "fbsched/scheduler/plugins.hpp"
 #include "fbsched/sky/footprint.hpp"
+#include "fbsched/sky/rolling.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::scheduler {
@@ -39,9 +41,14 @@ class FootprintTally {
       for (int c = 0; c < cells_; ++c)
         if (m.footprint->dd_of(c) == sky::Footprint::kNone) total_weight += m.weight[b][c];
     if (!(total_weight > 0.0)) throw Error("footprint basis functions: the footprint has no target weight");
+    if (m.params.rolling.enabled) {
+      rolling_ = std::make_unique<sky::RollingTargets>(*m.grid, *m.footprint, m.params.rolling);
+      weight_.resize(np);
+    }
     for (int b = 0; b < sky::kNumBands; ++b)
       for (int c = 0; c < cells_; ++c) {
         const std::size_t p = static_cast<std::size_t>(b) * cells_ + c;
+        if (rolling_) weight_[p] = m.footprint->dd_of(c) == sky::Footprint::kNone ? m.weight[b][c] : 0.0f;
         share_[p] = static_cast<float>(m.weight[b][c] / total_weight);
         const int r = m.footprint->region_of(c);
         if (m.weight[b][c] > 0.0f && r != sky::Footprint::kNone &&
@@ -54,7 +61,9 @@ class FootprintTally {
   }
 
   // Brings the sums up to the state: one visit since the last call adds its counted cells; else a recount.
+  // With rolling targets, the shares follow the night (its start).
   void update(const FeatureState& st) {
+    if (rolling_ && st.night_index() != shares_night_) reshare(st);
     if (state_ == &st && st.coadd_version() == version_) return;
     if (state_ == &st && st.coadd_version() == version_ + 1) {
       const std::size_t base = static_cast<std::size_t>(st.last_visit_band()) * cells_;
@@ -84,7 +93,27 @@ class FootprintTally {
     total_ += n;
   }
 
+  // Rolling (footprint.rolling): share = w R(t) / sum of w R(t) over the footprint, R the cell's cumulative
+  // target in uniform seasons at the night's start (rubin's desired fraction of the visits so far).
+  void reshare(const FeatureState& st) {
+    shares_night_ = st.night_index();
+    const double mjd = st.night_start_mjd();
+    std::vector<double> factor(cells_);
+    for (int c = 0; c < cells_; ++c) factor[c] = rolling_->factor(c, mjd);
+    double total = 0.0;
+    for (std::size_t p = 0; p < weight_.size(); ++p) total += weight_[p] * factor[p % cells_];
+    if (!(total > 0.0)) return;  // nothing due anywhere yet: keep the shares as they are
+    std::fill(region_share_.begin(), region_share_.end(), 0.0);
+    for (std::size_t p = 0; p < weight_.size(); ++p) {
+      share_[p] = static_cast<float>(weight_[p] * factor[p % cells_] / total);
+      if (region_of_pair_[p] >= 0) region_share_[region_of_pair_[p]] += share_[p];
+    }
+  }
+
   int cells_, regions_;
+  std::unique_ptr<sky::RollingTargets> rolling_;
+  std::vector<float> weight_;
+  int shares_night_ = -1;
   std::vector<float> share_;
   std::vector<std::int16_t> region_of_pair_;
   std::vector<double> region_share_;

@@ -10,6 +10,7 @@
 namespace fbsched::scheduler {
 
 void SchedulerParams::validate() const {
+  rolling.validate();
   auto fail = [](const std::string& m) { throw Error("scheduler: " + m); };
   if (basis_functions.empty()) fail("no basis functions");
   if (theta.size() != basis_functions.size())

@@ -80,6 +80,14 @@ Simulator::Simulator(const sim::SurveyModel& model, std::uint64_t seed, SimParam
           [&] {
             scheduler::SchedulerParams p = policy;
             p.explain_top_k = params.explain_top_k;
+            if (p.rolling.enabled) {
+              // Rolling seasons count from the survey's start and the Sun's RA then (rubin's sun_ra_start).
+              p.rolling.mjd_start = std::isnan(params.start_mjd) ? model.start_mjd : params.start_mjd;
+              p.rolling.sun_ra_start_rad =
+                  astro::sun_position(
+                      astro::make_frame(model.site, p.rolling.mjd_start, model.almanac.dut1_s))
+                      .geo_ra_rad;
+            }
             return p;
           }(),
           model.site.latitude_deg, model.m5_ref, seed),

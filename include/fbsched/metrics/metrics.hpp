@@ -4,12 +4,14 @@
 // density.
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "fbsched/metrics/visit_table.hpp"
 #include "fbsched/sky/bands.hpp"
 #include "fbsched/sky/footprint.hpp"
+#include "fbsched/sky/rolling.hpp"
 
 namespace fbsched::metrics {
 
@@ -19,8 +21,10 @@ struct MetricsParams {
   double pair_min_min = 15.0, pair_max_min = 90.0;  // REFERENCE.md section 10
   // The SRD's fO (REFERENCE.md section 12): 825 visits over 18,000 deg2 (design).
   double srd_visits = 825.0, srd_area_deg2 = 18000.0;
-  sky::FootprintSpec footprint;                     // regions (and DD fields) on the evaluation grid
-  std::array<double, sky::kNumBands> m5_best{};     // for the throughput
+  // The survey's rolling (footprint.rolling, with its start and the Sun's RA then): per-strip season figures.
+  sky::RollingParams rolling;
+  sky::FootprintSpec footprint;                  // regions (and DD fields) on the evaluation grid
+  std::array<double, sky::kNumBands> m5_best{};  // for the throughput
 };
 
 struct Distribution {
@@ -70,8 +74,20 @@ struct SurveyMetrics {
   long window_pairs = 0;
   double two_band_pair_share = NAN, pair_gap_median_min = NAN;
   // The SRD's figures (LSST SRD, LPM-17, table 22; MAF's fOArea / fONv): the area with at least
-  // srd_visits visits (all bands), and the median visits over the best srd_area_deg2 (cells ranked by visits).
+  // srd_visits visits (all bands), and the median visits over the best srd_area_deg2 (cells ranked by
+  // visits).
   double fo_area_deg2 = NAN, fo_nv = NAN;
+  // Rolling (when configured): mean visits per cell of the rolling region in its high, low and uniform
+  // seasons (complete seasons after the first, by each cell's own season), their ratios, and the co-added
+  // depth median per strip in r (uniform across strips at the end of the cycles).
+  struct Rolling {
+    double high = NAN, low = NAN, uniform = NAN;  // visits per cell per season
+    double high_to_uniform = NAN, low_to_uniform = NAN;
+    std::vector<double> strip_r_depth;                               // per strip, median co-added r depth
+    double strip_r_depth_spread = NAN;                               // max - min of those
+    double high_internight_gap_d = NAN, low_internight_gap_d = NAN;  // median, in high / low seasons
+  };
+  std::optional<Rolling> rolling;
   // Deep drilling visits per field (by the field whose field of view holds the visit's centre) and band.
   std::map<std::string, std::array<long, sky::kNumBands>> dd_visits;
 };

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fbsched/sky/bands.hpp"
+#include "fbsched/sky/rolling.hpp"
 
 namespace fbsched::scheduler {
 
@@ -41,7 +42,7 @@ struct DeepDrillingParams {
   std::vector<DDFieldPlan> fields;  // per footprint DD field (empty, or one per field)
   const std::vector<DDStep>& sequence_of(int field) const {
     return field < static_cast<int>(fields.size()) && !fields[field].sequence.empty() ? fields[field].sequence
-                                                                                         : sequence;
+                                                                                      : sequence;
   }
   int cadence_of(int field) const {
     return field < static_cast<int>(fields.size()) && fields[field].cadence_nights > 0
@@ -89,6 +90,7 @@ struct SchedulerParams {
   }
   int explain_top_k = 0;  // candidates kept in each decision's explanation besides the chosen one
   DeepDrillingParams deep_drilling;
+  sky::RollingParams rolling;  // footprint.rolling: time-dependent targets of the footprint deficit
 
   void validate() const;
 };
