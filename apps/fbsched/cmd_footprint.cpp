@@ -34,8 +34,8 @@ void run_footprint(const GlobalOptions& g, const FootprintArgs& a) {
     const int n = fp.num_cells_in(r);
     in_any += n;
     const auto& w = fp.region(r).weights;
-    fmt::print("{:<12} {:>8} {:>10.0f}   {:g} {:g} {:g} {:g} {:g} {:g}\n", fp.region(r).name, n, n * cell_deg2,
-               w[0], w[1], w[2], w[3], w[4], w[5]);
+    fmt::print("{:<12} {:>8} {:>10.0f}   {:g} {:g} {:g} {:g} {:g} {:g}\n", fp.region(r).name, n,
+               n * cell_deg2, w[0], w[1], w[2], w[3], w[4], w[5]);
   }
   fmt::print("{:<12} {:>8} {:>10.0f}\n", "(none)", grid.size() - in_any, (grid.size() - in_any) * cell_deg2);
   if (!a.out.empty()) {

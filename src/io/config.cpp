@@ -189,7 +189,8 @@ YAML::Node merge_node(const YAML::Node& def, const YAML::Node& user, const std::
         // An optional key left out stays out (not a null copied from the schema): the element reads as given.
         if (schema.IsMap() && element.IsMap())
           for (const auto& kv : schema)
-            if (kv.second.IsNull() && !element[kv.first.as<std::string>()]) m.remove(kv.first.as<std::string>());
+            if (kv.second.IsNull() && !element[kv.first.as<std::string>()])
+              m.remove(kv.first.as<std::string>());
         merged.push_back(m);
       }
       return merged;

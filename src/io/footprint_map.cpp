@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 #include <healpix_map.h>
 #include <healpix_map_fitsio.h>
-
 #include <unistd.h>
 
 #include <cmath>
@@ -94,8 +93,8 @@ sky::WeightMap read_fits(const std::string& path) {
     in.open(path);
     in.goto_hdu(2);
     if (in.ncols() < sky::kNumBands)
-      throw Error(fmt::format("footprint map {}: {} columns, expected one per band (u g r i z y)", path,
-                              in.ncols()));
+      throw Error(
+          fmt::format("footprint map {}: {} columns, expected one per band (u g r i z y)", path, in.ncols()));
     for (int b = 0; b < sky::kNumBands; ++b) {
       Healpix_Map<double> map;
       read_Healpix_map_from_fits(in, map, b + 1);
@@ -127,9 +126,10 @@ sky::WeightMap read_csv_map(const std::string& path) {
   for (int b = 0; b < sky::kNumBands; ++b) col[b] = t.column(std::string(1, sky::kBandNames[b]));
   const int nside = nside_of(t.rows.size());
   if (nside == 0)
-    throw Error(fmt::format("footprint map {}: {} rows is not a whole HEALPix map (12 nside^2 rows, one per "
-                            "pixel, nside a power of two)",
-                            path, t.rows.size()));
+    throw Error(
+        fmt::format("footprint map {}: {} rows is not a whole HEALPix map (12 nside^2 rows, one per "
+                    "pixel, nside a power of two)",
+                    path, t.rows.size()));
   sky::WeightMap m;
   m.source = path;
   m.nside = nside;
@@ -143,7 +143,8 @@ sky::WeightMap read_csv_map(const std::string& path) {
     for (int b = 0; b < sky::kNumBands; ++b) {
       const double w = t.number(r, col[b]);
       if (!(w >= 0.0 && std::isfinite(w)))
-        t.fail_row(r, fmt::format("band {} weight {} is not a finite non-negative number", sky::kBandNames[b], w));
+        t.fail_row(
+            r, fmt::format("band {} weight {} is not a finite non-negative number", sky::kBandNames[b], w));
       m.weights[b][p] = w;
     }
   }
@@ -154,7 +155,8 @@ sky::WeightMap read_csv_map(const std::string& path) {
 
 sky::WeightMap read_footprint_map(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("footprint map {}: no such file", path));
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(fmt::format("footprint map {}: no such file", path));
   sky::WeightMap m = is_fits(path) ? read_fits(path) : read_csv_map(path);
   if (static_cast<std::size_t>(m.weights[0].size()) > limits::kMaxGridCells * 64)
     throw Error(fmt::format("footprint map {}: nside {} is larger than this tool reads", path, m.nside));

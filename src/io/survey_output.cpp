@@ -30,13 +30,19 @@ bool only_weights_differ(const std::string& old_text, const std::string& new_tex
   try {
     const YAML::Node a = YAML::Load(old_text), b = YAML::Load(new_text);
     if (!a.IsSequence() || !b.IsSequence() || a.size() != b.size()) return false;
+    // A key with a null value is an optional limit not given (the schema's ~): the same as no key.
+    auto value = [](const YAML::Node& m, const std::string& k) {
+      const YAML::Node v = m[k];
+      return v && !v.IsNull() ? YAML::Dump(v) : std::string();
+    };
     for (std::size_t i = 0; i < a.size(); ++i) {
-      if (!a[i].IsMap() || !b[i].IsMap() || a[i].size() != b[i].size()) return false;
-      for (const auto& kv : a[i]) {
-        const std::string k = kv.first.as<std::string>();
-        if (k == "weights") continue;
-        if (!b[i][k] || YAML::Dump(b[i][k]) != YAML::Dump(kv.second)) return false;
-      }
+      const YAML::Node ai = a[i], bi = b[i];
+      if (!ai.IsMap() || !bi.IsMap()) return false;
+      for (const YAML::Node& m : {ai, bi})
+        for (const auto& kv : m) {
+          const std::string k = kv.first.as<std::string>();
+          if (k != "weights" && value(ai, k) != value(bi, k)) return false;
+        }
     }
     return true;
   } catch (const YAML::Exception&) {

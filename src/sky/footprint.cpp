@@ -80,8 +80,9 @@ void FootprintSpec::validate() const {
   };
   auto circular = [](const RegionRule& r, const char* what, double lo, double hi) {
     if (!(lo >= 0.0 && lo <= 360.0 && hi >= 0.0 && hi <= 360.0 && lo != hi))
-      throw Error(fmt::format("footprint region '{}': {} range [{}, {}) must lie in [0, 360] and not be empty",
-                              r.name, what, lo, hi));
+      throw Error(
+          fmt::format("footprint region '{}': {} range [{}, {}) must lie in [0, 360] and not be empty",
+                      r.name, what, lo, hi));
   };
   for (const auto& r : regions) {
     if (r.name.empty()) throw Error("footprint region with an empty name");
@@ -89,31 +90,34 @@ void FootprintSpec::validate() const {
     range(r, "gal_lat", r.gal_lat_min_deg, r.gal_lat_max_deg);
     range(r, "ecl_lat", r.ecl_lat_min_deg, r.ecl_lat_max_deg);
     if (!(r.abs_gal_lat_min_deg >= 0.0 && r.abs_gal_lat_min_deg < r.abs_gal_lat_max_deg))
-      throw Error(fmt::format("footprint region '{}': abs_gal_lat_min_deg {} is not in [0, abs_gal_lat_max_deg)",
-                              r.name, r.abs_gal_lat_min_deg));
+      throw Error(
+          fmt::format("footprint region '{}': abs_gal_lat_min_deg {} is not in [0, abs_gal_lat_max_deg)",
+                      r.name, r.abs_gal_lat_min_deg));
     circular(r, "RA", r.ra_min_deg, r.ra_max_deg);
     circular(r, "galactic longitude", r.gal_lon_min_deg, r.gal_lon_max_deg);
     if (std::isfinite(r.gal_lat_centre_width_deg) != std::isfinite(r.gal_lat_end_width_deg) ||
         (std::isfinite(r.gal_lat_centre_width_deg) &&
          !(r.gal_lat_centre_width_deg > 0.0 && r.gal_lat_end_width_deg >= 0.0 &&
            r.gal_lat_centre_width_deg <= 90.0 && r.gal_lat_end_width_deg <= 90.0)))
-      throw Error(fmt::format("footprint region '{}': gal_lat_centre_width_deg and gal_lat_end_width_deg go "
-                              "together, in (0, 90] and [0, 90]",
-                              r.name));
+      throw Error(
+          fmt::format("footprint region '{}': gal_lat_centre_width_deg and gal_lat_end_width_deg go "
+                      "together, in (0, 90] and [0, 90]",
+                      r.name));
     for (const Disc& d : r.discs)
       if (!(d.dec_deg >= -90.0 && d.dec_deg <= 90.0 && d.radius_deg > 0.0 && d.radius_deg <= 180.0 &&
             std::isfinite(d.ra_deg)))
-        throw Error(fmt::format("footprint region '{}': a disc needs dec in [-90, 90] and a radius in (0, 180]",
-                                r.name));
+        throw Error(fmt::format(
+            "footprint region '{}': a disc needs dec in [-90, 90] and a radius in (0, 180]", r.name));
     for (double w : r.weights)
       if (!(w >= 0.0 && std::isfinite(w)))
-        throw Error(fmt::format("footprint region '{}': weight {} is not a finite non-negative number", r.name,
-                                w));
+        throw Error(
+            fmt::format("footprint region '{}': weight {} is not a finite non-negative number", r.name, w));
     const auto [it, fresh] = first.emplace(r.name, &r);
     if (!fresh && it->second->weights != r.weights)
-      throw Error(fmt::format("footprint region '{}' has rules with different weights (a region has one set "
-                              "of weights)",
-                              r.name));
+      throw Error(
+          fmt::format("footprint region '{}' has rules with different weights (a region has one set "
+                      "of weights)",
+                      r.name));
   }
   for (const auto& d : dd_fields)
     if (!(d.dec_deg >= -90.0 && d.dec_deg <= 90.0))
@@ -121,16 +125,18 @@ void FootprintSpec::validate() const {
   if (!(fov_radius_deg > 0.0 && fov_radius_deg < 90.0))
     throw Error(fmt::format("field of view radius {} deg is out of range (0, 90)", fov_radius_deg));
   if (map.nside != 0) {
-    const std::size_t npix = 12ull * static_cast<std::size_t>(map.nside) * static_cast<std::size_t>(map.nside);
+    const std::size_t npix =
+        12ull * static_cast<std::size_t>(map.nside) * static_cast<std::size_t>(map.nside);
     for (int b = 0; b < kNumBands; ++b) {
       if (map.weights[b].size() != npix)
-        throw Error(fmt::format("footprint map {}: band {} has {} values for nside {} ({} pixels)", map.source,
-                                kBandNames[b], map.weights[b].size(), map.nside, npix));
+        throw Error(fmt::format("footprint map {}: band {} has {} values for nside {} ({} pixels)",
+                                map.source, kBandNames[b], map.weights[b].size(), map.nside, npix));
       for (double w : map.weights[b])
         if (!(w >= 0.0 && std::isfinite(w)))
-          throw Error(fmt::format("footprint map {}: band {} has a weight {} (weights are finite and not "
-                                  "negative; a pixel outside the footprint is 0)",
-                                  map.source, kBandNames[b], w));
+          throw Error(
+              fmt::format("footprint map {}: band {} has a weight {} (weights are finite and not "
+                          "negative; a pixel outside the footprint is 0)",
+                          map.source, kBandNames[b], w));
     }
   }
 }

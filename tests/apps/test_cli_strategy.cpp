@@ -70,7 +70,8 @@ class Baseline : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new std::string(dir_for("baseline"));
-    const auto r = test::run("--config " + kBaseline + " simulate --nights 12 --quiet --out " + *dir_ + "/b.db");
+    const auto r =
+        test::run("--config " + kBaseline + " simulate --nights 12 --quiet --out " + *dir_ + "/b.db");
     ASSERT_EQ(r.status, 0) << r.out;
     const auto m = test::run("--config " + kBaseline + " metrics --json " + *dir_ + "/b.db");
     ASSERT_EQ(m.status, 0) << m.out;
@@ -92,11 +93,12 @@ TEST_F(Baseline, PairsAreInPartnerBands) {
   EXPECT_NEAR(p["gap_median_min"].get<double>(), 33.0, 10.0);  // the configured gap, within 10 min
   // Each tracked second visit against the last earlier visit of the same pointing cell tonight.
   const std::set<std::string> partners = {"ug", "ur", "gr", "ri", "iz", "zy", "yy"};
-  const auto rows = test::rows(db(),
-                               "SELECT s.band, (SELECT f.band FROM observations f WHERE f.night = s.night AND "
-                               "f.observationStartMJD < s.observationStartMJD AND abs(f.fieldDec - s.fieldDec) "
-                               "< 0.05 AND abs(f.fieldRA - s.fieldRA) < 0.05 ORDER BY f.observationStartMJD "
-                               "DESC LIMIT 1) FROM observations s WHERE s.scheduler_note = 'pair'");
+  const auto rows =
+      test::rows(db(),
+                 "SELECT s.band, (SELECT f.band FROM observations f WHERE f.night = s.night AND "
+                 "f.observationStartMJD < s.observationStartMJD AND abs(f.fieldDec - s.fieldDec) "
+                 "< 0.05 AND abs(f.fieldRA - s.fieldRA) < 0.05 ORDER BY f.observationStartMJD "
+                 "DESC LIMIT 1) FROM observations s WHERE s.scheduler_note = 'pair'");
   ASSERT_GT(rows.size(), 500u);
   int in_partner = 0, known = 0;
   for (const std::string& r : rows) {
@@ -119,8 +121,10 @@ TEST_F(Baseline, DeepDrillingFieldsFollowTheirOwnSequences) {
     for (const char* b : {"u", "g", "r", "i", "z", "y"}) bands += dd[f][b].get<long>() > 0;
     EXPECT_GE(bands, 5) << f;  // u and y each need their Moon phase: 12 nights may miss one
   }
-  const auto a_nights = test::rows(db(), "SELECT DISTINCT night FROM observations WHERE target_name = 'EDFS_a'");
-  const auto b_nights = test::rows(db(), "SELECT DISTINCT night FROM observations WHERE target_name = 'EDFS_b'");
+  const auto a_nights =
+      test::rows(db(), "SELECT DISTINCT night FROM observations WHERE target_name = 'EDFS_a'");
+  const auto b_nights =
+      test::rows(db(), "SELECT DISTINCT night FROM observations WHERE target_name = 'EDFS_b'");
   ASSERT_FALSE(b_nights.empty());
   for (const std::string& n : b_nights)
     EXPECT_NE(std::find(a_nights.begin(), a_nights.end(), n), a_nights.end()) << "night " << n;
@@ -129,14 +133,16 @@ TEST_F(Baseline, DeepDrillingFieldsFollowTheirOwnSequences) {
     EXPECT_GE(std::stoi(a_nights[k]) - std::stoi(a_nights[k - 1]), 2);
   // ELAISS1's sequence: u 3, g 2, r 2, i 2, z 2, y 2 a night at most.
   const std::map<std::string, int> seq = {{"u", 3}, {"g", 2}, {"r", 2}, {"i", 2}, {"z", 2}, {"y", 2}};
-  for (const std::string& r : test::rows(db(), "SELECT band, count(*) FROM observations WHERE target_name = "
-                                               "'ELAISS1' GROUP BY night, band")) {
+  for (const std::string& r : test::rows(db(),
+                                         "SELECT band, count(*) FROM observations WHERE target_name = "
+                                         "'ELAISS1' GROUP BY night, band")) {
     const auto bar = r.find('|');
     EXPECT_LE(std::stoi(r.substr(bar + 1)), seq.at(r.substr(0, bar))) << r;
   }
   // Deep drilling's share of visits: rubin's is 6-7 percent; a few weeks of autumn (when the southern fields
   // are up all night) give somewhat more.
-  const double share = std::stod(test::rows(db(), "SELECT avg(observation_reason = 'deep_drilling') FROM observations")[0]);
+  const double share =
+      std::stod(test::rows(db(), "SELECT avg(observation_reason = 'deep_drilling') FROM observations")[0]);
   EXPECT_GT(share, 0.03);
   EXPECT_LT(share, 0.12);
 }
@@ -144,7 +150,8 @@ TEST_F(Baseline, DeepDrillingFieldsFollowTheirOwnSequences) {
 // Rotator dithers: one angle a night, inside -80..+80, different from night to night, rotSkyPos = pa -
 // rotTelPos, and the same seed gives the same angles.
 TEST_F(Baseline, RotatorAnglesPerNightWithinLimits) {
-  const auto per_night = test::rows(db(), "SELECT night, min(rotTelPos), max(rotTelPos) FROM observations GROUP BY night");
+  const auto per_night =
+      test::rows(db(), "SELECT night, min(rotTelPos), max(rotTelPos) FROM observations GROUP BY night");
   ASSERT_GE(per_night.size(), 8u);
   std::set<std::string> angles;
   for (const std::string& r : per_night) {
@@ -156,7 +163,8 @@ TEST_F(Baseline, RotatorAnglesPerNightWithinLimits) {
     angles.insert(r.substr(a + 1, b - a - 1));
   }
   EXPECT_EQ(angles.size(), per_night.size());
-  for (const std::string& r : test::rows(db(), "SELECT paraAngle, rotTelPos, rotSkyPos FROM observations LIMIT 300")) {
+  for (const std::string& r :
+       test::rows(db(), "SELECT paraAngle, rotTelPos, rotSkyPos FROM observations LIMIT 300")) {
     const auto a = r.find('|'), b = r.rfind('|');
     const double pa = std::stod(r.substr(0, a)), tel = std::stod(r.substr(a + 1, b - a - 1));
     const double sky = std::stod(r.substr(b + 1));

@@ -49,7 +49,8 @@ TEST(FootprintMap, AFinerMapIsAveragedOntoTheGrid) {
   const sky::Footprint rules(grid, baseline()), from_map(grid, spec);
   // Inside a region the four sub-pixels agree with the cell; only cells a boundary crosses take a mean.
   int same = 0;
-  for (int c = 0; c < grid.size(); ++c) same += rules.weight(c, sky::Band::r) == from_map.weight(c, sky::Band::r);
+  for (int c = 0; c < grid.size(); ++c)
+    same += rules.weight(c, sky::Band::r) == from_map.weight(c, sky::Band::r);
   EXPECT_GT(same, grid.size() * 85 / 100);
   // And a coarser map (nside 16) gives each cell the value of the pixel it lies in.
   const sky::SkyGrid coarse = sky::SkyGrid::healpix(16);

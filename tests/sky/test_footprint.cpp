@@ -55,8 +55,8 @@ TEST_F(DefaultFootprint, DeepDrillingFieldsCoverTheirFieldOfView) {
 class BaselineFootprint : public ::testing::Test {
  protected:
   SkyGrid grid = SkyGrid::healpix(64);
-  Footprint fp{grid, io::footprint_from(
-                         io::Config::from_file(FBSCHED_SOURCE_DIR "/config/footprint_baseline.yaml"))};
+  Footprint fp{
+      grid, io::footprint_from(io::Config::from_file(FBSCHED_SOURCE_DIR "/config/footprint_baseline.yaml"))};
   std::string region_at(double ra_deg, double dec_deg) const {
     const int r = fp.region_of(grid.cell_at(deg2rad(ra_deg), deg2rad(dec_deg)));
     return r == Footprint::kNone ? "none" : fp.region(r).name;
@@ -67,25 +67,25 @@ class BaselineFootprint : public ::testing::Test {
 };
 
 TEST_F(BaselineFootprint, RegionsWhereRubinsMapHasThem) {
-  EXPECT_EQ(region_at(80.89, -69.76), "MC");     // the LMC's centre
-  EXPECT_EQ(region_at(13.19, -72.83), "MC");     // the SMC's
-  EXPECT_EQ(region_at(45.0, -71.0), "MC");       // the bridge between them
-  EXPECT_EQ(region_at(187.7, 12.4), "WFD");      // M87: WFD comes first, as in rubin's map
-  EXPECT_EQ(region_at(186.75, 18.0), "Virgo");   // the cluster's part north of WFD's +15
-  EXPECT_EQ(region_at(266.4, -28.9), "bulge");   // the Galactic centre
-  EXPECT_EQ(region_at(0.0, -30.0), "WFD");       // far from the plane
-  EXPECT_EQ(region_at(180.0, 12.0), "WFD");      // north of the galactic plane (b +70) WFD reaches +15
-  EXPECT_EQ(region_at(0.0, 12.0), "none");       // south of it (b -48) only +3 (adjust_halves), beta +11
-  EXPECT_EQ(region_at(60.0, 15.0), "NES");       // the ecliptic north of WFD (beta -5)
-  EXPECT_EQ(region_at(150.0, 20.0), "NES");      // and further east (beta +6)
-  EXPECT_EQ(region_at(300.0, -75.0), "SCP");     // the pole cap, dec below -60
-  EXPECT_EQ(region_at(180.0, 60.0), "none");     // far north, off the ecliptic
+  EXPECT_EQ(region_at(80.89, -69.76), "MC");    // the LMC's centre
+  EXPECT_EQ(region_at(13.19, -72.83), "MC");    // the SMC's
+  EXPECT_EQ(region_at(45.0, -71.0), "MC");      // the bridge between them
+  EXPECT_EQ(region_at(187.7, 12.4), "WFD");     // M87: WFD comes first, as in rubin's map
+  EXPECT_EQ(region_at(186.75, 18.0), "Virgo");  // the cluster's part north of WFD's +15
+  EXPECT_EQ(region_at(266.4, -28.9), "bulge");  // the Galactic centre
+  EXPECT_EQ(region_at(0.0, -30.0), "WFD");      // far from the plane
+  EXPECT_EQ(region_at(180.0, 12.0), "WFD");     // north of the galactic plane (b +70) WFD reaches +15
+  EXPECT_EQ(region_at(0.0, 12.0), "none");      // south of it (b -48) only +3 (adjust_halves), beta +11
+  EXPECT_EQ(region_at(60.0, 15.0), "NES");      // the ecliptic north of WFD (beta -5)
+  EXPECT_EQ(region_at(150.0, 20.0), "NES");     // and further east (beta +6)
+  EXPECT_EQ(region_at(300.0, -75.0), "SCP");    // the pole cap, dec below -60
+  EXPECT_EQ(region_at(180.0, 60.0), "none");    // far north, off the ecliptic
   // NES stops 45 deg of galactic longitude from the centre: the ecliptic at RA 270 (l ~ 7) is not NES.
   EXPECT_NE(region_at(270.0, -23.4), "NES");
   // The published low-dust WFD area, about 17,800 deg2 (REFERENCE.md section 12); the dust stand-in is a
   // latitude cut chosen for it (the file says so), so this checks the rules, not a result.
   EXPECT_NEAR(area_deg2("WFD"), 17800.0, 150.0);
-  EXPECT_NEAR(area_deg2("MC"), 385.0, 40.0);  // pi (6^2 + 4^2) deg2 = 163 deg2 plus the bridge
+  EXPECT_NEAR(area_deg2("MC"), 385.0, 40.0);            // pi (6^2 + 4^2) deg2 = 163 deg2 plus the bridge
   EXPECT_NEAR(area_deg2("Virgo"), 240.5 * 0.35, 40.0);  // pi 8.75^2, less what WFD took first
   const int wfd = grid.cell_at(0.0, deg2rad(-30.0));
   EXPECT_DOUBLE_EQ(fp.weight(wfd, Band::u), 0.35);
@@ -107,16 +107,16 @@ TEST(RegionRule, RangesThroughZeroDiscsAndTheNarrowingBulge) {
   auto at = [](double l, double lat) { return CellCoordinates{0.0, 0.0, l, lat, 0.0}; };
   EXPECT_TRUE(b.contains(at(0.0, 11.9)));
   EXPECT_FALSE(b.contains(at(0.0, 12.1)));
-  EXPECT_TRUE(b.contains(at(12.5, -7.9)));    // half way: 8 deg
+  EXPECT_TRUE(b.contains(at(12.5, -7.9)));  // half way: 8 deg
   EXPECT_FALSE(b.contains(at(12.5, -8.1)));
-  EXPECT_TRUE(b.contains(at(347.5, 7.9)));    // the same on the other side of l = 0
-  EXPECT_FALSE(b.contains(at(30.0, 1.0)));    // outside the longitude range
+  EXPECT_TRUE(b.contains(at(347.5, 7.9)));  // the same on the other side of l = 0
+  EXPECT_FALSE(b.contains(at(30.0, 1.0)));  // outside the longitude range
   RegionRule d;
   d.discs = {{10.0, -30.0, 2.0}, {359.5, 0.0, 1.0}};
-  EXPECT_TRUE(d.contains({11.5, -30.5, 0.0, 0.0, 0.0}));   // 1.4 deg from the first centre
-  EXPECT_TRUE(d.contains({0.3, 0.0, 0.0, 0.0, 0.0}));      // 0.8 deg from the second, across RA 0
-  EXPECT_FALSE(d.contains({7.0, -30.0, 0.0, 0.0, 0.0}));   // 2.6 deg from the first
-  EXPECT_FALSE(d.contains({1.0, 0.0, 0.0, 0.0, 0.0}));     // 1.5 deg from the second
+  EXPECT_TRUE(d.contains({11.5, -30.5, 0.0, 0.0, 0.0}));  // 1.4 deg from the first centre
+  EXPECT_TRUE(d.contains({0.3, 0.0, 0.0, 0.0, 0.0}));     // 0.8 deg from the second, across RA 0
+  EXPECT_FALSE(d.contains({7.0, -30.0, 0.0, 0.0, 0.0}));  // 2.6 deg from the first
+  EXPECT_FALSE(d.contains({1.0, 0.0, 0.0, 0.0, 0.0}));    // 1.5 deg from the second
 }
 
 TEST(Footprint, SeveralRulesMakeOneRegion) {

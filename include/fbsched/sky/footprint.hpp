@@ -112,6 +112,7 @@ class Footprint {
 
 // A map's values resampled onto the grid: the mean of the map pixels whose centres fall in each cell when
 // the map is at least as fine as the grid, else the map pixel at each cell's centre.
-std::vector<double> resample_to_grid(const SkyGrid& grid, int map_nside, const std::vector<double>& ring_values);
+std::vector<double> resample_to_grid(const SkyGrid& grid, int map_nside,
+                                     const std::vector<double>& ring_values);
 
 }  // namespace fbsched::sky

@@ -7,7 +7,14 @@
 namespace fbsched::util {
 
 // Component identifiers: one independent stream family per model.
-enum class Stream : std::uint64_t { kSeeing = 1, kClouds = 2, kDowntime = 3, kDither = 4, kOptimizer = 5, kRotator = 6 };
+enum class Stream : std::uint64_t {
+  kSeeing = 1,
+  kClouds = 2,
+  kDowntime = 3,
+  kDither = 4,
+  kOptimizer = 5,
+  kRotator = 6
+};
 
 // SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mix.
 inline std::uint64_t mix64(std::uint64_t x) {
