@@ -318,6 +318,102 @@ observatory::ObservatoryParams observatory_params_from(const Config& c) {
   return p;
 }
 
+namespace {
+
+// Colour pairs (scheduler.pairs; issue 25): "b1b2" band pairs with relative weights.
+void colour_pairs_from(const ConfigView& pc, scheduler::SchedulerParams& p) {
+  const std::vector<std::string> bands = pc.texts("bands");
+  const std::vector<double> weights = pc.numbers("weights", 0);
+  if (weights.size() != bands.size())
+    pc.fail("weights", fmt::format("{} weights for {} band pairs", weights.size(), bands.size()));
+  for (std::size_t k = 0; k < bands.size(); ++k) {
+    const std::string& bp = bands[k];
+    if (bp.size() != 2 ||
+        std::string(sky::kBandNames.begin(), sky::kBandNames.end()).find(bp[0]) == std::string::npos ||
+        std::string(sky::kBandNames.begin(), sky::kBandNames.end()).find(bp[1]) == std::string::npos)
+      pc.fail("bands",
+              fmt::format("'{}' is not a band pair such as \"ug\" (first band, then its partner)", bp));
+    if (!(weights[k] > 0.0 && weights[k] <= 1e6))
+      pc.fail("weights", fmt::format("{} is not a positive relative weight", weights[k]));
+    const int b1 = sky::band_index(sky::band_from_name(std::string(1, bp[0])));
+    const int b2 = sky::band_index(sky::band_from_name(std::string(1, bp[1])));
+    if (p.pair_partner_weight[b1][b2] > 0.0f) pc.fail("bands", fmt::format("'{}' given twice", bp));
+    p.pair_partner_weight[b1][b2] = static_cast<float>(weights[k]);
+  }
+  if (p.colour_pairs() &&
+      std::find(p.constraints.begin(), p.constraints.end(), "pair_bands") == p.constraints.end())
+    pc.fail("bands", "colour pairs need the constraint pair_bands in scheduler.constraints");
+}
+
+// Rolling cadence (footprint.rolling; issue 25).
+sky::RollingParams rolling_from(const ConfigView& r, const sky::FootprintSpec& fp) {
+  sky::RollingParams rolling;
+  rolling.enabled = r.flag("enabled");
+  rolling.region = r.text("region");
+  rolling.nslice = r.integer("nslice", 1, 12);
+  rolling.strength = r.number("strength", 0.0, 1.0);
+  rolling.n_constant_start = r.integer("n_constant_start", 0, 100);
+  rolling.n_constant_end = r.integer("n_constant_end", 0, 100);
+  rolling.n_cycles = r.integer("n_cycles", 0, 100);
+  rolling.uniform = r.flag("uniform");
+  if (rolling.enabled && std::none_of(fp.regions.begin(), fp.regions.end(),
+                                      [&](const sky::RegionRule& x) { return x.name == rolling.region; }))
+    r.fail("region", fmt::format("'{}' is not a footprint region", rolling.region));
+  return rolling;
+}
+
+// Per-field deep drilling plans (deep_drilling.fields; issue 25), by the footprint's DD field names.
+void dd_fields_from(const ConfigView& d, const sky::FootprintSpec& fp, scheduler::DeepDrillingParams& dd) {
+  auto read_sequence = [](const ConfigView& owner) {
+    std::vector<scheduler::DDStep> seq;
+    for (const ConfigView& st : owner.items("sequence", {"band", "visits"})) {
+      scheduler::DDStep step;
+      try {
+        step.band = sky::band_index(sky::band_from_name(st.text("band")));
+      } catch (const Error& e) {
+        st.fail("band", e.what());
+      }
+      step.visits = st.integer("visits", 1, 1000);
+      for (const auto& other : seq)
+        if (other.band == step.band) st.fail("band", "appears twice in the sequence");
+      seq.push_back(step);
+    }
+    return seq;
+  };
+  auto dd_index = [&](const ConfigView& v, const std::string& key) {
+    const std::string name = v.text(key);
+    for (std::size_t k = 0; k < fp.dd_fields.size(); ++k)
+      if (fp.dd_fields[k].name == name) return static_cast<int>(k);
+    v.fail(key, fmt::format("'{}' is not a deep drilling field of footprint.dd_fields", name));
+  };
+  if (d.given("fields")) {
+    dd.fields.assign(fp.dd_fields.size(), {});
+    std::vector<bool> seen(fp.dd_fields.size(), false);
+    for (const ConfigView& f : d.items("fields", {"name", "sequence", "cadence_nights", "with"})) {
+      const int k = dd_index(f, "name");
+      if (seen[k]) f.fail("name", "given twice");
+      seen[k] = true;
+      scheduler::DDFieldPlan& plan = dd.fields[k];
+      if (f.given("sequence")) plan.sequence = read_sequence(f);
+      if (f.given("cadence_nights")) plan.cadence_nights = f.integer("cadence_nights", 1, 3650);
+      if (f.given("with")) {
+        plan.with = dd_index(f, "with");
+        if (plan.with == k) f.fail("with", "a field cannot follow itself");
+      }
+    }
+    for (std::size_t k = 0; k < dd.fields.size(); ++k) {
+      const int w = dd.fields[k].with;
+      if (w >= 0 && dd.fields[w].with >= 0)
+        throw Error(
+            fmt::format("config key 'deep_drilling.fields': {} follows {}, which follows another: one "
+                        "field leads a group",
+                        fp.dd_fields[k].name, fp.dd_fields[w].name));
+    }
+  }
+}
+
+}  // namespace
+
 scheduler::SchedulerParams scheduler_params_from(const Config& c) {
   const ConfigView s = c["scheduler"];
   scheduler::SchedulerParams p;
@@ -373,31 +469,7 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
                        "tracked)",
                        p.pair_tracking_gap_min, p.w2_min));
 
-  {
-    const ConfigView pc = s["pairs"];
-    const std::vector<std::string> bands = pc.texts("bands");
-    const std::vector<double> weights = pc.numbers("weights", 0);
-    if (weights.size() != bands.size())
-      pc.fail("weights", fmt::format("{} weights for {} band pairs", weights.size(), bands.size()));
-    for (std::size_t k = 0; k < bands.size(); ++k) {
-      const std::string& bp = bands[k];
-      if (bp.size() != 2 ||
-          std::string(sky::kBandNames.begin(), sky::kBandNames.end()).find(bp[0]) == std::string::npos ||
-          std::string(sky::kBandNames.begin(), sky::kBandNames.end()).find(bp[1]) == std::string::npos)
-        pc.fail("bands",
-                fmt::format("'{}' is not a band pair such as \"ug\" (first band, then its partner)", bp));
-      if (!(weights[k] > 0.0 && weights[k] <= 1e6))
-        pc.fail("weights", fmt::format("{} is not a positive relative weight", weights[k]));
-      const int b1 = sky::band_index(sky::band_from_name(std::string(1, bp[0])));
-      const int b2 = sky::band_index(sky::band_from_name(std::string(1, bp[1])));
-      if (p.pair_partner_weight[b1][b2] > 0.0f) pc.fail("bands", fmt::format("'{}' given twice", bp));
-      p.pair_partner_weight[b1][b2] = static_cast<float>(weights[k]);
-    }
-    if (p.colour_pairs() &&
-        std::find(p.constraints.begin(), p.constraints.end(), "pair_bands") == p.constraints.end())
-      pc.fail("bands", "colour pairs need the constraint pair_bands in scheduler.constraints");
-  }
-
+  colour_pairs_from(s["pairs"], p);
   const ConfigView d = c["deep_drilling"];
   p.deep_drilling.enabled = d.flag("enabled");
   p.deep_drilling.cadence_nights = d.integer("cadence_nights", 1, 3650);
@@ -415,68 +487,8 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
       if (other.band == step.band) st.fail("band", "appears twice in the sequence");
     p.deep_drilling.sequence.push_back(step);
   }
-  {
-    const ConfigView r = c["footprint"]["rolling"];
-    p.rolling.enabled = r.flag("enabled");
-    p.rolling.region = r.text("region");
-    p.rolling.nslice = r.integer("nslice", 1, 12);
-    p.rolling.strength = r.number("strength", 0.0, 1.0);
-    p.rolling.n_constant_start = r.integer("n_constant_start", 0, 100);
-    p.rolling.n_constant_end = r.integer("n_constant_end", 0, 100);
-    p.rolling.n_cycles = r.integer("n_cycles", 0, 100);
-    p.rolling.uniform = r.flag("uniform");
-    if (p.rolling.enabled &&
-        std::none_of(fp.regions.begin(), fp.regions.end(),
-                     [&](const sky::RegionRule& x) { return x.name == p.rolling.region; }))
-      r.fail("region", fmt::format("'{}' is not a footprint region", p.rolling.region));
-  }
-  // Per-field plans (issue 25): by the footprint's DD field names.
-  auto read_sequence = [](const ConfigView& owner) {
-    std::vector<scheduler::DDStep> seq;
-    for (const ConfigView& st : owner.items("sequence", {"band", "visits"})) {
-      scheduler::DDStep step;
-      try {
-        step.band = sky::band_index(sky::band_from_name(st.text("band")));
-      } catch (const Error& e) {
-        st.fail("band", e.what());
-      }
-      step.visits = st.integer("visits", 1, 1000);
-      for (const auto& other : seq)
-        if (other.band == step.band) st.fail("band", "appears twice in the sequence");
-      seq.push_back(step);
-    }
-    return seq;
-  };
-  auto dd_index = [&](const ConfigView& v, const std::string& key) {
-    const std::string name = v.text(key);
-    for (std::size_t k = 0; k < fp.dd_fields.size(); ++k)
-      if (fp.dd_fields[k].name == name) return static_cast<int>(k);
-    v.fail(key, fmt::format("'{}' is not a deep drilling field of footprint.dd_fields", name));
-  };
-  if (d.given("fields")) {
-    p.deep_drilling.fields.assign(fp.dd_fields.size(), {});
-    std::vector<bool> seen(fp.dd_fields.size(), false);
-    for (const ConfigView& f : d.items("fields", {"name", "sequence", "cadence_nights", "with"})) {
-      const int k = dd_index(f, "name");
-      if (seen[k]) f.fail("name", "given twice");
-      seen[k] = true;
-      scheduler::DDFieldPlan& plan = p.deep_drilling.fields[k];
-      if (f.given("sequence")) plan.sequence = read_sequence(f);
-      if (f.given("cadence_nights")) plan.cadence_nights = f.integer("cadence_nights", 1, 3650);
-      if (f.given("with")) {
-        plan.with = dd_index(f, "with");
-        if (plan.with == k) f.fail("with", "a field cannot follow itself");
-      }
-    }
-    for (std::size_t k = 0; k < p.deep_drilling.fields.size(); ++k) {
-      const int w = p.deep_drilling.fields[k].with;
-      if (w >= 0 && p.deep_drilling.fields[w].with >= 0)
-        throw Error(
-            fmt::format("config key 'deep_drilling.fields': {} follows {}, which follows another: one "
-                        "field leads a group",
-                        fp.dd_fields[k].name, fp.dd_fields[w].name));
-    }
-  }
+  p.rolling = rolling_from(c["footprint"]["rolling"], fp);
+  dd_fields_from(d, fp, p.deep_drilling);
   p.validate();
   return p;
 }

@@ -40,6 +40,27 @@ double median_of(std::vector<double> v) {
 
 }  // namespace
 
+namespace {
+
+// The SRD's fOArea and fONv (LSST SRD LPM-17; MAF's fO metrics) over every cell's visits in all bands.
+void srd_figures(const std::array<std::vector<int>, sky::kNumBands>& count, const MetricsParams& p,
+                 SurveyMetrics& m) {
+  const int n = static_cast<int>(count[0].size());
+  std::vector<double> total(n, 0.0);
+  for (int b = 0; b < sky::kNumBands; ++b)
+    for (int c = 0; c < n; ++c) total[c] += count[b][c];
+  const double cell_deg2 = 129600.0 / astro::kPi / n;  // 4 pi sr in deg2 over the cells
+  long above = 0;
+  for (double v : total) above += v >= p.srd_visits;
+  m.fo_area_deg2 = above * cell_deg2;
+  const auto best = static_cast<std::size_t>(std::lround(p.srd_area_deg2 / cell_deg2));
+  if (best > 0 && best <= total.size()) {
+    std::sort(total.begin(), total.end(), std::greater<>());
+    total.resize(best);
+    m.fo_nv = median_of(total);
+  }
+}
+
 // Season figures of a rolling survey (issue 25): visits per cell of the rolling region in its high, low and
 // uniform seasons, by each cell's own season (sky::RollingTargets), complete seasons only, the first (which
 // starts mid-way for most cells) left out.
@@ -117,6 +138,8 @@ SurveyMetrics::Rolling rolling_figures(const VisitTable& t, const MetricsParams&
   if (hi >= lo) out.strip_r_depth_spread = hi - lo;
   return out;
 }
+
+}  // namespace
 
 SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   SurveyMetrics m;
@@ -248,22 +271,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   m.window_pairs = static_cast<long>(window_gaps.size());
   if (!window_gaps.empty()) m.two_band_pair_share = static_cast<double>(two_band) / window_gaps.size();
   m.pair_gap_median_min = median_of(window_gaps);
-  {
-    // fOArea and fONv over every cell's visits in all bands.
-    std::vector<double> total(n, 0.0);
-    for (int b = 0; b < sky::kNumBands; ++b)
-      for (int c = 0; c < n; ++c) total[c] += count[b][c];
-    const double cell_deg2 = 129600.0 / astro::kPi / n;  // 4 pi sr in deg2 over the cells
-    long above = 0;
-    for (double v : total) above += v >= p.srd_visits;
-    m.fo_area_deg2 = above * cell_deg2;
-    const auto best = static_cast<std::size_t>(std::lround(p.srd_area_deg2 / cell_deg2));
-    if (best > 0 && best <= total.size()) {
-      std::sort(total.begin(), total.end(), std::greater<>());
-      total.resize(best);
-      m.fo_nv = median_of(total);
-    }
-  }
+  srd_figures(count, p, m);
   // Maps and per-band / per-region distributions.
   m.pair_fraction_map.assign(n, NAN);
   for (int c = 0; c < n; ++c)
