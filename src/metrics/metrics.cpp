@@ -62,8 +62,9 @@ void srd_figures(const std::array<std::vector<int>, sky::kNumBands>& count, cons
 }
 
 // Season figures of a rolling survey (issue 25): visits per cell of the rolling region in its high, low and
-// uniform seasons, by each cell's own season (sky::RollingTargets), complete seasons only, the first (which
-// starts mid-way for most cells) left out.
+// uniform seasons, by each cell's own season (sky::RollingTargets; season k's visits are those of its
+// observable half, whose target rises by rates[k + 1]), complete seasons only, the first (which starts
+// mid-way for most cells) left out.
 SurveyMetrics::Rolling rolling_figures(const VisitTable& t, const MetricsParams& p, const sky::SkyGrid& grid,
                                        const sky::Footprint& fp,
                                        const std::array<std::vector<int>, sky::kNumBands>& count,
@@ -92,7 +93,9 @@ SurveyMetrics::Rolling rolling_figures(const VisitTable& t, const MetricsParams&
       ++per_season[c][k];
       double& prev = last_mjd[c][k];
       if (std::isfinite(prev) && t.mjd[i] - prev > 0.5) {
-        const double rate = r.rates(s, r.delayed(c))[std::min<std::size_t>(k, r.rates(s, false).size() - 1)];
+        // Season k's observable half is when its target rises by the next rate (rubin's StepSlopes).
+        const double rate =
+            r.rates(s, r.delayed(c))[std::min<std::size_t>(k + 1, r.rates(s, false).size() - 1)];
         if (rate > 1.0) gaps_high.push_back(t.mjd[i] - prev);
         if (rate < 1.0) gaps_low.push_back(t.mjd[i] - prev);
       }
@@ -105,9 +108,10 @@ SurveyMetrics::Rolling rolling_figures(const VisitTable& t, const MetricsParams&
     const int s = r.strip_of(c);
     if (s < 0) continue;
     const std::vector<double>& rates = r.rates(s, r.delayed(c));
-    for (int k = 1; k < kSeasons && k < static_cast<int>(rates.size()); ++k) {
+    for (int k = 1; k < kSeasons && k + 1 < static_cast<int>(rates.size()); ++k) {
       if (r.season_end_day(c, k) > last_day) break;  // incomplete
-      const int kind = rates[k] > 1.0 ? 0 : rates[k] < 1.0 ? 1 : 2;
+      // The visits of season k follow the rise its observable half is given: rates[k + 1].
+      const int kind = rates[k + 1] > 1.0 ? 0 : rates[k + 1] < 1.0 ? 1 : 2;
       sum[kind] += per_season[c][k];
       ++num[kind];
     }

@@ -31,9 +31,16 @@ class FootprintTally {
   explicit FootprintTally(const SchedulerModel& m)
       : cells_(m.grid->size()), regions_(m.footprint->num_regions()) {
     const std::size_t np = static_cast<std::size_t>(cells_) * sky::kNumBands;
+    if (m.params.rolling.enabled) {
+      rolling_ = std::make_unique<sky::RollingTargets>(*m.grid, *m.footprint, m.params.rolling);
+      weight_.resize(np);
+    }
+    // With rolling, each strip of the rolling region is a region-band group of its own (after the regions),
+    // so that the region-band deficit follows the strips' targets as the per-pair one does.
+    const int groups = regions_ + (rolling_ ? rolling_->nslice() : 0);
     share_.assign(np, 0.0f);
     region_of_pair_.assign(np, -1);
-    region_share_.assign(static_cast<std::size_t>(regions_) * sky::kNumBands, 0.0);
+    region_share_.assign(static_cast<std::size_t>(groups) * sky::kNumBands, 0.0);
     region_visits_.assign(region_share_.size(), 0);
     region_cells_.assign(region_share_.size(), 0);
     double total_weight = 0.0;
@@ -41,10 +48,6 @@ class FootprintTally {
       for (int c = 0; c < cells_; ++c)
         if (m.footprint->dd_of(c) == sky::Footprint::kNone) total_weight += m.weight[b][c];
     if (!(total_weight > 0.0)) throw Error("footprint basis functions: the footprint has no target weight");
-    if (m.params.rolling.enabled) {
-      rolling_ = std::make_unique<sky::RollingTargets>(*m.grid, *m.footprint, m.params.rolling);
-      weight_.resize(np);
-    }
     for (int b = 0; b < sky::kNumBands; ++b)
       for (int c = 0; c < cells_; ++c) {
         const std::size_t p = static_cast<std::size_t>(b) * cells_ + c;
@@ -53,7 +56,9 @@ class FootprintTally {
         const int r = m.footprint->region_of(c);
         if (m.weight[b][c] > 0.0f && r != sky::Footprint::kNone &&
             m.footprint->dd_of(c) == sky::Footprint::kNone) {
-          region_of_pair_[p] = static_cast<std::int16_t>(r * sky::kNumBands + b);
+          const int strip = rolling_ ? rolling_->strip_of(c) : -1;
+          region_of_pair_[p] =
+              static_cast<std::int16_t>((strip >= 0 ? regions_ + strip : r) * sky::kNumBands + b);
           region_share_[region_of_pair_[p]] += share_[p];
           ++region_cells_[region_of_pair_[p]];
         }
