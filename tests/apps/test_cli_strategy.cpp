@@ -179,3 +179,30 @@ TEST_F(Baseline, RotatorAnglesPerNightWithinLimits) {
 
 }  // namespace
 }  // namespace fbsched
+
+namespace fbsched {
+namespace {
+
+// Rolling (issue 25): the metrics of a rolling survey carry its season figures, one depth per strip; twelve
+// nights hold no complete season, so those ratios are null, never a number made up.
+TEST(CliStrategyRolling, MetricsCarryTheStripsOfARollingSurvey) {
+  const std::string dir = test::scratch("rolling");
+  std::filesystem::create_directories(dir);
+  ASSERT_EQ(test::run("--config " + std::string(FBSCHED_SOURCE_DIR) +
+                      "/config/baseline.yaml simulate --nights 3 --quiet --out " + dir + "/r.db")
+                .status,
+            0);
+  const auto m = test::run("--config " + std::string(FBSCHED_SOURCE_DIR) +
+                           "/config/baseline.yaml metrics --json " + dir + "/r.db");
+  ASSERT_EQ(m.status, 0) << m.out;
+  const nlohmann::json j = nlohmann::json::parse(m.out);
+  ASSERT_TRUE(j.contains("rolling"));
+  EXPECT_EQ(j["rolling"]["strip_r_coadd_median"].size(), 2u);
+  EXPECT_TRUE(j["rolling"]["high_to_uniform"].is_null());
+  // The default survey does not roll: no such figures.
+  ASSERT_EQ(test::run("simulate --nights 1 --quiet --out " + dir + "/d.db").status, 0);
+  EXPECT_FALSE(nlohmann::json::parse(test::run("metrics --json " + dir + "/d.db").out).contains("rolling"));
+}
+
+}  // namespace
+}  // namespace fbsched
