@@ -92,22 +92,29 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
     row("rolling: strips' r depth spread", rolling("strip_r_coadd_spread"));
   }
   fmt::print("\nCo-added depth by region, median / variance (paper Table 6 layout)\n");
+  // A region of the first survey the second's footprint lacks (another footprint) prints as "-".
+  auto region = [](const nlohmann::json& j, const std::string& r, const std::string& k, const char* field) {
+    if (!j["regions"].contains(r)) return nlohmann::json(nullptr);
+    const nlohmann::json& x = j["regions"][r];
+    if (k.empty()) return x.contains(field) ? x[field] : nlohmann::json(nullptr);
+    return x.contains(k) && x[k].contains(field) ? x[k][field] : nlohmann::json(nullptr);
+  };
   for (auto it = runs[0]["regions"].begin(); it != runs[0]["regions"].end(); ++it) {
     const std::string r = it.key();
     for (char b : sky::kBandNames) {
       const std::string k(1, b);
-      row(r + " " + k + " median", [r, k](const auto& j) { return j["regions"][r][k]["coadd_median"]; });
+      row(r + " " + k + " median", [&, r, k](const auto& j) { return region(j, r, k, "coadd_median"); });
       row(
-          r + " " + k + " variance", [r, k](const auto& j) { return j["regions"][r][k]["coadd_variance"]; },
+          r + " " + k + " variance", [&, r, k](const auto& j) { return region(j, r, k, "coadd_variance"); },
           "{:.4f}");
       row(
-          r + " " + k + " visits/cell", [r, k](const auto& j) { return j["regions"][r][k]["visits_median"]; },
+          r + " " + k + " visits/cell", [&, r, k](const auto& j) { return region(j, r, k, "visits_median"); },
           "{:.1f}");
     }
-    row(r + " pair fraction", [r](const auto& j) { return j["regions"][r]["pair_fraction_median"]; });
+    row(r + " pair fraction", [&, r](const auto& j) { return region(j, r, "", "pair_fraction_median"); });
     row(
         r + " inter-night gap (d)",
-        [r](const auto& j) { return j["regions"][r]["internight_gap_median_days"]; }, "{:.1f}");
+        [&, r](const auto& j) { return region(j, r, "", "internight_gap_median_days"); }, "{:.1f}");
   }
 }
 

@@ -163,7 +163,8 @@ std::string format_summary(const Summary& s) {
   // The balance against the footprint's targets (percent of a region's survey visits per band; visits per
   // cell relative to WFD in r), so a survey that drops a filter or a region says so in its summary.
   for (std::size_t r = 0; r < s.region_names.size(); ++r) {
-    out += fmt::format("{:<4} band shares (%)  ", s.region_names[r]);
+    // The label padded as the others are (a region name longer than four letters shifts only its own row).
+    out += fmt::format("{:<22}", fmt::format("{:<4} band shares (%)", s.region_names[r]));
     for (int b = 0; b < sky::kNumBands; ++b)
       out +=
           fmt::format(" {} {:.1f}/{:.1f}", sky::kBandNames[b], 100.0 * s.band_share(static_cast<int>(r), b),
