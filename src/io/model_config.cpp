@@ -362,24 +362,26 @@ sky::RollingParams rolling_from(const ConfigView& r, const sky::FootprintSpec& f
   return rolling;
 }
 
+// A deep drilling sequence ({band, visits} steps, each band once): the global one and a field's own.
+std::vector<scheduler::DDStep> dd_sequence_from(const ConfigView& owner) {
+  std::vector<scheduler::DDStep> seq;
+  for (const ConfigView& st : owner.items("sequence", {"band", "visits"})) {
+    scheduler::DDStep step;
+    try {
+      step.band = sky::band_index(sky::band_from_name(st.text("band")));
+    } catch (const Error& e) {
+      st.fail("band", e.what());
+    }
+    step.visits = st.integer("visits", 1, 1000);
+    for (const auto& other : seq)
+      if (other.band == step.band) st.fail("band", "appears twice in the sequence");
+    seq.push_back(step);
+  }
+  return seq;
+}
+
 // Per-field deep drilling plans (deep_drilling.fields; issue 25), by the footprint's DD field names.
 void dd_fields_from(const ConfigView& d, const sky::FootprintSpec& fp, scheduler::DeepDrillingParams& dd) {
-  auto read_sequence = [](const ConfigView& owner) {
-    std::vector<scheduler::DDStep> seq;
-    for (const ConfigView& st : owner.items("sequence", {"band", "visits"})) {
-      scheduler::DDStep step;
-      try {
-        step.band = sky::band_index(sky::band_from_name(st.text("band")));
-      } catch (const Error& e) {
-        st.fail("band", e.what());
-      }
-      step.visits = st.integer("visits", 1, 1000);
-      for (const auto& other : seq)
-        if (other.band == step.band) st.fail("band", "appears twice in the sequence");
-      seq.push_back(step);
-    }
-    return seq;
-  };
   auto dd_index = [&](const ConfigView& v, const std::string& key) {
     const std::string name = v.text(key);
     for (std::size_t k = 0; k < fp.dd_fields.size(); ++k)
@@ -394,7 +396,7 @@ void dd_fields_from(const ConfigView& d, const sky::FootprintSpec& fp, scheduler
       if (seen[k]) f.fail("name", "given twice");
       seen[k] = true;
       scheduler::DDFieldPlan& plan = dd.fields[k];
-      if (f.given("sequence")) plan.sequence = read_sequence(f);
+      if (f.given("sequence")) plan.sequence = dd_sequence_from(f);
       if (f.given("cadence_nights")) plan.cadence_nights = f.integer("cadence_nights", 1, 3650);
       if (f.given("with")) {
         plan.with = dd_index(f, "with");
@@ -475,18 +477,7 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
   p.deep_drilling.cadence_nights = d.integer("cadence_nights", 1, 3650);
   p.deep_drilling.airmass_max = d.number("airmass_max", 1.0, 10.0);
   p.deep_drilling.moon_avoidance_deg = d.number("moon_avoidance_deg", 0.0, 180.0);
-  for (const ConfigView& st : d.items("sequence")) {
-    scheduler::DDStep step;
-    try {
-      step.band = sky::band_index(sky::band_from_name(st.text("band")));
-    } catch (const Error& e) {
-      st.fail("band", e.what());
-    }
-    step.visits = st.integer("visits", 1, 1000);
-    for (const auto& other : p.deep_drilling.sequence)
-      if (other.band == step.band) st.fail("band", "appears twice in the sequence");
-    p.deep_drilling.sequence.push_back(step);
-  }
+  p.deep_drilling.sequence = dd_sequence_from(d);
   p.rolling = rolling_from(c["footprint"]["rolling"], fp);
   dd_fields_from(d, fp, p.deep_drilling);
   p.validate();
