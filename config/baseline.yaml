@@ -76,37 +76,62 @@ scheduler:
     - {region: GP, nightly_cap: 1, pairs: false, no_uy: false, no_uy_second_visit: false}
     - {region: SCP, nightly_cap: 1, pairs: false, no_uy: false, no_uy_second_visit: false}
 deep_drilling:
-  # Per-field sequences from rubin's (example/lsst_ddf_gen.py define_ddf_seq): its "shallow" sequences take
-  # u 3, y 2, g 2 + i 2 and r 2 + z 2 visits; here one sequence of all six a night (steps whose filter is not
-  # loaded are skipped). Cadences from the per-field totals of v4.3.1 (REFERENCE.md section 12): ELAISS1,
-  # XMM_LSS and ECDFS ~23,000 visits in ten years, ~2,300 a season, more than one 13-visit sequence every
-  # usable night gives, so every night; COSMOS ~45,600, twice the visits a night; EDFS_a and EDFS_b ~11,800
-  # each, every second night, observed together (EDFS_b right after EDFS_a).
+  # Per-field sequences from rubin's (example/lsst_ddf_gen.py define_ddf_seq): its "shallow" seasons take
+  # four sequences, u 3, y 2, g 2 + i 2 and r 2 + z 2 visits, each on its own schedule, so that none costs
+  # more than one filter change of its own. Cadences from the per-field totals of v4.3.1 (REFERENCE.md
+  # section 12): ELAISS1, XMM_LSS and ECDFS ~23,000 visits in ten years, ~2,300 a season, more than the four
+  # sequences (13 visits) every usable night give, so each every night; COSMOS ~45,600, twice the visits a
+  # night; EDFS_a and EDFS_b ~11,800 each, every second night, observed together (EDFS_b right after
+  # EDFS_a). rubin pre-schedules its sequences at the times its filters are in the beam
+  # (lsst_ddf_presched.py); here a due sequence waits for one of its bands.
+  wait_for_band: true
   fields:
     - name: ELAISS1
-      cadence_nights: 1
-      sequence: [{band: u, visits: 3}, {band: g, visits: 2}, {band: r, visits: 2}, {band: i, visits: 2},
-                 {band: z, visits: 2}, {band: y, visits: 2}]
+      sequences:
+      - {steps: [{band: u, visits: 3}], cadence_nights: 1}
+      - {steps: [{band: y, visits: 2}], cadence_nights: 1}
+      - {steps: [{band: g, visits: 2}, {band: i, visits: 2}], cadence_nights: 1}
+      - {steps: [{band: r, visits: 2}, {band: z, visits: 2}], cadence_nights: 1}
     - name: XMM_LSS
-      cadence_nights: 1
-      sequence: [{band: u, visits: 3}, {band: g, visits: 2}, {band: r, visits: 2}, {band: i, visits: 2},
-                 {band: z, visits: 2}, {band: y, visits: 2}]
+      sequences:
+      - {steps: [{band: u, visits: 3}], cadence_nights: 1}
+      - {steps: [{band: y, visits: 2}], cadence_nights: 1}
+      - {steps: [{band: g, visits: 2}, {band: i, visits: 2}], cadence_nights: 1}
+      - {steps: [{band: r, visits: 2}, {band: z, visits: 2}], cadence_nights: 1}
     - name: ECDFS
-      cadence_nights: 1
-      sequence: [{band: u, visits: 3}, {band: g, visits: 2}, {band: r, visits: 2}, {band: i, visits: 2},
-                 {band: z, visits: 2}, {band: y, visits: 2}]
+      sequences:
+      - {steps: [{band: u, visits: 3}], cadence_nights: 1}
+      - {steps: [{band: y, visits: 2}], cadence_nights: 1}
+      - {steps: [{band: g, visits: 2}, {band: i, visits: 2}], cadence_nights: 1}
+      - {steps: [{band: r, visits: 2}, {band: z, visits: 2}], cadence_nights: 1}
     - name: COSMOS
-      cadence_nights: 1
-      sequence: [{band: u, visits: 6}, {band: g, visits: 4}, {band: r, visits: 4}, {band: i, visits: 4},
-                 {band: z, visits: 4}, {band: y, visits: 4}]
+      sequences:
+      - {steps: [{band: u, visits: 6}], cadence_nights: 1}
+      - {steps: [{band: y, visits: 4}], cadence_nights: 1}
+      - {steps: [{band: g, visits: 4}, {band: i, visits: 4}], cadence_nights: 1}
+      - {steps: [{band: r, visits: 4}, {band: z, visits: 4}], cadence_nights: 1}
     - name: EDFS_a
-      cadence_nights: 2
-      sequence: [{band: u, visits: 3}, {band: g, visits: 2}, {band: r, visits: 2}, {band: i, visits: 2},
-                 {band: z, visits: 2}, {band: y, visits: 2}]
+      sequences:
+      - {steps: [{band: u, visits: 3}], cadence_nights: 2}
+      - {steps: [{band: y, visits: 2}], cadence_nights: 2}
+      - {steps: [{band: g, visits: 2}, {band: i, visits: 2}], cadence_nights: 2}
+      - {steps: [{band: r, visits: 2}, {band: z, visits: 2}], cadence_nights: 2}
     - name: EDFS_b
       with: EDFS_a
-      sequence: [{band: u, visits: 3}, {band: g, visits: 2}, {band: r, visits: 2}, {band: i, visits: 2},
-                 {band: z, visits: 2}, {band: y, visits: 2}]
+      sequences:
+      - {steps: [{band: u, visits: 3}]}
+      - {steps: [{band: y, visits: 2}]}
+      - {steps: [{band: g, visits: 2}, {band: i, visits: 2}]}
+      - {steps: [{band: r, visits: 2}, {band: z, visits: 2}]}
+bands:
+  # One exposure a visit, 30 s, and 38 s in u (rubin_scheduler example/lsst_surveys.py NEXP = U_NEXP = 1,
+  # EXPTIME 30, U_EXPTIME 38; the v4/v5 baselines): one shutter open/close and no readout inside a visit.
+  u: {exposure_s: 38.0, nexp: 1}
+  g: {exposure_s: 30.0, nexp: 1}
+  r: {exposure_s: 30.0, nexp: 1}
+  i: {exposure_s: 30.0, nexp: 1}
+  z: {exposure_s: 30.0, nexp: 1}
+  y: {exposure_s: 30.0, nexp: 1}
 sim:
   # rubin's CameraRotDetailer: a random rotator angle each night within -80 to +80 deg.
   rotator_dither: {mode: night, min_deg: -80.0, max_deg: 80.0}

@@ -313,10 +313,20 @@ deep_drilling:
     - {band: r, visits: 4}
     - {band: i, visits: 4}
     - {band: z, visits: 4}
+  # A due sequence waits for one of its bands to be in the beam (and then starts with it), unless the field
+  # would pass airmass_max or the night end within its remaining sequences' time plus wait_margin_min; the
+  # policy observes meanwhile. Saves the filter changes of an interruption taken in another band; false: the
+  # paper's interruptions, taken as soon as the field is well placed, in the listed order. The margin covers
+  # the other fields' sequences that may fall due at the same time (a 13-visit sequence with its filter
+  # changes takes about 10 min; two or three of them).
+  wait_for_band: false
+  wait_margin_min: 30.0
   # Per-field plans (issue 25), by footprint.dd_fields name: a sequence of its own ({band, visits}, any band:
-  # u and y too), a cadence of its own, and "with": a field observed right after another (EDFS_b with EDFS_a,
-  # due when that one was observed tonight). Fields not listed use the sequence and cadence above.
-  # config/baseline.yaml gives every field rubin's six bands.
+  # u and y too) and a cadence of its own, or "sequences": several, each {steps: [{band, visits}, ...],
+  # cadence_nights}, their bands disjoint (rubin's define_ddf_seq: u, y, g + i, r + z); and "with": a field
+  # observed right after another (EDFS_b with EDFS_a, each sequence due when that one was observed tonight in
+  # its bands). Fields not listed use the sequence and cadence above. config/baseline.yaml gives every field
+  # rubin's four sequences.
   fields: []
 
 sim:

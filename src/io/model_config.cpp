@@ -363,9 +363,10 @@ sky::RollingParams rolling_from(const ConfigView& r, const sky::FootprintSpec& f
 }
 
 // A deep drilling sequence ({band, visits} steps, each band once): the global one and a field's own.
-std::vector<scheduler::DDStep> dd_sequence_from(const ConfigView& owner) {
+std::vector<scheduler::DDStep> dd_sequence_from(const ConfigView& owner,
+                                                const std::string& key = "sequence") {
   std::vector<scheduler::DDStep> seq;
-  for (const ConfigView& st : owner.items("sequence", {"band", "visits"})) {
+  for (const ConfigView& st : owner.items(key, {"band", "visits"})) {
     scheduler::DDStep step;
     try {
       step.band = sky::band_index(sky::band_from_name(st.text("band")));
@@ -391,13 +392,36 @@ void dd_fields_from(const ConfigView& d, const sky::FootprintSpec& fp, scheduler
   if (d.given("fields")) {
     dd.fields.assign(fp.dd_fields.size(), {});
     std::vector<bool> seen(fp.dd_fields.size(), false);
-    for (const ConfigView& f : d.items("fields", {"name", "sequence", "cadence_nights", "with"})) {
+    for (const ConfigView& f :
+         d.items("fields", {"name", "sequence", "cadence_nights", "sequences", "with"})) {
       const int k = dd_index(f, "name");
       if (seen[k]) f.fail("name", "given twice");
       seen[k] = true;
       scheduler::DDFieldPlan& plan = dd.fields[k];
-      if (f.given("sequence")) plan.sequence = dd_sequence_from(f);
-      if (f.given("cadence_nights")) plan.cadence_nights = f.integer("cadence_nights", 1, 3650);
+      if (f.given("sequences")) {
+        // Several sequences, each with its own cadence (rubin's define_ddf_seq); their bands disjoint.
+        for (const char* single : {"sequence", "cadence_nights"})
+          if (f.given(single)) f.fail(single, "give either sequences or sequence and cadence_nights");
+        std::array<bool, sky::kNumBands> used{};
+        for (const ConfigView& q : f.items("sequences", {"steps", "cadence_nights"})) {
+          scheduler::DDSequence seq{dd_sequence_from(q, "steps"), 0};
+          if (seq.steps.empty()) q.fail("steps", "a sequence needs at least one step");
+          if (q.given("cadence_nights")) seq.cadence_nights = q.integer("cadence_nights", 1, 3650);
+          for (const scheduler::DDStep& st : seq.steps) {
+            if (used[st.band])
+              q.fail("steps", fmt::format("band {} is in another sequence of this field",
+                                          sky::band_name(static_cast<sky::Band>(st.band))));
+            used[st.band] = true;
+          }
+          plan.sequences.push_back(std::move(seq));
+        }
+        if (plan.sequences.empty()) f.fail("sequences", "give at least one sequence");
+      } else if (f.given("sequence") || f.given("cadence_nights")) {
+        scheduler::DDSequence seq;
+        if (f.given("sequence")) seq.steps = dd_sequence_from(f);
+        if (f.given("cadence_nights")) seq.cadence_nights = f.integer("cadence_nights", 1, 3650);
+        plan.sequences.push_back(std::move(seq));
+      }
       if (f.given("with")) {
         plan.with = dd_index(f, "with");
         if (plan.with == k) f.fail("with", "a field cannot follow itself");
@@ -478,6 +502,8 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
   p.deep_drilling.airmass_max = d.number("airmass_max", 1.0, 10.0);
   p.deep_drilling.moon_avoidance_deg = d.number("moon_avoidance_deg", 0.0, 180.0);
   p.deep_drilling.sequence = dd_sequence_from(d);
+  p.deep_drilling.wait_for_band = d.flag("wait_for_band");
+  p.deep_drilling.wait_margin_min = d.number("wait_margin_min", 0.0, 600.0);
   p.rolling = rolling_from(c["footprint"]["rolling"], fp);
   dd_fields_from(d, fp, p.deep_drilling);
   p.validate();

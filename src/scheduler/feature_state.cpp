@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 
@@ -20,7 +21,12 @@ FeatureState::FeatureState(int num_cells, const std::array<double, sky::kNumBand
       cell_tonight_(num_cells, 0),
       cell_last_tonight_(num_cells, kNever),
       cell_first_band_(num_cells, -1),
-      dd_last_night_(num_dd, INT_MIN),
+      dd_last_night_(num_dd,
+                     [] {
+                       std::array<int, sky::kNumBands> never;
+                       never.fill(INT_MIN);
+                       return never;
+                     }()),
       dd_tonight_(num_dd, std::array<int, sky::kNumBands>{}) {}
 
 void FeatureState::start_night(int night_index, double night_start_mjd) {
@@ -79,7 +85,7 @@ void FeatureState::add_visit(double mjd, int band, double m5, std::span<const in
     survey_cell_flux_[band] += static_cast<double>(gain) * static_cast<double>(counted);
   }
   if (dd >= 0) {
-    if (dd_total_tonight(dd) == 0) dd_last_night_[dd] = night_index_;
+    dd_last_night_[dd][band] = night_index_;
     ++dd_tonight_[dd][band];
   }
   last_cell_ = centre;
@@ -89,6 +95,10 @@ void FeatureState::add_visit(double mjd, int band, double m5, std::span<const in
   ++coadd_version_;
   ++total_visits_;
   ++version_;
+}
+
+int FeatureState::dd_last_night(int dd) const {
+  return *std::max_element(dd_last_night_[dd].begin(), dd_last_night_[dd].end());
 }
 
 int FeatureState::dd_total_tonight(int dd) const {

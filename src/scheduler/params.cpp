@@ -30,6 +30,25 @@ void SchedulerParams::validate() const {
     if (s.visits < 1) fail("deep drilling steps need at least one visit");
     if (!bands.insert(s.band).second) fail("a band appears twice in the deep drilling sequence");
   }
+  if (!(deep_drilling.wait_margin_min >= 0.0 && std::isfinite(deep_drilling.wait_margin_min)))
+    fail("deep drilling wait margin must be finite and not negative");
+  for (std::size_t k = 0; k < deep_drilling.fields.size(); ++k) {
+    const DDFieldPlan& f = deep_drilling.fields[k];
+    if (f.with >= static_cast<int>(deep_drilling.fields.size()) || f.with == static_cast<int>(k))
+      fail(fmt::format("deep drilling field {} follows field {}, which is not another field", k, f.with));
+    // The bands of a field's sequences are disjoint: tonight's visits per band tell how far each got.
+    std::set<int> field_bands;
+    for (const DDSequence& q : f.sequences) {
+      if (q.cadence_nights < 0) fail("deep drilling cadence must be at least one night");
+      for (const DDStep& s : q.steps) {
+        if (s.band < 0 || s.band >= sky::kNumBands)
+          fail(fmt::format("deep drilling band {} out of range", s.band));
+        if (s.visits < 1) fail("deep drilling steps need at least one visit");
+        if (!field_bands.insert(s.band).second)
+          fail(fmt::format("deep drilling field {}: a band appears in two of its sequences (or twice)", k));
+      }
+    }
+  }
 }
 
 }  // namespace fbsched::scheduler

@@ -116,10 +116,16 @@ Scheduler::Scheduler(const sky::SkyGrid& grid, const sky::Footprint& footprint,
   while (snapshot_prefix_ < static_cast<int>(constraints_.size()) &&
          constraints_[snapshot_prefix_]->snapshot_only() && !constraints_[snapshot_prefix_]->needs_slew())
     ++snapshot_prefix_;
+  const double dd_alt_min = std::asin(1.0 / model_.params.deep_drilling.airmass_max);
   for (int d = 0; d < footprint.num_dd_fields(); ++d) {
     const sky::DDField& f = footprint.dd_field(d);
     dd_cells_.push_back(grid.cell_at(astro::deg2rad(f.ra_deg), astro::deg2rad(f.dec_deg)));
+    const double phi = model_.latitude_rad, dec = astro::deg2rad(f.dec_deg);
+    const double cos_h =
+        (std::sin(dd_alt_min) - std::sin(phi) * std::sin(dec)) / (std::cos(phi) * std::cos(dec));
+    dd_ha_limit_rad_.push_back(cos_h <= -1.0 ? astro::kPi : (cos_h >= 1.0 ? 0.0 : std::acos(cos_h)));
   }
+  dd_plans_ = model_.params.deep_drilling.resolved(footprint.num_dd_fields());
   ctx_.model = &model_;
   ctx_.seed = seed;
   ctx_.set_num_cells(n);
@@ -245,6 +251,8 @@ bool Scheduler::deep_drilling(const DecisionInput& in, Decision& out) {
   const bool moon_up = cond.sun_moon.moon.alt_rad > 0.0;
   const double moon_min = astro::deg2rad(dd.moon_avoidance_deg);
   const double night_left_s = (in.night_end_mjd - in.mjd) * 86400.0;
+  const double filter_change_s = model_.observatory->params().filter_change_s;
+  const int beam = in.telescope.band;
   int best = -1, best_band = -1;
   bool best_in_progress = false;
   float best_airmass = kInf;
@@ -253,34 +261,68 @@ bool Scheduler::deep_drilling(const DecisionInput& in, Decision& out) {
     if (c == st.last_cell() && st.dd_total_tonight(d) == 0) continue;
     if (!(cond.airmass[c] <= dd.airmass_max)) continue;
     if (moon_up && cond.moon_sep_rad[c] < moon_min) continue;
-    // The next step of the sequence with its filter loaded, and the time the rest of it takes.
-    int next = -1;
-    double rest_s = 0.0;
-    for (const DDStep& s : dd.sequence_of(d)) {
-      if (!observatory::has_band(in.telescope.loaded, s.band)) continue;
-      const int left = s.visits - st.dd_visits_tonight(d, s.band);
-      if (left <= 0) continue;
-      if (next < 0) next = s.band;
-      rest_s +=
-          left * model_.observatory->visit_time_s(s.band) + model_.observatory->params().filter_change_s;
+    const int with = dd_plans_[d].with;
+    // Each sequence of the field: the next step with its filter loaded (the one in the beam first when
+    // waiting for a band), the time the rest of it takes, whether it is under way and whether it is due.
+    struct Next {
+      int band = -1;
+      double rest_s = 0.0;
+      bool in_progress = false, due = false;
+    };
+    std::array<Next, sky::kNumBands> next{};
+    const std::vector<DDSequence>& seqs = dd_plans_[d].sequences;
+    double due_rest_s = 0.0;
+    for (std::size_t q = 0; q < seqs.size() && q < next.size(); ++q) {
+      Next& n = next[q];
+      int last_night = std::numeric_limits<int>::min();
+      bool leader_tonight = false;
+      for (const DDStep& s : seqs[q].steps) {
+        last_night = std::max(last_night, st.dd_last_night(d, s.band));
+        n.in_progress = n.in_progress || st.dd_visits_tonight(d, s.band) > 0;
+        leader_tonight = leader_tonight || (with >= 0 && st.dd_visits_tonight(with, s.band) > 0);
+        if (!observatory::has_band(in.telescope.loaded, s.band)) continue;
+        const int left = s.visits - st.dd_visits_tonight(d, s.band);
+        if (left <= 0) continue;
+        if (n.band < 0 || (dd.wait_for_band && s.band == beam)) n.band = s.band;
+        n.rest_s += left * model_.observatory->visit_time_s(s.band) + filter_change_s;
+      }
+      if (n.band < 0) continue;  // done tonight
+      // A field observed with another is due once that one has been observed tonight; the others by cadence.
+      n.due = with >= 0 ? leader_tonight
+                        : last_night == std::numeric_limits<int>::min() ||
+                              st.night_index() - last_night >= seqs[q].cadence_nights;
+      if (n.due || n.in_progress) due_rest_s += n.rest_s;
     }
-    if (next < 0) continue;  // done tonight
-    const bool in_progress = st.dd_total_tonight(d) > 0;
-    // A field observed with another is due once that one has been observed tonight; the others by cadence.
-    const int with = dd.with_of(d);
-    const bool due = with >= 0 ? st.dd_total_tonight(with) > 0
-                               : st.dd_last_night(d) == std::numeric_limits<int>::min() ||
-                                     st.night_index() - st.dd_last_night(d) >= dd.cadence_of(d);
-    if (!in_progress && (!due || rest_s > night_left_s)) continue;
-    const observatory::Slew s = model_.observatory->slew(in.telescope, cond.alt_rad[c], cond.az_rad[c], next);
-    if (!s.reachable()) continue;
-    // A sequence under way is finished first; otherwise the best placed field starts.
-    if (best < 0 || (in_progress && !best_in_progress) ||
-        (in_progress == best_in_progress && cond.airmass[c] < best_airmass)) {
-      best = d;
-      best_band = next;
-      best_in_progress = in_progress;
-      best_airmass = cond.airmass[c];
+    // How long the field stays well placed tonight: until its hour angle reaches airmass_max's.
+    double placed_left_s = night_left_s;
+    if (dd.wait_for_band) {
+      const double ha_left_rad = dd_ha_limit_rad_[d] - static_cast<double>(cond.ha_rad[c]);
+      placed_left_s = std::min(placed_left_s, ha_left_rad / (2.0 * astro::kPi) * astro::kSiderealDay_s);
+    }
+    for (std::size_t q = 0; q < seqs.size() && q < next.size(); ++q) {
+      const Next& n = next[q];
+      if (n.band < 0) continue;
+      if (!n.in_progress && (!n.due || n.rest_s > night_left_s)) continue;
+      // Waiting for the band: the policy goes on while the field has time for its sequences to spare
+      // (a follower goes with its leader, never waits).
+      if (!n.in_progress && dd.wait_for_band && with < 0 && n.band != beam &&
+          placed_left_s > due_rest_s + dd.wait_margin_min * 60.0)
+        continue;
+      const observatory::Slew s =
+          model_.observatory->slew(in.telescope, cond.alt_rad[c], cond.az_rad[c], n.band);
+      if (!s.reachable()) continue;
+      // A sequence under way is finished first; then one in the beam's band; otherwise the best placed field.
+      const bool better =
+          best < 0 || (n.in_progress && !best_in_progress) ||
+          (n.in_progress == best_in_progress &&
+           (dd.wait_for_band && (n.band == beam) != (best_band == beam) ? n.band == beam
+                                                                        : cond.airmass[c] < best_airmass));
+      if (better) {
+        best = d;
+        best_band = n.band;
+        best_in_progress = n.in_progress;
+        best_airmass = cond.airmass[c];
+      }
     }
   }
   if (best < 0) return false;

@@ -1,5 +1,6 @@
 // Today's survey strategies (issue 25) end to end through the command line: colour pairs, per-field deep
 // drilling, rotator dithers, config/baseline.yaml, and the default configuration's survey unchanged by them.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -138,6 +139,20 @@ TEST_F(Baseline, DeepDrillingFieldsFollowTheirOwnSequences) {
                                          "'ELAISS1' GROUP BY night, band")) {
     const auto bar = r.find('|');
     EXPECT_LE(std::stoi(r.substr(bar + 1)), seq.at(r.substr(0, bar))) << r;
+  }
+  // rubin's four sequences a field (u; y; g + i; r + z): a sequence once begun is finished before anything
+  // else, so a night's g and i visits of ELAISS1 (and its r and z ones) are consecutive visits.
+  for (const char* group : {"'g', 'i'", "'r', 'z'"}) {
+    const auto spans =
+        test::rows(db(), fmt::format("SELECT count(*), max(observationId) - min(observationId) + 1 "
+                                     "FROM observations WHERE target_name = 'ELAISS1' AND band IN "
+                                     "({}) GROUP BY night",
+                                     group));
+    ASSERT_FALSE(spans.empty()) << group;
+    for (const std::string& r : spans) {
+      const auto bar = r.find('|');
+      EXPECT_EQ(r.substr(0, bar), r.substr(bar + 1)) << group << ": visits, id span " << r;
+    }
   }
   // Deep drilling's share of visits: rubin's is 6-7 percent; a few weeks of autumn (when the southern fields
   // are up all night) give somewhat more.

@@ -223,6 +223,62 @@ TEST(Policy, DeepDrillingInterruptsThenThePolicyResumes) {
   EXPECT_NE(f.scheduler()->decide(f.input()).kind, DecisionKind::deep_drilling);
 }
 
+// rubin's fields take several sequences of one or two bands, each on its own cadence (lsst_ddf_gen.py); with
+// wait_for_band a due sequence waits for one of its bands in the beam unless the field is about to set.
+TEST(Policy, DeepDrillingSequencesWaitForTheirBandAndKeepTheirOwnCadence) {
+  Fixture f;
+  sky::FootprintSpec spec = f.footprint->spec();
+  spec.dd_fields = {{"TEST", 30.0, -30.0}};  // field 2's centre, hour angle +1 h
+  f.footprint = std::make_unique<sky::Footprint>(f.grid, spec);
+  f.state = std::make_unique<FeatureState>(8, f.m5_best, 1);
+  f.state->start_night(0, f.night_start);
+  DeepDrillingParams& dd = f.params.deep_drilling;
+  dd.enabled = true;
+  dd.wait_for_band = true;
+  DDFieldPlan plan;
+  plan.sequences = {{{{kU, 2}}, 2}, {{{kG, 1}, {kI, 1}}, 1}};
+  dd.fields = {plan};
+  auto step = [&](int beam) {
+    f.tel.band = beam;
+    const Decision d = f.scheduler()->decide(f.input());
+    EXPECT_TRUE(d.ok());
+    if (d.kind == DecisionKind::deep_drilling) {
+      const int cells[1] = {d.cell};
+      f.state->add_visit(f.mjd, d.band, f.m5_best[d.band], cells, d.cell, 0);
+      f.mjd += 40.0 / 86400;
+      return d.band;
+    }
+    return -1;
+  };
+  // r in the beam: neither sequence has it, and the field stays well placed for hours: both wait.
+  EXPECT_EQ(step(kR), -1);
+  // i in the beam: the g + i sequence starts with i and is finished in g; then u waits again.
+  EXPECT_EQ(step(kI), kI);
+  EXPECT_EQ(step(kI), kG);
+  EXPECT_EQ(step(kG), -1);
+  // About to pass airmass_max (1.4 at dec -30: hour angle 3.45 h at Cerro Pachon): u starts in any band.
+  f.cond.ha_rad[2] = static_cast<float>(deg2rad(15.0 * 3.0));
+  EXPECT_EQ(step(kG), kU);
+  EXPECT_EQ(step(kU), kU);
+  EXPECT_EQ(step(kU), -1);  // both done tonight
+  // The next night: g + i (every night) is due, u (every second night) is not.
+  f.cond.ha_rad[2] = static_cast<float>(deg2rad(15.0));
+  // (a survey visit elsewhere first: the field last visited is never a new sequence's start)
+  f.state->start_night(1, f.night_start + 1);
+  f.visit(0, kR, f.mjd);
+  EXPECT_EQ(step(kU), -1);
+  EXPECT_EQ(step(kG), kG);
+  EXPECT_EQ(step(kG), kI);
+  f.state->start_night(2, f.night_start + 2);
+  f.visit(0, kR, f.mjd);
+  EXPECT_EQ(step(kU), kU);
+  // Without waiting, a due sequence starts in its listed order whatever the beam.
+  dd.wait_for_band = false;
+  f.state->start_night(4, f.night_start + 4);
+  f.visit(0, kR, f.mjd);
+  EXPECT_EQ(step(kR), kU);
+}
+
 TEST(Policy, PairsInAllRegionsOption) {
   Fixture f;
   f.visit(4, kR, f.mjd - 30.0 / 1440);  // SCP, visited once

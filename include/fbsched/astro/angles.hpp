@@ -11,6 +11,9 @@ inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 inline constexpr double kDegToRad = std::numbers::pi / 180.0;
 inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 inline constexpr double kSecondsPerDay = 86400.0;
+// One sidereal day in SI seconds (IERS Conventions 2010: 86164.0905 s): the time for an hour angle to grow
+// by 2 pi.
+inline constexpr double kSiderealDay_s = 86164.0905;
 // Modified Julian Date zero point as a Julian Date.
 inline constexpr double kMjdZeroJd = 2400000.5;
 

@@ -71,7 +71,9 @@ class FeatureState {
 
   // Deep drilling: the night the last sequence of field dd began (INT32_MIN if never), visits tonight per
   // band.
-  int dd_last_night(int dd) const { return dd_last_night_[dd]; }
+  // The last night field dd was visited (INT_MIN: never), in any band or in one.
+  int dd_last_night(int dd) const;
+  int dd_last_night(int dd, int band) const { return dd_last_night_[dd][band]; }
   int dd_visits_tonight(int dd, int band) const { return dd_tonight_[dd][band]; }
   int dd_total_tonight(int dd) const;
 
@@ -97,7 +99,7 @@ class FeatureState {
   std::vector<double> cell_last_tonight_;
   std::vector<std::int8_t> cell_first_band_;
   std::vector<int> touched_;  // pairs visited tonight, for a cheap reset
-  std::vector<int> dd_last_night_;
+  std::vector<std::array<int, sky::kNumBands>> dd_last_night_;
   std::vector<std::array<int, sky::kNumBands>> dd_tonight_;
 };
 

@@ -24,12 +24,21 @@ struct DDStep {
   int visits = 0;
 };
 
+// One sequence of a field: its steps and its own cadence. rubin_scheduler's fields take several sequences
+// of one or two bands each (example/lsst_ddf_gen.py define_ddf_seq: u 3, y 2, g 2 + i 2, r 2 + z 2), each
+// on its own schedule, so that a sequence costs at most one filter change of its own.
+struct DDSequence {
+  std::vector<DDStep> steps;
+  int cadence_nights = 0;  // 0: the global cadence
+};
+
 // One field's own plan (issue 25; rubin_scheduler example/lsst_ddf_gen.py gives each field its sequences).
+// The bands of a field's sequences are disjoint: tonight's visits per band say how far each one got.
 struct DDFieldPlan {
-  std::vector<DDStep> sequence;  // empty: the global sequence
-  int cadence_nights = 0;        // 0: the global cadence
-  // The field whose sequence this one continues (EDFS_b after EDFS_a, observed together): due when that
-  // field has been observed tonight, never on its own cadence. -1: none.
+  std::vector<DDSequence> sequences;  // empty: the global sequence at the global cadence
+  // The field whose sequences this one continues (EDFS_b after EDFS_a, observed together): a sequence is
+  // due when that field has been observed tonight in the sequence's bands, never on its own cadence. -1:
+  // none.
   int with = -1;
 };
 
@@ -39,17 +48,26 @@ struct DeepDrillingParams {
   double airmass_max = 1.4;  // well placed: at most this airmass ...
   double moon_avoidance_deg = 30.0;  // ... and this far from the Moon
   std::vector<DDStep> sequence;
+  // A due sequence waits (the policy goes on) until one of its bands is in the beam, unless the field would
+  // leave the airmass limit (or the night end) within the field's remaining sequences' time plus this
+  // margin; a sequence under way is always finished. false: a due sequence starts as soon as the field is
+  // well placed, in the listed order (the paper's interruptions).
+  bool wait_for_band = false;
+  double wait_margin_min = 30.0;
   std::vector<DDFieldPlan> fields;  // per footprint DD field (empty, or one per field)
-  const std::vector<DDStep>& sequence_of(int field) const {
-    return field < static_cast<int>(fields.size()) && !fields[field].sequence.empty() ? fields[field].sequence
-                                                                                      : sequence;
+  // Every field's sequences, the global ones filled in and every cadence resolved.
+  std::vector<DDFieldPlan> resolved(int num_fields) const {
+    std::vector<DDFieldPlan> out(static_cast<std::size_t>(num_fields));
+    for (int k = 0; k < num_fields; ++k) {
+      if (k < static_cast<int>(fields.size())) out[k] = fields[k];
+      if (out[k].sequences.empty()) out[k].sequences.push_back({sequence, 0});
+      for (DDSequence& q : out[k].sequences) {
+        if (q.steps.empty()) q.steps = sequence;
+        if (q.cadence_nights <= 0) q.cadence_nights = cadence_nights;
+      }
+    }
+    return out;
   }
-  int cadence_of(int field) const {
-    return field < static_cast<int>(fields.size()) && fields[field].cadence_nights > 0
-               ? fields[field].cadence_nights
-               : cadence_nights;
-  }
-  int with_of(int field) const { return field < static_cast<int>(fields.size()) ? fields[field].with : -1; }
 };
 
 struct SchedulerParams {

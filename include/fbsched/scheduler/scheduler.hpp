@@ -116,8 +116,11 @@ class Scheduler {
   std::vector<std::unique_ptr<Constraint>> constraints_;
   std::vector<std::string> bf_names_, constraint_names_;
   std::vector<float> theta_;
-  std::vector<int> dd_cells_;  // the decision cell of each DD field's centre
-  int snapshot_prefix_ = 0;    // the leading constraints that are snapshot_only()
+  std::vector<int> dd_cells_;          // the decision cell of each DD field's centre
+  std::vector<DDFieldPlan> dd_plans_;  // each field's sequences, resolved (params.deep_drilling.resolved)
+  std::vector<double>
+      dd_ha_limit_rad_;      // the hour angle at which each field passes airmass_max (0: never up)
+  int snapshot_prefix_ = 0;  // the leading constraints that are snapshot_only()
 
   // The snapshot constraints' result, kept for the decisions of the same snapshot.
   struct SnapshotCache {
