@@ -60,6 +60,7 @@ py::dict summary_dict(const sim::Summary& s) {
   d["nights_cloudy"] = s.nights_cloudy;
   d["nights_down"] = s.nights_down;
   d["open_shutter_fraction"] = s.open_shutter_fraction;
+  d["exposure_per_open_dome"] = s.exposure_per_open_dome;
   d["median_airmass"] = s.median_airmass;
   d["visits_per_observed_night"] = s.visits_per_observed_night;
   d["wfd_pair_success"] = s.wfd_pair_success();
@@ -172,7 +173,9 @@ void add_simulate(py::module_& m) {
                     "dict of numpy arrays (copies owned by Python) keyed by the OpSim column names; "
                     "pandas.DataFrame(run.visits) gives the observations table")
       .def_readonly("summary", &Run::summary,
-                    "dict: visits, visits_per_band, open_shutter_fraction, median_airmass, wfd_pair_success, "
+                    "dict: visits, visits_per_band, open_shutter_fraction (the paper's: exposure / (slew + "
+                    "visit time)), "
+                    "exposure_per_open_dome, median_airmass, wfd_pair_success, "
                     "footprint_balance, regions (band shares and densities against their targets), ...")
       .def_readonly("nights", &Run::nights, "survey length in nights")
       .def_readonly("out", &Run::out, "the database written, or '' when none was asked for")

@@ -33,6 +33,7 @@ Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<si
     ++s.visits;
     s.band_visits[sky::band_index(sky::band_from_name({v.band}))]++;
     s.exposure_s += v.exposure_s;
+    s.slew_visit_s += v.slew_s + v.visit_s;
     airmass.push_back(v.airmass);
     dd += v.program == "DD";
   }
@@ -46,7 +47,8 @@ Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<si
     else if (n.visits > 0)
       ++s.nights_observed;
   }
-  s.open_shutter_fraction = s.open_s > 0 ? s.exposure_s / s.open_s : 0.0;
+  s.open_shutter_fraction = s.slew_visit_s > 0 ? s.exposure_s / s.slew_visit_s : 0.0;
+  s.exposure_per_open_dome = s.open_s > 0 ? s.exposure_s / s.open_s : 0.0;
   if (!airmass.empty()) {
     std::nth_element(airmass.begin(), airmass.begin() + airmass.size() / 2, airmass.end());
     s.median_airmass = airmass[airmass.size() / 2];
@@ -152,7 +154,10 @@ std::string format_summary(const Summary& s) {
   out += "visits per band       ";
   for (int b = 0; b < sky::kNumBands; ++b) out += fmt::format(" {} {}", sky::kBandNames[b], s.band_visits[b]);
   out += "\n";
-  out += fmt::format("open-shutter fraction  {:.3f}\n", s.open_shutter_fraction);
+  out += fmt::format("open-shutter fraction  {:.3f} (exposure / (slew + visit time), the paper's)\n",
+                     s.open_shutter_fraction);
+  out += fmt::format("exposure / open dome   {:.3f} (idle waits with the dome open included)\n",
+                     s.exposure_per_open_dome);
   out += fmt::format("median airmass         {:.3f}\n", s.median_airmass);
   out += fmt::format("nights                 {} ({} observed, {} lost to weather, {} to downtime)\n",
                      s.nights, s.nights_observed, s.nights_cloudy, s.nights_down);

@@ -88,7 +88,17 @@ TEST(CliSimulate, DatabaseHasEveryColumnAndSaneValues) {
   const std::string db = tmp("sane.db");
   const auto r = run("simulate --nights 2 --seed 3 --explain 3 --out " + db);
   ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("open-shutter fraction"), std::string::npos) << r.out;
+  // One name, one figure (issue 27): the summary's open-shutter fraction is the paper's, as the database
+  // gives it and as `metrics` prints it.
+  const auto osf_at = r.out.find("open-shutter fraction");
+  ASSERT_NE(osf_at, std::string::npos) << r.out;
+  const double summary_osf = std::stod(r.out.substr(osf_at + 22, 8));
+  const double db_osf = std::stod(
+      rows(db, "SELECT sum(visitExposureTime) / sum(slewTime + visitTime) FROM observations")[0]);
+  EXPECT_NEAR(summary_osf, db_osf, 6e-4);
+  const auto m = run("metrics --json " + db);
+  ASSERT_EQ(m.status, 0) << m.out;
+  EXPECT_NEAR(nlohmann::json::parse(m.out)["open_shutter_fraction"].get<double>(), db_osf, 1e-9);
   const auto cols = rows(db, "SELECT name FROM pragma_table_info('observations')");
   for (const char* c : kColumns) EXPECT_NE(std::find(cols.begin(), cols.end(), c), cols.end()) << c;
   const auto n = rows(db, "SELECT count(*) FROM observations");

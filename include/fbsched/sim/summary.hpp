@@ -15,8 +15,12 @@ struct Summary {
   std::int64_t visits = 0;
   std::array<std::int64_t, sky::kNumBands> band_visits{};
   int nights = 0, nights_observed = 0, nights_cloudy = 0, nights_down = 0;
-  double exposure_s = 0.0, open_s = 0.0;
+  double exposure_s = 0.0, open_s = 0.0, slew_visit_s = 0.0;
+  // The paper's open-shutter fraction (Table 5; REFERENCE.md section 10, as MAF computes it): exposure over
+  // slew plus visit time, the same figure `metrics` and the report print.
   double open_shutter_fraction = 0.0;
+  // Exposure over all the time the dome was open, idle waits included: a figure of its own.
+  double exposure_per_open_dome = 0.0;
   double median_airmass = 0.0;
   double visits_per_observed_night = 0.0;
   std::int64_t wfd_first = 0, wfd_paired = 0;  // WFD cells' first covering visits of a night, and paired ones
