@@ -4,8 +4,8 @@
 #   build/fbsched --config config/baseline.yaml simulate --years 10 --out baseline.db
 #   bench/baseline.sh            (ten years and the figures issue 25 asks for)
 # Every number's source is written beside it; none is fitted to the figures the survey is judged by.
-# Not modelled: the twilight near-Sun survey and targets of opportunity (issue 26), rubin's per-sequence
-# exposure times (the bands' exposures are used).
+# Not modelled: targets of opportunity (issue 26); deep drilling takes the bands' exposures, which are
+# rubin's (1 x 30 s, u 38 s) for its sequences too.
 footprint:
   # Rolling as in the v4/v5 baseline (make_rolling_footprints: nslice 2, scale 0.9, 3 cycles, 2 uniform
   # seasons first and 6 last, uniform seasons between cycles; REFERENCE.md section 12).
@@ -123,6 +123,11 @@ deep_drilling:
       - {steps: [{band: y, visits: 2}]}
       - {steps: [{band: g, visits: 2}, {band: i, visits: 2}]}
       - {steps: [{band: r, visits: 2}, {band: z, visits: 2}]}
+twilight_near_sun:
+  # rubin's twilight near-Sun survey (generate_twilight_near_sun; REFERENCE.md section 12) with the
+  # baseline's own settings: riz, 15 s, airmass 2, elongation 60 deg, 4 visits 5 min apart, every 4th night.
+  enabled: true
+  night_every: 4
 bands:
   # One exposure a visit, 30 s, and 38 s in u (rubin_scheduler example/lsst_surveys.py NEXP = U_NEXP = 1,
   # EXPTIME 30, U_EXPTIME 38; the v4/v5 baselines): one shutter open/close and no readout inside a visit.

@@ -329,6 +329,26 @@ deep_drilling:
   # rubin's four sequences.
   fields: []
 
+twilight_near_sun:
+  # The twilight near-Sun survey (issue 26) after rubin_scheduler's generate_twilight_near_sun
+  # (example/lsst_surveys.py; REFERENCE.md section 12): in the bright end of each twilight, one short
+  # exposure a visit of the footprint near the ecliptic towards the Sun, each field visited `repeats` times
+  # `gap_min` apart (moving near-Earth objects); an interruption of the policy, recorded with
+  # observation_reason twilight_near_sun. Off in the paper's survey; config/baseline.yaml runs it.
+  enabled: false
+  bands: [r, i, z]
+  exposure_s: 15.0           # one exposure of 15 s (nexp 1, exptime 15)
+  airmass_max: 2.0           # max_airmass 2 (the SCOC recommends 3)
+  elongation_max_deg: 60.0   # max_elong 60: at most this far from the Sun
+  moon_avoidance_deg: 30.0   # rubin's safety masks' Moon avoidance
+  sun_alt_min_deg: -14.8     # on while the Sun is above this (CloseToTwilightBasisFunction) ...
+  morning_min: 25.0          # ... or the morning's end of night (-12 deg) is at most this far (time_to_12deg)
+  night_every: 1             # nights whose index is a multiple of this (night_pattern)
+  repeats: 4                 # n_repeat
+  gap_min: 5.0               # ideal_pair_time
+  ecl_lat_max_deg: 40.0      # the area (utils/footprints.py ecliptic_area): |ecliptic latitude| < 40 deg ...
+  dec_max_deg: 30.0          # ... and dec < 30 deg, inside the footprint
+
 sim:
   # Conditions (alt/az, sky brightness, m5 of every cell) are refreshed when this much time has passed; the
   # chosen visit's own record is always computed exactly at its start.

@@ -91,6 +91,19 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
     row("rolling: low / uniform season", rolling("low_to_uniform"));
     row("rolling: strips' r depth spread", rolling("strip_r_coadd_spread"));
   }
+  if (runs[0].contains("twilight_near_sun")) {
+    auto tw = [](const char* k) {
+      return [k](const nlohmann::json& j) {
+        return j.contains("twilight_near_sun") ? j["twilight_near_sun"][k] : nlohmann::json(nullptr);
+      };
+    };
+    row("twilight near-Sun visits", tw("visits"));
+    row("twilight visits a year", tw("visits_per_year"), "{:.0f}");
+    row("twilight elongation med (deg)", tw("solar_elongation_median_deg"), "{:.1f}");
+    row("twilight elongation p90 (deg)", tw("solar_elongation_p90_deg"), "{:.1f}");
+    row("twilight airmass median", tw("airmass_median"));
+    row("twilight airmass p90", tw("airmass_p90"));
+  }
   fmt::print("\nCo-added depth by region, median / variance (paper Table 6 layout)\n");
   // A region of the first survey the second's footprint lacks (another footprint) prints as "-".
   auto region = [](const nlohmann::json& j, const std::string& r, const std::string& k, const char* field) {

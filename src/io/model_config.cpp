@@ -438,6 +438,35 @@ void dd_fields_from(const ConfigView& d, const sky::FootprintSpec& fp, scheduler
   }
 }
 
+// The twilight near-Sun survey (twilight_near_sun; issue 26).
+void twilight_from(const ConfigView& t, scheduler::TwilightNearSunParams& tw) {
+  tw.enabled = t.flag("enabled");
+  tw.bands.clear();
+  for (const std::string& name : t.texts("bands")) {
+    int b = -1;
+    try {
+      b = sky::band_index(sky::band_from_name(name));
+    } catch (const Error& e) {
+      t.fail("bands", e.what());
+    }
+    if (std::find(tw.bands.begin(), tw.bands.end(), b) != tw.bands.end())
+      t.fail("bands", fmt::format("'{}' given twice", name));
+    tw.bands.push_back(b);
+  }
+  if (tw.enabled && tw.bands.empty()) t.fail("bands", "give at least one band");
+  tw.exposure_s = t.number("exposure_s", 1.0, 3600.0);
+  tw.airmass_max = t.number("airmass_max", 1.0, 10.0);
+  tw.elongation_max_deg = t.number("elongation_max_deg", 0.0, 180.0);
+  tw.moon_avoidance_deg = t.number("moon_avoidance_deg", 0.0, 180.0);
+  tw.sun_alt_min_deg = t.number("sun_alt_min_deg", -90.0, 0.0);
+  tw.morning_min = t.number("morning_min", 0.0, 720.0);
+  tw.night_every = t.integer("night_every", 1, 3650);
+  tw.repeats = t.integer("repeats", 1, 100);
+  tw.gap_min = t.number("gap_min", 0.0, 720.0);
+  tw.ecl_lat_max_deg = t.number("ecl_lat_max_deg", 0.0, 90.0);
+  tw.dec_max_deg = t.number("dec_max_deg", -90.0, 90.0);
+}
+
 }  // namespace
 
 scheduler::SchedulerParams scheduler_params_from(const Config& c) {
@@ -504,6 +533,7 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
   p.deep_drilling.sequence = dd_sequence_from(d);
   p.deep_drilling.wait_for_band = d.flag("wait_for_band");
   p.deep_drilling.wait_margin_min = d.number("wait_margin_min", 0.0, 600.0);
+  twilight_from(c["twilight_near_sun"], p.twilight);
   p.rolling = rolling_from(c["footprint"]["rolling"], fp);
   dd_fields_from(d, fp, p.deep_drilling);
   p.validate();

@@ -63,8 +63,9 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
   auto opt = [&](const char* c) { return cols.count(c) ? std::string(c) : std::string("NULL"); };
   const std::string sql = fmt::format(
       "SELECT rowid, fieldRA, fieldDec, observationStartMJD, visitExposureTime, {}, airmass, fiveSigmaDepth, "
-      "night, {}, {}, {}, {}, {} FROM observations ORDER BY observationStartMJD, rowid",
-      band_col, opt("seeingFwhmEff"), opt("altitude"), opt("azimuth"), opt("slewTime"), opt("visitTime"));
+      "night, {}, {}, {}, {}, {}, {}, {} FROM observations ORDER BY observationStartMJD, rowid",
+      band_col, opt("seeingFwhmEff"), opt("altitude"), opt("azimuth"), opt("slewTime"), opt("visitTime"),
+      opt("solarElong"), opt("observation_reason"));
   sqlite3_stmt* s = nullptr;
   if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK)
     throw Error(fmt::format("{}: {}", path, sqlite3_errmsg(db)));
@@ -97,6 +98,8 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
       const double az = row.real(11, sim::rule("azimuth"), true);
       const double slew = row.real(12, sim::rule("slewTime"), true);
       const double visit = row.real(13, sim::rule("visitTime"), true);
+      const double elong = row.real(14, sim::rule("solarElong"), true);
+      const bool twilight = row.text(15, "observation_reason").find("twilight_near_sun") != std::string::npos;
       t.ra_deg.push_back(ra);
       t.dec_deg.push_back(dec);
       t.mjd.push_back(mjd);
@@ -110,6 +113,8 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
       t.az_deg.push_back(az);
       t.slew_s.push_back(slew);
       t.visit_s.push_back(visit);
+      t.solar_elong_deg.push_back(elong);
+      t.twilight.push_back(twilight ? 1 : 0);
     } catch (const BadRow& e) {
       if (!options.skip_bad_rows) throw;
       if (t.skipped_rows++ == 0) t.first_skipped = e.what();

@@ -143,6 +143,34 @@ SurveyMetrics::Rolling rolling_figures(const VisitTable& t, const MetricsParams&
   return out;
 }
 
+// The twilight near-Sun survey's visits, when the table marks them.
+std::optional<SurveyMetrics::Twilight> twilight_of(const VisitTable& t) {
+  if (t.twilight.size() != t.size() || t.solar_elong_deg.size() != t.size()) return std::nullopt;
+  std::vector<double> elong, airmass;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!t.twilight[i]) continue;
+    if (std::isfinite(t.solar_elong_deg[i])) elong.push_back(t.solar_elong_deg[i]);
+    airmass.push_back(t.airmass[i]);
+  }
+  if (airmass.empty()) return std::nullopt;
+  auto quantile = [](std::vector<double> v, double q) {
+    if (v.empty()) return static_cast<double>(NAN);
+    const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+  };
+  SurveyMetrics::Twilight w;
+  w.visits = static_cast<long>(airmass.size());
+  // Per year over the survey's span in nights (the last night's index + 1).
+  const int nights = *std::max_element(t.night.begin(), t.night.end()) + 1;
+  w.per_year = static_cast<double>(w.visits) * 365.25 / nights;
+  w.elong_median_deg = quantile(elong, 0.5);
+  w.elong_p90_deg = quantile(elong, 0.9);
+  w.airmass_median = quantile(airmass, 0.5);
+  w.airmass_p90 = quantile(airmass, 0.9);
+  return w;
+}
+
 }  // namespace
 
 SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
@@ -268,6 +296,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     }
   }
   close_night();
+  m.twilight = twilight_of(t);
   m.visits_per_night.assign(t.size() ? max_night + 1 : 0, 0);
   for (int nt : t.night)
     if (nt >= 0) ++m.visits_per_night[nt];

@@ -61,6 +61,15 @@ nlohmann::json to_json(const SurveyMetrics& m) {
     dd[name] = f;
   }
   j["dd_visits"] = dd;
+  if (m.twilight) {
+    const auto& w = *m.twilight;
+    j["twilight_near_sun"] = {{"visits", w.visits},
+                              {"visits_per_year", num(w.per_year)},
+                              {"solar_elongation_median_deg", num(w.elong_median_deg)},
+                              {"solar_elongation_p90_deg", num(w.elong_p90_deg)},
+                              {"airmass_median", num(w.airmass_median)},
+                              {"airmass_p90", num(w.airmass_p90)}};
+  }
   if (m.rolling) {
     const auto& r = *m.rolling;
     nlohmann::json depth = nlohmann::json::array();

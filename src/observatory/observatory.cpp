@@ -214,8 +214,11 @@ double Observatory::exposure_time_s(int band) const {
 }
 
 double Observatory::visit_time_s(int band) const {
-  const int n = params_.nexp[band];
-  return exposure_time_s(band) + n * params_.shutter_s + (n - 1) * params_.readout_s;
+  return visit_time_s(params_.exposure_s[band], params_.nexp[band]);
+}
+
+double Observatory::visit_time_s(double exposure_s, int nexp) const {
+  return nexp * exposure_s + nexp * params_.shutter_s + (nexp - 1) * params_.readout_s;
 }
 
 BandMask Observatory::filters_for_illumination(double illumination) const {

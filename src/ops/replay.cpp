@@ -34,6 +34,7 @@ scheduler::DecisionKind kind_from(const std::string& s) {
   if (s == "survey") return scheduler::DecisionKind::survey;
   if (s == "pair") return scheduler::DecisionKind::pair;
   if (s == "deep_drilling") return scheduler::DecisionKind::deep_drilling;
+  if (s == "twilight_near_sun") return scheduler::DecisionKind::twilight_near_sun;
   throw Error(fmt::format("the service answered an unknown decision kind '{}'", s));
 }
 

@@ -136,9 +136,10 @@ scheduler::Decision Service::decision_from_id(const ParsedDecisionId& id) const 
   d.cell = id.cell;
   d.band = id.band;
   d.dd_field = id.dd_field;
-  d.kind = id.kind == "pair"            ? scheduler::DecisionKind::pair
-           : id.kind == "deep_drilling" ? scheduler::DecisionKind::deep_drilling
-                                        : scheduler::DecisionKind::survey;
+  d.kind = id.kind == "pair"                ? scheduler::DecisionKind::pair
+           : id.kind == "deep_drilling"     ? scheduler::DecisionKind::deep_drilling
+           : id.kind == "twilight_near_sun" ? scheduler::DecisionKind::twilight_near_sun
+                                            : scheduler::DecisionKind::survey;
   if (d.cell < 0 || d.cell >= model_->grid.size() || d.dd_field < -1 ||
       d.dd_field >= model_->footprint.num_dd_fields())
     throw RequestError(422, "field 'decision_id': names a cell or field outside this survey");
@@ -282,8 +283,9 @@ json Service::next(const json& request) {
   v["fieldDec"] = astro::rad2deg(d.dec_rad);
   v["ra_rad"] = d.ra_rad;  // exact, for a client that computes with them
   v["dec_rad"] = d.dec_rad;
-  v["visitExposureTime"] = obs.exposure_time_s(d.band);
-  v["numExposures"] = obs.params().nexp[d.band];
+  // A visit with an exposure of its own (the twilight near-Sun survey's) says so.
+  v["visitExposureTime"] = std::isnan(d.exposure_s) ? obs.exposure_time_s(d.band) : d.exposure_s;
+  v["numExposures"] = std::isnan(d.exposure_s) ? obs.params().nexp[d.band] : 1;
   v["rotSkyPos"] =
       astro::rad2deg(observatory::Observatory::rot_sky_for_tel(tel.rot_tel_rad, pc.parallactic_rad));
   v["scheduler_note"] = d.kind == scheduler::DecisionKind::pair ? std::string("pair") : d.note;

@@ -40,6 +40,7 @@ void FeatureState::start_night(int night_index, double night_start_mjd) {
   // "Before tonight" is the last visit before this night began: everything so far.
   before_tonight_ = last_;
   for (auto& d : dd_tonight_) d.fill(0);
+  twilight_tonight_.clear();
   night_index_ = night_index;
   night_start_mjd_ = night_start_mjd;
   for (int b = 0; b < sky::kNumBands; ++b)
@@ -48,8 +49,8 @@ void FeatureState::start_night(int night_index, double night_start_mjd) {
   ++version_;
 }
 
-void FeatureState::add_visit(double mjd, int band, double m5, std::span<const int> cells, int centre,
-                             int dd) {
+void FeatureState::add_visit(double mjd, int band, double m5, std::span<const int> cells, int centre, int dd,
+                             bool twilight) {
   if (band < 0 || band >= sky::kNumBands)
     throw Error(fmt::format("feature state: band {} out of range", band));
   // A visit's centre cell (-1: none) and deep drilling field (-1: none) come from the scheduler or, on a
@@ -87,6 +88,14 @@ void FeatureState::add_visit(double mjd, int band, double m5, std::span<const in
   if (dd >= 0) {
     dd_last_night_[dd][band] = night_index_;
     ++dd_tonight_[dd][band];
+  }
+  if (twilight && centre >= 0) {
+    auto it = std::find_if(twilight_tonight_.begin(), twilight_tonight_.end(),
+                           [&](const TwilightField& f) { return f.cell == centre; });
+    if (it == twilight_tonight_.end())
+      it = twilight_tonight_.insert(twilight_tonight_.end(), {centre, 0, kNever});
+    ++it->visits;
+    it->last_mjd = mjd;
   }
   last_cell_ = centre;
   last_mjd_ = mjd;

@@ -32,6 +32,15 @@ void SchedulerParams::validate() const {
   }
   if (!(deep_drilling.wait_margin_min >= 0.0 && std::isfinite(deep_drilling.wait_margin_min)))
     fail("deep drilling wait margin must be finite and not negative");
+  const TwilightNearSunParams& tw = twilight;
+  for (int b : tw.bands)
+    if (b < 0 || b >= sky::kNumBands) fail(fmt::format("twilight near-Sun band {} out of range", b));
+  if (tw.enabled && tw.bands.empty()) fail("the twilight near-Sun survey needs at least one band");
+  if (!(tw.exposure_s > 0.0 && std::isfinite(tw.exposure_s)))
+    fail("twilight near-Sun exposure must be positive");
+  if (tw.repeats < 1 || tw.night_every < 1)
+    fail("twilight near-Sun repeats and night_every must be at least 1");
+  if (!(tw.gap_min >= 0.0 && tw.airmass_max >= 1.0)) fail("twilight near-Sun gap or airmass out of range");
   for (std::size_t k = 0; k < deep_drilling.fields.size(); ++k) {
     const DDFieldPlan& f = deep_drilling.fields[k];
     if (f.with >= static_cast<int>(deep_drilling.fields.size()) || f.with == static_cast<int>(k))

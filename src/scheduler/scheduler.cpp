@@ -32,6 +32,8 @@ const char* kind_name(DecisionKind kind) {
       return "pair";
     case DecisionKind::deep_drilling:
       return "deep_drilling";
+    case DecisionKind::twilight_near_sun:
+      return "twilight_near_sun";
   }
   return "";
 }
@@ -126,6 +128,7 @@ Scheduler::Scheduler(const sky::SkyGrid& grid, const sky::Footprint& footprint,
     dd_ha_limit_rad_.push_back(cos_h <= -1.0 ? astro::kPi : (cos_h >= 1.0 ? 0.0 : std::acos(cos_h)));
   }
   dd_plans_ = model_.params.deep_drilling.resolved(footprint.num_dd_fields());
+  init_twilight_near_sun();
   ctx_.model = &model_;
   ctx_.seed = seed;
   ctx_.set_num_cells(n);
@@ -352,6 +355,8 @@ Decision Scheduler::decide(const DecisionInput& in) {
   Decision out;
   // A deep drilling sequence that is due pre-empts the policy (paper section 4.2).
   if (deep_drilling(in, out)) return out;
+  // So does the twilight near-Sun survey in the bright end of twilight (issue 26).
+  if (twilight_near_sun(in, out)) return out;
   // Feasibility (paper Table 4 and the masks): what each constraint excluded goes into the explanation.
   apply_constraints(in, out.explanation);
   collect_feasible();

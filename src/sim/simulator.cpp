@@ -14,6 +14,7 @@
 #include "fbsched/astro/ephemeris.hpp"
 #include "fbsched/astro/frame.hpp"
 #include "fbsched/sim/record_rules.hpp"
+#include "fbsched/sky/depth.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/random.hpp"
 
@@ -131,7 +132,8 @@ void Simulator::replay(const std::vector<sim::VisitRow>& visits, const std::vect
     fov_.clear();
     m_.grid.query_disc(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg), fov, fov_);
     state_.add_visit(v.mjd, sky::band_index(sky::band_from_name({v.band})), v.m5, fov_, ex[i].cell,
-                     ex[i].dd_field);
+                     ex[i].dd_field,
+                     ex[i].kind == scheduler::kind_name(scheduler::DecisionKind::twilight_near_sun));
     next_id_ = v.id + 1;
   }
 }
@@ -343,7 +345,8 @@ bool Simulator::execute(scheduler::Decision& d) {
       return false;
     }
   }
-  const double visit_s = obs.visit_time_s(d.band);
+  const double visit_s =
+      std::isnan(d.exposure_s) ? obs.visit_time_s(d.band) : obs.visit_time_s(d.exposure_s, 1);
   const double t_start = n.t + s.slew_s / 86400.0, t_end = t_start + visit_s / 86400.0;
   if (t_end > n.end) {
     n.r.row.open_s += (n.end - n.t) * 86400.0;
@@ -380,12 +383,19 @@ sim::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observato
   v.ra_deg = deg(d.ra_rad);
   v.dec_deg = deg(d.dec_rad);
   v.mjd = t_start;
-  v.exposure_s = obs.exposure_time_s(d.band);
+  v.exposure_s = std::isnan(d.exposure_s) ? obs.exposure_time_s(d.band) : d.exposure_s;
   v.band = sky::kBandNames[d.band];
   // The rotator where the slew leaves it (the same as before it without rotator dithers).
   v.rot_sky_deg = deg(observatory::Observatory::rot_sky_for_tel(s.rot_tel_rad, pc.parallactic_rad));
-  v.nexp = obs.params().nexp[d.band];
+  v.nexp = std::isnan(d.exposure_s) ? obs.params().nexp[d.band] : 1;
   fill_conditions(v, pc, f_start, d.ra_rad, d.dec_rad, d.band);
+  if (!std::isnan(d.exposure_s)) {
+    // A visit with an exposure of its own: its depth from the same sky, seeing and airmass (REFERENCE.md
+    // section 4's flat-SED m5 for one exposure of that length).
+    const sky::BandParams& bp = m_.conditions.params().bands[d.band];
+    v.m5 = sky::m5_flat_sed(bp, pc.sky_mag[d.band], pc.fwhm_eff_arcsec[d.band], pc.airmass, d.exposure_s, 1,
+                            m_.conditions.params().cloud_extinction_mag_per_unit * pc.cloud);
+  }
   v.night = n.r.row.night;
   v.slew_s = s.slew_s;
   v.visit_s = visit_s;
@@ -393,9 +403,11 @@ sim::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observato
       std::isnan(n.prev_ra) ? 0.0 : deg(astro::separation(n.prev_ra, n.prev_dec, d.ra_rad, d.dec_rad));
   v.cum_tel_az_deg = deg(s.cumaz_rad);
   v.rot_tel_deg = deg(s.rot_tel_rad);
-  v.note = d.kind == scheduler::DecisionKind::deep_drilling ? d.note
-           : d.kind == scheduler::DecisionKind::pair        ? "pair"
-                                                            : "";
+  v.note =
+      d.kind == scheduler::DecisionKind::deep_drilling || d.kind == scheduler::DecisionKind::twilight_near_sun
+          ? d.note
+      : d.kind == scheduler::DecisionKind::pair ? "pair"
+                                                : "";
   v.target_name =
       d.kind == scheduler::DecisionKind::deep_drilling ? m_.footprint.dd_field(d.dd_field).name : "";
   v.reason = scheduler::kind_name(d.kind);
@@ -412,7 +424,8 @@ void Simulator::record(const scheduler::Decision& d, sim::VisitRow v, double alt
   const sim::ExplanationRow e = explanation_row(d, v.id, params_.explanations);
   fov_.clear();
   m_.grid.query_disc(d.ra_rad, d.dec_rad, astro::deg2rad(obs.params().fov_radius_deg), fov_);
-  state_.add_visit(v.mjd, d.band, v.m5, fov_, d.cell, d.dd_field);
+  state_.add_visit(v.mjd, d.band, v.m5, fov_, d.cell, d.dd_field,
+                   d.kind == scheduler::DecisionKind::twilight_near_sun);
   // The telescope tracks during the exposure: it ends where the target is at t_end.
   const astro::AltAz end_aa =
       astro::altaz_from_icrs(astro::advance_frame(cur_->frame, t_end), d.ra_rad, d.dec_rad);

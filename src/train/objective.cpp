@@ -78,6 +78,8 @@ metrics::VisitTable table_of(const EpisodeResult& e) {
     t.visit_s.push_back(v.visit_s);
     t.band.push_back(static_cast<std::int8_t>(sky::band_index(sky::band_from_name({v.band}))));
     t.night.push_back(v.night);
+    t.solar_elong_deg.push_back(v.solar_elong);
+    t.twilight.push_back(v.reason == "twilight_near_sun" ? 1 : 0);
   }
   return t;
 }

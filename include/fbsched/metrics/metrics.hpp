@@ -90,6 +90,14 @@ struct SurveyMetrics {
   std::optional<Rolling> rolling;
   // Deep drilling visits per field (by the field whose field of view holds the visit's centre) and band.
   std::map<std::string, std::array<long, sky::kNumBands>> dd_visits;
+  // The twilight near-Sun survey's visits (observation_reason twilight_near_sun; issue 26): how many, per
+  // year of the survey's span, and their solar elongation and airmass (medians and 90th percentiles).
+  struct Twilight {
+    long visits = 0;
+    double per_year = NAN;
+    double elong_median_deg = NAN, elong_p90_deg = NAN, airmass_median = NAN, airmass_p90 = NAN;
+  };
+  std::optional<Twilight> twilight;  // only for a survey with such visits
 };
 
 SurveyMetrics compute_metrics(const VisitTable& visits, const MetricsParams& params);

@@ -12,6 +12,10 @@ struct VisitTable {
       visit_s;
   std::vector<std::int8_t> band;  // 0..5 (u..y)
   std::vector<int> night;
+  // observation_reason is the twilight near-Sun survey's (rubin's and fbsched's "twilight_near_sun"), and the
+  // solar elongation (deg; NaN where the database has none).
+  std::vector<std::uint8_t> twilight;
+  std::vector<double> solar_elong_deg;
   // Rows left out under ReadOptions::skip_bad_rows, and the message of the first.
   std::size_t skipped_rows = 0;
   std::string first_skipped;

@@ -85,6 +85,8 @@ class Observatory {
   // exptime + nexp * shutter + (nexp - 1) * readout = 34 s for 2 x 15 s).
   double exposure_time_s(int band) const;
   double visit_time_s(int band) const;
+  // A visit of nexp exposures of exposure_s each (a visit with an exposure of its own).
+  double visit_time_s(double exposure_s, int nexp) const;
 
   // The filters to load for a night whose Moon illumination at sunset is illumination (0..1).
   BandMask filters_for_illumination(double illumination) const;

@@ -27,8 +27,10 @@ class FeatureState {
   void start_night(int night_index, double night_start_mjd);
 
   // A visit at mjd in band with depth m5, covering cells (its field of view, centre included); centre is the
-  // decision cell (constraint 5) and dd the deep drilling field it belongs to (or -1).
-  void add_visit(double mjd, int band, double m5, std::span<const int> cells, int centre, int dd = -1);
+  // decision cell (constraint 5) and dd the deep drilling field it belongs to (or -1); twilight: a visit of
+  // the twilight near-Sun survey.
+  void add_visit(double mjd, int band, double m5, std::span<const int> cells, int centre, int dd = -1,
+                 bool twilight = false);
 
   int num_cells() const { return num_cells_; }
   int night_index() const { return night_index_; }
@@ -69,13 +71,20 @@ class FeatureState {
   const std::vector<std::uint8_t>& cell_visits_tonight() const { return cell_tonight_; }
   const std::vector<double>& cell_last_tonight_mjd() const { return cell_last_tonight_; }
 
-  // Deep drilling: the night the last sequence of field dd began (INT32_MIN if never), visits tonight per
-  // band.
-  // The last night field dd was visited (INT_MIN: never), in any band or in one.
+  // Deep drilling: the last night field dd was visited (INT_MIN: never), in any band or in one; its visits
+  // tonight per band.
   int dd_last_night(int dd) const;
   int dd_last_night(int dd, int band) const { return dd_last_night_[dd][band]; }
   int dd_visits_tonight(int dd, int band) const { return dd_tonight_[dd][band]; }
   int dd_total_tonight(int dd) const;
+
+  // The twilight near-Sun survey's fields tonight (by centre cell), in the order they were begun.
+  struct TwilightField {
+    int cell = -1;
+    int visits = 0;
+    double last_mjd = kNever;
+  };
+  const std::vector<TwilightField>& twilight_tonight() const { return twilight_tonight_; }
 
  private:
   int num_cells_;
@@ -101,6 +110,7 @@ class FeatureState {
   std::vector<int> touched_;  // pairs visited tonight, for a cheap reset
   std::vector<std::array<int, sky::kNumBands>> dd_last_night_;
   std::vector<std::array<int, sky::kNumBands>> dd_tonight_;
+  std::vector<TwilightField> twilight_tonight_;
 };
 
 }  // namespace fbsched::scheduler

@@ -70,6 +70,26 @@ struct DeepDrillingParams {
   }
 };
 
+// The twilight near-Sun survey (issue 26; rubin_scheduler example/lsst_surveys.py
+// generate_twilight_near_sun): in the bright end of twilight, short visits of the footprint near the ecliptic
+// towards the Sun, each field repeated a few minutes apart (moving near-Earth objects), an interruption of
+// the policy as deep drilling is.
+struct TwilightNearSunParams {
+  bool enabled = false;
+  std::vector<int> bands;    // band indices, in order of preference after the one in the beam
+  double exposure_s = 15.0;  // one exposure of this length a visit
+  double airmass_max = 2.0;
+  double elongation_max_deg = 60.0;  // at most this far from the Sun
+  double moon_avoidance_deg = 30.0;
+  double sun_alt_min_deg = -14.8;  // on while the Sun is above this ...
+  double morning_min = 25.0;       // ... or the morning's night end is at most this far
+  int night_every = 1;             // on nights whose index is a multiple of this
+  int repeats = 4;                 // visits of each field a night
+  double gap_min = 5.0;            // between two visits of a field
+  double ecl_lat_max_deg = 40.0;   // the area: |ecliptic latitude| below this (rubin's ecliptic_area) ...
+  double dec_max_deg = 30.0;       // ... south of this, inside the footprint
+};
+
 struct SchedulerParams {
   // The linear policy: basis functions by registered name, and their weights theta (same order).
   std::vector<std::string> basis_functions;
@@ -108,7 +128,8 @@ struct SchedulerParams {
   }
   int explain_top_k = 0;  // candidates kept in each decision's explanation besides the chosen one
   DeepDrillingParams deep_drilling;
-  sky::RollingParams rolling;  // footprint.rolling: time-dependent targets of the footprint deficit
+  TwilightNearSunParams twilight;  // config section twilight_near_sun
+  sky::RollingParams rolling;      // footprint.rolling: time-dependent targets of the footprint deficit
 
   void validate() const;
 };

@@ -5,6 +5,7 @@
 // the memoryless policy simply resumes. Every decision carries its explanation.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -32,7 +33,7 @@ struct Explanation {
   int feasible = 0;
 };
 
-enum class DecisionKind : std::uint8_t { none, survey, pair, deep_drilling };
+enum class DecisionKind : std::uint8_t { none, survey, pair, deep_drilling, twilight_near_sun };
 const char* kind_name(DecisionKind kind);
 
 struct Decision {
@@ -41,6 +42,9 @@ struct Decision {
   int cell = -1, band = -1;
   double ra_rad = 0.0, dec_rad = 0.0;  // the pointing (the cell centre, dithered if configured)
   int dd_field = -1;
+  // The visit's own exposure (one exposure of this length; the twilight near-Sun survey's 15 s); NaN: the
+  // band's configured exposures.
+  double exposure_s = std::numeric_limits<double>::quiet_NaN();
   std::string note;      // e.g. "DD:COSMOS" or "pair"
   std::string why_none;  // with no feasible pair: which constraints excluded what
   Explanation explanation;
@@ -97,6 +101,8 @@ class Scheduler {
   void cell_features(const DecisionInput& in, std::span<const int> cells);
   void compute_slews(const std::vector<int>& cells);
   bool deep_drilling(const DecisionInput& in, Decision& out);
+  bool twilight_near_sun(const DecisionInput& in, Decision& out);  // twilight_near_sun.cpp
+  void init_twilight_near_sun();
   // The steps of decide(): feasibility by the constraints in order (exclusions and counts into ex); the
   // feasible pairs into pairs_; the pair-tracking process (true: pairs_ narrowed to one due pair); the reason
   // when nothing is feasible; Phi and cost of every feasible pair and the index of the argmin; the
@@ -120,6 +126,8 @@ class Scheduler {
   std::vector<DDFieldPlan> dd_plans_;  // each field's sequences, resolved (params.deep_drilling.resolved)
   std::vector<double>
       dd_ha_limit_rad_;      // the hour angle at which each field passes airmass_max (0: never up)
+  std::vector<int> twilight_cells_;  // the footprint's cells the twilight near-Sun survey may visit
+  std::vector<int> twilight_pick_;   // scratch: one decision's candidates
   int snapshot_prefix_ = 0;  // the leading constraints that are snapshot_only()
 
   // The snapshot constraints' result, kept for the decisions of the same snapshot.
