@@ -13,6 +13,7 @@
 #include "fbsched/io/run_info.hpp"
 #include "fbsched/ops/request.hpp"
 #include "fbsched/sim/record_rules.hpp"
+#include "fbsched/sky/depth.hpp"
 #include "fbsched/util/files.hpp"
 #include "fbsched/util/limits.hpp"
 
@@ -294,7 +295,13 @@ json Service::next(const json& request) {
   v["dd_field"] = d.dd_field;
   v["expected_slew_s"] = s.reachable() ? json(s.slew_s) : json(nullptr);
   v["unreachable"] = s.reachable() ? json(nullptr) : json(observatory::reason_name(s.reason));
-  v["expected_m5"] = finite_or_null(pc.m5[d.band]);
+  double m5 = pc.m5[d.band];
+  if (!std::isnan(d.exposure_s) && std::isfinite(m5)) {
+    const sky::ConditionsParams& cp = model_->conditions.params();
+    m5 = sky::m5_flat_sed(cp.bands[d.band], pc.sky_mag[d.band], pc.fwhm_eff_arcsec[d.band], pc.airmass,
+                          d.exposure_s, 1, cp.cloud_extinction_mag_per_unit * pc.cloud);
+  }
+  v["expected_m5"] = finite_or_null(m5);
   v["expected_airmass"] = finite_or_null(pc.airmass);
   out["visit"] = v;
   out["explanation"] = decision_explanation(d, theta, sim_->scheduler());
