@@ -335,8 +335,15 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
         nv.push_back(count[b][c]);
         if (count[b][c] > 0 && std::isfinite(m.coadd_map[b][c])) depth.push_back(m.coadd_map[b][c]);
       }
+      rs.bands[b].cells_visited = static_cast<int>(depth.size());
       rs.bands[b].coadd = distribution(std::move(depth));
       rs.bands[b].visits = distribution(std::move(nv));
+    }
+    for (int c = 0; c < n; ++c) {
+      if (m.region_of_cell[c] != r) continue;
+      bool any = false;
+      for (int b = 0; b < sky::kNumBands; ++b) any = any || count[b][c] > 0;
+      rs.cells_visited += any;
     }
     rs.pair_fraction_median = median_of(pf);
     rs.internight_gap_median_d = median_of(gaps);

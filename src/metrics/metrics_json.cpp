@@ -30,15 +30,15 @@ nlohmann::json to_json(const SurveyMetrics& m) {
     nlohmann::json jr;
     for (int b = 0; b < sky::kNumBands; ++b) {
       const auto& rb = r.bands[b];
-      jr[std::string(1, sky::kBandNames[b])] = {{"coadd_median", num(rb.coadd.median)},
-                                                {"coadd_variance", num(rb.coadd.variance)},
-                                                {"visits_median", num(rb.visits.median)},
-                                                {"visits_p5", num(rb.visits.p5)},
-                                                {"visits_p95", num(rb.visits.p95)}};
+      jr[std::string(1, sky::kBandNames[b])] = {
+          {"coadd_median", num(rb.coadd.median)},   {"coadd_variance", num(rb.coadd.variance)},
+          {"visits_median", num(rb.visits.median)}, {"visits_p5", num(rb.visits.p5)},
+          {"visits_p95", num(rb.visits.p95)},       {"cells_visited", rb.cells_visited}};
     }
     jr["pair_fraction_median"] = num(r.pair_fraction_median);
     jr["internight_gap_median_days"] = num(r.internight_gap_median_d);
     jr["cells"] = r.cells;
+    jr["cells_visited"] = r.cells_visited;
     j["regions"][name] = jr;
   }
   nlohmann::json gaps = nlohmann::json::array();

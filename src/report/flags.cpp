@@ -39,6 +39,30 @@ std::vector<std::string> survey_flags(const nlohmann::json& m, int nights, std::
       flags.push_back(
           fmt::format("Only {:.2f} of WFD g/r/i visits have a pair in the window (median per cell).", pairs));
   }
+  // A footprint region whose cells are partly never visited over a year or more (NES north of about +18 deg
+  // never rises above the airmass limit): the survey leaves part of its own footprint out.
+  if (nights >= 365)
+    for (auto r = m["regions"].begin(); r != m["regions"].end(); ++r) {
+      if (r.key() == "DD") continue;
+      const int cells = r.value().value("cells", 0), visited = r.value().value("cells_visited", cells);
+      if (cells > 0 && visited < 0.9 * cells)
+        flags.push_back(fmt::format("{:.0f}% of {} ({} of {} cells) was never visited.",
+                                    100.0 * (cells - visited) / cells, r.key(), cells - visited, cells));
+    }
+  // Deep drilling fields without a band over a year or more (their sequences lack it, or it never fits).
+  if (nights >= 365 && m.contains("dd_visits"))
+    for (auto f = m["dd_visits"].begin(); f != m["dd_visits"].end(); ++f) {
+      if (f.value().value("total", 0L) == 0) {
+        flags.push_back(fmt::format("Deep drilling field {} has no visit.", f.key()));
+        continue;
+      }
+      std::string missing;
+      for (char b : sky::kBandNames)
+        if (f.value().value(std::string(1, b), 0L) == 0)
+          missing += (missing.empty() ? "" : ", ") + std::string(1, b);
+      if (!missing.empty())
+        flags.push_back(fmt::format("Deep drilling field {} has no visit in {}.", f.key(), missing));
+    }
   if (skipped_rows > 0)
     flags.push_back(fmt::format("{} rows of the database were skipped as bad.", skipped_rows));
   return flags;

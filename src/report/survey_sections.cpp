@@ -179,8 +179,18 @@ std::string table6_html(const SurveyPage& p) {
     t6 += "<tr><td>" + r + "</td>";
     for (char b : sky::kBandNames) {
       const auto& y = x[std::string(1, b)];
-      t6 += fmt::format("<td>{} / {}<br><small>{} visits</small></td>", fmt_num(y["coadd_median"], "{:.2f}"),
-                        fmt_num(y["coadd_variance"], "{:.3f}"), fmt_num(y["visits_median"], "{:.0f}"));
+      // The depth is over the cells visited in the band, the visit count over all the region's cells: where
+      // some cells were never visited, say how many were, so a depth never stands beside "0 visits"
+      // unexplained.
+      const int cells = x.value("cells", 0), visited = y.value("cells_visited", cells);
+      const std::string sample =
+          visited < cells
+              ? fmt::format("; depth over {:.0f}% of cells", std::floor(100.0 * visited / std::max(cells, 1)))
+              : "";
+      t6 += fmt::format("<td>{} / {}<br><small>{} visits/cell{}</small></td>",
+                        visited > 0 ? fmt_num(y["coadd_median"], "{:.2f}") : std::string("no visit"),
+                        visited > 0 ? fmt_num(y["coadd_variance"], "{:.3f}") : std::string("-"),
+                        fmt_num(y["visits_median"], "{:.0f}"), sample);
     }
     t6 += fmt::format("<td>{}</td><td>{}</td></tr>\n", fmt_num(x["pair_fraction_median"]),
                       fmt_num(x["internight_gap_median_days"], "{:.1f}"));

@@ -49,3 +49,23 @@ TEST(Flags, MissingBandsRegionsAndPoorFiguresAreSaid) {
   EXPECT_EQ(f.size(), 6u);
   EXPECT_EQ(survey_flags(json{{"visits", 0}}, 10, 0), std::vector<std::string>{"The survey has no visits."});
 }
+
+// Issue 28: a ten-year survey that never visits part of a region (NES north of about +18 deg never rises above
+// the airmass limit), or whose deep drilling fields miss bands, does not read "nothing looks wrong".
+TEST(Flags, UnvisitedFootprintAndDeepDrillingGapsAreSaid) {
+  json m = good();
+  m["regions"]["NES"]["cells"] = 200;
+  m["regions"]["NES"]["cells_visited"] = 150;
+  m["regions"]["WFD"]["cells"] = 1000;
+  m["regions"]["WFD"]["cells_visited"] = 995;  // a few edge cells: no flag
+  m["dd_visits"]["COSMOS"] = {{"u", 0}, {"g", 5}, {"r", 5}, {"i", 5}, {"z", 5}, {"y", 0}, {"total", 20}};
+  m["dd_visits"]["XMM_LSS"] = {{"u", 1}, {"g", 5}, {"r", 5}, {"i", 5}, {"z", 5}, {"y", 1}, {"total", 22}};
+  const auto f = survey_flags(m, 3650, 0);
+  EXPECT_TRUE(has(f, "25% of NES (50 of 200 cells) was never visited.")) << f.size();
+  EXPECT_FALSE(has(f, "of WFD"));
+  EXPECT_TRUE(has(f, "Deep drilling field COSMOS has no visit in u, y."));
+  EXPECT_FALSE(has(f, "XMM_LSS"));
+  EXPECT_EQ(f.size(), 2u);
+  // A short survey has not yet had the chance: no such flags.
+  EXPECT_TRUE(survey_flags(m, 30, 0).empty());
+}

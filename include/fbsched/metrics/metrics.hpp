@@ -39,8 +39,9 @@ struct BandSummary {
 };
 
 struct RegionBand {
-  Distribution coadd;   // over the region's cells with any visit in the band
-  Distribution visits;  // visits per cell over all the region's cells
+  Distribution coadd;     // over the region's cells with any visit in the band
+  Distribution visits;    // visits per cell over all the region's cells
+  int cells_visited = 0;  // the region's cells with any visit in the band (the coadd's sample)
 };
 
 struct RegionSummary {
@@ -48,6 +49,7 @@ struct RegionSummary {
   double pair_fraction_median = NAN;  // over cells with g/r/i visits
   double internight_gap_median_d = NAN;
   int cells = 0;
+  int cells_visited = 0;  // with a visit in any band
 };
 
 struct SurveyMetrics {
