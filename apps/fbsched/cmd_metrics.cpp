@@ -61,7 +61,13 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
     row(k + " co-added depth median", [k](const auto& j) { return j["bands"][k]["coadd_median"]; });
   }
   fmt::print("\nStrategy: pairs, the SRD's area and depth, deep drilling\n");
-  row("same-night pairs in window", [](const auto& j) { return j["pairs"]["window_pairs"]; });
+  // The pair window of the metrics is MAF's pair-fraction convention (REFERENCE.md section 10), not the
+  // scheduler's W1-W2: the label says which.
+  const nlohmann::json& w = runs[0]["pairs"]["window_min"];
+  const std::string window = w.is_array() && w.size() == 2
+                                 ? fmt::format("{:g}-{:g} min", w[0].get<double>(), w[1].get<double>())
+                                 : "window";
+  row("same-night pairs " + window, [](const auto& j) { return j["pairs"]["window_pairs"]; });
   row("pairs in two bands (share)", [](const auto& j) { return j["pairs"]["two_band_share"]; });
   row(
       "pair gap median (min)", [](const auto& j) { return j["pairs"]["gap_median_min"]; }, "{:.1f}");
@@ -186,6 +192,15 @@ void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
       fmt::print("{}\n", j.dump(2));
     }
     return;
+  }
+  if (runs.size() == 2) {
+    // Surveys of different lengths differ for that reason alone (issue 28).
+    const double na = runs[0].value("nights", 0.0), nb = runs[1].value("nights", 0.0);
+    if (std::min(na, nb) < 0.8 * std::max(na, nb) && std::max(na, nb) - std::min(na, nb) >= 10.0)
+      fmt::print(stderr,
+                 "fbsched: warning: the two surveys span {:.0f} and {:.0f} nights: their figures differ for "
+                 "that reason alone\n",
+                 na, nb);
   }
   print_tables(runs, a.dbs);
   if (a.paper)

@@ -179,6 +179,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   const sky::Footprint fp(grid, p.footprint);
   const int n = grid.size();
   m.nside = p.nside;
+  m.pair_window_min = {p.pair_min_min, p.pair_max_min};
   m.visits = static_cast<long>(t.size());
   for (int r = 0; r < fp.num_regions(); ++r) m.region_names.push_back(fp.region(r).name);
   m.region_names.push_back("DD");

@@ -15,6 +15,7 @@ nlohmann::json num(double v) {
 nlohmann::json to_json(const SurveyMetrics& m) {
   nlohmann::json j;
   j["visits"] = m.visits;
+  j["nights"] = m.visits_per_night.size();  // the survey's span: the last night's index + 1
   j["open_shutter_fraction"] = num(m.open_shutter_fraction);
   j["median_airmass"] = num(m.median_airmass);
   j["median_fwhm_eff"] = num(m.median_fwhm_eff);
@@ -45,7 +46,8 @@ nlohmann::json to_json(const SurveyMetrics& m) {
   for (std::size_t k = 0; k < m.revisit_gap_counts.size(); ++k)
     gaps.push_back({{"from_min", m.revisit_gap_edges_min[k]}, {"count", m.revisit_gap_counts[k]}});
   j["same_night_revisit_gaps"] = gaps;
-  j["pairs"] = {{"window_pairs", m.window_pairs},
+  j["pairs"] = {{"window_min", {m.pair_window_min[0], m.pair_window_min[1]}},
+                {"window_pairs", m.window_pairs},
                 {"two_band_share", num(m.two_band_pair_share)},
                 {"gap_median_min", num(m.pair_gap_median_min)}};
   j["srd"] = {{"fo_area_deg2", num(m.fo_area_deg2)}, {"fo_nv", num(m.fo_nv)}};

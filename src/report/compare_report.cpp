@@ -41,6 +41,19 @@ std::string flags_html(const std::vector<std::string>& flags, const std::string&
   return s + "</ul></div>\n";
 }
 
+// Two surveys of different lengths (a ten-year survey against a 30-night one): their totals and depths
+// differ for that reason alone, and the page says so before any table.
+std::string span_warning_html(std::size_t nights_a, std::size_t nights_b) {
+  const double lo = static_cast<double>(std::min(nights_a, nights_b)),
+               hi = static_cast<double>(std::max(nights_a, nights_b));
+  // (A night or two apart is a last cloudy night, not another survey length.)
+  if (lo >= 0.8 * hi || hi - lo < 10.0) return "";
+  return fmt::format(
+      "<div class=\"flags\"><b>Different lengths:</b> A spans {} nights and B {}; visits, depths and "
+      "coverage differ for that reason alone. Compare surveys of the same length.</div>\n",
+      nights_a, nights_b);
+}
+
 }  // namespace
 
 std::vector<std::string> write_compare_report(const std::string& a_db, const std::string& b_db,
@@ -137,7 +150,7 @@ std::vector<std::string> write_compare_report(const std::string& a_db, const std
 <p>A: <code>{}</code> ({} visits over {} nights). B: <code>{}</code> ({} visits over {} nights). Differences are B - A;
 shaded cells differ. One survey weather realisation each: for how large a difference must be to mean anything, run
 <code>fbsched ensemble --compare</code>.</p>
-{}{}
+{}{}{}
 <h2>Survey (paper Table 5 layout)</h2>
 {}
 <h2>Co-added depth, pairs and gaps per region (paper Table 6 layout)</h2>
@@ -145,7 +158,7 @@ shaded cells differ. One survey weather realisation each: for how large a differ
 {}
 )",
       html_escape(a_db), ma.visits, ma.visits_per_night.size(), html_escape(b_db), mb.visits,
-      mb.visits_per_night.size(),
+      mb.visits_per_night.size(), span_warning_html(ma.visits_per_night.size(), mb.visits_per_night.size()),
       flags_html(survey_flags(ja, static_cast<int>(ma.visits_per_night.size()), ta.skipped_rows), "A"),
       flags_html(survey_flags(jb, static_cast<int>(mb.visits_per_night.size()), tb.skipped_rows), "B"), t5,
       t6, page.figures());

@@ -581,7 +581,7 @@ void night_plot(const std::string& path, const std::string& title, const std::ve
   for (double v : visits) ymax = std::max(ymax, v);
   const double n = static_cast<double>(std::max<std::size_t>(1, visits.size()));
   const Frame f = axes(s.cr, width, height, 0, n, 0, ymax * 1.1, title, "night", "visits");
-  // Nights lost to weather (grey) and to scheduled downtime (orange) behind the bars.
+  // Nights lost to weather (grey) and to downtime (orange; scheduled or unscheduled) behind the bars.
   for (std::size_t i = 0; i < status.size() && i < visits.size(); ++i) {
     if (status[i] == 0) continue;
     const Rgb c = status[i] == 1 ? Rgb{0.85, 0.85, 0.85} : Rgb{0.98, 0.80, 0.55};
@@ -623,7 +623,7 @@ void night_plot(const std::string& path, const std::string& title, const std::ve
   legend_entry(s.cr, f.x0 + 78, f.y0 + 16, {0.0, 0.30, 0.55},
                fmt::format("running median ({} nights)", 2 * half + 1));
   legend_entry(s.cr, f.x0 + 268, f.y0 + 16, {0.85, 0.85, 0.85}, "closed by weather");
-  legend_entry(s.cr, f.x0 + 408, f.y0 + 16, {0.98, 0.80, 0.55}, "scheduled downtime");
+  legend_entry(s.cr, f.x0 + 408, f.y0 + 16, {0.98, 0.80, 0.55}, "downtime");
   s.save();
 }
 

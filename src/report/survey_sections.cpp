@@ -115,7 +115,8 @@ void add_cadence(const SurveyPage& p) {
       "visits_per_night" + p.ext(),
       fmt::format(
           "Visits per night (bars) and their running median over 15 nights (line); {} nights closed by "
-          "weather (grey) and {} of scheduled downtime (orange) are shaded.",
+          "weather (grey) and {} of downtime (orange: engineering, scheduled or not; the nights table does "
+          "not tell the two apart) are shaded.",
           cloudy, down));
   {
     std::vector<double> edges = m.revisit_gap_edges_min;
@@ -125,9 +126,13 @@ void add_cadence(const SurveyPage& p) {
                   m.revisit_gap_counts, p.params.pair_min_min, p.params.pair_max_min);
     p.page.figure(
         "revisit_gaps" + p.ext(),
-        fmt::format("Gaps between consecutive visits to the same evaluation cell within a night (log scale); "
-                    "the shaded band is the pair window, {:g}-{:g} minutes, whose visits count as pairs.",
-                    p.params.pair_min_min, p.params.pair_max_min));
+        fmt::format(
+            "Gaps between consecutive visits to the same evaluation cell within a night (log scale); "
+            "the shaded band is the metrics' pair window, {:g}-{:g} minutes, whose visits count as pairs "
+            "(MAF's "
+            "pair-fraction convention; the scheduler pairs within its own W1-W2, scheduler.w1_min and "
+            "w2_min, 15-60 min in the paper).",
+            p.params.pair_min_min, p.params.pair_max_min));
   }
 }
 

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -359,6 +360,20 @@ TEST(CliMetrics, JsonContractAndComparison) {
   EXPECT_NE(text.out.find("Table 6"), std::string::npos);
   EXPECT_EQ(run("metrics /nonexistent.db").status, 1);
   EXPECT_EQ(run("metrics " + a + " --nside 3").status, 1);
+  // Issue 28: the pair figures say their window (MAF's 15-90 min), the survey its span; two surveys of
+  // different lengths are compared with a warning, same lengths without.
+  EXPECT_EQ(j["pairs"]["window_min"], nlohmann::json::array({15.0, 90.0}));
+  EXPECT_EQ(j["nights"].get<int>(), 2);
+  EXPECT_NE(text.out.find("same-night pairs 15-90 min"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("differ for that reason alone"), std::string::npos);
+  const std::string longer = tmp("m3.db"), cmp_dir = tmp("cmp");
+  ASSERT_EQ(run("simulate --nights 14 --seed 1 --quiet --out " + longer).status, 0);
+  EXPECT_NE(run("metrics " + a + " " + longer).out.find("span 2 and 14 nights"), std::string::npos);
+  const auto page = run("report " + a + " --compare " + longer + " --out " + cmp_dir);
+  ASSERT_EQ(page.status, 0) << page.out;
+  std::ifstream html(cmp_dir + "/index.html");
+  const std::string body((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
+  EXPECT_NE(body.find("Different lengths:"), std::string::npos);
 }
 
 }  // namespace

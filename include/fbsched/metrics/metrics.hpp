@@ -90,6 +90,8 @@ struct SurveyMetrics {
     double high_internight_gap_d = NAN, low_internight_gap_d = NAN;  // median, in high / low seasons
   };
   std::optional<Rolling> rolling;
+  // The pair window the pair figures use (MetricsParams pair_min_min, pair_max_min; MAF's convention).
+  std::array<double, 2> pair_window_min{NAN, NAN};
   // Deep drilling visits per field (by the field whose field of view holds the visit's centre) and band.
   std::map<std::string, std::array<long, sky::kNumBands>> dd_visits;
   // The twilight near-Sun survey's visits (observation_reason twilight_near_sun; issue 26): how many, per
