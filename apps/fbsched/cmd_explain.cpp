@@ -28,6 +28,17 @@ void run_explain(const ExplainArgs& a) {
   const nlohmann::json& ch = j["chosen"];
   fmt::print("visit {} ({}): cell {} band {}  cost {:.4f}\n", a.visit, j["kind"].get<std::string>(),
              ch["cell"].get<int>(), ch["band"].get<std::string>(), ch["cost"].get<double>());
+  // An interruption is chosen by its own rule, not the policy's argmin (paper section 4.2): say so, and show
+  // the policy's cost of the same pair only for reference.
+  const std::string kind = j["kind"].get<std::string>();
+  if (kind == "deep_drilling")
+    fmt::print(
+        "  a deep drilling sequence (an interruption: its field was due and well placed, the sequence's "
+        "next band); the policy's cost below is for reference\n");
+  else if (kind == "twilight_near_sun")
+    fmt::print(
+        "  the twilight near-Sun survey (an interruption in bright twilight: the oldest of tonight's "
+        "fields due again, else the nearest new one); the policy's cost below is for reference\n");
   const nlohmann::json &phi = ch["phi"], &bfs = j["basis_functions"], &theta = j["theta"],
                        &features = ch["features"], &candidates = j["candidates"];
   for (std::size_t k = 0; k < phi.size(); ++k)

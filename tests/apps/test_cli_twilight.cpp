@@ -104,6 +104,17 @@ TEST_F(Twilight, MetricsCountTheVisitsAndDescribeThem) {
   EXPECT_FALSE(nlohmann::json::parse(p.out).contains("twilight_near_sun"));
 }
 
+// Explain says a twilight visit was chosen by the survey's own rule, not the policy's argmin.
+TEST_F(Twilight, ExplainNamesTheInterruption) {
+  const std::string id = test::rows(
+      db(),
+      "SELECT observationId FROM observations WHERE observation_reason = 'twilight_near_sun' LIMIT 1")[0];
+  const auto e = test::run("--config " + cfg_ + " explain " + db() + " --visit " + id);
+  ASSERT_EQ(e.status, 0) << e.out;
+  EXPECT_NE(e.out.find("(twilight_near_sun)"), std::string::npos) << e.out;
+  EXPECT_NE(e.out.find("the twilight near-Sun survey (an interruption"), std::string::npos) << e.out;
+}
+
 TEST_F(Twilight, RunsOnlyOnItsNightsAndResumesExactly) {
   const std::string every2 =
       test::write_temp("twilight/every2.yaml", "twilight_near_sun: {enabled: true, night_every: 2}\n");
