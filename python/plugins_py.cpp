@@ -182,56 +182,94 @@ void add_plugins(py::module_& m) {
       "since_last_tonight_min.\n"
       "Per band and cell (6, num_cells): m5, sky_mag, visits, visits_tonight, coadd (reference visits), "
       "weight (the footprint's target weights).\n"
-      "Scalars: mjd, night_end_mjd, night, num_cells, telescope (dict: alt_rad, az_rad, cumaz_rad, band).")
-      .def_property_readonly("num_cells", &C::num_cells)
-      .def_property_readonly("mjd", [](const C& c) { return c.ctx().mjd; })
-      .def_property_readonly("night_end_mjd", [](const C& c) { return c.ctx().night_end_mjd; })
-      .def_property_readonly("night", [](const C& c) { return c.ctx().state->night_index(); })
+      "Per band and cell also last_visit_mjd; per cell region (indices into region_names).\n"
+      "Scalars: mjd, night_end_mjd, night, num_cells, sun_alt_rad, moon_alt_rad, moon_illumination, "
+      "seeing_fwhm500_arcsec, cloud, telescope (dict: alt_rad, az_rad, cumaz_rad, band).\n"
+      "A basis function returns a cost: lower is preferred (the paper's policy takes the argmin of the "
+      "weighted sum), the opposite of rubin_scheduler's rewards; negate a reward to use it here.")
+      .def_property_readonly("num_cells", &C::num_cells, "int: cells of the sky grid (HEALPix or field list)")
       .def_property_readonly(
-          "pairs", [](const C& c) { return c.per_pair<std::int32_t>([](auto&, int p) { return p; }); })
+          "mjd", [](const C& c) { return c.ctx().mjd; }, "float: the decision's time, MJD (UTC)")
+      .def_property_readonly(
+          "night_end_mjd", [](const C& c) { return c.ctx().night_end_mjd; },
+          "float: tonight's end (the Sun back at the night's altitude limit), MJD (UTC)")
+      .def_property_readonly(
+          "night", [](const C& c) { return c.ctx().state->night_index(); }, "int: the night's index, 0 first")
+      .def_property_readonly(
+          "pairs", [](const C& c) { return c.per_pair<std::int32_t>([](auto&, int p) { return p; }); },
+          "int32 (n,): the evaluated pairs, index band * num_cells + cell (empty for constraints)")
       .def_property_readonly(
           "cells",
           [](const C& c) {
             return c.per_pair<std::int32_t>([](const DecisionContext& x, int p) { return x.cell_of(p); });
-          })
+          },
+          "int32 (n,): each evaluated pair's cell")
       .def_property_readonly(
           "bands",
           [](const C& c) {
             return c.per_pair<std::int32_t>([](const DecisionContext& x, int p) { return x.band_of(p); });
-          })
+          },
+          "int32 (n,): each evaluated pair's band, 0..5 for u..y")
       .def_property_readonly(
           "slew_s",
           [](const C& c) {
             return c.per_pair<float>([](const DecisionContext& x, int p) { return x.slew_s[p]; });
-          })
-      .def_property_readonly("features",
-                             [](const C& c) {
-                               const py::array_t<std::int32_t> pairs =
-                                   c.per_pair<std::int32_t>([](auto&, int p) { return p; });
-                               const auto n = pairs.size();
-                               py::array_t<float> a({static_cast<py::ssize_t>(n),
-                                                     static_cast<py::ssize_t>(scheduler::kNumFeatures)});
-                               float* w = a.mutable_data();
-                               for (py::ssize_t i = 0; i < n; ++i) {
-                                 const auto f = c.ctx().features(pairs.data()[i]);
-                                 std::copy(f.begin(), f.end(), w + i * scheduler::kNumFeatures);
-                               }
-                               return a;
-                             })
-      .def_property_readonly("ra_rad", [](const C& c) { return C::grid_coord(c, true); })
-      .def_property_readonly("dec_rad", [](const C& c) { return C::grid_coord(c, false); })
-      .def_property_readonly("alt_rad", [](const C& c) { return C::copy(c.ctx().cond->alt_rad); })
-      .def_property_readonly("az_rad", [](const C& c) { return C::copy(c.ctx().cond->az_rad); })
-      .def_property_readonly("airmass", [](const C& c) { return C::copy(c.ctx().cond->airmass); })
-      .def_property_readonly("ha_rad", [](const C& c) { return C::copy(c.ctx().cond->ha_rad); })
-      .def_property_readonly("moon_sep_rad", [](const C& c) { return C::copy(c.ctx().cond->moon_sep_rad); })
-      .def_property_readonly("time_to_set_min", [](const C& c) { return C::copy(c.ctx().time_to_set_min); })
-      .def_property_readonly("since_last_tonight_min",
-                             [](const C& c) { return C::copy(c.ctx().since_last_tonight_min); })
-      .def_property_readonly("m5", [](const C& c) { return c.band_cell<float>(c.ctx().cond->m5); })
-      .def_property_readonly("sky_mag", [](const C& c) { return c.band_cell<float>(c.ctx().cond->sky_mag); })
-      .def_property_readonly("visits",
-                             [](const C& c) { return c.band_cell<std::uint32_t>(c.ctx().state->visits()); })
+          },
+          "float32 (n,): f1, the slew time from the telescope's state to each pair, filter change included, "
+          "s")
+      .def_property_readonly(
+          "features",
+          [](const C& c) {
+            const py::array_t<std::int32_t> pairs = c.per_pair<std::int32_t>([](auto&, int p) { return p; });
+            const auto n = pairs.size();
+            py::array_t<float> a(
+                {static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(scheduler::kNumFeatures)});
+            float* w = a.mutable_data();
+            for (py::ssize_t i = 0; i < n; ++i) {
+              const auto f = c.ctx().features(pairs.data()[i]);
+              std::copy(f.begin(), f.end(), w + i * scheduler::kNumFeatures);
+            }
+            return a;
+          },
+          "float32 (n, 7): the paper's features of each evaluated pair (Table 2): f1 slew s, f2 visits "
+          "tonight, f3 min since the last visit tonight, f4 min since the last visit before tonight, f5 "
+          "co-added depth in reference visits, f6 m5 below the band's best, mag, f7 hour angle, h")
+      .def_property_readonly(
+          "ra_rad", [](const C& c) { return C::grid_coord(c, true); },
+          "float64 (num_cells,): cell centres' right ascension, ICRS, rad")
+      .def_property_readonly(
+          "dec_rad", [](const C& c) { return C::grid_coord(c, false); },
+          "float64 (num_cells,): cell centres' declination, ICRS, rad")
+      .def_property_readonly(
+          "alt_rad", [](const C& c) { return C::copy(c.ctx().cond->alt_rad); },
+          "float32 (num_cells,): altitude now, rad")
+      .def_property_readonly(
+          "az_rad", [](const C& c) { return C::copy(c.ctx().cond->az_rad); },
+          "float32 (num_cells,): azimuth now, from north through east, rad")
+      .def_property_readonly(
+          "airmass", [](const C& c) { return C::copy(c.ctx().cond->airmass); },
+          "float32 (num_cells,): airmass now (+inf below the horizon)")
+      .def_property_readonly(
+          "ha_rad", [](const C& c) { return C::copy(c.ctx().cond->ha_rad); },
+          "float32 (num_cells,): hour angle now, rad (positive west of the meridian)")
+      .def_property_readonly(
+          "moon_sep_rad", [](const C& c) { return C::copy(c.ctx().cond->moon_sep_rad); },
+          "float32 (num_cells,): angular distance to the Moon, rad")
+      .def_property_readonly(
+          "time_to_set_min", [](const C& c) { return C::copy(c.ctx().time_to_set_min); },
+          "float32 (num_cells,): minutes until the cell passes the scheduler's airmass horizon")
+      .def_property_readonly(
+          "since_last_tonight_min", [](const C& c) { return C::copy(c.ctx().since_last_tonight_min); },
+          "float32 (num_cells,): minutes since the cell's last visit tonight in any band (inf: none)")
+      .def_property_readonly(
+          "m5", [](const C& c) { return c.band_cell<float>(c.ctx().cond->m5); },
+          "float32 (6, num_cells): five-sigma depth of a visit now, mag (-inf where not computed)")
+      .def_property_readonly(
+          "sky_mag", [](const C& c) { return c.band_cell<float>(c.ctx().cond->sky_mag); },
+          "float32 (6, num_cells): sky brightness now, mag/arcsec^2")
+      .def_property_readonly(
+          "visits", [](const C& c) { return c.band_cell<std::uint32_t>(c.ctx().state->visits()); },
+          "uint32 (6, num_cells): visits so far covering each cell, per band")
       .def_property_readonly(
           "visits_tonight",
           [](const C& c) {
@@ -240,18 +278,73 @@ void add_plugins(py::module_& m) {
             for (int b = 0; b < sky::kNumBands; ++b)
               for (int x = 0; x < s.num_cells(); ++x) v[s.pair(x, b)] = s.visits_tonight(x, b);
             return c.band_cell<std::int32_t>(v);
-          })
-      .def_property_readonly("coadd", [](const C& c) { return c.band_cell<float>(c.ctx().state->coadd()); })
-      .def_property_readonly("weight", [](const C& c) { return c.band_cell<float>(c.ctx().model->weight); })
-      .def_property_readonly("telescope", [](const C& c) {
-        const auto& t = c.ctx().telescope;
-        py::dict d;
-        d["alt_rad"] = t.alt_rad;
-        d["az_rad"] = t.az_rad;
-        d["cumaz_rad"] = t.cumaz_rad;
-        d["band"] = t.band >= 0 ? py::object(py::str(std::string(1, sky::kBandNames[t.band]))) : py::none();
-        return d;
-      });
+          },
+          "int32 (6, num_cells): visits tonight covering each cell, per band")
+      .def_property_readonly(
+          "last_visit_mjd",
+          [](const C& c) {
+            const auto& s = *c.ctx().state;
+            std::vector<double> v(static_cast<std::size_t>(s.num_cells()) * sky::kNumBands);
+            for (int b = 0; b < sky::kNumBands; ++b)
+              for (int x = 0; x < s.num_cells(); ++x) v[s.pair(x, b)] = s.last_visit_mjd(x, b);
+            return c.band_cell<double>(v);
+          },
+          "float64 (6, num_cells): time of each pair's last visit, MJD (-inf: never)")
+      .def_property_readonly(
+          "coadd", [](const C& c) { return c.band_cell<float>(c.ctx().state->coadd()); },
+          "float32 (6, num_cells): co-added flux so far in reference visits (a zenith, dark, median-seeing "
+          "visit adds 1)")
+      .def_property_readonly(
+          "weight", [](const C& c) { return c.band_cell<float>(c.ctx().model->weight); },
+          "float32 (6, num_cells): the footprint's target weight of each pair (0 outside every region)")
+      .def_property_readonly(
+          "region",
+          [](const C& c) {
+            const sky::Footprint& fp = *c.ctx().model->footprint;
+            py::array_t<std::int32_t> a(static_cast<py::ssize_t>(c.num_cells()));
+            for (int x = 0; x < c.num_cells(); ++x) {
+              const int r = fp.region_of(x);
+              a.mutable_data()[x] = r == sky::Footprint::kNone ? -1 : r;
+            }
+            return a;
+          },
+          "int32 (num_cells,): each cell's footprint region, an index into region_names (-1: none)")
+      .def_property_readonly(
+          "region_names",
+          [](const C& c) {
+            const sky::Footprint& fp = *c.ctx().model->footprint;
+            py::list names;
+            for (int r = 0; r < fp.num_regions(); ++r) names.append(fp.region(r).name);
+            return names;
+          },
+          "list of str: the footprint's region names, in the order of region's indices")
+      .def_property_readonly(
+          "sun_alt_rad", [](const C& c) { return c.ctx().cond->sun_moon.sun.alt_rad; },
+          "float: the Sun's altitude now, rad")
+      .def_property_readonly(
+          "moon_alt_rad", [](const C& c) { return c.ctx().cond->sun_moon.moon.alt_rad; },
+          "float: the Moon's altitude now, rad")
+      .def_property_readonly(
+          "moon_illumination", [](const C& c) { return c.ctx().cond->sun_moon.illumination; },
+          "float: the Moon's illuminated fraction, 0 (new) to 1 (full)")
+      .def_property_readonly(
+          "seeing_fwhm500_arcsec", [](const C& c) { return c.ctx().cond->fwhm500_arcsec; },
+          "float: seeing FWHM at 500 nm at zenith now, arcsec (the weather model's or the measured one)")
+      .def_property_readonly(
+          "cloud", [](const C& c) { return c.ctx().cond->cloud; }, "float: cloud cover fraction now, 0 to 1")
+      .def_property_readonly(
+          "telescope",
+          [](const C& c) {
+            const auto& t = c.ctx().telescope;
+            py::dict d;
+            d["alt_rad"] = t.alt_rad;
+            d["az_rad"] = t.az_rad;
+            d["cumaz_rad"] = t.cumaz_rad;
+            d["band"] =
+                t.band >= 0 ? py::object(py::str(std::string(1, sky::kBandNames[t.band]))) : py::none();
+            return d;
+          },
+          "dict: the telescope's state: alt_rad, az_rad, cumaz_rad (cable wrap), band in the beam (or None)");
 
   m.def(
       "register_basis_function",
@@ -270,7 +363,8 @@ void add_plugins(py::module_& m) {
       "Registers fn as the basis function `name` (a name taken already, a built-in's included, is an error "
       "unless replace=True), usable in "
       "scheduler.basis_functions like a built-in. fn(ctx: DecisionContext) returns one finite cost per "
-      "evaluated pair (ctx.pairs), as a sequence or numpy array of that length; lower is preferred. It is "
+      "evaluated pair (ctx.pairs), as a sequence or numpy array of that length; lower is preferred (a cost, "
+      "the opposite of rubin_scheduler's rewards: negate a reward). It is "
       "called once per decision with the GIL held.");
   m.def(
       "register_constraint",

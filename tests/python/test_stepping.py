@@ -269,3 +269,32 @@ def test_train_de_with_a_python_objective_is_the_built_in_one_on_the_evaluator_t
         fbsched.train_de(lambda v: 1 / 0, config=cfg, threads=2, population=5, generations=1)
     with pytest.raises(fbsched.Error, match="unknown objective"):
         fbsched.train_de("no_such_objective", config=cfg, population=5, generations=1)
+
+
+def test_the_context_documents_itself_and_carries_the_conditions():
+    # Issue 28: every property says its units and shape; the context has the Sun, the Moon, seeing and cloud,
+    # each cell's region and each pair's last visit.
+    for name, prop in vars(fbsched.DecisionContext).items():
+        if isinstance(prop, property):
+            assert prop.__doc__ and len(prop.__doc__) > 10, name
+    assert "lower is preferred" in fbsched.DecisionContext.__doc__
+    assert "rewards" in fbsched.register_basis_function.__doc__
+    seen = {}
+
+    def probe(ctx):
+        if not seen:
+            seen.update(sun=ctx.sun_alt_rad, moon=ctx.moon_alt_rad, illum=ctx.moon_illumination,
+                        seeing=ctx.seeing_fwhm500_arcsec, cloud=ctx.cloud, region=ctx.region,
+                        names=ctx.region_names, last=ctx.last_visit_mjd, n=ctx.num_cells, mjd=ctx.mjd)
+        return np.zeros(len(ctx.pairs))
+
+    fbsched.register_basis_function("probe_context", probe)
+    fbsched.simulate(config={"scheduler": {"basis_functions": BUILTIN_BFS + ["probe_context"]}}, nights=1, seed=3)
+    assert -np.pi / 2 < seen["sun"] < np.radians(-11.9)  # night: the Sun below the night's limit
+    assert -np.pi / 2 <= seen["moon"] <= np.pi / 2
+    assert 0.0 <= seen["illum"] <= 1.0
+    assert 0.2 < seen["seeing"] < 5.0 and 0.0 <= seen["cloud"] <= 1.0
+    assert seen["region"].shape == (seen["n"],) and seen["region"].max() < len(seen["names"])
+    assert "WFD" in seen["names"] and (seen["region"] == seen["names"].index("WFD")).sum() > 1000
+    assert seen["last"].shape == (6, seen["n"])
+    assert np.all((seen["last"] == -np.inf) | (seen["last"] <= seen["mjd"]))
