@@ -398,8 +398,8 @@ train:
     # alpha_i = learning_rate / log^3(i + 1); the paper writes log, read here as ln (log10 decays slower).
     learning_rate: 0.01
     learning_rate_log: ln
-    # One per basis function: the paper's mid-range start.
-    theta0: [5.0, 5.0, 5.0, 5.0, 5.0, 5.0]
+    # One per basis function, or empty: the paper's mid-range start, 5 for each basis function.
+    theta0: []
     decisions: 3000
   de:
     population: 50

@@ -28,7 +28,14 @@ TdParams td_params_from(const io::Config& c) {
   p.learning_rate = t.number("learning_rate", 1e-12, 1e3);
   p.log10_rate = t.choice("learning_rate_log", {"ln", "log10"}) == "log10";
   p.decisions = t.integer("decisions", 1, static_cast<int>(limits::kMaxTdDecisions));
-  p.theta0 = t.numbers("theta0", c["scheduler"].texts("basis_functions").size());
+  // Empty: the paper's mid-range start, 5 for every basis function, so that adding one needs no edit here
+  // (issue 28); given: one value per basis function.
+  const std::size_t n = c["scheduler"].texts("basis_functions").size();
+  p.theta0 = t.numbers("theta0", 0);
+  if (p.theta0.empty()) p.theta0.assign(n, 5.0);
+  if (p.theta0.size() != n)
+    t.fail("theta0", fmt::format("expected {} numbers (one per scheduler.basis_functions) or none, got {}", n,
+                                 p.theta0.size()));
   p.reward = objective_params_from(c).reward;
   p.validate();
   return p;

@@ -161,3 +161,22 @@ TEST(CliSlices, BadArguments) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 28: adding a basis function (with its theta) needs no edit of train.td.theta0, whose empty default is
+// the paper's mid-range start, 5 for each basis function.
+TEST(CliTrainTd, AnExtraBasisFunctionNeedsNoTheta0) {
+  const std::string cfg = fbsched::test::write_temp(
+      "bf7.yaml",
+      "scheduler:\n  basis_functions: [slew, revisit, footprint, band_deficit, quality, meridian, coverage]\n"
+      "  theta: [1.0, 11.0, 0.2, 8.0, 0.967337, 0.5, 0.1]\n");
+  const auto r = fbsched::test::run("--config " + cfg + " simulate --nights 1 --quiet --out " +
+                                    fbsched::test::scratch("bf7.db"));
+  EXPECT_EQ(r.status, 0) << r.out;
+  const auto d = fbsched::test::run("--config " + cfg + " config --dump");
+  ASSERT_EQ(d.status, 0) << d.out;
+  EXPECT_NE(d.out.find("theta0: []"), std::string::npos);
+}
+
+}  // namespace

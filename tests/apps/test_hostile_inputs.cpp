@@ -82,6 +82,7 @@ const std::vector<Case> kCases = {
   {"twilight_zero_exposure", {{"c.yaml", "twilight_near_sun: {exposure_s: 0}\n"}}, nullptr, "--config {dir}/c.yaml config", "exposure_s"},
   {"twilight_every_zero_nights", {{"c.yaml", "twilight_near_sun: {night_every: 0}\n"}}, nullptr, "--config {dir}/c.yaml config", "night_every"},
   {"twilight_sun_above_horizon", {{"c.yaml", "twilight_near_sun: {sun_alt_min_deg: 5}\n"}}, nullptr, "--config {dir}/c.yaml config", "sun_alt_min_deg"},
+  {"td_theta0_wrong_length", {{"c.yaml", "train: {td: {theta0: [5.0, 5.0]}}\n"}}, nullptr, "--config {dir}/c.yaml config", "theta0.*expected 6 numbers"},
   {"dd_field_band_twice", {{"c.yaml", "deep_drilling: {fields: [{name: COSMOS, sequence: [{band: u, visits: 2}, {band: u, visits: 1}]}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "appears twice"},
   {"rotator_dither_mode", {{"c.yaml", "sim: {rotator_dither: {mode: sometimes}}\n"}}, nullptr, "--config {dir}/c.yaml config", "rotator_dither.mode"},
   {"rotator_dither_beyond_rotator", {{"c.yaml", "sim: {rotator_dither: {mode: night, min_deg: -100}}\n"}}, nullptr, "--config {dir}/c.yaml config", "rotator_dither.min_deg.*out of range"},
