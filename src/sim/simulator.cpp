@@ -482,6 +482,14 @@ const sim::VisitRow& Simulator::observe(sim::VisitRow v) {
                     "telescope's state at MJD {:.6f} ({})",
                     v.ra_deg, v.dec_deg, v.band, t_start, observatory::reason_name(s.reason)));
   sim::VisitRow row = visit_row(d, s, t_start, visit_s);
+  // A start time the telescope gives bounds the slew: it cannot have taken longer than the time since the
+  // last visit ended (issue 28: a visit 33.7 s after one in another band was recorded with the model's 122 s
+  // filter change). A longer gap is the model's slew and idle time.
+  if (!std::isnan(v.mjd) && !n.r.visits.empty()) {
+    const sim::VisitRow& prev = n.r.visits.back();
+    const double since_s = (t_start - prev.mjd) * 86400.0 - prev.visit_s;
+    if (since_s >= 0.0 && since_s < row.slew_s) row.slew_s = since_s;
+  }
   // What the telescope measured replaces the models'.
   auto keep = [](double given, double& model) {
     if (!std::isnan(given)) model = given;

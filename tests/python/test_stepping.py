@@ -298,3 +298,18 @@ def test_the_context_documents_itself_and_carries_the_conditions():
     assert "WFD" in seen["names"] and (seen["region"] == seen["names"].index("WFD")).sum() > 1000
     assert seen["last"].shape == (6, seen["n"])
     assert np.all((seen["last"] == -np.inf) | (seen["last"] <= seen["mjd"]))
+
+
+def test_a_reported_start_bounds_the_recorded_slew():
+    # Issue 28: a visit reported 33.7 s after the previous one ended, in another band, is recorded with the
+    # 33.7 s the telescope took, not the model's 120 s filter change; without a start time, the model's slew.
+    s = fbsched.Survey(nights=1, seed=2)
+    d = s.next()
+    first = s.execute()
+    end = first["observationStartMJD"] + first["visitTime"] / 86400.0
+    band = "g" if first["band"] != "g" else "r"
+    v = s.observe(ra_deg=first["fieldRA"], dec_deg=first["fieldDec"] + 0.5, band=band,
+                  mjd=end + 33.7 / 86400.0)
+    assert v["slewTime"] == pytest.approx(33.7, abs=0.01)
+    w = s.observe(ra_deg=v["fieldRA"], dec_deg=v["fieldDec"] + 0.5, band=first["band"])
+    assert w["slewTime"] >= 120.0  # the model's filter change
