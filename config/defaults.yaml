@@ -349,6 +349,42 @@ twilight_near_sun:
   ecl_lat_max_deg: 40.0      # the area (utils/footprints.py ecliptic_area): |ecliptic latitude| < 40 deg ...
   dec_max_deg: 30.0          # ... and dec < 30 deg, inside the footprint
 
+too:
+  # Targets of opportunity (issue 26; rubin_scheduler surveys/too_scripted_surveys.py, example/too_surveys.py;
+  # REFERENCE.md section 12). events: a JSON list of {id, mjd (alert), ra_deg, dec_deg, radius_deg,
+  # expiry_days (3), sequence}; "" for none. Each event's disc is tiled with the fewest pointings a greedy
+  # cover finds, and each step of its sequence interrupts the policy from alert + delay_h until the next
+  # step's delay (the last for a day), visiting every tile `visits` times in each band, recorded with
+  # observation_reason too_<sequence> and target_name the event's id. An event none of whose tiles could be
+  # observed before alert + expiry_days is dropped; one begun runs its sequence to the end.
+  events: ""
+  airmass_max: 2.0
+  sequences:
+    # GW case A (bright, well localised): 0, 24, 48 h; ugrizy; 3, 1, 1 visits; 120 s.
+    - name: gw_case_a
+      steps: [{delay_h: 0.0, bands: [u, g, r, i, z, y], visits: 3, exposure_s: 120.0},
+              {delay_h: 24.0, bands: [u, g, r, i, z, y], visits: 1, exposure_s: 120.0},
+              {delay_h: 48.0, bands: [u, g, r, i, z, y], visits: 1, exposure_s: 120.0}]
+    # GW cases B and C: 0, 2, 4 h in g r i, then 24, 48, 72 h in r i; 30 s.
+    - name: gw_case_bc
+      steps: [{delay_h: 0.0, bands: [g, r, i], visits: 1, exposure_s: 30.0},
+              {delay_h: 2.0, bands: [g, r, i], visits: 1, exposure_s: 30.0},
+              {delay_h: 4.0, bands: [g, r, i], visits: 1, exposure_s: 30.0},
+              {delay_h: 24.0, bands: [r, i], visits: 1, exposure_s: 30.0},
+              {delay_h: 48.0, bands: [r, i], visits: 1, exposure_s: 30.0},
+              {delay_h: 72.0, bands: [r, i], visits: 1, exposure_s: 30.0}]
+    # GW cases D and E (large areas): 0, 24, 48, 72 h in g i; 1, 4, 4, 4 visits; 30 s.
+    - name: gw_case_de
+      steps: [{delay_h: 0.0, bands: [g, i], visits: 1, exposure_s: 30.0},
+              {delay_h: 24.0, bands: [g, i], visits: 4, exposure_s: 30.0},
+              {delay_h: 48.0, bands: [g, i], visits: 4, exposure_s: 30.0},
+              {delay_h: 72.0, bands: [g, i], visits: 4, exposure_s: 30.0}]
+    # Solar-system objects: r three times 33 min apart.
+    - name: solar_system
+      steps: [{delay_h: 0.0, bands: [r], visits: 1, exposure_s: 30.0},
+              {delay_h: 0.55, bands: [r], visits: 1, exposure_s: 30.0},
+              {delay_h: 1.1, bands: [r], visits: 1, exposure_s: 30.0}]
+
 sim:
   # Conditions (alt/az, sky brightness, m5 of every cell) are refreshed when this much time has passed; the
   # chosen visit's own record is always computed exactly at its start.

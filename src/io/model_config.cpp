@@ -6,7 +6,9 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "fbsched/astro/ephemeris.hpp"
 #include "fbsched/astro/frame.hpp"
@@ -467,6 +469,99 @@ void twilight_from(const ConfigView& t, scheduler::TwilightNearSunParams& tw) {
   tw.dec_max_deg = t.number("dec_max_deg", -90.0, 90.0);
 }
 
+// Targets of opportunity (too; issue 26): the named follow-up sequences, and the events of too.events (a
+// JSON list, as `fbsched too-events` writes): each checked and any problem named with the event's id.
+scheduler::TooParams too_from(const Config& c) {
+  const ConfigView t = c["too"];
+  scheduler::TooParams too;
+  too.airmass_max = t.number("airmass_max", 1.0, 10.0);
+  for (const ConfigView& q : t.items("sequences", {"name", "steps"})) {
+    scheduler::TooSequence seq;
+    seq.name = q.text("name");
+    if (seq.name.empty() || seq.name.find_first_of(" \t\n|") != std::string::npos)
+      q.fail("name", "a sequence needs a name without spaces");
+    for (const auto& other : too.sequences)
+      if (other.name == seq.name) q.fail("name", fmt::format("'{}' given twice", seq.name));
+    double last_delay = -1.0;
+    for (const ConfigView& st : q.items("steps", {"delay_h", "bands", "visits", "exposure_s"})) {
+      scheduler::TooStep step;
+      step.delay_h = st.number("delay_h", 0.0, 24.0 * 365.0);
+      if (step.delay_h <= last_delay) st.fail("delay_h", "steps must come in increasing delay");
+      last_delay = step.delay_h;
+      for (const std::string& b : st.texts("bands")) {
+        try {
+          step.bands.push_back(sky::band_index(sky::band_from_name(b)));
+        } catch (const Error& e) {
+          st.fail("bands", e.what());
+        }
+      }
+      if (step.bands.empty()) st.fail("bands", "give at least one band");
+      step.visits = st.integer("visits", 1, 100);
+      step.exposure_s = st.number("exposure_s", 1.0, 3600.0);
+      seq.steps.push_back(std::move(step));
+    }
+    if (seq.steps.empty()) q.fail("steps", "give at least one step");
+    too.sequences.push_back(std::move(seq));
+  }
+  const std::string path = t.text("events");
+  if (path.empty()) return too;
+  std::ifstream in(path);
+  if (!in) t.fail("events", fmt::format("cannot read {}", path));
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    t.fail("events", fmt::format("{} is not JSON ({})", path, e.what()));
+  }
+  if (!j.is_array()) t.fail("events", fmt::format("{} must hold a list of events", path));
+  if (j.size() > 100000)
+    t.fail("events", fmt::format("{} holds {} events, more than 100000", path, j.size()));
+  const double start = survey_start_from(c);
+  for (std::size_t k = 0; k < j.size(); ++k) {
+    const nlohmann::json& e = j[k];
+    const std::string who = e.is_object() && e.contains("id") && e["id"].is_string()
+                                ? e["id"].get<std::string>()
+                                : fmt::format("#{}", k);
+    auto bad = [&](const std::string& why) {
+      throw Error(fmt::format("config key 'too.events': {}: event {:.40}: {}", path, who, why));
+    };
+    if (!e.is_object()) bad("not an object");
+    auto number = [&](const char* key, double lo, double hi, bool required, double fallback) {
+      if (!e.contains(key)) {
+        if (required) bad(fmt::format("no '{}'", key));
+        return fallback;
+      }
+      if (!e[key].is_number()) bad(fmt::format("'{}' is not a number", key));
+      const double v = e[key].get<double>();
+      if (!(v >= lo && v <= hi)) bad(fmt::format("'{}' {} is not in [{}, {}]", key, v, lo, hi));
+      return v;
+    };
+    scheduler::TooEvent ev;
+    if (!e.contains("id") || !e["id"].is_string() || e["id"].get<std::string>().empty()) bad("no 'id'");
+    ev.id = e["id"].get<std::string>();
+    if (ev.id.size() > 64 || ev.id.find_first_of(" \t\n|") != std::string::npos)
+      bad("an id is at most 64 characters without spaces");
+    if (too.event_of(ev.id) >= 0) bad("the id is given twice");
+    ev.mjd = number("mjd", 0.0, 100000.0, true, 0.0);
+    if (ev.mjd < start)
+      bad(fmt::format("its alert, MJD {}, is before the survey's start, MJD {}", ev.mjd, start));
+    ev.ra_deg = number("ra_deg", 0.0, 360.0, true, 0.0);
+    if (ev.ra_deg >= 360.0) ev.ra_deg -= 360.0;
+    ev.dec_deg = number("dec_deg", -90.0, 90.0, true, 0.0);
+    ev.radius_deg = number("radius_deg", 0.0, 90.0, true, 0.0);
+    if (!(ev.radius_deg > 0.0)) bad("'radius_deg' must be positive");
+    ev.expiry_days = number("expiry_days", 1e-3, 365.0, false, 3.0);
+    if (!e.contains("sequence") || !e["sequence"].is_string()) bad("no 'sequence'");
+    const std::string seq = e["sequence"].get<std::string>();
+    ev.sequence = -1;
+    for (std::size_t q = 0; q < too.sequences.size(); ++q)
+      if (too.sequences[q].name == seq) ev.sequence = static_cast<int>(q);
+    if (ev.sequence < 0) bad(fmt::format("unknown sequence '{:.40}' (not in too.sequences)", seq));
+    too.events.push_back(std::move(ev));
+  }
+  return too;
+}
+
 }  // namespace
 
 scheduler::SchedulerParams scheduler_params_from(const Config& c) {
@@ -534,6 +629,7 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
   p.deep_drilling.wait_for_band = d.flag("wait_for_band");
   p.deep_drilling.wait_margin_min = d.number("wait_margin_min", 0.0, 600.0);
   twilight_from(c["twilight_near_sun"], p.twilight);
+  p.too = too_from(c);
   p.rolling = rolling_from(c["footprint"]["rolling"], fp);
   dd_fields_from(d, fp, p.deep_drilling);
   p.validate();

@@ -290,8 +290,10 @@ json Service::next(const json& request) {
   v["rotSkyPos"] =
       astro::rad2deg(observatory::Observatory::rot_sky_for_tel(tel.rot_tel_rad, pc.parallactic_rad));
   v["scheduler_note"] = d.kind == scheduler::DecisionKind::pair ? std::string("pair") : d.note;
-  v["target_name"] =
-      d.kind == scheduler::DecisionKind::deep_drilling ? model_->footprint.dd_field(d.dd_field).name : "";
+  v["target_name"] = d.kind == scheduler::DecisionKind::deep_drilling
+                         ? model_->footprint.dd_field(d.dd_field).name
+                     : d.kind == scheduler::DecisionKind::too ? model_->scheduler.too.events[d.too_event].id
+                                                              : "";
   v["dd_field"] = d.dd_field;
   v["expected_slew_s"] = s.reachable() ? json(s.slew_s) : json(nullptr);
   v["unreachable"] = s.reachable() ? json(nullptr) : json(observatory::reason_name(s.reason));
@@ -389,6 +391,13 @@ json Service::observed(const json& request) {
     row.target_name = model_->footprint.dd_field(decided.dd_field).name;
   } else if (have_decision && decided.kind == scheduler::DecisionKind::pair) {
     row.note = "pair";
+  } else if (have_decision && decided.kind == scheduler::DecisionKind::too) {
+    // A follow-up of a target of opportunity names its event, as the simulator records it.
+    const scheduler::TooParams& too = model_->scheduler.too;
+    row.program = "ToO";
+    row.note = decided.note;
+    row.target_name = too.events[decided.too_event].id;
+    row.reason = "too_" + too.sequences[too.events[decided.too_event].sequence].name;
   }
   rv.apply(row);
   row.id = db.next_visit_id();

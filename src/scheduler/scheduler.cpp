@@ -34,6 +34,8 @@ const char* kind_name(DecisionKind kind) {
       return "deep_drilling";
     case DecisionKind::twilight_near_sun:
       return "twilight_near_sun";
+    case DecisionKind::too:
+      return "too";
   }
   return "";
 }
@@ -129,6 +131,7 @@ Scheduler::Scheduler(const sky::SkyGrid& grid, const sky::Footprint& footprint,
   }
   dd_plans_ = model_.params.deep_drilling.resolved(footprint.num_dd_fields());
   init_twilight_near_sun();
+  init_too();
   ctx_.model = &model_;
   ctx_.seed = seed;
   ctx_.set_num_cells(n);
@@ -353,6 +356,8 @@ Decision Scheduler::decide(const DecisionInput& in) {
   prepare(in);
   evaluated_ = false;
   Decision out;
+  // A target of opportunity's follow-up comes first: it cannot wait (issue 26).
+  if (too(in, out)) return out;
   // A deep drilling sequence that is due pre-empts the policy (paper section 4.2).
   if (deep_drilling(in, out)) return out;
   // So does the twilight near-Sun survey in the bright end of twilight (issue 26).

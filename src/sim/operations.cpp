@@ -145,6 +145,11 @@ void Operations::record_reported(const VisitRow& v, int cell, int dd_field) {
   sim_.state_.add_visit(v.mjd, sky::band_index(sky::band_from_name(std::string(1, v.band))), v.m5, fov_, cell,
                         dd_field,
                         v.reason == scheduler::kind_name(scheduler::DecisionKind::twilight_near_sun));
+  if (v.reason.rfind("too", 0) == 0) {
+    const int k = m.scheduler.too.event_of(v.target_name);
+    if (k >= 0)
+      sim_.state_.add_too_visit(k, cell, sky::band_index(sky::band_from_name(std::string(1, v.band))), v.mjd);
+  }
   sim_.next_id_ = std::max(sim_.next_id_, v.id + 1);
 }
 

@@ -134,6 +134,15 @@ void Simulator::replay(const std::vector<sim::VisitRow>& visits, const std::vect
     state_.add_visit(v.mjd, sky::band_index(sky::band_from_name({v.band})), v.m5, fov_, ex[i].cell,
                      ex[i].dd_field,
                      ex[i].kind == scheduler::kind_name(scheduler::DecisionKind::twilight_near_sun));
+    if (ex[i].kind == scheduler::kind_name(scheduler::DecisionKind::too)) {
+      const int k = m_.scheduler.too.event_of(v.target_name);
+      if (k < 0)
+        throw Error(
+            fmt::format("cannot resume: visit {} follows up event '{:.40}', which the configuration's "
+                        "too.events does not have",
+                        v.id, v.target_name));
+      state_.add_too_visit(k, ex[i].cell, sky::band_index(sky::band_from_name({v.band})), v.mjd);
+    }
     next_id_ = v.id + 1;
   }
 }
@@ -412,6 +421,14 @@ sim::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observato
       d.kind == scheduler::DecisionKind::deep_drilling ? m_.footprint.dd_field(d.dd_field).name : "";
   v.reason = scheduler::kind_name(d.kind);
   v.program = d.kind == scheduler::DecisionKind::deep_drilling ? "DD" : "FBS";
+  if (d.kind == scheduler::DecisionKind::too) {
+    // A follow-up names its event (issue 26: observation_reason contains "too", target_name the event id).
+    const scheduler::TooParams& too = m_.scheduler.too;
+    v.target_name = too.events[d.too_event].id;
+    v.reason = "too_" + too.sequences[too.events[d.too_event].sequence].name;
+    v.note = d.note;
+    v.program = "ToO";
+  }
   return v;
 }
 
@@ -426,6 +443,7 @@ void Simulator::record(const scheduler::Decision& d, sim::VisitRow v, double alt
   m_.grid.query_disc(d.ra_rad, d.dec_rad, astro::deg2rad(obs.params().fov_radius_deg), fov_);
   state_.add_visit(v.mjd, d.band, v.m5, fov_, d.cell, d.dd_field,
                    d.kind == scheduler::DecisionKind::twilight_near_sun);
+  if (d.kind == scheduler::DecisionKind::too) state_.add_too_visit(d.too_event, d.cell, d.band, v.mjd);
   // The telescope tracks during the exposure: it ends where the target is at t_end.
   const astro::AltAz end_aa =
       astro::altaz_from_icrs(astro::advance_frame(cur_->frame, t_end), d.ra_rad, d.dec_rad);

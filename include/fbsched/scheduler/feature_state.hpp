@@ -86,6 +86,23 @@ class FeatureState {
   };
   const std::vector<TwilightField>& twilight_tonight() const { return twilight_tonight_; }
 
+  // Targets of opportunity: a follow-up visit of event (its index), tile cell and band at mjd; and how many
+  // of them a tile and band got at or after since_mjd (a step's start).
+  void add_too_visit(int event, int cell, int band, double mjd) {
+    too_visits_.push_back({event, cell, band, mjd});
+  }
+  bool too_begun(int event) const {
+    for (const TooVisit& v : too_visits_)
+      if (v.event == event) return true;
+    return false;
+  }
+  int too_visits_since(int event, int cell, int band, double since_mjd) const {
+    int n = 0;
+    for (const TooVisit& v : too_visits_)
+      n += v.event == event && v.cell == cell && v.band == band && v.mjd >= since_mjd;
+    return n;
+  }
+
  private:
   int num_cells_;
   std::array<double, sky::kNumBands> m5_ref_;
@@ -111,6 +128,11 @@ class FeatureState {
   std::vector<std::array<int, sky::kNumBands>> dd_last_night_;
   std::vector<std::array<int, sky::kNumBands>> dd_tonight_;
   std::vector<TwilightField> twilight_tonight_;
+  struct TooVisit {
+    int event, cell, band;
+    double mjd;
+  };
+  std::vector<TooVisit> too_visits_;
 };
 
 }  // namespace fbsched::scheduler

@@ -90,6 +90,39 @@ struct TwilightNearSunParams {
   double dec_max_deg = 30.0;       // ... south of this, inside the footprint
 };
 
+// Targets of opportunity (issue 26; rubin_scheduler surveys/too_scripted_surveys.py, example/too_surveys.py).
+// A follow-up sequence: steps at delays after the alert, each visiting every tile of the event's region in
+// its bands, `visits` times a band, with its own exposure.
+struct TooStep {
+  double delay_h = 0.0;
+  std::vector<int> bands;
+  int visits = 1;
+  double exposure_s = 30.0;
+};
+struct TooSequence {
+  std::string name;
+  std::vector<TooStep> steps;  // in order of delay
+};
+// One event: alert time, a disc on the sky, expiry and its sequence; tiles are the pointings (cells) that
+// cover the disc, the fewest a greedy cover finds (Scheduler builds them).
+struct TooEvent {
+  std::string id;
+  double mjd = 0.0;  // alert time
+  double ra_deg = 0.0, dec_deg = 0.0, radius_deg = 1.0;
+  double expiry_days = 3.0;
+  int sequence = 0;  // index into TooParams::sequences
+};
+struct TooParams {
+  std::vector<TooSequence> sequences;
+  std::vector<TooEvent> events;
+  double airmass_max = 2.0;  // a tile is observable at most at this airmass
+  int event_of(const std::string& id) const {
+    for (std::size_t k = 0; k < events.size(); ++k)
+      if (events[k].id == id) return static_cast<int>(k);
+    return -1;
+  }
+};
+
 struct SchedulerParams {
   // The linear policy: basis functions by registered name, and their weights theta (same order).
   std::vector<std::string> basis_functions;
@@ -129,6 +162,7 @@ struct SchedulerParams {
   int explain_top_k = 0;  // candidates kept in each decision's explanation besides the chosen one
   DeepDrillingParams deep_drilling;
   TwilightNearSunParams twilight;  // config section twilight_near_sun
+  TooParams too;                   // config section too
   sky::RollingParams rolling;      // footprint.rolling: time-dependent targets of the footprint deficit
 
   void validate() const;

@@ -33,7 +33,7 @@ struct Explanation {
   int feasible = 0;
 };
 
-enum class DecisionKind : std::uint8_t { none, survey, pair, deep_drilling, twilight_near_sun };
+enum class DecisionKind : std::uint8_t { none, survey, pair, deep_drilling, twilight_near_sun, too };
 const char* kind_name(DecisionKind kind);
 
 struct Decision {
@@ -42,6 +42,7 @@ struct Decision {
   int cell = -1, band = -1;
   double ra_rad = 0.0, dec_rad = 0.0;  // the pointing (the cell centre, dithered if configured)
   int dd_field = -1;
+  int too_event = -1;  // a target-of-opportunity follow-up: the event's index (TooParams::events)
   // The visit's own exposure (one exposure of this length; the twilight near-Sun survey's 15 s); NaN: the
   // band's configured exposures.
   double exposure_s = std::numeric_limits<double>::quiet_NaN();
@@ -66,6 +67,9 @@ struct DecisionInput {
 // reference; REFERENCE.md sections 8-9).
 std::array<double, sky::kNumBands> reference_m5(const sky::ConditionsParams& params,
                                                 double median_fwhm500_arcsec);
+
+// The pointings (cells) that cover a target of opportunity's disc: the fewest a greedy set cover finds.
+std::vector<int> too_tiles_for(const sky::SkyGrid& grid, const TooEvent& event, double fov_radius_deg);
 
 class Scheduler {
  public:
@@ -102,7 +106,15 @@ class Scheduler {
   void compute_slews(const std::vector<int>& cells);
   bool deep_drilling(const DecisionInput& in, Decision& out);
   bool twilight_near_sun(const DecisionInput& in, Decision& out);  // twilight_near_sun.cpp
+  bool too(const DecisionInput& in, Decision& out);                // too.cpp
+  void init_too();
   void init_twilight_near_sun();
+
+ public:
+  // The tiles of event k (cells whose centres are the pointings), for tests and reports.
+  const std::vector<int>& too_tiles(int k) const { return too_tiles_[k]; }
+
+ private:
   // The steps of decide(): feasibility by the constraints in order (exclusions and counts into ex); the
   // feasible pairs into pairs_; the pair-tracking process (true: pairs_ narrowed to one due pair); the reason
   // when nothing is feasible; Phi and cost of every feasible pair and the index of the argmin; the
@@ -125,10 +137,11 @@ class Scheduler {
   std::vector<int> dd_cells_;          // the decision cell of each DD field's centre
   std::vector<DDFieldPlan> dd_plans_;  // each field's sequences, resolved (params.deep_drilling.resolved)
   std::vector<double>
-      dd_ha_limit_rad_;      // the hour angle at which each field passes airmass_max (0: never up)
+      dd_ha_limit_rad_;              // the hour angle at which each field passes airmass_max (0: never up)
   std::vector<int> twilight_cells_;  // the footprint's cells the twilight near-Sun survey may visit
   std::vector<int> twilight_pick_;   // scratch: one decision's candidates
-  int snapshot_prefix_ = 0;  // the leading constraints that are snapshot_only()
+  std::vector<std::vector<int>> too_tiles_;  // per event, the cells of its pointings
+  int snapshot_prefix_ = 0;                  // the leading constraints that are snapshot_only()
 
   // The snapshot constraints' result, kept for the decisions of the same snapshot.
   struct SnapshotCache {

@@ -1,0 +1,149 @@
+// Targets of opportunity (issue 26): an event's region tiled with the fewest pointings a greedy cover finds,
+// and each step of its follow-up sequence an interruption of the policy (paper section 4.2) taken as soon as
+// its tiles are observable: from alert + delay until the next step's delay (the last: until the event
+// expires), every tile in each of the step's bands `visits` times. After rubin_scheduler's scripted ToO
+// surveys (surveys/too_scripted_surveys.py, example/too_surveys.py). What is left of a step follows from the
+// follow-up visits in the feature state, so a resumed survey continues it exactly.
+#include <algorithm>
+#include <cmath>
+
+#include "fbsched/astro/angles.hpp"
+#include "fbsched/scheduler/scheduler.hpp"
+
+namespace fbsched::scheduler {
+
+namespace {
+
+// Greedy set cover (the classical ln n approximation of the minimum): target cells (centres inside the
+// disc) covered by pointings at cell centres near it, each covering the cells within the field-of-view
+// radius.
+std::vector<int> greedy_tiles(const sky::SkyGrid& grid, double ra_rad, double dec_rad, double radius_rad,
+                              double fov_rad) {
+  std::vector<int> target;
+  grid.query_disc(ra_rad, dec_rad, radius_rad, target);
+  if (target.empty()) target.push_back(grid.cell_at(ra_rad, dec_rad));  // a disc smaller than a cell
+  std::vector<int> candidates;
+  grid.query_disc(ra_rad, dec_rad, radius_rad + fov_rad, candidates);
+  std::sort(target.begin(), target.end());
+  std::vector<std::vector<int>> covers(candidates.size());
+  std::vector<int> near;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    near.clear();
+    grid.query_disc(grid.ra_rad(candidates[k]), grid.dec_rad(candidates[k]), fov_rad, near);
+    for (int c : near)
+      if (std::binary_search(target.begin(), target.end(), c)) covers[k].push_back(c);
+  }
+  std::vector<bool> covered(target.size(), false);
+  std::size_t left = target.size();
+  std::vector<int> tiles;
+  auto index = [&](int c) { return std::lower_bound(target.begin(), target.end(), c) - target.begin(); };
+  while (left > 0) {
+    std::size_t best = 0, best_gain = 0;
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      std::size_t gain = 0;
+      for (int c : covers[k]) gain += !covered[index(c)];
+      if (gain > best_gain) {
+        best = k;
+        best_gain = gain;
+      }
+    }
+    if (best_gain == 0) break;  // unreachable: every target cell covers itself
+    tiles.push_back(candidates[best]);
+    for (int c : covers[best])
+      if (!covered[index(c)]) {
+        covered[index(c)] = true;
+        --left;
+      }
+  }
+  return tiles;
+}
+
+}  // namespace
+
+std::vector<int> too_tiles_for(const sky::SkyGrid& grid, const TooEvent& e, double fov_radius_deg) {
+  return greedy_tiles(grid, astro::deg2rad(e.ra_deg), astro::deg2rad(e.dec_deg), astro::deg2rad(e.radius_deg),
+                      astro::deg2rad(fov_radius_deg));
+}
+
+void Scheduler::init_too() {
+  const TooParams& too = model_.params.too;
+  const double fov = model_.observatory->params().fov_radius_deg;
+  for (const TooEvent& e : too.events) too_tiles_.push_back(too_tiles_for(*model_.grid, e, fov));
+}
+
+bool Scheduler::too(const DecisionInput& in, Decision& out) {
+  const TooParams& too = model_.params.too;
+  if (too.events.empty() || !in.dome_open) return false;
+  const sky::Conditions& cond = *in.conditions;
+  const FeatureState& st = *in.state;
+  const int n = model_.grid->size();
+  // The earliest alert first: among its (tile, band) pairs still owed by the current step, one in the band in
+  // the beam, then the nearest.
+  for (std::size_t k = 0; k < too.events.size(); ++k) {
+    const TooEvent& e = too.events[k];
+    // An event not begun by its expiry is dropped; one begun runs its sequence to the end, each step from
+    // its delay until the next one's, the last for a day.
+    if (in.mjd < e.mjd) continue;
+    if (in.mjd >= e.mjd + e.expiry_days && !st.too_begun(static_cast<int>(k))) continue;
+    const TooSequence& seq = too.sequences[e.sequence];
+    int step = -1;
+    for (std::size_t s = 0; s < seq.steps.size(); ++s)
+      if (e.mjd + seq.steps[s].delay_h / 24.0 <= in.mjd) step = static_cast<int>(s);
+    if (step < 0) continue;
+    if (step + 1 == static_cast<int>(seq.steps.size()) &&
+        in.mjd >= e.mjd + seq.steps[step].delay_h / 24.0 + 1.0)
+      continue;
+    const TooStep& ts = seq.steps[step];
+    const double since = e.mjd + ts.delay_h / 24.0;
+    const std::vector<int>& tiles = too_tiles_[k];
+    std::vector<int> owed;
+    for (int c : tiles) {
+      if (!(cond.airmass[c] >= 1.0f && cond.airmass[c] <= too.airmass_max)) continue;
+      for (int b : ts.bands)
+        if (observatory::has_band(in.telescope.loaded, b) &&
+            st.too_visits_since(static_cast<int>(k), c, b, since) < ts.visits) {
+          owed.push_back(c);
+          break;
+        }
+    }
+    if (owed.empty()) continue;
+    compute_slews(owed);
+    int best_cell = -1, best_band = -1;
+    float best_slew = std::numeric_limits<float>::infinity();
+    bool best_in_beam = false;
+    for (int c : owed)
+      for (int b : ts.bands) {
+        if (!observatory::has_band(in.telescope.loaded, b) ||
+            st.too_visits_since(static_cast<int>(k), c, b, since) >= ts.visits)
+          continue;
+        const std::size_t p = static_cast<std::size_t>(b) * n + c;
+        if (ctx_.slew_reason[p] != 0) continue;
+        const bool in_beam = b == in.telescope.band;
+        if (best_cell < 0 || (in_beam && !best_in_beam) ||
+            (in_beam == best_in_beam && ctx_.slew_s[p] < best_slew)) {
+          best_cell = c;
+          best_band = b;
+          best_slew = ctx_.slew_s[p];
+          best_in_beam = in_beam;
+        }
+      }
+    if (best_cell < 0) continue;
+    compute_slews({best_cell});
+    const int one[1] = {best_cell};
+    cell_features(in, one);
+    out.kind = DecisionKind::too;
+    out.cell = best_cell;
+    out.band = best_band;
+    out.ra_rad = model_.grid->ra_rad(best_cell);  // the tile's pointing: never dithered off the cover
+    out.dec_rad = model_.grid->dec_rad(best_cell);
+    out.too_event = static_cast<int>(k);
+    out.exposure_s = ts.exposure_s;
+    out.note = "too:" + seq.name;
+    out.explanation.chosen = candidate(best_band * n + best_cell);
+    out.explanation.excluded.assign(constraints_.size(), 0);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace fbsched::scheduler
