@@ -548,7 +548,9 @@ scheduler::TooParams too_from(const Config& c) {
     ev.ra_deg = number("ra_deg", 0.0, 360.0, true, 0.0);
     if (ev.ra_deg >= 360.0) ev.ra_deg -= 360.0;
     ev.dec_deg = number("dec_deg", -90.0, 90.0, true, 0.0);
-    ev.radius_deg = number("radius_deg", 0.0, 90.0, true, 0.0);
+    // Up to 30 deg (2,700 deg2, five times GW case E's 500 deg2): the greedy cover's cost grows with the
+    // square of the disc's cells.
+    ev.radius_deg = number("radius_deg", 0.0, 30.0, true, 0.0);
     if (!(ev.radius_deg > 0.0)) bad("'radius_deg' must be positive");
     ev.expiry_days = number("expiry_days", 1e-3, 365.0, false, 3.0);
     if (!e.contains("sequence") || !e["sequence"].is_string()) bad("no 'sequence'");
