@@ -332,22 +332,24 @@ bool Scheduler::deep_drilling(const DecisionInput& in, Decision& out) {
     }
   }
   if (best < 0) return false;
-  const int c = dd_cells_[best];
-  const int n = model_.grid->size();
-  compute_slews({c});
-  const int one[1] = {c};
-  cell_features(in, one);
-  out.kind = DecisionKind::deep_drilling;
-  out.cell = c;
-  out.band = best_band;
+  interrupt(in, DecisionKind::deep_drilling, dd_cells_[best], best_band, out);
   out.dd_field = best;
   const sky::DDField& f = model_.footprint->dd_field(best);
   out.ra_rad = astro::deg2rad(f.ra_deg);
   out.dec_rad = astro::deg2rad(f.dec_deg);
   out.note = "DD:" + f.name;
-  out.explanation.chosen = candidate(best_band * n + c);
-  out.explanation.excluded.assign(constraints_.size(), 0);
   return true;
+}
+
+void Scheduler::interrupt(const DecisionInput& in, DecisionKind kind, int cell, int band, Decision& out) {
+  compute_slews({cell});
+  const int one[1] = {cell};
+  cell_features(in, one);
+  out.kind = kind;
+  out.cell = cell;
+  out.band = band;
+  out.explanation.chosen = candidate(band * model_.grid->size() + cell);
+  out.explanation.excluded.assign(constraints_.size(), 0);
 }
 
 // The paper's pipeline (sections 2-4): interruptions, then features and feasibility, the basis functions of

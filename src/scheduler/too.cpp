@@ -128,19 +128,12 @@ bool Scheduler::too(const DecisionInput& in, Decision& out) {
         }
       }
     if (best_cell < 0) continue;
-    compute_slews({best_cell});
-    const int one[1] = {best_cell};
-    cell_features(in, one);
-    out.kind = DecisionKind::too;
-    out.cell = best_cell;
-    out.band = best_band;
+    interrupt(in, DecisionKind::too, best_cell, best_band, out);
     out.ra_rad = model_.grid->ra_rad(best_cell);  // the tile's pointing: never dithered off the cover
     out.dec_rad = model_.grid->dec_rad(best_cell);
     out.too_event = static_cast<int>(k);
     out.exposure_s = ts.exposure_s;
     out.note = "too:" + seq.name;
-    out.explanation.chosen = candidate(best_band * n + best_cell);
-    out.explanation.excluded.assign(constraints_.size(), 0);
     return true;
   }
   return false;

@@ -91,17 +91,10 @@ bool Scheduler::twilight_near_sun(const DecisionInput& in, Decision& out) {
     if (repeat) break;  // the oldest reachable one
   }
   if (best < 0) return false;
-  compute_slews({best});
-  const int one[1] = {best};
-  cell_features(in, one);
-  out.kind = DecisionKind::twilight_near_sun;
-  out.cell = best;
-  out.band = band;
+  interrupt(in, DecisionKind::twilight_near_sun, best, band, out);
   dither(best, out);
   out.exposure_s = tw.exposure_s;
   out.note = "twilight_near_sun";
-  out.explanation.chosen = candidate(band * n + best);
-  out.explanation.excluded.assign(constraints_.size(), 0);
   return true;
 }
 

@@ -105,6 +105,9 @@ class Scheduler {
   void cell_features(const DecisionInput& in, std::span<const int> cells);
   void compute_slews(const std::vector<int>& cells);
   bool deep_drilling(const DecisionInput& in, Decision& out);
+  // An interruption's choice into out: its kind, cell and band, and the explanation of that pair (its
+  // features and the policy's cost, for reference); the caller adds the pointing and the rest.
+  void interrupt(const DecisionInput& in, DecisionKind kind, int cell, int band, Decision& out);
   bool twilight_near_sun(const DecisionInput& in, Decision& out);  // twilight_near_sun.cpp
   bool too(const DecisionInput& in, Decision& out);                // too.cpp
   void init_too();
