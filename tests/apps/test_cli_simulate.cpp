@@ -94,8 +94,8 @@ TEST(CliSimulate, DatabaseHasEveryColumnAndSaneValues) {
   const auto osf_at = r.out.find("open-shutter fraction");
   ASSERT_NE(osf_at, std::string::npos) << r.out;
   const double summary_osf = std::stod(r.out.substr(osf_at + 22, 8));
-  const double db_osf = std::stod(
-      rows(db, "SELECT sum(visitExposureTime) / sum(slewTime + visitTime) FROM observations")[0]);
+  const double db_osf =
+      std::stod(rows(db, "SELECT sum(visitExposureTime) / sum(slewTime + visitTime) FROM observations")[0]);
   EXPECT_NEAR(summary_osf, db_osf, 6e-4);
   const auto m = run("metrics --json " + db);
   ASSERT_EQ(m.status, 0) << m.out;

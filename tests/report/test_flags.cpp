@@ -50,8 +50,8 @@ TEST(Flags, MissingBandsRegionsAndPoorFiguresAreSaid) {
   EXPECT_EQ(survey_flags(json{{"visits", 0}}, 10, 0), std::vector<std::string>{"The survey has no visits."});
 }
 
-// Issue 28: a ten-year survey that never visits part of a region (NES north of about +18 deg never rises above
-// the airmass limit), or whose deep drilling fields miss bands, does not read "nothing looks wrong".
+// Issue 28: a ten-year survey that never visits part of a region (NES north of about +18 deg never rises
+// above the airmass limit), or whose deep drilling fields miss bands, does not read "nothing looks wrong".
 TEST(Flags, UnvisitedFootprintAndDeepDrillingGapsAreSaid) {
   json m = good();
   m["regions"]["NES"]["cells"] = 200;
