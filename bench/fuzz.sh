@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-600}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(config date csv db service service_writes)
+[ ${#targets[@]} -gt 0 ] || targets=(config date csv db service service_writes too)
 # clang's libFuzzer from Debian (not needed by the main build, so not in scripts/setup.sh).
 for p in clang libclang-rt-14-dev; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

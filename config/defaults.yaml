@@ -351,14 +351,18 @@ twilight_near_sun:
 
 too:
   # Targets of opportunity (issue 26; rubin_scheduler surveys/too_scripted_surveys.py, example/too_surveys.py;
-  # REFERENCE.md section 12). events: a JSON list of {id, mjd (alert), ra_deg, dec_deg, radius_deg,
-  # expiry_days (3), sequence}; "" for none. Each event's disc is tiled with the fewest pointings a greedy
+  # REFERENCE.md section 12). events: a JSON list of {id, mjd (alert), ra_deg, dec_deg, radius_deg (0: a
+  # point) or map (a HEALPix probability map, FITS or CSV hpid,prob) with credible (0.9), expiry_days (3),
+  # sequence, kind}, as `fbsched too-events` writes; "" for none. Steps' visits: one number for every band
+  # or one per band. Each event's disc is tiled with the fewest pointings a greedy
   # cover finds, and each step of its sequence interrupts the policy from alert + delay_h until the next
   # step's delay (the last for a day), visiting every tile `visits` times in each band, recorded with
   # observation_reason too_<sequence> and target_name the event's id. An event none of whose tiles could be
   # observed before alert + expiry_days is dropped; one begun runs its sequence to the end.
   events: ""
-  airmass_max: 2.0
+  # rubin's ToO surveys observe down to its safety masks' 20 deg altitude (example/lsst_surveys.py
+  # safety_masks min_alt 20): airmass 1 / sin(20 deg) = 2.92.
+  airmass_max: 2.92
   sequences:
     # GW case A (bright, well localised): 0, 24, 48 h; ugrizy; 3, 1, 1 visits; 120 s.
     - name: gw_case_a
@@ -379,11 +383,40 @@ too:
               {delay_h: 24.0, bands: [g, i], visits: 4, exposure_s: 30.0},
               {delay_h: 48.0, bands: [g, i], visits: 4, exposure_s: 30.0},
               {delay_h: 72.0, bands: [g, i], visits: 4, exposure_s: 30.0}]
-    # Solar-system objects: r three times 33 min apart.
+    # Binary black holes (BBH cases A-C): 0, 2, 7, 9, 39 days; r z i once each; 30 s.
+    - name: bbh
+      steps: [{delay_h: 0.0, bands: [r, z, i], visits: 1, exposure_s: 30.0},
+              {delay_h: 48.0, bands: [r, z, i], visits: 1, exposure_s: 30.0},
+              {delay_h: 168.0, bands: [r, z, i], visits: 1, exposure_s: 30.0},
+              {delay_h: 216.0, bands: [r, z, i], visits: 1, exposure_s: 30.0},
+              {delay_h: 936.0, bands: [r, z, i], visits: 1, exposure_s: 30.0}]
+    # Lensed BNS case A (900 deg2): 1, 25, 49 h; g once, r three times; 30 s.
+    - name: lensed_bns_a
+      steps: [{delay_h: 1.0, bands: [g, r], visits: [1, 3], exposure_s: 30.0},
+              {delay_h: 25.0, bands: [g, r], visits: [1, 3], exposure_s: 30.0},
+              {delay_h: 49.0, bands: [g, r], visits: [1, 3], exposure_s: 30.0}]
+    # Lensed BNS case B (15 deg2, deep): 1, 25, 49 h; g 180 and r 120 visits; 30 s.
+    - name: lensed_bns_b
+      steps: [{delay_h: 1.0, bands: [g, r], visits: [180, 120], exposure_s: 30.0},
+              {delay_h: 25.0, bands: [g, r], visits: [180, 120], exposure_s: 30.0},
+              {delay_h: 49.0, bands: [g, r], visits: [180, 120], exposure_s: 30.0}]
+    # Neutrino alerts (a point): at once u 1, g 4, z 1; at 15 min r 1; at 24 h g 4, r 1; at 144 h g 4, r 1,
+    # z 1; 30 s. (rubin's entries at the same delay are one step here.)
+    - name: neutrino
+      steps: [{delay_h: 0.0, bands: [u, g, z], visits: [1, 4, 1], exposure_s: 30.0},
+              {delay_h: 0.25, bands: [r], visits: 1, exposure_s: 30.0},
+              {delay_h: 24.0, bands: [g, r], visits: [4, 1], exposure_s: 30.0},
+              {delay_h: 144.0, bands: [g, r, z], visits: [4, 1, 1], exposure_s: 30.0}]
+    # Solar-system objects at night (SSO_night): r three times 33 min apart.
     - name: solar_system
       steps: [{delay_h: 0.0, bands: [r], visits: 1, exposure_s: 30.0},
               {delay_h: 0.55, bands: [r], visits: 1, exposure_s: 30.0},
               {delay_h: 1.1, bands: [r], visits: 1, exposure_s: 30.0}]
+    # Solar-system objects near the Sun (SSO_twilight): z twice at 0, 10 and 20 min; 15 s.
+    - name: solar_system_twilight
+      steps: [{delay_h: 0.0, bands: [z], visits: 2, exposure_s: 15.0},
+              {delay_h: 0.1667, bands: [z], visits: 2, exposure_s: 15.0},
+              {delay_h: 0.3333, bands: [z], visits: 2, exposure_s: 15.0}]
 
 sim:
   # Conditions (alt/az, sky brightness, m5 of every cell) are refreshed when this much time has passed; the

@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "bindings.hpp"
@@ -15,6 +16,7 @@
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/io/survey_output.hpp"
+#include "fbsched/io/too_events.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/sky/depth.hpp"
 #include "fbsched/util/error.hpp"
@@ -80,6 +82,7 @@ class Survey {
     run_.emplace(*model_, io::sim_params_from(config_), ro, store);
     sim_ = &run_->simulator();
     nights_ = ro.nights;
+    start_mjd_ = ro.start_mjd.value_or(model_->start_mjd);
     night_ = run_->first_night();
     bf_names_ = std::make_shared<const std::vector<std::string>>(sim_->scheduler().basis_function_names());
     constraint_names_ =
@@ -116,6 +119,37 @@ class Survey {
       pending_ = true;
       return py::cast(decision_);
     }
+  }
+
+  // A target of opportunity received now (issue 26): the event as a dict of the keys too.events takes,
+  // followed up from the next decision on and kept in the survey's database; its tiles and outlook.
+  py::dict add_too(const py::object& event) {
+    if (closed_) throw Error("the survey was closed");
+    if (!py::isinstance<py::dict>(event))
+      throw Error("add_too takes a dict (the keys of a too.events entry)");
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(
+          py::str(py::module_::import("json").attr("dumps")(event, py::arg("allow_nan") = false))
+              .cast<std::string>());
+    } catch (const std::exception& e) {
+      throw Error(fmt::format("add_too: the event is not JSON ({})", e.what()));
+    }
+    const scheduler::TooParams& too = sim_->scheduler().params().too;
+    scheduler::TooEvent ev = io::parse_too_event(j, too, start_mjd_, "#0");
+    ev.source = "python";
+    const std::string definition = io::too_event_json(ev, too).dump();
+    const sim::TooEventRow row = run_->add_too_event(std::move(ev), definition);
+    py::dict d;
+    d["id"] = row.id;
+    d["tiles"] = row.tiles;
+    d["visits_planned"] = row.visits_planned;
+    d["area_deg2"] = row.area_deg2;
+    d["outlook"] = row.outlook;
+    d["first_observable_mjd"] = std::isfinite(row.first_observable_mjd)
+                                    ? py::object(py::float_(row.first_observable_mjd))
+                                    : py::none();
+    return d;
   }
 
   // Executes the last decision: the visit as a dict of OpSim columns, or None when it waited instead.
@@ -330,6 +364,7 @@ class Survey {
   std::optional<sim::SurveyRun> run_;  // the survey: its simulator and its database
   sim::Simulator* sim_ = nullptr;      // run_'s
   int nights_ = 365, night_ = 0;
+  double start_mjd_ = 0.0;
   bool pending_ = false, finished_ = false, closed_ = false;
   PyDecision decision_;
   std::shared_ptr<const std::vector<std::string>> bf_names_, constraint_names_;
@@ -393,6 +428,13 @@ void add_survey(py::module_& m) {
       .def("next", &Survey::next,
            "next() -> Decision, or None when the survey is over. Asking again without executing decides "
            "again at the same moment (the same answer).")
+      .def("add_too", &Survey::add_too, py::arg("event"),
+           "a target of opportunity received now: a dict with id, mjd (the alert), ra_deg, dec_deg and "
+           "radius_deg (0: a point) or map (a HEALPix probability map file) with credible (0.9), expiry_days "
+           "(3), sequence (a name in too.sequences) and kind; followed up from the next decision on and kept "
+           "in "
+           "the survey's database. Returns its id, tiles, visits_planned, area_deg2, outlook and "
+           "first_observable_mjd (None: not observable before it expires)")
       .def("execute", &Survey::execute,
            "execute() -> dict of the visit's OpSim columns, or None when the decision was to wait (or its "
            "target could not be reached): the clock then moves to the next decision time.")

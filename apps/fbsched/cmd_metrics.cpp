@@ -110,6 +110,25 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
     row("twilight airmass median", tw("airmass_median"));
     row("twilight airmass p90", tw("airmass_p90"));
   }
+  if (runs[0].contains("too")) {
+    auto too = [](const char* k) {
+      return [k](const nlohmann::json& j) {
+        return j.contains("too") && j["too"]["events"].contains(k) ? j["too"]["events"][k]
+                                                                   : nlohmann::json(nullptr);
+      };
+    };
+    row("ToO follow-up visits",
+        [](const auto& j) { return j.contains("too") ? j["too"]["visits"] : nullptr; });
+    row("ToO share of observing time",
+        [](const auto& j) { return j.contains("too") ? j["too"]["time_share"] : nullptr; });
+    row("ToO events alerted", too("events"));
+    row("ToO observable before expiry", too("observable"));
+    row("ToO observable at alert", too("observable_at_alert"));
+    row("ToO at alert, seen within 1 h", too("first_visit_within_1h_of_alert"));
+    row("ToO events followed up", too("begun"));
+    row("ToO sequences completed", too("completed"));
+    row("ToO first visit delay med (h)", too("first_visit_delay_median_h"), "{:.2f}");
+  }
   fmt::print("\nCo-added depth by region, median / variance (paper Table 6 layout)\n");
   // A region of the first survey the second's footprint lacks (another footprint) prints as "-".
   auto region = [](const nlohmann::json& j, const std::string& r, const std::string& k, const char* field) {

@@ -34,5 +34,7 @@ void add_slices_command(CLI::App& app, const GlobalOptions& global);
 void add_serve_command(CLI::App& app, const GlobalOptions& global);  // serve and replay
 void add_ensemble_command(CLI::App& app, const GlobalOptions& global);
 void add_footprint_command(CLI::App& app, const GlobalOptions& global);
+void add_too_events_command(CLI::App& app, const GlobalOptions& global);
+void add_prenight_command(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace fbsched::app

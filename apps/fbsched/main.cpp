@@ -77,6 +77,8 @@ int main(int argc, char** argv) {
   fbsched::app::add_serve_command(app, global);
   fbsched::app::add_ensemble_command(app, global);
   fbsched::app::add_footprint_command(app, global);
+  fbsched::app::add_too_events_command(app, global);
+  fbsched::app::add_prenight_command(app, global);
   refuse_silent_defaults(app);
   try {
     app.parse(argc, argv);

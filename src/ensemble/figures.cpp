@@ -17,7 +17,11 @@ nlohmann::json num(double v) {
 }
 
 nlohmann::json estimate_json(const Estimate& e) {
-  return {{"n", e.n}, {"mean", num(e.mean)}, {"std", num(e.std)}, {"ci95", {num(e.lo), num(e.hi)}}};
+  return {{"n", e.n},
+          {"mean", num(e.mean)},
+          {"std", num(e.std)},
+          {"ci95", {num(e.lo), num(e.hi)}},
+          {"method", ci_method_name(e.method)}};
 }
 
 // Figures by name, each a vector over seeds (in the order of `seeds`), for one configuration.
@@ -76,16 +80,35 @@ nlohmann::json summarize(const std::vector<Configuration>& configurations,
     const auto b = by_figure(realisations, configurations[1].label, seeds);
     nlohmann::json fb = nlohmann::json::object(), cmp = nlohmann::json::object();
     for (const auto& [name, v] : b) fb[name] = estimate_json(estimate(v, stats));
+    std::vector<std::string> names;
+    std::vector<PairedEstimate> diffs;
+    std::vector<double> ps;
     for (const auto& [name, va] : a) {
       auto it = b.find(name);
       if (it == b.end()) continue;
-      const PairedEstimate p = paired(va, it->second, stats);
-      cmp[name] = {{"n", p.diff.n},
-                   {"diff_mean", num(p.diff.mean)},
-                   {"diff_std", num(p.diff.std)},
-                   {"ci95", {num(p.diff.lo), num(p.diff.hi)}},
-                   {"significant", p.significant}};
+      names.push_back(name);
+      diffs.push_back(paired(va, it->second, stats));
+      ps.push_back(diffs.back().p_value);
     }
+    // "significant" after the false-discovery-rate correction over every figure compared (issue 28).
+    const std::vector<double> q = bh_q_values(ps);
+    const double alpha = 1.0 - stats.confidence;
+    int tests = 0;
+    for (double p : ps) tests += std::isfinite(p);
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const PairedEstimate& p = diffs[k];
+      cmp[names[k]] = {{"n", p.diff.n},
+                       {"diff_mean", num(p.diff.mean)},
+                       {"diff_std", num(p.diff.std)},
+                       {"ci95", {num(p.diff.lo), num(p.diff.hi)}},
+                       {"method", ci_method_name(p.diff.method)},
+                       {"p_value", num(p.p_value)},
+                       {"q_value", num(q[k])},
+                       {"significant_uncorrected", p.significant},
+                       {"significant", std::isfinite(q[k]) && q[k] <= alpha}};
+    }
+    s["comparison_correction"] = {
+        {"method", "benjamini_hochberg"}, {"false_discovery_rate", alpha}, {"figures_tested", tests}};
     s["figures_compare"] = fb;
     s["compare"] = cmp;
   }
@@ -128,11 +151,16 @@ std::string format_summary_table(const nlohmann::json& s) {
                ? fmt::format("{:.0f}", x)
                : fmt::format("{:.4f}", x);
   };
+  const int all = s["realisations"].get<int>();
   auto mean_pm = [&](const nlohmann::json& e, const std::string& name) {
+    // A figure some realisations lack says over how many it is.
+    const std::string n = e.contains("n") && e["n"].get<int>() < all
+                              ? fmt::format(" (n={})", e["n"].get<int>())
+                              : std::string();
     const auto& ci = e["ci95"];
-    if (ci[0].is_null()) return fmt_value(e["mean"], name);
+    if (ci[0].is_null()) return fmt_value(e["mean"], name) + n;
     const double half = 0.5 * (ci[1].get<double>() - ci[0].get<double>());
-    return fmt_value(e["mean"], name) + " +- " + fmt_value(nlohmann::json(half), name);
+    return fmt_value(e["mean"], name) + " +- " + fmt_value(nlohmann::json(half), name) + n;
   };
   std::string out =
       fmt::format("{} realisations (seeds {}), {} 95 percent intervals\n", s["realisations"].get<int>(),
@@ -157,7 +185,16 @@ std::string format_summary_table(const nlohmann::json& s) {
     }
     out += "\n";
   }
-  if (two) out += "  * the interval of B - A excludes 0 (paired by seed)\n";
+  if (two)
+    out += fmt::format(
+        "  * B - A significant (paired by seed) after the Benjamini-Hochberg false-discovery-rate correction "
+        "over the {} figures compared\n",
+        s.contains("comparison_correction") ? s["comparison_correction"]["figures_tested"].get<int>() : 0);
+  if (s["method"] == "bootstrap")
+    out += fmt::format(
+        "  intervals from fewer than {} realisations are Student t (the percentile bootstrap "
+        "under-covers there)\n",
+        kBootstrapMinN);
   return out;
 }
 

@@ -196,6 +196,16 @@ YAML::Node merge_node(const YAML::Node& def, const YAML::Node& user, const std::
       return merged;
     }
     case Kind::kNumber:
+      // A list of numbers where the default is one number passes here: some keys take either (a ToO
+      // step's visits: one for every band or one per band); a key that takes one refuses the list when read.
+      if (got == Kind::kList && std::all_of(user.begin(), user.end(), [](const YAML::Node& x) {
+            return kind_of(x) == Kind::kNumber;
+          })) {
+        record_origins(user, path, source, origins);
+        return YAML::Clone(user);
+      }
+      if (got != want) mismatch();
+      return YAML::Clone(user);
     case Kind::kFlag:
       if (got != want) mismatch();
       return YAML::Clone(user);
@@ -348,6 +358,10 @@ bool ConfigView::has(const std::string& key) const {
 
 bool ConfigView::given(const std::string& key) const {
   return has(key) && !node_[key].IsNull();
+}
+
+bool ConfigView::is_list(const std::string& key) const {
+  return has(key) && node_[key].IsSequence();
 }
 
 ConfigView ConfigView::operator[](const std::string& key) const {

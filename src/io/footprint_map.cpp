@@ -151,7 +151,72 @@ sky::WeightMap read_csv_map(const std::string& path) {
   return m;
 }
 
+ProbabilityMap read_fits_probability(const std::string& path) {
+  ProbabilityMap m;
+  CapturedStderr quiet;
+  try {
+    fitshandle in;
+    in.open(path);
+    in.goto_hdu(2);
+    Healpix_Map<double> map;
+    read_Healpix_map_from_fits(in, map, 1);
+    if (map.Scheme() == NEST) map.swap_scheme();
+    m.nside = map.Nside();
+    const arr<double>& v = map.Map();
+    m.prob.assign(&v[0], &v[0] + v.size());
+  } catch (const PlanckError& e) {
+    std::string why = quiet.reason();
+    if (why.empty()) why = e.what();
+    for (char& c : why)
+      if (c == '\n') c = ' ';
+    throw Error(fmt::format("probability map {}: not a readable HEALPix FITS table ({})", path, why));
+  }
+  for (std::size_t p = 0; p < m.prob.size(); ++p) {
+    double& w = m.prob[p];
+    if (w <= -1e30) w = 0.0;  // HEALPix's "unseen"
+    if (!(w >= 0.0 && std::isfinite(w)))
+      throw Error(fmt::format("probability map {}: pixel {} has probability {}", path, p, w));
+  }
+  return m;
+}
+
+ProbabilityMap read_csv_probability(const std::string& path) {
+  const util::CsvTable t = util::read_csv(path);
+  const int hpid = t.column("hpid"), prob = t.column("prob");
+  const int nside = nside_of(t.rows.size());
+  if (nside == 0)
+    throw Error(
+        fmt::format("probability map {}: {} rows is not a whole HEALPix map (12 nside^2 rows, one per "
+                    "pixel, nside a power of two)",
+                    path, t.rows.size()));
+  ProbabilityMap m;
+  m.nside = nside;
+  m.prob.assign(t.rows.size(), NAN);
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const double id = t.number(r, hpid);
+    if (!(id >= 0.0 && id < static_cast<double>(t.rows.size()) && id == std::floor(id)))
+      t.fail_row(r, fmt::format("hpid {} is not a pixel of an nside {} map", id, nside));
+    const auto p = static_cast<std::size_t>(id);
+    if (!std::isnan(m.prob[p])) t.fail_row(r, fmt::format("pixel {} given twice", p));
+    const double w = t.number(r, prob);
+    if (!(w >= 0.0 && std::isfinite(w)))
+      t.fail_row(r, fmt::format("probability {} is not a finite non-negative number", w));
+    m.prob[p] = w;
+  }
+  return m;
+}
+
 }  // namespace
+
+ProbabilityMap read_probability_map(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(fmt::format("probability map {}: no such file", path));
+  ProbabilityMap m = is_fits(path) ? read_fits_probability(path) : read_csv_probability(path);
+  if (m.prob.size() > limits::kMaxGridCells * 64)
+    throw Error(fmt::format("probability map {}: nside {} is larger than this tool reads", path, m.nside));
+  return m;
+}
 
 sky::WeightMap read_footprint_map(const std::string& path) {
   std::error_code ec;

@@ -14,6 +14,7 @@
 #include "fbsched/astro/frame.hpp"
 #include "fbsched/astro/time.hpp"
 #include "fbsched/io/footprint_map.hpp"
+#include "fbsched/io/too_events.hpp"
 #include "fbsched/scheduler/plugins.hpp"
 #include "fbsched/scheduler/scheduler.hpp"
 #include "fbsched/util/error.hpp"
@@ -496,7 +497,21 @@ scheduler::TooParams too_from(const Config& c) {
         }
       }
       if (step.bands.empty()) st.fail("bands", "give at least one band");
-      step.visits = st.integer("visits", 1, 100);
+      for (std::size_t i = 0; i < step.bands.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+          if (step.bands[i] == step.bands[j]) st.fail("bands", "a band is given twice");
+      // visits: one number for every band, or one per band (rubin's neutrino step: u 1, g 4, z 1). Up to
+      // 1000 (rubin's lensed BNS case B: 180 visits in g).
+      if (st.is_list("visits")) {
+        const std::vector<double> v = st.numbers("visits", step.bands.size());
+        for (double x : v) {
+          if (!(x >= 1.0 && x <= 1000.0 && x == std::floor(x)))
+            st.fail("visits", fmt::format("{} is not a whole number of visits in [1, 1000]", x));
+          step.visits.push_back(static_cast<int>(x));
+        }
+      } else {
+        step.visits.assign(step.bands.size(), st.integer("visits", 1, 1000));
+      }
       step.exposure_s = st.number("exposure_s", 1.0, 3600.0);
       seq.steps.push_back(std::move(step));
     }
@@ -505,61 +520,10 @@ scheduler::TooParams too_from(const Config& c) {
   }
   const std::string path = t.text("events");
   if (path.empty()) return too;
-  std::ifstream in(path);
-  if (!in) t.fail("events", fmt::format("cannot read {}", path));
-  nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    t.fail("events", fmt::format("{} is not JSON ({})", path, e.what()));
-  }
-  if (!j.is_array()) t.fail("events", fmt::format("{} must hold a list of events", path));
-  if (j.size() > 100000)
-    t.fail("events", fmt::format("{} holds {} events, more than 100000", path, j.size()));
-  const double start = survey_start_from(c);
-  for (std::size_t k = 0; k < j.size(); ++k) {
-    const nlohmann::json& e = j[k];
-    const std::string who = e.is_object() && e.contains("id") && e["id"].is_string()
-                                ? e["id"].get<std::string>()
-                                : fmt::format("#{}", k);
-    auto bad = [&](const std::string& why) {
-      throw Error(fmt::format("config key 'too.events': {}: event {:.40}: {}", path, who, why));
-    };
-    if (!e.is_object()) bad("not an object");
-    auto number = [&](const char* key, double lo, double hi, bool required, double fallback) {
-      if (!e.contains(key)) {
-        if (required) bad(fmt::format("no '{}'", key));
-        return fallback;
-      }
-      if (!e[key].is_number()) bad(fmt::format("'{}' is not a number", key));
-      const double v = e[key].get<double>();
-      if (!(v >= lo && v <= hi)) bad(fmt::format("'{}' {} is not in [{}, {}]", key, v, lo, hi));
-      return v;
-    };
-    scheduler::TooEvent ev;
-    if (!e.contains("id") || !e["id"].is_string() || e["id"].get<std::string>().empty()) bad("no 'id'");
-    ev.id = e["id"].get<std::string>();
-    if (ev.id.size() > 64 || ev.id.find_first_of(" \t\n|") != std::string::npos)
-      bad("an id is at most 64 characters without spaces");
-    if (too.event_of(ev.id) >= 0) bad("the id is given twice");
-    ev.mjd = number("mjd", 0.0, 100000.0, true, 0.0);
-    if (ev.mjd < start)
-      bad(fmt::format("its alert, MJD {}, is before the survey's start, MJD {}", ev.mjd, start));
-    ev.ra_deg = number("ra_deg", 0.0, 360.0, true, 0.0);
-    if (ev.ra_deg >= 360.0) ev.ra_deg -= 360.0;
-    ev.dec_deg = number("dec_deg", -90.0, 90.0, true, 0.0);
-    // Up to 30 deg (2,700 deg2, five times GW case E's 500 deg2): the greedy cover's cost grows with the
-    // square of the disc's cells.
-    ev.radius_deg = number("radius_deg", 0.0, 30.0, true, 0.0);
-    if (!(ev.radius_deg > 0.0)) bad("'radius_deg' must be positive");
-    ev.expiry_days = number("expiry_days", 1e-3, 365.0, false, 3.0);
-    if (!e.contains("sequence") || !e["sequence"].is_string()) bad("no 'sequence'");
-    const std::string seq = e["sequence"].get<std::string>();
-    ev.sequence = -1;
-    for (std::size_t q = 0; q < too.sequences.size(); ++q)
-      if (too.sequences[q].name == seq) ev.sequence = static_cast<int>(q);
-    if (ev.sequence < 0) bad(fmt::format("unknown sequence '{:.40}' (not in too.sequences)", seq));
-    too.events.push_back(std::move(ev));
+    too.events = parse_too_events(path, too, survey_start_from(c));
+  } catch (const Error& e) {
+    t.fail("events", e.what());
   }
   return too;
 }

@@ -304,12 +304,14 @@ void OpsimDb::add_explanation(const ExplanationRow& e) {
 }
 
 void OpsimDb::write_night(const std::vector<VisitRow>& visits,
-                          const std::vector<ExplanationRow>& explanations, const NightRow& night) {
+                          const std::vector<ExplanationRow>& explanations, const NightRow& night,
+                          const std::vector<sim::TooEventRow>& too_events) {
   begin();
   try {
     for (const auto& v : visits) add_visit(v);
     for (const auto& e : explanations) add_explanation(e);
     add_night(night);
+    if (!too_events.empty()) add_too_events(too_events);
     commit();
   } catch (...) {
     rollback();
@@ -511,6 +513,92 @@ void OpsimDb::write_reported(const VisitRow& v, const ExplanationRow& e, const s
     rollback();
     throw;
   }
+}
+
+namespace {
+constexpr const char* kTooEventsSchema =
+    "CREATE TABLE IF NOT EXISTS too_events (id TEXT PRIMARY KEY, mjd REAL, ra_deg REAL, dec_deg REAL, "
+    "area_deg2 REAL, expiry_days REAL, sequence TEXT, kind TEXT, source TEXT, tiles INTEGER, "
+    "visits_planned INTEGER, first_observable_mjd REAL, outlook TEXT, definition TEXT)";
+}  // namespace
+
+void OpsimDb::write_too_events(const std::vector<sim::TooEventRow>& rows) {
+  begin();
+  try {
+    add_too_events(rows);
+    commit();
+  } catch (...) {
+    rollback();
+    throw;
+  }
+}
+
+void OpsimDb::add_too_events(const std::vector<sim::TooEventRow>& rows) {
+  {
+    exec(kTooEventsSchema);
+    Stmt s(db_,
+           "INSERT OR REPLACE INTO too_events (id, mjd, ra_deg, dec_deg, area_deg2, expiry_days, sequence, "
+           "kind, source, tiles, visits_planned, first_observable_mjd, outlook, definition) VALUES (?, ?, ?, "
+           "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    for (const sim::TooEventRow& e : rows) {
+      sqlite3_reset(s.s);
+      sqlite3_bind_text(s.s, 1, e.id.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_double(s.s, 2, e.mjd);
+      sqlite3_bind_double(s.s, 3, e.ra_deg);
+      sqlite3_bind_double(s.s, 4, e.dec_deg);
+      sqlite3_bind_double(s.s, 5, e.area_deg2);
+      sqlite3_bind_double(s.s, 6, e.expiry_days);
+      sqlite3_bind_text(s.s, 7, e.sequence.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_text(s.s, 8, e.kind.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_text(s.s, 9, e.source.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_int(s.s, 10, e.tiles);
+      sqlite3_bind_int64(s.s, 11, e.visits_planned);
+      if (std::isfinite(e.first_observable_mjd))
+        sqlite3_bind_double(s.s, 12, e.first_observable_mjd);
+      else
+        sqlite3_bind_null(s.s, 12);
+      sqlite3_bind_text(s.s, 13, e.outlook.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_text(s.s, 14, e.definition.c_str(), -1, SQLITE_TRANSIENT);
+      s.step(db_);
+    }
+  }
+}
+
+std::vector<sim::TooEventRow> OpsimDb::too_events() const {
+  std::vector<sim::TooEventRow> out;
+  const std::vector<std::string> cols = table_columns(db_, "too_events");
+  if (cols.empty()) return out;
+  Stmt s(db_,
+         select_named(db_, path_, "too_events",
+                      {"id", "mjd", "ra_deg", "dec_deg", "area_deg2", "expiry_days", "sequence", "kind",
+                       "source", "tiles", "visits_planned", "first_observable_mjd", "outlook", "definition"},
+                      "ORDER BY rowid")
+             .c_str());
+  RowReader r(s.s, path_, "too_events");
+  std::int64_t row = 0;
+  while (s.step(db_)) {
+    sim::TooEventRow e;
+    r.at_row(row++);
+    e.id = r.text(0, "id", false);
+    if (e.id.empty() || e.id.size() > 64) r.fail("id", "is not an event id (1 to 64 characters)");
+    e.mjd = r.real(1, "mjd", kMinMjd, kMaxMjd);
+    e.ra_deg = r.real(2, "ra_deg", 0.0, 360.0);
+    e.dec_deg = r.real(3, "dec_deg", -90.0, 90.0);
+    e.area_deg2 = r.real(4, "area_deg2", 0.0, 41253.0);
+    e.expiry_days = r.real(5, "expiry_days", 0.0, 365.0);
+    e.sequence = r.text(6, "sequence", false);
+    e.kind = r.text(7, "kind");
+    e.source = r.text(8, "source", false);
+    if (e.source != "file" && e.source != "service" && e.source != "python")
+      r.fail("source", fmt::format("'{:.20}' is not file, service or python", e.source));
+    e.tiles = r.integer32(9, "tiles", 0, 1000000);
+    e.visits_planned = static_cast<long>(r.integer(10, "visits_planned", 0, INT64_C(1) << 40));
+    e.first_observable_mjd = r.real(11, "first_observable_mjd", e.mjd, e.mjd + 366.0, true);
+    e.outlook = r.text(12, "outlook");
+    e.definition = r.text(13, "definition", false);
+    out.push_back(std::move(e));
+  }
+  return out;
 }
 
 std::int64_t OpsimDb::next_visit_id() const {

@@ -11,6 +11,7 @@
 #include <unordered_set>
 
 #include "fbsched/io/run_info.hpp"
+#include "fbsched/io/too_events.hpp"
 #include "fbsched/sim/record_rules.hpp"
 #include "fbsched/util/error.hpp"
 
@@ -175,6 +176,19 @@ void SurveyOutput::resume_existing(const std::string& out, sim::Simulator& sim, 
         "cannot resume {}: it was made with a different configuration ({}){}", out, fmt::join(differ, ", "),
         o.adjust ? "; --adjust may change only the scheduler, deep_drilling and footprint weights" : ""));
   first_ = check_resumable(*db_, sim, o.nights);
+  // Targets of opportunity received while the survey ran (the service, Python), before the visits that
+  // follow them up are replayed, in the order they were received.
+  for (const sim::TooEventRow& row : db_->too_events()) {
+    if (row.source == "file") continue;
+    try {
+      nlohmann::json j = nlohmann::json::parse(row.definition);
+      scheduler::TooEvent ev = parse_too_event(j, sim.scheduler().params().too, -INFINITY, row.id);
+      ev.source = row.source;
+      sim.add_too_event(std::move(ev));
+    } catch (const std::exception& e) {
+      throw Error(fmt::format("cannot resume {}: table too_events: {}", out, e.what()));
+    }
+  }
   // The state of the completed nights, checked (rows, then cells and fields against this grid) before
   // anything is written back.
   {
@@ -219,7 +233,7 @@ SurveyOutput::~SurveyOutput() {
 }
 
 void SurveyOutput::write_night(const sim::NightResult& r) {
-  db_->write_night(r.visits, r.explanations, r.row);
+  db_->write_night(r.visits, r.explanations, r.row, r.too_events);
   if (!in_place_) place();
 }
 
@@ -232,6 +246,10 @@ void SurveyOutput::place() {
   in_place_ = true;
   db_.emplace(io::OpsimDb::open(out_, true));
   db_->enable_wal();
+}
+
+void SurveyOutput::write_too_events(const std::vector<sim::TooEventRow>& rows) {
+  db_->write_too_events(rows);
 }
 
 void SurveyOutput::finish() {

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
+#include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/row_reader.hpp"
 #include "fbsched/sky/bands.hpp"
 #include "fbsched/util/error.hpp"
@@ -63,9 +65,9 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
   auto opt = [&](const char* c) { return cols.count(c) ? std::string(c) : std::string("NULL"); };
   const std::string sql = fmt::format(
       "SELECT rowid, fieldRA, fieldDec, observationStartMJD, visitExposureTime, {}, airmass, fiveSigmaDepth, "
-      "night, {}, {}, {}, {}, {}, {}, {} FROM observations ORDER BY observationStartMJD, rowid",
+      "night, {}, {}, {}, {}, {}, {}, {}, {} FROM observations ORDER BY observationStartMJD, rowid",
       band_col, opt("seeingFwhmEff"), opt("altitude"), opt("azimuth"), opt("slewTime"), opt("visitTime"),
-      opt("solarElong"), opt("observation_reason"));
+      opt("solarElong"), opt("observation_reason"), opt("target_name"));
   sqlite3_stmt* s = nullptr;
   if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK)
     throw Error(fmt::format("{}: {}", path, sqlite3_errmsg(db)));
@@ -74,6 +76,16 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
     ~Finalizer() { sqlite3_finalize(s); }
   } finalizer{s};
   metrics::VisitTable t;
+  // The survey's targets of opportunity (fbsched's table too_events), read checked.
+  std::map<std::string, int> event_of;
+  {
+    const OpsimDb events_db = OpsimDb::open(path, false);
+    for (const sim::TooEventRow& e : events_db.too_events()) {
+      event_of.emplace(e.id, static_cast<int>(t.too_events.size()));
+      t.too_events.push_back({e.id, e.kind, e.sequence, e.mjd, e.expiry_days, e.first_observable_mjd, e.tiles,
+                              e.visits_planned});
+    }
+  }
   RowReader row(s, path, "observations");
   int rc;
   while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
@@ -99,7 +111,14 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
       const double slew = row.real(12, sim::rule("slewTime"), true);
       const double visit = row.real(13, sim::rule("visitTime"), true);
       const double elong = row.real(14, sim::rule("solarElong"), true);
-      const bool twilight = row.text(15, "observation_reason").find("twilight_near_sun") != std::string::npos;
+      const std::string reason = row.text(15, "observation_reason");
+      const bool twilight = reason.find("twilight_near_sun") != std::string::npos;
+      const bool too = reason.rfind("too", 0) == 0;
+      int event = -1;
+      if (too && !event_of.empty()) {
+        auto it = event_of.find(row.text(16, "target_name"));
+        if (it != event_of.end()) event = it->second;
+      }
       t.ra_deg.push_back(ra);
       t.dec_deg.push_back(dec);
       t.mjd.push_back(mjd);
@@ -115,6 +134,8 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
       t.visit_s.push_back(visit);
       t.solar_elong_deg.push_back(elong);
       t.twilight.push_back(twilight ? 1 : 0);
+      t.too.push_back(too ? 1 : 0);
+      t.too_event.push_back(event);
     } catch (const BadRow& e) {
       if (!options.skip_bad_rows) throw;
       if (t.skipped_rows++ == 0) t.first_skipped = e.what();

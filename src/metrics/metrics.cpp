@@ -38,6 +38,61 @@ double median_of(std::vector<double> v) {
   return distribution(std::move(v)).median;
 }
 
+// Targets of opportunity: the follow-up visits, and the events' outcomes when the table has them.
+std::optional<SurveyMetrics::Too> too_of(const VisitTable& t) {
+  if (t.too.size() != t.size()) return std::nullopt;
+  SurveyMetrics::Too o;
+  double too_time = 0.0, all_time = 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double s = t.slew_s[i] + t.visit_s[i];
+    all_time += s;
+    if (t.too[i]) {
+      ++o.visits;
+      too_time += s;
+    }
+  }
+  if (o.visits == 0 && t.too_events.empty()) return std::nullopt;
+  if (std::isfinite(all_time) && all_time > 0.0) o.time_share = too_time / all_time;
+  // Per event: follow-up visits and the first one's time.
+  const std::size_t n = t.too_events.size();
+  std::vector<long> done(n, 0);
+  std::vector<double> first(n, INFINITY);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const int k = i < t.too_event.size() ? t.too_event[i] : -1;
+    if (k < 0) continue;
+    ++done[k];
+    first[k] = std::min(first[k], t.mjd[i]);
+  }
+  const double end = t.size() > 0 ? *std::max_element(t.mjd.begin(), t.mjd.end()) : -INFINITY;
+  std::map<std::string, std::vector<double>> delays;
+  for (std::size_t k = 0; k < n; ++k) {
+    const VisitTable::TooEvent& e = t.too_events[k];
+    if (e.mjd > end) continue;  // alerted after the survey's last visit
+    for (SurveyMetrics::Too::Count* c : {&o.all, &o.by_kind[e.kind.empty() ? e.sequence : e.kind]}) {
+      ++c->events;
+      const bool observable = std::isfinite(e.first_observable_mjd);
+      const bool at_alert = observable && e.first_observable_mjd == e.mjd;
+      c->observable += observable;
+      c->observable_at_alert += at_alert;
+      c->begun += done[k] > 0;
+      c->first_within_1h += at_alert && first[k] <= e.mjd + 1.0 / 24.0;
+      c->completed += e.visits_planned > 0 && done[k] >= e.visits_planned;
+    }
+    if (done[k] > 0) {
+      delays[""].push_back((first[k] - e.mjd) * 24.0);
+      delays[e.kind.empty() ? e.sequence : e.kind].push_back((first[k] - e.mjd) * 24.0);
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return static_cast<double>(NAN);
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  };
+  o.all.first_delay_median_h = median(delays[""]);
+  for (auto& [kind, c] : o.by_kind) c.first_delay_median_h = median(delays[kind]);
+  return o;
+}
+
 }  // namespace
 
 namespace {
@@ -298,6 +353,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   }
   close_night();
   m.twilight = twilight_of(t);
+  m.too = too_of(t);
   m.visits_per_night.assign(t.size() ? max_night + 1 : 0, 0);
   for (int nt : t.night)
     if (nt >= 0) ++m.visits_per_night[nt];

@@ -72,6 +72,24 @@ nlohmann::json to_json(const SurveyMetrics& m) {
                               {"airmass_median", num(w.airmass_median)},
                               {"airmass_p90", num(w.airmass_p90)}};
   }
+  if (m.too) {
+    const auto& o = *m.too;
+    auto count = [&](const SurveyMetrics::Too::Count& c) {
+      return nlohmann::json{{"events", c.events},
+                            {"observable", c.observable},
+                            {"observable_at_alert", c.observable_at_alert},
+                            {"begun", c.begun},
+                            {"first_visit_within_1h_of_alert", c.first_within_1h},
+                            {"completed", c.completed},
+                            {"first_visit_delay_median_h", num(c.first_delay_median_h)}};
+    };
+    nlohmann::json kinds = nlohmann::json::object();
+    for (const auto& [k, c] : o.by_kind) kinds[k] = count(c);
+    j["too"] = {{"visits", o.visits},
+                {"time_share", num(o.time_share)},
+                {"events", count(o.all)},
+                {"by_kind", kinds}};
+  }
   if (m.rolling) {
     const auto& r = *m.rolling;
     nlohmann::json depth = nlohmann::json::array();

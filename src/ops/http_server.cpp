@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 
 #include "fbsched/ops/request.hpp"
@@ -66,6 +67,45 @@ std::string read_token_file(const std::string& path) {
   return token;
 }
 
+std::string request_log_line(std::chrono::system_clock::time_point when, const std::string& method,
+                             const std::string& path, int status, double ms, const std::string& reply) {
+  const std::time_t t = std::chrono::system_clock::to_time_t(when);
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  const long millis =
+      std::chrono::duration_cast<std::chrono::milliseconds>(when.time_since_epoch()).count() % 1000;
+  std::string line = fmt::format("{:04d}-{:02d}-{:02d}T{:02d}:{:02d}:{:02d}.{:03d}Z {} {} {} {:.2f} ms",
+                                 utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min,
+                                 utc.tm_sec, millis, method, path, status, ms);
+  // What was answered, in a few words: the decision, the stored visit, the event, or the error.
+  const nlohmann::json j = nlohmann::json::parse(reply, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return line;
+  if (status >= 400 && j.contains("error") && j["error"].is_string())
+    return line + ": " + j["error"].get<std::string>().substr(0, 200);
+  if (path == "/v1/next" && j.contains("visit")) {
+    const nlohmann::json& v = j["visit"];
+    if (v.is_null())
+      return line + ": no visit (" +
+             (j.contains("reason") && j["reason"].is_string() ? j["reason"].get<std::string>().substr(0, 120)
+                                                              : std::string()) +
+             ")";
+    return line + fmt::format(": {} {} at ({:.4f}, {:.4f}){}", v.value("kind", std::string()),
+                              v.value("band", std::string()), v.value("fieldRA", 0.0),
+                              v.value("fieldDec", 0.0),
+                              v.value("target_name", std::string()).empty()
+                                  ? std::string()
+                                  : " " + v.value("target_name", std::string()));
+  }
+  if (path == "/v1/observed" && j.contains("observationId"))
+    return line + fmt::format(": visit {} {}", j["observationId"].dump(),
+                              j.value("stored", false) ? "stored" : "already stored");
+  if (path == "/v1/too" && j.contains("id"))
+    return line + fmt::format(": event {} {} ({})", j.value("id", std::string()),
+                              j.value("stored", false) ? "stored" : "already stored",
+                              j.value("outlook", std::string()));
+  return line;
+}
+
 namespace {
 ConnectionLimits limits_of(const ServerOptions& o) {
   if (!(o.request_timeout_s > 0.0 && o.request_timeout_s <= 3600.0 && o.idle_timeout_s > 0.0 &&
@@ -113,10 +153,13 @@ HttpServer::HttpServer(ServerOptions options)
       } catch (const std::exception& e) {
         error(res, 500, fmt::format("internal error: {}", e.what()));
       }
-      if (o_.log)
-        std::fprintf(
-            stderr, "%s %s %d %.2f ms\n", req.method.c_str(), req.path.c_str(), res.status,
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      if (o_.log) {
+        const std::string line = request_log_line(
+            std::chrono::system_clock::now(), req.method, req.path, res.status,
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(),
+            res.body);
+        std::fprintf(stderr, "%s\n", line.c_str());
+      }
     };
   };
   auto body = [](const httplib::Request& req) { return parse_body(req.body); };
@@ -137,6 +180,23 @@ HttpServer::HttpServer(ServerOptions options)
            authorised(req);
            reply(res, 200, service().observed(body(req)));
          }));
+  s.Post("/v1/too", handle([this, body, authorised](const httplib::Request& req, httplib::Response& res) {
+           authorised(req);
+           reply(res, 200, service().too(body(req)));
+         }));
+  s.Get("/v1/prenight", handle([this](const httplib::Request& req, httplib::Response& res) {
+          if (!req.has_param("night"))
+            throw RequestError(400, "missing parameter 'night' (a night index or a date, e.g. 2026-01-15)");
+          const std::string night = req.get_param_value("night");
+          int realisations = 8;
+          if (req.has_param("realisations")) {
+            const std::string r = req.get_param_value("realisations");
+            if (r.empty() || r.size() > 3 || r.find_first_not_of("0123456789") != std::string::npos)
+              throw RequestError(422, fmt::format("field 'realisations': '{:.10}' is not a count", r));
+            realisations = std::stoi(r);
+          }
+          reply(res, 200, service().prenight(night, realisations));
+        }));
   s.Get("/v1/status", handle([this](const httplib::Request&, httplib::Response& res) {
           reply(res, 200, service().status());
         }));

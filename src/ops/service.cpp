@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/astro/frame.hpp"
@@ -11,7 +12,10 @@
 #include "fbsched/io/explain.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/io/run_info.hpp"
+#include "fbsched/io/survey_so_far.hpp"
+#include "fbsched/io/too_events.hpp"
 #include "fbsched/ops/request.hpp"
+#include "fbsched/sim/prenight.hpp"
 #include "fbsched/sim/record_rules.hpp"
 #include "fbsched/sky/depth.hpp"
 #include "fbsched/util/files.hpp"
@@ -140,7 +144,15 @@ scheduler::Decision Service::decision_from_id(const ParsedDecisionId& id) const 
   d.kind = id.kind == "pair"                ? scheduler::DecisionKind::pair
            : id.kind == "deep_drilling"     ? scheduler::DecisionKind::deep_drilling
            : id.kind == "twilight_near_sun" ? scheduler::DecisionKind::twilight_near_sun
+           : id.kind == "too"               ? scheduler::DecisionKind::too
                                             : scheduler::DecisionKind::survey;
+  if (d.kind == scheduler::DecisionKind::too) {
+    // A follow-up's id holds its event's index where a deep drilling one holds the field.
+    d.too_event = id.dd_field;
+    d.dd_field = -1;
+    if (d.too_event < 0 || d.too_event >= static_cast<int>(sim_->scheduler().params().too.events.size()))
+      throw RequestError(422, "field 'decision_id': names a target of opportunity this survey does not have");
+  }
   if (d.cell < 0 || d.cell >= model_->grid.size() || d.dd_field < -1 ||
       d.dd_field >= model_->footprint.num_dd_fields())
     throw RequestError(422, "field 'decision_id': names a cell or field outside this survey");
@@ -152,7 +164,8 @@ scheduler::Decision Service::decision_from_id(const ParsedDecisionId& id) const 
 // it made is recognised after a restart (when the decision itself is no longer remembered).
 std::string Service::decision_id(int night, double mjd, const scheduler::Decision& d) const {
   const std::string body = fmt::format("{}:{:.9f}:{}:{}:{}:{}", night, mjd, d.cell, sky::kBandNames[d.band],
-                                       scheduler::kind_name(d.kind), d.dd_field);
+                                       scheduler::kind_name(d.kind),
+                                       d.kind == scheduler::DecisionKind::too ? d.too_event : d.dd_field);
   return body + ":" + util::fnv1a_hex(config_hash_ + std::to_string(seed_) + body).substr(0, 8);
 }
 
@@ -192,6 +205,7 @@ Service::Service(const io::Config& config, std::uint64_t seed, const std::string
   ro.open_ended = true;
   ro.seed = seed;
   if (std::isfinite(start_mjd)) ro.start_mjd = start_mjd;
+  start_mjd_ = std::isfinite(start_mjd) ? start_mjd : model_->start_mjd;
   io::SurveyOutputOptions o;
   o.nights = limits::kMaxNights;
   o.resume = true;  // an existing database is continued (refused if made with another configuration)
@@ -212,7 +226,67 @@ Service::Service(const io::Config& config, std::uint64_t seed, const std::string
   visits_ = static_cast<std::int64_t>(visits.size());
   if (!visits.empty()) last_visit_mjd_ = visits.back().mjd;
   config_hash_ = util::fnv1a_hex(config_.dump());
+  // The configuration's targets of opportunity, with their outlooks, as a simulation stores them (the
+  // service writes its nights itself, so its database gets them here, once).
+  {
+    const scheduler::TooParams& too = sim_->scheduler().params().too;
+    std::set<std::string> stored;
+    for (const sim::TooEventRow& r : db.too_events()) stored.insert(r.id);
+    std::vector<sim::TooEventRow> rows;
+    for (std::size_t k = 0; k < too.events.size(); ++k)
+      if (too.events[k].source == "file" && !stored.count(too.events[k].id))
+        rows.push_back(sim_->too_event_row(static_cast<int>(k), ""));
+    if (!rows.empty()) db.write_too_events(rows);
+  }
   started_ = std::chrono::steady_clock::now();
+}
+
+json Service::too(const json& request) {
+  // A map file on the service's machine is not read on a client's word: a map comes as its credible
+  // region's pixels (map_nside, map_pixels), or the region as a disc.
+  if (request.is_object() && request.contains("map"))
+    throw RequestError(
+        422,
+        "field 'map': the service takes a disc (ra_deg, dec_deg, radius_deg) or a map's credible "
+        "region as map_nside and map_pixels, not a file name");
+  std::lock_guard db_lock(db_mutex_);  // events are added under both locks (db, then state)
+  const scheduler::TooParams& too = sim_->scheduler().params().too;
+  scheduler::TooEvent ev;
+  std::string definition;
+  const int existing = request.is_object() && request.contains("id") && request["id"].is_string()
+                           ? too.event_of(request["id"].get<std::string>())
+                           : -1;
+  try {
+    scheduler::TooParams others = too;  // the id checked against the others only: a retry is told apart below
+    if (existing >= 0) others.events.erase(others.events.begin() + existing);
+    ev = io::parse_too_event(request, others, model_->start_mjd, "#0");
+    ev.source = "service";
+    definition = io::too_event_json(ev, too).dump();
+  } catch (const Error& e) {
+    throw RequestError(422, e.what());
+  }
+  if (existing >= 0) {
+    // The same event again (a retry after a timeout) is stored once; another event under its id is refused.
+    for (const sim::TooEventRow& r : out_->db().too_events())
+      if (r.id == ev.id && r.definition == definition)
+        return {{"id", ev.id},          {"stored", false},
+                {"tiles", r.tiles},     {"visits_planned", r.visits_planned},
+                {"outlook", r.outlook}, {"first_observable_mjd", finite_or_null(r.first_observable_mjd)}};
+    throw RequestError(
+        409, fmt::format("field 'id': event {:.40} is already known with another definition", ev.id));
+  }
+  sim::TooEventRow row;
+  {
+    std::lock_guard lock(state_mutex_);
+    row = run_->add_too_event(std::move(ev), definition);  // into the scheduler and the database
+  }
+  return {{"id", row.id},
+          {"stored", true},
+          {"tiles", row.tiles},
+          {"visits_planned", row.visits_planned},
+          {"area_deg2", row.area_deg2},
+          {"outlook", row.outlook},
+          {"first_observable_mjd", finite_or_null(row.first_observable_mjd)}};
 }
 
 json Service::next(const json& request) {
@@ -226,9 +300,11 @@ json Service::next(const json& request) {
   out["mjd"] = mjd;
   scheduler::Decision d;
   std::vector<float> theta;
-  double fw = NAN, cl = NAN, t_start = NAN;
+  double fw = NAN, cl = NAN, t_start = NAN, valid_until = NAN;
+  astro::AltAz target{};
   observatory::Slew s;
   bool answered = false;  // no visit: out holds the answer
+  std::string too_id;     // a follow-up's event
   // The decision on the decision thread (see decision_thread.hpp), under the state lock with what reads the
   // feature state or the weather; the rest after.
   decisions_.run([&] {
@@ -248,7 +324,7 @@ json Service::next(const json& request) {
     }
     double retry = NAN;
     try {
-      d = ops_->decide_at(mjd, tel, measured, &retry);
+      d = ops_->decide_at(mjd, tel, measured, &retry, &valid_until);
     } catch (const RequestError&) {
       throw;
     } catch (const Error& e) {
@@ -263,12 +339,15 @@ json Service::next(const json& request) {
     }
     const astro::Frame f = astro::make_frame(model_->site, mjd, model_->almanac.dut1_s);
     const astro::AltAz aa = astro::altaz_from_icrs(f, d.ra_rad, d.dec_rad);
+    target = aa;
     s = model_->observatory.slew(tel, aa.alt_rad, aa.az_rad, d.band);
     t_start = mjd + (s.reachable() ? s.slew_s : 0.0) / 86400.0;
     const sim::VisitRow w = ops_->model_visit_weather(t_start, measured);
     fw = w.fwhm500;
     cl = w.cloud;
     theta = sim_->scheduler().theta();
+    if (d.kind == scheduler::DecisionKind::too)
+      too_id = sim_->scheduler().params().too.events[d.too_event].id;
   });
   if (answered) return out;
   const observatory::Observatory& obs = model_->observatory;
@@ -289,10 +368,17 @@ json Service::next(const json& request) {
   v["numExposures"] = std::isnan(d.exposure_s) ? obs.params().nexp[d.band] : 1;
   v["rotSkyPos"] =
       astro::rad2deg(observatory::Observatory::rot_sky_for_tel(tel.rot_tel_rad, pc.parallactic_rad));
+  // For the operator (issue 28): where the telescope goes (at the decision's time, which the slew is computed
+  // to), the rotator angle, and until when the answer holds (the next conditions snapshot).
+  v["rotTelPos"] = astro::rad2deg(tel.rot_tel_rad);
+  v["target_alt_deg"] = astro::rad2deg(target.alt_rad);
+  v["target_az_deg"] = astro::rad2deg(target.az_rad);
+  out["valid_until_mjd"] = finite_or_null(valid_until);
+  out["valid_until"] = std::isfinite(valid_until) ? json(astro::format_iso(valid_until)) : json(nullptr);
   v["scheduler_note"] = d.kind == scheduler::DecisionKind::pair ? std::string("pair") : d.note;
   v["target_name"] = d.kind == scheduler::DecisionKind::deep_drilling
                          ? model_->footprint.dd_field(d.dd_field).name
-                     : d.kind == scheduler::DecisionKind::too ? model_->scheduler.too.events[d.too_event].id
+                     : d.kind == scheduler::DecisionKind::too ? too_id
                                                               : "";
   v["dd_field"] = d.dd_field;
   v["expected_slew_s"] = s.reachable() ? json(s.slew_s) : json(nullptr);
@@ -393,7 +479,7 @@ json Service::observed(const json& request) {
     row.note = "pair";
   } else if (have_decision && decided.kind == scheduler::DecisionKind::too) {
     // A follow-up of a target of opportunity names its event, as the simulator records it.
-    const scheduler::TooParams& too = model_->scheduler.too;
+    const scheduler::TooParams& too = sim_->scheduler().params().too;  // added to under db_mutex_ only
     row.program = "ToO";
     row.note = decided.note;
     row.target_name = too.events[decided.too_event].id;
@@ -462,6 +548,35 @@ void Service::close_nights_before(int night) {
   }
 }
 
+json Service::prenight(const std::string& night, int realisations) {
+  if (realisations < 1 || realisations > 32)
+    throw RequestError(422, fmt::format("field 'realisations': {} is not in [1, 32]", realisations));
+  int index = 0;
+  std::vector<sim::VisitRow> visits;
+  std::vector<sim::ExplanationRow> explanations;
+  std::vector<scheduler::TooEvent> received;
+  {
+    // The survey so far, as the database holds it (a forecast reads; it changes nothing).
+    std::lock_guard db_lock(db_mutex_);
+    try {
+      index = sim::prenight_night(*sim_, model_->site, night);
+    } catch (const Error& e) {
+      throw RequestError(422, fmt::format("field 'night': {}", e.what()));
+    }
+    if (index < 0) throw RequestError(422, "field 'night': before the survey's first night");
+    visits = out_->db().visits();
+    explanations = out_->db().explanations();
+    received = io::received_too_events(out_->db(), model_->scheduler.too);
+  }
+  sim::SimParams sp = io::sim_params_from(config_);
+  sp.start_mjd = start_mjd_;
+  sim::PrenightOptions o;
+  o.night = index;
+  for (int k = 1; k <= realisations; ++k) o.seeds.push_back(static_cast<std::uint64_t>(k));
+  o.threads = 2;
+  return sim::prenight_json(sim::prenight(*model_, sp, visits, explanations, received, o));
+}
+
 json Service::status() {
   json j;
   std::lock_guard lock(state_mutex_);
@@ -476,6 +591,39 @@ json Service::status() {
   j["last_visit_mjd"] = visits_ > 0 ? json(last_visit_mjd_) : json(nullptr);
   j["uptime_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   j["fbsched_version"] = FBSCHED_VERSION;
+  // Tonight as an operator sees it (issue 28): the night of the latest report (or the first night), its
+  // twilights, the filters loaded, each deep-drilling field's last night per band, the follow-ups.
+  const int night = std::max(0, sim_->feature_state().night_index());
+  const astro::NightTimes nt = sim_->night_times(night);
+  auto iso = [](double mjd) { return std::isfinite(mjd) ? json(astro::format_iso(mjd)) : json(nullptr); };
+  j["tonight"] = {{"night", night},
+                  {"sunset", iso(nt.sunset_mjd)},
+                  {"evening_twilight_12", iso(nt.evening_night_mjd)},
+                  {"evening_twilight_18", iso(nt.evening_twilight18_mjd)},
+                  {"morning_twilight_18", iso(nt.morning_twilight18_mjd)},
+                  {"morning_twilight_12", iso(nt.morning_night_mjd)},
+                  {"sunrise", iso(nt.sunrise_mjd)}};
+  json loaded = json::array();
+  const observatory::BandMask mask = sim_->loaded_for(night);
+  for (int b = 0; b < sky::kNumBands; ++b)
+    if (observatory::has_band(mask, b)) loaded.push_back(std::string(1, sky::kBandNames[b]));
+  j["tonight"]["filters_loaded"] = loaded;
+  json dd = json::object();
+  for (int k = 0; k < model_->footprint.num_dd_fields(); ++k) {
+    json last = json::object();
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      const int n = sim_->feature_state().dd_last_night(k, b);
+      last[std::string(1, sky::kBandNames[b])] = n >= 0 ? json(n) : json(nullptr);
+    }
+    dd[model_->footprint.dd_field(k).name] = {{"last_night_by_band", last}};
+  }
+  j["deep_drilling"] = dd;
+  const scheduler::TooParams& too = sim_->scheduler().params().too;
+  json begun = json::array();
+  for (std::size_t k = 0; k < too.events.size(); ++k)
+    if (sim_->feature_state().too_begun(static_cast<int>(k))) begun.push_back(too.events[k].id);
+  j["too_events"] = too.events.size();
+  j["too_begun"] = begun;
   return j;
 }
 

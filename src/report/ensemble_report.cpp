@@ -89,7 +89,9 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
 
   // The table of headline figures.
   std::string table = "<table><tr><th>figure</th><th>A mean</th><th>A 95% interval</th><th>A std</th>";
-  if (two) table += "<th>B mean</th><th>B 95% interval</th><th>B - A</th><th>B - A 95% interval</th>";
+  if (two)
+    table +=
+        "<th>B mean</th><th>B 95% interval</th><th>B - A</th><th>B - A 95% interval</th><th>p</th><th>q</th>";
   table += "<th>paper</th></tr>\n";
   const std::vector<std::string> headline = metrics::headline_figures(fa);
   for (const auto& name : headline) {
@@ -100,13 +102,17 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
     if (two) {
       if (fb.contains(name) && s["compare"].contains(name)) {
         const auto& c = s["compare"][name];
+        // Bold: significant after the false-discovery-rate correction; pale: only before it.
         const bool sig = c["significant"].get<bool>();
-        table += fmt::format("<td>{}</td><td>{}</td><td{}>{}</td><td{}>{}</td>", fmt_num(fb[name]["mean"], f),
-                             interval(fb[name], f), sig ? " class=\"sig\"" : "",
-                             fmt_num(c["diff_mean"], "{:+.4f}"), sig ? " class=\"sig\"" : "",
-                             interval(c, "{:+.4f}"));
+        const bool uncorrected = c.value("significant_uncorrected", false);
+        const char* cls = sig ? " class=\"sig\"" : uncorrected ? " class=\"sigu\"" : "";
+        table += fmt::format("<td>{}</td><td>{}</td><td{}>{}</td><td{}>{}</td><td>{}</td><td>{}</td>",
+                             fmt_num(fb[name]["mean"], f), interval(fb[name], f), cls,
+                             fmt_num(c["diff_mean"], "{:+.4f}"), cls, interval(c, "{:+.4f}"),
+                             fmt_num(c.value("p_value", nlohmann::json()), "{:.3g}"),
+                             fmt_num(c.value("q_value", nlohmann::json()), "{:.3g}"));
       } else {
-        table += "<td></td><td></td><td></td><td></td>";
+        table += "<td></td><td></td><td></td><td></td><td></td><td></td>";
       }
     }
     const double pv = paper_value(name);
@@ -205,7 +211,12 @@ realisations{}. Ensemble directory: <code>{}</code>.</p>
 )",
       s["realisations"].get<int>(), html_escape(s["seeds"].dump()), s.value("nights", 0),
       s.value("start_mjd", 0.0), s["method"].get<std::string>() == "student_t" ? "Student t" : "bootstrap",
-      two ? "; B - A is paired by seed, and a shaded difference is one whose interval excludes 0" : "",
+      two ? "; B - A is paired by seed; p is the paired t test's, q the Benjamini-Hochberg "
+            "false-discovery-rate "
+            "q-value over every figure compared; a difference in bold is significant after that correction, "
+            "a pale "
+            "one only before it (its interval excludes 0)"
+          : "",
       html_escape(dir), configs, table,
       "<p>The standard deviation across seeds is the weather's noise: a difference between two single runs "
       "smaller than about twice it means nothing.</p>",

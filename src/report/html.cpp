@@ -15,7 +15,7 @@ std::string page_html(const PageLayout& layout, const std::string& body) {
 <style>
 body {{ font-family: sans-serif; margin: 2em auto; max-width: {}px; color: #222; }}
 table {{ border-collapse: collapse; margin: 1em 0; }} td, th {{ border: 1px solid #bbb; padding: 4px 8px; text-align: right; }}
-{}th {{ background: #eee; }} td.diff {{ background: #fdeed9; }} td.sig {{ background: #fde0c5; font-weight: bold; }}
+{}th {{ background: #eee; }} td.diff {{ background: #fdeed9; }} td.sig {{ background: #fde0c5; font-weight: bold; }} td.sigu {{ background: #fdf3e7; }}
 .flags {{ background: #fdeed9; border: 1px solid #e0a060; padding: 0.5em 1em; }}
 .ok {{ background: #e3f3ec; padding: 0.5em 1em; }} figure {{ margin: 1.5em 0; }} img {{ max-width: 100%; }}
 figcaption, .caption {{ color: #555; font-size: 90%; }} .row {{ display: flex; gap: 1%; }}

@@ -42,6 +42,7 @@ Evaluation grid HEALPix nside {}; a visit counts for every cell whose centre lie
 {}
 <h2>Co-added depth median / variance per region and band (paper Table 6 layout)</h2>
 {}
+{}
 <h2>Beside the paper (Naghib et al. 2019, Tables 5 and 6, Modified Feature-Based)</h2>
 {}
 {}
@@ -49,7 +50,7 @@ Evaluation grid HEALPix nside {}; a visit counts for every cell whose centre lie
 )",
       html_escape(db_path), m.visits, m.visits_per_night.size(), fmt_num(j["open_shutter_fraction"]),
       fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, summary_html(p), table5_html(p),
-      table6_html(p), paper_tables_html(p), page.figures(), interactive);
+      table6_html(p), interruptions_html(p), paper_tables_html(p), page.figures(), interactive);
   return page.write_index(page_html({"fbsched survey report"}, body));
 }
 

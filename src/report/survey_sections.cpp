@@ -306,6 +306,48 @@ zoom();
   return interactive;
 }
 
+std::string interruptions_html(const SurveyPage& p) {
+  const nlohmann::json& j = p.j;
+  std::string out;
+  if (j.contains("twilight_near_sun")) {
+    const auto& w = j["twilight_near_sun"];
+    out += fmt::format(
+        "<h3>Twilight near-Sun survey</h3>\n<p>{} visits ({} a year); solar elongation median {} deg (90th "
+        "percentile {}), airmass median {} (90th percentile {}).</p>\n",
+        fmt_num(w["visits"]), fmt_num(w["visits_per_year"], "{:.0f}"),
+        fmt_num(w["solar_elongation_median_deg"], "{:.1f}"), fmt_num(w["solar_elongation_p90_deg"], "{:.1f}"),
+        fmt_num(w["airmass_median"], "{:.2f}"), fmt_num(w["airmass_p90"], "{:.2f}"));
+  }
+  if (j.contains("too")) {
+    const auto& t = j["too"];
+    out += fmt::format(
+        "<h3>Targets of opportunity</h3>\n<p>{} follow-up visits, {} of the observing time (slew and "
+        "visit). Events alerted during the survey, by kind: <i>observable</i> means some tile could be "
+        "observed (night, no downtime, the dome open, at or below the follow-up airmass limit) before it "
+        "expired, <i>at alert</i> at the alert itself; <i>within 1 h</i> counts those observable at alert "
+        "whose first follow-up came within the hour; <i>completed</i>, every tile in every step and "
+        "band.</p>\n",
+        fmt_num(t["visits"]),
+        t["time_share"].is_null() ? std::string("&ndash;")
+                                  : fmt::format("{:.2f}%", 100.0 * t["time_share"].get<double>()));
+    out +=
+        "<table><tr><th>kind</th><th>events</th><th>observable</th><th>at alert</th><th>within 1 h</th>"
+        "<th>followed up</th><th>completed</th><th>first visit, median delay (h)</th></tr>\n";
+    auto row = [&](const std::string& name, const nlohmann::json& c) {
+      out += fmt::format(
+          "<tr><td style=\"text-align:left\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+          "<td>{}</td><td>{}</td><td>{}</td></tr>\n",
+          html_escape(name), fmt_num(c["events"]), fmt_num(c["observable"]),
+          fmt_num(c["observable_at_alert"]), fmt_num(c["first_visit_within_1h_of_alert"]),
+          fmt_num(c["begun"]), fmt_num(c["completed"]), fmt_num(c["first_visit_delay_median_h"], "{:.2f}"));
+    };
+    for (auto it = t["by_kind"].begin(); it != t["by_kind"].end(); ++it) row(it.key(), it.value());
+    row("all", t["events"]);
+    out += "</table>\n";
+  }
+  return out.empty() ? out : "<h2>Interruptions</h2>\n" + out;
+}
+
 std::string summary_html(const SurveyPage& p) {
   const metrics::SurveyMetrics& m = p.m;
   // What looks wrong, in words, before any table.

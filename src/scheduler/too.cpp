@@ -4,44 +4,46 @@
 // expires), every tile in each of the step's bands `visits` times. After rubin_scheduler's scripted ToO
 // surveys (surveys/too_scripted_surveys.py, example/too_surveys.py). What is left of a step follows from the
 // follow-up visits in the feature state, so a resumed survey continues it exactly.
+#include <fmt/format.h>
+#include <healpix_base.h>
+
 #include <algorithm>
 #include <cmath>
 
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/scheduler/scheduler.hpp"
+#include "fbsched/util/error.hpp"
 
 namespace fbsched::scheduler {
 
 namespace {
 
-// Greedy set cover (the classical ln n approximation of the minimum): target cells (centres inside the
-// disc) covered by pointings at cell centres near it, each covering the cells within the field-of-view
-// radius.
-std::vector<int> greedy_tiles(const sky::SkyGrid& grid, double ra_rad, double dec_rad, double radius_rad,
-                              double fov_rad) {
-  std::vector<int> target;
-  grid.query_disc(ra_rad, dec_rad, radius_rad, target);
-  if (target.empty()) target.push_back(grid.cell_at(ra_rad, dec_rad));  // a disc smaller than a cell
-  std::vector<int> candidates;
-  grid.query_disc(ra_rad, dec_rad, radius_rad + fov_rad, candidates);
+// Greedy set cover (the classical ln n approximation of the minimum): the target cells covered by pointings
+// at cell centres near them, each covering the cells within the field-of-view radius. Ties go to the first
+// candidate (cells in increasing order), so the cover is deterministic.
+std::vector<int> greedy_tiles(const sky::SkyGrid& grid, std::vector<int> target, double fov_rad) {
   std::sort(target.begin(), target.end());
-  std::vector<std::vector<int>> covers(candidates.size());
-  std::vector<int> near;
+  target.erase(std::unique(target.begin(), target.end()), target.end());
+  std::vector<int> candidates, near;
+  for (int c : target) grid.query_disc(grid.ra_rad(c), grid.dec_rad(c), fov_rad, candidates);
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  auto index = [&](int c) { return std::lower_bound(target.begin(), target.end(), c) - target.begin(); };
+  std::vector<std::vector<std::size_t>> covers(candidates.size());
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     near.clear();
     grid.query_disc(grid.ra_rad(candidates[k]), grid.dec_rad(candidates[k]), fov_rad, near);
     for (int c : near)
-      if (std::binary_search(target.begin(), target.end(), c)) covers[k].push_back(c);
+      if (std::binary_search(target.begin(), target.end(), c)) covers[k].push_back(index(c));
   }
   std::vector<bool> covered(target.size(), false);
   std::size_t left = target.size();
   std::vector<int> tiles;
-  auto index = [&](int c) { return std::lower_bound(target.begin(), target.end(), c) - target.begin(); };
   while (left > 0) {
     std::size_t best = 0, best_gain = 0;
     for (std::size_t k = 0; k < candidates.size(); ++k) {
       std::size_t gain = 0;
-      for (int c : covers[k]) gain += !covered[index(c)];
+      for (std::size_t i : covers[k]) gain += !covered[i];
       if (gain > best_gain) {
         best = k;
         best_gain = gain;
@@ -49,26 +51,59 @@ std::vector<int> greedy_tiles(const sky::SkyGrid& grid, double ra_rad, double de
     }
     if (best_gain == 0) break;  // unreachable: every target cell covers itself
     tiles.push_back(candidates[best]);
-    for (int c : covers[best])
-      if (!covered[index(c)]) {
-        covered[index(c)] = true;
+    for (std::size_t i : covers[best])
+      if (!covered[i]) {
+        covered[i] = true;
         --left;
       }
   }
   return tiles;
 }
 
+// The decision cells of an event's region: those whose centres are inside the disc (or the cell holding a
+// disc smaller than a cell), or, for a map, those whose centres fall in a credible pixel together with the
+// cells holding each credible pixel's centre (so that a map finer than the grid loses no pixel).
+std::vector<int> region_cells(const sky::SkyGrid& grid, const TooEvent& e) {
+  std::vector<int> cells;
+  if (e.map_nside > 0) {
+    const T_Healpix_Base<std::int64_t> base(e.map_nside, RING, SET_NSIDE);
+    std::vector<std::int64_t> sorted = e.map_pixels;
+    std::sort(sorted.begin(), sorted.end());
+    for (int c = 0; c < grid.size(); ++c) {
+      const std::int64_t p = base.ang2pix(pointing(0.5 * M_PI - grid.dec_rad(c), grid.ra_rad(c)));
+      if (std::binary_search(sorted.begin(), sorted.end(), p)) cells.push_back(c);
+    }
+    for (std::int64_t p : e.map_pixels) {
+      const pointing at = base.pix2ang(p);
+      cells.push_back(grid.cell_at(at.phi, 0.5 * M_PI - at.theta));
+    }
+    return cells;
+  }
+  grid.query_disc(astro::deg2rad(e.ra_deg), astro::deg2rad(e.dec_deg), astro::deg2rad(e.radius_deg), cells);
+  if (cells.empty()) cells.push_back(grid.cell_at(astro::deg2rad(e.ra_deg), astro::deg2rad(e.dec_deg)));
+  return cells;
+}
+
 }  // namespace
 
 std::vector<int> too_tiles_for(const sky::SkyGrid& grid, const TooEvent& e, double fov_radius_deg) {
-  return greedy_tiles(grid, astro::deg2rad(e.ra_deg), astro::deg2rad(e.dec_deg), astro::deg2rad(e.radius_deg),
-                      astro::deg2rad(fov_radius_deg));
+  return greedy_tiles(grid, region_cells(grid, e), astro::deg2rad(fov_radius_deg));
 }
 
 void Scheduler::init_too() {
   const TooParams& too = model_.params.too;
   const double fov = model_.observatory->params().fov_radius_deg;
   for (const TooEvent& e : too.events) too_tiles_.push_back(too_tiles_for(*model_.grid, e, fov));
+}
+
+int Scheduler::add_too_event(TooEvent event) {
+  TooParams& too = model_.params.too;
+  if (too.event_of(event.id) >= 0) throw Error(fmt::format("event {:.40}: the id is given twice", event.id));
+  if (event.sequence < 0 || event.sequence >= static_cast<int>(too.sequences.size()))
+    throw Error(fmt::format("event {:.40}: no such sequence", event.id));
+  too_tiles_.push_back(too_tiles_for(*model_.grid, event, model_.observatory->params().fov_radius_deg));
+  too.events.push_back(std::move(event));
+  return static_cast<int>(too.events.size()) - 1;
 }
 
 bool Scheduler::too(const DecisionInput& in, Decision& out) {
@@ -101,7 +136,7 @@ bool Scheduler::too(const DecisionInput& in, Decision& out) {
       if (!(cond.airmass[c] >= 1.0f && cond.airmass[c] <= too.airmass_max)) continue;
       for (int b : ts.bands)
         if (observatory::has_band(in.telescope.loaded, b) &&
-            st.too_visits_since(static_cast<int>(k), c, b, since) < ts.visits) {
+            st.too_visits_since(static_cast<int>(k), c, b, since) < ts.visits_in(b)) {
           owed.push_back(c);
           break;
         }
@@ -114,7 +149,7 @@ bool Scheduler::too(const DecisionInput& in, Decision& out) {
     for (int c : owed)
       for (int b : ts.bands) {
         if (!observatory::has_band(in.telescope.loaded, b) ||
-            st.too_visits_since(static_cast<int>(k), c, b, since) >= ts.visits)
+            st.too_visits_since(static_cast<int>(k), c, b, since) >= ts.visits_in(b))
           continue;
         const std::size_t p = static_cast<std::size_t>(b) * n + c;
         if (ctx_.slew_reason[p] != 0) continue;

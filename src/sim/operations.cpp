@@ -88,7 +88,8 @@ void Operations::ensure_state_night(int night) {
 }
 
 scheduler::Decision Operations::decide_at(double mjd, const observatory::TelescopeState& telescope,
-                                          const Measured& measured, double* retry_mjd) {
+                                          const Measured& measured, double* retry_mjd,
+                                          double* valid_until_mjd) {
   const scheduler::FeatureState& live = sim_.state_;  // what the reports have made it
   const Moment mo = moment(mjd, measured);
   if (!mo.observable) throw Error(fmt::format("nothing can be observed at MJD {:.6f}: {}", mjd, mo.why));
@@ -126,8 +127,9 @@ scheduler::Decision Operations::decide_at(double mjd, const observatory::Telesco
   }
   const scheduler::DecisionInput in{&cond_, state, telescope, mjd, mo.night_end_mjd, true, sim_.snapshot_id_};
   scheduler::Decision d = sim_.scheduler_.decide(in);
+  const double next_refresh = mo.night_start_mjd + static_cast<double>(k + 1) * step;
+  if (valid_until_mjd) *valid_until_mjd = std::min(next_refresh, mo.night_end_mjd);
   if (retry_mjd) {
-    const double next_refresh = mo.night_start_mjd + static_cast<double>(k + 1) * step;
     const double idle = sim_.params_.idle_step_min / 1440.0;
     *retry_mjd =
         d.ok() ? NAN
@@ -146,7 +148,7 @@ void Operations::record_reported(const VisitRow& v, int cell, int dd_field) {
                         dd_field,
                         v.reason == scheduler::kind_name(scheduler::DecisionKind::twilight_near_sun));
   if (v.reason.rfind("too", 0) == 0) {
-    const int k = m.scheduler.too.event_of(v.target_name);
+    const int k = sim_.scheduler_.params().too.event_of(v.target_name);
     if (k >= 0)
       sim_.state_.add_too_visit(k, cell, sky::band_index(sky::band_from_name(std::string(1, v.band))), v.mjd);
   }

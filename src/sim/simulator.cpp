@@ -135,11 +135,11 @@ void Simulator::replay(const std::vector<sim::VisitRow>& visits, const std::vect
                      ex[i].dd_field,
                      ex[i].kind == scheduler::kind_name(scheduler::DecisionKind::twilight_near_sun));
     if (ex[i].kind == scheduler::kind_name(scheduler::DecisionKind::too)) {
-      const int k = m_.scheduler.too.event_of(v.target_name);
+      const int k = scheduler_.params().too.event_of(v.target_name);
       if (k < 0)
         throw Error(
-            fmt::format("cannot resume: visit {} follows up event '{:.40}', which the configuration's "
-                        "too.events does not have",
+            fmt::format("cannot resume: visit {} follows up event '{:.40}', which neither too.events nor the "
+                        "survey's received events have",
                         v.id, v.target_name));
       state_.add_too_visit(k, ex[i].cell, sky::band_index(sky::band_from_name({v.band})), v.mjd);
     }
@@ -197,6 +197,7 @@ bool Simulator::begin_night(int night, double stop_mjd) {
   r.row.start_mjd = start;
   r.row.end_mjd = end;
   r.row.status = "observed";
+  outlook_too_events(night, r.too_events);
   night_.start = night_.t = night_.next_refresh = start;
   night_.end = end;
   night_.over = true;
@@ -423,7 +424,7 @@ sim::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observato
   v.program = d.kind == scheduler::DecisionKind::deep_drilling ? "DD" : "FBS";
   if (d.kind == scheduler::DecisionKind::too) {
     // A follow-up names its event (issue 26: observation_reason contains "too", target_name the event id).
-    const scheduler::TooParams& too = m_.scheduler.too;
+    const scheduler::TooParams& too = scheduler_.params().too;
     v.target_name = too.events[d.too_event].id;
     v.reason = "too_" + too.sequences[too.events[d.too_event].sequence].name;
     v.note = d.note;

@@ -113,4 +113,11 @@ Summary SurveyRun::summary() const {
   return summarize(visits(), night_rows(), model_);
 }
 
+TooEventRow SurveyRun::add_too_event(scheduler::TooEvent event, const std::string& definition) {
+  const int k = sim_->add_too_event(std::move(event));
+  TooEventRow row = sim_->too_event_row(k, definition);
+  if (store_) store_->write_too_events({row});
+  return row;
+}
+
 }  // namespace fbsched::sim

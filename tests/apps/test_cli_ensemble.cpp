@@ -102,16 +102,24 @@ TEST(CliEnsemble, ItselfDiffersByZeroAndAStricterAirmassLimitIsFlagged) {
   ASSERT_EQ(r.status, 0) << r.out;
   const json w = summary_of(worse);
   const json& am = w["compare"]["median_airmass"];
-  EXPECT_TRUE(am["significant"].get<bool>()) << am.dump();
-  EXPECT_LT(am["ci95"][1].get<double>(), 0.0) << am.dump();  // B observes nearer the zenith
+  // Its interval excludes 0 (B observes nearer the zenith); over 3 seeds and ~190 figures the
+  // false-discovery-rate correction does not call it significant (its q-value is above 0.05).
+  EXPECT_TRUE(am["significant_uncorrected"].get<bool>()) << am.dump();
+  EXPECT_LT(am["ci95"][1].get<double>(), 0.0) << am.dump();
+  EXPECT_LT(am["p_value"].get<double>(), 0.05) << am.dump();
+  EXPECT_GE(am["q_value"].get<double>(), am["p_value"].get<double>()) << am.dump();
+  EXPECT_EQ(am["significant"].get<bool>(), am["q_value"].get<double>() <= 0.05) << am.dump();
+  EXPECT_EQ(w["comparison_correction"]["method"], "benjamini_hochberg");
   EXPECT_EQ(w["configurations"]["B"]["config"], b);
-  // Its report: the table with B - A (the airmass row shaded as significant) and the figures.
+  // Its report: the table with B - A, p and q (the airmass row shaded: significant before the correction).
   const std::string rep = fbsched::test::scratch("ens_report");
   r = run("report --ensemble " + worse + " --out " + rep);
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string html = slurp(rep + "/index.html");
   EXPECT_NE(html.find("<th>B - A</th>"), std::string::npos);
-  EXPECT_NE(html.find("class=\"sig\""), std::string::npos);
+  EXPECT_NE(html.find("<th>q</th>"), std::string::npos);
+  EXPECT_TRUE(html.find("class=\"sigu\"") != std::string::npos ||
+              html.find("class=\"sig\"") != std::string::npos);
   for (const char* png : {"depth_intervals.png", "depth_differences.png", "dist_open_shutter_fraction.png",
                           "dist_regions_WFD_pair_fraction_median.png"}) {
     EXPECT_GT(std::filesystem::file_size(rep + "/" + png), 2000u) << png;

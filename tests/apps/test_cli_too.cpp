@@ -2,10 +2,16 @@
 // their bands and exposures, recorded with observation_reason too_<sequence> and the event's id; an expired,
 // never observable event dropped; a resumed run equal to an uninterrupted one; and the tiling's cover.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <random>
 #include <string>
+#include <thread>
 
 #include "cli_run.hpp"
 #include "common/db_rows.hpp"
@@ -84,6 +90,32 @@ TEST_F(Too, AResumedRunEqualsTheUninterruptedOne) {
   ASSERT_EQ(test::run("--config " + cfg_ + " simulate --nights 4 --quiet --resume --out " + b).status, 0);
   const std::string q = "SELECT * FROM observations ORDER BY observationId";
   EXPECT_EQ(test::rows(db(), q), test::rows(b, q));
+}
+
+// Killed at ten seeded random moments and resumed each time, a run with events ends as the uninterrupted
+// one: its visits (follow-ups included) and its events' table, row for row.
+TEST_F(Too, KilledAnywhereAndResumedEqualsTheUninterruptedOne) {
+  const std::string b = dir_ + "/killed.db";
+  std::mt19937_64 rng(26);
+  std::uniform_real_distribution<double> when(0.0, 1.5);
+  int killed = 0;
+  for (int k = 0; k < 10; ++k) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      execl(FBSCHED_CLI, FBSCHED_CLI, "--config", cfg_.c_str(), "simulate", "--nights", "4", "--quiet",
+            "--resume", "--out", b.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(when(rng)));
+    killed += kill(pid, SIGKILL) == 0;
+    int status = 0;
+    waitpid(pid, &status, 0);
+  }
+  EXPECT_GT(killed, 0);
+  ASSERT_EQ(test::run("--config " + cfg_ + " simulate --nights 4 --quiet --resume --out " + b).status, 0);
+  for (const char* q : {"SELECT * FROM observations ORDER BY observationId",
+                        "SELECT * FROM too_events ORDER BY id", "SELECT * FROM nights ORDER BY night"})
+    EXPECT_EQ(test::rows(db(), q), test::rows(b, q)) << q;
 }
 
 // The greedy cover: every cell whose centre lies in the disc is in some tile's field of view, with few tiles:

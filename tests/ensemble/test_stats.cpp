@@ -1,8 +1,11 @@
 // Ensemble statistics (issue 16) against values computed independently (scipy.stats.t.ppf, by hand) and,
 // on synthetic normal data with a known mean, the intervals' coverage.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "fbsched/ensemble/figures.hpp"
@@ -137,4 +140,86 @@ TEST(EnsembleFigures, FlattenSummarizeAndCsv) {
             "configuration,seed,x,y\nA,1,1,1\nA,2,2,1\nA,3,3,1\nB,1,1.5,1\nB,2,2.5,1\nB,3,3.5,1\n");
   // A seed without a record is an error, not a silently smaller ensemble.
   EXPECT_THROW(summarize({{"A", "", "h1"}}, {1, 2, 4}, rs, {}), fbsched::Error);
+}
+
+// Coverage on synthetic data (issue 28): normal samples of n = 4, 8, 16, 40, 2000 seeded trials each; the
+// 95 percent interval of the method used covers the true mean 93 to 97 percent of the time (binomial sd
+// 0.5 percent), both when Student t is asked for and when the bootstrap is (which is Student t below
+// kBootstrapMinN, where the percentile bootstrap covers about 86 percent at n = 4).
+TEST(EnsembleStats, IntervalsCoverAtEverySampleSizeTheyAccept) {
+  std::mt19937_64 rng(2028);
+  std::normal_distribution<double> noise(10.0, 2.0);
+  for (CiMethod method : {CiMethod::student_t, CiMethod::bootstrap}) {
+    for (int n : {4, 8, 16, 40}) {
+      StatsOptions o;
+      o.method = method;
+      o.resamples = 1000;
+      int covered = 0;
+      const int trials = 2000;
+      for (int t = 0; t < trials; ++t) {
+        std::vector<double> x(n);
+        for (double& v : x) v = noise(rng);
+        o.seed = static_cast<std::uint64_t>(t + 1);
+        const Estimate e = estimate(x, o);
+        covered += e.lo <= 10.0 && 10.0 <= e.hi;
+        EXPECT_EQ(e.method, n < kBootstrapMinN ? CiMethod::student_t : method);
+      }
+      const double c = static_cast<double>(covered) / trials;
+      EXPECT_GE(c, 0.93) << ci_method_name(method) << " n " << n;
+      EXPECT_LE(c, 0.97) << ci_method_name(method) << " n " << n;
+    }
+  }
+}
+
+// Many figures at once (issue 28): 190 independent figures with no real difference, 16 seeds, 100 seeded
+// trials. Without a correction nearly every trial flags some figure; after the Benjamini-Hochberg correction
+// a trial flags any with probability q = 5 percent (under the complete null BH's FDR is its family-wise error
+// rate), so the clean trials are binomial(100, 0.95): at least 89 but for a 1 percent tail. (Real figures
+// are correlated, which lowers the chance further.)
+TEST(EnsembleFigures, ANullComparisonOfManyFiguresFlagsNoneAfterCorrection) {
+  std::mt19937_64 rng(190);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  int clean = 0, clean_uncorrected = 0;
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t s = 1; s <= 16; ++s) seeds.push_back(s);
+  for (int trial = 0; trial < 100; ++trial) {
+    std::vector<Realisation> rs;
+    for (std::uint64_t s : seeds)
+      for (const char* label : {"A", "B"}) {
+        Realisation r;
+        r.label = label;
+        r.seed = s;
+        for (int f = 0; f < 190; ++f) r.figures[fmt::format("f{:03d}", f)] = noise(rng);
+        rs.push_back(r);
+      }
+    const auto sum = summarize({{"A", "", "h1"}, {"B", "b.yaml", "h2"}}, seeds, rs, {});
+    bool any = false, any_uncorrected = false;
+    for (auto it = sum["compare"].begin(); it != sum["compare"].end(); ++it) {
+      any |= it.value()["significant"].get<bool>();
+      any_uncorrected |= it.value()["significant_uncorrected"].get<bool>();
+    }
+    clean += !any;
+    clean_uncorrected += !any_uncorrected;
+    EXPECT_EQ(sum["comparison_correction"]["figures_tested"], 190);
+  }
+  std::printf("null comparisons without a flag: %d of 100 corrected, %d of 100 uncorrected\n", clean,
+              clean_uncorrected);
+  EXPECT_GE(clean, 89);
+  EXPECT_LE(clean_uncorrected, 5);
+}
+
+TEST(EnsembleStats, BenjaminiHochbergQValuesByHand) {
+  // p = 0.01, 0.04, 0.03, 0.20 (m = 4): sorted 0.01, 0.03, 0.04, 0.20 -> 4p/rank 0.04, 0.06, 0.0533, 0.20,
+  // then the running minimum from the top: 0.04, 0.0533, 0.0533, 0.20.
+  const std::vector<double> q = bh_q_values({0.01, 0.04, 0.03, 0.20, NAN});
+  EXPECT_NEAR(q[0], 0.04, 1e-12);
+  EXPECT_NEAR(q[1], 0.16 / 3.0, 1e-12);
+  EXPECT_NEAR(q[2], 0.16 / 3.0, 1e-12);
+  EXPECT_NEAR(q[3], 0.20, 1e-12);
+  EXPECT_TRUE(std::isnan(q[4]));
+  // The paired t test's p-value against boost's own (d = 1, 2, 3, 2: mean 2, sd sqrt(2/3), t = 4.90).
+  const PairedEstimate p = paired({0.0, 0.0, 0.0, 0.0}, {1.0, 2.0, 3.0, 2.0});
+  const double t = 2.0 / (std::sqrt(2.0 / 3.0) / 2.0);
+  EXPECT_NEAR(p.p_value, 2.0 * (1.0 - boost::math::cdf(boost::math::students_t_distribution<double>(3), t)),
+              1e-12);
 }

@@ -8,6 +8,7 @@
 #include "common/scratch.hpp"
 #include "fbsched/io/footprint_map.hpp"
 #include "fbsched/io/model_config.hpp"
+#include "fbsched/io/too_events.hpp"
 #include "fbsched/util/error.hpp"
 
 namespace fbsched::io {
@@ -62,6 +63,26 @@ TEST(FootprintMap, AFinerMapIsAveragedOntoTheGrid) {
   for (int c = 0; c < grid.size(); ++c)
     ASSERT_DOUBLE_EQ(up.weight(c, sky::Band::g),
                      coarse_fp.weight(coarse.cell_at(grid.ra_rad(c), grid.dec_rad(c)), sky::Band::g));
+}
+
+// A probability map (issue 26) through FITS: the first column of a HEALPix table, as a flat LIGO/Virgo/KAGRA
+// sky map keeps PROB; here the u weights of a footprint map, read back pixel for pixel, and its credible
+// region the pixels of highest probability.
+TEST(ProbabilityMap, TheFirstColumnOfAHealpixFitsTable) {
+  const sky::SkyGrid grid = sky::SkyGrid::healpix(16);
+  const sky::Footprint rules(grid, baseline());
+  const std::string path = test::scratch("prob.fits");
+  write_footprint_map(path, rules, grid);
+  const ProbabilityMap m = read_probability_map(path);
+  ASSERT_EQ(m.nside, 16);
+  ASSERT_EQ(m.prob.size(), static_cast<std::size_t>(grid.size()));
+  for (int c = 0; c < grid.size(); ++c) ASSERT_DOUBLE_EQ(m.prob[c], rules.weight(c, sky::Band::u)) << c;
+  const CredibleRegion r = read_credible_region(path, 0.5);
+  ASSERT_FALSE(r.pixels.empty());
+  double top = 0.0;
+  for (double p : m.prob) top = std::max(top, p);
+  EXPECT_DOUBLE_EQ(m.prob[r.pixels.front()], top);
+  EXPECT_THROW(read_probability_map(test::scratch("none.fits")), Error);
 }
 
 TEST(FootprintMap, RefusesWhatIsNotAMap) {

@@ -57,6 +57,7 @@ class ConfigView {
   bool has(const std::string& key) const;
   // Present with a value (an optional key whose schema value is null may be absent or null: not given).
   bool given(const std::string& key) const;
+  bool is_list(const std::string& key) const;  // given, as a list
   // An optional number: fallback when not given, else a number in [lo, hi].
   double number_or(const std::string& key, double lo, double hi, double fallback) const {
     return given(key) ? number(key, lo, hi) : fallback;

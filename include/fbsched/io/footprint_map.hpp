@@ -5,6 +5,7 @@
 // and written in either form from a configured footprint, so a footprint drawn by rules can be edited as a
 // map (`fbsched footprint --out`).
 #include <string>
+#include <vector>
 
 #include "fbsched/sky/footprint.hpp"
 #include "fbsched/sky/grid.hpp"
@@ -14,6 +15,16 @@ namespace fbsched::io {
 // Throws Error naming the file and the problem (missing, not a HEALPix table, wrong columns, a pixel twice
 // or missing, a negative or non-finite weight).
 sky::WeightMap read_footprint_map(const std::string& path);
+
+// A probability map (a target of opportunity's localisation, issue 26): FITS (the first column of a HEALPix
+// binary table, as LIGO/Virgo/KAGRA's flat-resolution sky maps, PROB; RING or NESTED) or CSV (columns hpid,
+// prob; RING), at any nside, returned in RING order. Negative, non-finite and "unseen" pixels are refused
+// (FITS unseen is read as 0).
+struct ProbabilityMap {
+  int nside = 0;
+  std::vector<double> prob;
+};
+ProbabilityMap read_probability_map(const std::string& path);
 
 // The footprint's weights on a HEALPix grid of nside, as FITS (.fits, .fit, .fits.gz) or CSV (anything else),
 // written atomically.

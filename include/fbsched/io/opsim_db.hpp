@@ -53,7 +53,7 @@ class OpsimDb {
   void add_night(const NightRow& n);
   // One night's visits, explanations and night row in one transaction (rolled back on any error).
   void write_night(const std::vector<VisitRow>& visits, const std::vector<ExplanationRow>& explanations,
-                   const NightRow& night);
+                   const NightRow& night, const std::vector<sim::TooEventRow>& too_events = {});
 
   std::vector<VisitRow> visits() const;  // in observationId order
   std::vector<ExplanationRow> explanations() const;
@@ -74,6 +74,11 @@ class OpsimDb {
   // One reported visit, its explanation and its client id, in one transaction (rolled back on any error).
   void write_reported(const VisitRow& v, const ExplanationRow& e, const std::string& client_id,
                       const std::string& content);
+  // Targets of opportunity (table too_events, created on first use): one row per event, replaced when
+  // written again; read checked, in the order they were first written (an empty list when the table is
+  // absent, as in rubin's databases).
+  void write_too_events(const std::vector<sim::TooEventRow>& rows);
+  std::vector<sim::TooEventRow> too_events() const;
   // max(observationId) + 1 (0 for none).
   std::int64_t next_visit_id() const;
   // Visits of one night, and their slew and visit time (s).
@@ -86,6 +91,7 @@ class OpsimDb {
  private:
   OpsimDb(sqlite3* db, std::string path);
   void exec(const char* sql) const;
+  void add_too_events(const std::vector<sim::TooEventRow>& rows);  // inside a transaction
   sqlite3* db_ = nullptr;
   std::string path_;
   sqlite3_stmt* visit_stmt_ = nullptr;

@@ -48,6 +48,7 @@ class SurveyOutput : public sim::SurveyStore {
   const std::vector<std::string>& adjusted() const { return adjusted_; }
   // One night, in one transaction; the first one moves a new database into place.
   void write_night(const sim::NightResult& r) override;
+  void write_too_events(const std::vector<sim::TooEventRow>& rows) override;
   // Merges the write-ahead log and leaves the database complete and self-contained.
   void finish() override;
   std::vector<sim::VisitRow> stored_visits() const override { return db_->visits(); }

@@ -102,6 +102,23 @@ struct SurveyMetrics {
     double elong_median_deg = NAN, elong_p90_deg = NAN, airmass_median = NAN, airmass_p90 = NAN;
   };
   std::optional<Twilight> twilight;  // only for a survey with such visits
+  // Targets of opportunity (issue 26): the follow-up visits and their share of the observing time (slew
+  // plus visit, as the open-shutter fraction counts it); and, when the database keeps its events, over
+  // the events alerted inside the survey's span: how many were observable before they expired and at the
+  // alert itself (the site's outlook: night, no downtime, the dome open, a tile up), how many were begun,
+  // those observable at alert whose first follow-up came within an hour of it, the sequences completed
+  // (every tile, step and band), and the median delay from alert to first follow-up; per kind too.
+  struct Too {
+    long visits = 0;
+    double time_share = NAN;
+    struct Count {
+      int events = 0, observable = 0, observable_at_alert = 0, begun = 0, first_within_1h = 0, completed = 0;
+      double first_delay_median_h = NAN;
+    };
+    Count all;
+    std::map<std::string, Count> by_kind;
+  };
+  std::optional<Too> too;  // only for a survey with follow-up visits or events
 };
 
 SurveyMetrics compute_metrics(const VisitTable& visits, const MetricsParams& params);

@@ -16,6 +16,19 @@ struct VisitTable {
   // solar elongation (deg; NaN where the database has none).
   std::vector<std::uint8_t> twilight;
   std::vector<double> solar_elong_deg;
+  // Targets of opportunity (issue 26): observation_reason begins with "too" (rubin's and fbsched's
+  // follow-ups); the index into too_events of the event a visit follows up (by target_name; -1: none or not
+  // in the table); and the survey's events as its table too_events keeps them (empty for rubin's databases).
+  std::vector<std::uint8_t> too;
+  std::vector<int> too_event;
+  struct TooEvent {
+    std::string id, kind, sequence;
+    double mjd = 0.0, expiry_days = 0.0;
+    double first_observable_mjd = 0.0;  // NaN: never observable before it expired
+    int tiles = 0;
+    long visits_planned = 0;
+  };
+  std::vector<TooEvent> too_events;
   // Rows left out under ReadOptions::skip_bad_rows, and the message of the first.
   std::size_t skipped_rows = 0;
   std::string first_skipped;

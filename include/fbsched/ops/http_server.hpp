@@ -1,9 +1,10 @@
 #pragma once
 // `fbsched serve`'s HTTP face (issue 15), on cpp-httplib (Debian libcpp-httplib-dev): JSON in and out,
-// routes /v1/next, /v1/observed, /v1/status, /v1/health, /v1/explain/{visit}. Writes need the bearer token;
-// bodies are size-limited; every bad request gets a 4xx with {"error": one line naming the field}; nothing a
-// client sends reaches the service unparsed or unchecked.
+// routes /v1/next, /v1/observed, /v1/too, /v1/prenight, /v1/status, /v1/health, /v1/explain/{visit}. Writes
+// need the bearer token; bodies are size-limited; every bad request gets a 4xx with {"error": one line naming
+// the field}; nothing a client sends reaches the service unparsed or unchecked.
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -55,6 +56,12 @@ class HttpServer {
 
 // "host:port" (host defaults to 127.0.0.1 when only ":port" or "port" is given).
 void parse_listen(const std::string& text, std::string& host, int& port);
+// One line of the request log (stderr, with ServerOptions::log): the UTC time to the millisecond, the
+// request, its status and time, and what was answered (the decision, the visit stored, the event, or the
+// error).
+std::string request_log_line(std::chrono::system_clock::time_point when, const std::string& method,
+                             const std::string& path, int status, double ms, const std::string& reply);
+
 // The bearer token in a file: its first line, trimmed; an error when missing or empty.
 std::string read_token_file(const std::string& path);
 

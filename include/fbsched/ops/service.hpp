@@ -48,6 +48,14 @@ class Service {
   nlohmann::json next(const nlohmann::json& request);
   // POST /v1/observed: {"id": client id, "visit": {...}} -> {"observationId", "stored": true|false}.
   nlohmann::json observed(const nlohmann::json& request);
+  // POST /v1/too: a target-of-opportunity event (io/too_events.hpp; a disc, or a map's credible region as
+  // map_nside and map_pixels) -> {"id", "stored", "tiles", "visits_planned", "outlook",
+  // "first_observable_mjd"}: followed up from the next /v1/next on, and kept in the database (a restart
+  // has it). The same event again is stored once; another under a taken id is refused (409).
+  nlohmann::json too(const nlohmann::json& request);
+  // GET /v1/prenight?night=N|DATE&realisations=K (8): tonight's forecast from the survey so far
+  // (sim/prenight.hpp), for an operator in the afternoon; it changes nothing.
+  nlohmann::json prenight(const std::string& night, int realisations);
   nlohmann::json status();
   nlohmann::json explain(std::int64_t visit);
 
@@ -82,6 +90,7 @@ class Service {
   double last_visit_mjd_ = -1e300;  // the latest reported visit's start
   std::int64_t visits_ = 0;
   std::string config_hash_;
+  double start_mjd_ = 0.0;  // the survey's night 0
   std::chrono::steady_clock::time_point started_;
 };
 

@@ -40,6 +40,9 @@ std::string table5_html(const SurveyPage& p);        // the survey per band (pap
 std::string table6_html(const SurveyPage& p);        // per region and band (paper Table 6 layout)
 std::string paper_tables_html(const SurveyPage& p);  // beside the paper's published Tables 5 and 6
 std::string interactive_html(const SurveyPage& p);   // Chart.js versions of the time series
-std::string summary_html(const SurveyPage& p);       // what looks wrong, in words
+// The interruptions' figures (issue 26): the twilight near-Sun survey and the targets of opportunity, by
+// kind (empty when the survey has neither).
+std::string interruptions_html(const SurveyPage& p);
+std::string summary_html(const SurveyPage& p);  // what looks wrong, in words
 
 }  // namespace fbsched::report

@@ -88,18 +88,20 @@ class FeatureState {
 
   // Targets of opportunity: a follow-up visit of event (its index), tile cell and band at mjd; and how many
   // of them a tile and band got at or after since_mjd (a step's start).
+  // Kept per event, so that a decision looks only at the visits of the events it considers (a ten-year
+  // survey has thousands of follow-up visits of over a thousand events).
   void add_too_visit(int event, int cell, int band, double mjd) {
-    too_visits_.push_back({event, cell, band, mjd});
+    if (event < 0) return;
+    if (static_cast<std::size_t>(event) >= too_visits_.size()) too_visits_.resize(event + 1);
+    too_visits_[event].push_back({cell, band, mjd});
   }
   bool too_begun(int event) const {
-    for (const TooVisit& v : too_visits_)
-      if (v.event == event) return true;
-    return false;
+    return event >= 0 && static_cast<std::size_t>(event) < too_visits_.size() && !too_visits_[event].empty();
   }
   int too_visits_since(int event, int cell, int band, double since_mjd) const {
+    if (!too_begun(event)) return 0;
     int n = 0;
-    for (const TooVisit& v : too_visits_)
-      n += v.event == event && v.cell == cell && v.band == band && v.mjd >= since_mjd;
+    for (const TooVisit& v : too_visits_[event]) n += v.cell == cell && v.band == band && v.mjd >= since_mjd;
     return n;
   }
 
@@ -129,10 +131,10 @@ class FeatureState {
   std::vector<std::array<int, sky::kNumBands>> dd_tonight_;
   std::vector<TwilightField> twilight_tonight_;
   struct TooVisit {
-    int event, cell, band;
+    int cell, band;
     double mjd;
   };
-  std::vector<TooVisit> too_visits_;
+  std::vector<std::vector<TooVisit>> too_visits_;  // per event
 };
 
 }  // namespace fbsched::scheduler

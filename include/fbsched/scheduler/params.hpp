@@ -2,6 +2,7 @@
 // Parameters of the Feature-Based scheduler (paper sections 3-4 and 6; REFERENCE.md sections 2, 7 and 8;
 // config sections `scheduler` and `deep_drilling`).
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -92,25 +93,48 @@ struct TwilightNearSunParams {
 
 // Targets of opportunity (issue 26; rubin_scheduler surveys/too_scripted_surveys.py, example/too_surveys.py).
 // A follow-up sequence: steps at delays after the alert, each visiting every tile of the event's region in
-// its bands, `visits` times a band, with its own exposure.
+// its bands, visits[j] times in bands[j], with its own exposure.
 struct TooStep {
   double delay_h = 0.0;
   std::vector<int> bands;
-  int visits = 1;
+  std::vector<int> visits;  // per band (parallel to bands)
   double exposure_s = 30.0;
+  int visits_in(int band) const {
+    for (std::size_t j = 0; j < bands.size(); ++j)
+      if (bands[j] == band) return visits[j];
+    return 0;
+  }
 };
 struct TooSequence {
   std::string name;
   std::vector<TooStep> steps;  // in order of delay
+  // Visits the whole sequence owes one tile: every step, every band.
+  long visits_per_tile() const {
+    long n = 0;
+    for (const TooStep& st : steps)
+      for (int v : st.visits) n += v;
+    return n;
+  }
 };
-// One event: alert time, a disc on the sky, expiry and its sequence; tiles are the pointings (cells) that
-// cover the disc, the fewest a greedy cover finds (Scheduler builds them).
+// One event: alert time, a region on the sky (a disc, or a probability map's credible region), expiry and
+// its sequence; tiles are the pointings (cells) that cover the region, the fewest a greedy cover finds
+// (Scheduler builds them).
 struct TooEvent {
   std::string id;
   double mjd = 0.0;  // alert time
+  // The disc (radius 0: a point, one pointing); with a map, its centre is the map's most probable cell and
+  // the radius that of a disc of the credible region's area.
   double ra_deg = 0.0, dec_deg = 0.0, radius_deg = 1.0;
   double expiry_days = 3.0;
   int sequence = 0;  // index into TooParams::sequences
+  std::string kind;  // what the alert is (GW_case_A, neutrino, SSO_night, ...; "" unknown)
+  // A probability map's credible region instead of the disc: its pixels (RING at map_nside; 0: the disc),
+  // and the map's file and credible level it came from.
+  int map_nside = 0;
+  std::vector<std::int64_t> map_pixels;
+  std::string map_path;
+  double credible = 0.9;
+  std::string source = "file";  // where it came from: file, service, python
 };
 struct TooParams {
   std::vector<TooSequence> sequences;

@@ -84,6 +84,10 @@ class Scheduler {
   const std::vector<float>& theta() const { return theta_; }
 
   const SchedulerModel& model() const { return model_; }
+  // A target of opportunity received while the survey runs (the service's POST /v1/too, Python's add_too):
+  // tiled and followed up from the next decision on, as those of too.events are; its index. Throws Error for
+  // an id already taken or an unknown sequence.
+  int add_too_event(TooEvent event);
   const SchedulerParams& params() const { return model_.params; }
   const std::vector<std::string>& basis_function_names() const { return bf_names_; }
   const std::vector<std::string>& constraint_names() const { return constraint_names_; }

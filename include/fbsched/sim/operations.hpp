@@ -44,8 +44,11 @@ class Operations {
   // Decides at mjd, which moment() says is observable. With no visit, retry_mjd says when to ask again.
   // A decision about a later night than the state's is made on a copy that has begun that night (issue 23:
   // a read never changes the state the reports depend on).
+  // valid_until_mjd: when the snapshot the answer came from is replaced (the next conditions step, or the
+  // night's end): asked again before then with the same state, the answer is the same.
   scheduler::Decision decide_at(double mjd, const observatory::TelescopeState& telescope,
-                                const Measured& measured, double* retry_mjd);
+                                const Measured& measured, double* retry_mjd,
+                                double* valid_until_mjd = nullptr);
   // A reported visit into the feature state, beginning its night if it is a new one (night order only).
   void record_reported(const VisitRow& v, int cell, int dd_field);
   // The models' row for a visit at mjd of (ra, dec) in band: conditions, depth, Sun and Moon (slew fields 0).

@@ -2,6 +2,7 @@
 // The survey's records (DESIGN.md, storage at the edge): a visit with its OpSim columns (REFERENCE.md
 // section 11), the explanation of its decision, and a completed night. Plain values that know nothing of
 // where they are stored: the simulator, the service and the metrics make and read them, io stores them.
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -38,6 +39,23 @@ struct NightRow {
   std::string status;  // observed, cloudy, downtime
   int visits = 0;
   double open_s = 0;  // night time with the dome open
+};
+
+// A target of opportunity as the survey database keeps it (table too_events; issue 26): its definition (the
+// event's JSON, so that one received by the service survives a restart), what follow-up it owes, and its
+// outlook from the site's sky and weather: when its region first became observable (NaN: never before it
+// expired) and, if never, why.
+struct TooEventRow {
+  std::string id;
+  double mjd = 0.0;  // the alert
+  double ra_deg = 0.0, dec_deg = 0.0, area_deg2 = 0.0;
+  double expiry_days = 3.0;
+  std::string sequence, kind, source;  // source: file, service or python
+  int tiles = 0;
+  long visits_planned = 0;  // the whole sequence: every tile, step and band
+  double first_observable_mjd = NAN;
+  std::string outlook;     // "observable at alert", "observable from ...", or why not
+  std::string definition;  // the event as JSON
 };
 
 }  // namespace fbsched::sim

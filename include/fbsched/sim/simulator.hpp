@@ -44,6 +44,9 @@ struct NightResult {
   sim::NightRow row;
   std::vector<sim::VisitRow> visits;
   std::vector<sim::ExplanationRow> explanations;
+  // The outlooks of the configuration's targets of opportunity alerted by this night (too_outlook.cpp),
+  // stored with it.
+  std::vector<TooEventRow> too_events;
   double decide_s = 0.0;  // wall time in the scheduler
   int decisions = 0;
   std::vector<float> decision_ms;  // each decision's time in the scheduler
@@ -105,6 +108,17 @@ class Simulator {
   astro::NightTimes night_times(int night) const;
 
   const scheduler::Scheduler& scheduler() const { return scheduler_; }
+  // Targets of opportunity (issue 26; too_outlook.cpp). An event received while the survey runs, followed up
+  // from the next decision on (its index); when the event's region is first observable from this site (in
+  // the night, no downtime, the dome open by the weather model, a tile at or below too.airmass_max), from the
+  // alert until it expires, and if never, why; and the event's row for the survey database.
+  int add_too_event(scheduler::TooEvent event) { return scheduler_.add_too_event(std::move(event)); }
+  struct TooOutlook {
+    double first_observable_mjd = NAN;  // NaN: not before it expired
+    std::string text;                   // "observable at alert", "observable from <time>", or why not
+  };
+  TooOutlook too_outlook(int event);  // not const: the cloud model caches (a pure function of time)
+  TooEventRow too_event_row(int event, std::string definition);
   std::int64_t next_visit_id() const { return next_id_; }
 
   // The filters in the camera on a night (swapped in daytime by the Moon's illumination at sunset).
@@ -128,6 +142,7 @@ class Simulator {
   };
   // The next rotator angle of the night (rotator dithers): uniform in the limits, keyed by (seed, night, k).
   double draw_rotator_rad(int night, int k) const;
+  void outlook_too_events(int night, std::vector<TooEventRow>& rows);
   void refresh_conditions();
   void wait_for_next();
   sim::VisitRow visit_row(const scheduler::Decision& d, const observatory::Slew& s, double t_start,
@@ -152,6 +167,7 @@ class Simulator {
   VisitHook hook_;
   std::int64_t next_id_ = 0;
   std::vector<int> fov_;
+  std::vector<std::uint8_t> too_outlooked_;  // per event of too.events: its outlook stored
   Night night_;
   mutable std::mutex night_cache_mutex_;
   mutable std::array<std::pair<int, astro::NightTimes>, 4> night_cache_{

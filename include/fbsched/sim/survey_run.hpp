@@ -31,6 +31,8 @@ class SurveyStore {
   // The whole survey's records (a resumed run's earlier nights included).
   virtual std::vector<VisitRow> stored_visits() const = 0;
   virtual std::vector<NightRow> stored_nights() const = 0;
+  // Targets of opportunity, kept with the survey (a database's table too_events), written when received.
+  virtual void write_too_events(const std::vector<TooEventRow>& rows) { (void)rows; }
 };
 
 struct RunOptions {
@@ -74,6 +76,9 @@ class SurveyRun {
   const NightResult& step();
   // A night stepped through elsewhere (Python's Survey, on simulator()), stored as step() stores it.
   void store(const NightResult& r);
+  // A target of opportunity received while the survey runs (the service, Python): followed up from the next
+  // decision on and kept in the store with its definition (JSON) so that a resumed survey has it; its row.
+  TooEventRow add_too_event(scheduler::TooEvent event, const std::string& definition);
   // Every remaining night, calling progress after each; then finish().
   void run(const std::function<void(const RunProgress&)>& progress = {});
   // The store completed (idempotent).

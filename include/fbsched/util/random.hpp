@@ -13,7 +13,8 @@ enum class Stream : std::uint64_t {
   kDowntime = 3,
   kDither = 4,
   kOptimizer = 5,
-  kRotator = 6
+  kRotator = 6,
+  kTooEvents = 7
 };
 
 // SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mix.
