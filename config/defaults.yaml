@@ -418,6 +418,13 @@ too:
               {delay_h: 0.1667, bands: [z], visits: 2, exposure_s: 15.0},
               {delay_h: 0.3333, bands: [z], visits: 2, exposure_s: 15.0}]
 
+metrics:
+  # The window of the pair figures (pair fraction per cell, same-night pairs, their two-band share), minutes
+  # between two visits of a cell in a night: MAF's pair-fraction convention, 15-90 min (REFERENCE.md section
+  # 10). The scheduler pairs within its own W1-W2 (scheduler.w1_min, w2_min; the paper's 15-60 min); the
+  # metrics print the WFD pair fraction in both windows, each named beside its figure.
+  pair_window_min: [15.0, 90.0]
+
 sim:
   # Conditions (alt/az, sky brightness, m5 of every cell) are refreshed when this much time has passed; the
   # chosen visit's own record is always computed exactly at its start.

@@ -29,6 +29,10 @@ PYBIND11_MODULE(fbsched, m) {
   // Every bad input raises fbsched.Error carrying the same one-line message as the command line.
   // Never destroyed: it lives as long as the interpreter, which owns the type (no release at exit).
   static auto* error = new py::exception<fbsched::Error>(m, "Error", PyExc_ValueError);
+  error->attr("__doc__") =
+      "Bad input (a missing file, an unknown configuration key, a value out of range, a corrupt database, "
+      "impossible dates): a ValueError whose message is the command line's one-line message naming the "
+      "problem.";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -104,7 +104,10 @@ py::object call(PyObject* fn, const DecisionContext& dc, std::span<const int> pa
 
 class PyBasisFunction final : public scheduler::BasisFunction {
  public:
-  PyBasisFunction(std::string name, PyObject* fn) : name_(std::move(name)), fn_(fn) {}
+  // reward: fn returns rewards (higher preferred, as rubin_scheduler's basis functions do); the scheduler
+  // takes their negation as the cost.
+  PyBasisFunction(std::string name, PyObject* fn, bool reward)
+      : name_(std::move(name)), fn_(fn), sign_(reward ? -1.0f : 1.0f) {}
   std::string name() const override { return name_; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
     py::gil_scoped_acquire gil;
@@ -122,13 +125,14 @@ class PyBasisFunction final : public scheduler::BasisFunction {
       if (!std::isfinite(v[i]))
         throw Error(fmt::format("basis function '{}' returned {} for pair {} (cell {}, band {})", name_, v[i],
                                 i, ctx.cell_of(pairs[i]), sky::kBandNames[ctx.band_of(pairs[i])]));
-      out[i] = v[i];
+      out[i] = sign_ * v[i];
     }
   }
 
  private:
   std::string name_;
   PyObject* fn_;
+  float sign_;
 };
 
 class PyConstraint final : public scheduler::Constraint {
@@ -348,24 +352,27 @@ void add_plugins(py::module_& m) {
 
   m.def(
       "register_basis_function",
-      [](const std::string& name, const py::function& fn, bool replace) {
+      [](const std::string& name, const py::function& fn, bool replace, bool reward) {
         if (name.empty()) throw Error("a basis function needs a name");
         PyObject* f = hold("bf", name, fn);
         scheduler::register_basis_function(
             name,
-            [name, f](const scheduler::SchedulerModel&) {
-              return std::make_unique<PyBasisFunction>(name, f);
+            [name, f, reward](const scheduler::SchedulerModel&) {
+              return std::make_unique<PyBasisFunction>(name, f, reward);
             },
             replace);
       },
-      py::arg("name"), py::arg("fn"), py::arg("replace") = false,
-      "register_basis_function(name, fn, replace=False)\n\n"
+      py::arg("name"), py::arg("fn"), py::arg("replace") = false, py::arg("reward") = false,
+      "register_basis_function(name, fn, replace=False, reward=False)\n\n"
       "Registers fn as the basis function `name` (a name taken already, a built-in's included, is an error "
       "unless replace=True), usable in "
-      "scheduler.basis_functions like a built-in. fn(ctx: DecisionContext) returns one finite cost per "
-      "evaluated pair (ctx.pairs), as a sequence or numpy array of that length; lower is preferred (a cost, "
-      "the opposite of rubin_scheduler's rewards: negate a reward). It is "
-      "called once per decision with the GIL held.");
+      "scheduler.basis_functions like a built-in. fn(ctx: DecisionContext) returns one finite number per "
+      "evaluated pair (ctx.pairs), as a sequence or numpy array of that length. By default it is a cost: "
+      "lower is preferred (the paper's policy takes the argmin of the weighted sum), the opposite of "
+      "rubin_scheduler's rewards. With reward=True it is a reward, higher preferred, as rubin_scheduler's "
+      "basis functions return, and the scheduler uses its negation as the cost. Its weight is the matching "
+      "entry of scheduler.theta (a positive weight either way). It is called once per decision with the GIL "
+      "held.");
   m.def(
       "register_constraint",
       [](const std::string& name, const py::function& fn, bool replace) {

@@ -385,17 +385,26 @@ void add_survey(py::module_& m) {
           "cell", [](const PyDecision& d) { return d.d.cell; }, "the sky cell (HEALPix ring index)")
       .def_property_readonly(
           "band", [](const PyDecision& d) { return band_name(d.d.band); }, "u g r i z y, or ''")
-      .def_property_readonly("ra_deg", [](const PyDecision& d) { return astro::rad2deg(d.d.ra_rad); })
-      .def_property_readonly("dec_deg", [](const PyDecision& d) { return astro::rad2deg(d.d.dec_rad); })
+      .def_property_readonly(
+          "ra_deg", [](const PyDecision& d) { return astro::rad2deg(d.d.ra_rad); },
+          "float: the pointing's right ascension, ICRS, deg")
+      .def_property_readonly(
+          "dec_deg", [](const PyDecision& d) { return astro::rad2deg(d.d.dec_rad); },
+          "float: the pointing's declination, ICRS, deg")
       .def_property_readonly(
           "dd_field", [](const PyDecision& d) { return d.d.dd_field; }, "-1 unless deep drilling")
-      .def_property_readonly("note", [](const PyDecision& d) { return d.d.note; })
+      .def_property_readonly(
+          "note", [](const PyDecision& d) { return d.d.note; },
+          "str: the scheduler's note (e.g. 'pair', 'DD:COSMOS', a follow-up's step), as scheduler_note "
+          "records it")
       .def_property_readonly(
           "why_none", [](const PyDecision& d) { return d.d.why_none; },
           "with kind 'none': which constraints excluded what")
       .def_property_readonly(
           "mjd", [](const PyDecision& d) { return d.mjd; }, "when it was made")
-      .def_property_readonly("night", [](const PyDecision& d) { return d.night; })
+      .def_property_readonly(
+          "night", [](const PyDecision& d) { return d.night; },
+          "int: the survey night it was made in, 0 first")
       .def_property_readonly(
           "explanation", &PyDecision::explanation,
           "dict: kind, cost, phi (by basis function), features f1..f7, excluded (pairs per "
@@ -472,7 +481,9 @@ void add_survey(py::module_& m) {
       .def_property_readonly("night", &Survey::night, "the night in progress (or the next one)")
       .def_property_readonly("nights", &Survey::nights, "the survey's length in nights")
       .def_property_readonly("mjd", &Survey::mjd, "the survey clock (NaN between nights)")
-      .def_property_readonly("done", &Survey::done)
+      .def_property_readonly(
+          "done", &Survey::done,
+          "bool: every night of the survey has been run and stored (the database is complete and released)")
       .def_property_readonly("telescope", &Survey::telescope,
                              "dict: alt_deg, az_deg, cum_az_deg, band (the filter in the beam)");
   // The C++ name of the thing a Survey steps (sim::Simulator): help(fbsched.Simulator) finds it too.

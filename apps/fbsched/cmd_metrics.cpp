@@ -67,6 +67,11 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
   const std::string window = w.is_array() && w.size() == 2
                                  ? fmt::format("{:g}-{:g} min", w[0].get<double>(), w[1].get<double>())
                                  : "window";
+  const nlohmann::json& sw = runs[0]["pairs"].value("scheduler_window_min", nlohmann::json());
+  const std::string sched_window =
+      sw.is_array() && sw.size() == 2 && sw[0].is_number() && sw[1].is_number()
+          ? fmt::format("{:g}-{:g} min", sw[0].get<double>(), sw[1].get<double>())
+          : "";
   row("same-night pairs " + window, [](const auto& j) { return j["pairs"]["window_pairs"]; });
   row("pairs in two bands (share)", [](const auto& j) { return j["pairs"]["two_band_share"]; });
   row(
@@ -149,7 +154,11 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
           r + " " + k + " visits/cell", [&, r, k](const auto& j) { return region(j, r, k, "visits_median"); },
           "{:.1f}");
     }
-    row(r + " pair fraction", [&, r](const auto& j) { return region(j, r, "", "pair_fraction_median"); });
+    row(r + " pair fraction " + window,
+        [&, r](const auto& j) { return region(j, r, "", "pair_fraction_median"); });
+    if (!sched_window.empty())
+      row(r + " pair fraction " + sched_window + " (W1-W2)",
+          [&, r](const auto& j) { return region(j, r, "", "pair_fraction_scheduler_window_median"); });
     row(
         r + " inter-night gap (d)",
         [&, r](const auto& j) { return region(j, r, "", "internight_gap_median_days"); }, "{:.1f}");

@@ -612,8 +612,35 @@ metrics::MetricsParams metrics_params_from(const Config& c, int nside) {
   p.footprint = footprint_from(c);
   p.m5_best =
       scheduler::reference_m5(conditions_params_from(c), weather_params_from(c).seeing.median_fwhm500_arcsec);
+  const scheduler::SchedulerParams sp = scheduler_params_from(c);
+  // What the survey can reach and what its deep drilling sequences take, for the report's checks.
+  p.site_lat_deg = site_from(c).latitude_deg;
+  // The pair figures' window (MAF's by default) and the scheduler's own, each printed with its figures.
+  const std::vector<double> window = c["metrics"].numbers("pair_window_min", 2);
+  if (!(window[0] >= 0.0 && window[1] > window[0] && window[1] <= 720.0))
+    c["metrics"].fail("pair_window_min", fmt::format("[{}, {}] must be two increasing minutes from 0 to 720",
+                                                     window[0], window[1]));
+  p.pair_min_min = window[0];
+  p.pair_max_min = window[1];
+  p.scheduler_pair_window_min = {sp.w1_min, sp.w2_min};
+  p.airmass_max = sp.airmass_max;
+  p.dd_sequence_visits.clear();  // none known when deep drilling is off
+  p.dd_sequence_of_band.clear();
+  if (sp.deep_drilling.enabled)
+    for (const scheduler::DDFieldPlan& plan :
+         sp.deep_drilling.resolved(static_cast<int>(p.footprint.dd_fields.size()))) {
+      std::array<int, sky::kNumBands> per{}, of{};
+      of.fill(-1);
+      for (std::size_t q = 0; q < plan.sequences.size(); ++q)
+        for (const scheduler::DDStep& st : plan.sequences[q].steps) {
+          per[st.band] += st.visits;
+          of[st.band] = static_cast<int>(q);
+        }
+      p.dd_sequence_visits.push_back(per);
+      p.dd_sequence_of_band.push_back(of);
+    }
   // Rolling seasons as the survey counted them: from the configured start and the Sun's RA then.
-  p.rolling = scheduler_params_from(c).rolling;
+  p.rolling = sp.rolling;
   if (p.rolling.enabled) {
     p.rolling.mjd_start = survey_start_from(c);
     p.rolling.sun_ra_start_rad =

@@ -333,6 +333,15 @@ void OpsimDb::add_night(const NightRow& n) {
   sqlite3_bind_int(s.s, 5, n.visits);
   sqlite3_bind_double(s.s, 6, n.open_s);
   s.step(db_);
+  // The kind of a night's downtime, in a table of its own (a database written before has none, and its
+  // nights table keeps its schema: every reader of it reads it as before).
+  if (n.status == "downtime" && !n.downtime.empty()) {
+    exec("CREATE TABLE IF NOT EXISTS downtime_nights (night INTEGER PRIMARY KEY, kind TEXT)");
+    Stmt d(db_, "INSERT OR REPLACE INTO downtime_nights (night, kind) VALUES (?,?)");
+    sqlite3_bind_int(d.s, 1, n.night);
+    sqlite3_bind_text(d.s, 2, n.downtime.c_str(), -1, SQLITE_TRANSIENT);
+    d.step(db_);
+  }
 }
 
 namespace {
@@ -476,6 +485,22 @@ std::vector<NightRow> OpsimDb::nights() const {
     n.visits = r.integer32(4, "visits", 0, 100000);
     n.open_s = r.real(5, "open_s", 0.0, 86400.0);
     out.push_back(n);
+  }
+  if (!table_columns(db_, "downtime_nights").empty()) {
+    Stmt d(db_, select_named(db_, path_, "downtime_nights", {"night", "kind"}, "ORDER BY night").c_str());
+    RowReader k(d.s, path_, "downtime_nights");
+    while (d.step(db_)) {
+      const int night = k.integer32(0, "night", 0, 10000000);
+      k.at_row(night);
+      const std::string kind = k.text(1, "kind", false);
+      if (kind != "scheduled" && kind != "unscheduled")
+        k.fail("kind", fmt::format("'{:.20}' is not scheduled or unscheduled", kind));
+      const auto it = std::lower_bound(out.begin(), out.end(), night,
+                                       [](const NightRow& a, int v) { return a.night < v; });
+      if (it == out.end() || it->night != night || it->status != "downtime")
+        k.fail("night", fmt::format("{} is not a night of downtime in the nights table", night));
+      it->downtime = kind;
+    }
   }
   return out;
 }
@@ -632,6 +657,11 @@ void OpsimDb::truncate_after(int night) {
   Stmt c(db_, "DELETE FROM nights WHERE night > ?");
   sqlite3_bind_int(c.s, 1, night);
   c.step(db_);
+  if (!table_columns(db_, "downtime_nights").empty()) {
+    Stmt d(db_, "DELETE FROM downtime_nights WHERE night > ?");
+    sqlite3_bind_int(d.s, 1, night);
+    d.step(db_);
+  }
 }
 
 }  // namespace fbsched::io

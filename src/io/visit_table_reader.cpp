@@ -114,6 +114,7 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
       const std::string reason = row.text(15, "observation_reason");
       const bool twilight = reason.find("twilight_near_sun") != std::string::npos;
       const bool too = reason.rfind("too", 0) == 0;
+      const bool dd = reason == "deep_drilling" || reason.rfind("DD", 0) == 0 || reason.rfind("dd", 0) == 0;
       int event = -1;
       if (too && !event_of.empty()) {
         auto it = event_of.find(row.text(16, "target_name"));
@@ -135,6 +136,7 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
       t.solar_elong_deg.push_back(elong);
       t.twilight.push_back(twilight ? 1 : 0);
       t.too.push_back(too ? 1 : 0);
+      t.dd.push_back(dd ? 1 : 0);
       t.too_event.push_back(event);
     } catch (const BadRow& e) {
       if (!options.skip_bad_rows) throw;

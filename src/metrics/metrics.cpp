@@ -235,6 +235,9 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   const int n = grid.size();
   m.nside = p.nside;
   m.pair_window_min = {p.pair_min_min, p.pair_max_min};
+  m.scheduler_pair_window_min = p.scheduler_pair_window_min;
+  m.site_lat_deg = p.site_lat_deg;
+  m.airmass_max = p.airmass_max;
   m.visits = static_cast<long>(t.size());
   for (int r = 0; r < fp.num_regions(); ++r) m.region_names.push_back(fp.region(r).name);
   m.region_names.push_back("DD");
@@ -268,27 +271,45 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     flux[b].assign(n, 0.0);
     count[b].assign(n, 0);
   }
-  std::vector<int> gri_visits(n, 0), gri_paired(n, 0);
+  std::vector<int> gri_visits(n, 0), gri_paired(n, 0), gri_paired_sched(n, 0);
   std::vector<int> last_night(n, -1), last_band(n, -1);
   std::vector<double> last_mjd(n, NAN);
   std::vector<double> window_gaps;
   long two_band = 0;
-  for (int d = 0; d < fp.num_dd_fields(); ++d) m.dd_visits[fp.dd_field(d).name] = {};
+  // Deep drilling per field: visits, the nights a band was begun in, and what one sequence takes.
+  std::vector<std::array<int, sky::kNumBands>> dd_last_night(fp.num_dd_fields());
+  for (int d = 0; d < fp.num_dd_fields(); ++d) {
+    const std::string& name = fp.dd_field(d).name;
+    m.dd_visits[name] = {};
+    m.dd_nights[name] = {};
+    dd_last_night[d].fill(-1);
+    m.dd_sequence_visits[name].fill(-1);
+    if (d < static_cast<int>(p.dd_sequence_visits.size()))
+      m.dd_sequence_visits[name] = p.dd_sequence_visits[d];
+  }
   std::vector<std::vector<double>> internight(n);
-  // Tonight's g/r/i visits per cell: (mjd, paired).
-  std::vector<std::vector<std::pair<double, bool>>> tonight(n);
+  // Tonight's g/r/i visits per cell: when, and whether paired inside the metrics' window and inside the
+  // scheduler's (W1-W2).
+  struct Tonight {
+    double mjd;
+    bool paired, paired_sched;
+  };
+  std::vector<std::vector<Tonight>> tonight(n);
   std::vector<int> touched;
   m.revisit_gap_edges_min = {0, 5, 10, 15, 20, 30, 45, 60, 90, 120, 180, 240, 360, 720};
   m.revisit_gap_counts.assign(m.revisit_gap_edges_min.size(), 0);  // last bin: beyond the last edge
   for (auto& a : m.altaz) a.assign(SurveyMetrics::kAltBins * SurveyMetrics::kAzBins, 0);
   const double lo_d = p.pair_min_min / 1440.0, hi_d = p.pair_max_min / 1440.0;
+  const double slo_d = p.scheduler_pair_window_min[0] / 1440.0,
+               shi_d = p.scheduler_pair_window_min[1] / 1440.0;
   const double fov = astro::deg2rad(p.fov_radius_deg);
   int night = std::numeric_limits<int>::min();
   auto close_night = [&] {
     for (int c : touched) {
-      for (const auto& [mjd, paired] : tonight[c]) {
+      for (const Tonight& v : tonight[c]) {
         ++gri_visits[c];
-        gri_paired[c] += paired;
+        gri_paired[c] += v.paired;
+        gri_paired_sched[c] += v.paired_sched;
       }
       tonight[c].clear();
     }
@@ -329,20 +350,38 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
       if (gri) {
         auto& list = tonight[c];
         if (list.empty()) touched.push_back(c);
-        bool paired = false;
-        for (auto& [mjd, pd] : list) {
-          const double dt = t.mjd[i] - mjd;
+        bool paired = false, paired_sched = false;
+        for (Tonight& v : list) {
+          const double dt = t.mjd[i] - v.mjd;
           if (dt >= lo_d && dt <= hi_d) {
-            pd = true;
+            v.paired = true;
             paired = true;
           }
+          if (dt >= slo_d && dt <= shi_d) {
+            v.paired_sched = true;
+            paired_sched = true;
+          }
         }
-        list.emplace_back(t.mjd[i], paired);
+        list.push_back({t.mjd[i], paired, paired_sched});
       }
     }
     if (const int d = fp.dd_of(grid.cell_at(astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i])));
-        d != sky::Footprint::kNone)
+        d != sky::Footprint::kNone) {
       ++m.dd_visits[fp.dd_field(d).name][b];
+      if (i < t.dd.size() && t.dd[i]) {
+        // The sequence this band belongs to is begun tonight: every band of it counts one more.
+        const auto* of =
+            d < static_cast<int>(p.dd_sequence_of_band.size()) ? &p.dd_sequence_of_band[d] : nullptr;
+        const int seq = of ? (*of)[b] : -1;
+        for (int k = 0; k < sky::kNumBands; ++k) {
+          const bool same = seq >= 0 ? (*of)[k] == seq : k == b;
+          if (same && dd_last_night[d][k] != t.night[i]) {
+            dd_last_night[d][k] = t.night[i];
+            ++m.dd_nights[fp.dd_field(d).name][k];
+          }
+        }
+      }
+    }
     if (std::isfinite(t.alt_deg[i]) && std::isfinite(t.az_deg[i])) {
       const int ai = std::clamp(static_cast<int>(t.alt_deg[i] / 5.0), 0, SurveyMetrics::kAltBins - 1);
       const int zi = std::clamp(static_cast<int>(std::fmod(t.az_deg[i] + 360.0, 360.0) / 10.0), 0,
@@ -364,8 +403,12 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   srd_figures(count, p, m);
   // Maps and per-band / per-region distributions.
   m.pair_fraction_map.assign(n, NAN);
+  std::vector<float> pair_fraction_sched(n, NAN);
   for (int c = 0; c < n; ++c)
-    if (gri_visits[c] > 0) m.pair_fraction_map[c] = static_cast<float>(gri_paired[c]) / gri_visits[c];
+    if (gri_visits[c] > 0) {
+      m.pair_fraction_map[c] = static_cast<float>(gri_paired[c]) / gri_visits[c];
+      pair_fraction_sched[c] = static_cast<float>(gri_paired_sched[c]) / gri_visits[c];
+    }
   for (int b = 0; b < sky::kNumBands; ++b) {
     m.coadd_map[b].assign(n, -INFINITY);
     std::vector<double> all;
@@ -378,11 +421,14 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   }
   for (int r = 0; r < static_cast<int>(m.region_names.size()); ++r) {
     RegionSummary rs;
-    std::vector<double> pf, gaps;
+    std::vector<double> pf, pfs, gaps;
     for (int c = 0; c < n; ++c) {
       if (m.region_of_cell[c] != r) continue;
       ++rs.cells;
-      if (std::isfinite(m.pair_fraction_map[c])) pf.push_back(m.pair_fraction_map[c]);
+      if (std::isfinite(m.pair_fraction_map[c])) {
+        pf.push_back(m.pair_fraction_map[c]);
+        pfs.push_back(pair_fraction_sched[c]);
+      }
       gaps.insert(gaps.end(), internight[c].begin(), internight[c].end());
     }
     for (int b = 0; b < sky::kNumBands; ++b) {
@@ -396,13 +442,24 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
       rs.bands[b].coadd = distribution(std::move(depth));
       rs.bands[b].visits = distribution(std::move(nv));
     }
+    // Never observable: the transit altitude, 90 deg - |dec - latitude|, below the airmass horizon.
+    const double alt_min_deg = astro::rad2deg(std::asin(1.0 / std::max(1.0, p.airmass_max)));
     for (int c = 0; c < n; ++c) {
       if (m.region_of_cell[c] != r) continue;
+      for (int b = 0; b < sky::kNumBands; ++b)
+        rs.target_weight[b] += fp.weight(c, static_cast<sky::Band>(b)) / std::max(1, rs.cells);
+      const double dec_deg = astro::rad2deg(grid.dec_rad(c));
+      if (std::isfinite(p.site_lat_deg) && 90.0 - std::fabs(dec_deg - p.site_lat_deg) < alt_min_deg) {
+        ++rs.cells_never_observable;
+        rs.never_observable_dec_min_deg = std::fmin(rs.never_observable_dec_min_deg, dec_deg);
+        rs.never_observable_dec_max_deg = std::fmax(rs.never_observable_dec_max_deg, dec_deg);
+      }
       bool any = false;
       for (int b = 0; b < sky::kNumBands; ++b) any = any || count[b][c] > 0;
       rs.cells_visited += any;
     }
     rs.pair_fraction_median = median_of(pf);
+    rs.pair_fraction_scheduler_window_median = median_of(pfs);
     rs.internight_gap_median_d = median_of(gaps);
     m.regions[m.region_names[r]] = rs;
   }

@@ -34,9 +34,14 @@ nlohmann::json to_json(const SurveyMetrics& m) {
       jr[std::string(1, sky::kBandNames[b])] = {
           {"coadd_median", num(rb.coadd.median)},   {"coadd_variance", num(rb.coadd.variance)},
           {"visits_median", num(rb.visits.median)}, {"visits_p5", num(rb.visits.p5)},
-          {"visits_p95", num(rb.visits.p95)},       {"cells_visited", rb.cells_visited}};
+          {"visits_p95", num(rb.visits.p95)},       {"cells_visited", rb.cells_visited},
+          {"target_weight", r.target_weight[b]}};
     }
+    jr["cells_never_observable"] = r.cells_never_observable;
+    jr["never_observable_dec_deg"] = {num(r.never_observable_dec_min_deg),
+                                      num(r.never_observable_dec_max_deg)};
     jr["pair_fraction_median"] = num(r.pair_fraction_median);
+    jr["pair_fraction_scheduler_window_median"] = num(r.pair_fraction_scheduler_window_median);
     jr["internight_gap_median_days"] = num(r.internight_gap_median_d);
     jr["cells"] = r.cells;
     jr["cells_visited"] = r.cells_visited;
@@ -46,11 +51,14 @@ nlohmann::json to_json(const SurveyMetrics& m) {
   for (std::size_t k = 0; k < m.revisit_gap_counts.size(); ++k)
     gaps.push_back({{"from_min", m.revisit_gap_edges_min[k]}, {"count", m.revisit_gap_counts[k]}});
   j["same_night_revisit_gaps"] = gaps;
-  j["pairs"] = {{"window_min", {m.pair_window_min[0], m.pair_window_min[1]}},
-                {"window_pairs", m.window_pairs},
-                {"two_band_share", num(m.two_band_pair_share)},
-                {"gap_median_min", num(m.pair_gap_median_min)}};
+  j["pairs"] = {
+      {"window_min", {m.pair_window_min[0], m.pair_window_min[1]}},
+      {"scheduler_window_min", {num(m.scheduler_pair_window_min[0]), num(m.scheduler_pair_window_min[1])}},
+      {"window_pairs", m.window_pairs},
+      {"two_band_share", num(m.two_band_pair_share)},
+      {"gap_median_min", num(m.pair_gap_median_min)}};
   j["srd"] = {{"fo_area_deg2", num(m.fo_area_deg2)}, {"fo_nv", num(m.fo_nv)}};
+  j["reach"] = {{"site_lat_deg", num(m.site_lat_deg)}, {"airmass_max", num(m.airmass_max)}};
   nlohmann::json dd = nlohmann::json::object();
   for (const auto& [name, per_band] : m.dd_visits) {
     nlohmann::json f;
@@ -63,6 +71,15 @@ nlohmann::json to_json(const SurveyMetrics& m) {
     dd[name] = f;
   }
   j["dd_visits"] = dd;
+  // Per field and band: the nights its sequences were begun in, and the visits one sequence takes.
+  nlohmann::json seq = nlohmann::json::object();
+  for (const auto& [name, nights] : m.dd_nights) {
+    const auto& per = m.dd_sequence_visits.at(name);
+    for (int b = 0; b < sky::kNumBands; ++b)
+      seq[name][std::string(1, sky::kBandNames[b])] = {{"nights", nights[b]},
+                                                       {"visits_per_sequence", per[b]}};
+  }
+  j["dd_sequences"] = seq;
   if (m.twilight) {
     const auto& w = *m.twilight;
     j["twilight_near_sun"] = {{"visits", w.visits},

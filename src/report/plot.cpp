@@ -126,15 +126,26 @@ struct Frame {
 Frame axes(cairo_t* cr, int width, int height, double xmin, double xmax, double ymin, double ymax,
            const std::string& title, const std::string& xlabel, const std::string& ylabel,
            bool numeric_x = true, bool numeric_y = true) {
-  Frame f{60, 30, width - 80.0, height - 75.0, xmin, xmax, ymin, ymax};
+  // Round ticks inside the axes: about one per 80 px across and one per 40 px up. The left margin makes
+  // room for the widest y label beside the rotated axis title, so the two never overlap.
+  const double inner_h = height - 75.0;
+  const Ticks ty = nice_ticks(ymin, ymax, std::max(2, static_cast<int>(inner_h / 40.0)));
+  double label_w = 0.0;
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 10);
+  for (double yv : numeric_y ? ty.values : std::vector<double>{}) {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, ty.label(yv).c_str(), &e);
+    label_w = std::max(label_w, e.x_advance);
+  }
+  const double x0 = std::max(60.0, 32.0 + label_w);
+  Frame f{x0, 30, width - x0 - 20.0, inner_h, xmin, xmax, ymin, ymax};
   text(cr, width / 2.0, 18, title, 14, 0.5);
   cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
   cairo_set_line_width(cr, 1);
   cairo_rectangle(cr, f.x0, f.y0, f.w, f.h);
   cairo_stroke(cr);
-  // Round ticks inside the axes: about one per 80 px across and one per 40 px up.
   const Ticks tx = nice_ticks(xmin, xmax, std::max(2, static_cast<int>(f.w / 80.0)));
-  const Ticks ty = nice_ticks(ymin, ymax, std::max(2, static_cast<int>(f.h / 40.0)));
   for (double xv : numeric_x ? tx.values : std::vector<double>{}) {
     cairo_move_to(cr, f.px(xv), f.y0 + f.h);
     cairo_line_to(cr, f.px(xv), f.y0 + f.h + 4);
@@ -161,7 +172,28 @@ Frame axes(cairo_t* cr, int width, int height, double xmin, double xmax, double 
 const Rgb kSeriesColours[] = {{0.80, 0.47, 0.65}, {0.00, 0.45, 0.70}, {0.00, 0.62, 0.45},
                               {0.90, 0.62, 0.00}, {0.84, 0.37, 0.00}, {0.34, 0.71, 0.91}};
 
+// A series' colour: its band's (band_colour) when it is named by one, else the k-th Okabe-Ito colour.
+Rgb series_colour(std::size_t k, const std::string& label) {
+  if (label.size() == 1 && std::string("ugrizy").find(label[0]) != std::string::npos)
+    return band_colour(label);
+  return kSeriesColours[k % 6];
+}
+
 }  // namespace
+
+Rgb band_colour(const std::string& band) {
+  // RTN-045 (Rubin Observatory plot conventions, https://rtn-045.lsst.io/), white background.
+  auto hex = [](unsigned v) {
+    return Rgb{((v >> 16) & 255) / 255.0, ((v >> 8) & 255) / 255.0, (v & 255) / 255.0};
+  };
+  if (band == "u") return hex(0x1600ea);
+  if (band == "g") return hex(0x31de1f);
+  if (band == "r") return hex(0xb52626);
+  if (band == "i") return hex(0x370201);
+  if (band == "z") return hex(0xba52ff);
+  if (band == "y") return hex(0x61a2b3);
+  return {0.5, 0.5, 0.5};
+}
 
 MollweideXY mollweide_xy(double lon_rad, double lat_rad) {
   // RA 0 at the centre, increasing to the left: the map's horizontal coordinate runs against RA.
@@ -186,14 +218,14 @@ PolarXY polar_xy(double alt_deg, double az_deg) {
   return {-r * std::sin(a), r * std::cos(a)};
 }
 
-void polar_density(const std::string& path, const std::string& title, const std::vector<long>& counts,
-                   int alt_bins, int az_bins, const std::string& unit, double vmax, int size) {
-  const int width = size, height = size + 70;
-  Surface s(path, width, height);
-  const double cx = width / 2.0, cy = 30 + size / 2.0 - 10, R = size / 2.0 - 40;
-  // Density per square degree: a bin's visits over its solid angle (the bins near the zenith are small).
+namespace {
+
+// Visits per square degree of each (altitude, azimuth) bin: a bin's visits over its solid angle (the bins
+// near the zenith are small); and the largest.
+std::vector<double> polar_bins_density(const std::vector<long>& counts, int alt_bins, int az_bins,
+                                       double* top) {
   std::vector<double> density(counts.size(), 0.0);
-  double top = 0.0;
+  *top = 0.0;
   const double deg2 = (180.0 / kPi) * (180.0 / kPi);
   for (int i = 0; i < alt_bins; ++i)
     for (int j = 0; j < az_bins; ++j) {
@@ -201,51 +233,99 @@ void polar_density(const std::string& path, const std::string& title, const std:
       const double sr = (std::sin(a1) - std::sin(a0)) * (2 * kPi / az_bins);
       const double d = counts[static_cast<std::size_t>(i) * az_bins + j] / (sr * deg2);
       density[static_cast<std::size_t>(i) * az_bins + j] = d;
-      top = std::max(top, d);
+      *top = std::max(*top, d);
     }
-  const double vm = vmax > 0.0 ? vmax : (top > 0.0 ? top : 1.0);
+  return density;
+}
+
+// One polar plot of densities centred at (cx, cy) with horizon radius R, coloured up to vm.
+void draw_polar(cairo_t* cr, double cx, double cy, double R, const std::vector<double>& density, int alt_bins,
+                int az_bins, double vm, double font) {
   for (int i = 0; i < alt_bins; ++i)
     for (int j = 0; j < az_bins; ++j) {
       const double d = density[static_cast<std::size_t>(i) * az_bins + j];
       const Rgb c = d > 0.0 ? viridis(d / vm) : Rgb{0.96, 0.96, 0.96};
-      cairo_set_source_rgb(s.cr, c.r, c.g, c.b);
+      cairo_set_source_rgb(cr, c.r, c.g, c.b);
       const double alt0 = 90.0 * i / alt_bins, alt1 = 90.0 * (i + 1) / alt_bins;
       const double az0 = 360.0 * j / az_bins, az1 = 360.0 * (j + 1) / az_bins;
       // The wedge's outline through polar_xy (screen y grows downwards).
       const int steps = 4;
       for (int k = 0; k <= steps; ++k) {
         const PolarXY p = polar_xy(alt0, az0 + (az1 - az0) * k / steps);
-        k == 0 ? cairo_move_to(s.cr, cx + R * p.x, cy - R * p.y)
-               : cairo_line_to(s.cr, cx + R * p.x, cy - R * p.y);
+        k == 0 ? cairo_move_to(cr, cx + R * p.x, cy - R * p.y)
+               : cairo_line_to(cr, cx + R * p.x, cy - R * p.y);
       }
       for (int k = steps; k >= 0; --k) {
         const PolarXY p = polar_xy(alt1, az0 + (az1 - az0) * k / steps);
-        cairo_line_to(s.cr, cx + R * p.x, cy - R * p.y);
+        cairo_line_to(cr, cx + R * p.x, cy - R * p.y);
       }
-      cairo_close_path(s.cr);
-      cairo_fill_preserve(s.cr);
-      cairo_set_line_width(s.cr, 0.6);
-      cairo_stroke(s.cr);
+      cairo_close_path(cr);
+      cairo_fill_preserve(cr);
+      cairo_set_line_width(cr, 0.6);
+      cairo_stroke(cr);
     }
   // Altitude circles every 30 deg and the cardinal points.
-  cairo_set_source_rgba(s.cr, 0.3, 0.3, 0.3, 0.8);
-  cairo_set_line_width(s.cr, 0.8);
+  cairo_set_line_width(cr, 0.8);
   for (int alt = 0; alt < 90; alt += 30) {
-    cairo_set_source_rgba(s.cr, 0.3, 0.3, 0.3, 0.8);
-    cairo_new_path(s.cr);
-    cairo_arc(s.cr, cx, cy, R * (90.0 - alt) / 90.0, 0, 2 * kPi);
-    cairo_stroke(s.cr);
-    text(s.cr, cx + 3, cy - R * (90.0 - alt) / 90.0 + 11, fmt::format("{}\u00b0", alt), 9);
+    cairo_set_source_rgba(cr, 0.3, 0.3, 0.3, 0.8);
+    cairo_new_path(cr);
+    cairo_arc(cr, cx, cy, R * (90.0 - alt) / 90.0, 0, 2 * kPi);
+    cairo_stroke(cr);
+    text(cr, cx + 3, cy - R * (90.0 - alt) / 90.0 + font + 2, fmt::format("{}\u00b0", alt), font);
   }
-  cairo_new_path(s.cr);
+  cairo_new_path(cr);
   for (const auto& [az, name] :
        std::vector<std::pair<double, const char*>>{{0, "N"}, {90, "E"}, {180, "S"}, {270, "W"}}) {
     const PolarXY p = polar_xy(-8.0, az);
-    text(s.cr, cx + R * p.x, cy - R * p.y + 5, name, 13, 0.5);
+    text(cr, cx + R * p.x, cy - R * p.y + 5, name, font + 4, 0.5);
   }
+}
+
+}  // namespace
+
+void polar_density(const std::string& path, const std::string& title, const std::vector<long>& counts,
+                   int alt_bins, int az_bins, const std::string& unit, double vmax, int size) {
+  const int width = size, height = size + 70;
+  Surface s(path, width, height);
+  const double cx = width / 2.0, cy = 30 + size / 2.0 - 10, R = size / 2.0 - 40;
+  double top = 0.0;
+  const std::vector<double> density = polar_bins_density(counts, alt_bins, az_bins, &top);
+  const double vm = vmax > 0.0 ? vmax : (top > 0.0 ? top : 1.0);
+  draw_polar(s.cr, cx, cy, R, density, alt_bins, az_bins, vm, 9);
   text(s.cr, width / 2.0, 18, title, 14, 0.5);
   text(s.cr, 8, height - 48, "zenith at the centre, north up, east left (as seen looking up)", 9);
   colour_bar(s.cr, width * 0.15, height - 40, width * 0.6, 12, 0.0, vm, unit);
+  s.save();
+}
+
+void polar_panels(const std::string& path, const std::string& title,
+                  const std::vector<std::vector<long>>& counts, const std::vector<std::string>& labels,
+                  int alt_bins, int az_bins, const std::string& unit, int columns, int panel) {
+  const int n = static_cast<int>(counts.size()), cols = std::max(1, std::min(columns, std::max(1, n)));
+  const int rows = (n + cols - 1) / cols, panel_h = panel + 46;
+  const int width = cols * panel, height = 48 + rows * panel_h;
+  Surface s(path, width, height);
+  text(s.cr, width / 2.0, 20, title, 14, 0.5);
+  text(s.cr, width / 2.0, 36,
+       "zenith at the centre, north up, east left (as seen looking up); each panel its own scale", 10, 0.5);
+  for (int k = 0; k < n; ++k) {
+    const double x = (k % cols) * panel, y = 48 + (k / cols) * panel_h;
+    const double cx = x + panel / 2.0, cy = y + panel / 2.0, R = panel / 2.0 - 26;
+    double top = 0.0;
+    const std::vector<double> density = polar_bins_density(counts[k], alt_bins, az_bins, &top);
+    const double vm = top > 0.0 ? top : 1.0;
+    draw_polar(s.cr, cx, cy, R, density, alt_bins, az_bins, vm, 8);
+    const std::string label = k < static_cast<int>(labels.size()) ? labels[k] : std::string();
+    if (const std::string band = label.substr(0, label.find(' ')); band.size() == 1) {
+      // A label that begins with a band's name: the band's colour beside it.
+      const Rgb c = band_colour(band);
+      cairo_set_source_rgb(s.cr, c.r, c.g, c.b);
+      cairo_rectangle(s.cr, x + 8, y + 2, 12, 12);
+      cairo_fill(s.cr);
+    }
+    text(s.cr, x + 24, y + 13, label, 13);
+    colour_bar(s.cr, x + panel * 0.12, y + panel + 4, panel * 0.6, 9, 0.0, vm, unit);
+  }
   s.save();
 }
 
@@ -261,11 +341,61 @@ Rgb viridis(double t) {
           a[i].b + f * (a[i + 1].b - a[i].b)};
 }
 
+namespace {
+
+// Smooth region outlines: the region of each pixel as the majority of a blurred neighbourhood (two box
+// blurs of radius r, about a Gaussian of sigma 0.8 r), so that a boundary follows a smooth curve instead of
+// the evaluation grid's cell edges. reg: ids per pixel (-2 outside the map), rewritten in place.
+void smooth_regions(std::vector<int>& reg, int w, int h, int r) {
+  std::vector<int> ids;
+  for (int v : reg)
+    if (v != -2 && std::find(ids.begin(), ids.end(), v) == ids.end()) ids.push_back(v);
+  if (ids.size() < 2) return;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  std::vector<float> best(n, -1.0f), field(n), tmp(n);
+  std::vector<int> out(reg);
+  auto blur = [&](std::vector<float>& f) {
+    for (int pass = 0; pass < 2; ++pass) {
+      for (int y = 0; y < h; ++y) {  // rows, by a running sum
+        float sum = 0.0f;
+        const float* row = &f[static_cast<std::size_t>(y) * w];
+        for (int x = -r; x < w + r; ++x) {
+          if (x + r < w) sum += row[std::min(w - 1, std::max(0, x + r))];
+          if (x - r - 1 >= 0) sum -= row[x - r - 1];
+          if (x >= 0 && x < w) tmp[static_cast<std::size_t>(y) * w + x] = sum;
+        }
+      }
+      for (int x = 0; x < w; ++x) {  // columns
+        float sum = 0.0f;
+        for (int y = -r; y < h + r; ++y) {
+          if (y + r < h) sum += tmp[static_cast<std::size_t>(y + r) * w + x];
+          if (y - r - 1 >= 0) sum -= tmp[static_cast<std::size_t>(y - r - 1) * w + x];
+          if (y >= 0 && y < h) f[static_cast<std::size_t>(y) * w + x] = sum;
+        }
+      }
+    }
+  };
+  for (int id : ids) {
+    for (std::size_t i = 0; i < n; ++i) field[i] = reg[i] == id ? 1.0f : 0.0f;
+    blur(field);
+    for (std::size_t i = 0; i < n; ++i)
+      if (reg[i] != -2 && field[i] > best[i]) {
+        best[i] = field[i];
+        out[i] = id;
+      }
+  }
+  reg.swap(out);
+}
+
+}  // namespace
+
 void mollweide_map(const std::string& path, const std::string& title, const std::string& unit,
                    const std::function<double(double, double)>& value,
                    const std::function<int(double, double)>& region, double vmin, double vmax, int width,
                    Rgb (*colour)(double)) {
-  const int map_w = width, map_h = width / 2, height = map_h + 90;
+  // A margin either side keeps the Dec labels at the limbs on the canvas; the RA labels go in a row under
+  // the map, off the data.
+  const int margin = width / 22, map_w = width - 2 * margin, map_h = map_w / 2, height = map_h + 130;
   Surface s(path, width, height);
   cairo_surface_t* raster = s.raster(width, height);
   cairo_surface_flush(raster);
@@ -289,12 +419,14 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
       const double v = value(lon, lat);
       reg[static_cast<std::size_t>(y) * map_w + x] = region(lon, lat);
       Rgb col = std::isfinite(v) ? colour((v - vmin) / (vmax - vmin)) : Rgb{0.85, 0.85, 0.85};
-      unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * x;
+      unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * (margin + x);
       px[0] = static_cast<unsigned char>(255 * col.b);
       px[1] = static_cast<unsigned char>(255 * col.g);
       px[2] = static_cast<unsigned char>(255 * col.r);
     }
-  // Region outlines: pixels whose right or lower neighbour is in another region.
+  // Region outlines, smoothed over about one evaluation cell: pixels whose right or lower neighbour is in
+  // another region.
+  smooth_regions(reg, map_w, map_h, std::max(1, map_w / 300));
   for (int y = 0; y + 1 < map_h; ++y)
     for (int x = 0; x + 1 < map_w; ++x) {
       const int r0 = reg[static_cast<std::size_t>(y) * map_w + x];
@@ -302,15 +434,15 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
       const int r1 = reg[static_cast<std::size_t>(y) * map_w + x + 1],
                 r2 = reg[static_cast<std::size_t>(y + 1) * map_w + x];
       if ((r1 != -2 && r1 != r0) || (r2 != -2 && r2 != r0)) {
-        unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * x;
+        unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * (margin + x);
         px[0] = px[1] = px[2] = 255;
       }
     }
   s.commit_raster();
-  // Graticule every 30 deg in Dec and 60 deg in RA, labelled (RA along the equator, Dec at the left limb).
+  // Graticule every 30 deg in Dec and 60 deg in RA, labelled (RA under the map, Dec at the left limb).
   auto to_px = [&](double lon, double lat, double* px, double* py) {
     const MollweideXY p = mollweide_xy(lon, lat);
-    *px = (p.x / (2.0 * std::sqrt(2.0))) * (map_w / 2.0) + map_w / 2.0;
+    *px = margin + (p.x / (2.0 * std::sqrt(2.0))) * (map_w / 2.0) + map_w / 2.0;
     *py = top + map_h / 2.0 - (p.y / std::sqrt(2.0)) * (map_h / 2.0);
   };
   cairo_set_source_rgba(s.cr, 1, 1, 1, 0.55);
@@ -332,37 +464,59 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
     }
     cairo_stroke(s.cr);
   }
+  // RA labels in a row under the map, each under its meridian's crossing of the equator.
+  const double ra_row = top + map_h + 14;
   for (int ra = 0; ra < 360; ra += 60) {
     double px = 0, py = 0;
-    to_px(ra * kPi / 180.0, 0.0, &px, &py);
-    text(s.cr, px + 2, py - 3, fmt::format("{}\u00b0", ra), 10);
+    to_px(ra == 0 ? 0.0 : ra * kPi / 180.0, 0.0, &px, &py);
+    text(s.cr, px, ra_row, fmt::format("{}\u00b0", ra), 10, 0.5);
   }
+  text(s.cr, width - margin, ra_row, "RA", 10, 1.0);
   for (int dec = -60; dec <= 60; dec += 30) {
     double px = 0, py = 0;
     to_px(kPi - 1e-6, dec * kPi / 180.0, &px, &py);
     text(s.cr, px - 4, py + 4, fmt::format("{:+d}\u00b0", dec), 10, 1.0);
   }
-  text(s.cr, 8, top + map_h - 4, "RA increases to the left; Dec at the limb", 9);
+  text(s.cr, margin, top + map_h - 4, "RA increases to the left; Dec at the limb", 9);
   text(s.cr, width / 2.0, 20, title, 14, 0.5);
-  colour_bar(s.cr, width * 0.2, top + map_h + 12, width * 0.6, 14, vmin, vmax, unit, colour);
+  colour_bar(s.cr, width * 0.2, top + map_h + 30, width * 0.6, 14, vmin, vmax, unit, colour);
   s.save();
 }
 
+std::pair<double, double> data_range(const std::vector<Series>& series, double pad, double fallback_lo,
+                                     double fallback_hi) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Series& x : series)
+    for (double v : x.values)
+      if (std::isfinite(v)) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+  if (!std::isfinite(lo)) return {fallback_lo, fallback_hi};
+  if (!(hi > lo)) return {lo - 0.5, lo + 0.5};
+  return {lo - pad * (hi - lo), hi + pad * (hi - lo)};
+}
+
 void histogram(const std::string& path, const std::string& title, const std::string& xlabel,
-               const std::vector<Series>& series, double lo, double hi, int nbins, int width, int height) {
+               const std::vector<Series>& series, double lo, double hi, int nbins, int width, int height,
+               const std::string& ylabel, double weight) {
   Surface s(path, width, height);
   std::vector<std::vector<double>> h(series.size(), std::vector<double>(nbins, 0.0));
-  double ymax = 1.0;
+  double ymax = weight;
+  bool below = false, above = false;
   for (std::size_t k = 0; k < series.size(); ++k) {
     for (double v : series[k].values) {
-      if (!std::isfinite(v) || v < lo || v > hi) continue;
-      h[k][std::min(nbins - 1, static_cast<int>((v - lo) / (hi - lo) * nbins))] += 1.0;
+      if (!std::isfinite(v)) continue;
+      below = below || v < lo;
+      above = above || v > hi;
+      // Nothing is dropped: the tails go into the end bins.
+      h[k][std::clamp(static_cast<int>(std::floor((v - lo) / (hi - lo) * nbins)), 0, nbins - 1)] += weight;
     }
     for (double c : h[k]) ymax = std::max(ymax, c);
   }
-  const Frame f = axes(s.cr, width, height, lo, hi, 0, ymax * 1.05, title, xlabel, "count");
+  const Frame f = axes(s.cr, width, height, lo, hi, 0, ymax * 1.05, title, xlabel, ylabel);
   for (std::size_t k = 0; k < series.size(); ++k) {
-    const Rgb c = kSeriesColours[k % 6];
+    const Rgb c = series_colour(k, series[k].label);
     cairo_set_source_rgb(s.cr, c.r, c.g, c.b);
     cairo_set_line_width(s.cr, 1.5);
     cairo_move_to(s.cr, f.px(lo), f.py(0));
@@ -377,6 +531,8 @@ void histogram(const std::string& path, const std::string& title, const std::str
     cairo_fill(s.cr);
     text(s.cr, f.x0 + f.w - 72, f.y0 + 17 + 16 * k, series[k].label, 11);
   }
+  if (below) text(s.cr, f.x0 + 4, f.y0 + f.h - 6, "\u2190 first bin holds the tail below", 9);
+  if (above) text(s.cr, f.x0 + f.w - 4, f.y0 + f.h - 6, "last bin holds the tail above \u2192", 9, 1.0);
   s.save();
 }
 
@@ -581,10 +737,19 @@ void night_plot(const std::string& path, const std::string& title, const std::ve
   for (double v : visits) ymax = std::max(ymax, v);
   const double n = static_cast<double>(std::max<std::size_t>(1, visits.size()));
   const Frame f = axes(s.cr, width, height, 0, n, 0, ymax * 1.1, title, "night", "visits");
-  // Nights lost to weather (grey) and to downtime (orange; scheduled or unscheduled) behind the bars.
+  // Nights lost to weather (grey) and to downtime (scheduled light orange, unscheduled dark orange, of no
+  // known kind in between) behind the bars.
+  auto shade = [](int st) {
+    return st == kNightWeather               ? Rgb{0.85, 0.85, 0.85}
+           : st == kNightScheduledDowntime   ? Rgb{0.99, 0.85, 0.62}
+           : st == kNightUnscheduledDowntime ? Rgb{0.93, 0.55, 0.25}
+                                             : Rgb{0.97, 0.72, 0.45};
+  };
+  bool present[5] = {false, false, false, false, false};
   for (std::size_t i = 0; i < status.size() && i < visits.size(); ++i) {
-    if (status[i] == 0) continue;
-    const Rgb c = status[i] == 1 ? Rgb{0.85, 0.85, 0.85} : Rgb{0.98, 0.80, 0.55};
+    if (status[i] <= kNightObserved || status[i] > kNightUnscheduledDowntime) continue;
+    present[status[i]] = true;
+    const Rgb c = shade(status[i]);
     cairo_set_source_rgb(s.cr, c.r, c.g, c.b);
     cairo_rectangle(s.cr, f.px(static_cast<double>(i)), f.y0,
                     std::max(1.0, f.px(i + 1.0) - f.px(static_cast<double>(i))), f.h);
@@ -622,8 +787,16 @@ void night_plot(const std::string& path, const std::string& title, const std::ve
   legend_entry(s.cr, f.x0 + 8, f.y0 + 16, {0.34, 0.71, 0.91}, "visits");
   legend_entry(s.cr, f.x0 + 78, f.y0 + 16, {0.0, 0.30, 0.55},
                fmt::format("running median ({} nights)", 2 * half + 1));
-  legend_entry(s.cr, f.x0 + 268, f.y0 + 16, {0.85, 0.85, 0.85}, "closed by weather");
-  legend_entry(s.cr, f.x0 + 408, f.y0 + 16, {0.98, 0.80, 0.55}, "downtime");
+  double lx = f.x0 + 268;
+  for (const auto& [st, label] :
+       std::vector<std::pair<int, const char*>>{{kNightWeather, "weather"},
+                                                {kNightScheduledDowntime, "scheduled downtime"},
+                                                {kNightUnscheduledDowntime, "unscheduled downtime"},
+                                                {kNightDowntime, "downtime"}}) {
+    if (!present[st] && st != kNightWeather) continue;
+    legend_entry(s.cr, lx, f.y0 + 16, shade(st), label);
+    lx += st == kNightWeather ? 80 : 150;
+  }
   s.save();
 }
 

@@ -78,11 +78,17 @@ void add_depth_histograms(const SurveyPage& p) {
       all.insert(all.end(), s.values.begin(), s.values.end());
       series.push_back(std::move(s));
     }
-    const auto [lo, hi] = range_of(all, 22.0, 28.0);
+    // The whole range, tails included, and area on the y axis (as MAF plots it): a cell of the
+    // evaluation grid is 41,253 / (12 nside^2) deg2.
+    const auto [lo, hi] = data_range(series, 0.03, 22.0, 28.0);
+    const double cell_deg2 = 41252.96 / (12.0 * m.nside * m.nside);
     const std::string name = fmt::format("coadd_hist_{}{}", m.region_names[r], p.ext());
-    histogram(p.page.path(name), fmt::format("co-added depth in {}", m.region_names[r]), "mag", series,
-              lo - 0.2, hi + 0.2, 60);
-    p.page.figure(name, fmt::format("Co-added depth of the {} cells, per band", m.region_names[r]));
+    histogram(p.page.path(name), fmt::format("co-added depth in {}", m.region_names[r]), "mag", series, lo,
+              hi, 60, 640, 400, "area (deg\u00b2)", cell_deg2);
+    p.page.figure(name, fmt::format("Co-added depth of the {} cells, per band (band colours of RTN-045): the "
+                                    "area of the region at each depth, {:.2f} deg\u00b2 per cell of the "
+                                    "evaluation grid (HEALPix nside {}), over the whole range of the data.",
+                                    m.region_names[r], cell_deg2, m.nside));
   }
 }
 
@@ -90,23 +96,38 @@ void add_cadence(const SurveyPage& p) {
   const metrics::SurveyMetrics& m = p.m;
   p.page.raw("<h2>Cadence</h2>\n");
   mollweide_map(
-      p.page.path("pair_fraction" + p.ext()), "pair fraction (g, r, i visits with another 15-90 min away)",
+      p.page.path("pair_fraction" + p.ext()),
+      fmt::format("pair fraction (g, r, i visits with another {:g}-{:g} min away)", p.params.pair_min_min,
+                  p.params.pair_max_min),
       "",
       [&](double lon, double lat) {
         return static_cast<double>(m.pair_fraction_map[p.grid.cell_at(lon, lat)]);
       },
       [&](double lon, double lat) { return p.region_at(lon, lat); }, 0.0, 1.0);
-  p.page.figure("pair_fraction" + p.ext(), "Pair fraction per cell");
+  p.page.figure(
+      "pair_fraction" + p.ext(),
+      fmt::format("Pair fraction per cell: the share of its g, r, i visits with another visit of the cell "
+                  "{:g}-{:g} min before or after it the same night (the metrics' window, "
+                  "metrics.pair_window_min: MAF's convention; the scheduler pairs within its W1-W2, "
+                  "{:g}-{:g} min).",
+                  p.params.pair_min_min, p.params.pair_max_min, p.params.scheduler_pair_window_min[0],
+                  p.params.scheduler_pair_window_min[1]));
   std::vector<double> per_night(m.visits_per_night.begin(), m.visits_per_night.end());
   // Night status from our `nights` table (a rubin_scheduler database has none: no shading then).
   std::vector<int> status(per_night.size(), 0);
-  int cloudy = 0, down = 0;
+  int cloudy = 0, scheduled = 0, unscheduled = 0, unknown = 0;
   try {
     for (const sim::NightRow& n : io::OpsimDb::open(p.db_path, false).nights())
       if (n.night >= 0 && n.night < static_cast<int>(status.size())) {
-        status[n.night] = n.status == "cloudy" ? 1 : (n.status == "downtime" ? 2 : 0);
-        cloudy += status[n.night] == 1;
-        down += status[n.night] == 2;
+        status[n.night] = n.status == "cloudy"          ? kNightWeather
+                          : n.status != "downtime"      ? kNightObserved
+                          : n.downtime == "scheduled"   ? kNightScheduledDowntime
+                          : n.downtime == "unscheduled" ? kNightUnscheduledDowntime
+                                                        : kNightDowntime;
+        cloudy += status[n.night] == kNightWeather;
+        scheduled += status[n.night] == kNightScheduledDowntime;
+        unscheduled += status[n.night] == kNightUnscheduledDowntime;
+        unknown += status[n.night] == kNightDowntime;
       }
   } catch (const Error&) {
   }
@@ -114,10 +135,13 @@ void add_cadence(const SurveyPage& p) {
   p.page.figure(
       "visits_per_night" + p.ext(),
       fmt::format(
-          "Visits per night (bars) and their running median over 15 nights (line); {} nights closed by "
-          "weather (grey) and {} of downtime (orange: engineering, scheduled or not; the nights table does "
-          "not tell the two apart) are shaded.",
-          cloudy, down));
+          "Visits per night (bars) and their running median over 15 nights (line); shaded behind: {} "
+          "nights closed by weather (grey), {} of scheduled downtime (engineering, light orange) and {} "
+          "of unscheduled downtime (faults, dark orange){}.",
+          cloudy, scheduled, unscheduled,
+          unknown > 0
+              ? fmt::format(", and {} of downtime of a kind the database does not keep (mid orange)", unknown)
+              : std::string()));
   {
     std::vector<double> edges = m.revisit_gap_edges_min;
     if (!edges.empty()) edges.front() = std::max(1.0, edges.front());
@@ -139,22 +163,33 @@ void add_cadence(const SurveyPage& p) {
 void add_conditions(const SurveyPage& p) {
   const metrics::SurveyMetrics& m = p.m;
   p.page.raw("<h2>Where and in what conditions</h2>\n");
-  for (int b = 0; b <= sky::kNumBands; ++b) {
-    const std::string tag = b < sky::kNumBands ? std::string(1, sky::kBandNames[b]) : "all";
-    const std::string name = "altaz_" + tag + p.ext();
-    polar_density(p.page.path(name), "visits by altitude and azimuth, " + tag, m.altaz[b],
-                  metrics::SurveyMetrics::kAltBins, metrics::SurveyMetrics::kAzBins, "visits / deg\u00b2");
+  {
+    std::vector<std::vector<long>> per_band(m.altaz.begin(), m.altaz.begin() + sky::kNumBands);
+    std::vector<std::string> labels;
+    for (int b = 0; b < sky::kNumBands; ++b)
+      labels.push_back(fmt::format("{} ({} visits)", sky::kBandNames[b], m.bands[b].visits));
+    polar_panels(p.page.path("altaz_bands" + p.ext()), "visits by altitude and azimuth, per band", per_band,
+                 labels, metrics::SurveyMetrics::kAltBins, metrics::SurveyMetrics::kAzBins,
+                 "visits / deg\u00b2");
+    polar_density(p.page.path("altaz_all" + p.ext()), "visits by altitude and azimuth, all bands",
+                  m.altaz[sky::kNumBands], metrics::SurveyMetrics::kAltBins, metrics::SurveyMetrics::kAzBins,
+                  "visits / deg\u00b2");
     p.page.figure(
-        name, "Where the visits were made, " + tag +
-                  ": visits per square degree of sky in 5 deg altitude x 10 deg azimuth bins, zenith at the "
-                  "centre, "
-                  "north up and east to the left (the sky seen looking up), altitude circles every 30 deg.");
+        "altaz_bands" + p.ext(),
+        "Where the visits were made, per band: visits per square degree of sky in 5 deg altitude x 10 "
+        "deg azimuth bins, zenith at the centre, north up and east to the left (the sky seen looking "
+        "up), altitude circles every 30 deg; each panel has its own colour scale.");
+    p.page.figure("altaz_all" + p.ext(), "The same for all bands together.");
   }
-  histogram(p.page.path("airmass_hist" + p.ext()), "airmass", "airmass", {{"all", p.table.airmass}}, 1.0, 2.5,
-            60);
+  // Axes fitted to the data: from the zenith's airmass 1 to the largest, the seeing's whole range.
+  const std::vector<Series> airmass = {{"all", p.table.airmass}}, seeing = {{"all", p.table.fwhm_eff}};
+  const auto [am_lo, am_hi] = data_range(airmass, 0.03, 1.0, 2.0);
+  histogram(p.page.path("airmass_hist" + p.ext()), "airmass", "airmass", airmass, std::min(1.0, am_lo), am_hi,
+            60, 640, 400, "visits");
   p.page.figure("airmass_hist" + p.ext(), "Airmass of the visits");
-  histogram(p.page.path("seeing_hist" + p.ext()), "seeing FWHMeff", "arcsec", {{"all", p.table.fwhm_eff}},
-            0.3, 2.5, 60);
+  const auto [fw_lo, fw_hi] = data_range(seeing, 0.03, 0.3, 2.5);
+  histogram(p.page.path("seeing_hist" + p.ext()), "seeing FWHMeff", "arcsec", seeing, fw_lo, fw_hi, 60, 640,
+            400, "visits");
   p.page.figure("seeing_hist" + p.ext(), "Delivered seeing (FWHMeff) of the visits");
 }
 
@@ -178,7 +213,11 @@ std::string table6_html(const SurveyPage& p) {
   const nlohmann::json& j = p.j;
   std::string t6 = "<table><tr><th>region</th>";
   for (char b : sky::kBandNames) t6 += fmt::format("<th>{}</th>", b);
-  t6 += "<th>pair fraction</th><th>inter-night gap (d)</th></tr>\n";
+  t6 += fmt::format(
+      "<th>pair fraction<br><small>{:g}-{:g} min / scheduler's {:g}-{:g} min</small></th><th>inter-night gap "
+      "(d)</th></tr>\n",
+      p.params.pair_min_min, p.params.pair_max_min, p.params.scheduler_pair_window_min[0],
+      p.params.scheduler_pair_window_min[1]);
   for (const auto& r : m.region_names) {
     const auto& x = j["regions"][r];
     t6 += "<tr><td>" + r + "</td>";
@@ -197,7 +236,8 @@ std::string table6_html(const SurveyPage& p) {
                         visited > 0 ? fmt_num(y["coadd_variance"], "{:.3f}") : std::string("-"),
                         fmt_num(y["visits_median"], "{:.0f}"), sample);
     }
-    t6 += fmt::format("<td>{}</td><td>{}</td></tr>\n", fmt_num(x["pair_fraction_median"]),
+    t6 += fmt::format("<td>{} / {}</td><td>{}</td></tr>\n", fmt_num(x["pair_fraction_median"]),
+                      fmt_num(x.value("pair_fraction_scheduler_window_median", nlohmann::json())),
                       fmt_num(x["internight_gap_median_days"], "{:.1f}"));
   }
   t6 += "</table>\n";
@@ -356,7 +396,8 @@ std::string summary_html(const SurveyPage& p) {
       survey_flags(p.j, static_cast<int>(m.visits_per_night.size()), p.table.skipped_rows);
   if (flags.empty()) {
     summary =
-        "<p class=\"ok\">Nothing looks wrong: every band and every region the paper observes has visits; "
+        "<p class=\"ok\">Nothing looks wrong: every band, and every region in the bands its footprint "
+        "weights ask for, has visits; deep drilling fields take what their sequences ask for; "
         "open-shutter fraction, airmass and pairs are in the expected range.</p>\n";
   } else {
     summary = "<div class=\"flags\"><b>Look at:</b><ul>";

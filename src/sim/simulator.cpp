@@ -208,8 +208,9 @@ bool Simulator::begin_night(int night, double stop_mjd) {
   state_.start_night(night, start);
   if (params_.rotator_dither != SimParams::RotatorDither::kNone)
     night_.rot_target_rad = draw_rotator_rad(night, night_.rot_draws++);
-  if (weather_.downtime(night) != weather::DowntimeReason::kNone) {
+  if (const weather::DowntimeReason why = weather_.downtime(night); why != weather::DowntimeReason::kNone) {
     r.row.status = "downtime";
+    r.row.downtime = weather::to_string(why);
     return false;
   }
   const observatory::Observatory& obs = m_.observatory;

@@ -59,6 +59,8 @@ Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<si
   // (its centre inside the field of view) is paired when another covering visit follows [W1, W2] later.
   const int wfd = model.footprint.region_index("WFD");
   const double w1 = model.scheduler.w1_min / 1440.0, w2 = model.scheduler.w2_min / 1440.0;
+  s.pair_w1_min = model.scheduler.w1_min;
+  s.pair_w2_min = model.scheduler.w2_min;
   const double fov = astro::deg2rad(model.observatory.params().fov_radius_deg);
   std::vector<double> first(model.grid.size(), -1.0);
   std::vector<std::uint8_t> paired(model.grid.size(), 0);
@@ -162,8 +164,11 @@ std::string format_summary(const Summary& s) {
   out += fmt::format("nights                 {} ({} observed, {} lost to weather, {} to downtime)\n",
                      s.nights, s.nights_observed, s.nights_cloudy, s.nights_down);
   out += fmt::format("visits per night       {:.1f} (observed nights)\n", s.visits_per_observed_night);
-  out += fmt::format("WFD pairs              {:.3f} of {} first visits of a cell paired inside the window\n",
-                     s.wfd_pair_success(), s.wfd_first);
+  out += fmt::format(
+      "WFD pairs              {:.3f} of {} first visits of a cell paired {:g}-{:g} min later (the "
+      "scheduler's "
+      "W1-W2)\n",
+      s.wfd_pair_success(), s.wfd_first, s.pair_w1_min, s.pair_w2_min);
   out += fmt::format("deep drilling          {:.3f} of visits\n", s.deep_drilling_fraction);
   // The balance against the footprint's targets (percent of a region's survey visits per band; visits per
   // cell relative to WFD in r), so a survey that drops a filter or a region says so in its summary.

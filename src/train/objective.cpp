@@ -80,6 +80,7 @@ metrics::VisitTable table_of(const EpisodeResult& e) {
     t.night.push_back(v.night);
     t.solar_elong_deg.push_back(v.solar_elong);
     t.twilight.push_back(v.reason == "twilight_near_sun" ? 1 : 0);
+    t.dd.push_back(v.reason == "deep_drilling" ? 1 : 0);
   }
   return t;
 }

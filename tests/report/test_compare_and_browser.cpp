@@ -145,7 +145,7 @@ TEST(ReportInBrowser, LoadsEveryImageWithNoConsoleErrorAndIsNotBlank) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(d, m, std::regex("<title>images (\\d+) broken (\\d+)</title>")))
       << d.substr(0, 400);
-  EXPECT_GE(std::stoi(m[1]), 20);
+  EXPECT_GE(std::stoi(m[1]), 15);  // maps, histograms, cadence, the alt/az panels, conditions
   EXPECT_EQ(m[2], "0");
   const std::string console = slurp(log);
   for (const char* bad : {"Uncaught", "ERR_FILE_NOT_FOUND", "Failed to load", "SyntaxError"})

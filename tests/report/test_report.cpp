@@ -47,6 +47,9 @@ TEST(Report, FiguresDecodeAndTheHtmlIsSelfContained) {
     } else if (name == "visits_per_night.png") {
       EXPECT_EQ(w, 900);
       EXPECT_EQ(h, 340);
+    } else if (name.rfind("altaz_bands", 0) == 0) {
+      EXPECT_EQ(w, 900) << name;  // six polar panels, three across
+      EXPECT_EQ(h, 48 + 2 * 346) << name;
     } else if (name.rfind("altaz_", 0) == 0) {
       EXPECT_EQ(w, 460) << name;  // polar plots
       EXPECT_EQ(h, 530) << name;
@@ -57,9 +60,35 @@ TEST(Report, FiguresDecodeAndTheHtmlIsSelfContained) {
     ++images;
   }
   EXPECT_EQ(images,
-            6 + 5 + 1 + 1 + 1 + 7 +
-                2);  // maps, region histograms, pairs, per night, gaps, alt/az, airmass + seeing
+            6 + 5 + 1 + 1 + 1 + 2 +
+                2);  // maps, region histograms, pairs, per night, gaps, alt/az panels + all, airmass + seeing
   EXPECT_EQ(run("report /nonexistent.db --out " + dir + "/x").status, 1);
+}
+
+// Issue 28: downtime is shaded by its kind. Two nights of scheduled maintenance are kept as such in the
+// database (table downtime_nights) and said so in the caption, not as unscheduled faults.
+TEST(Report, DowntimeIsShadedByItsKind) {
+  const std::string dir = fbsched::test::scratch("report_downtime");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/c.yaml") << "downtime: {unscheduled: [], scheduled: [{night: 2, nights: 2}]}\n";
+  const std::string cfg = "--config " + dir + "/c.yaml ";
+  ASSERT_EQ(run(cfg + "simulate --nights 6 --seed 3 --quiet --out " + dir + "/run.db").status, 0);
+  const auto r = run(cfg + "report " + dir + "/run.db --out " + dir + "/report");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream f(dir + "/report/index.html");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string html = ss.str();
+  EXPECT_NE(html.find("2 of scheduled downtime"), std::string::npos) << html.substr(0, 2000);
+  EXPECT_NE(html.find("0 of unscheduled downtime"), std::string::npos);
+  // Resumed to eight nights, the kinds of the first six are kept and nothing is doubled.
+  ASSERT_EQ(run(cfg + "simulate --nights 8 --seed 3 --quiet --resume --out " + dir + "/run.db").status, 0);
+  ASSERT_EQ(run(cfg + "report " + dir + "/run.db --out " + dir + "/report2").status, 0);
+  std::ifstream g(dir + "/report2/index.html");
+  std::stringstream sg;
+  sg << g.rdbuf();
+  EXPECT_NE(sg.str().find("2 of scheduled downtime"), std::string::npos);
 }
 
 }  // namespace

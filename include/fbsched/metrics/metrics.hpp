@@ -3,6 +3,7 @@
 // and band on a HEALPix evaluation grid, whole-survey efficiency, cadence (pairs, revisit gaps) and alt/az
 // density.
 #include <array>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -16,15 +17,30 @@
 namespace fbsched::metrics {
 
 struct MetricsParams {
-  int nside = 64;                                   // evaluation grid, finer than the decision grid
-  double fov_radius_deg = 1.75;                     // a visit counts for every cell whose centre is inside
-  double pair_min_min = 15.0, pair_max_min = 90.0;  // REFERENCE.md section 10
+  int nside = 64;                // evaluation grid, finer than the decision grid
+  double fov_radius_deg = 1.75;  // a visit counts for every cell whose centre is inside
+  // The pair window of the pair figures (metrics.pair_window_min): MAF's pair-fraction convention,
+  // REFERENCE.md section 10; and the scheduler's own W1-W2 (scheduler.w1_min, w2_min; the paper's 15-60
+  // min), for the same figure in the window the scheduler pairs in.
+  double pair_min_min = 15.0, pair_max_min = 90.0;
+  std::array<double, 2> scheduler_pair_window_min{15.0, 60.0};
   // The SRD's fO (REFERENCE.md section 12): 825 visits over 18,000 deg2 (design).
   double srd_visits = 825.0, srd_area_deg2 = 18000.0;
   // The survey's rolling (footprint.rolling, with its start and the Sun's RA then): per-strip season figures.
   sky::RollingParams rolling;
   sky::FootprintSpec footprint;                  // regions (and DD fields) on the evaluation grid
   std::array<double, sky::kNumBands> m5_best{};  // for the throughput
+  // The sky the survey can reach (the report's "what looks wrong", issue 28): the site's latitude and the
+  // scheduler's airmass horizon (scheduler.airmass_max); a cell whose transit altitude stays below the
+  // horizon's altitude, asin(1 / airmass_max), is never observable. NaN latitude: not checked.
+  double site_lat_deg = NAN, airmass_max = 1.5;
+  // Deep drilling: per footprint DD field (its order), the visits per band one of its sequences takes
+  // (deep_drilling sequences, resolved per field; 0 where no sequence has the band). Empty: not known.
+  std::vector<std::array<int, sky::kNumBands>> dd_sequence_visits;
+  // ... and which of the field's sequences takes each band (-1: none), so that a sequence counts as begun on
+  // a night with a deep drilling visit in any of its bands, and a band it skipped (its filter not loaded)
+  // counts as short.
+  std::vector<std::array<int, sky::kNumBands>> dd_sequence_of_band;
 };
 
 struct Distribution {
@@ -46,10 +62,16 @@ struct RegionBand {
 
 struct RegionSummary {
   std::array<RegionBand, sky::kNumBands> bands;
-  double pair_fraction_median = NAN;  // over cells with g/r/i visits
+  double pair_fraction_median = NAN;                   // over cells with g/r/i visits, in the metrics' window
+  double pair_fraction_scheduler_window_median = NAN;  // the same in the scheduler's W1-W2
   double internight_gap_median_d = NAN;
   int cells = 0;
   int cells_visited = 0;  // with a visit in any band
+  // Cells that never rise above the airmass horizon (MetricsParams site_lat_deg, airmass_max), and the
+  // declination range they span (NaN: none).
+  int cells_never_observable = 0;
+  double never_observable_dec_min_deg = NAN, never_observable_dec_max_deg = NAN;
+  std::array<double, sky::kNumBands> target_weight{};  // the footprint's mean weight over the cells
 };
 
 struct SurveyMetrics {
@@ -92,8 +114,15 @@ struct SurveyMetrics {
   std::optional<Rolling> rolling;
   // The pair window the pair figures use (MetricsParams pair_min_min, pair_max_min; MAF's convention).
   std::array<double, 2> pair_window_min{NAN, NAN};
+  std::array<double, 2> scheduler_pair_window_min{NAN, NAN};  // the scheduler's W1-W2
+  // What "never observable" was judged by (MetricsParams site_lat_deg, airmass_max).
+  double site_lat_deg = NAN, airmass_max = NAN;
   // Deep drilling visits per field (by the field whose field of view holds the visit's centre) and band.
   std::map<std::string, std::array<long, sky::kNumBands>> dd_visits;
+  // Per field and band: the sequences begun that take the band (nights with a deep drilling visit in any of
+  // that sequence's bands; without sequences known, nights with one in the band), and the visits one
+  // sequence takes there (MetricsParams dd_sequence_visits; -1: not known).
+  std::map<std::string, std::array<int, sky::kNumBands>> dd_nights, dd_sequence_visits;
   // The twilight near-Sun survey's visits (observation_reason twilight_near_sun; issue 26): how many, per
   // year of the survey's span, and their solar elongation and airmass (medians and 90th percentiles).
   struct Twilight {

@@ -20,6 +20,8 @@ struct VisitTable {
   // follow-ups); the index into too_events of the event a visit follows up (by target_name; -1: none or not
   // in the table); and the survey's events as its table too_events keeps them (empty for rubin's databases).
   std::vector<std::uint8_t> too;
+  // observation_reason is deep drilling (fbsched's "deep_drilling", rubin's "DD..." / "ddf...").
+  std::vector<std::uint8_t> dd;
   std::vector<int> too_event;
   struct TooEvent {
     std::string id, kind, sequence;

@@ -37,6 +37,9 @@ struct NightRow {
   int night = 0;
   double start_mjd = 0, end_mjd = 0;
   std::string status;  // observed, cloudy, downtime
+  // For status downtime: scheduled or unscheduled (the downtime model's reason; empty: not known, as in a
+  // database written before the kinds were kept).
+  std::string downtime;
   int visits = 0;
   double open_s = 0;  // night time with the dome open
 };

@@ -23,6 +23,7 @@ struct Summary {
   double exposure_per_open_dome = 0.0;
   double median_airmass = 0.0;
   double visits_per_observed_night = 0.0;
+  double pair_w1_min = 0.0, pair_w2_min = 0.0;  // the scheduler's pair window (scheduler.w1_min, w2_min)
   std::int64_t wfd_first = 0, wfd_paired = 0;  // WFD cells' first covering visits of a night, and paired ones
   double deep_drilling_fraction = 0.0;
   // Survey (non-DD) visits per footprint region (in the footprint's order) and band, by the cell of the
