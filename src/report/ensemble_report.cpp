@@ -92,7 +92,12 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
   if (two)
     table +=
         "<th>B mean</th><th>B 95% interval</th><th>B - A</th><th>B - A 95% interval</th><th>p</th><th>q</th>";
-  table += "<th>paper</th></tr>\n";
+  // The paper's values are for ten years (3,653 nights): beside an ensemble of another length they would
+  // mislead, so they are shown only for ensembles of (about) ten years.
+  const int nights = s.value("nights", 0);
+  const bool paper_length = nights >= 3600 && nights <= 3700;
+  auto paper_value_here = [&](const std::string& name) { return paper_length ? paper_value(name) : NAN; };
+  table += paper_length ? "<th>paper (ten years)</th></tr>\n" : "</tr>\n";
   const std::vector<std::string> headline = metrics::headline_figures(fa);
   for (const auto& name : headline) {
     const char* f = format_for(name);
@@ -115,10 +120,17 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
         table += "<td></td><td></td><td></td><td></td><td></td><td></td>";
       }
     }
-    const double pv = paper_value(name);
-    table += fmt::format("<td>{}</td></tr>\n", std::isfinite(pv) ? fmt::format("{:.3f}", pv) : "&ndash;");
+    const double pv = paper_value_here(name);
+    table += paper_length ? fmt::format("<td>{}</td></tr>\n",
+                                        std::isfinite(pv) ? fmt::format("{:.3f}", pv) : "&ndash;")
+                          : std::string("</tr>\n");
   }
-  table += "</table>\n";
+  table = "<div style=\"overflow-x:auto\">" + table + "</table></div>\n";
+  if (!paper_length)
+    table += fmt::format(
+        "<p>The paper's values are for a ten-year survey (3,653 nights); this ensemble is {} nights long, so "
+        "they are not shown beside it.</p>\n",
+        nights);
 
   // Co-added depth per region and band with error bars, beside the paper.
   std::vector<std::string> cells, cell_names;
@@ -144,16 +156,18 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
       series.push_back(e);
     }
     Series paper{"paper, ten years", {}};
-    for (const auto& name : cell_names) paper.values.push_back(paper_value(name));
+    for (const auto& name : cell_names) paper.values.push_back(paper_value_here(name));
     errorbar_plot(out("depth_intervals.png"),
                   "co-added depth median per region and band, mean and 95% interval", "mag", cells, series,
-                  &paper, std::max(700, 45 * static_cast<int>(cells.size())));
-    figure(
-        "depth_intervals.png",
-        fmt::format("Median co-added 5-sigma depth per region and band: the mean over {} realisations (dots) "
-                    "and its 95 percent interval (bars){}; open diamonds are the paper's ten-year Table 6 "
-                    "(compare only ten-year ensembles with them).",
-                    s["realisations"].get<int>(), two ? ", configuration A then B" : ""));
+                  paper_length ? &paper : nullptr, std::max(700, 45 * static_cast<int>(cells.size())));
+    figure("depth_intervals.png",
+           fmt::format(
+               "Median co-added 5-sigma depth per region and band: the mean over {} realisations (dots) "
+               "and its 95 percent interval (bars){}{}.",
+               s["realisations"].get<int>(), two ? ", configuration A then B" : "",
+               paper_length ? "; open diamonds are the paper's ten-year Table 6"
+                            : "; the paper's ten-year values are not drawn beside an ensemble of another "
+                              "length"));
     if (two) {
       ErrorSeries d{"B - A", {}, {}, {}};
       for (const auto& name : cell_names) {
@@ -187,7 +201,7 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
     std::string file = "dist_" + name + ".png";
     for (char& c : file)
       if (c == '.' && &c != &file[file.size() - 4]) c = '_';
-    const double pv = paper_value(name);
+    const double pv = paper_value_here(name);
     strip_plot(out(file), name + " over the realisations", name, rows, pv, std::isfinite(pv) ? "paper" : "");
     figure(file, fmt::format("{}: one dot per realisation (weather seed), the bar at the mean{}.", name,
                              std::isfinite(pv) ? "; the dashed line is the paper's ten-year value" : ""));

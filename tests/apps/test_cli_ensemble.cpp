@@ -120,6 +120,10 @@ TEST(CliEnsemble, ItselfDiffersByZeroAndAStricterAirmassLimitIsFlagged) {
   EXPECT_NE(html.find("<th>q</th>"), std::string::npos);
   EXPECT_TRUE(html.find("class=\"sigu\"") != std::string::npos ||
               html.find("class=\"sig\"") != std::string::npos);
+  // A short ensemble is not set beside the paper's ten-year values (issue 28): no paper column, and a word.
+  EXPECT_EQ(html.find("<th>paper"), std::string::npos);
+  EXPECT_NE(html.find("so they are not shown beside it"), std::string::npos);
+  EXPECT_NE(html.find("overflow-x:auto"), std::string::npos);  // the wide table scrolls within the page
   for (const char* png : {"depth_intervals.png", "depth_differences.png", "dist_open_shutter_fraction.png",
                           "dist_regions_WFD_pair_fraction_median.png"}) {
     EXPECT_GT(std::filesystem::file_size(rep + "/" + png), 2000u) << png;
