@@ -282,6 +282,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     const std::string& name = fp.dd_field(d).name;
     m.dd_visits[name] = {};
     m.dd_nights[name] = {};
+    m.dd_sequence_taken[name] = {};
     dd_last_night[d].fill(-1);
     m.dd_sequence_visits[name].fill(-1);
     if (d < static_cast<int>(p.dd_sequence_visits.size()))
@@ -369,6 +370,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
         d != sky::Footprint::kNone) {
       ++m.dd_visits[fp.dd_field(d).name][b];
       if (i < t.dd.size() && t.dd[i]) {
+        ++m.dd_sequence_taken[fp.dd_field(d).name][b];
         // The sequence this band belongs to is begun tonight: every band of it counts one more.
         const auto* of =
             d < static_cast<int>(p.dd_sequence_of_band.size()) ? &p.dd_sequence_of_band[d] : nullptr;

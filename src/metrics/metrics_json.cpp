@@ -75,9 +75,10 @@ nlohmann::json to_json(const SurveyMetrics& m) {
   nlohmann::json seq = nlohmann::json::object();
   for (const auto& [name, nights] : m.dd_nights) {
     const auto& per = m.dd_sequence_visits.at(name);
+    const auto& taken = m.dd_sequence_taken.at(name);
     for (int b = 0; b < sky::kNumBands; ++b)
-      seq[name][std::string(1, sky::kBandNames[b])] = {{"nights", nights[b]},
-                                                       {"visits_per_sequence", per[b]}};
+      seq[name][std::string(1, sky::kBandNames[b])] = {
+          {"nights", nights[b]}, {"visits_per_sequence", per[b]}, {"visits", taken[b]}};
   }
   j["dd_sequences"] = seq;
   if (m.twilight) {

@@ -1,8 +1,10 @@
 #include "fbsched/report/flags.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
+#include <map>
 
 #include "fbsched/sky/bands.hpp"
 
@@ -80,6 +82,7 @@ std::vector<std::string> survey_flags(const nlohmann::json& m, int nights, std::
   // Deep drilling fields short of their sequences: a band of a field's sequences never begun over a year or
   // more, or the sequences begun delivering under 80 percent of their visits (cut short by the field
   // setting, the night ending or the weather) over a lunation or more.
+  std::map<std::string, std::vector<std::string>> unasked_by_bands;  // bands -> fields
   if (m.contains("dd_visits"))
     for (auto f = m["dd_visits"].begin(); f != m["dd_visits"].end(); ++f) {
       const nlohmann::json seq = m.contains("dd_sequences")
@@ -92,8 +95,10 @@ std::vector<std::string> survey_flags(const nlohmann::json& m, int nights, std::
       std::string missing, unasked, short_of;
       for (char c : sky::kBandNames) {
         const std::string b(1, c);
-        const long visits = f.value().value(b, 0L);
         const auto& q = seq.value(b, nlohmann::json::object());
+        // The deep drilling visits themselves where the database says which they are (observation_reason),
+        // else every visit centred in the field.
+        const long visits = q.contains("visits") ? q.value("visits", 0L) : f.value().value(b, 0L);
         const int per = q.value("visits_per_sequence", -1), begun = q.value("nights", 0);
         // A band the survey observes and the field never gets over a year: its sequences ask for it and it
         // never fitted, or they do not ask for it (said apart: a choice of the configuration, still one a
@@ -112,16 +117,23 @@ std::vector<std::string> survey_flags(const nlohmann::json& m, int nights, std::
       }
       if (!missing.empty())
         flags.push_back(fmt::format("Deep drilling field {} has no visit in {}.", f.key(), missing));
-      if (!unasked.empty())
-        flags.push_back(
-            fmt::format("Deep drilling field {} has no visit in {}: its sequences (deep_drilling) take none.",
-                        f.key(), unasked));
+      if (!unasked.empty()) unasked_by_bands[unasked].push_back(f.key());
       if (!short_of.empty())
         flags.push_back(fmt::format(
             "Deep drilling field {} is short of its sequences: visits taken of those its sequences begun "
             "ask for: {}.",
             f.key(), short_of));
     }
+  // Bands no field's sequences take, said once for the fields that share them.
+  for (const auto& [bands, fields] : unasked_by_bands)
+    flags.push_back(
+        fields.size() == 1
+            ? fmt::format("Deep drilling field {} has no deep drilling visit in {}: its sequences "
+                          "(deep_drilling) take none.",
+                          fields[0], bands)
+            : fmt::format("Deep drilling fields {} have no deep drilling visit in {}: their "
+                          "sequences (deep_drilling) take none.",
+                          fmt::join(fields, ", "), bands));
   if (skipped_rows > 0)
     flags.push_back(fmt::format("{} rows of the database were skipped as bad.", skipped_rows));
   return flags;

@@ -116,7 +116,9 @@ TEST(Flags, DeepDrillingShortOfItsSequencesIsSaid) {
       << all(f);
   // Bands outside its sequences are said apart, as the configuration's choice.
   EXPECT_TRUE(
-      has(f, "Deep drilling field COSMOS has no visit in u, y: its sequences (deep_drilling) take none."))
+      has(f,
+          "Deep drilling field COSMOS has no deep drilling visit in u, y: its sequences (deep_drilling) "
+          "take none."))
       << all(f);
   EXPECT_EQ(f.size(), 2u) << all(f);
 }

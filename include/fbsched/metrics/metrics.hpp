@@ -123,6 +123,9 @@ struct SurveyMetrics {
   // that sequence's bands; without sequences known, nights with one in the band), and the visits one
   // sequence takes there (MetricsParams dd_sequence_visits; -1: not known).
   std::map<std::string, std::array<int, sky::kNumBands>> dd_nights, dd_sequence_visits;
+  // ... and the deep drilling visits themselves (observation_reason deep drilling; dd_visits also counts
+  // survey visits whose centre falls in the field).
+  std::map<std::string, std::array<long, sky::kNumBands>> dd_sequence_taken;
   // The twilight near-Sun survey's visits (observation_reason twilight_near_sun; issue 26): how many, per
   // year of the survey's span, and their solar elongation and airmass (medians and 90th percentiles).
   struct Twilight {
