@@ -36,23 +36,51 @@ sky_grid:
   # LSST field of view 3.5 deg diameter (9.6 deg^2): radius 1.75 deg (REFERENCE.md section 3).
   fov_radius_deg: 1.75
 
+camera:
+  # The field of view (issue 27). circle: sky_grid.fov_radius_deg (the LSST). rectangle: width_deg along the
+  # camera's x axis by height_deg along y, turned on the sky by the rotator (rotSkyPos: the +y axis east of
+  # north). polygon: vertices_deg, a flat list x1, y1, x2, y2, ... (deg, the camera's tangent plane), which
+  # must contain the pointing. A visit covers the cells whose centres are inside. For a rectangle or a
+  # polygon, the radius the dome, ToO tiling and deep drilling fields use is that of the circle of equal area.
+  shape: circle
+  width_deg: 0.0
+  height_deg: 0.0
+  vertices_deg: []
+  # Active fraction of the outline (chip gaps): the survey rate counts outline area x fill_factor.
+  fill_factor: 1.0
+  # Detector noise, used where a band gives its zero point instead of Cm (see bands): pixel scale, read
+  # noise per exposure and dark current. LSST: 0.2 arcsec, 8.8 e-, 0.2 e-/s (rubin_scheduler
+  # utils/sys_eng_vals.py notebook inputs, syseng_throughputs).
+  pixel_scale_arcsec: 0.2
+  read_noise_e: 8.8
+  dark_e_per_s: 0.2
+
 bands:
   # Per band: flat-SED m5 coefficients Cm, dCm_inf, k_atm, zenith dark sky m_dark (mag/arcsec^2) and effective
   # wavelength (rubin_scheduler utils/m5_flat_sed.py, sys_eng_vals.py; REFERENCE.md section 4); the default
   # exposure (2 x 15 s, the paper); the moonlight colour factor c_b (REFERENCE.md section 5, 1 to start); the
   # twilight fit [r12, a, b, c] (rubin_sim skybrightness/twilight_func.py; i is the mean of Canon R and z).
+  # Another telescope may give zeropoint_mag instead (the AB magnitude giving 1 e-/s at airmass 1): Cm and
+  # dCm_inf then follow from it, m_dark and the camera's detector noise (sky::flat_sed_from_zeropoint), and
+  # the cm and dcm_inf given are not used.
   u: {cm: 22.967681, dcm_inf: 0.543325, k_atm: 0.470116, m_dark: 23.051983, lambda_eff_nm: 372.35,
-      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [16.0, 22.962, 0.2859, 0.2999]}
+      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [16.0, 22.962, 0.2859, 0.2999],
+      zeropoint_mag: null}
   g: {cm: 24.582309, dcm_inf: 0.088310, k_atm: 0.212949, m_dark: 22.253839, lambda_eff_nm: 480.69,
-      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.3856, 22.931, 0.2977, 0.3164]}
+      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.3856, 22.931, 0.2977, 0.3164],
+      zeropoint_mag: null}
   r: {cm: 24.602134, dcm_inf: 0.043438, k_atm: 0.126369, m_dark: 21.197579, lambda_eff_nm: 622.15,
-      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [1.7550, 22.201, 0.2986, 0.3289]}
+      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [1.7550, 22.201, 0.2986, 0.3289],
+      zeropoint_mag: null}
   i: {cm: 24.541152, dcm_inf: 0.027510, k_atm: 0.095764, m_dark: 20.462795, lambda_eff_nm: 755.90,
-      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.02250, 23.1405, 0.2993, 0.31445]}
+      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.02250, 23.1405, 0.2993, 0.31445],
+      zeropoint_mag: null}
   z: {cm: 24.371077, dcm_inf: 0.018530, k_atm: 0.068417, m_dark: 19.606305, lambda_eff_nm: 867.97,
-      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.29, 24.08, 0.3, 0.3]}
+      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.29, 24.08, 0.3, 0.3],
+      zeropoint_mag: null}
   y: {cm: 23.840175, dcm_inf: 0.016283, k_atm: 0.171009, m_dark: 18.601512, lambda_eff_nm: 975.34,
-      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.0, 24.08, 0.3, 0.3]}
+      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.0, 24.08, 0.3, 0.3],
+      zeropoint_mag: null}
 
 observatory:
   # Telescope and camera kinematics (REFERENCE.md section 3: rubin_scheduler model_observatory/kinem_model.py
@@ -110,6 +138,9 @@ seeing:
   correlation_time_h: 1.5
   # Sampling step of the series; values in between are interpolated linearly.
   step_min: 5.0
+  # Another site may give its median by calendar month (January first; 12 values, interpolated between
+  # mid-month values); empty: median_fwhm500_arcsec all year.
+  median_fwhm500_by_month_arcsec: []
   csv: ""
   # Image quality (rubin_scheduler utils/sys_eng_vals.py, site_models/seeing_model.py):
   # FWHM_sys = sys_zenith * X^0.6 (telescope 0.25, optics 0.08, camera 0.30 in quadrature),
@@ -140,6 +171,9 @@ clouds:
   extinction_mag_per_unit: 1.1
   # In a clear block the cloud fraction is 0 with this probability, else uniform below close_fraction.
   clear_block_photometric_probability: 0.7
+  # Another site may give its usable fraction by calendar month (January first; 12 values, interpolated
+  # between mid-month values), which then replaces usable_fraction and the seasonal sinusoid.
+  usable_fraction_by_month: []
   csv: ""
 
 downtime:

@@ -52,6 +52,43 @@ double survey_start_from(const Config& c) {
   }
 }
 
+sky::DetectorNoise detector_noise_from(const Config& c) {
+  const ConfigView k = c["camera"];
+  sky::DetectorNoise n;
+  n.pixel_scale_arcsec = k.number("pixel_scale_arcsec", 0.01, 60.0);
+  n.read_noise_e = k.number("read_noise_e", 0.0, 1000.0);
+  n.dark_e_per_s = k.number("dark_e_per_s", 0.0, 1000.0);
+  return n;
+}
+
+sky::FieldOfView field_of_view_from(const Config& c) {
+  const ConfigView k = c["camera"];
+  sky::FieldOfView f;
+  const std::string shape = k.choice("shape", {"circle", "rectangle", "polygon"});
+  f.fill_factor = k.number("fill_factor", 0.01, 1.0);
+  if (shape == "circle") {
+    f.shape = sky::FovShape::circle;
+    f.radius_deg = c["sky_grid"].number("fov_radius_deg", 0.01, 45.0);
+  } else if (shape == "rectangle") {
+    f.shape = sky::FovShape::rectangle;
+    f.width_deg = k.number("width_deg", 0.01, 45.0);
+    f.height_deg = k.number("height_deg", 0.01, 45.0);
+  } else {
+    f.shape = sky::FovShape::polygon;
+    const std::vector<double> v = k.numbers("vertices_deg", 0);
+    if (v.size() < 6 || v.size() % 2 != 0)
+      k.fail("vertices_deg",
+             fmt::format("{} numbers: a polygon needs x, y pairs of at least 3 vertices", v.size()));
+    for (std::size_t i = 0; i < v.size(); i += 2) f.vertices_deg.push_back({v[i], v[i + 1]});
+  }
+  try {
+    f.validate();
+  } catch (const Error& e) {
+    k.fail("shape", e.what());
+  }
+  return f;
+}
+
 sky::BandTable bands_from(const Config& c) {
   const ConfigView bands = c["bands"];
   sky::BandTable t{};
@@ -68,6 +105,13 @@ sky::BandTable bands_from(const Config& c) {
     p.moon_colour = v.number("moon_colour", 0.0, 100.0);
     const auto tw = v.numbers("twilight", 4);
     for (int k = 0; k < 4; ++k) p.twilight[k] = tw[k];
+    // A zero point instead of the fitted coefficients: Cm and dCm_inf follow from it and the detector.
+    if (v.given("zeropoint_mag")) {
+      const sky::FlatSedCoefficients f = sky::flat_sed_from_zeropoint(v.number("zeropoint_mag", 10.0, 40.0),
+                                                                      p.m_dark, detector_noise_from(c));
+      p.cm = f.cm;
+      p.dcm_inf = f.dcm_inf;
+    }
   }
   return t;
 }
@@ -106,7 +150,11 @@ sky::SkyBrightnessParams sky_brightness_from(const Config& c) {
 }
 
 double fov_radius_deg_from(const Config& c) {
-  return c["sky_grid"].number("fov_radius_deg", 0.01, 45.0);
+  const sky::FieldOfView f = field_of_view_from(c);
+  if (f.shape == sky::FovShape::circle) return f.radius_deg;
+  // The circle of the same solid angle: 2 pi (1 - cos r) = outline area.
+  const double sr = f.outline_area_deg2() * std::pow(astro::kPi / 180.0, 2);
+  return astro::rad2deg(std::acos(1.0 - sr / (2.0 * astro::kPi)));
 }
 
 sky::ConditionsParams conditions_params_from(const Config& c) {
@@ -198,6 +246,7 @@ weather::WeatherParams weather_params_from(const Config& c) {
   p.seeing.correlation_time_h = s.number("correlation_time_h", 0.01, 1000.0);
   p.seeing.step_min = s.number("step_min", 0.1, 120.0);
   p.seeing.csv = s.text("csv");
+  p.seeing.median_fwhm500_by_month_arcsec = s.numbers("median_fwhm500_by_month_arcsec", 0);
   const ConfigView k = c["clouds"];
   p.clouds.model = k.text("model");
   p.clouds.usable_fraction = k.number("usable_fraction", 0.001, 0.999);
@@ -207,6 +256,7 @@ weather::WeatherParams weather_params_from(const Config& c) {
   p.clouds.close_fraction = k.number("close_fraction", 0.001, 1.0);
   p.clouds.clear_block_photometric_probability = k.number("clear_block_photometric_probability", 0.0, 1.0);
   p.clouds.csv = k.text("csv");
+  p.clouds.usable_fraction_by_month = k.numbers("usable_fraction_by_month", 0);
   {
     // Night length (between the night_sun_alt_deg twilights) at the solstices, from the almanac.
     const astro::Almanac almanac(site_from(c), almanac_options_from(c));
@@ -312,6 +362,7 @@ observatory::ObservatoryParams observatory_params_from(const Config& c) {
                               p.filter_slots));
   }
   p.fov_radius_deg = fov_radius_deg_from(c);
+  p.fov = field_of_view_from(c);
   const sky::BandTable bands = bands_from(c);
   for (int b = 0; b < sky::kNumBands; ++b) {
     p.exposure_s[b] = bands[b].exposure_s;
@@ -609,6 +660,7 @@ metrics::MetricsParams metrics_params_from(const Config& c, int nside) {
   metrics::MetricsParams p;
   p.nside = nside;
   p.fov_radius_deg = fov_radius_deg_from(c);
+  p.fov = field_of_view_from(c);
   p.footprint = footprint_from(c);
   p.m5_best =
       scheduler::reference_m5(conditions_params_from(c), weather_params_from(c).seeing.median_fwhm500_arcsec);

@@ -65,9 +65,9 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
   auto opt = [&](const char* c) { return cols.count(c) ? std::string(c) : std::string("NULL"); };
   const std::string sql = fmt::format(
       "SELECT rowid, fieldRA, fieldDec, observationStartMJD, visitExposureTime, {}, airmass, fiveSigmaDepth, "
-      "night, {}, {}, {}, {}, {}, {}, {}, {} FROM observations ORDER BY observationStartMJD, rowid",
+      "night, {}, {}, {}, {}, {}, {}, {}, {}, {} FROM observations ORDER BY observationStartMJD, rowid",
       band_col, opt("seeingFwhmEff"), opt("altitude"), opt("azimuth"), opt("slewTime"), opt("visitTime"),
-      opt("solarElong"), opt("observation_reason"), opt("target_name"));
+      opt("solarElong"), opt("observation_reason"), opt("target_name"), opt("rotSkyPos"));
   sqlite3_stmt* s = nullptr;
   if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s, nullptr) != SQLITE_OK)
     throw Error(fmt::format("{}: {}", path, sqlite3_errmsg(db)));
@@ -120,7 +120,9 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
         auto it = event_of.find(row.text(16, "target_name"));
         if (it != event_of.end()) event = it->second;
       }
+      const double rot_sky = row.real(17, sim::rule("rotSkyPos"), true);
       t.ra_deg.push_back(ra);
+      t.rot_sky_deg.push_back(std::isfinite(rot_sky) ? rot_sky : 0.0);
       t.dec_deg.push_back(dec);
       t.mjd.push_back(mjd);
       t.exposure_s.push_back(exposure);

@@ -136,10 +136,11 @@ SurveyMetrics::Rolling rolling_figures(const VisitTable& t, const MetricsParams&
   for (auto& a : last_mjd) a.fill(NAN);
   std::vector<double> gaps_high, gaps_low;
   std::vector<int> cells;
-  const double fov = astro::deg2rad(p.fov_radius_deg);
+  const sky::FieldOfView& fov = p.fov;
   for (std::size_t i = 0; i < t.size(); ++i) {
     cells.clear();
-    grid.query_disc(astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i]), fov, cells);
+    fov.cells(grid, astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i]),
+              astro::deg2rad(t.rot_sky_deg[i]), cells);
     for (int c : cells) {
       const int s = r.strip_of(c);
       if (s < 0) continue;
@@ -303,7 +304,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   const double lo_d = p.pair_min_min / 1440.0, hi_d = p.pair_max_min / 1440.0;
   const double slo_d = p.scheduler_pair_window_min[0] / 1440.0,
                shi_d = p.scheduler_pair_window_min[1] / 1440.0;
-  const double fov = astro::deg2rad(p.fov_radius_deg);
+  const sky::FieldOfView& fov = p.fov;
   int night = std::numeric_limits<int>::min();
   auto close_night = [&] {
     for (int c : touched) {
@@ -327,7 +328,8 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     const int b = t.band[i];
     const double f = std::isfinite(t.m5[i]) ? std::pow(10.0, 0.8 * t.m5[i]) : 0.0;
     cells.clear();
-    grid.query_disc(astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i]), fov, cells);
+    fov.cells(grid, astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i]),
+              astro::deg2rad(t.rot_sky_deg[i]), cells);
     const bool gri = b >= 1 && b <= 3;
     for (int c : cells) {
       flux[b][c] += f;

@@ -32,6 +32,7 @@ void ObservatoryParams::validate() const {
   require_axis(altitude_axis, "altitude axis", true);
   require_axis(azimuth_axis, "azimuth axis", true);
   require_axis(rotator_axis, "rotator", true);
+  fov.validate();
   require(speed_scale_percent > 0.0 && speed_scale_percent <= 1000.0,
           "speed scale must be in (0, 1000] percent");
   require(altitude_min_deg >= 0.0 && altitude_min_deg < altitude_max_deg && altitude_max_deg <= 90.0,

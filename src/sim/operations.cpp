@@ -142,8 +142,8 @@ void Operations::record_reported(const VisitRow& v, int cell, int dd_field) {
   ensure_state_night(v.night);
   const SurveyModel& m = sim_.m_;
   fov_.clear();
-  m.grid.query_disc(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg),
-                    astro::deg2rad(m.observatory.params().fov_radius_deg), fov_);
+  m.observatory.params().fov.cells(m.grid, astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg),
+                                   astro::deg2rad(v.rot_sky_deg), fov_);
   sim_.state_.add_visit(v.mjd, sky::band_index(sky::band_from_name(std::string(1, v.band))), v.m5, fov_, cell,
                         dd_field,
                         v.reason == scheduler::kind_name(scheduler::DecisionKind::twilight_near_sun));

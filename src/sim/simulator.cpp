@@ -120,7 +120,7 @@ astro::NightTimes Simulator::night_times(int night) const {
 
 void Simulator::replay(const std::vector<sim::VisitRow>& visits, const std::vector<sim::ExplanationRow>& ex) {
   if (visits.size() != ex.size()) throw Error("database: visits and explanations do not match");
-  const double fov = astro::deg2rad(m_.observatory.params().fov_radius_deg);
+  const sky::FieldOfView& fov = m_.observatory.params().fov;
   int night = -1;
   for (std::size_t i = 0; i < visits.size(); ++i) {
     const sim::VisitRow& v = visits[i];
@@ -130,7 +130,8 @@ void Simulator::replay(const std::vector<sim::VisitRow>& visits, const std::vect
       state_.start_night(night, night_times(night).evening_night_mjd);
     }
     fov_.clear();
-    m_.grid.query_disc(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg), fov, fov_);
+    fov.cells(m_.grid, astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg), astro::deg2rad(v.rot_sky_deg),
+              fov_);
     state_.add_visit(v.mjd, sky::band_index(sky::band_from_name({v.band})), v.m5, fov_, ex[i].cell,
                      ex[i].dd_field,
                      ex[i].kind == scheduler::kind_name(scheduler::DecisionKind::twilight_near_sun));
@@ -442,7 +443,7 @@ void Simulator::record(const scheduler::Decision& d, sim::VisitRow v, double alt
   v.id = next_id_++;
   const sim::ExplanationRow e = explanation_row(d, v.id, params_.explanations);
   fov_.clear();
-  m_.grid.query_disc(d.ra_rad, d.dec_rad, astro::deg2rad(obs.params().fov_radius_deg), fov_);
+  obs.params().fov.cells(m_.grid, d.ra_rad, d.dec_rad, astro::deg2rad(v.rot_sky_deg), fov_);
   state_.add_visit(v.mjd, d.band, v.m5, fov_, d.cell, d.dd_field,
                    d.kind == scheduler::DecisionKind::twilight_near_sun);
   if (d.kind == scheduler::DecisionKind::too) state_.add_too_visit(d.too_event, d.cell, d.band, v.mjd);

@@ -49,6 +49,10 @@ Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<si
   }
   s.open_shutter_fraction = s.slew_visit_s > 0 ? s.exposure_s / s.slew_visit_s : 0.0;
   s.exposure_per_open_dome = s.open_s > 0 ? s.exposure_s / s.open_s : 0.0;
+  s.field_area_deg2 = model.observatory.params().fov.area_deg2();
+  s.survey_rate_deg2_per_h =
+      s.slew_visit_s > 0 ? static_cast<double>(s.visits) * s.field_area_deg2 / (s.slew_visit_s / 3600.0)
+                         : 0.0;
   if (!airmass.empty()) {
     std::nth_element(airmass.begin(), airmass.begin() + airmass.size() / 2, airmass.end());
     s.median_airmass = airmass[airmass.size() / 2];
@@ -61,7 +65,7 @@ Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<si
   const double w1 = model.scheduler.w1_min / 1440.0, w2 = model.scheduler.w2_min / 1440.0;
   s.pair_w1_min = model.scheduler.w1_min;
   s.pair_w2_min = model.scheduler.w2_min;
-  const double fov = astro::deg2rad(model.observatory.params().fov_radius_deg);
+  const sky::FieldOfView& fov = model.observatory.params().fov;
   std::vector<double> first(model.grid.size(), -1.0);
   std::vector<std::uint8_t> paired(model.grid.size(), 0);
   std::vector<int> touched, cells;
@@ -81,7 +85,8 @@ Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<si
     }
     if (wfd < 0 || v.program == "DD") continue;
     cells.clear();
-    model.grid.query_disc(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg), fov, cells);
+    fov.cells(model.grid, astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg), astro::deg2rad(v.rot_sky_deg),
+              cells);
     for (int c : cells) {
       if (model.footprint.region_of(c) != wfd) continue;
       if (first[c] < 0.0) {
@@ -160,6 +165,8 @@ std::string format_summary(const Summary& s) {
                      s.open_shutter_fraction);
   out += fmt::format("exposure / open dome   {:.3f} (idle waits with the dome open included)\n",
                      s.exposure_per_open_dome);
+  out += fmt::format("survey rate            {:.0f} deg2/h ({:.1f} deg2 a visit over slew + visit time)\n",
+                     s.survey_rate_deg2_per_h, s.field_area_deg2);
   out += fmt::format("median airmass         {:.3f}\n", s.median_airmass);
   out += fmt::format("nights                 {} ({} observed, {} lost to weather, {} to downtime)\n",
                      s.nights, s.nights_observed, s.nights_cloudy, s.nights_down);

@@ -35,6 +35,22 @@ double m5_flat_sed(const BandParams& b, double sky_mag, double fwhm_eff, double 
   return m5;
 }
 
+FlatSedCoefficients flat_sed_from_zeropoint(double zeropoint_mag, double m_dark, const DetectorNoise& noise) {
+  if (!(noise.pixel_scale_arcsec > 0.0 && noise.read_noise_e >= 0.0 && noise.dark_e_per_s >= 0.0))
+    throw Error("camera: pixel scale must be positive, read noise and dark current not negative");
+  constexpr double kRefExposure_s = 30.0, kRefFwhm_arcsec = 0.7, kSnr = 5.0;
+  const double p = noise.pixel_scale_arcsec;
+  const double n_eff = 2.266 * (kRefFwhm_arcsec / p) * (kRefFwhm_arcsec / p);
+  const double sky_e = kRefExposure_s * std::pow(10.0, -0.4 * (m_dark - zeropoint_mag)) * p * p;
+  const double read_e2 = noise.read_noise_e * noise.read_noise_e + noise.dark_e_per_s * kRefExposure_s;
+  // Background-limited, S = 5 sqrt(N), as the formula's structure is: then it holds in every condition, not
+  // only at its reference (the source's own noise would add 0.02-0.04 mag at the LSST's and ZTF's depths).
+  const double n = n_eff * (sky_e + read_e2);
+  const double signal_e = kSnr * std::sqrt(n);
+  const double m5 = zeropoint_mag - 2.5 * std::log10(signal_e / kRefExposure_s);
+  return {m5 - 0.5 * (m_dark - 21.0), 1.25 * std::log10(1.0 + read_e2 / sky_e)};
+}
+
 double coadd_m5(std::span<const double> m5) {
   double flux = 0.0;
   for (double m : m5) flux += std::pow(10.0, 0.8 * m);

@@ -40,6 +40,12 @@ SkyGrid SkyGrid::fields(std::vector<std::int64_t> ids, const std::vector<double>
   if (ids.size() != ra_deg.size() || ids.size() != dec_deg.size())
     throw Error("field list columns differ in length");
   SkyGrid g;
+  {
+    std::vector<std::int64_t> sorted = ids;
+    std::sort(sorted.begin(), sorted.end());
+    const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+    if (dup != sorted.end()) throw Error(fmt::format("field list: id {} appears more than once", *dup));
+  }
   g.ids_ = std::move(ids);
   for (std::size_t i = 0; i < ra_deg.size(); ++i) {
     if (!(dec_deg[i] >= -90.0 && dec_deg[i] <= 90.0))

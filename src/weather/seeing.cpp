@@ -8,6 +8,7 @@
 #include "fbsched/util/csv.hpp"
 #include "fbsched/util/error.hpp"
 #include "fbsched/util/random.hpp"
+#include "fbsched/weather/clouds.hpp"
 
 namespace fbsched::weather {
 
@@ -23,6 +24,14 @@ void SeeingModelParams::validate() const {
     throw Error(fmt::format("seeing.sigma_ln {} is out of range [0, 3)", sigma_ln));
   if (!(correlation_time_h > 0.0)) throw Error("seeing.correlation_time_h must be positive");
   if (!(step_min > 0.0 && step_min <= 120.0)) throw Error("seeing.step_min must be in (0, 120]");
+  if (!median_fwhm500_by_month_arcsec.empty()) {
+    if (median_fwhm500_by_month_arcsec.size() != 12)
+      throw Error(fmt::format("seeing.median_fwhm500_by_month_arcsec has {} values (12 months)",
+                              median_fwhm500_by_month_arcsec.size()));
+    for (double f : median_fwhm500_by_month_arcsec)
+      if (!(f > 0.0 && f < 10.0))
+        throw Error(fmt::format("seeing.median_fwhm500_by_month_arcsec: {} is out of range (0, 10)", f));
+  }
 }
 
 LogNormalSeeing::LogNormalSeeing(const SeeingModelParams& params, std::uint64_t seed,
@@ -39,7 +48,11 @@ void LogNormalSeeing::fill_block(long block) {
   std::mt19937_64 g = make_stream(seed_, Stream::kSeeing, block);
   ln_fwhm_.resize(samples);
   double x = standard_normal(g);  // stationary start
-  const double ln_median = std::log(params_.median_fwhm500_arcsec);
+  // The block's median: the month's (at the block's midnight) where the site gives one by month.
+  const double ln_median = std::log(
+      params_.median_fwhm500_by_month_arcsec.empty()
+          ? params_.median_fwhm500_arcsec
+          : monthly_value(params_.median_fwhm500_by_month_arcsec, static_cast<double>(block) + noon_ + 0.5));
   for (int k = 0; k < samples; ++k) {
     ln_fwhm_[k] = ln_median + params_.sigma_ln * x;
     x = phi * x + innovation * standard_normal(g);

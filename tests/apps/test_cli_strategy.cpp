@@ -46,7 +46,10 @@ TEST(CliStrategy, TheDefaultSurveyIsUnchanged) {
   const std::string off = test::write_temp(
       "unchanged/off.yaml",
       "scheduler: {pairs: {bands: [], weights: []}}\nsim: {rotator_dither: {mode: none, min_deg: -80.0, "
-      "max_deg: 80.0}}\ndeep_drilling: {fields: []}\nfootprint: {map: \"\"}\n");
+      "max_deg: 80.0}}\ndeep_drilling: {fields: []}\nfootprint: {map: \"\"}\n"
+      // Issue 27's keys at their defaults: a circle, no monthly weather tables.
+      "camera: {shape: circle, fill_factor: 1.0}\nclouds: {usable_fraction_by_month: []}\n"
+      "seeing: {median_fwhm500_by_month_arcsec: []}\n");
   ASSERT_EQ(test::run("--config " + off + " simulate --nights 3 --quiet --out " + dir + "/b.db").status, 0);
   ASSERT_EQ(test::run("simulate --nights 3 --quiet --out " + dir + "/c.db").status, 0);
   EXPECT_EQ(test::rows(dir + "/b.db", "SELECT * FROM observations"),

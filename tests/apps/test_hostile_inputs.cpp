@@ -32,6 +32,14 @@ struct Case {
 // clang-format off
 const std::vector<Case> kCases = {
   // --- configuration: validated completely at load, strict YAML
+  {"camera_polygon_odd", {{"c.yaml", "camera: {shape: polygon, vertices_deg: [0, 0, 1]}\n"}}, nullptr, "--config {dir}/c.yaml config", "camera.vertices_deg.*x, y pairs"},
+  {"camera_polygon_outside", {{"c.yaml", "camera: {shape: polygon, vertices_deg: [1, 1, 2, 1, 2, 2]}\n"}}, nullptr, "--config {dir}/c.yaml config", "does not contain its own pointing"},
+  {"camera_rectangle_flat", {{"c.yaml", "camera: {shape: rectangle, width_deg: 0, height_deg: 1}\n"}}, nullptr, "--config {dir}/c.yaml config", "camera.width_deg.*out of range"},
+  {"camera_shape_unknown", {{"c.yaml", "camera: {shape: hexagon}\n"}}, nullptr, "--config {dir}/c.yaml config", "camera.shape"},
+  {"camera_fill_factor_zero", {{"c.yaml", "camera: {fill_factor: 0}\n"}}, nullptr, "--config {dir}/c.yaml config", "camera.fill_factor.*out of range"},
+  {"band_zeropoint_out_of_range", {{"c.yaml", "bands: {g: {zeropoint_mag: 55}}\n"}}, nullptr, "--config {dir}/c.yaml config", "bands.g.zeropoint_mag.*out of range"},
+  {"fields_duplicate_id", {{"c.yaml", "sky_grid: {type: fields, fields_csv: {dir}/f.csv}\n"}, {"f.csv", "id,ra_deg,dec_deg\n1,10,-30\n1,20,-30\n"}}, nullptr, "--config {dir}/c.yaml simulate --nights 1 --out {dir}/x.db", "id 1 appears more than once"},
+  {"fields_empty", {{"c.yaml", "sky_grid: {type: fields, fields_csv: {dir}/f.csv}\n"}, {"f.csv", "id,ra_deg,dec_deg\n"}}, nullptr, "--config {dir}/c.yaml simulate --nights 1 --out {dir}/x.db", "no fields"},
   {"nside_zero", {{"c.yaml", "sky_grid: {nside: 0}\n"}}, nullptr, "--config {dir}/c.yaml config", "sky_grid.nside.*out of range"},
   {"nside_not_power_of_two", {{"c.yaml", "sky_grid: {nside: 24}\n"}}, nullptr, "--config {dir}/c.yaml config", "sky_grid.nside.*power of two"},
   {"nside_too_large", {{"c.yaml", "sky_grid: {nside: 256}\n"}}, nullptr, "--config {dir}/c.yaml simulate --nights 1 --out {dir}/x.db", "sky_grid.nside.*out of range \\[1, 128\\]"},

@@ -79,3 +79,62 @@ TEST(Conditions, BulkAgreesWithThePointComputation) {
 
 }  // namespace
 }  // namespace fbsched::sky
+
+namespace fbsched::sky {
+namespace {
+
+// The background-limited five-sigma depth of one exposure with sky, readout and dark noise (Gaussian n_eff).
+double exact_m5(double zp, double sky_mag, double fwhm, double airmass, double k_atm, double t,
+                const DetectorNoise& n) {
+  const double p = n.pixel_scale_arcsec, n_eff = 2.266 * (fwhm / p) * (fwhm / p);
+  const double sky_e = t * std::pow(10.0, -0.4 * (sky_mag - zp)) * p * p;
+  const double noise = n_eff * (sky_e + n.read_noise_e * n.read_noise_e + n.dark_e_per_s * t);
+  const double s = 5.0 * std::sqrt(noise);
+  return zp - k_atm * (airmass - 1.0) - 2.5 * std::log10(s / t);
+}
+
+TEST(DepthFromZeropoint, TheLsstZeropointsGiveRubinsCm) {
+  // rubin_scheduler utils/sys_eng_vals.py: zp_t (1 e-/s at X = 1) and the fitted Cm, dCm_inf; the detector of
+  // the syseng notebook (0.2 arcsec pixels, 8.8 e- read noise, 0.2 e-/s dark). Background-limited and
+  // without spectra, the derived Cm comes out 0.04-0.11 mag deeper.
+  const std::array<double, 6> zp{26.524237, 28.508375, 28.360838, 28.171396, 27.782264, 26.817819};
+  const BandTable lsst = io::bands_from(io::Config());
+  for (int b = 0; b < kNumBands; ++b) {
+    const FlatSedCoefficients f = flat_sed_from_zeropoint(zp[b], lsst[b].m_dark, DetectorNoise{});
+    EXPECT_NEAR(f.cm, lsst[b].cm + 0.075, 0.04) << kBandNames[b];
+    EXPECT_GT(f.dcm_inf, 0.0);
+  }
+}
+
+TEST(DepthFromZeropoint, TheFormulaFollowsTheExactDepthAwayFromItsReference) {
+  // Property: for random zero points, detectors and conditions, the flat-SED formula with the derived
+  // coefficients is the background-limited SNR = 5 depth (the dark current's scaling with time aside).
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 300; ++k) {
+    DetectorNoise n{0.2 + 1.3 * u(rng), 2.0 + 12.0 * u(rng), 0.5 * u(rng)};
+    BandParams b;
+    b.m_dark = 19.0 + 4.0 * u(rng);
+    b.k_atm = 0.3 * u(rng);
+    const double zp = 24.0 + 5.0 * u(rng);
+    const FlatSedCoefficients f = flat_sed_from_zeropoint(zp, b.m_dark, n);
+    b.cm = f.cm;
+    b.dcm_inf = f.dcm_inf;
+    EXPECT_NEAR(m5_flat_sed(b, b.m_dark, 0.7, 1.0, 30.0, 1),
+                exact_m5(zp, b.m_dark, 0.7, 1.0, b.k_atm, 30.0, n), 1e-9);
+    const double sky = b.m_dark - 2.5 * u(rng), fwhm = 0.6 + 2.0 * u(rng), x = 1.0 + u(rng),
+                 t = 10.0 + 110.0 * u(rng);
+    // The dark current, taken at its 30 s value, is the formula's only approximation: within 0.03 mag.
+    EXPECT_NEAR(m5_flat_sed(b, sky, fwhm, x, t, 1), exact_m5(zp, sky, fwhm, x, b.k_atm, t, n), 0.03);
+    // Without it, the formula is exact.
+    n.dark_e_per_s = 0.0;
+    const FlatSedCoefficients g = flat_sed_from_zeropoint(zp, b.m_dark, n);
+    b.cm = g.cm;
+    b.dcm_inf = g.dcm_inf;
+    EXPECT_NEAR(m5_flat_sed(b, sky, fwhm, x, t, 1), exact_m5(zp, sky, fwhm, x, b.k_atm, t, n), 1e-9)
+        << "zp " << zp << " sky " << sky << " fwhm " << fwhm << " t " << t;
+  }
+}
+
+}  // namespace
+}  // namespace fbsched::sky

@@ -90,6 +90,17 @@ TEST(SkyGrid, FieldListFromCsvAndErrors) {
     f << "id,ra_deg,dec_deg\n10,0,-95\n";
   }
   EXPECT_THROW(SkyGrid::fields_from_csv(path), Error);
+  // Issue 27: a duplicate id, a point off the sphere, an empty list.
+  for (const char* bad : {"id,ra_deg,dec_deg\n7,0,-30\n8,10,-30\n7,20,-30\n", "id,ra_deg,dec_deg\n1,0,91\n",
+                          "id,ra_deg,dec_deg\n"}) {
+    std::ofstream(path) << bad;
+    try {
+      SkyGrid::fields_from_csv(path);
+      ADD_FAILURE() << bad;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+  }
   EXPECT_THROW(SkyGrid::healpix(33), Error);
   std::remove(path.c_str());
 }

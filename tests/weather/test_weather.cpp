@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <fstream>
 #include <random>
 #include <vector>
@@ -81,6 +83,46 @@ TEST(Clouds, LongRunUsableNightFractionMatchesSetting) {
     }
     EXPECT_NEAR(static_cast<double>(usable) / total, target, 0.02) << target;
   }
+}
+
+// Issue 27: a site's monthly tables. Thirty years sampled every 20 minutes: each calendar month's clear
+// fraction and median seeing are its configured ones, interpolated at mid-month.
+TEST(Weather, MonthlyTablesAreWhatALongRunDelivers) {
+  WeatherParams p = defaults();
+  // Palomar-like numbers, a wet winter and a dry summer; a seeing table with a bad winter.
+  p.clouds.usable_fraction_by_month = {0.55, 0.55, 0.62, 0.72, 0.80, 0.85,
+                                       0.78, 0.80, 0.85, 0.80, 0.68, 0.58};
+  p.seeing.median_fwhm500_by_month_arcsec = {1.6, 1.5, 1.4, 1.3, 1.2, 1.1, 1.1, 1.1, 1.2, 1.3, 1.4, 1.6};
+  p.clouds.validate();
+  p.seeing.validate();
+  MarkovClouds clouds(p.clouds, 11);
+  LogNormalSeeing seeing(p.seeing, 11, kNoon);
+  std::array<long, 12> clear{}, total{};
+  std::array<std::vector<double>, 12> fwhm;
+  for (double t = 51544.5; t < 51544.5 + 30 * 365.25; t += 20.0 / 1440.0) {
+    const int month = static_cast<int>(std::fmod(t - 51544.5, 365.25) / 365.25 * 12.0);
+    clear[month] += clouds.cloud_fraction(t) < p.clouds.close_fraction;
+    ++total[month];
+    if (static_cast<long>((t - 51544.5) * 72.0) % 7 == 0) fwhm[month].push_back(seeing.fwhm500_arcsec(t));
+  }
+  for (int m = 0; m < 12; ++m) {
+    // The month's mean of the interpolated table.
+    double want = 0.0, want_fwhm = 0.0;
+    for (int d = 0; d < 30; ++d) {
+      const double t = 51544.5 + (m + (d + 0.5) / 30.0) * 365.25 / 12.0;
+      want += monthly_value(p.clouds.usable_fraction_by_month, t) / 30.0;
+      want_fwhm += monthly_value(p.seeing.median_fwhm500_by_month_arcsec, t) / 30.0;
+    }
+    EXPECT_NEAR(static_cast<double>(clear[m]) / total[m], want, 0.04) << "month " << m + 1;
+    std::vector<double>& v = fwhm[m];
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    EXPECT_NEAR(v[v.size() / 2], want_fwhm, 0.04 * want_fwhm) << "month " << m + 1;
+  }
+  // A table of the wrong length, or with a value out of range, is refused.
+  p.clouds.usable_fraction_by_month.pop_back();
+  EXPECT_THROW(p.clouds.validate(), Error);
+  p.seeing.median_fwhm500_by_month_arcsec[3] = 0.0;
+  EXPECT_THROW(p.seeing.validate(), Error);
 }
 
 TEST(Clouds, ReplayAndErrors) {

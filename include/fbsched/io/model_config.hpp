@@ -8,6 +8,8 @@
 #include "fbsched/scheduler/params.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/sky/conditions.hpp"
+#include "fbsched/sky/depth.hpp"
+#include "fbsched/sky/field_of_view.hpp"
 #include "fbsched/sky/footprint.hpp"
 #include "fbsched/sky/grid.hpp"
 #include "fbsched/weather/weather.hpp"
@@ -23,7 +25,12 @@ sky::SkyBrightnessParams sky_brightness_from(const Config& c);
 sky::ConditionsParams conditions_params_from(const Config& c);
 sky::SkyGrid grid_from(const Config& c);
 sky::FootprintSpec footprint_from(const Config& c);
+// The field of view (camera section, with sky_grid.fov_radius_deg for a circle) and the radius of its
+// equal-area circle.
+sky::FieldOfView field_of_view_from(const Config& c);
 double fov_radius_deg_from(const Config& c);
+// The camera's detector noise, for bands given by their zero point.
+sky::DetectorNoise detector_noise_from(const Config& c);
 weather::WeatherParams weather_params_from(const Config& c);
 // The observatory section, with the field of view from sky_grid and the exposures from bands.
 observatory::ObservatoryParams observatory_params_from(const Config& c);

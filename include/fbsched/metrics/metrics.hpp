@@ -11,6 +11,7 @@
 
 #include "fbsched/metrics/visit_table.hpp"
 #include "fbsched/sky/bands.hpp"
+#include "fbsched/sky/field_of_view.hpp"
 #include "fbsched/sky/footprint.hpp"
 #include "fbsched/sky/rolling.hpp"
 
@@ -18,7 +19,8 @@ namespace fbsched::metrics {
 
 struct MetricsParams {
   int nside = 64;                // evaluation grid, finer than the decision grid
-  double fov_radius_deg = 1.75;  // a visit counts for every cell whose centre is inside
+  double fov_radius_deg = 1.75;  // the equal-area radius (deep drilling fields)
+  sky::FieldOfView fov;          // a visit counts for every cell whose centre is inside, turned by rotSkyPos
   // The pair window of the pair figures (metrics.pair_window_min): MAF's pair-fraction convention,
   // REFERENCE.md section 10; and the scheduler's own W1-W2 (scheduler.w1_min, w2_min; the paper's 15-60
   // min), for the same figure in the window the scheduler pairs in.

@@ -10,7 +10,8 @@ namespace fbsched::metrics {
 struct VisitTable {
   std::vector<double> ra_deg, dec_deg, mjd, exposure_s, airmass, m5, fwhm_eff, alt_deg, az_deg, slew_s,
       visit_s;
-  std::vector<std::int8_t> band;  // 0..5 (u..y)
+  std::vector<double> rot_sky_deg;  // rotSkyPos (0 where the database has none)
+  std::vector<std::int8_t> band;    // 0..5 (u..y)
   std::vector<int> night;
   // observation_reason is the twilight near-Sun survey's (rubin's and fbsched's "twilight_near_sun"), and the
   // solar elongation (deg; NaN where the database has none).

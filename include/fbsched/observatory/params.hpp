@@ -6,6 +6,7 @@
 
 #include "fbsched/observatory/kinematics.hpp"
 #include "fbsched/sky/bands.hpp"
+#include "fbsched/sky/field_of_view.hpp"
 
 namespace fbsched::observatory {
 
@@ -35,7 +36,10 @@ struct ObservatoryParams {
   double filter_change_s = 120.0;
   double closed_loop_s = 36.0, closed_loop_min_dalt_deg = 9.0;
   double shutter_s = 1.0, readout_s = 2.0;
+  // The radius the lax dome, ToO tiling and dithers use: the circle's, or the equal-area circle of another
+  // shape; fov is the camera's own outline, which decides the cells a visit covers.
   double fov_radius_deg = 1.75;
+  sky::FieldOfView fov;
   double park_alt_deg = 86.5, park_az_deg = 0.0;
   int filter_slots = 5;
   double swap_illumination = 0.4;

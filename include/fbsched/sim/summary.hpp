@@ -21,6 +21,9 @@ struct Summary {
   double open_shutter_fraction = 0.0;
   // Exposure over all the time the dome was open, idle waits included: a figure of its own.
   double exposure_per_open_dome = 0.0;
+  // The areal survey rate (ZTF's figure, Bellm et al. 2019): visits x the field's active area over the slew
+  // plus visit time, in deg2 per hour.
+  double field_area_deg2 = 0.0, survey_rate_deg2_per_h = 0.0;
   double median_airmass = 0.0;
   double visits_per_observed_night = 0.0;
   double pair_w1_min = 0.0, pair_w2_min = 0.0;  // the scheduler's pair window (scheduler.w1_min, w2_min)

@@ -30,6 +30,25 @@ double fwhm_geom_arcsec(const SeeingParams& p, double fwhm_eff_arcsec);
 //   cloud_mag, then m5 + 1.25 log10(nexp) for nexp exposures.
 double m5_flat_sed(const BandParams& band, double sky_mag, double fwhm_eff_arcsec, double airmass,
                    double exposure_s, int nexp, double cloud_extinction_mag = 0.0);
+// The detector behind a band's zero point (camera section: pixel scale, read noise per exposure, dark
+// current).
+struct DetectorNoise {
+  double pixel_scale_arcsec = 0.2, read_noise_e = 8.8, dark_e_per_s = 0.2;
+};
+// Cm and dCm_inf of the flat-SED model from a band's zero point (issue 27): zeropoint_mag is the AB magnitude
+// of a point source giving 1 e-/s at airmass 1 (atmosphere, optics, filter and detector together). Cm is the
+// background-limited five-sigma depth of one 30 s exposure at the reference conditions of the formula (dark
+// sky m_dark, FWHMeff 0.7 arcsec, airmass 1), S = 5 sqrt(n_eff (B + R)) with the Gaussian n_eff =
+// 2.266 (FWHMeff / pixel)^2 pixels, B the dark sky per pixel and R = read_noise^2 + dark x 30 s, less
+// 0.5 (m_dark - 21); dCm_inf = 1.25 log10(1 + R / B), the depth the readout costs there. The LSST's zero
+// points (rubin_scheduler sys_eng_vals.py zp_t) give Cm 0.04-0.11 mag deeper than rubin's fit this way (the
+// source's own noise and the sky's and source's spectra through the real bandpasses, which a flat model does
+// not have).
+struct FlatSedCoefficients {
+  double cm = 0.0, dcm_inf = 0.0;
+};
+FlatSedCoefficients flat_sed_from_zeropoint(double zeropoint_mag, double m_dark, const DetectorNoise& noise);
+
 // Co-added depth 1.25 log10(sum 10^(0.8 m5_i)); -infinity for no visits.
 double coadd_m5(std::span<const double> m5);
 

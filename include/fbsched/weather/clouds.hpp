@@ -7,6 +7,10 @@
 
 namespace fbsched::weather {
 
+// A per-month table (January first) at time mjd, linear between mid-month values and cyclic over the year
+// (day of year from the J2000 epoch, good to a day). Shared by the cloud and seeing models.
+double monthly_value(const std::vector<double>& by_month, double mjd);
+
 struct CloudModelParams {
   std::string model = "markov";
   double usable_fraction = 0.70;
@@ -16,6 +20,10 @@ struct CloudModelParams {
   double close_fraction = 0.3;
   double clear_block_photometric_probability = 0.7;
   std::string csv;
+  // Per calendar month (January first), the usable fraction of night time, when a site publishes it by month
+  // (issue 27): clear_probability then interpolates linearly between mid-month values, cyclically, and the
+  // sinusoid above is not used. Empty: the sinusoid.
+  std::vector<double> usable_fraction_by_month;
   // Relative night-length modulation of the site, (L_max - L_min)/(L_max + L_min), and the day of year of the
   // longest night. usable_fraction is a fraction of night time: the seasonal term is offset so that its
   // night-length-weighted mean is usable_fraction (long winter nights are the cloudy ones at Cerro Pachon).

@@ -15,6 +15,9 @@ struct SeeingModelParams {
   double correlation_time_h = 1.5;
   double step_min = 5.0;
   std::string csv;
+  // Per calendar month (January first), the median FWHM_500 where the site publishes it by season
+  // (issue 27), interpolated as the cloud table is; empty: median_fwhm500_arcsec all year.
+  std::vector<double> median_fwhm500_by_month_arcsec;
   void validate() const;
 };
 
