@@ -1,6 +1,8 @@
 # fbsched default configuration: every model parameter, with its source.
 # A config file given with --config may override any subset of these keys; an unknown key or a value of the
 # wrong type is an error. References are to ../shared/REFERENCE.md sections and the sources named there.
+# A file named by a relative path in a --config file (sky_grid.fields_csv, footprint.map, seeing.csv,
+# clouds.csv, too.events) is found beside that file.
 
 site:
   # Rubin Observatory, Cerro Pachon (rubin_scheduler utils/site.py). Longitude east positive.
@@ -54,6 +56,11 @@ camera:
   pixel_scale_arcsec: 0.2
   read_noise_e: 8.8
   dark_e_per_s: 0.2
+  # The collecting area, for bands given by their throughput (see bands): the clear aperture's diameter and
+  # the fraction of it obstructed (secondary, camera, spiders). LSST: 8.36 m, and the syseng throughputs'
+  # effective 6.423 m clear diameter (32.4 m2) means 0.41 of the area obstructed.
+  aperture_m: 8.36
+  obstructed_fraction: 0.41
 
 bands:
   # Per band: flat-SED m5 coefficients Cm, dCm_inf, k_atm, zenith dark sky m_dark (mag/arcsec^2) and effective
@@ -62,29 +69,35 @@ bands:
   # twilight fit [r12, a, b, c] (rubin_sim skybrightness/twilight_func.py; i is the mean of Canon R and z).
   # Another telescope may give zeropoint_mag instead (the AB magnitude giving 1 e-/s at airmass 1): Cm and
   # dCm_inf then follow from it, m_dark and the camera's detector noise (sky::flat_sed_from_zeropoint), and
-  # the cm and dcm_inf given are not used.
+  # the cm and dcm_inf given are not used. Or it may give its throughput (atmosphere at airmass 1, optics,
+  # filter and detector together, as a top-hat over band_nm [lo, hi]): the zero point then follows from the
+  # camera section's collecting area, 2.5 log10(5.48e10 photons/s/m2 (AB 0, per unit ln nu) x area x
+  # throughput x ln(hi / lo)) (sky::zeropoint_from_throughput).
   u: {cm: 22.967681, dcm_inf: 0.543325, k_atm: 0.470116, m_dark: 23.051983, lambda_eff_nm: 372.35,
       exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [16.0, 22.962, 0.2859, 0.2999],
-      zeropoint_mag: null}
+      zeropoint_mag: null, throughput: null, band_nm: null}
   g: {cm: 24.582309, dcm_inf: 0.088310, k_atm: 0.212949, m_dark: 22.253839, lambda_eff_nm: 480.69,
       exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.3856, 22.931, 0.2977, 0.3164],
-      zeropoint_mag: null}
+      zeropoint_mag: null, throughput: null, band_nm: null}
   r: {cm: 24.602134, dcm_inf: 0.043438, k_atm: 0.126369, m_dark: 21.197579, lambda_eff_nm: 622.15,
       exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [1.7550, 22.201, 0.2986, 0.3289],
-      zeropoint_mag: null}
+      zeropoint_mag: null, throughput: null, band_nm: null}
   i: {cm: 24.541152, dcm_inf: 0.027510, k_atm: 0.095764, m_dark: 20.462795, lambda_eff_nm: 755.90,
       exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.02250, 23.1405, 0.2993, 0.31445],
-      zeropoint_mag: null}
+      zeropoint_mag: null, throughput: null, band_nm: null}
   z: {cm: 24.371077, dcm_inf: 0.018530, k_atm: 0.068417, m_dark: 19.606305, lambda_eff_nm: 867.97,
       exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.29, 24.08, 0.3, 0.3],
-      zeropoint_mag: null}
+      zeropoint_mag: null, throughput: null, band_nm: null}
   y: {cm: 23.840175, dcm_inf: 0.016283, k_atm: 0.171009, m_dark: 18.601512, lambda_eff_nm: 975.34,
       exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.0, 24.08, 0.3, 0.3],
-      zeropoint_mag: null}
+      zeropoint_mag: null, throughput: null, band_nm: null}
 
 observatory:
   # Telescope and camera kinematics (REFERENCE.md section 3: rubin_scheduler model_observatory/kinem_model.py
   # class defaults). Every value here describes the LSST; another telescope is described by changing them.
+  # altaz (the LSST) or equatorial: an equatorial mount keeps the camera's orientation on the sky (rotSkyPos
+  # 0 for every visit, no rotator dithers); slews are timed on the axes below either way.
+  mount: altaz
   # Mount axes move rest to rest with a jerk-limited (S-curve) profile; the slower axis sets the time.
   altitude_axis: {speed_deg_s: 3.5, accel_deg_s2: 3.5, jerk_deg_s3: 14.0}
   azimuth_axis: {speed_deg_s: 7.0, accel_deg_s2: 7.0, jerk_deg_s3: 28.0}

@@ -2,6 +2,7 @@
 // for a survey database (ours or rubin_scheduler's), or two side by side with differences (issue 6).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -32,6 +33,21 @@ std::string cell(const nlohmann::json& v, const char* f = "{:.3f}") {
   return fmt::format(fmt::runtime(f), v.get<double>());
 }
 
+// A band either survey asks for or takes (metrics survey_bands; issue 27), and a region with cells: the
+// rows of another telescope's survey are its own.
+bool survey_band(const std::vector<nlohmann::json>& runs, const std::string& k) {
+  for (const auto& r : runs)
+    if (!r.contains("survey_bands") ||
+        std::find(r["survey_bands"].begin(), r["survey_bands"].end(), k) != r["survey_bands"].end())
+      return true;
+  return false;
+}
+bool region_has_cells(const std::vector<nlohmann::json>& runs, const std::string& region) {
+  for (const auto& r : runs)
+    if (!r["regions"].contains(region) || r["regions"][region].value("cells", 1) > 0) return true;
+  return false;
+}
+
 void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std::string>& names) {
   const bool two = runs.size() == 2;
   auto row = [&](const std::string& label, const std::function<nlohmann::json(const nlohmann::json&)>& get,
@@ -56,6 +72,7 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
   row("median FWHMeff (arcsec)", [](const auto& j) { return j["median_fwhm_eff"]; });
   for (char b : sky::kBandNames) {
     const std::string k(1, b);
+    if (!survey_band(runs, k)) continue;
     row(k + " visits", [k](const auto& j) { return j["bands"][k]["visits"]; });
     row(k + " median throughput", [k](const auto& j) { return j["bands"][k]["median_throughput"]; });
     row(k + " co-added depth median", [k](const auto& j) { return j["bands"][k]["coadd_median"]; });
@@ -144,8 +161,10 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
   };
   for (auto it = runs[0]["regions"].begin(); it != runs[0]["regions"].end(); ++it) {
     const std::string r = it.key();
+    if (!region_has_cells(runs, r)) continue;
     for (char b : sky::kBandNames) {
       const std::string k(1, b);
+      if (!survey_band(runs, k)) continue;
       row(r + " " + k + " median", [&, r, k](const auto& j) { return region(j, r, k, "coadd_median"); });
       row(
           r + " " + k + " variance", [&, r, k](const auto& j) { return region(j, r, k, "coadd_variance"); },
@@ -196,7 +215,7 @@ void print_paper(const nlohmann::json& cmp, const std::string& name) {
 
 void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
   if (a.dbs.empty() || a.dbs.size() > 2) throw Error("give one database, or two to compare");
-  const io::Config config = setup::load_validated_config(global.config_path);
+  const io::Config config = setup::load_config_for_database(global.config_path, a.dbs[0]);
   const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
   std::vector<nlohmann::json> runs;
   for (const auto& db : a.dbs) {

@@ -28,7 +28,7 @@ void run_report(const GlobalOptions& global, const ReportArgs& a) {
     return;
   }
   if (a.db.empty()) throw Error("give a survey database (or --ensemble DIR)");
-  const io::Config config = setup::load_validated_config(global.config_path);
+  const io::Config config = setup::load_config_for_database(global.config_path, a.db);
   const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
   if (!a.compare.empty()) {
     const auto files = report::write_compare_report(a.db, a.compare, a.out, p, {a.skip_bad_rows});

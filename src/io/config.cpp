@@ -300,7 +300,25 @@ Config Config::from_file(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   if (!in.good() && !in.eof()) throw Error(fmt::format("config file '{}' cannot be read", path));
-  return from_text(ss.str(), path);
+  Config c = from_text(ss.str(), path);
+  // A file the configuration names by a relative path is found beside the configuration (config/ztf.yaml
+  // names config/ztf_fields.csv as ztf_fields.csv), wherever the tool runs; the absolute path is what the
+  // run then records, so a resume or a report finds it too.
+  const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
+  for (const auto& [section, key] :
+       std::vector<std::pair<std::string, std::string>>{{"sky_grid", "fields_csv"},
+                                                        {"footprint", "map"},
+                                                        {"seeing", "csv"},
+                                                        {"clouds", "csv"},
+                                                        {"too", "events"}}) {
+    if (c.origin(section + "." + key).empty()) continue;
+    YAML::Node node = c.tree_[section][key];
+    if (!node.IsScalar()) continue;
+    const std::string value = node.as<std::string>();
+    if (value.empty() || std::filesystem::path(value).is_absolute()) continue;
+    node = (dir / value).lexically_normal().string();
+  }
+  return c;
 }
 
 void Config::merge(const YAML::Node& user, const std::string& source) {

@@ -106,9 +106,25 @@ sky::BandTable bands_from(const Config& c) {
     const auto tw = v.numbers("twilight", 4);
     for (int k = 0; k < 4; ++k) p.twilight[k] = tw[k];
     // A zero point instead of the fitted coefficients: Cm and dCm_inf follow from it and the detector.
-    if (v.given("zeropoint_mag")) {
-      const sky::FlatSedCoefficients f = sky::flat_sed_from_zeropoint(v.number("zeropoint_mag", 10.0, 40.0),
-                                                                      p.m_dark, detector_noise_from(c));
+    if (v.given("zeropoint_mag") || v.given("throughput")) {
+      double zp = 0.0;
+      if (v.given("zeropoint_mag")) {
+        if (v.given("throughput"))
+          v.fail("throughput", "give a band's zeropoint_mag or its throughput, not both");
+        zp = v.number("zeropoint_mag", 10.0, 40.0);
+      } else {
+        const std::vector<double> nm = v.numbers("band_nm", 2);
+        const ConfigView k = c["camera"];
+        const double d = k.number("aperture_m", 0.01, 100.0),
+                     obstructed = k.number("obstructed_fraction", 0.0, 0.99);
+        try {
+          zp = sky::zeropoint_from_throughput(0.25 * astro::kPi * d * d * (1.0 - obstructed),
+                                              v.number("throughput", 1e-4, 1.0), nm[0], nm[1]);
+        } catch (const Error& e) {
+          v.fail("band_nm", e.what());
+        }
+      }
+      const sky::FlatSedCoefficients f = sky::flat_sed_from_zeropoint(zp, p.m_dark, detector_noise_from(c));
       p.cm = f.cm;
       p.dcm_inf = f.dcm_inf;
     }
@@ -347,6 +363,7 @@ observatory::ObservatoryParams observatory_params_from(const Config& c) {
   p.filter_change_s = o.number("filter_change_s", 0.0, 3600.0);
   p.closed_loop_s = o.number("closed_loop_s", 0.0, 3600.0);
   p.closed_loop_min_dalt_deg = o.number("closed_loop_min_dalt_deg", 0.0, 180.0);
+  p.equatorial_mount = o.choice("mount", {"altaz", "equatorial"}) == "equatorial";
   p.shutter_s = o.number("shutter_s", 0.0, 60.0);
   p.readout_s = o.number("readout_s", 0.0, 600.0);
   p.park_alt_deg = o.number("park_altitude_deg", p.altitude_min_deg, p.altitude_max_deg);
@@ -667,6 +684,7 @@ metrics::MetricsParams metrics_params_from(const Config& c, int nside) {
   const scheduler::SchedulerParams sp = scheduler_params_from(c);
   // What the survey can reach and what its deep drilling sequences take, for the report's checks.
   p.site_lat_deg = site_from(c).latitude_deg;
+  p.site_name = site_from(c).name;
   // The pair figures' window (MAF's by default) and the scheduler's own, each printed with its figures.
   const std::vector<double> window = c["metrics"].numbers("pair_window_min", 2);
   if (!(window[0] >= 0.0 && window[1] > window[0] && window[1] <= 720.0))
@@ -719,6 +737,8 @@ sim::SimParams sim_params_from(const io::Config& c) {
                      : mode == "filter" ? sim::SimParams::RotatorDither::kPerFilterChange
                                         : sim::SimParams::RotatorDither::kNone;
   const observatory::ObservatoryParams op = observatory_params_from(c);
+  if (op.equatorial_mount && p.rotator_dither != sim::SimParams::RotatorDither::kNone)
+    rd.fail("mode", "an equatorial mount (observatory.mount) has no rotator to dither");
   p.rotator_dither_min_deg = rd.number("min_deg", op.rotator_min_deg, op.rotator_max_deg);
   p.rotator_dither_max_deg = rd.number("max_deg", op.rotator_min_deg, op.rotator_max_deg);
   if (!(p.rotator_dither_min_deg < p.rotator_dither_max_deg))

@@ -10,6 +10,9 @@ InfoRows run_info(const io::Config& config, std::uint64_t seed, double start_mjd
                   const scheduler::Scheduler& s) {
   InfoRows info;
   for (const auto& [k, v] : config.flatten()) info.emplace_back("config." + k, v);
+  // The whole configuration as YAML, so that `report` and `metrics` judge the survey by its own telescope
+  // without --config (issue 27).
+  info.emplace_back("config_yaml", config.dump());
   info.emplace_back("seed", std::to_string(seed));
   info.emplace_back("start_mjd", fmt::format("{:.9f}", start_mjd));
   info.emplace_back("fbsched_version", FBSCHED_VERSION);

@@ -155,7 +155,9 @@ void SurveyOutput::resume_existing(const std::string& out, sim::Simulator& sim, 
   std::map<std::string, std::string> old;
   for (auto& [k, v] : db_->read_info()) old[k] = v;
   for (const auto& [k, v] : info) {
-    if (k == "fbsched_version") continue;
+    // config_yaml is the same configuration as the config.* rows, whole (for report and metrics): they
+    // carry the check.
+    if (k == "fbsched_version" || k == "config_yaml") continue;
     auto it = old.find(k);
     if (it != old.end() && it->second == v) continue;
     const bool weights =

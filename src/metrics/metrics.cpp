@@ -10,6 +10,11 @@
 namespace fbsched::metrics {
 namespace {
 
+// rotSkyPos of visit i (0 where the table has no such column: a table built by hand, an older reader).
+double rot_sky_deg_of(const VisitTable& t, std::size_t i) {
+  return t.rot_sky_deg.size() == t.size() ? t.rot_sky_deg[i] : 0.0;
+}
+
 Distribution distribution(std::vector<double> v) {
   Distribution d;
   d.count = static_cast<int>(v.size());
@@ -140,7 +145,7 @@ SurveyMetrics::Rolling rolling_figures(const VisitTable& t, const MetricsParams&
   for (std::size_t i = 0; i < t.size(); ++i) {
     cells.clear();
     fov.cells(grid, astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i]),
-              astro::deg2rad(t.rot_sky_deg[i]), cells);
+              astro::deg2rad(rot_sky_deg_of(t, i)), cells);
     for (int c : cells) {
       const int s = r.strip_of(c);
       if (s < 0) continue;
@@ -238,6 +243,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   m.pair_window_min = {p.pair_min_min, p.pair_max_min};
   m.scheduler_pair_window_min = p.scheduler_pair_window_min;
   m.site_lat_deg = p.site_lat_deg;
+  m.site_name = p.site_name;
   m.airmass_max = p.airmass_max;
   m.visits = static_cast<long>(t.size());
   for (int r = 0; r < fp.num_regions(); ++r) m.region_names.push_back(fp.region(r).name);
@@ -329,7 +335,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     const double f = std::isfinite(t.m5[i]) ? std::pow(10.0, 0.8 * t.m5[i]) : 0.0;
     cells.clear();
     fov.cells(grid, astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i]),
-              astro::deg2rad(t.rot_sky_deg[i]), cells);
+              astro::deg2rad(rot_sky_deg_of(t, i)), cells);
     const bool gri = b >= 1 && b <= 3;
     for (int c : cells) {
       flux[b][c] += f;
@@ -468,6 +474,10 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     m.regions[m.region_names[r]] = rs;
   }
   if (p.rolling.enabled) m.rolling = rolling_figures(t, p, grid, fp, count, m);
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    m.survey_band[b] = m.bands[b].visits > 0;
+    for (const auto& [name, rs] : m.regions) m.survey_band[b] = m.survey_band[b] || rs.target_weight[b] > 0.0;
+  }
   return m;
 }
 

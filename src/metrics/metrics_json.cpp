@@ -59,6 +59,14 @@ nlohmann::json to_json(const SurveyMetrics& m) {
       {"gap_median_min", num(m.pair_gap_median_min)}};
   j["srd"] = {{"fo_area_deg2", num(m.fo_area_deg2)}, {"fo_nv", num(m.fo_nv)}};
   j["reach"] = {{"site_lat_deg", num(m.site_lat_deg)}, {"airmass_max", num(m.airmass_max)}};
+  j["telescope"] = m.site_name;
+  j["paper_comparable"] = m.site_name == "LSST";
+  {
+    nlohmann::json bands = nlohmann::json::array();
+    for (int b = 0; b < sky::kNumBands; ++b)
+      if (m.survey_band[b]) bands.push_back(std::string(1, sky::kBandNames[b]));
+    j["survey_bands"] = bands;
+  }
   nlohmann::json dd = nlohmann::json::object();
   for (const auto& [name, per_band] : m.dd_visits) {
     nlohmann::json f;

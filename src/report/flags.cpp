@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -17,9 +18,15 @@ std::vector<std::string> survey_flags(const nlohmann::json& m, int nights, std::
     flags.push_back("The survey has no visits.");
     return flags;
   }
+  // The survey's own bands (its footprint's weights; issue 27): a telescope without u is not told it
+  // has no u visit. Older metrics without the list: the six LSST bands.
+  const bool paper = m.value("paper_comparable", true);
   for (char b : sky::kBandNames) {
-    const auto& x = m["bands"][std::string(1, b)];
-    if (x.value("visits", 0L) == 0) flags.push_back(fmt::format("No visit in {}.", b));
+    const std::string k(1, b);
+    if (m.contains("survey_bands") &&
+        std::find(m["survey_bands"].begin(), m["survey_bands"].end(), k) == m["survey_bands"].end())
+      continue;
+    if (m["bands"][k].value("visits", 0L) == 0) flags.push_back(fmt::format("No visit in {}.", b));
   }
   // Bands a region should have and lacks: the footprint gives the region a target weight in the band and
   // no cell of it has a visit there, over a lunation or more (u and y come in dark and bright time).
@@ -38,10 +45,20 @@ std::vector<std::string> survey_flags(const nlohmann::json& m, int nights, std::
     }
   const double osf = number(m["open_shutter_fraction"]), airmass = number(m["median_airmass"]);
   if (osf < 0.6)
-    flags.push_back(
-        fmt::format("The open-shutter fraction is {:.3f}, below 0.6 (the paper's is 0.705).", osf));
-  if (airmass > 1.3)
-    flags.push_back(fmt::format("The median airmass is {:.3f}, above 1.3 (the paper's is 1.10).", airmass));
+    flags.push_back(fmt::format("The open-shutter fraction is {:.3f}, below 0.6{}.", osf,
+                                paper ? " (the paper's is 0.705)" : ""));
+  // High airmass against the survey's own horizon: 60 percent of the way from zenith to the scheduler's
+  // airmass limit (1.3 for the LSST's 1.5).
+  {
+    const nlohmann::json reach = m.value("reach", nlohmann::json::object());
+    const double limit = number(reach.value("airmass_max", nlohmann::json()));
+    const double high = std::isfinite(limit) ? 1.0 + 0.6 * (limit - 1.0) : 1.3;
+    if (airmass > high)
+      flags.push_back(fmt::format(
+          "The median airmass is {:.3f}, above {:.2f} (60% of the way to the "
+          "scheduler's limit {:.2f}){}.",
+          airmass, high, std::isfinite(limit) ? limit : 1.5, paper ? "; the paper's is 1.10" : ""));
+  }
   if (m["regions"].contains("WFD")) {
     const double pairs = number(m["regions"]["WFD"]["pair_fraction_median"]);
     if (pairs < 0.3 && nights >= 30)

@@ -43,14 +43,21 @@ Evaluation grid HEALPix nside {}; a visit counts for every cell whose centre lie
 <h2>Co-added depth median / variance per region and band (paper Table 6 layout)</h2>
 {}
 {}
-<h2>Beside the paper (Naghib et al. 2019, Tables 5 and 6, Modified Feature-Based)</h2>
 {}
 {}
 {}
 )",
       html_escape(db_path), m.visits, m.visits_per_night.size(), fmt_num(j["open_shutter_fraction"]),
       fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, summary_html(p), table5_html(p),
-      table6_html(p), interruptions_html(p), paper_tables_html(p), page.figures(), interactive);
+      table6_html(p), interruptions_html(p),
+      // The paper's tables stand beside a survey of the LSST only (issue 27).
+      m.site_name == "LSST"
+          ? "<h2>Beside the paper (Naghib et al. 2019, Tables 5 and 6, Modified Feature-Based)</h2>\n" +
+                paper_tables_html(p)
+          : fmt::format("<p>The paper's tables (Naghib et al. 2019) describe the LSST; this survey is {}'s, "
+                        "so they are not shown beside it.</p>\n",
+                        html_escape(m.site_name)),
+      page.figures(), interactive);
   return page.write_index(page_html({"fbsched survey report"}, body));
 }
 

@@ -30,6 +30,10 @@ std::pair<double, double> range_of(std::vector<double> v, double fallback_lo, do
 
 }  // namespace
 
+bool region_is_empty(const SurveyPage& p, const std::string& region) {
+  return p.j["regions"].contains(region) && p.j["regions"][region].value("cells", 0) == 0;
+}
+
 int SurveyPage::region_at(double lon_rad, double lat_rad) const {
   return static_cast<int>(m.region_of_cell[grid.cell_at(lon_rad, lat_rad)]);
 }
@@ -42,6 +46,7 @@ void add_depth_maps(const SurveyPage& p) {
     every_band.insert(every_band.end(), m.coadd_map[b].begin(), m.coadd_map[b].end());
   const auto common = range_of(every_band, 22.0, 27.0);
   for (int b = 0; b < sky::kNumBands; ++b) {
+    if (!m.survey_band[b]) continue;  // a band this telescope's survey neither asks for nor takes
     const std::vector<double> vals(m.coadd_map[b].begin(), m.coadd_map[b].end());
     const auto [lo, hi] = p.options.same_scale ? common : range_of(vals, 24.0, 27.0);
     const std::string name = fmt::format("coadd_{}{}", sky::kBandNames[b], p.ext());
@@ -68,9 +73,11 @@ void add_depth_histograms(const SurveyPage& p) {
   const metrics::SurveyMetrics& m = p.m;
   p.page.raw("<h2>Depth distribution by region</h2>\n");
   for (std::size_t r = 0; r < m.region_names.size(); ++r) {
+    if (region_is_empty(p, m.region_names[r])) continue;
     std::vector<Series> series;
     std::vector<double> all;
     for (int b = 0; b < sky::kNumBands; ++b) {
+      if (!m.survey_band[b]) continue;
       Series s{std::string(1, sky::kBandNames[b]), {}};
       for (int c = 0; c < p.grid.size(); ++c)
         if (m.region_of_cell[c] == static_cast<int>(r) && std::isfinite(m.coadd_map[b][c]))
@@ -198,7 +205,9 @@ std::string table5_html(const SurveyPage& p) {
   std::string t5 =
       "<table><tr><th>band</th><th>visits</th><th>median throughput</th><th>co-added depth "
       "median</th><th>variance</th></tr>\n";
-  for (char b : sky::kBandNames) {
+  for (int k = 0; k < sky::kNumBands; ++k) {
+    if (!p.m.survey_band[k]) continue;
+    const char b = sky::kBandNames[k];
     const auto& x = j["bands"][std::string(1, b)];
     t5 += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", b,
                       fmt_num(x["visits"]), fmt_num(x["median_throughput"]), fmt_num(x["coadd_median"]),
@@ -212,16 +221,20 @@ std::string table6_html(const SurveyPage& p) {
   const metrics::SurveyMetrics& m = p.m;
   const nlohmann::json& j = p.j;
   std::string t6 = "<table><tr><th>region</th>";
-  for (char b : sky::kBandNames) t6 += fmt::format("<th>{}</th>", b);
+  for (int k = 0; k < sky::kNumBands; ++k)
+    if (m.survey_band[k]) t6 += fmt::format("<th>{}</th>", sky::kBandNames[k]);
   t6 += fmt::format(
       "<th>pair fraction<br><small>{:g}-{:g} min / scheduler's {:g}-{:g} min</small></th><th>inter-night gap "
       "(d)</th></tr>\n",
       p.params.pair_min_min, p.params.pair_max_min, p.params.scheduler_pair_window_min[0],
       p.params.scheduler_pair_window_min[1]);
   for (const auto& r : m.region_names) {
+    if (region_is_empty(p, r)) continue;
     const auto& x = j["regions"][r];
     t6 += "<tr><td>" + r + "</td>";
-    for (char b : sky::kBandNames) {
+    for (int k = 0; k < sky::kNumBands; ++k) {
+      if (!m.survey_band[k]) continue;
+      const char b = sky::kBandNames[k];
       const auto& y = x[std::string(1, b)];
       // The depth is over the cells visited in the band, the visit count over all the region's cells: where
       // some cells were never visited, say how many were, so a depth never stands beside "0 visits"
@@ -404,7 +417,7 @@ std::string summary_html(const SurveyPage& p) {
     for (const auto& f : flags) summary += "<li>" + html_escape(f) + "</li>";
     summary += "</ul></div>\n";
   }
-  if (m.visits_per_night.size() < 3000)
+  if (m.visits_per_night.size() < 3000 && m.site_name == "LSST")
     summary += fmt::format(
         "<p>This survey is {} nights long; the paper's values are for ten years (3,653 nights), "
         "so depths are shallower by about 1.25 log10(3653 / nights) mag = {:.2f} mag.</p>\n",

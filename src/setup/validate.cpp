@@ -1,6 +1,10 @@
 #include "fbsched/setup/validate.hpp"
 
+#include <filesystem>
+#include <optional>
+
 #include "fbsched/io/model_config.hpp"
+#include "fbsched/io/opsim_db.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/sim/simulator.hpp"
 #include "fbsched/train/td.hpp"
@@ -24,6 +28,20 @@ void validate_config(const io::Config& config) {
   (void)train::make_objective(t.text("objective"),
                               train::ObjectiveContext{model.get(), train::objective_params_from(config)});
   (void)io::metrics_params_from(config, train::objective_params_from(config).metrics_nside);
+}
+
+io::Config load_config_for_database(const std::string& path, const std::string& db_path) {
+  if (!path.empty() || !std::filesystem::is_regular_file(db_path)) return load_validated_config(path);
+  std::optional<std::string> yaml;
+  try {
+    yaml = io::OpsimDb::open(db_path, false).info("config_yaml");
+  } catch (const Error&) {
+    return load_validated_config(path);  // not a database fbsched can read: the reader will say why
+  }
+  if (!yaml) return load_validated_config(path);
+  io::Config config = io::Config::from_text(*yaml, db_path + " (the configuration its run recorded)");
+  validate_config(config);
+  return config;
 }
 
 io::Config load_validated_config(const std::string& path) {

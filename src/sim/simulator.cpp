@@ -398,7 +398,10 @@ sim::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observato
   v.exposure_s = std::isnan(d.exposure_s) ? obs.exposure_time_s(d.band) : d.exposure_s;
   v.band = sky::kBandNames[d.band];
   // The rotator where the slew leaves it (the same as before it without rotator dithers).
-  v.rot_sky_deg = deg(observatory::Observatory::rot_sky_for_tel(s.rot_tel_rad, pc.parallactic_rad));
+  // An equatorial mount's camera keeps its orientation on the sky.
+  v.rot_sky_deg = obs.params().equatorial_mount
+                      ? 0.0
+                      : deg(observatory::Observatory::rot_sky_for_tel(s.rot_tel_rad, pc.parallactic_rad));
   v.nexp = std::isnan(d.exposure_s) ? obs.params().nexp[d.band] : 1;
   fill_conditions(v, pc, f_start, d.ra_rad, d.dec_rad, d.band);
   if (!std::isnan(d.exposure_s)) {

@@ -156,10 +156,19 @@ double Summary::density_ratio_target(int r, int b) const {
 }
 
 std::string format_summary(const Summary& s) {
+  // The survey's own bands (issue 27): those with a visit or a target weight in some region; a telescope
+  // without u, z or y is not told about them.
+  std::array<bool, sky::kNumBands> used{};
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    used[b] = s.band_visits[b] > 0;
+    for (const auto& w : s.region_weights) used[b] = used[b] || w[b] > 0.0;
+  }
+  const bool has_wfd = s.region("WFD") >= 0;
   std::string out;
   out += fmt::format("visits                 {}\n", s.visits);
   out += "visits per band       ";
-  for (int b = 0; b < sky::kNumBands; ++b) out += fmt::format(" {} {}", sky::kBandNames[b], s.band_visits[b]);
+  for (int b = 0; b < sky::kNumBands; ++b)
+    if (used[b]) out += fmt::format(" {} {}", sky::kBandNames[b], s.band_visits[b]);
   out += "\n";
   out += fmt::format("open-shutter fraction  {:.3f} (exposure / (slew + visit time), the paper's)\n",
                      s.open_shutter_fraction);
@@ -171,11 +180,11 @@ std::string format_summary(const Summary& s) {
   out += fmt::format("nights                 {} ({} observed, {} lost to weather, {} to downtime)\n",
                      s.nights, s.nights_observed, s.nights_cloudy, s.nights_down);
   out += fmt::format("visits per night       {:.1f} (observed nights)\n", s.visits_per_observed_night);
-  out += fmt::format(
-      "WFD pairs              {:.3f} of {} first visits of a cell paired {:g}-{:g} min later (the "
-      "scheduler's "
-      "W1-W2)\n",
-      s.wfd_pair_success(), s.wfd_first, s.pair_w1_min, s.pair_w2_min);
+  if (has_wfd)
+    out += fmt::format(
+        "WFD pairs              {:.3f} of {} first visits of a cell paired {:g}-{:g} min later (the "
+        "scheduler's W1-W2)\n",
+        s.wfd_pair_success(), s.wfd_first, s.pair_w1_min, s.pair_w2_min);
   out += fmt::format("deep drilling          {:.3f} of visits\n", s.deep_drilling_fraction);
   // The balance against the footprint's targets (percent of a region's survey visits per band; visits per
   // cell relative to WFD in r), so a survey that drops a filter or a region says so in its summary.
@@ -183,17 +192,20 @@ std::string format_summary(const Summary& s) {
     // The label padded as the others are (a region name longer than four letters shifts only its own row).
     out += fmt::format("{:<22}", fmt::format("{:<4} band shares (%)", s.region_names[r]));
     for (int b = 0; b < sky::kNumBands; ++b)
-      out +=
-          fmt::format(" {} {:.1f}/{:.1f}", sky::kBandNames[b], 100.0 * s.band_share(static_cast<int>(r), b),
-                      100.0 * s.band_share_target(static_cast<int>(r), b));
+      if (used[b])
+        out +=
+            fmt::format(" {} {:.1f}/{:.1f}", sky::kBandNames[b], 100.0 * s.band_share(static_cast<int>(r), b),
+                        100.0 * s.band_share_target(static_cast<int>(r), b));
     out += "  (visits/target)\n";
   }
-  out += "density vs WFD (r)    ";
-  for (std::size_t r = 0; r < s.region_names.size(); ++r)
-    if (s.region_names[r] != "WFD")
-      out += fmt::format(" {} {:.2f}/{:.2f}", s.region_names[r], s.density_ratio(static_cast<int>(r), 2),
-                         s.density_ratio_target(static_cast<int>(r), 2));
-  out += "  (visits per cell/target)\n";
+  if (has_wfd && s.region_names.size() > 1) {
+    out += "density vs WFD (r)    ";
+    for (std::size_t r = 0; r < s.region_names.size(); ++r)
+      if (s.region_names[r] != "WFD")
+        out += fmt::format(" {} {:.2f}/{:.2f}", s.region_names[r], s.density_ratio(static_cast<int>(r), 2),
+                           s.density_ratio_target(static_cast<int>(r), 2));
+    out += "  (visits per cell/target)\n";
+  }
   out += fmt::format(
       "footprint balance      {:.3f} (1 - share of survey visits short of the region-band targets)\n",
       s.footprint_balance());

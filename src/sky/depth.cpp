@@ -51,6 +51,17 @@ FlatSedCoefficients flat_sed_from_zeropoint(double zeropoint_mag, double m_dark,
   return {m5 - 0.5 * (m_dark - 21.0), 1.25 * std::log10(1.0 + read_e2 / sky_e)};
 }
 
+double zeropoint_from_throughput(double area_m2, double throughput, double lo_nm, double hi_nm) {
+  if (!(area_m2 > 0.0 && throughput > 0.0 && throughput <= 1.0 && lo_nm > 0.0 && hi_nm > lo_nm))
+    throw Error(
+        fmt::format("band throughput {} over [{}, {}] nm with {} m2: a throughput in (0, 1] over an "
+                    "increasing band is needed",
+                    throughput, lo_nm, hi_nm, area_m2));
+  constexpr double kJansky = 1e-26, kAbZeroJy = 3631.0, kPlanck = 6.62607015e-34;
+  const double photons = kAbZeroJy * kJansky / kPlanck * area_m2 * throughput * std::log(hi_nm / lo_nm);
+  return 2.5 * std::log10(photons);
+}
+
 double coadd_m5(std::span<const double> m5) {
   double flux = 0.0;
   for (double m : m5) flux += std::pow(10.0, 0.8 * m);

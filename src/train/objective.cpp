@@ -79,6 +79,7 @@ metrics::VisitTable table_of(const EpisodeResult& e) {
     t.band.push_back(static_cast<std::int8_t>(sky::band_index(sky::band_from_name({v.band}))));
     t.night.push_back(v.night);
     t.solar_elong_deg.push_back(v.solar_elong);
+    t.rot_sky_deg.push_back(v.rot_sky_deg);
     t.twilight.push_back(v.reason == "twilight_near_sun" ? 1 : 0);
     t.dd.push_back(v.reason == "deep_drilling" ? 1 : 0);
   }

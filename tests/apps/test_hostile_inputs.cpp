@@ -32,6 +32,8 @@ struct Case {
 // clang-format off
 const std::vector<Case> kCases = {
   // --- configuration: validated completely at load, strict YAML
+  {"equatorial_rotator_dither", {{"c.yaml", "observatory: {mount: equatorial}\nsim: {rotator_dither: {mode: night}}\n"}}, nullptr, "--config {dir}/c.yaml simulate --nights 1 --out {dir}/x.db", "sim.rotator_dither.mode.*no rotator"},
+  {"mount_unknown", {{"c.yaml", "observatory: {mount: fork}\n"}}, nullptr, "--config {dir}/c.yaml config", "observatory.mount"},
   {"camera_polygon_odd", {{"c.yaml", "camera: {shape: polygon, vertices_deg: [0, 0, 1]}\n"}}, nullptr, "--config {dir}/c.yaml config", "camera.vertices_deg.*x, y pairs"},
   {"camera_polygon_outside", {{"c.yaml", "camera: {shape: polygon, vertices_deg: [1, 1, 2, 1, 2, 2]}\n"}}, nullptr, "--config {dir}/c.yaml config", "does not contain its own pointing"},
   {"camera_rectangle_flat", {{"c.yaml", "camera: {shape: rectangle, width_deg: 0, height_deg: 1}\n"}}, nullptr, "--config {dir}/c.yaml config", "camera.width_deg.*out of range"},

@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/sky/conditions.hpp"
 #include "fbsched/sky/depth.hpp"
+#include "fbsched/util/error.hpp"
 
 namespace fbsched::sky {
 namespace {
@@ -104,6 +106,20 @@ TEST(DepthFromZeropoint, TheLsstZeropointsGiveRubinsCm) {
     EXPECT_NEAR(f.cm, lsst[b].cm + 0.075, 0.04) << kBandNames[b];
     EXPECT_GT(f.dcm_inf, 0.0);
   }
+}
+
+TEST(DepthFromZeropoint, ZeropointFromTheCollectingArea) {
+  // One square metre, a perfect top-hat one e-fold wide: 3631 Jy / h = 5.4799e10 photons/s, 26.848 mag.
+  EXPECT_NEAR(zeropoint_from_throughput(1.0, 1.0, 100.0, 100.0 * std::exp(1.0)), 26.8477, 1e-3);
+  // Four times the area is 1.505 mag; a band twice as wide in ln(lambda) 0.753.
+  EXPECT_NEAR(
+      zeropoint_from_throughput(4.0, 0.5, 400.0, 550.0) - zeropoint_from_throughput(1.0, 0.5, 400.0, 550.0),
+      1.50515, 1e-4);
+  EXPECT_NEAR(zeropoint_from_throughput(1.0, 0.5, 400.0, 400.0 * (550.0 / 400.0) * (550.0 / 400.0)) -
+                  zeropoint_from_throughput(1.0, 0.5, 400.0, 550.0),
+              0.75257, 1e-4);
+  EXPECT_THROW(zeropoint_from_throughput(1.0, 1.5, 400.0, 550.0), Error);
+  EXPECT_THROW(zeropoint_from_throughput(1.0, 0.5, 550.0, 400.0), Error);
 }
 
 TEST(DepthFromZeropoint, TheFormulaFollowsTheExactDepthAwayFromItsReference) {

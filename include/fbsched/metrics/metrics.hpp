@@ -36,6 +36,9 @@ struct MetricsParams {
   // scheduler's airmass horizon (scheduler.airmass_max); a cell whose transit altitude stays below the
   // horizon's altitude, asin(1 / airmass_max), is never observable. NaN latitude: not checked.
   double site_lat_deg = NAN, airmass_max = 1.5;
+  // The telescope (site.name): the paper's tables and values stand beside a survey of the LSST only.
+  std::string site_name = "LSST";
+  bool paper_comparable() const { return site_name == "LSST"; }
   // Deep drilling: per footprint DD field (its order), the visits per band one of its sequences takes
   // (deep_drilling sequences, resolved per field; 0 where no sequence has the band). Empty: not known.
   std::vector<std::array<int, sky::kNumBands>> dd_sequence_visits;
@@ -119,6 +122,9 @@ struct SurveyMetrics {
   std::array<double, 2> scheduler_pair_window_min{NAN, NAN};  // the scheduler's W1-W2
   // What "never observable" was judged by (MetricsParams site_lat_deg, airmass_max).
   double site_lat_deg = NAN, airmass_max = NAN;
+  std::string site_name;
+  // The survey's own bands (issue 27): a target weight in some footprint region, or a visit.
+  std::array<bool, sky::kNumBands> survey_band{};
   // Deep drilling visits per field (by the field whose field of view holds the visit's centre) and band.
   std::map<std::string, std::array<long, sky::kNumBands>> dd_visits;
   // Per field and band: the sequences begun that take the band (nights with a deep drilling visit in any of

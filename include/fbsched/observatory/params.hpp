@@ -28,6 +28,10 @@ struct ObservatoryParams {
   double cumaz_min_deg = -250.0, cumaz_max_deg = 250.0;
   double settle_s = 3.0;
   DomeModel dome_model = DomeModel::lax;
+  // An equatorial mount (ZTF's P48) holds the camera's orientation on the sky: every visit's rotSkyPos is
+  // 0 (the camera's +y axis north) and there is no rotator to dither. Its slews are still timed on alt/az
+  // axes of the given speeds (an approximation: the moves between neighbouring fields are short either way).
+  bool equatorial_mount = false;
   double dome_alt_speed_deg_s = 1.75, dome_alt_accel_deg_s2 = 0.875;
   double dome_az_speed_deg_s = 1.5, dome_az_accel_deg_s2 = 0.75;
   double dome_settle_s = 1.0;

@@ -29,6 +29,9 @@ struct SurveyPage {
   int region_at(double lon_rad, double lat_rad) const;
 };
 
+// A region of the footprint with no cell on the evaluation grid (DD without fields): left out of the page.
+bool region_is_empty(const SurveyPage& p, const std::string& region);
+
 // Figure sections (headings, figures and captions into the page).
 void add_depth_maps(const SurveyPage& p);        // co-added depth per band, Mollweide
 void add_depth_histograms(const SurveyPage& p);  // co-added depth per region, per band

@@ -14,4 +14,9 @@ void validate_config(const io::Config& config);
 // Loads the defaults, or path over them, and validates the result.
 io::Config load_validated_config(const std::string& path);
 
+// The configuration to judge a survey database by (issue 27): path when given; else the configuration the
+// database's run recorded (info row config_yaml, written by fbsched since issue 27), so that a ZTF survey is
+// judged as ZTF's without --config; else the defaults (a database of another scheduler).
+io::Config load_config_for_database(const std::string& path, const std::string& db_path);
+
 }  // namespace fbsched::setup

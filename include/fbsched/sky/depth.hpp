@@ -48,6 +48,10 @@ struct FlatSedCoefficients {
   double cm = 0.0, dcm_inf = 0.0;
 };
 FlatSedCoefficients flat_sed_from_zeropoint(double zeropoint_mag, double m_dark, const DetectorNoise& noise);
+// The zero point of a top-hat band from the collecting area (m2) and the total throughput over [lo, hi] nm:
+// an AB magnitude 0 source gives 3631 Jy / h = 5.48e10 photons s^-1 m^-2 per unit ln(frequency), so
+// zeropoint = 2.5 log10(5.48e10 x area x throughput x ln(hi / lo)).
+double zeropoint_from_throughput(double area_m2, double throughput, double lo_nm, double hi_nm);
 
 // Co-added depth 1.25 log10(sum 10^(0.8 m5_i)); -infinity for no visits.
 double coadd_m5(std::span<const double> m5);

@@ -1,0 +1,157 @@
+// Other telescopes by configuration alone (issue 27): config/ztf.yaml and config/lco1m.yaml end to end
+// through the command line: their bands, depths, camera, field grid and mount, a survey rate against the
+// published one, and a report and metrics that judge each by its own configuration.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "cli_run.hpp"
+#include "common/db_rows.hpp"
+#include "fbsched/io/model_config.hpp"
+#include "fbsched/sky/depth.hpp"
+
+namespace fbsched {
+namespace {
+
+const std::string kZtf = std::string(FBSCHED_SOURCE_DIR) + "/config/ztf.yaml";
+const std::string kLco = std::string(FBSCHED_SOURCE_DIR) + "/config/lco1m.yaml";
+
+std::string dir_for(const std::string& name) {
+  const std::string dir = test::scratch(name);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+double median_m5(const std::string& db, char band) {
+  std::vector<double> v;
+  for (const std::string& r :
+       test::rows(db, std::string("SELECT fiveSigmaDepth FROM observations WHERE filter = '") + band + "'"))
+    v.push_back(std::stod(r));
+  if (v.empty()) return NAN;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The depths follow from the configuration's own numbers: aperture, obstruction, throughput and passband
+// give the zero point; the zero point, dark sky and detector give Cm.
+TEST(Telescopes, ZtfDepthCoefficientsComeFromItsOwnOptics) {
+  const io::Config c = io::Config::from_file(kZtf);
+  const sky::BandTable bands = io::bands_from(c);
+  const double area = 0.25 * M_PI * 1.22 * 1.22 * (1.0 - 0.25);
+  const sky::FlatSedCoefficients g = sky::flat_sed_from_zeropoint(
+      sky::zeropoint_from_throughput(area, 0.50, 410.0, 555.0), 21.85, sky::DetectorNoise{1.01, 10.0, 0.0});
+  EXPECT_NEAR(bands[1].cm, g.cm, 1e-12);
+  EXPECT_NEAR(bands[1].dcm_inf, g.dcm_inf, 1e-12);
+  // Far shallower than the LSST's, by about the ratio of the collecting areas (half of 2.5 log10 of it in
+  // the sky-limited regime, less the readout noise of 1 arcsec pixels).
+  const sky::BandTable lsst = io::bands_from(io::Config());
+  EXPECT_GT(lsst[1].cm - bands[1].cm, 1.5);
+  EXPECT_LT(lsst[1].cm - bands[1].cm, 2.6);
+}
+
+// One simulation, judged three ways (the test's scratch directory lasts one test).
+TEST(Telescopes, ZtfEndToEnd) {
+  const std::string dir = dir_for("ztf"), db = dir + "/ztf.db";
+  const auto run = test::run("--config " + kZtf + " simulate --nights 21 --seed 3 --out " + db);
+  ASSERT_EQ(run.status, 0) << run.out;
+  const std::string summary = run.out;
+  {
+    SCOPED_TRACE("its own bands, fields and orientation");
+
+    EXPECT_EQ(test::rows(db, "SELECT DISTINCT filter FROM observations ORDER BY filter"),
+              (std::vector<std::string>{"g", "i", "r"}));
+    // An equatorial mount: the camera keeps its orientation on the sky.
+    EXPECT_EQ(test::rows(db, "SELECT COUNT(*) FROM observations WHERE rotSkyPos != 0"),
+              (std::vector<std::string>{"0"}));
+    // Every pointing is a field of the fixed grid (no dithering).
+    std::set<std::pair<long, long>> fields;
+    std::ifstream in(std::string(FBSCHED_SOURCE_DIR) + "/config/ztf_fields.csv");
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      double id, ra, dec;
+      char c1, c2;
+      std::istringstream(line) >> id >> c1 >> ra >> c2 >> dec;
+      fields.insert({std::lround(ra * 1000), std::lround(dec * 1000)});
+    }
+    ASSERT_GT(fields.size(), 600u);
+    for (const std::string& r : test::rows(db, "SELECT fieldRA || ' ' || fieldDec FROM observations")) {
+      double ra, dec;
+      std::istringstream(r) >> ra >> dec;
+      ASSERT_TRUE(fields.count({std::lround(ra * 1000), std::lround(dec * 1000)})) << r;
+    }
+  }
+  {
+    SCOPED_TRACE("depths and survey rate near the published ones");
+    // Bellm et al. 2019: median 5-sigma depths g 20.8, r 20.6, i 19.9 in 30 s; ~3,760 deg2 per hour. Three
+    // spring weeks are not ZTF's years: within 0.45 mag here (the note gives a year's figures).
+    EXPECT_NEAR(median_m5(db, 'g'), 20.8, 0.45);
+    EXPECT_NEAR(median_m5(db, 'r'), 20.6, 0.45);
+    EXPECT_NEAR(median_m5(db, 'i'), 19.9, 0.45);
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(summary, m, std::regex(R"(survey rate\s+(\d+) deg2/h \((\d+\.\d) deg2)")))
+        << summary;
+    EXPECT_NEAR(std::stod(m[1]), 3760.0, 0.15 * 3760.0);
+    EXPECT_NEAR(std::stod(m[2]), 47.0, 0.5);
+    // No LSST bands in the summary.
+    EXPECT_EQ(summary.find(" u 0"), std::string::npos) << summary;
+    EXPECT_EQ(summary.find(" y 0"), std::string::npos) << summary;
+  }
+  {
+    // The report and the metrics judge the survey by the configuration its run recorded, without --config.
+    SCOPED_TRACE("report and metrics judge it as ZTF's");
+    const auto m = test::run("metrics --json " + db);
+    ASSERT_EQ(m.status, 0) << m.out;
+    const nlohmann::json j = nlohmann::json::parse(m.out);
+    EXPECT_EQ(j["telescope"], "ZTF");
+    EXPECT_EQ(j["survey_bands"], nlohmann::json::parse(R"(["g", "r", "i"])"));
+    EXPECT_FALSE(j["paper_comparable"].get<bool>());
+    const auto r = test::run("report " + db + " --out " + dir + "/report");
+    ASSERT_EQ(r.status, 0) << r.out;
+    const std::string html = slurp(dir + "/report/index.html");
+    for (const char* lsst : {"No visit in u", "No visit in z", "No visit in y", "the paper's is",
+                             "Beside the paper", "coadd_u.png", "coadd_hist_DD"})
+      EXPECT_EQ(html.find(lsst), std::string::npos) << lsst;
+    EXPECT_NE(html.find("coadd_g.png"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(dir + "/report/coadd_y.png"));
+  }
+}
+
+TEST(Telescopes, LcoOneMetreMonitorsTheSmcWithItsSmallCamera) {
+  const std::string dir = dir_for("lco");
+  const auto r = test::run("--config " + kLco + " simulate --nights 14 --seed 3 --out " + dir + "/lco.db");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(test::rows(dir + "/lco.db", "SELECT DISTINCT filter FROM observations ORDER BY filter"),
+            (std::vector<std::string>{"g", "i", "r"}));
+  // 120 s visits with the 28 s cycle between them: an open-shutter fraction near 120 / 148.5.
+  const double osf = std::stod(test::rows(
+      dir + "/lco.db", "SELECT SUM(visitExposureTime) / SUM(slewTime + visitTime) FROM observations")[0]);
+  EXPECT_GT(osf, 0.70);
+  EXPECT_LT(osf, 120.0 / 148.5 + 1e-6);
+  // Deeper per visit than ZTF's 30 s (a 1-m aperture, 120 s, 0.4 arcsec pixels), shallower than the LSST's.
+  EXPECT_GT(median_m5(dir + "/lco.db", 'r'), 21.0);
+  EXPECT_LT(median_m5(dir + "/lco.db", 'r'), 23.0);
+  const auto m = test::run("metrics --json " + dir + "/lco.db");
+  ASSERT_EQ(m.status, 0) << m.out;
+  const nlohmann::json j = nlohmann::json::parse(m.out);
+  EXPECT_EQ(j["telescope"], "LCO-1m-CTIO");
+  EXPECT_GT(j["regions"]["SMC"]["cells_visited"].get<int>(), 0);
+}
+
+}  // namespace
+}  // namespace fbsched
