@@ -189,6 +189,17 @@ clouds:
   usable_fraction_by_month: []
   csv: ""
 
+wind:
+  # none (the LSST default: Cerro Pachon's wind closures are inside the clouds' usable fraction), or weibull:
+  # a seeded, time-correlated series of speeds with a Weibull distribution (median, shape k), the dome closed
+  # while the speed is above close_m_s (issue 27: a site whose wind record is known).
+  model: none
+  median_m_s: 5.0
+  weibull_k: 2.0
+  correlation_time_h: 3.0
+  close_m_s: 20.0
+  step_min: 10.0
+
 downtime:
   # Unscheduled downtime (rubin): each night starts an outage of the given length with its probability.
   unscheduled:

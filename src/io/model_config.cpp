@@ -288,6 +288,13 @@ weather::WeatherParams weather_params_from(const Config& c) {
       p.clouds.longest_night_day_of_year = june >= december ? 172.0 : 355.0;
     }
   }
+  const ConfigView w = c["wind"];
+  p.wind.model = w.choice("model", {"none", "weibull"});
+  p.wind.median_m_s = w.number("median_m_s", 0.01, 99.0);
+  p.wind.weibull_k = w.number("weibull_k", 0.5, 10.0);
+  p.wind.correlation_time_h = w.number("correlation_time_h", 0.01, 1000.0);
+  p.wind.close_m_s = w.number("close_m_s", 0.1, 200.0);
+  p.wind.step_min = w.number("step_min", 0.1, 120.0);
   const ConfigView d = c["downtime"];
   for (const ConfigView& r : d.items("unscheduled", {"nights", "probability"}))
     p.downtime.unscheduled.push_back({r.integer("nights", 1, 366), r.number("probability", 0.0, 1.0)});
@@ -297,6 +304,7 @@ weather::WeatherParams weather_params_from(const Config& c) {
     p.seeing.validate();
     p.clouds.validate();
     p.downtime.validate();
+    p.wind.validate();
   } catch (const Error& e) {
     throw Error(std::string("config: ") + e.what());
   }

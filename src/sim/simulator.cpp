@@ -294,7 +294,7 @@ bool Simulator::advance() {
   const double idle = params_.idle_step_min / 1440.0;
   while (!n.over && n.t < n.end) {
     const double cloud = weather_.cloud_fraction(n.t);
-    if (cloud >= m_.weather.clouds.close_fraction) {
+    if (cloud >= m_.weather.clouds.close_fraction || weather_.too_windy(n.t)) {
       n.t = std::min(n.t + idle, n.end);
       continue;
     }

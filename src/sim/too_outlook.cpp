@@ -43,7 +43,7 @@ Simulator::TooOutlook Simulator::too_outlook(int k) {
     dark = true;
     if (weather_.downtime(night) != weather::DowntimeReason::kNone) continue;
     for (; t < nt.morning_night_mjd && t < expiry; t += step) {
-      if (weather_.cloud_fraction(t) >= m_.weather.clouds.close_fraction) continue;
+      if (weather_.cloud_fraction(t) >= m_.weather.clouds.close_fraction || weather_.too_windy(t)) continue;
       open = true;
       const astro::Frame f = astro::advance_frame(ref, t);
       for (int c : tiles)

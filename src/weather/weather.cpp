@@ -57,6 +57,7 @@ Weather::Weather(const WeatherParams& params, std::uint64_t seed, double noon_fr
     : params_(params),
       seeing_(make_seeing(params.seeing, seed, noon_fraction)),
       clouds_(make_clouds(params.clouds, seed)),
-      downtime_(params.downtime, seed) {}
+      downtime_(params.downtime, seed),
+      wind_(params.wind, seed, noon_fraction) {}
 
 }  // namespace fbsched::weather

@@ -49,7 +49,7 @@ TEST(CliStrategy, TheDefaultSurveyIsUnchanged) {
       "max_deg: 80.0}}\ndeep_drilling: {fields: []}\nfootprint: {map: \"\"}\n"
       // Issue 27's keys at their defaults: a circle, no monthly weather tables.
       "camera: {shape: circle, fill_factor: 1.0}\nclouds: {usable_fraction_by_month: []}\n"
-      "seeing: {median_fwhm500_by_month_arcsec: []}\n");
+      "seeing: {median_fwhm500_by_month_arcsec: []}\nwind: {model: none}\n");
   ASSERT_EQ(test::run("--config " + off + " simulate --nights 3 --quiet --out " + dir + "/b.db").status, 0);
   ASSERT_EQ(test::run("simulate --nights 3 --quiet --out " + dir + "/c.db").status, 0);
   EXPECT_EQ(test::rows(dir + "/b.db", "SELECT * FROM observations"),

@@ -153,5 +153,24 @@ TEST(Telescopes, LcoOneMetreMonitorsTheSmcWithItsSmallCamera) {
   EXPECT_GT(j["regions"]["SMC"]["cells_visited"].get<int>(), 0);
 }
 
+// A windy site (issue 27): the dome stays closed while the wind is above its limit, so nights lose time the
+// clouds alone would not take.
+TEST(Telescopes, WindClosesTheDome) {
+  const std::string dir = dir_for("wind");
+  const std::string windy = test::write_temp(
+      "wind/windy.yaml", "wind: {model: weibull, median_m_s: 14.0, weibull_k: 2.0, close_m_s: 15.0}\n");
+  ASSERT_EQ(test::run("simulate --nights 6 --seed 3 --quiet --out " + dir + "/calm.db").status, 0);
+  ASSERT_EQ(
+      test::run("--config " + windy + " simulate --nights 6 --seed 3 --quiet --out " + dir + "/windy.db")
+          .status,
+      0);
+  const long calm = std::stol(test::rows(dir + "/calm.db", "SELECT COUNT(*) FROM observations")[0]);
+  const long wind = std::stol(test::rows(dir + "/windy.db", "SELECT COUNT(*) FROM observations")[0]);
+  // P(V > 15) = exp(-(15 / lambda)^2) with lambda = 14 / sqrt(ln 2): 0.45 of the time closed.
+  EXPECT_GT(calm, 0);
+  EXPECT_LT(wind, 0.8 * calm);
+  EXPECT_GT(wind, 0.2 * calm);
+}
+
 }  // namespace
 }  // namespace fbsched

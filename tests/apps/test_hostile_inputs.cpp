@@ -34,6 +34,12 @@ const std::vector<Case> kCases = {
   // --- configuration: validated completely at load, strict YAML
   {"equatorial_rotator_dither", {{"c.yaml", "observatory: {mount: equatorial}\nsim: {rotator_dither: {mode: night}}\n"}}, nullptr, "--config {dir}/c.yaml simulate --nights 1 --out {dir}/x.db", "sim.rotator_dither.mode.*no rotator"},
   {"mount_unknown", {{"c.yaml", "observatory: {mount: fork}\n"}}, nullptr, "--config {dir}/c.yaml config", "observatory.mount"},
+  {"wind_model_unknown", {{"c.yaml", "wind: {model: gusty}\n"}}, nullptr, "--config {dir}/c.yaml config", "wind.model"},
+  {"wind_shape_out_of_range", {{"c.yaml", "wind: {model: weibull, weibull_k: 0.1}\n"}}, nullptr, "--config {dir}/c.yaml config", "wind.weibull_k.*out of range"},
+  {"band_throughput_and_zeropoint", {{"c.yaml", "bands: {g: {zeropoint_mag: 25, throughput: 0.5, band_nm: [400, 550]}}\n"}}, nullptr, "--config {dir}/c.yaml config", "bands.g.throughput.*not both"},
+  {"band_nm_inverted", {{"c.yaml", "bands: {g: {throughput: 0.5, band_nm: [550, 400]}}\n"}}, nullptr, "--config {dir}/c.yaml config", "bands.g.band_nm.*increasing band"},
+  {"band_throughput_above_one", {{"c.yaml", "bands: {g: {throughput: 1.5, band_nm: [400, 550]}}\n"}}, nullptr, "--config {dir}/c.yaml config", "bands.g.throughput.*out of range"},
+  {"clouds_by_month_short", {{"c.yaml", "clouds: {usable_fraction_by_month: [0.5, 0.6]}\n"}}, nullptr, "--config {dir}/c.yaml config", "usable_fraction_by_month has 2 values"},
   {"camera_polygon_odd", {{"c.yaml", "camera: {shape: polygon, vertices_deg: [0, 0, 1]}\n"}}, nullptr, "--config {dir}/c.yaml config", "camera.vertices_deg.*x, y pairs"},
   {"camera_polygon_outside", {{"c.yaml", "camera: {shape: polygon, vertices_deg: [1, 1, 2, 1, 2, 2]}\n"}}, nullptr, "--config {dir}/c.yaml config", "does not contain its own pointing"},
   {"camera_rectangle_flat", {{"c.yaml", "camera: {shape: rectangle, width_deg: 0, height_deg: 1}\n"}}, nullptr, "--config {dir}/c.yaml config", "camera.width_deg.*out of range"},

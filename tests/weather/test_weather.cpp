@@ -125,6 +125,49 @@ TEST(Weather, MonthlyTablesAreWhatALongRunDelivers) {
   EXPECT_THROW(p.seeing.validate(), Error);
 }
 
+// Wind: the series' distribution is the configured Weibull (median, shape), its closures the Weibull's tail,
+// its correlation time as configured; none never closes the dome.
+TEST(Wind, WeibullSpeedsAndClosuresMatchTheConfiguration) {
+  WindParams p;
+  p.model = "weibull";
+  p.median_m_s = 6.0;
+  p.weibull_k = 1.8;
+  p.close_m_s = 15.0;
+  p.validate();
+  WindSeries w(p, 4, kNoon);
+  std::vector<double> v;
+  long closed = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double t = 60980.0 + k * 0.0173;
+    v.push_back(w.speed_m_s(t));
+    closed += w.too_windy(t);
+  }
+  std::vector<double> s = v;
+  std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+  EXPECT_NEAR(s[s.size() / 2], 6.0, 0.15);
+  // P(V > 15) = exp(-(15 / lambda)^1.8), lambda = 6 / ln(2)^(1 / 1.8).
+  EXPECT_NEAR(static_cast<double>(closed) / v.size(), p.closed_fraction(), 0.01);
+  EXPECT_GT(p.closed_fraction(), 0.02);
+  // The mean of a Weibull is lambda Gamma(1 + 1 / k).
+  double mean = 0.0;
+  for (double x : v) mean += x / v.size();
+  EXPECT_NEAR(mean, p.scale_m_s() * std::tgamma(1.0 + 1.0 / 1.8), 0.2);
+  // Ten minutes apart nearly equal, two days apart independent.
+  WindSeries a(p, 4, kNoon);
+  double near = 0.0, far = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const double t = 60980.0 + k * 1.3;
+    near += std::fabs(a.speed_m_s(t) - a.speed_m_s(t + 10.0 / 1440.0));
+    far += std::fabs(a.speed_m_s(t) - a.speed_m_s(t + 2.0));
+  }
+  EXPECT_LT(near, 0.3 * far);
+  WindParams none;
+  WindSeries n(none, 4, kNoon);
+  for (int k = 0; k < 1000; ++k) EXPECT_FALSE(n.too_windy(60980.0 + k * 0.1));
+  p.weibull_k = 0.1;
+  EXPECT_THROW(p.validate(), Error);
+}
+
 TEST(Clouds, ReplayAndErrors) {
   const std::string path = fbsched::test::scratch("clouds.csv");
   {

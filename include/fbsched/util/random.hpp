@@ -14,7 +14,8 @@ enum class Stream : std::uint64_t {
   kDither = 4,
   kOptimizer = 5,
   kRotator = 6,
-  kTooEvents = 7
+  kTooEvents = 7,
+  kWind = 8
 };
 
 // SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mix.

@@ -9,6 +9,7 @@
 #include "fbsched/weather/clouds.hpp"
 #include "fbsched/weather/downtime.hpp"
 #include "fbsched/weather/seeing.hpp"
+#include "fbsched/weather/wind.hpp"
 
 namespace fbsched::weather {
 
@@ -16,6 +17,7 @@ struct WeatherParams {
   SeeingModelParams seeing;
   CloudModelParams clouds;
   DowntimeParams downtime;
+  WindParams wind;
 };
 
 using SeeingFactory = std::function<std::unique_ptr<SeeingSource>(const SeeingModelParams&,
@@ -34,8 +36,12 @@ class Weather {
   Weather(const WeatherParams& params, std::uint64_t seed, double noon_fraction);
   double fwhm500_arcsec(double mjd) { return seeing_->fwhm500_arcsec(mjd); }
   double cloud_fraction(double mjd) { return clouds_->cloud_fraction(mjd); }
-  // The dome closes at cloud >= close_fraction (rubin ModelObservatory).
-  bool clear_enough(double mjd) { return cloud_fraction(mjd) < params_.clouds.close_fraction; }
+  // The dome closes at cloud >= close_fraction (rubin ModelObservatory), or in wind above wind.close_m_s.
+  bool clear_enough(double mjd) {
+    return cloud_fraction(mjd) < params_.clouds.close_fraction && !too_windy(mjd);
+  }
+  double wind_m_s(double mjd) { return wind_.speed_m_s(mjd); }
+  bool too_windy(double mjd) { return wind_.too_windy(mjd); }
   DowntimeReason downtime(int night) const { return downtime_.at_night(night); }
   const WeatherParams& params() const { return params_; }
 
@@ -44,6 +50,7 @@ class Weather {
   std::unique_ptr<SeeingSource> seeing_;
   std::unique_ptr<CloudSource> clouds_;
   DowntimeModel downtime_;
+  WindSeries wind_;
 };
 
 }  // namespace fbsched::weather
