@@ -408,10 +408,13 @@ std::string summary_html(const SurveyPage& p) {
   const std::vector<std::string> flags =
       survey_flags(p.j, static_cast<int>(m.visits_per_night.size()), p.table.skipped_rows);
   if (flags.empty()) {
-    summary =
+    // Deep drilling is named only where the survey has fields (issue 27: ZTF has none).
+    const bool dd = p.j["regions"].contains("DD") && !region_is_empty(p, "DD");
+    summary = fmt::format(
         "<p class=\"ok\">Nothing looks wrong: every band, and every region in the bands its footprint "
-        "weights ask for, has visits; deep drilling fields take what their sequences ask for; "
-        "open-shutter fraction, airmass and pairs are in the expected range.</p>\n";
+        "weights ask for, has visits; {}open-shutter fraction, airmass and pairs are in the expected "
+        "range.</p>\n",
+        dd ? "deep drilling fields take what their sequences ask for; " : "");
   } else {
     summary = "<div class=\"flags\"><b>Look at:</b><ul>";
     for (const auto& f : flags) summary += "<li>" + html_escape(f) + "</li>";
