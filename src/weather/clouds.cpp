@@ -24,30 +24,11 @@ void CloudModelParams::validate() const {
     throw Error(fmt::format("clouds.seasonal_amplitude {} takes the usable fraction outside (0, 1)",
                             seasonal_amplitude));
   if (!(mean_cloudy_block_h > 0.0)) throw Error("clouds.mean_cloudy_block_h must be positive");
-  if (!usable_fraction_by_month.empty()) {
-    if (usable_fraction_by_month.size() != 12)
-      throw Error(fmt::format("clouds.usable_fraction_by_month has {} values (12 months)",
-                              usable_fraction_by_month.size()));
-    for (double f : usable_fraction_by_month)
-      if (!(f > 0.0 && f < 1.0))
-        throw Error(fmt::format("clouds.usable_fraction_by_month: {} is not in (0, 1)", f));
-  }
+  validate_monthly_table("clouds.usable_fraction_by_month", usable_fraction_by_month, 0.0, 1.0);
   if (!(close_fraction > 0.0 && close_fraction <= 1.0))
     throw Error("clouds.close_fraction must be in (0, 1]");
   if (!(clear_block_photometric_probability >= 0.0 && clear_block_photometric_probability <= 1.0))
     throw Error("clouds.clear_block_photometric_probability must be in [0, 1]");
-}
-
-double monthly_value(const std::vector<double>& by_month, double mjd) {
-  constexpr double kYear = 365.25;
-  double doy = std::fmod(mjd - 51544.5, kYear);  // days since January 1.5
-  if (doy < 0.0) doy += kYear;
-  // Month m (0-11) centred at (m + 0.5) / 12 of the year.
-  const double pos = doy / kYear * 12.0 - 0.5;
-  const double fl = std::floor(pos);
-  const int m0 = (static_cast<int>(fl) + 12) % 12, m1 = (m0 + 1) % 12;
-  const double w = pos - fl;
-  return (1.0 - w) * by_month[m0] + w * by_month[m1];
 }
 
 double CloudModelParams::clear_probability(double mjd) const {

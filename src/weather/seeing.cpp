@@ -12,8 +12,6 @@
 
 namespace fbsched::weather {
 
-using util::make_stream;
-using util::standard_normal;
 using util::Stream;
 
 void SeeingModelParams::validate() const {
@@ -24,51 +22,34 @@ void SeeingModelParams::validate() const {
     throw Error(fmt::format("seeing.sigma_ln {} is out of range [0, 3)", sigma_ln));
   if (!(correlation_time_h > 0.0)) throw Error("seeing.correlation_time_h must be positive");
   if (!(step_min > 0.0 && step_min <= 120.0)) throw Error("seeing.step_min must be in (0, 120]");
-  if (!median_fwhm500_by_month_arcsec.empty()) {
-    if (median_fwhm500_by_month_arcsec.size() != 12)
-      throw Error(fmt::format("seeing.median_fwhm500_by_month_arcsec has {} values (12 months)",
-                              median_fwhm500_by_month_arcsec.size()));
-    for (double f : median_fwhm500_by_month_arcsec)
-      if (!(f > 0.0 && f < 10.0))
-        throw Error(fmt::format("seeing.median_fwhm500_by_month_arcsec: {} is out of range (0, 10)", f));
-  }
+  validate_monthly_table("seeing.median_fwhm500_by_month_arcsec", median_fwhm500_by_month_arcsec, 0.0, 10.0);
 }
+
+namespace {
+// ln FWHM_500 = ln(median) + sigma x, the block's median the month's (at the block's midnight) where the site
+// gives one by month.
+DayBlockSeries::Marginal ln_fwhm_marginal(const SeeingModelParams& p, double noon) {
+  return [p, noon](double x, long block) {
+    const double median =
+        p.median_fwhm500_by_month_arcsec.empty()
+            ? p.median_fwhm500_arcsec
+            : monthly_value(p.median_fwhm500_by_month_arcsec, static_cast<double>(block) + noon + 0.5);
+    return std::log(median) + p.sigma_ln * x;
+  };
+}
+const SeeingModelParams& validated(const SeeingModelParams& p) {
+  p.validate();
+  return p;
+}
+}  // namespace
 
 LogNormalSeeing::LogNormalSeeing(const SeeingModelParams& params, std::uint64_t seed,
                                  double noon_day_fraction)
-    : params_(params), seed_(seed), noon_(noon_day_fraction) {
-  params_.validate();
-}
-
-void LogNormalSeeing::fill_block(long block) {
-  const double step_h = params_.step_min / 60.0;
-  const int samples = static_cast<int>(std::ceil(24.0 / step_h)) + 2;
-  const double phi = std::exp(-step_h / params_.correlation_time_h);
-  const double innovation = std::sqrt(1.0 - phi * phi);
-  std::mt19937_64 g = make_stream(seed_, Stream::kSeeing, block);
-  ln_fwhm_.resize(samples);
-  double x = standard_normal(g);  // stationary start
-  // The block's median: the month's (at the block's midnight) where the site gives one by month.
-  const double ln_median = std::log(
-      params_.median_fwhm500_by_month_arcsec.empty()
-          ? params_.median_fwhm500_arcsec
-          : monthly_value(params_.median_fwhm500_by_month_arcsec, static_cast<double>(block) + noon_ + 0.5));
-  for (int k = 0; k < samples; ++k) {
-    ln_fwhm_[k] = ln_median + params_.sigma_ln * x;
-    x = phi * x + innovation * standard_normal(g);
-  }
-  block_ = block;
-  have_block_ = true;
-}
+    : ln_fwhm_(seed, Stream::kSeeing, noon_day_fraction, validated(params).step_min,
+               params.correlation_time_h, ln_fwhm_marginal(params, noon_day_fraction)) {}
 
 double LogNormalSeeing::fwhm500_arcsec(double mjd) {
-  const double day = mjd - noon_;
-  const long block = static_cast<long>(std::floor(day));
-  if (!have_block_ || block != block_) fill_block(block);
-  const double pos = (day - static_cast<double>(block)) * 1440.0 / params_.step_min;
-  const int k = std::min(static_cast<int>(pos), static_cast<int>(ln_fwhm_.size()) - 2);
-  const double w = pos - k;
-  return std::exp((1.0 - w) * ln_fwhm_[k] + w * ln_fwhm_[k + 1]);
+  return std::exp(ln_fwhm_.value(mjd));
 }
 
 ReplaySeeing::ReplaySeeing(const std::string& csv_path) : path_(csv_path) {

@@ -28,38 +28,24 @@ double WindParams::closed_fraction() const {
   return model == "none" ? 0.0 : std::exp(-std::pow(close_m_s / scale_m_s(), weibull_k));
 }
 
-WindSeries::WindSeries(const WindParams& params, std::uint64_t seed, double noon_day_fraction)
-    : params_(params), seed_(seed), noon_(noon_day_fraction) {
-  params_.validate();
-}
-
-void WindSeries::fill_block(long block) {
-  const double step_h = params_.step_min / 60.0;
-  const int samples = static_cast<int>(std::ceil(24.0 / step_h)) + 2;
-  const double phi = std::exp(-step_h / params_.correlation_time_h);
-  const double innovation = std::sqrt(1.0 - phi * phi);
-  std::mt19937_64 g = util::make_stream(seed_, util::Stream::kWind, block);
-  const double lambda = params_.scale_m_s();
-  speed_.resize(samples);
-  double x = util::standard_normal(g);  // stationary start
-  for (int k = 0; k < samples; ++k) {
-    // Normal -> uniform -> Weibull: P(V > v) = exp(-(v / lambda)^k).
+namespace {
+// Normal -> uniform -> Weibull: P(V > v) = exp(-(v / lambda)^k).
+DayBlockSeries::Marginal weibull_marginal(const WindParams& p) {
+  const double lambda = p.scale_m_s(), k = p.weibull_k;
+  return [lambda, k](double x, long) {
     const double u = std::clamp(0.5 * std::erfc(-x / std::sqrt(2.0)), 1e-12, 1.0 - 1e-12);
-    speed_[k] = lambda * std::pow(-std::log(1.0 - u), 1.0 / params_.weibull_k);
-    x = phi * x + innovation * util::standard_normal(g);
-  }
-  block_ = block;
-  have_block_ = true;
+    return lambda * std::pow(-std::log(1.0 - u), 1.0 / k);
+  };
 }
+const WindParams& validated(const WindParams& p) {
+  p.validate();
+  return p;
+}
+}  // namespace
 
-double WindSeries::speed_m_s(double mjd) {
-  const double day = mjd - noon_;
-  const long block = static_cast<long>(std::floor(day));
-  if (!have_block_ || block != block_) fill_block(block);
-  const double pos = (day - static_cast<double>(block)) * 1440.0 / params_.step_min;
-  const int k = std::min(static_cast<int>(pos), static_cast<int>(speed_.size()) - 2);
-  const double w = pos - k;
-  return (1.0 - w) * speed_[k] + w * speed_[k + 1];
-}
+WindSeries::WindSeries(const WindParams& params, std::uint64_t seed, double noon_day_fraction)
+    : params_(validated(params)),
+      speed_(seed, util::Stream::kWind, noon_day_fraction, params.step_min, params.correlation_time_h,
+             weibull_marginal(params)) {}
 
 }  // namespace fbsched::weather

@@ -5,11 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace fbsched::weather {
+#include "fbsched/weather/series.hpp"
 
-// A per-month table (January first) at time mjd, linear between mid-month values and cyclic over the year
-// (day of year from the J2000 epoch, good to a day). Shared by the cloud and seeing models.
-double monthly_value(const std::vector<double>& by_month, double mjd);
+namespace fbsched::weather {
 
 struct CloudModelParams {
   std::string model = "markov";

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "fbsched/weather/series.hpp"
+
 namespace fbsched::weather {
 
 struct SeeingModelParams {
@@ -29,21 +31,14 @@ class SeeingSource {
 };
 
 // ln FWHM_500 = ln(median) + sigma x, with x a unit-variance AR(1) process sampled every step_min and
-// correlated over correlation_time_h. Each local noon-to-noon day is one independent block (seeded by the
-// day), so the value at t is a function of (seed, t) only, and the seams fall in daytime.
+// correlated over correlation_time_h, in independent noon-to-noon day blocks (DayBlockSeries).
 class LogNormalSeeing final : public SeeingSource {
  public:
   LogNormalSeeing(const SeeingModelParams& params, std::uint64_t seed, double noon_day_fraction);
   double fwhm500_arcsec(double mjd) override;
 
  private:
-  void fill_block(long block);
-  SeeingModelParams params_;
-  std::uint64_t seed_;
-  double noon_;
-  long block_ = 0;
-  bool have_block_ = false;
-  std::vector<double> ln_fwhm_;
+  DayBlockSeries ln_fwhm_;
 };
 
 // Linear interpolation of a CSV series (columns mjd, fwhm500); a time outside the series is an error.

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "fbsched/weather/series.hpp"
+
 namespace fbsched::weather {
 
 struct WindParams {
@@ -27,17 +29,12 @@ struct WindParams {
 class WindSeries {
  public:
   WindSeries(const WindParams& params, std::uint64_t seed, double noon_day_fraction);
-  double speed_m_s(double mjd);
+  double speed_m_s(double mjd) { return speed_.value(mjd); }
   bool too_windy(double mjd) { return params_.model != "none" && speed_m_s(mjd) > params_.close_m_s; }
 
  private:
-  void fill_block(long block);
   WindParams params_;
-  std::uint64_t seed_;
-  double noon_;
-  long block_ = 0;
-  bool have_block_ = false;
-  std::vector<double> speed_;
+  DayBlockSeries speed_;
 };
 
 }  // namespace fbsched::weather
