@@ -62,6 +62,11 @@ camera:
   aperture_m: 8.36
   obstructed_fraction: 0.41
 
+# The telescope's bands (issue 27): one letter or digit each, the OpSim filter column's value; 1 to 6 of them.
+# An LSST letter takes the LSST's defaults below; another name (B, V, R, I) gives its own photometry under
+# bands (lambda_eff_nm, m_dark, k_atm and cm + dcm_inf, zeropoint_mag or throughput + band_nm), and takes its
+# moonlight colour and twilight fit from the LSST band nearest in wavelength unless it gives them.
+band_names: [u, g, r, i, z, y]
 bands:
   # Per band: flat-SED m5 coefficients Cm, dCm_inf, k_atm, zenith dark sky m_dark (mag/arcsec^2) and effective
   # wavelength (rubin_scheduler utils/m5_flat_sed.py, sys_eng_vals.py; REFERENCE.md section 4); the default

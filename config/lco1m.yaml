@@ -1,6 +1,6 @@
 # A small robotic telescope (issue 27): a 1-m telescope of the Las Cumbres Observatory network at Cerro
-# Tololo with its Sinistro camera, running a g/r/i monitoring survey of the Small Magellanic Cloud (114
-# fields of 0.195 deg2 within 2.5 deg of its centre). Every number says where it comes from; "assumed" marks
+# Tololo with its Sinistro camera, running a B/V/R/I monitoring survey of the Small Magellanic Cloud (114
+# fields of 0.195 deg2 within 2.5 deg of its centre): bands of its own names (band_names), not the LSST's. Every number says where it comes from; "assumed" marks
 # an engineering estimate where no published figure was at hand.
 #   build/fbsched --config config/lco1m.yaml simulate --nights 60 --out lco.db
 # Sources: the Sinistro instrument page (lco.global/observatory/instruments/sinistro: 4k x 4k 15 um pixels,
@@ -30,15 +30,25 @@ camera:
   # A 1.0 m primary (Brown et al. 2013) with its secondary and baffles shadowing a fifth of it (assumed).
   aperture_m: 1.0
   obstructed_fraction: 0.2
+# Bessell B V R I (the Sinistro filter set): the OpSim filter column holds B, V, R, I.
+band_names: [B, V, R, I]
 bands:
-  # SDSS g' r' i'. Throughput: atmosphere at zenith (the LSST's k_atm, the same sky 10 km from Cerro Pachon:
-  # g 0.82, r 0.89, i 0.92) x two aluminium mirrors (0.77) x corrector and window (0.95) x filter (0.90) x
-  # CCD QE (back-illuminated: 0.80 g, 0.90 r, 0.75 i; assumed) = g 0.43, r 0.53, i 0.45 over SDSS's
-  # passbands (approx.). Dark sky: Cerro Pachon's (the LSST defaults). One 120 s exposure a visit (assumed,
-  # the survey's design: ~22 mag in r).
-  g: {throughput: 0.43, band_nm: [400.0, 550.0], exposure_s: 120.0, nexp: 1}
-  r: {throughput: 0.53, band_nm: [560.0, 690.0], exposure_s: 120.0, nexp: 1}
-  i: {throughput: 0.45, band_nm: [690.0, 820.0], exposure_s: 120.0, nexp: 1}
+  # Bessell B V R I: effective wavelengths and passbands (FWHM about the centre) from Bessell 1990, PASP
+  # 102:1181 (B 440 nm, 98 wide; V 545, 88; R 641, 138; I 798, 149). Extinction per airmass at Cerro Tololo:
+  # B 0.25, V 0.14, R 0.10, I 0.06 (mean CTIO coefficients, Stone & Baldwin 1983, MNRAS 204:347, approx.).
+  # Dark sky at CTIO: B 22.7, V 21.8, R 20.9, I 19.9 mag/arcsec2 (Walker 1987, NOAO Newsletter 10:16).
+  # Throughput: atmosphere at zenith (10^(-0.4 k): B 0.79, V 0.88, R 0.91, I 0.95) x two aluminium mirrors
+  # (0.77) x corrector and window (0.95) x filter (0.90) x CCD QE (back-illuminated: 0.75 B, 0.85 V, 0.90 R,
+  # 0.75 I; assumed) = B 0.39, V 0.49, R 0.54, I 0.47. Moonlight colour and twilight: those of the LSST band
+  # nearest in wavelength (g, g, r, i). One 120 s exposure a visit (assumed, the survey's design).
+  B: {throughput: 0.39, band_nm: [391.0, 489.0], lambda_eff_nm: 440.0, k_atm: 0.25, m_dark: 22.7,
+      exposure_s: 120.0, nexp: 1}
+  V: {throughput: 0.49, band_nm: [501.0, 589.0], lambda_eff_nm: 545.0, k_atm: 0.14, m_dark: 21.8,
+      exposure_s: 120.0, nexp: 1}
+  R: {throughput: 0.54, band_nm: [572.0, 710.0], lambda_eff_nm: 641.0, k_atm: 0.10, m_dark: 20.9,
+      exposure_s: 120.0, nexp: 1}
+  I: {throughput: 0.47, band_nm: [724.0, 873.0], lambda_eff_nm: 798.0, k_atm: 0.06, m_dark: 19.9,
+      exposure_s: 120.0, nexp: 1}
 observatory:
   # Equatorial C-ring mount (Brown et al. 2013): no rotator. Slews of a few deg/s (assumed).
   mount: equatorial
@@ -54,9 +64,9 @@ observatory:
   shutter_s: 0.5
   filter_change_s: 15.0
   closed_loop_s: 0.0
-  filter_slots: 3
-  bright_moon_filters: [g, r, i]
-  dark_moon_filters: [g, r, i]
+  filter_slots: 4
+  bright_moon_filters: [B, V, R, I]
+  dark_moon_filters: [B, V, R, I]
 seeing:
   # Cerro Tololo's seeing is Cerro Pachon's (the defaults); the 1-m delivers ~1.5-2 arcsec: a system term of
   # 1.2 arcsec at zenith added in quadrature (assumed), no LSST-specific scalings.
@@ -64,15 +74,16 @@ seeing:
   eff_scale: 1.0
   atm_scale: 1.0
 footprint:
-  # The SMC: every field, g r i alike.
+  # The SMC: the disc the fields tile (2.5 deg around the centre the grid was built on, plus half a field),
+  # every field B V R I alike (one weight per band, in band_names' order).
   regions:
     - {name: SMC, dec_min_deg: -90.0, dec_max_deg: -60.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
-       weights: [0.0, 1.0, 1.0, 1.0, 0.0, 0.0]}
+       weights: [1.0, 1.0, 1.0, 1.0], discs: [{ra_deg: 13.1867, dec_deg: -72.8286, radius_deg: 2.75}]}
   dd_fields: []
 scheduler:
   # Each field once a night in each band at most; no pairs (a monitoring cadence of nights).
   regions:
-    - {region: SMC, nightly_cap: 3, pairs: false, no_uy: false, no_uy_second_visit: false}
+    - {region: SMC, nightly_cap: 4, pairs: false, no_uy: false, no_uy_second_visit: false}
   airmass_max: 2.0
   dither: false
   dither_radius_deg: 0.1

@@ -36,6 +36,9 @@ camera:
   # shadows about a quarter of it (assumed 0.25, from the camera's size against the beam; D20).
   aperture_m: 1.22
   obstructed_fraction: 0.25
+# Three bands, LSST letters in the LSST's slots: the database is the one the LSST's six restricted to g r i
+# would give, and nothing names u, z or y.
+band_names: [g, r, i]
 bands:
   # ZTF g, r, i (B19). Throughput: atmosphere at zenith x corrector (2 coated surfaces, 0.96) x aluminium
   # primary (0.88) x window and flattener (0.95) x filter (0.95) x CCD QE (e2v CCD231-C6, standard silicon:
@@ -45,7 +48,7 @@ bands:
   # atmosphere's transmission at zenith is 10^(-0.4 k): g 0.83, r 0.87, i 0.91, inside the throughputs.
   # Dark zenith sky: the LSST's (Cerro Pachon) 0.4 mag brighter, Palomar's light pollution (Garstang 1989,
   # PASP 101:306: Palomar V ~21.2 against Pachon's 21.6, assumed the same in every band). One 30 s exposure
-  # a visit (B19). u, z and y are never loaded (observatory filters below).
+  # a visit (B19).
   g: {throughput: 0.50, band_nm: [410.0, 555.0], k_atm: 0.20, m_dark: 21.85, exposure_s: 30.0, nexp: 1}
   r: {throughput: 0.61, band_nm: [560.0, 730.0], k_atm: 0.15, m_dark: 20.80, exposure_s: 30.0, nexp: 1}
   i: {throughput: 0.50, band_nm: [700.0, 870.0], k_atm: 0.10, m_dark: 20.06, exposure_s: 30.0, nexp: 1}
@@ -95,7 +98,7 @@ footprint:
   # wide-survey figures apply. No deep drilling fields.
   regions:
     - {name: WFD, dec_min_deg: -32.0, dec_max_deg: 90.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
-       weights: [0.0, 1.0, 1.0, 0.2, 0.0, 0.0]}
+       weights: [1.0, 1.0, 0.2]}
   dd_fields: []
 scheduler:
   constraints: [airmass_horizon, clouds, moon_avoidance, loaded_filter, footprint, quality, night_cap,

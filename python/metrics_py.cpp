@@ -17,7 +17,7 @@ void add_metrics(py::module_& m) {
         {
           py::gil_scoped_release release;
           const metrics::MetricsParams p = io::metrics_params_from(c, nside);
-          const metrics::VisitTable t = io::read_visit_table(path, {skip_bad_rows});
+          const metrics::VisitTable t = io::read_visit_table(path, {skip_bad_rows, p.band_names});
           j = metrics::to_json(metrics::compute_metrics(t, p));
           j["skipped_rows"] = t.skipped_rows;
           if (paper) j["paper"] = metrics::paper_comparison(j);

@@ -124,7 +124,8 @@ class PyBasisFunction final : public scheduler::BasisFunction {
     for (std::size_t i = 0; i < pairs.size(); ++i) {
       if (!std::isfinite(v[i]))
         throw Error(fmt::format("basis function '{}' returned {} for pair {} (cell {}, band {})", name_, v[i],
-                                i, ctx.cell_of(pairs[i]), sky::kBandNames[ctx.band_of(pairs[i])]));
+                                i, ctx.cell_of(pairs[i]),
+                                ctx.model->observatory->params().band_names[ctx.band_of(pairs[i])]));
       out[i] = sign_ * v[i];
     }
   }
@@ -344,8 +345,9 @@ void add_plugins(py::module_& m) {
             d["alt_rad"] = t.alt_rad;
             d["az_rad"] = t.az_rad;
             d["cumaz_rad"] = t.cumaz_rad;
-            d["band"] =
-                t.band >= 0 ? py::object(py::str(std::string(1, sky::kBandNames[t.band]))) : py::none();
+            d["band"] = t.band >= 0
+                            ? py::object(py::str(c.ctx().model->observatory->params().band_names.str(t.band)))
+                            : py::none();
             return d;
           },
           "dict: the telescope's state: alt_rad, az_rad, cumaz_rad (cable wrap), band in the beam (or None)");

@@ -53,7 +53,7 @@ py::dict summary_dict(const sim::Summary& s) {
   d["visits"] = s.visits;
   py::dict bands;
   for (int b = 0; b < sky::kNumBands; ++b)
-    bands[py::str(std::string(1, sky::kBandNames[b]))] = s.band_visits[b];
+    if (s.band_names.present(b)) bands[py::str(s.band_names.str(b))] = s.band_visits[b];
   d["visits_per_band"] = bands;
   d["nights"] = s.nights;
   d["nights_observed"] = s.nights_observed;
@@ -70,7 +70,8 @@ py::dict summary_dict(const sim::Summary& s) {
   for (std::size_t r = 0; r < s.region_names.size(); ++r) {
     py::dict reg, share, target;
     for (int b = 0; b < sky::kNumBands; ++b) {
-      const std::string band(1, sky::kBandNames[b]);
+      if (!s.band_names.present(b)) continue;
+      const std::string band = s.band_names.str(b);
       share[py::str(band)] = s.band_share(static_cast<int>(r), b);
       target[py::str(band)] = s.band_share_target(static_cast<int>(r), b);
     }

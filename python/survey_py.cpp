@@ -25,8 +25,8 @@
 namespace fbsched::python {
 namespace {
 
-std::string band_name(int b) {
-  return b >= 0 && b < sky::kNumBands ? std::string(1, sky::kBandNames[b]) : std::string();
+std::string band_name(int b, const sky::BandNames& names) {
+  return b >= 0 && b < sky::kNumBands ? names.str(b) : std::string();
 }
 
 // One decision, as the scheduler made it, with its explanation.
@@ -35,6 +35,7 @@ struct PyDecision {
   double mjd = 0.0;
   int night = 0;
   std::shared_ptr<const std::vector<std::string>> bf_names, constraint_names;
+  sky::BandNames band_names;
 
   py::dict explanation() const {
     py::dict e;
@@ -57,7 +58,7 @@ struct PyDecision {
     for (const scheduler::Candidate& c : x.candidates) {
       py::dict cd;
       cd["cell"] = c.cell;
-      cd["band"] = band_name(c.band);
+      cd["band"] = band_name(c.band, band_names);
       cd["cost"] = c.cost;
       py::list p;
       for (float v : c.phi) p.append(v);
@@ -115,7 +116,8 @@ class Survey {
         close_night();
         continue;
       }
-      decision_ = PyDecision{std::move(d), sim_->now_mjd(), night_, bf_names_, constraint_names_};
+      decision_ = PyDecision{std::move(d), sim_->now_mjd(),   night_,
+                             bf_names_,    constraint_names_, model_->observatory.params().band_names};
       pending_ = true;
       return py::cast(decision_);
     }
@@ -323,7 +325,7 @@ class Survey {
     d["alt_deg"] = astro::rad2deg(t.alt_rad);
     d["az_deg"] = astro::rad2deg(t.az_rad);
     d["cum_az_deg"] = astro::rad2deg(t.cumaz_rad);
-    d["band"] = band_name(t.band);
+    d["band"] = band_name(t.band, model_->observatory.params().band_names);
     return d;
   }
 
@@ -384,7 +386,8 @@ void add_survey(py::module_& m) {
       .def_property_readonly(
           "cell", [](const PyDecision& d) { return d.d.cell; }, "the sky cell (HEALPix ring index)")
       .def_property_readonly(
-          "band", [](const PyDecision& d) { return band_name(d.d.band); }, "u g r i z y, or ''")
+          "band", [](const PyDecision& d) { return band_name(d.d.band, d.band_names); },
+          "the band's name (u g r i z y for the LSST), or ''")
       .def_property_readonly(
           "ra_deg", [](const PyDecision& d) { return astro::rad2deg(d.d.ra_rad); },
           "float: the pointing's right ascension, ICRS, deg")
@@ -411,7 +414,8 @@ void add_survey(py::module_& m) {
           "constraint), feasible, candidates (the next best with explain=K)")
       .def("__repr__", [](const PyDecision& d) {
         return d.d.ok() ? fmt::format("<fbsched.Decision {} cell {} band {} at MJD {:.5f}>",
-                                      scheduler::kind_name(d.d.kind), d.d.cell, band_name(d.d.band), d.mjd)
+                                      scheduler::kind_name(d.d.kind), d.d.cell,
+                                      band_name(d.d.band, d.band_names), d.mjd)
                         : fmt::format("<fbsched.Decision none at MJD {:.5f}: {}>", d.mjd, d.d.why_none);
       });
 

@@ -28,18 +28,21 @@ void run_footprint(const GlobalOptions& g, const FootprintArgs& a) {
   const double cell_deg2 = 4.0 * 180.0 * 180.0 / M_PI / grid.size();
   fmt::print("footprint on HEALPix nside {} ({} cells of {:.3f} deg2){}\n", nside, grid.size(), cell_deg2,
              fp.spec().map.nside ? fmt::format("; weights from the map {}", fp.spec().map.source) : "");
-  fmt::print("{:<12} {:>8} {:>10}   weights u g r i z y\n", "region", "cells", "area deg2");
+  const sky::BandNames names = io::band_names_from(config);
+  fmt::print("{:<12} {:>8} {:>10}   weights {}\n", "region", "cells", "area deg2", names.list(" "));
   int in_any = 0;
   for (int r = 0; r < fp.num_regions(); ++r) {
     const int n = fp.num_cells_in(r);
     in_any += n;
     const auto& w = fp.region(r).weights;
-    fmt::print("{:<12} {:>8} {:>10.0f}   {:g} {:g} {:g} {:g} {:g} {:g}\n", fp.region(r).name, n,
-               n * cell_deg2, w[0], w[1], w[2], w[3], w[4], w[5]);
+    std::string ws;
+    for (int b = 0; b < sky::kNumBands; ++b)
+      if (names.present(b)) ws += fmt::format("{}{:g}", ws.empty() ? "" : " ", w[b]);
+    fmt::print("{:<12} {:>8} {:>10.0f}   {}\n", fp.region(r).name, n, n * cell_deg2, ws);
   }
   fmt::print("{:<12} {:>8} {:>10.0f}\n", "(none)", grid.size() - in_any, (grid.size() - in_any) * cell_deg2);
   if (!a.out.empty()) {
-    io::write_footprint_map(a.out, fp, grid);
+    io::write_footprint_map(a.out, fp, grid, io::band_names_from(config));
     fmt::print("wrote {}\n", a.out);
   }
 }

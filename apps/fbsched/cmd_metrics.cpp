@@ -70,7 +70,7 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
   row("open-shutter fraction", [](const auto& j) { return j["open_shutter_fraction"]; });
   row("median airmass", [](const auto& j) { return j["median_airmass"]; });
   row("median FWHMeff (arcsec)", [](const auto& j) { return j["median_fwhm_eff"]; });
-  for (char b : sky::kBandNames) {
+  for (char b : metrics::band_letters(runs[0])) {
     const std::string k(1, b);
     if (!survey_band(runs, k)) continue;
     row(k + " visits", [k](const auto& j) { return j["bands"][k]["visits"]; });
@@ -105,7 +105,7 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
     row("DD " + f + " bands with visits", [f](const auto& j) {
       if (!j["dd_visits"].contains(f)) return nlohmann::json(nullptr);
       int bands = 0;
-      for (char b : sky::kBandNames) bands += j["dd_visits"][f][std::string(1, b)].template get<long>() > 0;
+      for (char b : metrics::band_letters(j)) bands += j["dd_visits"][f].value(std::string(1, b), 0L) > 0;
       return nlohmann::json(bands);
     });
   }
@@ -162,7 +162,7 @@ void print_tables(const std::vector<nlohmann::json>& runs, const std::vector<std
   for (auto it = runs[0]["regions"].begin(); it != runs[0]["regions"].end(); ++it) {
     const std::string r = it.key();
     if (!region_has_cells(runs, r)) continue;
-    for (char b : sky::kBandNames) {
+    for (char b : metrics::band_letters(runs[0])) {
       const std::string k(1, b);
       if (!survey_band(runs, k)) continue;
       row(r + " " + k + " median", [&, r, k](const auto& j) { return region(j, r, k, "coadd_median"); });
@@ -219,7 +219,7 @@ void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
   const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
   std::vector<nlohmann::json> runs;
   for (const auto& db : a.dbs) {
-    const metrics::VisitTable t = io::read_visit_table(db, {a.skip_bad_rows});
+    const metrics::VisitTable t = io::read_visit_table(db, {a.skip_bad_rows, p.band_names});
     if (t.skipped_rows > 0)
       fmt::print(stderr, "fbsched: warning: {}: skipped {} bad rows (first: {})\n", db, t.skipped_rows,
                  t.first_skipped);

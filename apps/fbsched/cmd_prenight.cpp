@@ -53,11 +53,11 @@ void run_prenight(const GlobalOptions& g, const PrenightArgs& a) {
   fmt::print("visits median {:.0f} (10-90%: {:.0f} to {:.0f}), filter changes median {:.0f}\n",
              f.visits_median, f.visits_p10, f.visits_p90, f.filter_changes_median);
   fmt::print("hour (UTC)  ");
-  for (char b : sky::kBandNames) fmt::print("{:>6}", b);
+  for (char b : f.band_names.list("")) fmt::print("{:>6}", b);
   fmt::print("   expected visits (probability of any)\n");
   for (const auto& h : j["hours"]) {
     fmt::print("{:>10}  ", h["start_utc"].get<std::string>());
-    for (char b : sky::kBandNames) {
+    for (char b : f.band_names.list("")) {
       const std::string k(1, b);
       fmt::print("{:>6}", h["expected_visits"][k].get<double>() >= 0.05
                               ? fmt::format("{:.0f}", h["expected_visits"][k].get<double>())

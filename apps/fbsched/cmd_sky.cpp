@@ -34,6 +34,7 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
   if (!(a.ra_deg >= 0.0 && a.ra_deg < 360.0))
     throw Error(fmt::format("--ra {} is out of range [0, 360)", a.ra_deg));
   const sky::ConditionsParams params = io::conditions_params_from(config);
+  const sky::BandNames names = io::band_names_from(config);
   // A one-cell grid: conditions at the requested point only.
   const sky::SkyGrid grid = sky::SkyGrid::fields({0}, {a.ra_deg}, {a.dec_deg});
   const sky::ConditionsModel model(grid, params);
@@ -70,13 +71,14 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
     j["dome_open"] = cloud < wx.params().clouds.close_fraction;
     if (daylight) j["note"] = "daylight: the Sun is above the sky model's range (+15 deg)";
     for (int b = 0; b < sky::kNumBands; ++b) {
+      if (!names.present(b)) continue;
       auto num = [&](double v) {
         return std::isfinite(v) && shown ? nlohmann::json(v) : nlohmann::json(nullptr);
       };
-      j["bands"][std::string(1, sky::kBandNames[b])] = {{"sky_mag", num(p.sky_mag[b])},
-                                                        {"fwhm_eff_arcsec", num(p.fwhm_eff_arcsec[b])},
-                                                        {"fwhm_geom_arcsec", num(p.fwhm_geom_arcsec[b])},
-                                                        {"m5", num(p.m5[b])}};
+      j["bands"][names.str(b)] = {{"sky_mag", num(p.sky_mag[b])},
+                                  {"fwhm_eff_arcsec", num(p.fwhm_eff_arcsec[b])},
+                                  {"fwhm_geom_arcsec", num(p.fwhm_geom_arcsec[b])},
+                                  {"m5", num(p.m5[b])}};
     }
     fmt::print("{}\n", j.dump(2));
     return;
@@ -95,12 +97,13 @@ void run_sky(const GlobalOptions& global, const SkyArgs& a) {
   fmt::print("{:<5} {:>12} {:>14} {:>15} {:>8}\n", "band", "sky (mag/\")", "FWHMeff (\")", "FWHMgeom (\")",
              "m5");
   for (int b = 0; b < sky::kNumBands; ++b) {
+    if (!names.present(b)) continue;
     if (!shown) {
-      fmt::print("{:<5} {:>12} {:>14} {:>15} {:>8}\n", sky::kBandNames[b], "-", "-", "-", "-");
+      fmt::print("{:<5} {:>12} {:>14} {:>15} {:>8}\n", names[b], "-", "-", "-", "-");
       continue;
     }
-    fmt::print("{:<5} {:>12.3f} {:>14.3f} {:>15.3f} {:>8.3f}\n", sky::kBandNames[b], p.sky_mag[b],
-               p.fwhm_eff_arcsec[b], p.fwhm_geom_arcsec[b], p.m5[b]);
+    fmt::print("{:<5} {:>12.3f} {:>14.3f} {:>15.3f} {:>8.3f}\n", names[b], p.sky_mag[b], p.fwhm_eff_arcsec[b],
+               p.fwhm_geom_arcsec[b], p.m5[b]);
   }
   if (!(p.alt_rad > 0.0))
     fmt::print("(target below the horizon)\n");

@@ -22,16 +22,22 @@ struct SlewArgs {
   std::string csv_path;
   std::string dome;  // empty: from the configuration
   double speed_scale_percent = NAN;
-  std::string loaded = "ugrizy";
+  std::string loaded;  // empty: every band of the telescope
 };
 
 // --loaded: distinct band letters, at most six (the default: every filter reachable, whatever the
 // configured carousel holds, as the slew table of REFERENCE.md section 4 assumes).
-observatory::BandMask parse_bands(const std::string& text) {
+observatory::BandMask parse_bands(const std::string& text, const sky::BandNames& names) {
   if (text.empty()) throw Error("--loaded: no filter given");
   observatory::BandMask m = 0;
   for (char ch : text) {
-    const auto bit = static_cast<observatory::BandMask>(1u << sky::band_index(sky::band_from_name({ch})));
+    int b = -1;
+    try {
+      b = names.index(ch);
+    } catch (const Error& e) {
+      throw Error(fmt::format("--loaded '{}': {}", text, e.what()));
+    }
+    const auto bit = static_cast<observatory::BandMask>(1u << b);
     if (m & bit) throw Error(fmt::format("--loaded '{}': filter {} given twice", text, ch));
     m |= bit;
   }
@@ -45,7 +51,8 @@ void run_slew(const GlobalOptions& global, const SlewArgs& a) {
     params.dome_model = a.dome == "full" ? observatory::DomeModel::full : observatory::DomeModel::lax;
   if (!std::isnan(a.speed_scale_percent)) params.speed_scale_percent = a.speed_scale_percent;
   const observatory::Observatory obs(params);
-  const observatory::BandMask loaded = parse_bands(a.loaded);
+  const observatory::BandMask loaded =
+      parse_bands(a.loaded.empty() ? params.band_names.list("") : a.loaded, params.band_names);
 
   const util::CsvTable t = util::read_csv(a.csv_path);
   const int c_alt1 = t.column("alt1_deg"), c_az1 = t.column("az1_deg"), c_b1 = t.column("band1");
@@ -54,7 +61,7 @@ void run_slew(const GlobalOptions& global, const SlewArgs& a) {
 
   auto band_of = [&](std::size_t r, int c) {
     try {
-      return sky::band_index(sky::band_from_name(t.rows[r][c]));
+      return params.band_names.index(t.rows[r][c]);
     } catch (const Error&) {
       t.fail_row(r, fmt::format("unknown band '{}' in column {}", t.rows[r][c], t.header[c]));
     }
@@ -135,7 +142,7 @@ void add_slew_command(CLI::App& app, const GlobalOptions& global) {
           },
           "PERCENT"));
   cmd->add_option("--loaded", args->loaded,
-                  "Filters in the camera (default all six; band1 is always loaded)");
+                  "Filters in the camera (default: every band of the telescope; band1 is always loaded)");
   cmd->callback([&global, args] { run_slew(global, *args); });
 }
 

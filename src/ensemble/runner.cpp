@@ -192,8 +192,9 @@ std::vector<Realisation> Runner::run(int rank, int ranks) {
   util::parallel_map(static_cast<int>(live.size()), o_.threads, [&](int j) {
     const Live& l = live[static_cast<std::size_t>(j)];
     const Strategy& s = strategies_[l.strategy];
-    const metrics::SurveyMetrics m = metrics::compute_metrics(
-        io::read_visit_table(l.db), io::metrics_params_from(s.config, o_.metrics_nside));
+    const metrics::MetricsParams p = io::metrics_params_from(s.config, o_.metrics_nside);
+    const metrics::SurveyMetrics m =
+        metrics::compute_metrics(io::read_visit_table(l.db, {false, p.band_names}), p);
     Realisation& r = fresh[static_cast<std::size_t>(j)];
     r.label = s.label;
     r.seed = l.seed;

@@ -321,9 +321,25 @@ Config Config::from_file(const std::string& path) {
   return c;
 }
 
+void Config::add_band_schemas(const YAML::Node& user) {
+  // A band the telescope names (band_names) that is not one of the LSST's six has no default: its entry under
+  // bands takes every key, none set, and is read as given (io::bands_from says what it needs).
+  const YAML::Node names = user["band_names"] ? user["band_names"] : tree_["band_names"];
+  if (!names.IsSequence()) return;  // refused as the wrong kind by the merge
+  YAML::Node bands = tree_["bands"];
+  for (const auto& n : names) {
+    const YAML::Node& known = bands;
+    if (!n.IsScalar() || known[n.Scalar()]) continue;
+    YAML::Node entry(YAML::NodeType::Map);
+    for (const auto& kv : known["g"]) entry[kv.first.as<std::string>()] = YAML::Node(YAML::NodeType::Null);
+    bands[n.Scalar()] = entry;
+  }
+}
+
 void Config::merge(const YAML::Node& user, const std::string& source) {
   if (!user.IsMap()) throw Error(fmt::format("config file {}: the top level must be a mapping", source));
   check_strict(user, "", source);
+  add_band_schemas(user);
   tree_ = merge_node(tree_, user, "", source, origin_);
   origin_.erase("");
 }
@@ -346,6 +362,49 @@ std::vector<std::pair<std::string, std::string>> Config::flatten() const {
   std::vector<std::pair<std::string, std::string>> out;
   flatten_into(tree_, "", out);
   return out;
+}
+
+namespace {
+// The node at a key path of a tree ("a.b[2].c"); an invalid node where there is none.
+YAML::Node node_at(const YAML::Node& root, const std::string& path) {
+  YAML::Node n = YAML::Clone(root);
+  std::size_t pos = 0;
+  while (pos < path.size()) {
+    std::size_t end = path.find_first_of(".[", pos);
+    if (end == std::string::npos) end = path.size();
+    if (end > pos) {
+      const std::string key = path.substr(pos, end - pos);
+      if (!n.IsMap() || !n[key]) return YAML::Node(YAML::NodeType::Undefined);
+      n = n[key];
+    }
+    pos = end;
+    if (pos < path.size() && path[pos] == '[') {
+      const std::size_t close = path.find(']', pos);
+      if (close == std::string::npos) return YAML::Node(YAML::NodeType::Undefined);
+      const std::size_t i = std::stoul(path.substr(pos + 1, close - pos - 1));
+      if (!n.IsSequence() || i >= n.size()) return YAML::Node(YAML::NodeType::Undefined);
+      n = n[i];
+      pos = close + 1;
+    }
+    if (pos < path.size() && path[pos] == '.') ++pos;
+  }
+  return n;
+}
+
+std::string emitted(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetMapFormat(YAML::Flow);
+  e.SetSeqFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+}  // namespace
+
+bool Config::is_builtin(const std::string& path) const {
+  if (origin(path).empty()) return true;
+  static const Config defaults;
+  const YAML::Node mine = node_at(tree_, path), builtin = node_at(defaults.tree_, path);
+  return mine.IsDefined() && builtin.IsDefined() && emitted(mine) == emitted(builtin);
 }
 
 std::string Config::origin(const std::string& path) const {

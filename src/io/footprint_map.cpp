@@ -84,8 +84,9 @@ class CapturedStderr {
   int saved_ = -1;
 };
 
-sky::WeightMap read_fits(const std::string& path) {
+sky::WeightMap read_fits(const std::string& path, const sky::BandNames& names) {
   sky::WeightMap m;
+  m.band_names = names;
   m.source = path;
   CapturedStderr quiet;
   try {
@@ -94,7 +95,8 @@ sky::WeightMap read_fits(const std::string& path) {
     in.goto_hdu(2);
     if (in.ncols() < sky::kNumBands)
       throw Error(
-          fmt::format("footprint map {}: {} columns, expected one per band (u g r i z y)", path, in.ncols()));
+          fmt::format("footprint map {}: {} columns, expected one per band slot ({}, then any absent slots)",
+                      path, in.ncols(), names.list(" ")));
     for (int b = 0; b < sky::kNumBands; ++b) {
       Healpix_Map<double> map;
       read_Healpix_map_from_fits(in, map, b + 1);
@@ -119,11 +121,12 @@ sky::WeightMap read_fits(const std::string& path) {
   return m;
 }
 
-sky::WeightMap read_csv_map(const std::string& path) {
+sky::WeightMap read_csv_map(const std::string& path, const sky::BandNames& names) {
   const util::CsvTable t = util::read_csv(path);
   const int hpid = t.column("hpid");
   int col[sky::kNumBands];
-  for (int b = 0; b < sky::kNumBands; ++b) col[b] = t.column(std::string(1, sky::kBandNames[b]));
+  // A column per band of the telescope, by its name; an absent slot weighs nothing.
+  for (int b = 0; b < sky::kNumBands; ++b) col[b] = names.present(b) ? t.column(names.str(b)) : -1;
   const int nside = nside_of(t.rows.size());
   if (nside == 0)
     throw Error(
@@ -133,6 +136,7 @@ sky::WeightMap read_csv_map(const std::string& path) {
   sky::WeightMap m;
   m.source = path;
   m.nside = nside;
+  m.band_names = names;
   for (auto& band : m.weights) band.assign(t.rows.size(), NAN);
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const double id = t.number(r, hpid);
@@ -141,10 +145,9 @@ sky::WeightMap read_csv_map(const std::string& path) {
     const auto p = static_cast<std::size_t>(id);
     if (!std::isnan(m.weights[0][p])) t.fail_row(r, fmt::format("pixel {} given twice", p));
     for (int b = 0; b < sky::kNumBands; ++b) {
-      const double w = t.number(r, col[b]);
+      const double w = col[b] < 0 ? 0.0 : t.number(r, col[b]);
       if (!(w >= 0.0 && std::isfinite(w)))
-        t.fail_row(
-            r, fmt::format("band {} weight {} is not a finite non-negative number", sky::kBandNames[b], w));
+        t.fail_row(r, fmt::format("band {} weight {} is not a finite non-negative number", names.str(b), w));
       m.weights[b][p] = w;
     }
   }
@@ -218,17 +221,18 @@ ProbabilityMap read_probability_map(const std::string& path) {
   return m;
 }
 
-sky::WeightMap read_footprint_map(const std::string& path) {
+sky::WeightMap read_footprint_map(const std::string& path, const sky::BandNames& names) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(fmt::format("footprint map {}: no such file", path));
-  sky::WeightMap m = is_fits(path) ? read_fits(path) : read_csv_map(path);
+  sky::WeightMap m = is_fits(path) ? read_fits(path, names) : read_csv_map(path, names);
   if (static_cast<std::size_t>(m.weights[0].size()) > limits::kMaxGridCells * 64)
     throw Error(fmt::format("footprint map {}: nside {} is larger than this tool reads", path, m.nside));
   return m;
 }
 
-void write_footprint_map(const std::string& path, const sky::Footprint& footprint, const sky::SkyGrid& grid) {
+void write_footprint_map(const std::string& path, const sky::Footprint& footprint, const sky::SkyGrid& grid,
+                         const sky::BandNames& names) {
   if (!grid.is_healpix()) throw Error("a footprint map is written on a HEALPix grid (grid.type healpix)");
   {
     const std::filesystem::path parent = std::filesystem::path(path).parent_path();
@@ -239,12 +243,13 @@ void write_footprint_map(const std::string& path, const sky::Footprint& footprin
   const int n = grid.size();
   if (!is_fits(path)) {
     std::string text = "# fbsched footprint map: target weight per band, HEALPix RING order\nhpid";
-    for (char b : sky::kBandNames) text += fmt::format(",{}", b);
+    for (int b = 0; b < sky::kNumBands; ++b)
+      if (names.present(b)) text += fmt::format(",{}", names[b]);
     text += "\n";
     for (int c = 0; c < n; ++c) {
       text += std::to_string(c);
       for (int b = 0; b < sky::kNumBands; ++b)
-        text += fmt::format(",{}", footprint.weight(c, static_cast<sky::Band>(b)));
+        if (names.present(b)) text += fmt::format(",{}", footprint.weight(c, static_cast<sky::Band>(b)));
       text += "\n";
     }
     util::write_file_atomically(path, text);
@@ -263,9 +268,10 @@ void write_footprint_map(const std::string& path, const sky::Footprint& footprin
     fitshandle out;
     out.create(tmp.string());
     const Healpix_Base base(grid.nside(), RING, SET_NSIDE);
-    arr<std::string> names(sky::kNumBands);
-    for (int b = 0; b < sky::kNumBands; ++b) names[b] = std::string(1, sky::kBandNames[b]);
-    prepare_Healpix_fitsmap(out, base, PLANCK_FLOAT64, names);
+    arr<std::string> columns(sky::kNumBands);
+    for (int b = 0; b < sky::kNumBands; ++b)
+      columns[b] = names.present(b) ? names.str(b) : std::string(1, sky::kBandNames[b]);
+    prepare_Healpix_fitsmap(out, base, PLANCK_FLOAT64, columns);
     for (int b = 0; b < sky::kNumBands; ++b) {
       std::vector<double> v(n);
       for (int c = 0; c < n; ++c) v[c] = footprint.weight(c, static_cast<sky::Band>(b));

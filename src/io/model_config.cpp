@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "fbsched/astro/ephemeris.hpp"
 #include "fbsched/astro/frame.hpp"
@@ -89,21 +90,75 @@ sky::FieldOfView field_of_view_from(const Config& c) {
   return f;
 }
 
+sky::BandNames band_names_from(const Config& c) {
+  const ConfigView root = c.root();
+  try {
+    return sky::BandNames::from(root.texts("band_names"));
+  } catch (const Error& e) {
+    root.fail("band_names", e.what());
+  }
+}
+
+int band_of(const ConfigView& v, const std::string& key, const std::string& name) {
+  try {
+    return band_names_from(v.config()).index(name);
+  } catch (const Error& e) {
+    v.fail(key, e.what());
+  }
+}
+
+// A band of a list: its slot, or none for one of the LSST's bands that this telescope does not have in a
+// list the user did not set (the built-in programmes name u g r i z y: a telescope of other bands keeps of
+// them what it can take). In a list the user set, a band the telescope lacks is an error.
+// builtin: the list (or the programme holding it) is the built-in one.
+std::optional<int> band_in_list(const ConfigView& v, const std::string& key, const std::string& name,
+                                bool builtin) {
+  const sky::BandNames names = band_names_from(v.config());
+  if (name.size() == 1 && names.find(name[0]) >= 0) return names.index(name[0]);
+  if (name.size() == 1 && sky::BandNames().find(name[0]) >= 0 && builtin) return std::nullopt;
+  return band_of(v, key, name);
+}
+
 sky::BandTable bands_from(const Config& c) {
   const ConfigView bands = c["bands"];
+  const sky::BandNames names = band_names_from(c);
   sky::BandTable t{};
   for (int b = 0; b < sky::kNumBands; ++b) {
-    const ConfigView v = bands[std::string(1, sky::kBandNames[b])];
+    // An absent slot keeps the LSST band's values (never loaded, but every per-band array stays valid).
+    const std::string key = names.present(b) ? names.str(b) : std::string(1, sky::kBandNames[b]);
+    const ConfigView v = bands[key];
     sky::BandParams& p = t[b];
-    p.cm = v.number("cm", 10.0, 40.0);
-    p.dcm_inf = v.number("dcm_inf", 0.0, 5.0);
+    const bool own = sky::BandNames().find(key[0]) < 0;  // not an LSST band: no default to fall back on
+    if (own) {
+      for (const char* need : {"lambda_eff_nm", "m_dark", "k_atm"})
+        if (!v.given(need))
+          v.fail(need, fmt::format("band {} is not one of the LSST's: give its {}", key, need));
+      if (!v.given("zeropoint_mag") && !v.given("throughput") && !(v.given("cm") && v.given("dcm_inf")))
+        v.fail("cm",
+               fmt::format("band {} is not one of the LSST's: give its cm and dcm_inf, zeropoint_mag, or "
+                           "throughput and band_nm",
+                           key));
+    }
+    p.lambda_eff_nm = v.number("lambda_eff_nm", 100.0, 3000.0);
+    // The LSST band nearest in wavelength: the moonlight colour and twilight fit a band of its own does not
+    // give.
+    std::string nearest = "g";
+    if (own) {
+      double best = INFINITY;
+      for (char l : sky::kBandNames) {
+        const double d = std::abs(bands[std::string(1, l)].number("lambda_eff_nm") - p.lambda_eff_nm);
+        if (d < best) best = d, nearest = std::string(1, l);
+      }
+    }
+    const ConfigView fallback = own ? bands[nearest] : v;
+    p.cm = v.given("cm") ? v.number("cm", 10.0, 40.0) : 0.0;
+    p.dcm_inf = v.given("dcm_inf") ? v.number("dcm_inf", 0.0, 5.0) : 0.0;
     p.k_atm = v.number("k_atm", 0.0, 5.0);
     p.m_dark = v.number("m_dark", 10.0, 30.0);
-    p.lambda_eff_nm = v.number("lambda_eff_nm", 100.0, 3000.0);
-    p.exposure_s = v.number("exposure_s", 0.1, 3600.0);
-    p.nexp = v.integer("nexp", 1, 100);
-    p.moon_colour = v.number("moon_colour", 0.0, 100.0);
-    const auto tw = v.numbers("twilight", 4);
+    p.exposure_s = (v.given("exposure_s") ? v : fallback).number("exposure_s", 0.1, 3600.0);
+    p.nexp = (v.given("nexp") ? v : fallback).integer("nexp", 1, 100);
+    p.moon_colour = (v.given("moon_colour") ? v : fallback).number("moon_colour", 0.0, 100.0);
+    const auto tw = (v.given("twilight") ? v : fallback).numbers("twilight", 4);
     for (int k = 0; k < 4; ++k) p.twilight[k] = tw[k];
     // A zero point instead of the fitted coefficients: Cm and dCm_inf follow from it and the detector.
     if (v.given("zeropoint_mag") || v.given("throughput")) {
@@ -228,10 +283,24 @@ sky::FootprintSpec footprint_from(const Config& c) {
       for (const ConfigView& d : r.items("discs", {"ra_deg", "dec_deg", "radius_deg"}))
         rule.discs.push_back({d.number("ra_deg", 0.0, 360.0), d.number("dec_deg", -90.0, 90.0),
                               d.number("radius_deg", 0.0, 180.0)});
-    const auto w = r.numbers("weights", sky::kNumBands);
-    for (int b = 0; b < sky::kNumBands; ++b) {
-      if (w[b] < 0.0) r.fail("weights", "weights must not be negative");
-      rule.weights[b] = w[b];
+    // One weight per band, in band_names' order (u g r i z y for the LSST); a slot the telescope does not
+    // have weighs nothing.
+    const std::vector<std::string> order = c.root().texts("band_names");
+    const sky::BandNames names = band_names_from(c);
+    // The built-in regions (a key the user did not set) weigh u g r i z y: a telescope of LSST bands keeps
+    // the weights of those it has.
+    const bool lsst_default = order.size() != sky::kNumBands && c.is_builtin(r.path() + ".weights") &&
+                              r.is_list("weights") && r.numbers("weights", 0).size() == sky::kNumBands;
+    const auto w = r.numbers("weights", lsst_default ? sky::kNumBands : order.size());
+    rule.weights.fill(0.0);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const int lsst = sky::BandNames().find(order[k][0]);
+      if (lsst_default && lsst < 0)
+        r.fail("weights", fmt::format("the built-in weights are for u g r i z y: give one per band of {}",
+                                      names.list()));
+      const double x = lsst_default ? w[lsst] : w[k];
+      if (x < 0.0) r.fail("weights", "weights must not be negative");
+      rule.weights[names.index(order[k])] = x;
     }
     // Several rules of one region (their union) carry the region's one set of weights.
     if (const auto known = weights_of.find(rule.name);
@@ -248,7 +317,8 @@ sky::FootprintSpec footprint_from(const Config& c) {
         {d.text("name"), d.number("ra_deg", -360.0, 360.0), d.number("dec_deg", -90.0, 90.0)});
   }
   spec.fov_radius_deg = fov_radius_deg_from(c);
-  if (const std::string map = f.text("map"); !map.empty()) spec.map = read_footprint_map(map);
+  if (const std::string map = f.text("map"); !map.empty())
+    spec.map = read_footprint_map(map, band_names_from(c));
   spec.validate();
   return spec;
 }
@@ -324,15 +394,17 @@ observatory::AxisLimits axis_from(const ConfigView& v, bool jerk) {
 observatory::BandMask band_set_from(const ConfigView& v, const std::string& key) {
   observatory::BandMask m = 0;
   for (const std::string& name : v.texts(key)) {
-    int b = -1;
-    try {
-      b = sky::band_index(sky::band_from_name(name));
-    } catch (const Error& e) {
-      v.fail(key, e.what());
-    }
+    const std::optional<int> slot = band_in_list(v, key, name, v.config().is_builtin(v.path() + "." + key));
+    if (!slot) continue;
+    const int b = *slot;
     if (observatory::has_band(m, b)) v.fail(key, fmt::format("band {} is listed twice", name));
     m |= static_cast<observatory::BandMask>(1u << b);
   }
+  // The LSST's default set where the telescope has none of its bands: every band of the telescope.
+  const sky::BandNames names = band_names_from(v.config());
+  if (m == 0 && v.config().is_builtin(v.path() + "." + key))
+    for (int b = 0; b < sky::kNumBands; ++b)
+      if (names.present(b)) m |= static_cast<observatory::BandMask>(1u << b);
   if (m == 0) v.fail(key, "the filter set is empty");
   return m;
 }
@@ -378,6 +450,7 @@ observatory::ObservatoryParams observatory_params_from(const Config& c) {
   p.park_az_deg = o.number("park_azimuth_deg", p.cumaz_min_deg, p.cumaz_max_deg);
   p.filter_slots = o.integer("filter_slots", 1, sky::kNumBands);
   p.swap_illumination = o.number("swap_illumination", 0.0, 1.0);
+  p.band_names = band_names_from(c);
   p.bright_moon_filters = band_set_from(o, "bright_moon_filters");
   p.dark_moon_filters = band_set_from(o, "dark_moon_filters");
   for (const char* key : {"bright_moon_filters", "dark_moon_filters"}) {
@@ -407,15 +480,14 @@ void colour_pairs_from(const ConfigView& pc, scheduler::SchedulerParams& p) {
     pc.fail("weights", fmt::format("{} weights for {} band pairs", weights.size(), bands.size()));
   for (std::size_t k = 0; k < bands.size(); ++k) {
     const std::string& bp = bands[k];
-    if (bp.size() != 2 ||
-        std::string(sky::kBandNames.begin(), sky::kBandNames.end()).find(bp[0]) == std::string::npos ||
-        std::string(sky::kBandNames.begin(), sky::kBandNames.end()).find(bp[1]) == std::string::npos)
-      pc.fail("bands",
-              fmt::format("'{}' is not a band pair such as \"ug\" (first band, then its partner)", bp));
+    const sky::BandNames names = band_names_from(pc.config());
+    if (bp.size() != 2 || names.find(bp[0]) < 0 || names.find(bp[1]) < 0)
+      pc.fail("bands", fmt::format("'{}' is not a band pair (two of {}: the first band, then its partner)",
+                                   bp, names.list()));
     if (!(weights[k] > 0.0 && weights[k] <= 1e6))
       pc.fail("weights", fmt::format("{} is not a positive relative weight", weights[k]));
-    const int b1 = sky::band_index(sky::band_from_name(std::string(1, bp[0])));
-    const int b2 = sky::band_index(sky::band_from_name(std::string(1, bp[1])));
+    const int b1 = names.index(bp[0]);
+    const int b2 = names.index(bp[1]);
     if (p.pair_partner_weight[b1][b2] > 0.0f) pc.fail("bands", fmt::format("'{}' given twice", bp));
     p.pair_partner_weight[b1][b2] = static_cast<float>(weights[k]);
   }
@@ -445,14 +517,13 @@ sky::RollingParams rolling_from(const ConfigView& r, const sky::FootprintSpec& f
 std::vector<scheduler::DDStep> dd_sequence_from(const ConfigView& owner,
                                                 const std::string& key = "sequence") {
   std::vector<scheduler::DDStep> seq;
+  const bool builtin = owner.config().is_builtin(owner.path() + "." + key);
   for (const ConfigView& st : owner.items(key, {"band", "visits"})) {
     scheduler::DDStep step;
-    try {
-      step.band = sky::band_index(sky::band_from_name(st.text("band")));
-    } catch (const Error& e) {
-      st.fail("band", e.what());
-    }
+    const std::optional<int> band = band_in_list(st, "band", st.text("band"), builtin);
     step.visits = st.integer("visits", 1, 1000);
+    if (!band) continue;  // a default step in a band the telescope does not have
+    step.band = *band;
     for (const auto& other : seq)
       if (other.band == step.band) st.fail("band", "appears twice in the sequence");
     seq.push_back(step);
@@ -489,7 +560,7 @@ void dd_fields_from(const ConfigView& d, const sky::FootprintSpec& fp, scheduler
           for (const scheduler::DDStep& st : seq.steps) {
             if (used[st.band])
               q.fail("steps", fmt::format("band {} is in another sequence of this field",
-                                          sky::band_name(static_cast<sky::Band>(st.band))));
+                                          band_names_from(q.config())[st.band]));
             used[st.band] = true;
           }
           plan.sequences.push_back(std::move(seq));
@@ -522,12 +593,10 @@ void twilight_from(const ConfigView& t, scheduler::TwilightNearSunParams& tw) {
   tw.enabled = t.flag("enabled");
   tw.bands.clear();
   for (const std::string& name : t.texts("bands")) {
-    int b = -1;
-    try {
-      b = sky::band_index(sky::band_from_name(name));
-    } catch (const Error& e) {
-      t.fail("bands", e.what());
-    }
+    const std::optional<int> slot =
+        band_in_list(t, "bands", name, t.config().is_builtin(t.path() + ".bands"));
+    if (!slot) continue;
+    const int b = *slot;
     if (std::find(tw.bands.begin(), tw.bands.end(), b) != tw.bands.end())
       t.fail("bands", fmt::format("'{}' given twice", name));
     tw.bands.push_back(b);
@@ -553,6 +622,7 @@ scheduler::TooParams too_from(const Config& c) {
   scheduler::TooParams too;
   too.airmass_max = t.number("airmass_max", 1.0, 10.0);
   for (const ConfigView& q : t.items("sequences", {"name", "steps"})) {
+    const bool builtin = q.config().is_builtin(q.path());
     scheduler::TooSequence seq;
     seq.name = q.text("name");
     if (seq.name.empty() || seq.name.find_first_of(" \t\n|") != std::string::npos)
@@ -565,25 +635,28 @@ scheduler::TooParams too_from(const Config& c) {
       step.delay_h = st.number("delay_h", 0.0, 24.0 * 365.0);
       if (step.delay_h <= last_delay) st.fail("delay_h", "steps must come in increasing delay");
       last_delay = step.delay_h;
-      for (const std::string& b : st.texts("bands")) {
-        try {
-          step.bands.push_back(sky::band_index(sky::band_from_name(b)));
-        } catch (const Error& e) {
-          st.fail("bands", e.what());
-        }
+      // The step's bands, and which of the listed ones the telescope has (a default step keeps those).
+      const std::vector<std::string> listed = st.texts("bands");
+      std::vector<bool> kept;
+      for (const std::string& b : listed) {
+        const std::optional<int> slot = band_in_list(st, "bands", b, builtin);
+        kept.push_back(slot.has_value());
+        if (slot) step.bands.push_back(*slot);
       }
-      if (step.bands.empty()) st.fail("bands", "give at least one band");
+      if (listed.empty()) st.fail("bands", "give at least one band");
+      if (step.bands.empty()) continue;  // a default step in none of the telescope's bands
       for (std::size_t i = 0; i < step.bands.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
           if (step.bands[i] == step.bands[j]) st.fail("bands", "a band is given twice");
       // visits: one number for every band, or one per band (rubin's neutrino step: u 1, g 4, z 1). Up to
       // 1000 (rubin's lensed BNS case B: 180 visits in g).
       if (st.is_list("visits")) {
-        const std::vector<double> v = st.numbers("visits", step.bands.size());
-        for (double x : v) {
+        const std::vector<double> v = st.numbers("visits", listed.size());
+        for (std::size_t i = 0; i < v.size(); ++i) {
+          const double x = v[i];
           if (!(x >= 1.0 && x <= 1000.0 && x == std::floor(x)))
             st.fail("visits", fmt::format("{} is not a whole number of visits in [1, 1000]", x));
-          step.visits.push_back(static_cast<int>(x));
+          if (kept[i]) step.visits.push_back(static_cast<int>(x));
         }
       } else {
         step.visits.assign(step.bands.size(), st.integer("visits", 1, 1000));
@@ -591,7 +664,11 @@ scheduler::TooParams too_from(const Config& c) {
       step.exposure_s = st.number("exposure_s", 1.0, 3600.0);
       seq.steps.push_back(std::move(step));
     }
-    if (seq.steps.empty()) q.fail("steps", "give at least one step");
+    if (seq.steps.empty()) {
+      // A default sequence none of whose bands the telescope has is not offered.
+      if (!q.items("steps", {"delay_h", "bands", "visits", "exposure_s"}).empty() && builtin) continue;
+      q.fail("steps", "give at least one step");
+    }
     too.sequences.push_back(std::move(seq));
   }
   const std::string path = t.text("events");
@@ -683,6 +760,7 @@ metrics::MetricsParams metrics_params_from(const Config& c, int nside) {
     throw Error(
         fmt::format("--nside {} must be a power of two from 1 to {}", nside, limits::kMaxMetricsNside));
   metrics::MetricsParams p;
+  p.band_names = band_names_from(c);
   p.nside = nside;
   p.fov_radius_deg = fov_radius_deg_from(c);
   p.fov = field_of_view_from(c);
@@ -735,7 +813,7 @@ sim::SimParams sim_params_from(const io::Config& c) {
   p.idle_step_min = s.number("idle_step_min", 0.1, 60.0);
   const std::string first = s.text("first_band");
   try {
-    p.first_band = first.empty() ? observatory::kNoBand : sky::band_index(sky::band_from_name(first));
+    p.first_band = first.empty() ? observatory::kNoBand : band_names_from(c).index(first);
   } catch (const Error& e) {
     s.fail("first_band", e.what());
   }

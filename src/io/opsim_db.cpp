@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -384,7 +385,8 @@ std::vector<VisitRow> OpsimDb::visits() const {
     v.mjd = r.real(k++, rule("observationStartMJD"));
     v.exposure_s = r.real(k++, rule("visitExposureTime"));
     const std::string band = r.text(k++, "band", false);
-    if (band.size() != 1 || std::string_view("ugrizy").find(band[0]) == std::string_view::npos)
+    // One letter or digit; the telescope's own names are checked by whoever knows them (a resume).
+    if (band.size() != 1 || !std::isalnum(static_cast<unsigned char>(band[0])))
       r.fail("band", fmt::format("unknown band '{:.20}'", band));
     v.band = band[0];
     ++k;  // filter

@@ -98,9 +98,10 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
       const std::string name = row.text(5, band_col.c_str(), false);
       int band = -1;
       try {
-        band = sky::band_index(sky::band_from_name(name.substr(0, 1)));
+        band = options.band_names.index(name.substr(0, 1));
       } catch (const Error&) {
-        row.fail(band_col.c_str(), fmt::format("unknown band '{:.20}'", name));
+        row.fail(band_col.c_str(),
+                 fmt::format("unknown band '{:.20}' (the survey's are {})", name, options.band_names.list()));
       }
       const double airmass = row.real(6, sim::rule("airmass"));
       const double m5 = row.real(7, sim::rule("fiveSigmaDepth"));

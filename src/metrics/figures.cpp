@@ -52,13 +52,21 @@ Realisation Realisation::from_json(const nlohmann::json& j) {
 
 std::vector<std::string> headline_figures(const nlohmann::json& figures) {
   std::vector<std::string> names = {"visits", "open_shutter_fraction", "median_airmass", "median_fwhm_eff"};
-  for (char b : sky::kBandNames) names.push_back(fmt::format("bands.{}.visits", b));
+  // The bands the figures have: the LSST's in their order, then any other telescope's (issue 27).
+  std::string bands(sky::kBandNames.begin(), sky::kBandNames.end());
+  for (auto it = figures.begin(); it != figures.end(); ++it) {
+    const std::string& k = it.key();
+    if (k.size() == 14 && k.rfind("bands.", 0) == 0 && k.substr(7) == ".visits" &&
+        bands.find(k[6]) == std::string::npos)
+      bands += k[6];
+  }
+  for (char b : bands) names.push_back(fmt::format("bands.{}.visits", b));
   for (const char* r : {"WFD", "NES", "SCP", "GP"}) {
     names.push_back(fmt::format("regions.{}.pair_fraction_median", r));
     names.push_back(fmt::format("regions.{}.internight_gap_median_days", r));
   }
   for (const char* r : {"WFD", "NES", "SCP", "GP"})
-    for (char b : sky::kBandNames) names.push_back(fmt::format("regions.{}.{}.coadd_median", r, b));
+    for (char b : bands) names.push_back(fmt::format("regions.{}.{}.coadd_median", r, b));
   std::vector<std::string> present;
   for (const auto& n : names)
     if (figures.contains(n) && figures[n]["n"].get<int>() > 0) present.push_back(n);

@@ -186,8 +186,10 @@ SurveyMetrics::Rolling rolling_figures(const VisitTable& t, const MetricsParams&
   }
   out.high_internight_gap_d = median_of(gaps_high);
   out.low_internight_gap_d = median_of(gaps_low);
-  const int rb = sky::band_index(sky::Band::r);
+  // The strips' r depth (the LSST's r slot: a telescope without r has no such figure).
+  const int rb = p.band_names.find('r');
   out.strip_r_depth.assign(r.nslice(), NAN);
+  if (rb < 0) return out;
   double lo = INFINITY, hi = -INFINITY;
   for (int s = 0; s < r.nslice(); ++s) {
     std::vector<double> depth;
@@ -240,6 +242,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   const sky::Footprint fp(grid, p.footprint);
   const int n = grid.size();
   m.nside = p.nside;
+  m.band_names = p.band_names;
   m.pair_window_min = {p.pair_min_min, p.pair_max_min};
   m.scheduler_pair_window_min = p.scheduler_pair_window_min;
   m.site_lat_deg = p.site_lat_deg;
@@ -475,8 +478,9 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   }
   if (p.rolling.enabled) m.rolling = rolling_figures(t, p, grid, fp, count, m);
   for (int b = 0; b < sky::kNumBands; ++b) {
-    m.survey_band[b] = m.bands[b].visits > 0;
-    for (const auto& [name, rs] : m.regions) m.survey_band[b] = m.survey_band[b] || rs.target_weight[b] > 0.0;
+    m.survey_band[b] = m.bands[b].visits > 0 && p.band_names.present(b);
+    for (const auto& [name, rs] : m.regions)
+      m.survey_band[b] = m.survey_band[b] || (rs.target_weight[b] > 0.0 && p.band_names.present(b));
   }
   return m;
 }

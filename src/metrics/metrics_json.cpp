@@ -12,6 +12,12 @@ nlohmann::json num(double v) {
 
 }  // namespace
 
+std::string band_letters(const nlohmann::json& metrics) {
+  if (metrics.contains("band_names") && metrics["band_names"].is_string())
+    return metrics["band_names"].get<std::string>();
+  return std::string(sky::kBandNames.begin(), sky::kBandNames.end());
+}
+
 nlohmann::json to_json(const SurveyMetrics& m) {
   nlohmann::json j;
   j["visits"] = m.visits;
@@ -20,18 +26,20 @@ nlohmann::json to_json(const SurveyMetrics& m) {
   j["median_airmass"] = num(m.median_airmass);
   j["median_fwhm_eff"] = num(m.median_fwhm_eff);
   for (int b = 0; b < sky::kNumBands; ++b) {
+    if (!m.band_names.present(b)) continue;
     const auto& s = m.bands[b];
-    j["bands"][std::string(1, sky::kBandNames[b])] = {{"visits", s.visits},
-                                                      {"median_throughput", num(s.median_throughput)},
-                                                      {"coadd_median", num(s.coadd.median)},
-                                                      {"coadd_variance", num(s.coadd.variance)}};
+    j["bands"][m.band_names.str(b)] = {{"visits", s.visits},
+                                       {"median_throughput", num(s.median_throughput)},
+                                       {"coadd_median", num(s.coadd.median)},
+                                       {"coadd_variance", num(s.coadd.variance)}};
   }
   for (const auto& name : m.region_names) {
     const auto& r = m.regions.at(name);
     nlohmann::json jr;
     for (int b = 0; b < sky::kNumBands; ++b) {
+      if (!m.band_names.present(b)) continue;
       const auto& rb = r.bands[b];
-      jr[std::string(1, sky::kBandNames[b])] = {
+      jr[m.band_names.str(b)] = {
           {"coadd_median", num(rb.coadd.median)},   {"coadd_variance", num(rb.coadd.variance)},
           {"visits_median", num(rb.visits.median)}, {"visits_p5", num(rb.visits.p5)},
           {"visits_p95", num(rb.visits.p95)},       {"cells_visited", rb.cells_visited},
@@ -60,11 +68,14 @@ nlohmann::json to_json(const SurveyMetrics& m) {
   j["srd"] = {{"fo_area_deg2", num(m.fo_area_deg2)}, {"fo_nv", num(m.fo_nv)}};
   j["reach"] = {{"site_lat_deg", num(m.site_lat_deg)}, {"airmass_max", num(m.airmass_max)}};
   j["telescope"] = m.site_name;
+  j["band_names"] = m.band_names.list("");
   j["paper_comparable"] = m.site_name == "LSST";
   {
     nlohmann::json bands = nlohmann::json::array();
-    for (int b = 0; b < sky::kNumBands; ++b)
-      if (m.survey_band[b]) bands.push_back(std::string(1, sky::kBandNames[b]));
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      if (!m.band_names.present(b)) continue;
+      if (m.survey_band[b]) bands.push_back(m.band_names.str(b));
+    }
     j["survey_bands"] = bands;
   }
   nlohmann::json dd = nlohmann::json::object();
@@ -72,7 +83,8 @@ nlohmann::json to_json(const SurveyMetrics& m) {
     nlohmann::json f;
     long total = 0;
     for (int b = 0; b < sky::kNumBands; ++b) {
-      f[std::string(1, sky::kBandNames[b])] = per_band[b];
+      if (!m.band_names.present(b)) continue;
+      f[m.band_names.str(b)] = per_band[b];
       total += per_band[b];
     }
     f["total"] = total;
@@ -84,9 +96,11 @@ nlohmann::json to_json(const SurveyMetrics& m) {
   for (const auto& [name, nights] : m.dd_nights) {
     const auto& per = m.dd_sequence_visits.at(name);
     const auto& taken = m.dd_sequence_taken.at(name);
-    for (int b = 0; b < sky::kNumBands; ++b)
-      seq[name][std::string(1, sky::kBandNames[b])] = {
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      if (!m.band_names.present(b)) continue;
+      seq[name][m.band_names.str(b)] = {
           {"nights", nights[b]}, {"visits_per_sequence", per[b]}, {"visits", taken[b]}};
+    }
   }
   j["dd_sequences"] = seq;
   if (m.twilight) {

@@ -253,7 +253,7 @@ std::string Observatory::reason_text(Unreachable reason, double alt_rad, int ban
       return fmt::format("no azimuth inside the cable wrap [{:g}, {:g}] deg", params_.cumaz_min_deg,
                          params_.cumaz_max_deg);
     case Unreachable::band_not_loaded:
-      return fmt::format("filter {} is not loaded", sky::kBandNames[band]);
+      return fmt::format("filter {} is not loaded", params_.band_names[band]);
   }
   return "";
 }

@@ -8,10 +8,10 @@
 
 namespace fbsched::observatory {
 
-std::string band_mask_text(BandMask m) {
+std::string band_mask_text(BandMask m, const sky::BandNames& names) {
   std::string s;
   for (int b = 0; b < sky::kNumBands; ++b)
-    if (has_band(m, b)) s += sky::kBandNames[b];
+    if (has_band(m, b) && names.present(b)) s += names[b];
   return s;
 }
 

@@ -123,20 +123,20 @@ ReplayStats replay(const io::Config& config, const ReplayOptions& o,
         const observatory::TelescopeState& t = sim.telescope();
         std::string loaded;
         for (int b = 0; b < sky::kNumBands; ++b)
-          if (t.loaded & (1u << b)) loaded += sky::kBandNames[b];
+          if (t.loaded & (1u << b)) loaded += model->observatory.params().band_names[b];
         json tel = {{"alt_rad", t.alt_rad},
                     {"az_rad", t.az_rad},
                     {"cum_az_rad", t.cumaz_rad},
                     {"rot_tel_rad", t.rot_tel_rad},
                     {"loaded", loaded}};
-        tel["band"] = t.band >= 0 ? json(std::string(1, sky::kBandNames[t.band])) : json(nullptr);
+        tel["band"] = t.band >= 0 ? json(model->observatory.params().band_names.str(t.band)) : json(nullptr);
         const json answer = call.post("/v1/next", {{"mjd", sim.now_mjd()}, {"telescope", tel}});
         scheduler::Decision d;
         const json& v = answer.at("visit");
         if (!v.is_null()) {
           d.kind = kind_from(v.at("kind").get<std::string>());
           d.cell = v.at("cell").get<int>();
-          d.band = sky::band_index(sky::band_from_name(v.at("band").get<std::string>()));
+          d.band = model->observatory.params().band_names.index(v.at("band").get<std::string>());
           d.ra_rad = v.at("ra_rad").get<double>();
           d.dec_rad = v.at("dec_rad").get<double>();
           d.dd_field = v.at("dd_field").get<int>();

@@ -55,12 +55,12 @@ std::string kind_of(const json& v) {
   }
 }
 
-int band_of(const std::string& field, const json& v) {
-  if (!v.is_string()) bad(field, fmt::format("expected a band (u g r i z y), got {}", kind_of(v)));
+int band_of(const std::string& field, const json& v, const sky::BandNames& names) {
+  if (!v.is_string()) bad(field, fmt::format("expected a band ({}), got {}", names.list(), kind_of(v)));
   const std::string s = v.get<std::string>();
-  if (s.size() != 1 || std::string("ugrizy").find(s[0]) == std::string::npos)
-    bad(field, fmt::format("unknown band '{}' (u g r i z y)", s.substr(0, 20)));
-  return sky::band_index(sky::band_from_name(s));
+  if (s.size() != 1 || names.find(s[0]) < 0)
+    bad(field, fmt::format("unknown band '{}' ({})", s.substr(0, 20), names.list()));
+  return names.index(s[0]);
 }
 
 struct Column {
@@ -128,7 +128,8 @@ void ReportedVisit::apply(sim::VisitRow& row) const {
   for (const auto& [m, v] : texts) row.*m = v;
 }
 
-Object::Object(const json& j, std::string path) : j_(j), path_(std::move(path)) {
+Object::Object(const json& j, std::string path, sky::BandNames names)
+    : j_(j), path_(std::move(path)), names_(names) {
   if (!j_.is_object())
     throw RequestError(400, path_.empty()
                                 ? fmt::format("the body must be a JSON object, got {}", kind_of(j_))
@@ -149,9 +150,9 @@ Object Object::object(const std::string& key, bool required) const {
   auto it = j_.find(key);
   if (it == j_.end() || it->is_null()) {
     if (required) bad(field(key), "required");
-    return Object(empty_object(), field(key));
+    return Object(empty_object(), field(key), names_);
   }
-  return Object(*it, field(key));
+  return Object(*it, field(key), names_);
 }
 
 std::optional<double> Object::number(const std::string& key, double lo, double hi, bool lo_open,
@@ -203,15 +204,15 @@ observatory::TelescopeState Object::telescope(observatory::BandMask default_load
   t.rot_tel_rad = angle("rot_tel_deg", "rot_tel_rad", -360.0, 360.0, false, 0.0);
   t.band = observatory::kNoBand;
   if (j_.contains("band") && !j_["band"].is_null() && !(j_["band"].is_string() && j_["band"] == ""))
-    t.band = band_of(field("band"), j_["band"]);
+    t.band = band_of(field("band"), j_["band"], names_);
   t.loaded = default_loaded;
   if (j_.contains("loaded") && !j_["loaded"].is_null()) {
     const json& l = j_["loaded"];
     if (!l.is_string())
-      bad(field("loaded"), fmt::format("expected bands such as \"ugriz\", got {}", kind_of(l)));
+      bad(field("loaded"), fmt::format("expected bands such as \"{}\", got {}", names_.list(""), kind_of(l)));
     observatory::BandMask m = 0;
     for (char c : l.get<std::string>()) {
-      const int b = band_of(field("loaded"), json(std::string(1, c)));
+      const int b = band_of(field("loaded"), json(std::string(1, c)), names_);
       if (m & (1u << b)) bad(field("loaded"), fmt::format("band {} given twice", c));
       m = static_cast<observatory::BandMask>(m | (1u << b));
     }
@@ -220,7 +221,7 @@ observatory::TelescopeState Object::telescope(observatory::BandMask default_load
   }
   if (t.band != observatory::kNoBand && !(t.loaded & (1u << t.band)))
     bad(field("band"),
-        fmt::format("band {} is in the beam but not among the loaded filters", sky::kBandNames[t.band]));
+        fmt::format("band {} is in the beam but not among the loaded filters", names_[t.band]));
   return t;
 }
 
@@ -284,9 +285,9 @@ ReportedVisit Object::reported_visit() const {
   v.dec_deg = *dec;
   const char* band_key = j_.contains("band") ? "band" : "filter";
   if (!j_.contains(band_key)) bad(field("band"), "required");
-  v.band = sky::kBandNames[band_of(field(band_key), j_[band_key])];
+  v.band = names_[band_of(field(band_key), j_[band_key], names_)];
   if (j_.contains("band") && j_.contains("filter") &&
-      band_of(field("filter"), j_["filter"]) != sky::band_index(sky::band_from_name(std::string(1, v.band))))
+      band_of(field("filter"), j_["filter"], names_) != names_.index(v.band))
     bad(field("filter"), "differs from band");
   for (const Column& c : columns())
     if (auto x = number(c.name, c.lo, c.hi, c.lo_open)) v.numbers.emplace_back(c.member, *x);

@@ -38,7 +38,7 @@ json array_of(const std::vector<float>& v) {
 
 // The same fields as `fbsched explain --json`, for a decision just made (visit: null, not yet observed).
 json decision_explanation(const scheduler::Decision& d, const std::vector<float>& theta,
-                          const scheduler::Scheduler& s) {
+                          const scheduler::Scheduler& s, const sky::BandNames& names) {
   const scheduler::Explanation& x = d.explanation;
   json j;
   j["visit"] = nullptr;
@@ -49,16 +49,14 @@ json decision_explanation(const scheduler::Decision& d, const std::vector<float>
   if (d.kind != scheduler::DecisionKind::deep_drilling)
     for (float f : x.chosen.features) features.push_back(finite_or_null(f));
   j["chosen"] = {{"cell", d.cell},
-                 {"band", std::string(1, sky::kBandNames[d.band])},
+                 {"band", names.str(d.band)},
                  {"phi", array_of(x.chosen.phi)},
                  {"cost", x.chosen.cost},
                  {"features", features}};
   json cands = json::array();
   for (const scheduler::Candidate& c : x.candidates)
-    cands.push_back({{"cell", c.cell},
-                     {"band", std::string(1, sky::kBandNames[c.band])},
-                     {"phi", array_of(c.phi)},
-                     {"cost", c.cost}});
+    cands.push_back(
+        {{"cell", c.cell}, {"band", names.str(c.band)}, {"phi", array_of(c.phi)}, {"cost", c.cost}});
   j["candidates"] = cands;
   j["excluded"] = json::object();
   for (std::size_t k = 0; k < x.excluded.size() && k < s.constraint_names().size(); ++k)
@@ -163,9 +161,9 @@ scheduler::Decision Service::decision_from_id(const ParsedDecisionId& id) const 
 // keyed by this survey's configuration and seed, so that an id this service did not make is refused, and one
 // it made is recognised after a restart (when the decision itself is no longer remembered).
 std::string Service::decision_id(int night, double mjd, const scheduler::Decision& d) const {
-  const std::string body = fmt::format("{}:{:.9f}:{}:{}:{}:{}", night, mjd, d.cell, sky::kBandNames[d.band],
-                                       scheduler::kind_name(d.kind),
-                                       d.kind == scheduler::DecisionKind::too ? d.too_event : d.dd_field);
+  const std::string body = fmt::format(
+      "{}:{:.9f}:{}:{}:{}:{}", night, mjd, d.cell, model_->observatory.params().band_names[d.band],
+      scheduler::kind_name(d.kind), d.kind == scheduler::DecisionKind::too ? d.too_event : d.dd_field);
   return body + ":" + util::fnv1a_hex(config_hash_ + std::to_string(seed_) + body).substr(0, 8);
 }
 
@@ -186,8 +184,9 @@ std::optional<Service::ParsedDecisionId> Service::parse_decision_id(const std::s
     p.night = std::stoi(parts[0]);
     p.mjd = std::stod(parts[1]);
     p.cell = std::stoi(parts[2]);
-    if (parts[3].size() != 1) return std::nullopt;
-    p.band = sky::band_index(sky::band_from_name(parts[3]));
+    if (parts[3].size() != 1 || model_->observatory.params().band_names.find(parts[3][0]) < 0)
+      return std::nullopt;
+    p.band = model_->observatory.params().band_names.index(parts[3][0]);
     p.kind = parts[4];
     p.dd_field = std::stoi(parts[5]);
     return p;
@@ -290,7 +289,7 @@ json Service::too(const json& request) {
 }
 
 json Service::next(const json& request) {
-  const Object req(request, "");
+  const Object req(request, "", model_->observatory.params().band_names);
   req.only({"mjd", "time", "telescope", "conditions"});
   const double mjd = req.time();
   const observatory::TelescopeState tel =
@@ -358,7 +357,7 @@ json Service::next(const json& request) {
   v["decision_id"] = id;
   v["kind"] = scheduler::kind_name(d.kind);
   v["cell"] = d.cell;
-  v["band"] = std::string(1, sky::kBandNames[d.band]);
+  v["band"] = model_->observatory.params().band_names.str(d.band);
   v["fieldRA"] = astro::rad2deg(d.ra_rad);
   v["fieldDec"] = astro::rad2deg(d.dec_rad);
   v["ra_rad"] = d.ra_rad;  // exact, for a client that computes with them
@@ -392,7 +391,8 @@ json Service::next(const json& request) {
   v["expected_m5"] = finite_or_null(m5);
   v["expected_airmass"] = finite_or_null(pc.airmass);
   out["visit"] = v;
-  out["explanation"] = decision_explanation(d, theta, sim_->scheduler());
+  out["explanation"] =
+      decision_explanation(d, theta, sim_->scheduler(), model_->observatory.params().band_names);
   {
     std::lock_guard lock(recent_mutex_);
     recent_.push_back({id, d});
@@ -402,14 +402,14 @@ json Service::next(const json& request) {
 }
 
 json Service::observed(const json& request) {
-  const Object req(request, "");
+  const Object req(request, "", model_->observatory.params().band_names);
   req.only({"id", "visit", "decision_id"});
   const std::string client_id = req.client_id();
   const Object vj = req.object("visit", true);
   const std::optional<std::string> decision_id = req.optional_text("decision_id", 200);
   const sim::Measured measured{};
   const ReportedVisit rv = vj.reported_visit();
-  const int band = sky::band_index(sky::band_from_name(std::string(1, rv.band)));
+  const int band = model_->observatory.params().band_names.index(rv.band);
   // A decision id must be one this service made (issue 23: "garbage" was accepted).
   std::optional<ParsedDecisionId> decided_id;
   if (decision_id) {
@@ -492,7 +492,7 @@ json Service::observed(const json& request) {
   sim::ExplanationRow e;
   e.id = row.id;
   if (have_decision) {
-    e = sim::explanation_row(decided, row.id);
+    e = sim::explanation_row(decided, row.id, model_->observatory.params().band_names);
   } else {
     e.kind = "observed";
     e.cell = model_->grid.cell_at(astro::deg2rad(row.ra_deg), astro::deg2rad(row.dec_deg));
@@ -606,14 +606,14 @@ json Service::status() {
   json loaded = json::array();
   const observatory::BandMask mask = sim_->loaded_for(night);
   for (int b = 0; b < sky::kNumBands; ++b)
-    if (observatory::has_band(mask, b)) loaded.push_back(std::string(1, sky::kBandNames[b]));
+    if (observatory::has_band(mask, b)) loaded.push_back(model_->observatory.params().band_names.str(b));
   j["tonight"]["filters_loaded"] = loaded;
   json dd = json::object();
   for (int k = 0; k < model_->footprint.num_dd_fields(); ++k) {
     json last = json::object();
     for (int b = 0; b < sky::kNumBands; ++b) {
       const int n = sim_->feature_state().dd_last_night(k, b);
-      last[std::string(1, sky::kBandNames[b])] = n >= 0 ? json(n) : json(nullptr);
+      last[model_->observatory.params().band_names.str(b)] = n >= 0 ? json(n) : json(nullptr);
     }
     dd[model_->footprint.dd_field(k).name] = {{"last_night_by_band", last}};
   }

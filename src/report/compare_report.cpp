@@ -59,7 +59,9 @@ std::string span_warning_html(std::size_t nights_a, std::size_t nights_b) {
 std::vector<std::string> write_compare_report(const std::string& a_db, const std::string& b_db,
                                               const std::string& out_dir,
                                               const metrics::MetricsParams& params,
-                                              const io::ReadOptions& read) {
+                                              const io::ReadOptions& read_options) {
+  io::ReadOptions read = read_options;
+  read.band_names = params.band_names;
   const metrics::VisitTable ta = io::read_visit_table(a_db, read), tb = io::read_visit_table(b_db, read);
   const metrics::SurveyMetrics ma = metrics::compute_metrics(ta, params),
                                mb = metrics::compute_metrics(tb, params);
@@ -80,7 +82,7 @@ std::vector<std::string> write_compare_report(const std::string& a_db, const std
   t5 += row("open-shutter fraction", ja["open_shutter_fraction"], jb["open_shutter_fraction"], "{:.4f}");
   t5 += row("median airmass", ja["median_airmass"], jb["median_airmass"], "{:.4f}");
   t5 += row("median FWHMeff (arcsec)", ja["median_fwhm_eff"], jb["median_fwhm_eff"], "{:.4f}");
-  for (char b : sky::kBandNames) {
+  for (char b : ma.band_names.list("")) {
     const std::string k(1, b);
     t5 += row(k + " visits", ja["bands"][k]["visits"], jb["bands"][k]["visits"], "{:.0f}");
     t5 += row(k + " co-added depth median (mag)", ja["bands"][k]["coadd_median"],
@@ -90,7 +92,7 @@ std::vector<std::string> write_compare_report(const std::string& a_db, const std
   std::string t6 = head;
   for (const auto& r : ma.region_names) {
     if (!jb["regions"].contains(r)) continue;
-    for (char b : sky::kBandNames) {
+    for (char b : ma.band_names.list("")) {
       const std::string k(1, b);
       t6 += row(r + " " + k + " co-added depth median (mag)", ja["regions"][r][k]["coadd_median"],
                 jb["regions"][r][k]["coadd_median"], "{:.3f}");
@@ -121,9 +123,10 @@ std::vector<std::string> write_compare_report(const std::string& a_db, const std
   };
   page.raw("<h2>Co-added depth, B - A</h2>\n");
   for (int b = 0; b < sky::kNumBands; ++b) {
-    const std::string name = fmt::format("coadd_diff_{}.png", sky::kBandNames[b]);
+    if (!ma.band_names.present(b)) continue;
+    const std::string name = fmt::format("coadd_diff_{}.png", ma.band_names[b]);
     mollweide_map(
-        out(name), fmt::format("co-added depth B - A, {}", sky::kBandNames[b]), "mag",
+        out(name), fmt::format("co-added depth B - A, {}", ma.band_names[b]), "mag",
         [&](double lon, double lat) {
           const int c = grid.cell_at(lon, lat);
           return static_cast<double>(mb.coadd_map[b][c]) - static_cast<double>(ma.coadd_map[b][c]);
@@ -132,7 +135,7 @@ std::vector<std::string> write_compare_report(const std::string& a_db, const std
     figure(name, fmt::format(
                      "Co-added depth of B minus A in {} per cell, on the same scale (+-{:.2f} mag) for every "
                      "band: orange where B is deeper, blue where A is; grey where either has no visit.",
-                     sky::kBandNames[b], scale));
+                     ma.band_names[b], scale));
   }
   page.raw("<h2>Where the visits were made</h2>\n<div class=\"row\">");
   for (const auto& [tag, m] : {std::pair<const char*, const metrics::SurveyMetrics*>{"A", &ma}, {"B", &mb}}) {

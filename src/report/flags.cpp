@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/sky/bands.hpp"
 
 namespace fbsched::report {
@@ -21,7 +22,8 @@ std::vector<std::string> survey_flags(const nlohmann::json& m, int nights, std::
   // The survey's own bands (its footprint's weights; issue 27): a telescope without u is not told it
   // has no u visit. Older metrics without the list: the six LSST bands.
   const bool paper = m.value("paper_comparable", true);
-  for (char b : sky::kBandNames) {
+  const std::string letters = metrics::band_letters(m);
+  for (char b : letters) {
     const std::string k(1, b);
     if (m.contains("survey_bands") &&
         std::find(m["survey_bands"].begin(), m["survey_bands"].end(), k) == m["survey_bands"].end())
@@ -34,7 +36,7 @@ std::vector<std::string> survey_flags(const nlohmann::json& m, int nights, std::
     for (auto r = m["regions"].begin(); r != m["regions"].end(); ++r) {
       if (r.key() == "DD") continue;
       std::string missing;
-      for (char b : sky::kBandNames) {
+      for (char b : letters) {
         const auto& x = r.value()[std::string(1, b)];
         if (x.value("target_weight", 0.0) > 0.0 && x.value("cells_visited", 1) == 0)
           missing += (missing.empty() ? "" : ", ") + std::string(1, b);
@@ -110,7 +112,7 @@ std::vector<std::string> survey_flags(const nlohmann::json& m, int nights, std::
         continue;
       }
       std::string missing, unasked, short_of;
-      for (char c : sky::kBandNames) {
+      for (char c : letters) {
         const std::string b(1, c);
         const auto& q = seq.value(b, nlohmann::json::object());
         // The deep drilling visits themselves where the database says which they are (observation_reason),

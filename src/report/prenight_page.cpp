@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/report/html.hpp"
 #include "fbsched/sky/bands.hpp"
 #include "fbsched/util/files.hpp"
@@ -32,7 +33,7 @@ std::vector<std::string> write_prenight_page(const std::string& out_dir, const n
   body += "<table><tr><th>band</th>";
   for (const auto& h : f["hours"]) body += "<th>" + html_escape(h["start_utc"].get<std::string>()) + "</th>";
   body += "</tr>\n";
-  for (char b : sky::kBandNames) {
+  for (char b : metrics::band_letters(f)) {
     const std::string k(1, b);
     body += "<tr><th>" + k + "</th>";
     for (const auto& h : f["hours"]) {
@@ -45,12 +46,12 @@ std::vector<std::string> write_prenight_page(const std::string& out_dir, const n
   }
   body += "</table>\n";
   body += "<h2>Expected visits by region and band</h2>\n<table><tr><th>region</th>";
-  for (char b : sky::kBandNames) body += fmt::format("<th>{}</th>", b);
+  for (char b : metrics::band_letters(f)) body += fmt::format("<th>{}</th>", b);
   body += "<th>total</th></tr>\n";
   for (auto it = f["regions_expected_visits"].begin(); it != f["regions_expected_visits"].end(); ++it) {
     if (it.key() == "none" && it.value()["total"].get<double>() == 0.0) continue;  // outside every region
     body += "<tr><td style=\"text-align:left\">" + html_escape(it.key()) + "</td>";
-    for (char b : sky::kBandNames)
+    for (char b : metrics::band_letters(f))
       body += "<td>" + fmt_num(it.value()[std::string(1, b)], "{:.1f}") + "</td>";
     body += "<td>" + fmt_num(it.value()["total"], "{:.1f}") + "</td></tr>\n";
   }

@@ -14,8 +14,10 @@
 namespace fbsched::report {
 
 std::vector<std::string> write_report(const std::string& db_path, const std::string& out_dir,
-                                      const metrics::MetricsParams& params, const io::ReadOptions& read,
-                                      const ReportOptions& options) {
+                                      const metrics::MetricsParams& params,
+                                      const io::ReadOptions& read_options, const ReportOptions& options) {
+  io::ReadOptions read = read_options;
+  read.band_names = params.band_names;
   if (options.format != "png" && options.format != "svg" && options.format != "pdf")
     throw Error(fmt::format("--format '{}': png, svg or pdf", options.format));
   const metrics::VisitTable t = io::read_visit_table(db_path, read);

@@ -49,10 +49,10 @@ void add_depth_maps(const SurveyPage& p) {
     if (!m.survey_band[b]) continue;  // a band this telescope's survey neither asks for nor takes
     const std::vector<double> vals(m.coadd_map[b].begin(), m.coadd_map[b].end());
     const auto [lo, hi] = p.options.same_scale ? common : range_of(vals, 24.0, 27.0);
-    const std::string name = fmt::format("coadd_{}{}", sky::kBandNames[b], p.ext());
+    const std::string name = fmt::format("coadd_{}{}", m.band_names[b], p.ext());
     mollweide_map(
-        p.page.path(name),
-        fmt::format("co-added depth, {} ({} visits)", sky::kBandNames[b], m.bands[b].visits), "mag",
+        p.page.path(name), fmt::format("co-added depth, {} ({} visits)", m.band_names[b], m.bands[b].visits),
+        "mag",
         [&](double lon, double lat) {
           const float v = m.coadd_map[b][p.grid.cell_at(lon, lat)];
           return std::isfinite(v) ? static_cast<double>(v) : NAN;
@@ -64,7 +64,7 @@ void add_depth_maps(const SurveyPage& p) {
             "Co-added 5-sigma depth in {} per cell (Mollweide, RA increasing to the left, graticule every 30 "
             "deg in Dec and 60 deg in RA; white lines: region boundaries; grey: no visit). Colour scale "
             "{:.2f}-{:.2f} mag{}.",
-            sky::kBandNames[b], lo, hi,
+            m.band_names[b], lo, hi,
             p.options.same_scale ? ", the same for every band" : ", this band's 2nd-98th percentile"));
   }
 }
@@ -78,7 +78,7 @@ void add_depth_histograms(const SurveyPage& p) {
     std::vector<double> all;
     for (int b = 0; b < sky::kNumBands; ++b) {
       if (!m.survey_band[b]) continue;
-      Series s{std::string(1, sky::kBandNames[b]), {}};
+      Series s{m.band_names.str(b), {}};
       for (int c = 0; c < p.grid.size(); ++c)
         if (m.region_of_cell[c] == static_cast<int>(r) && std::isfinite(m.coadd_map[b][c]))
           s.values.push_back(m.coadd_map[b][c]);
@@ -171,10 +171,13 @@ void add_conditions(const SurveyPage& p) {
   const metrics::SurveyMetrics& m = p.m;
   p.page.raw("<h2>Where and in what conditions</h2>\n");
   {
-    std::vector<std::vector<long>> per_band(m.altaz.begin(), m.altaz.begin() + sky::kNumBands);
+    std::vector<std::vector<long>> per_band;
     std::vector<std::string> labels;
-    for (int b = 0; b < sky::kNumBands; ++b)
-      labels.push_back(fmt::format("{} ({} visits)", sky::kBandNames[b], m.bands[b].visits));
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      if (!m.band_names.present(b)) continue;  // a slot this telescope does not have
+      per_band.push_back(m.altaz[b]);
+      labels.push_back(fmt::format("{} ({} visits)", m.band_names[b], m.bands[b].visits));
+    }
     polar_panels(p.page.path("altaz_bands" + p.ext()), "visits by altitude and azimuth, per band", per_band,
                  labels, metrics::SurveyMetrics::kAltBins, metrics::SurveyMetrics::kAzBins,
                  "visits / deg\u00b2");
@@ -207,7 +210,7 @@ std::string table5_html(const SurveyPage& p) {
       "median</th><th>variance</th></tr>\n";
   for (int k = 0; k < sky::kNumBands; ++k) {
     if (!p.m.survey_band[k]) continue;
-    const char b = sky::kBandNames[k];
+    const char b = p.m.band_names[k];
     const auto& x = j["bands"][std::string(1, b)];
     t5 += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", b,
                       fmt_num(x["visits"]), fmt_num(x["median_throughput"]), fmt_num(x["coadd_median"]),
@@ -222,7 +225,7 @@ std::string table6_html(const SurveyPage& p) {
   const nlohmann::json& j = p.j;
   std::string t6 = "<table><tr><th>region</th>";
   for (int k = 0; k < sky::kNumBands; ++k)
-    if (m.survey_band[k]) t6 += fmt::format("<th>{}</th>", sky::kBandNames[k]);
+    if (m.survey_band[k]) t6 += fmt::format("<th>{}</th>", m.band_names[k]);
   t6 += fmt::format(
       "<th>pair fraction<br><small>{:g}-{:g} min / scheduler's {:g}-{:g} min</small></th><th>inter-night gap "
       "(d)</th></tr>\n",
@@ -234,7 +237,7 @@ std::string table6_html(const SurveyPage& p) {
     t6 += "<tr><td>" + r + "</td>";
     for (int k = 0; k < sky::kNumBands; ++k) {
       if (!m.survey_band[k]) continue;
-      const char b = sky::kBandNames[k];
+      const char b = m.band_names[k];
       const auto& y = x[std::string(1, b)];
       // The depth is over the cells visited in the band, the visit count over all the region's cells: where
       // some cells were never visited, say how many were, so a depth never stands beside "0 visits"

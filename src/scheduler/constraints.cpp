@@ -84,7 +84,9 @@ class LoadedFilter final : public Constraint {
     }
   }
   std::string describe(const DecisionContext& ctx) const override {
-    return fmt::format("filter not loaded (loaded: {})", observatory::band_mask_text(ctx.telescope.loaded));
+    return fmt::format(
+        "filter not loaded (loaded: {})",
+        observatory::band_mask_text(ctx.telescope.loaded, ctx.model->observatory->params().band_names));
   }
 };
 

@@ -144,13 +144,11 @@ void Operations::record_reported(const VisitRow& v, int cell, int dd_field) {
   fov_.clear();
   m.observatory.params().fov.cells(m.grid, astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg),
                                    astro::deg2rad(v.rot_sky_deg), fov_);
-  sim_.state_.add_visit(v.mjd, sky::band_index(sky::band_from_name(std::string(1, v.band))), v.m5, fov_, cell,
-                        dd_field,
+  sim_.state_.add_visit(v.mjd, m.observatory.params().band_names.index(v.band), v.m5, fov_, cell, dd_field,
                         v.reason == scheduler::kind_name(scheduler::DecisionKind::twilight_near_sun));
   if (v.reason.rfind("too", 0) == 0) {
     const int k = sim_.scheduler_.params().too.event_of(v.target_name);
-    if (k >= 0)
-      sim_.state_.add_too_visit(k, cell, sky::band_index(sky::band_from_name(std::string(1, v.band))), v.mjd);
+    if (k >= 0) sim_.state_.add_too_visit(k, cell, m.observatory.params().band_names.index(v.band), v.mjd);
   }
   sim_.next_id_ = std::max(sim_.next_id_, v.id + 1);
 }
@@ -174,7 +172,7 @@ VisitRow Operations::model_visit(double mjd, double ra_deg, double dec_deg, int 
   v.ra_deg = ra_deg;
   v.dec_deg = dec_deg;
   v.mjd = mjd;
-  v.band = sky::kBandNames[band];
+  v.band = obs.params().band_names[band];
   v.exposure_s = obs.exposure_time_s(band);
   v.nexp = obs.params().nexp[band];
   v.visit_s = obs.visit_time_s(band);

@@ -104,6 +104,7 @@ PrenightForecast prenight(const SurveyModel& model, const SimParams& params,
   const std::size_t hours = f.hour_start_mjd.size();
   f.hour_probability.assign(hours, {});
   f.hour_expected.assign(hours, {});
+  f.band_names = model.observatory.params().band_names;
   const sky::Footprint& fp = model.footprint;
   for (int k = 0; k < fp.num_regions(); ++k) f.region_names.push_back(fp.region(k).name);
   f.region_names.push_back("none");
@@ -120,7 +121,7 @@ PrenightForecast prenight(const SurveyModel& model, const SimParams& params,
     std::vector<std::array<bool, sky::kNumBands>> seen(hours);
     char prev = 0;
     for (const VisitRow& v : nr.visits) {
-      const int b = sky::band_index(sky::band_from_name(std::string(1, v.band)));
+      const int b = f.band_names.index(v.band);
       if (prev != 0 && v.band != prev) ++run.filter_changes;
       prev = v.band;
       if (hours > 0) {
@@ -158,6 +159,7 @@ nlohmann::json prenight_json(const sim::PrenightForecast& f) {
   j["start_utc"] = std::isfinite(f.start_mjd) ? astro::format_iso(f.start_mjd) : "";
   j["end_utc"] = std::isfinite(f.end_mjd) ? astro::format_iso(f.end_mjd) : "";
   j["realisations"] = f.runs.size();
+  j["band_names"] = f.band_names.list("");
   j["visits"] = {{"median", num(f.visits_median)}, {"p10", num(f.visits_p10)}, {"p90", num(f.visits_p90)}};
   j["filter_changes_median"] = num(f.filter_changes_median);
   nlohmann::json runs = nlohmann::json::array();
@@ -172,8 +174,9 @@ nlohmann::json prenight_json(const sim::PrenightForecast& f) {
   for (std::size_t h = 0; h < f.hour_start_mjd.size(); ++h) {
     nlohmann::json p, e;
     for (int b = 0; b < sky::kNumBands; ++b) {
-      p[std::string(1, sky::kBandNames[b])] = f.hour_probability[h][b];
-      e[std::string(1, sky::kBandNames[b])] = f.hour_expected[h][b];
+      if (!f.band_names.present(b)) continue;
+      p[f.band_names.str(b)] = f.hour_probability[h][b];
+      e[f.band_names.str(b)] = f.hour_expected[h][b];
     }
     hours.push_back({{"start_mjd", f.hour_start_mjd[h]},
                      {"start_utc", astro::format_iso(f.hour_start_mjd[h]).substr(11, 5)},
@@ -186,7 +189,8 @@ nlohmann::json prenight_json(const sim::PrenightForecast& f) {
     nlohmann::json e;
     double total = 0.0;
     for (int b = 0; b < sky::kNumBands; ++b) {
-      e[std::string(1, sky::kBandNames[b])] = f.region_expected[k][b];
+      if (!f.band_names.present(b)) continue;
+      e[f.band_names.str(b)] = f.region_expected[k][b];
       total += f.region_expected[k][b];
     }
     e["total"] = total;

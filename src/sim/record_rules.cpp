@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -31,7 +32,8 @@ void check_visit_row(const VisitRow& v) {
     if constexpr (std::is_arithmetic_v<T>) {
       check_number(rule(n), static_cast<double>(get(v)));
     } else if (n == "band" || n == "filter") {
-      if (std::string_view("ugrizy").find(v.band) == std::string_view::npos)
+      // One letter or digit (sky::BandNames): which ones is the telescope's, checked where it is known.
+      if (!std::isalnum(static_cast<unsigned char>(v.band)))
         throw Error(fmt::format("column {}: unknown band '{}'", n, v.band == '\0' ? '?' : v.band));
     } else {
       check_text(n, get(v));

@@ -36,16 +36,17 @@ std::string json_array(const float* v, std::size_t n) {
   return j.dump();
 }
 
-nlohmann::json candidate_json(const scheduler::Candidate& c) {
+nlohmann::json candidate_json(const scheduler::Candidate& c, const sky::BandNames& names) {
   return {{"cell", c.cell},
-          {"band", std::string(1, sky::kBandNames[c.band])},
+          {"band", names.str(c.band)},
           {"phi", nlohmann::json::parse(json_array(c.phi.data(), c.phi.size()))},
           {"cost", c.cost}};
 }
 
 }  // namespace
 
-ExplanationRow explanation_row(const scheduler::Decision& d, std::int64_t visit_id, bool details) {
+ExplanationRow explanation_row(const scheduler::Decision& d, std::int64_t visit_id,
+                               const sky::BandNames& names, bool details) {
   ExplanationRow e;
   e.id = visit_id;
   e.kind = scheduler::kind_name(d.kind);
@@ -58,7 +59,7 @@ ExplanationRow explanation_row(const scheduler::Decision& d, std::int64_t visit_
     e.excluded = nlohmann::json(d.explanation.excluded).dump();
     if (!d.explanation.candidates.empty()) {
       nlohmann::json c = nlohmann::json::array();
-      for (const scheduler::Candidate& x : d.explanation.candidates) c.push_back(candidate_json(x));
+      for (const scheduler::Candidate& x : d.explanation.candidates) c.push_back(candidate_json(x, names));
       e.candidates = c.dump();
     }
   }
@@ -132,7 +133,7 @@ void Simulator::replay(const std::vector<sim::VisitRow>& visits, const std::vect
     fov_.clear();
     fov.cells(m_.grid, astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg), astro::deg2rad(v.rot_sky_deg),
               fov_);
-    state_.add_visit(v.mjd, sky::band_index(sky::band_from_name({v.band})), v.m5, fov_, ex[i].cell,
+    state_.add_visit(v.mjd, m_.observatory.params().band_names.index(v.band), v.m5, fov_, ex[i].cell,
                      ex[i].dd_field,
                      ex[i].kind == scheduler::kind_name(scheduler::DecisionKind::twilight_near_sun));
     if (ex[i].kind == scheduler::kind_name(scheduler::DecisionKind::too)) {
@@ -142,7 +143,7 @@ void Simulator::replay(const std::vector<sim::VisitRow>& visits, const std::vect
             fmt::format("cannot resume: visit {} follows up event '{:.40}', which neither too.events nor the "
                         "survey's received events have",
                         v.id, v.target_name));
-      state_.add_too_visit(k, ex[i].cell, sky::band_index(sky::band_from_name({v.band})), v.mjd);
+      state_.add_too_visit(k, ex[i].cell, m_.observatory.params().band_names.index(v.band), v.mjd);
     }
     next_id_ = v.id + 1;
   }
@@ -396,7 +397,7 @@ sim::VisitRow Simulator::visit_row(const scheduler::Decision& d, const observato
   v.dec_deg = deg(d.dec_rad);
   v.mjd = t_start;
   v.exposure_s = std::isnan(d.exposure_s) ? obs.exposure_time_s(d.band) : d.exposure_s;
-  v.band = sky::kBandNames[d.band];
+  v.band = obs.params().band_names[d.band];
   // The rotator where the slew leaves it (the same as before it without rotator dithers).
   // An equatorial mount's camera keeps its orientation on the sky.
   v.rot_sky_deg = obs.params().equatorial_mount
@@ -444,7 +445,8 @@ void Simulator::record(const scheduler::Decision& d, sim::VisitRow v, double alt
   Night& n = night_;
   const observatory::Observatory& obs = m_.observatory;
   v.id = next_id_++;
-  const sim::ExplanationRow e = explanation_row(d, v.id, params_.explanations);
+  const sim::ExplanationRow e =
+      explanation_row(d, v.id, m_.observatory.params().band_names, params_.explanations);
   fov_.clear();
   obs.params().fov.cells(m_.grid, d.ra_rad, d.dec_rad, astro::deg2rad(v.rot_sky_deg), fov_);
   state_.add_visit(v.mjd, d.band, v.m5, fov_, d.cell, d.dd_field,
@@ -475,7 +477,7 @@ const sim::VisitRow& Simulator::observe(sim::VisitRow v) {
   if (!(std::isfinite(v.dec_deg) && v.dec_deg >= -90.0 && v.dec_deg <= 90.0))
     throw Error(fmt::format("observed visit: fieldDec {} is not in [-90, 90] deg", v.dec_deg));
   scheduler::Decision d;
-  d.band = sky::band_index(sky::band_from_name(std::string(1, v.band)));
+  d.band = obs.params().band_names.index(v.band);
   // The visit may start later than now (the telescope idled) but not before: time runs one way.
   const double t_start = std::isnan(v.mjd) ? n.t : v.mjd;
   if (!(t_start >= n.t - 1e-9 && t_start < n.end))

@@ -17,6 +17,7 @@ Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<si
   std::vector<double> airmass;
   airmass.reserve(visits.size());
   std::int64_t dd = 0;
+  s.band_names = model.observatory.params().band_names;
   const sky::Footprint& fp = model.footprint;
   for (int r = 0; r < fp.num_regions(); ++r) {
     s.region_names.push_back(fp.region(r).name);
@@ -27,11 +28,10 @@ Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<si
   for (const sim::VisitRow& v : visits) {
     if (v.program != "DD") {
       const int r = fp.region_of(model.grid.cell_at(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg)));
-      if (r != sky::Footprint::kNone)
-        s.region_band_visits[r][sky::band_index(sky::band_from_name({v.band}))]++;
+      if (r != sky::Footprint::kNone) s.region_band_visits[r][s.band_names.index(v.band)]++;
     }
     ++s.visits;
-    s.band_visits[sky::band_index(sky::band_from_name({v.band}))]++;
+    s.band_visits[s.band_names.index(v.band)]++;
     s.exposure_s += v.exposure_s;
     s.slew_visit_s += v.slew_s + v.visit_s;
     airmass.push_back(v.airmass);
@@ -168,7 +168,7 @@ std::string format_summary(const Summary& s) {
   out += fmt::format("visits                 {}\n", s.visits);
   out += "visits per band       ";
   for (int b = 0; b < sky::kNumBands; ++b)
-    if (used[b]) out += fmt::format(" {} {}", sky::kBandNames[b], s.band_visits[b]);
+    if (used[b]) out += fmt::format(" {} {}", s.band_names[b], s.band_visits[b]);
   out += "\n";
   out += fmt::format("open-shutter fraction  {:.3f} (exposure / (slew + visit time), the paper's)\n",
                      s.open_shutter_fraction);
@@ -193,9 +193,8 @@ std::string format_summary(const Summary& s) {
     out += fmt::format("{:<22}", fmt::format("{:<4} band shares (%)", s.region_names[r]));
     for (int b = 0; b < sky::kNumBands; ++b)
       if (used[b])
-        out +=
-            fmt::format(" {} {:.1f}/{:.1f}", sky::kBandNames[b], 100.0 * s.band_share(static_cast<int>(r), b),
-                        100.0 * s.band_share_target(static_cast<int>(r), b));
+        out += fmt::format(" {} {:.1f}/{:.1f}", s.band_names[b], 100.0 * s.band_share(static_cast<int>(r), b),
+                           100.0 * s.band_share_target(static_cast<int>(r), b));
     out += "  (visits/target)\n";
   }
   if (has_wfd && s.region_names.size() > 1) {

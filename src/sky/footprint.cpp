@@ -129,14 +129,17 @@ void FootprintSpec::validate() const {
         12ull * static_cast<std::size_t>(map.nside) * static_cast<std::size_t>(map.nside);
     for (int b = 0; b < kNumBands; ++b) {
       if (map.weights[b].size() != npix)
-        throw Error(fmt::format("footprint map {}: band {} has {} values for nside {} ({} pixels)",
-                                map.source, kBandNames[b], map.weights[b].size(), map.nside, npix));
+        throw Error(
+            fmt::format("footprint map {}: band {} has {} values for nside {} ({} pixels)", map.source,
+                        map.band_names.present(b) ? map.band_names.str(b) : std::string(1, kBandNames[b]),
+                        map.weights[b].size(), map.nside, npix));
       for (double w : map.weights[b])
         if (!(w >= 0.0 && std::isfinite(w)))
-          throw Error(
-              fmt::format("footprint map {}: band {} has a weight {} (weights are finite and not "
-                          "negative; a pixel outside the footprint is 0)",
-                          map.source, kBandNames[b], w));
+          throw Error(fmt::format(
+              "footprint map {}: band {} has a weight {} (weights are finite and not "
+              "negative; a pixel outside the footprint is 0)",
+              map.source, map.band_names.present(b) ? map.band_names.str(b) : std::string(1, kBandNames[b]),
+              w));
     }
   }
 }

@@ -62,7 +62,7 @@ class DiscountedReward final : public Objective {
   RewardParams reward_;
 };
 
-metrics::VisitTable table_of(const EpisodeResult& e) {
+metrics::VisitTable table_of(const EpisodeResult& e, const sky::BandNames& names) {
   metrics::VisitTable t;
   for (const sim::VisitRow& v : e.visits) {
     t.ra_deg.push_back(v.ra_deg);
@@ -76,7 +76,7 @@ metrics::VisitTable table_of(const EpisodeResult& e) {
     t.az_deg.push_back(v.az_deg);
     t.slew_s.push_back(v.slew_s);
     t.visit_s.push_back(v.visit_s);
-    t.band.push_back(static_cast<std::int8_t>(sky::band_index(sky::band_from_name({v.band}))));
+    t.band.push_back(static_cast<std::int8_t>(names.index(v.band)));
     t.night.push_back(v.night);
     t.solar_elong_deg.push_back(v.solar_elong);
     t.rot_sky_deg.push_back(v.rot_sky_deg);
@@ -97,7 +97,7 @@ class MetricObjective final : public Objective {
   std::string name() const override { return name_; }
   double score(const EpisodeResult& e) const override {
     if (e.visits.empty()) return 0.0;
-    return fn_(metrics::compute_metrics(table_of(e), params_));
+    return fn_(metrics::compute_metrics(table_of(e, params_.band_names), params_));
   }
 
  private:

@@ -136,21 +136,51 @@ TEST(Telescopes, LcoOneMetreMonitorsTheSmcWithItsSmallCamera) {
   const std::string dir = dir_for("lco");
   const auto r = test::run("--config " + kLco + " simulate --nights 14 --seed 3 --out " + dir + "/lco.db");
   ASSERT_EQ(r.status, 0) << r.out;
+  // Bands of its own names (band_names: B V R I), as the OpSim filter column holds them.
   EXPECT_EQ(test::rows(dir + "/lco.db", "SELECT DISTINCT filter FROM observations ORDER BY filter"),
-            (std::vector<std::string>{"g", "i", "r"}));
+            (std::vector<std::string>{"B", "I", "R", "V"}));
+  EXPECT_EQ(test::rows(dir + "/lco.db", "SELECT COUNT(*) FROM observations WHERE band != filter")[0], "0");
   // 120 s visits with the 28 s cycle between them: an open-shutter fraction near 120 / 148.5.
   const double osf = std::stod(test::rows(
       dir + "/lco.db", "SELECT SUM(visitExposureTime) / SUM(slewTime + visitTime) FROM observations")[0]);
   EXPECT_GT(osf, 0.70);
   EXPECT_LT(osf, 120.0 / 148.5 + 1e-6);
   // Deeper per visit than ZTF's 30 s (a 1-m aperture, 120 s, 0.4 arcsec pixels), shallower than the LSST's.
-  EXPECT_GT(median_m5(dir + "/lco.db", 'r'), 21.0);
-  EXPECT_LT(median_m5(dir + "/lco.db", 'r'), 23.0);
+  EXPECT_GT(median_m5(dir + "/lco.db", 'R'), 21.0);
+  EXPECT_LT(median_m5(dir + "/lco.db", 'R'), 23.0);
+  // Bluer is deeper here (the dark sky is darker in B, Walker 1987), and I shallowest.
+  EXPECT_GT(median_m5(dir + "/lco.db", 'B'), median_m5(dir + "/lco.db", 'V'));
+  EXPECT_GT(median_m5(dir + "/lco.db", 'R'), median_m5(dir + "/lco.db", 'I'));
   const auto m = test::run("metrics --json " + dir + "/lco.db");
   ASSERT_EQ(m.status, 0) << m.out;
   const nlohmann::json j = nlohmann::json::parse(m.out);
   EXPECT_EQ(j["telescope"], "LCO-1m-CTIO");
+  EXPECT_EQ(j["band_names"], "BVRI");
+  EXPECT_EQ(j["survey_bands"], nlohmann::json({"B", "V", "R", "I"}));
+  for (const char* b : {"B", "V", "R", "I"}) {
+    EXPECT_GT(j["bands"][b]["visits"].get<long>(), 0) << b;
+    // The SMC disc: nearly every cell the fields cover is visited in every band in 14 nights.
+    EXPECT_GE(j["regions"]["SMC"][b]["cells_visited"].get<double>(),
+              0.8 * j["regions"]["SMC"]["cells_visited"].get<double>())
+        << b;
+  }
+  EXPECT_FALSE(j["bands"].contains("u"));
   EXPECT_GT(j["regions"]["SMC"]["cells_visited"].get<int>(), 0);
+  // Every reader reads the survey back: a resume continues it, the report judges it by its own bands.
+  const auto more =
+      test::run("--config " + kLco + " simulate --nights 16 --seed 3 --resume --out " + dir + "/lco.db");
+  ASSERT_EQ(more.status, 0) << more.out;
+  const auto rep = test::run("report " + dir + "/lco.db --out " + dir + "/rep");
+  ASSERT_EQ(rep.status, 0) << rep.out;
+  const std::string html = slurp(dir + "/rep/index.html");
+  EXPECT_NE(html.find("Nothing looks wrong"), std::string::npos);
+  EXPECT_NE(html.find("<th>B</th>"), std::string::npos);
+  EXPECT_EQ(html.find("<th>u</th>"), std::string::npos);
+  // The sky at the site, in its own bands.
+  const auto sky = test::run("--config " + kLco + " sky --ra 13.19 --dec -72.83 --mjd 2026-01-10T02:00:00");
+  ASSERT_EQ(sky.status, 0) << sky.out;
+  EXPECT_NE(sky.out.find("\nB "), std::string::npos) << sky.out;
+  EXPECT_EQ(sky.out.find("\nu "), std::string::npos) << sky.out;
 }
 
 // A windy site (issue 27): the dome stays closed while the wind is above its limit, so nights lose time the

@@ -87,3 +87,110 @@ TEST(Config, MissingFile) {
 
 }  // namespace
 }  // namespace fbsched::io
+
+namespace fbsched::io {
+namespace {
+
+// Bands of a telescope's own names (issue 27): a band not among the LSST's gives its own photometry, takes
+// the moonlight colour and twilight of the LSST band nearest in wavelength, and the built-in programmes keep
+// only the bands the telescope has.
+const char* kBvri =
+    "band_names: [B, V, R, I]\n"
+    "bands:\n"
+    "  B: {cm: 23.0, dcm_inf: 0.1, lambda_eff_nm: 440.0, k_atm: 0.25, m_dark: 22.7}\n"
+    "  V: {zeropoint_mag: 25.0, lambda_eff_nm: 545.0, k_atm: 0.14, m_dark: 21.8, moon_colour: 2.0}\n"
+    "  R: {cm: 23.5, dcm_inf: 0.05, lambda_eff_nm: 641.0, k_atm: 0.10, m_dark: 20.9, exposure_s: 60.0,"
+    " nexp: 1}\n"
+    "  I: {cm: 23.2, dcm_inf: 0.03, lambda_eff_nm: 798.0, k_atm: 0.06, m_dark: 19.9}\n"
+    "observatory: {filter_slots: 4}\n"
+    "footprint:\n"
+    "  regions:\n"
+    "    - {name: WFD, dec_min_deg: -90.0, dec_max_deg: 30.0, abs_gal_lat_max_deg: 90.0,"
+    " abs_ecl_lat_max_deg: 90.0, weights: [0.5, 1.0, 1.0, 0.25]}\n"
+    "  dd_fields: []\n"
+    "scheduler:\n"
+    "  regions: [{region: WFD, nightly_cap: 2, pairs: true, no_uy: false, no_uy_second_visit: false}]\n";
+
+TEST(BandNamesConfig, AnotherTelescopesBandsReadWithTheirOwnPhotometry) {
+  const Config c = Config::from_text(kBvri, "bvri.yaml");
+  const sky::BandNames names = band_names_from(c);
+  EXPECT_EQ(names.list(""), "BVRI");
+  const sky::BandTable t = bands_from(c);
+  const sky::BandTable lsst = bands_from(Config());
+  const int B = names.index('B'), V = names.index('V'), R = names.index('R'), I = names.index('I');
+  EXPECT_DOUBLE_EQ(t[B].cm, 23.0);
+  EXPECT_DOUBLE_EQ(t[B].m_dark, 22.7);
+  EXPECT_DOUBLE_EQ(t[R].exposure_s, 60.0);
+  EXPECT_EQ(t[R].nexp, 1);
+  EXPECT_DOUBLE_EQ(t[V].moon_colour, 2.0);
+  // Nearest in wavelength: B (440 nm) and V (545) take g's (481) twilight, R (641) r's (622), I (798) i's
+  // (756).
+  EXPECT_EQ(t[B].twilight, lsst[1].twilight);
+  EXPECT_EQ(t[V].twilight, lsst[1].twilight);
+  EXPECT_EQ(t[R].twilight, lsst[2].twilight);
+  EXPECT_EQ(t[I].twilight, lsst[3].twilight);
+  // V's depth coefficients from its zero point, not LSST g's.
+  EXPECT_NE(t[V].cm, lsst[1].cm);
+  // The region's weights, one per band in band_names' order.
+  const sky::FootprintSpec fp = footprint_from(c);
+  EXPECT_DOUBLE_EQ(fp.regions[0].weights[B], 0.5);
+  EXPECT_DOUBLE_EQ(fp.regions[0].weights[I], 0.25);
+  EXPECT_DOUBLE_EQ(fp.regions[0].weights[4], 0.0);
+  // The LSST's default filter sets hold none of these bands: every band of the telescope is loaded.
+  const observatory::ObservatoryParams o = observatory_params_from(c);
+  EXPECT_EQ(observatory::band_mask_text(o.bright_moon_filters, names), "BVRI");
+  // The built-in programmes name only LSST bands: deep drilling and follow-ups keep none of them.
+  const scheduler::SchedulerParams s = scheduler_params_from(c);
+  EXPECT_TRUE(s.deep_drilling.sequence.empty());
+  EXPECT_TRUE(s.too.sequences.empty());
+}
+
+TEST(BandNamesConfig, WhatIsMissingOrForeignIsRefusedByName) {
+  auto error = [](const std::string& yaml) {
+    try {
+      const Config c = Config::from_text(yaml, "my.yaml");
+      bands_from(c);
+      observatory_params_from(c);
+      footprint_from(c);
+      scheduler_params_from(c);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // A band of its own without its photometry.
+  EXPECT_NE(error("band_names: [B]\nbands: {B: {lambda_eff_nm: 440.0, k_atm: 0.2}}\n").find("bands.B.m_dark"),
+            std::string::npos);
+  EXPECT_NE(error("band_names: [B]\nbands: {B: {lambda_eff_nm: 440.0, k_atm: 0.2, m_dark: 22.0}}\n")
+                .find("give its cm and dcm_inf, zeropoint_mag, or throughput and band_nm"),
+            std::string::npos);
+  // A band the telescope does not name has no entry.
+  EXPECT_NE(error("band_names: [B]\nbands: {Q: {m_dark: 22.0}}\n").find("unknown config key 'bands.Q'"),
+            std::string::npos);
+  // Lists the user writes name the telescope's bands.
+  const std::string bvri(kBvri);
+  EXPECT_NE(error(bvri + "twilight_near_sun: {bands: [r]}\n")
+                .find("config key 'twilight_near_sun.bands' (my.yaml:14): unknown band 'r' (expected one of B, V, R, I)"),
+            std::string::npos)
+      << error(bvri + "twilight_near_sun: {bands: [r]}\n");
+  EXPECT_NE(error(bvri + "deep_drilling: {sequence: [{band: g, visits: 2}]}\n").find("unknown band 'g'"),
+            std::string::npos);
+  EXPECT_NE(error("band_names: [g, r, g]\n").find("'g' is given twice"), std::string::npos);
+  EXPECT_NE(error("band_names: [gr]\n").find("not one letter or digit"), std::string::npos);
+  // Weights: one per band where the user gives them; the built-in regions keep the LSST bands' weights and
+  // cannot weigh a band of another name.
+  EXPECT_EQ(error("band_names: [g, r, i]\n"), "");
+  EXPECT_NE(
+      error("band_names: [g, r, i]\nfootprint: {regions: [{name: WFD, dec_min_deg: -90.0, dec_max_deg: "
+            "30.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0, weights: [1, 1, 1, 1, 1, 1]}]}\n")
+          .find("expected 3 numbers, got 6"),
+      std::string::npos);
+  EXPECT_NE(
+      error("band_names: [B, V]\nbands: {B: {cm: 23.0, dcm_inf: 0.1, lambda_eff_nm: 440.0, k_atm: 0.25, "
+            "m_dark: 22.7}, V: {cm: 23.0, dcm_inf: 0.1, lambda_eff_nm: 545.0, k_atm: 0.14, m_dark: 21.8}}\n")
+          .find("the built-in weights are for u g r i z y"),
+      std::string::npos);
+}
+
+}  // namespace
+}  // namespace fbsched::io

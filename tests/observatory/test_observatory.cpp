@@ -225,9 +225,9 @@ TEST(Observatory, VisitTime) {
 
 TEST(Observatory, FiltersFollowTheMoon) {
   const Observatory obs = lsst();
-  EXPECT_EQ(band_mask_text(obs.filters_for_illumination(0.9)), "grizy");
-  EXPECT_EQ(band_mask_text(obs.filters_for_illumination(0.1)), "ugriz");
-  EXPECT_EQ(band_mask_text(obs.filters_for_illumination(0.4)), "ugriz");
+  EXPECT_EQ(band_mask_text(obs.filters_for_illumination(0.9), sky::BandNames()), "grizy");
+  EXPECT_EQ(band_mask_text(obs.filters_for_illumination(0.1), sky::BandNames()), "ugriz");
+  EXPECT_EQ(band_mask_text(obs.filters_for_illumination(0.4), sky::BandNames()), "ugriz");
 }
 
 TEST(Observatory, RotatorFoldsIntoRange) {

@@ -40,9 +40,13 @@ class Config {
   // Where a key path was set: "file:line", or empty for a built-in default.
   std::string origin(const std::string& path) const;
   bool overridden() const { return !origin_.empty(); }
+  // The value at a key path ("deep_drilling.sequence[0].band") is the built-in default's: unset, or set to
+  // the same (as a recorded configuration sets every key).
+  bool is_builtin(const std::string& path) const;
 
  private:
   void merge(const YAML::Node& user, const std::string& source);
+  void add_band_schemas(const YAML::Node& user);
   YAML::Node tree_;
   std::map<std::string, std::string> origin_;
 };
@@ -63,6 +67,7 @@ class ConfigView {
     return given(key) ? number(key, lo, hi) : fallback;
   }
   const std::string& path() const { return path_; }
+  const Config& config() const { return *config_; }
 
   double number(const std::string& key) const;
   // A number in [lo, hi]; out of range is an error naming the key and the range.

@@ -14,7 +14,7 @@ namespace fbsched::io {
 
 // Throws Error naming the file and the problem (missing, not a HEALPix table, wrong columns, a pixel twice
 // or missing, a negative or non-finite weight).
-sky::WeightMap read_footprint_map(const std::string& path);
+sky::WeightMap read_footprint_map(const std::string& path, const sky::BandNames& names = {});
 
 // A probability map (a target of opportunity's localisation, issue 26): FITS (the first column of a HEALPix
 // binary table, as LIGO/Virgo/KAGRA's flat-resolution sky maps, PROB; RING or NESTED) or CSV (columns hpid,
@@ -28,6 +28,7 @@ ProbabilityMap read_probability_map(const std::string& path);
 
 // The footprint's weights on a HEALPix grid of nside, as FITS (.fits, .fit, .fits.gz) or CSV (anything else),
 // written atomically.
-void write_footprint_map(const std::string& path, const sky::Footprint& footprint, const sky::SkyGrid& grid);
+void write_footprint_map(const std::string& path, const sky::Footprint& footprint, const sky::SkyGrid& grid,
+                         const sky::BandNames& names = {});
 
 }  // namespace fbsched::io

@@ -19,6 +19,10 @@ namespace fbsched::io {
 astro::Site site_from(const Config& c);
 astro::AlmanacOptions almanac_options_from(const Config& c);
 double survey_start_from(const Config& c);
+// The telescope's bands (band_names) and their slots.
+sky::BandNames band_names_from(const Config& c);
+// A band of the telescope by name, or a one-line error naming the key.
+int band_of(const ConfigView& v, const std::string& key, const std::string& name);
 sky::BandTable bands_from(const Config& c);
 sky::SeeingParams seeing_params_from(const Config& c);
 sky::SkyBrightnessParams sky_brightness_from(const Config& c);

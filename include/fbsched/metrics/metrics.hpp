@@ -18,6 +18,7 @@
 namespace fbsched::metrics {
 
 struct MetricsParams {
+  sky::BandNames band_names;     // the telescope's (band_names)
   int nside = 64;                // evaluation grid, finer than the decision grid
   double fov_radius_deg = 1.75;  // the equal-area radius (deep drilling fields)
   sky::FieldOfView fov;          // a visit counts for every cell whose centre is inside, turned by rotSkyPos
@@ -80,6 +81,7 @@ struct RegionSummary {
 };
 
 struct SurveyMetrics {
+  sky::BandNames band_names;  // the telescope's, as the metrics were computed with
   long visits = 0;
   double open_shutter_fraction = NAN, median_airmass = NAN, median_fwhm_eff = NAN;
   std::array<BandSummary, sky::kNumBands> bands;

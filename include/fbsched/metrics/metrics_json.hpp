@@ -7,6 +7,9 @@
 namespace fbsched::metrics {
 
 nlohmann::json to_json(const SurveyMetrics& m);
+// The bands of a metrics JSON in slot order ("ugrizy" for the LSST, and for metrics written before the
+// telescope named its bands).
+std::string band_letters(const nlohmann::json& metrics);
 
 // The numeric leaves of b - a where both have them (null elsewhere): two surveys compared figure by figure.
 nlohmann::json difference(const nlohmann::json& a, const nlohmann::json& b);

@@ -16,11 +16,12 @@ inline constexpr BandMask kAllBands = 0x3F;
 inline constexpr bool has_band(BandMask m, int band) {
   return band >= 0 && band < 8 && ((m >> band) & 1u);
 }
-std::string band_mask_text(BandMask m);  // e.g. "grizy"
+std::string band_mask_text(BandMask m, const sky::BandNames& names);  // e.g. "grizy"
 
 enum class DomeModel : std::uint8_t { lax, full };
 
 struct ObservatoryParams {
+  sky::BandNames band_names;  // the telescope's bands (band_names), for messages
   AxisLimits altitude_axis{3.5, 3.5, 14.0};
   AxisLimits azimuth_axis{7.0, 7.0, 28.0};
   double speed_scale_percent = 100.0;

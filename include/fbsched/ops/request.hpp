@@ -31,7 +31,8 @@ nlohmann::json parse_body(const std::string& text);
 class Object {
  public:
   // path: the object's place in the body ("" for the body itself); it must be a JSON object.
-  Object(const nlohmann::json& j, std::string path);
+  // names: the telescope's bands, which band fields are read against.
+  Object(const nlohmann::json& j, std::string path, sky::BandNames names = {});
   // A sub-object (required or absent: an empty object).
   Object object(const std::string& key, bool required) const;
   // "mjd" (a number) or "time" (an ISO date or MJD text), exactly one.
@@ -51,6 +52,7 @@ class Object {
                                bool hi_open = false) const;
   const nlohmann::json& j_;
   std::string path_;
+  sky::BandNames names_;
 };
 
 }  // namespace fbsched::ops

@@ -39,6 +39,7 @@ struct PendingFollowUp {  // a target of opportunity with visits still owed toni
 
 struct PrenightForecast {
   int night = 0;
+  sky::BandNames band_names;              // the telescope's
   double start_mjd = 0.0, end_mjd = 0.0;  // tonight's -12 deg twilights
   std::vector<PrenightRun> runs;
   // Hour bins (UTC, whole hours) covering the night: their starts, then per hour and band the share of

@@ -179,7 +179,8 @@ class Simulator {
 // The explanation row of a decision, for visit visit_id (one conversion for the simulator and the service):
 // kind, cell, field and cost, and with details the basis-function values, features, exclusions by
 // constraint and the kept candidates, as JSON arrays.
-ExplanationRow explanation_row(const scheduler::Decision& d, std::int64_t visit_id, bool details = true);
+ExplanationRow explanation_row(const scheduler::Decision& d, std::int64_t visit_id,
+                               const sky::BandNames& names, bool details = true);
 
 // A visit's conditions columns (airmass, seeing, sky, m5, alt/az, Sun and Moon, LST) from the models.
 void fill_conditions(sim::VisitRow& v, const sky::PointConditions& pc, const astro::Frame& frame,

@@ -12,6 +12,7 @@
 namespace fbsched::sim {
 
 struct Summary {
+  sky::BandNames band_names;  // the telescope's
   std::int64_t visits = 0;
   std::array<std::int64_t, sky::kNumBands> band_visits{};
   int nights = 0, nights_observed = 0, nights_cloudy = 0, nights_down = 0;

@@ -63,7 +63,8 @@ struct DDField {
 struct WeightMap {
   int nside = 0;  // 0: no map
   std::array<std::vector<double>, kNumBands> weights;
-  std::string source;  // the file, for messages
+  std::string source;    // the file, for messages
+  BandNames band_names;  // the telescope's: a CSV map has a column per band by its name
 };
 
 struct FootprintSpec {
