@@ -170,7 +170,8 @@ TEST(BandNamesConfig, WhatIsMissingOrForeignIsRefusedByName) {
   // Lists the user writes name the telescope's bands.
   const std::string bvri(kBvri);
   EXPECT_NE(error(bvri + "twilight_near_sun: {bands: [r]}\n")
-                .find("config key 'twilight_near_sun.bands' (my.yaml:14): unknown band 'r' (expected one of B, V, R, I)"),
+                .find("config key 'twilight_near_sun.bands' (my.yaml:14): unknown band 'r' (expected one of "
+                      "B, V, R, I)"),
             std::string::npos)
       << error(bvri + "twilight_near_sun: {bands: [r]}\n");
   EXPECT_NE(error(bvri + "deep_drilling: {sequence: [{band: g, visits: 2}]}\n").find("unknown band 'g'"),
