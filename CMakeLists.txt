@@ -17,6 +17,15 @@ option(FBSCHED_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ON)
 option(FBSCHED_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 # libFuzzer targets under fuzz/ (needs clang: CC=clang CXX=clang++); implies the sanitizers.
 option(FBSCHED_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+# Unity builds (issue 29): each target's files compiled a batch of 16 at a time, so the heavy headers (json,
+# fmt, yaml-cpp, gtest, HEALPix) are parsed once a batch instead of once a file: a clean Release build in about
+# a third of the time. An incremental rebuild recompiles the changed file's batch: developers editing one file
+# at a time may prefer -DFBSCHED_UNITY=OFF.
+option(FBSCHED_UNITY "Unity (batched) builds" ON)
+if(FBSCHED_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
@@ -107,6 +116,13 @@ target_sources(fbsched_cli PRIVATE ${FBSCHED_APP_SOURCES})
 set_target_properties(fbsched_cli PROPERTIES OUTPUT_NAME fbsched RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_link_libraries(fbsched_cli PRIVATE fbsched::fbsched CLI11::CLI11)
 # The tool starts MPI sessions for `train de` and `ensemble` under mpirun (util/mpi.hpp needs no MPI header).
+
+# Files that define a helper of the same name as a neighbour's in their anonymous namespace: compiled alone in
+# a unity build.
+set_source_files_properties(
+  ${CMAKE_SOURCE_DIR}/src/scheduler/constraints.cpp ${CMAKE_SOURCE_DIR}/src/metrics/metrics_json.cpp
+  ${CMAKE_SOURCE_DIR}/apps/fbsched/cmd_sky.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 if(FBSCHED_BUILD_PYTHON AND NOT FBSCHED_SANITIZE AND NOT FBSCHED_FUZZ)
   add_subdirectory(python)

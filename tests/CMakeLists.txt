@@ -1,5 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Test files with a helper of the same name as a neighbour's (dir_for, slurp, tmp): compiled alone in a unity
+# build (CMakeLists.txt FBSCHED_UNITY).
+set_source_files_properties(apps/test_cli_telescopes.cpp apps/test_cli_too_events.cpp apps/test_cli_train.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # One test executable per module folder, one test file per source file.
 foreach(module util astro sky weather io observatory scheduler sim metrics report train ops ensemble apps)
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
