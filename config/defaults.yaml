@@ -101,7 +101,8 @@ observatory:
   # Telescope and camera kinematics (REFERENCE.md section 3: rubin_scheduler model_observatory/kinem_model.py
   # class defaults). Every value here describes the LSST; another telescope is described by changing them.
   # altaz (the LSST) or equatorial: an equatorial mount keeps the camera's orientation on the sky (rotSkyPos
-  # 0 for every visit, no rotator dithers); slews are timed on the axes below either way.
+  # 0 for every visit, no rotator dithers), and its slews are timed on its declination (altitude_axis) and
+  # hour-angle (azimuth_axis) axes at the site's latitude, with no cable wrap.
   mount: altaz
   # Mount axes move rest to rest with a jerk-limited (S-curve) profile; the slower axis sets the time.
   altitude_axis: {speed_deg_s: 3.5, accel_deg_s2: 3.5, jerk_deg_s3: 14.0}

@@ -50,7 +50,8 @@ bands:
   I: {throughput: 0.47, band_nm: [724.0, 873.0], lambda_eff_nm: 798.0, k_atm: 0.06, m_dark: 19.9,
       exposure_s: 120.0, nexp: 1}
 observatory:
-  # Equatorial C-ring mount (Brown et al. 2013): no rotator. Slews of a few deg/s (assumed).
+  # Equatorial C-ring mount (Brown et al. 2013): no rotator; the axes below are declination (altitude_axis)
+  # and hour angle (azimuth_axis). Slews of a few deg/s (assumed).
   mount: equatorial
   altitude_axis: {speed_deg_s: 5.0, accel_deg_s2: 2.0, jerk_deg_s3: 8.0}
   azimuth_axis: {speed_deg_s: 5.0, accel_deg_s2: 2.0, jerk_deg_s3: 8.0}

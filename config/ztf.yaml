@@ -56,7 +56,8 @@ sky_brightness:
   # The V dark sky that the Moon's light is compared with: 79 nL x 10^(0.4 x 0.4) (the same 0.4 mag).
   dark_zenith_nl: 114.5
 observatory:
-  # The P48 is equatorially mounted: the camera keeps its orientation on the sky (no rotator).
+  # The P48 is equatorially mounted: the camera keeps its orientation on the sky (no rotator), and the axes
+  # below are its declination (altitude_axis) and hour-angle (azimuth_axis) axes.
   mount: equatorial
   # Axes sized so that a move to a neighbouring field (7 deg) ends inside the 8 s readout plus settle, as the
   # ZTF drive upgrade was built to (D20; the technical summary's 15 s median between exposures): 2.5 deg/s,

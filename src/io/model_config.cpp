@@ -444,6 +444,7 @@ observatory::ObservatoryParams observatory_params_from(const Config& c) {
   p.closed_loop_s = o.number("closed_loop_s", 0.0, 3600.0);
   p.closed_loop_min_dalt_deg = o.number("closed_loop_min_dalt_deg", 0.0, 180.0);
   p.equatorial_mount = o.choice("mount", {"altaz", "equatorial"}) == "equatorial";
+  p.site_latitude_deg = site_from(c).latitude_deg;
   p.shutter_s = o.number("shutter_s", 0.0, 60.0);
   p.readout_s = o.number("readout_s", 0.0, 600.0);
   p.park_alt_deg = o.number("park_altitude_deg", p.altitude_min_deg, p.altitude_max_deg);

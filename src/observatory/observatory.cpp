@@ -72,6 +72,9 @@ Observatory::Observatory(ObservatoryParams p) : params_(std::move(p)) {
   k.dome_az_speed_inv = static_cast<float>(1.0 / astro::deg2rad(q.dome_az_speed_deg_s));
   k.full_factor = q.dome_model == DomeModel::full ? 1.0f : 0.0f;
   k.lax_factor = 1.0f - k.full_factor;
+  k.equatorial = q.equatorial_mount;
+  k.sin_lat = static_cast<float>(std::sin(astro::deg2rad(q.site_latitude_deg)));
+  k.cos_lat = static_cast<float>(std::cos(astro::deg2rad(q.site_latitude_deg)));
   rot_ = JerkKernel::make(q.rotator_axis);
   filter_change_ = static_cast<float>(q.filter_change_s);
 }
@@ -91,10 +94,36 @@ inline Observatory::Move Observatory::MoveKernel::move(float alt1, float az1, fl
   const bool use_hi = hi <= cum_max && d_hi < d_lo;
   const float cumaz = use_hi ? hi : lo;
   const float daz = use_hi ? d_hi : d_lo;
+  return finish(dalt, daz, dalt, az1, alt2, az2, cumaz, lo > cum_max);
+}
 
+// An equatorial mount (observatory.mount; issue 27): its axes turn in declination (altitude_axis) and hour
+// angle (azimuth_axis), each the distance between the two pointings' (dec, HA) at the site's latitude; no
+// cable wrap. HA = atan2(-sin A cos a, cos phi sin a - sin phi cos a cos A), sin dec = sin phi sin a +
+// cos phi cos a cos A (azimuth A from north through east; Meeus 1998, ch. 13). The hour-angle axis moves the
+// direct way: a fork or German mount does not turn through the anti-meridian.
+Observatory::Move Observatory::MoveKernel::move_equatorial(float alt1, float az1, float alt2,
+                                                           float az2) const {
+  auto dec_ha = [&](float alt, float az, float& dec, float& ha) {
+    const float sa = std::sin(alt), ca = std::cos(alt), sz = std::sin(az), cz = std::cos(az);
+    dec = std::asin(std::clamp(sin_lat * sa + cos_lat * ca * cz, -1.0f, 1.0f));
+    ha = std::atan2(-sz * ca, cos_lat * sa - sin_lat * ca * cz);
+  };
+  float dec1, ha1, dec2, ha2;
+  dec_ha(alt1, az1, dec1, ha1);
+  dec_ha(alt2, az2, dec2, ha2);
+  return finish(std::fabs(dec2 - dec1), std::fabs(ha2 - ha1), std::fabs(alt2 - alt1), az1, alt2, az2, az2,
+                false);
+}
+
+// The rest of a move once the mount's two axis distances are known: settle, readout overlap, dome, closed
+// loop and the limits (REFERENCE.md section 3 steps 1-5). dalt: the change of altitude (dome, optics).
+inline Observatory::Move Observatory::MoveKernel::finish(float d_axis1, float d_axis2, float dalt, float az1,
+                                                         float alt2, float az2, float cumaz,
+                                                         bool wrap_blocked) const {
   // Telescope: the slower axis, settle if it moved, never shorter than the previous visit's readout.
-  const float t_mount = util::max_f(alt.time_s(dalt), az.time_s(daz));
-  const bool moved = dalt > kMotionThresholdRad || daz > kMotionThresholdRad;
+  const float t_mount = util::max_f(alt.time_s(d_axis1), az.time_s(d_axis2));
+  const bool moved = d_axis1 > kMotionThresholdRad || d_axis2 > kMotionThresholdRad;
   const float t_tel = util::max_f(t_mount + (moved ? settle : 0.0f), readout);
 
   // Dome: follows the shorter way round (no cable wrap).
@@ -115,7 +144,7 @@ inline Observatory::Move Observatory::MoveKernel::move(float alt1, float az1, fl
   const float t_cl = dalt >= closed_loop_dalt ? closed_loop : 0.0f;
   const std::uint8_t reason = alt2 < alt_min   ? static_cast<std::uint8_t>(Unreachable::altitude_low)
                               : alt2 > alt_max ? static_cast<std::uint8_t>(Unreachable::altitude_high)
-                              : lo > cum_max   ? static_cast<std::uint8_t>(Unreachable::cable_wrap)
+                              : wrap_blocked   ? static_cast<std::uint8_t>(Unreachable::cable_wrap)
                                                : std::uint8_t{0};
   return {t_tel, t_dome, t_cl, util::max_f(t_tel, t_dome) + t_cl, cumaz, reason};
 }
@@ -134,8 +163,11 @@ TelescopeState Observatory::park(BandMask loaded, int band) const {
 Slew Observatory::slew(const TelescopeState& from, double alt_rad, double az_rad, int band,
                        std::optional<double> rot_tel_rad) const {
   const float az2 = static_cast<float>(astro::wrap_2pi(az_rad));
-  const Move m = k_.move(static_cast<float>(from.alt_rad), static_cast<float>(from.az_rad),
-                         static_cast<float>(from.cumaz_rad), static_cast<float>(alt_rad), az2);
+  const Move m = k_.equatorial
+                     ? k_.move_equatorial(static_cast<float>(from.alt_rad), static_cast<float>(from.az_rad),
+                                          static_cast<float>(alt_rad), az2)
+                     : k_.move(static_cast<float>(from.alt_rad), static_cast<float>(from.az_rad),
+                               static_cast<float>(from.cumaz_rad), static_cast<float>(alt_rad), az2);
   Slew s;
   s.telescope_s = m.telescope_s;
   s.dome_s = m.dome_s;
@@ -165,6 +197,15 @@ __attribute__((target_clones("avx2", "default"))) void Observatory::move_all(
     const float* __restrict az_rad, int n, float* __restrict base, float* __restrict cum,
     std::uint8_t* __restrict reason) {
   const MoveKernel k = kernel;  // a local copy: provably not aliased by the outputs
+  if (k.equatorial) {           // outside the loop, so that the alt/az loop stays branch-free
+    for (int c = 0; c < n; ++c) {
+      const Move m = k.move_equatorial(alt1, az1, alt_rad[c], az_rad[c]);
+      base[c] = m.reason != 0 ? kNaN : m.base_s;
+      cum[c] = m.cumaz;
+      reason[c] = m.reason;
+    }
+    return;
+  }
   for (int c = 0; c < n; ++c) {
     const Move m = k.move(alt1, az1, cum1, alt_rad[c], az_rad[c]);
     // NaN where unreachable, so the per-band loop in slew_map() is a plain add that propagates it.

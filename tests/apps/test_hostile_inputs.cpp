@@ -250,21 +250,10 @@ void PrintTo(const Case& c, std::ostream* os) {
   *os << c.name;
 }
 
-class HostileInput : public ::testing::TestWithParam<Case> {
- protected:
-  // One two-night survey for the suite, copied into each case's own directory.
-  static void SetUpTestSuite() {
-    std::string pattern = std::string(::testing::TempDir()) + "fbsched_hostile_XXXXXX";
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    base_dir_ = pattern;
-    base_db_ = base_dir_ + "/two.db";
-    const auto r = run("simulate --nights 2 --quiet --out " + base_db_);
-    ASSERT_EQ(r.status, 0) << r.out;
-  }
-  static void TearDownTestSuite() { std::filesystem::remove_all(base_dir_); }
-  static std::string base_dir_, base_db_;
-};
-std::string HostileInput::base_dir_, HostileInput::base_db_;
+// Each case runs in a process of its own (CTest), so a case that damages a database simulates its own
+// two-night survey, and the others (most of them) simulate nothing (issue 29: a survey per case was half the
+// sanitizer stage's time).
+class HostileInput : public ::testing::TestWithParam<Case> {};
 
 TEST_P(HostileInput, FailsInOneLineAndChangesNoFile) {
   const Case& c = GetParam();
@@ -275,7 +264,8 @@ TEST_P(HostileInput, FailsInOneLineAndChangesNoFile) {
     std::ofstream(dir + "/" + name) << substitute(text, dir, db);
   }
   if (c.sql) {
-    std::filesystem::copy_file(base_db_, db);
+    const auto made = run("simulate --nights 2 --quiet --out " + db);
+    ASSERT_EQ(made.status, 0) << made.out;
     if (std::string(c.sql) == "TRUNCATE") {
       std::filesystem::resize_file(db, std::filesystem::file_size(db) / 3);  // a damaged copy
     } else if (*c.sql) {

@@ -1,5 +1,6 @@
 // The observatory model: slews (readout overlap, settle, dome, closed loop, filter change), cable wrap,
 // limits and their reasons, the vectorised f1 against single moves, visit time, filters and rotator.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -262,6 +263,93 @@ TEST(Observatory, ConfigErrorsNameTheKey) {
   EXPECT_NE(msg("observatory:\n  altitude_min_deg: 80\n  altitude_max_deg: 70\n").find("altitude_max_deg"),
             std::string::npos);
   EXPECT_NE(msg("observatory:\n  altitude_axis: {speed_deg_s: -1}\n").find("speed_deg_s"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fbsched::observatory
+
+namespace fbsched::observatory {
+namespace {
+
+// An equatorial mount (issue 27): its axes are declination and hour angle at the site's latitude.
+Observatory equatorial(double lat_deg) {
+  io::Config c = io::Config::from_text(
+      fmt::format("site: {{latitude_deg: {}}}\nobservatory: {{mount: equatorial, dome_model: lax}}\n",
+                  lat_deg),
+      "eq.yaml");
+  return Observatory(io::observatory_params_from(c));
+}
+
+// (alt, az) of (HA, dec) at latitude phi, independently of the mount's own conversion (Meeus 1998, ch. 13).
+void alt_az_of(double ha_deg, double dec_deg, double lat_deg, double& alt_deg, double& az_deg) {
+  const double h = deg2rad(ha_deg), d = deg2rad(dec_deg), p = deg2rad(lat_deg);
+  const double sa = std::sin(p) * std::sin(d) + std::cos(p) * std::cos(d) * std::cos(h);
+  alt_deg = astro::rad2deg(std::asin(sa));
+  // Azimuth from north through east.
+  az_deg = astro::rad2deg(std::atan2(-std::cos(d) * std::sin(h),
+                                     std::cos(p) * std::sin(d) - std::sin(p) * std::cos(d) * std::cos(h)));
+  if (az_deg < 0.0) az_deg += 360.0;
+}
+
+TEST(EquatorialMount, SlewIsTheSlowerOfTheDecAndHourAngleMoves) {
+  const double lat = 33.356;  // Palomar
+  const Observatory obs = equatorial(lat);
+  const ObservatoryParams& p = obs.params();
+  std::mt19937_64 g(27);
+  std::uniform_real_distribution<double> ha(-60.0, 60.0), dec(-20.0, 80.0);
+  int checked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const double ha1 = ha(g), dec1 = dec(g), ha2 = ha(g), dec2 = dec(g);
+    double alt1, az1, alt2, az2;
+    alt_az_of(ha1, dec1, lat, alt1, az1);
+    alt_az_of(ha2, dec2, lat, alt2, az2);
+    if (alt1 < p.altitude_min_deg + 1.0 || alt2 < p.altitude_min_deg + 1.0 || alt1 > 85.0 || alt2 > 85.0)
+      continue;
+    const Slew s = obs.slew(at(alt1, az1, az1), deg2rad(alt2), deg2rad(az2), kR);
+    ASSERT_TRUE(s.reachable());
+    const double mount = std::max(jerk_move_time_s(std::fabs(dec2 - dec1), p.altitude_axis),
+                                  jerk_move_time_s(std::fabs(ha2 - ha1), p.azimuth_axis));
+    // Float arithmetic on the mount's side: a few ms.
+    EXPECT_NEAR(s.telescope_s, std::max(mount + p.settle_s, p.readout_s), 0.02) << trial;
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(EquatorialMount, AlongARowOfDeclinationOnlyTheHourAngleAxisTurns) {
+  // Two fields at the same declination 10 deg apart in hour angle: an alt/az mount moves both its axes, the
+  // equatorial one only its hour-angle axis, and the move is that axis's alone.
+  const double lat = 33.356;
+  const Observatory eq = equatorial(lat);
+  double alt1, az1, alt2, az2;
+  alt_az_of(-5.0, 60.0, lat, alt1, az1);
+  alt_az_of(5.0, 60.0, lat, alt2, az2);
+  const Slew s = eq.slew(at(alt1, az1, az1), deg2rad(alt2), deg2rad(az2), kR);
+  const double ha_only = jerk_move_time_s(10.0, eq.params().azimuth_axis) + eq.params().settle_s;
+  EXPECT_NEAR(s.telescope_s, std::max(ha_only, eq.params().readout_s), 0.02);
+}
+
+TEST(EquatorialMount, VectorisedMatchesSingleMovesBitForBit) {
+  const Observatory obs = equatorial(33.356);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> alt(-10.0, 90.0), az(0.0, 360.0);
+  const int n = 2000;
+  std::vector<float> alt_rad(n), az_rad(n);
+  for (int c = 0; c < n; ++c) {
+    alt_rad[c] = static_cast<float>(deg2rad(alt(rng)));
+    az_rad[c] = static_cast<float>(deg2rad(az(rng)));
+  }
+  SlewMap map;
+  for (int trial = 0; trial < 8; ++trial) {
+    const double a = az(rng);
+    const TelescopeState s = at(std::uniform_real_distribution<double>(20, 86.5)(rng), a, a, kR);
+    obs.slew_map(s, alt_rad.data(), az_rad.data(), n, map);
+    for (int c = 0; c < n; ++c) {
+      const Slew one = obs.slew(s, alt_rad[c], az_rad[c], kR);
+      ASSERT_EQ(map.reason(kR, c), one.reason) << c;
+      if (one.reachable()) ASSERT_EQ(map.slew_s[kR][c], static_cast<float>(one.slew_s)) << c;
+    }
+  }
 }
 
 }  // namespace

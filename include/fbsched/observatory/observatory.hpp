@@ -114,7 +114,12 @@ class Observatory {
     float closed_loop = 0, closed_loop_dalt = 0, fov = 0, dome_settle = 0;
     float dome_alt_speed_inv = 0, dome_az_speed_inv = 0;
     float full_factor = 0, lax_factor = 1;  // dome model: 1 for the one in use
+    bool equatorial = false;                // the mount's axes: Dec and HA at the site's latitude
+    float sin_lat = 0, cos_lat = 1;
     Move move(float alt1, float az1, float cumaz1, float alt2, float az2) const;
+    Move move_equatorial(float alt1, float az1, float alt2, float az2) const;
+    Move finish(float d_axis1, float d_axis2, float dalt, float az1, float alt2, float az2, float cumaz,
+                bool wrap_blocked) const;
   };
   MoveKernel k_;
   static void move_all(const MoveKernel& k, float alt1, float az1, float cum1, const float* alt_rad,

@@ -30,9 +30,11 @@ struct ObservatoryParams {
   double settle_s = 3.0;
   DomeModel dome_model = DomeModel::lax;
   // An equatorial mount (ZTF's P48) holds the camera's orientation on the sky: every visit's rotSkyPos is
-  // 0 (the camera's +y axis north) and there is no rotator to dither. Its slews are still timed on alt/az
-  // axes of the given speeds (an approximation: the moves between neighbouring fields are short either way).
+  // 0 (the camera's +y axis north) and there is no rotator to dither. Its slews are timed on its own axes:
+  // altitude_axis is then the declination axis and azimuth_axis the hour-angle axis, at the site's latitude
+  // (site_latitude_deg), with no cable wrap.
   bool equatorial_mount = false;
+  double site_latitude_deg = -30.244628;  // the site's (site.latitude_deg), for an equatorial mount's axes
   double dome_alt_speed_deg_s = 1.75, dome_alt_accel_deg_s2 = 0.875;
   double dome_az_speed_deg_s = 1.5, dome_az_accel_deg_s2 = 0.75;
   double dome_settle_s = 1.0;
