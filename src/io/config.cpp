@@ -366,24 +366,28 @@ std::vector<std::pair<std::string, std::string>> Config::flatten() const {
 
 namespace {
 // The node at a key path of a tree ("a.b[2].c"); an invalid node where there is none.
+// Read-only: the walk rebinds a handle (reset) and indexes through const references, so it neither copies
+// the tree nor adds the keys it looks up.
 YAML::Node node_at(const YAML::Node& root, const std::string& path) {
-  YAML::Node n = YAML::Clone(root);
+  YAML::Node n;
+  n.reset(root);
   std::size_t pos = 0;
   while (pos < path.size()) {
     std::size_t end = path.find_first_of(".[", pos);
     if (end == std::string::npos) end = path.size();
+    const YAML::Node& cur = n;
     if (end > pos) {
       const std::string key = path.substr(pos, end - pos);
-      if (!n.IsMap() || !n[key]) return YAML::Node(YAML::NodeType::Undefined);
-      n = n[key];
+      if (!cur.IsMap() || !cur[key]) return YAML::Node(YAML::NodeType::Undefined);
+      n.reset(cur[key]);
     }
     pos = end;
     if (pos < path.size() && path[pos] == '[') {
       const std::size_t close = path.find(']', pos);
       if (close == std::string::npos) return YAML::Node(YAML::NodeType::Undefined);
       const std::size_t i = std::stoul(path.substr(pos + 1, close - pos - 1));
-      if (!n.IsSequence() || i >= n.size()) return YAML::Node(YAML::NodeType::Undefined);
-      n = n[i];
+      if (!cur.IsSequence() || i >= cur.size()) return YAML::Node(YAML::NodeType::Undefined);
+      n.reset(cur[i]);
       pos = close + 1;
     }
     if (pos < path.size() && path[pos] == '.') ++pos;

@@ -145,6 +145,8 @@ const std::vector<Case> kCases = {
   {"ephem_leap_second_that_is_not", {}, nullptr, "ephem --mjd 2025-11-01T23:59:60", "impossible date"},
   {"ephem_february_30", {}, nullptr, "ephem --mjd 2025-02-30", "impossible date"},
   {"slew_speed_nan", {{"s.csv", "alt1_deg,az1_deg,band1,alt2_deg,az2_deg,band2\n50,10,r,60,20,r\n"}}, nullptr, "slew --csv {dir}/s.csv --speed-scale nan", "speed-scale.*not a number from 1 to 1000"},
+  {"slew_loaded_empty", {{"s.csv", "alt1_deg,az1_deg,band1,alt2_deg,az2_deg,band2\n50,10,r,60,20,r\n"}}, nullptr, "slew --csv {dir}/s.csv --loaded ''", "--loaded: an empty value"},
+  {"slew_loaded_foreign", {{"s.csv", "alt1_deg,az1_deg,band1,alt2_deg,az2_deg,band2\n50,10,r,60,20,r\n"}}, nullptr, "slew --csv {dir}/s.csv --loaded grB", "unknown band 'B'"},
   {"slew_loaded_twice", {{"s.csv", "alt1_deg,az1_deg,band1,alt2_deg,az2_deg,band2\n50,10,r,60,20,r\n"}}, nullptr, "slew --csv {dir}/s.csv --loaded rrrrrr", "filter r given twice"},
   {"metrics_nside_too_large", {}, "", "metrics {db} --nside 2048", "--nside 2048 must be a power of two from 1 to 512"},
   // --- databases: every row checked, with table, row and column named

@@ -184,9 +184,9 @@ TEST(Observatory, SpeedScaleSlowsTheMount) {
   EXPECT_NEAR(s.telescope_s, 8.0 / 1.75 + 1.0 + 0.25 + 3.0, 1e-4);
 }
 
-TEST(Observatory, VectorisedMatchesSingleMovesBitForBit) {
-  const Observatory obs = lsst();
-  std::mt19937_64 rng(3);
+// The vectorised map against single moves, every band, for random targets and starting states.
+void expect_map_matches_single_moves(const Observatory& obs, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> alt(-10.0, 90.0), az(0.0, 360.0), cum(-250.0, 250.0);
   const int n = 4000;
   std::vector<float> alt_rad(n), az_rad(n);
@@ -211,6 +211,10 @@ TEST(Observatory, VectorisedMatchesSingleMovesBitForBit) {
           ASSERT_TRUE(std::isnan(map.slew_s[b][c]));
       }
   }
+}
+
+TEST(Observatory, VectorisedMatchesSingleMovesBitForBit) {
+  expect_map_matches_single_moves(lsst(), 3);
 }
 
 TEST(Observatory, VisitTime) {
@@ -330,26 +334,7 @@ TEST(EquatorialMount, AlongARowOfDeclinationOnlyTheHourAngleAxisTurns) {
 }
 
 TEST(EquatorialMount, VectorisedMatchesSingleMovesBitForBit) {
-  const Observatory obs = equatorial(33.356);
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> alt(-10.0, 90.0), az(0.0, 360.0);
-  const int n = 2000;
-  std::vector<float> alt_rad(n), az_rad(n);
-  for (int c = 0; c < n; ++c) {
-    alt_rad[c] = static_cast<float>(deg2rad(alt(rng)));
-    az_rad[c] = static_cast<float>(deg2rad(az(rng)));
-  }
-  SlewMap map;
-  for (int trial = 0; trial < 8; ++trial) {
-    const double a = az(rng);
-    const TelescopeState s = at(std::uniform_real_distribution<double>(20, 86.5)(rng), a, a, kR);
-    obs.slew_map(s, alt_rad.data(), az_rad.data(), n, map);
-    for (int c = 0; c < n; ++c) {
-      const Slew one = obs.slew(s, alt_rad[c], az_rad[c], kR);
-      ASSERT_EQ(map.reason(kR, c), one.reason) << c;
-      if (one.reachable()) ASSERT_EQ(map.slew_s[kR][c], static_cast<float>(one.slew_s)) << c;
-    }
-  }
+  expect_map_matches_single_moves(equatorial(33.356), 5);
 }
 
 }  // namespace
