@@ -341,9 +341,10 @@ scheduler:
   # Constraint 4: m5 at most this much shallower than the band's reference m5 (zenith, dark, median seeing).
   quality_margin_mag: 1.5
   # Per-region rules (REFERENCE.md section 8): nightly caps 3 in WFD and NES, 1 in GP and SCP; pairs in WFD and
-  # NES; no u/y second visits in WFD; no u/y in NES.
+  # NES; no u/y second visits in WFD; no u/y in NES. Optional, min_gap_nights (with the constraint night_gap):
+  # a cell's next night of visits at least this many nights after its last (left out: any night).
   regions:
-    - {region: WFD, nightly_cap: 3, pairs: true, no_uy: false, no_uy_second_visit: true}
+    - {region: WFD, nightly_cap: 3, pairs: true, no_uy: false, no_uy_second_visit: true, min_gap_nights: ~}
     - {region: NES, nightly_cap: 3, pairs: true, no_uy: true, no_uy_second_visit: false}
     - {region: GP, nightly_cap: 1, pairs: false, no_uy: false, no_uy_second_visit: false}
     - {region: SCP, nightly_cap: 1, pairs: false, no_uy: false, no_uy_second_visit: false}

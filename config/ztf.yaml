@@ -103,7 +103,7 @@ footprint:
   dd_fields: []
 scheduler:
   constraints: [airmass_horizon, clouds, moon_avoidance, loaded_filter, footprint, quality, night_cap,
-                not_last_field, first_visit_window, pair_window, pair_bands, mount_limits]
+                night_gap, not_last_field, first_visit_window, pair_window, pair_bands, mount_limits]
   # Two visits a night at least 30 min apart, one in g and one in r (B19's public survey); the window to 90
   # min. Pairs in g+r either way round.
   pair_window_min: [30.0, 90.0]
@@ -113,16 +113,19 @@ scheduler:
   # Phi1's scale by the paper's rule (80 percent of visited Phi1 in [0, 1]): `fbsched --config
   # config/ztf.yaml train s1 ztf.db` on a year of this configuration (80th percentile slew 19.7 s).
   slew_scale_per_min: 3.044
-  # Trained for ZTF by the eDE of the train section below (2 min 14 s on 2 threads, 208 evaluations):
-  # 7.725 on its episodes; held out (14 nights from 2018-09-01, weather seed 101) theta0 (5, ..., 5) 7.252,
-  # the LSST's theta 7.693, this 7.885.
-  theta: [1.0, 4.21391, 0.1, 4.18986, 0.20676, 0.181202]
+  # Trained for ZTF by the eDE of the train section below (2 min 51 s on 2 threads, 208 evaluations):
+  # 9.158 on its episodes; held out (14 nights from 2018-09-01, weather seed 101) theta0 (5, ..., 5) 8.887,
+  # the theta trained without volume_per_visit 9.520, this 9.656.
+  theta: [1, 6.87342, 0.05, 5.05617, 0.05169, 0.917779]
   # ZTF observes to airmass 2.5 (B19's scheduler limit; the fields' lowest row transits at airmass 2.3).
   airmass_max: 2.5
   # The fields are fixed: no dithering.
   dither: false
+  # The public survey's cadence: every field every third night (B19: "the entire visible Northern Sky every
+  # three nights in g and r"), so a night observes its third of the sky near the meridian instead of all of it
+  # down to airmass 2.5.
   regions:
-    - {region: WFD, nightly_cap: 2, pairs: true, no_uy: false, no_uy_second_visit: false}
+    - {region: WFD, nightly_cap: 2, pairs: true, no_uy: false, no_uy_second_visit: false, min_gap_nights: 3}
 deep_drilling:
   enabled: false
 metrics:
@@ -130,9 +133,12 @@ metrics:
 train:
   # theta for this instrument (the paper's adjustability claim): the eDE of `train de` with the LSST's
   # set-up (config/train_survey.yaml: its objective, three 28-night episodes under weather seeds 1, 2, 3,
-  # population 16, 12 generations, from the configured theta), held out on 14 nights from 2018-09-01:
+  # population 16, 12 generations, from the configured theta), held out on 14 nights from 2018-09-01. One
+  # term more than the LSST's: volume_per_visit, the per-visit factor of ZTF's own scheduling metric, its
+  # volumetric survey speed (Bellm et al. 2019, PASP 131:068003: volume per visit x visits per hour), at the
+  # weight of open_shutter_fraction, its other factor, so that the two count alike:
   #   build/fbsched --config config/ztf.yaml train de --out theta_ztf.yaml --threads 2
-  objective: "footprint_balance:3,wfd_pair_success@0.52:4,open_shutter_fraction:4"
+  objective: "footprint_balance:3,wfd_pair_success@0.52:4,open_shutter_fraction:4,volume_per_visit:4"
   episodes: {start: "", nights: 28, hours: 0.0, seeds: [1, 2, 3]}
   holdout: {start: "2018-09-01", nights: 14, seeds: [101]}
   de: {population: 16, generations: 12, seed: 1, upper: 30.0, start_from_configured: true}

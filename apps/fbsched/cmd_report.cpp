@@ -30,15 +30,19 @@ void run_report(const GlobalOptions& global, const ReportArgs& a) {
   if (a.db.empty()) throw Error("give a survey database (or --ensemble DIR)");
   const io::Config config = setup::load_config_for_database(global.config_path, a.db);
   const metrics::MetricsParams p = io::metrics_params_from(config, a.nside);
+  // The band names are the run's: the report's readers take them from p.
+  io::ReadOptions read;
+  read.skip_bad_rows = a.skip_bad_rows;
+  read.band_names = p.band_names;
   if (!a.compare.empty()) {
-    const auto files = report::write_compare_report(a.db, a.compare, a.out, p, {a.skip_bad_rows});
+    const auto files = report::write_compare_report(a.db, a.compare, a.out, p, read);
     fmt::print("wrote {}/index.html, compare.json and {} figures\n", a.out, files.size() - 2);
     return;
   }
   report::ReportOptions ro;
   ro.same_scale = a.same_scale;
   ro.format = a.format;
-  const auto files = report::write_report(a.db, a.out, p, {a.skip_bad_rows}, ro);
+  const auto files = report::write_report(a.db, a.out, p, read, ro);
   fmt::print("wrote {}/index.html and {} figures\n", a.out, files.size() - 1);
 }
 

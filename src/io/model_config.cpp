@@ -724,6 +724,12 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
     rules.pairs = r.flag("pairs");
     rules.no_uy = r.flag("no_uy");
     rules.no_uy_second_visit = r.flag("no_uy_second_visit");
+    if (r.given("min_gap_nights")) {
+      rules.min_gap_nights = r.integer("min_gap_nights", 1, 3650);
+      if (rules.min_gap_nights > 1 &&
+          std::find(p.constraints.begin(), p.constraints.end(), "night_gap") == p.constraints.end())
+        r.fail("min_gap_nights", "needs the constraint night_gap in scheduler.constraints");
+    }
     p.regions.push_back(rules);
   }
   p.pairs_in_all_regions = s.flag("pairs_in_all_regions");

@@ -182,6 +182,30 @@ class QualityThreshold final : public Constraint {
   std::array<float, sky::kNumBands> min_m5_{};
 };
 
+// A region's inter-night cadence (min_gap_nights; not in the paper, whose regions are revisited every
+// night they can be): a cell not yet visited tonight waits until that many nights after the last night it
+// was visited. ZTF's public survey covers the visible northern sky every third night in g and r (Bellm et
+// al. 2019), so that each night's share is observed near the meridian rather than all of it down to the
+// airmass limit.
+class NightGap final : public Constraint {
+ public:
+  explicit NightGap(const SchedulerModel&) {}
+  std::string name() const override { return "night_gap"; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    const SchedulerModel& m = *ctx.model;
+    const FeatureState& st = *ctx.state;
+    const long long tonight = st.night_index();
+    exclude_cells(ctx, code, ex, [&](int c) {
+      const RegionRules* r = m.rules(c);
+      return r != nullptr && r->min_gap_nights > 1 && st.cell_visits_tonight(c) == 0 &&
+             tonight - st.cell_last_night(c) < r->min_gap_nights;
+    });
+  }
+  std::string describe(const DecisionContext&) const override {
+    return "visited too few nights ago for its region's min_gap_nights";
+  }
+};
+
 // Table 4 (5): not the field just visited.
 class NotLastField final : public Constraint {
  public:
@@ -332,6 +356,7 @@ void register_builtin_constraints() {
   register_constraint("night_cap", factory<NightCap>());
   register_constraint("quality", factory<QualityThreshold>());
   register_constraint("not_last_field", factory<NotLastField>());
+  register_constraint("night_gap", factory<NightGap>());
   register_constraint("first_visit_window", factory<FirstVisitWindow>());
   register_constraint("pair_window", factory<PairWindow>());
   register_constraint("pair_no_uy", factory<PairNoUY>());

@@ -21,6 +21,7 @@ FeatureState::FeatureState(int num_cells, const std::array<double, sky::kNumBand
       cell_tonight_(num_cells, 0),
       cell_last_tonight_(num_cells, kNever),
       cell_first_band_(num_cells, -1),
+      cell_last_night_(num_cells, INT_MIN),
       dd_last_night_(num_dd,
                      [] {
                        std::array<int, sky::kNumBands> never;
@@ -74,6 +75,7 @@ void FeatureState::add_visit(double mjd, int band, double m5, std::span<const in
     ++visits_[p];
     last_[p] = mjd;
     cell_last_tonight_[c] = mjd;
+    cell_last_night_[c] = night_index_;
     coadd_[p] += gain;
   }
   if (dd < 0) {

@@ -23,6 +23,7 @@ void SchedulerParams::validate() const {
   for (const RegionRules& r : regions) {
     if (!seen.insert(r.region).second) fail(fmt::format("region '{}' has two sets of rules", r.region));
     if (r.nightly_cap < 1) fail(fmt::format("region '{}': nightly cap must be at least 1", r.region));
+    if (r.min_gap_nights < 1) fail(fmt::format("region '{}': min_gap_nights must be at least 1", r.region));
   }
   if (deep_drilling.cadence_nights < 1) fail("deep drilling cadence must be at least one night");
   std::set<int> bands;

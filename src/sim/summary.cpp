@@ -198,12 +198,24 @@ std::string format_summary(const Summary& s) {
     out += "  (visits/target)\n";
   }
   if (has_wfd && s.region_names.size() > 1) {
-    out += "density vs WFD (r)    ";
-    for (std::size_t r = 0; r < s.region_names.size(); ++r)
-      if (s.region_names[r] != "WFD")
-        out += fmt::format(" {} {:.2f}/{:.2f}", s.region_names[r], s.density_ratio(static_cast<int>(r), 2),
-                           s.density_ratio_target(static_cast<int>(r), 2));
-    out += "  (visits per cell/target)\n";
+    // Densities compared in r, the paper's reference band, or where the telescope has no r in the band WFD
+    // has most visits in (B V R I: not the slot r would take, which holds another band or none).
+    const int w = s.region("WFD");
+    int ref = s.band_names.find('r');
+    if (ref < 0 || !used[ref]) {
+      ref = -1;
+      for (int b = 0; b < sky::kNumBands; ++b)
+        if (used[b] && (ref < 0 || s.region_band_visits[w][b] > s.region_band_visits[w][ref])) ref = b;
+    }
+    if (ref >= 0) {
+      out += fmt::format("{:<22}", fmt::format("density vs WFD ({})", s.band_names[ref]));
+      for (std::size_t r = 0; r < s.region_names.size(); ++r)
+        if (s.region_names[r] != "WFD")
+          out +=
+              fmt::format(" {} {:.2f}/{:.2f}", s.region_names[r], s.density_ratio(static_cast<int>(r), ref),
+                          s.density_ratio_target(static_cast<int>(r), ref));
+      out += "  (visits per cell/target)\n";
+    }
   }
   out += fmt::format(
       "footprint balance      {:.3f} (1 - share of survey visits short of the region-band targets)\n",

@@ -42,6 +42,30 @@ class U2 final : public Objective {
   double score(const EpisodeResult& e) const override { return static_cast<double>(e.visits.size()); }
 };
 
+// The mean over visits of 10^(0.6 (m5 - m5_ref)): the volume a visit surveys for sources of one luminosity
+// (distance ~ 10^(0.2 m5), volume ~ distance^3), relative to a reference visit of its band (zenith, dark sky,
+// median seeing), so 1 for a reference visit. The per-visit part of ZTF's scheduling metric, its volumetric
+// survey speed (Bellm et al. 2019, PASP 131:068003); a visit without a depth counts 0.
+class VolumePerVisit final : public Objective {
+ public:
+  explicit VolumePerVisit(const ObjectiveContext& c)
+      : m5_ref_(c.model->m5_ref), names_(c.model->observatory.params().band_names) {}
+  std::string name() const override { return "volume_per_visit"; }
+  double score(const EpisodeResult& e) const override {
+    if (e.visits.empty()) return 0.0;
+    double s = 0.0;
+    for (const sim::VisitRow& v : e.visits) {
+      const int b = names_.find(v.band);
+      if (b >= 0 && std::isfinite(v.m5)) s += std::pow(10.0, 0.6 * (v.m5 - m5_ref_[b]));
+    }
+    return s / static_cast<double>(e.visits.size());
+  }
+
+ private:
+  std::array<double, sky::kNumBands> m5_ref_;
+  sky::BandNames names_;
+};
+
 // sum_i gamma^i R_i with the TD experiment's instant reward.
 class DiscountedReward final : public Objective {
  public:
@@ -200,6 +224,7 @@ util::Registry<ObjectiveFactory>& objectives() {
     register_objective("U1", factory<U1>());
     register_objective("U2", factory<U2>());
     register_objective("discounted_reward", factory<DiscountedReward>());
+    register_objective("volume_per_visit", factory<VolumePerVisit>());
     register_objective("footprint_balance", [](const ObjectiveContext& c) {
       return std::make_unique<SummaryObjective>(c, "footprint_balance", &sim::Summary::footprint_balance);
     });

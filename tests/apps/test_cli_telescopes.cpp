@@ -97,6 +97,24 @@ TEST(Telescopes, ZtfEndToEnd) {
     }
   }
   {
+    // min_gap_nights 3: a field observed on night k is next observed on night k + 3 or later (B19's
+    // three-night cadence), and its pairs stay within one night.
+    SCOPED_TRACE("the public survey's three-night cadence");
+    const auto gaps = test::rows(db,
+                                 "SELECT MIN(n2 - n1) FROM (SELECT a.night AS n1, MIN(b.night) AS n2 FROM "
+                                 "(SELECT DISTINCT fieldRA, fieldDec, night FROM observations) a JOIN "
+                                 "(SELECT DISTINCT fieldRA, fieldDec, night FROM observations) b ON "
+                                 "a.fieldRA = b.fieldRA AND a.fieldDec = b.fieldDec AND b.night > a.night "
+                                 "GROUP BY a.fieldRA, a.fieldDec, a.night)");
+    ASSERT_EQ(gaps.size(), 1u);
+    EXPECT_GE(std::stoi(gaps[0]), 3);
+    const auto revisited =
+        test::rows(db,
+                   "SELECT COUNT(*) FROM (SELECT fieldRA, fieldDec FROM observations GROUP "
+                   "BY fieldRA, fieldDec HAVING COUNT(DISTINCT night) > 1)");
+    EXPECT_GT(std::stoi(revisited[0]), 100);  // three weeks: most fields come back several times
+  }
+  {
     SCOPED_TRACE("depths and survey rate near the published ones");
     // Bellm et al. 2019: median 5-sigma depths g 20.8, r 20.6, i 19.9 in 30 s; ~3,760 deg2 per hour. Three
     // spring weeks are not ZTF's years: within 0.45 mag here (the note gives a year's figures).

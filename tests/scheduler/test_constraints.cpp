@@ -73,6 +73,36 @@ TEST(Constraints, NightCapsGpAndScpTakeOneVisitANight) {
   EXPECT_TRUE(has(s, 1, kI));
 }
 
+TEST(Constraints, NightGapWaitsForTheRegionsCadence) {
+  // WFD revisited every third night at most (ZTF's public survey); GP left without a gap.
+  Fixture f;
+  for (RegionRules& r : f.params.regions)
+    if (r.region == "WFD") r.min_gap_nights = 3;
+  auto night = [&](int k) { f.state->start_night(k, f.night_start + k); };
+  night(0);
+  f.visit(0, kR, f.night_start + 0.1);  // WFD, three nights before the decision: due again
+  night(1);
+  f.visit(1, kG, f.night_start + 1.1);  // WFD, two nights before: waits a night more
+  night(2);
+  f.visit(6, kR, f.night_start + 2.1);  // GP, last night: no gap of its own
+  night(3);
+  f.mjd = f.night_start + 3.2;
+  f.cond.mjd = f.mjd;
+  f.visit(2, kR, f.night_start + 3.1);  // WFD, tonight: its pair's second visit stays possible
+  Decision d;
+  const auto s = feasible(f, {"night_gap"}, &d);
+  EXPECT_TRUE(has(s, 0, kI));
+  EXPECT_FALSE(has(s, 1, kI));
+  EXPECT_FALSE(has(s, 1, kG));
+  EXPECT_TRUE(has(s, 6, kR));
+  EXPECT_TRUE(has(s, 2, kG));
+  EXPECT_TRUE(has(s, 3, kR));                                // never visited
+  EXPECT_EQ(d.explanation.excluded, (std::vector<int>{6}));  // cell 1 in all six bands
+  // Left at 1 (the default), nothing waits.
+  for (RegionRules& r : f.params.regions) r.min_gap_nights = 1;
+  EXPECT_TRUE(has(feasible(f, {"night_gap"}), 1, kI));
+}
+
 TEST(Constraints, QualityThreshold) {
   Fixture f;
   f.cond.m5[kR][0] = static_cast<float>(f.m5_best[kR] - 1.49);

@@ -111,3 +111,46 @@ TEST(SimParams, FirstBandFromTheConfiguration) {
 
 }  // namespace
 }  // namespace fbsched::sim
+
+namespace fbsched::sim {
+namespace {
+
+// Hand-made summaries: the density line compares in r, or (a telescope without r) in the band WFD has most
+// visits in, by its name; it never reads the slot r would take when that slot holds another band.
+Summary two_regions(const std::vector<std::string>& names) {
+  Summary s;
+  s.band_names = sky::BandNames::from(names);
+  s.region_names = {"WFD", "SMC"};
+  s.region_cells = {100, 10};
+  s.region_band_visits.assign(2, {});
+  s.region_weights.assign(2, {});
+  for (const std::string& n : names) {
+    const int b = s.band_names.index(n);
+    s.band_visits[b] = 1;
+    s.region_weights[0][b] = s.region_weights[1][b] = 1.0;
+  }
+  return s;
+}
+
+TEST(SummaryText, DensityInRWhenTheTelescopeHasIt) {
+  Summary s = two_regions({"g", "r", "i"});
+  s.region_band_visits[0][2] = 1000;  // WFD r: 10 a cell
+  s.region_band_visits[1][2] = 50;    // SMC r: 5 a cell
+  const std::string text = format_summary(s);
+  EXPECT_NE(text.find("density vs WFD (r)     SMC 0.50/1.00"), std::string::npos) << text;
+}
+
+TEST(SummaryText, DensityInTheMostObservedBandWithoutR) {
+  Summary s = two_regions({"B", "V", "R", "I"});
+  const int v = s.band_names.index("V"), i = s.band_names.index("I");
+  s.region_band_visits[0][v] = 2000;  // WFD V: 20 a cell
+  s.region_band_visits[1][v] = 100;   // SMC V: 10 a cell
+  s.region_band_visits[0][i] = 500;
+  s.region_band_visits[1][i] = 500;
+  const std::string text = format_summary(s);
+  EXPECT_NE(text.find("density vs WFD (V)     SMC 0.50/1.00"), std::string::npos) << text;
+  EXPECT_EQ(text.find("(r)"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace fbsched::sim

@@ -72,7 +72,9 @@ TEST(BandNames, RandomAlphabetsRoundTrip) {
       const int b = n.index(s);
       EXPECT_EQ(n[b], s[0]);
       const auto lsst = std::find(kBandNames.begin(), kBandNames.end(), s[0]);
-      if (lsst != kBandNames.end()) EXPECT_EQ(b, lsst - kBandNames.begin());
+      if (lsst != kBandNames.end()) {
+        EXPECT_EQ(b, lsst - kBandNames.begin());
+      }
       slots.push_back(b);
     }
     std::sort(slots.begin(), slots.end());

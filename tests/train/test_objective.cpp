@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/train/objective.hpp"
@@ -40,6 +41,25 @@ TEST(Objective, PapersU1U2AndDiscountedReward) {
   // R = -(slew_min + X), gamma 0.9.
   const double r0 = -(5.0 / 60 + 1.1), r1 = -(120.0 / 60 + 1.3), r2 = -(30.0 / 60 + 1.0);
   EXPECT_NEAR(make_objective("discounted_reward", ctx())->score(e), r0 + 0.9 * r1 + 0.81 * r2, 1e-12);
+}
+
+TEST(Objective, VolumePerVisitIsOneForAReferenceVisit) {
+  // Hand values: a reference visit in r counts 1, one 0.5 mag shallower 10^-0.3, one without a depth 0.
+  const double ref_r = model().m5_ref[2];
+  EpisodeResult e;
+  for (double m5 : {ref_r, ref_r - 0.5, -std::numeric_limits<double>::infinity()}) {
+    sim::VisitRow v;
+    v.band = 'r';
+    v.m5 = m5;
+    e.visits.push_back(v);
+  }
+  EXPECT_NEAR(make_objective("volume_per_visit", ctx())->score(e), (1.0 + std::pow(10.0, -0.3)) / 3.0, 1e-12);
+  // Each band against its own reference: g at its reference counts 1 too.
+  e.visits.assign(1, e.visits[0]);
+  e.visits[0].band = 'g';
+  e.visits[0].m5 = model().m5_ref[1];
+  EXPECT_NEAR(make_objective("volume_per_visit", ctx())->score(e), 1.0, 1e-12);
+  EXPECT_EQ(make_objective("volume_per_visit", ctx())->score(EpisodeResult{}), 0.0);
 }
 
 TEST(Objective, WeightedSums) {

@@ -70,6 +70,9 @@ class FeatureState {
   int cell_first_band_tonight(int cell) const { return cell_first_band_[cell]; }
   const std::vector<std::uint8_t>& cell_visits_tonight() const { return cell_tonight_; }
   const std::vector<double>& cell_last_tonight_mjd() const { return cell_last_tonight_; }
+  // The night index of the last visit covering the cell, in any band (INT_MIN: never): a region's
+  // min_gap_nights counts from it.
+  int cell_last_night(int cell) const { return cell_last_night_[cell]; }
 
   // Deep drilling: the last night field dd was visited (INT_MIN: never), in any band or in one; its visits
   // tonight per band.
@@ -126,6 +129,7 @@ class FeatureState {
   std::vector<std::uint8_t> cell_tonight_;
   std::vector<double> cell_last_tonight_;
   std::vector<std::int8_t> cell_first_band_;
+  std::vector<int> cell_last_night_;
   std::vector<int> touched_;  // pairs visited tonight, for a cheap reset
   std::vector<std::array<int, sky::kNumBands>> dd_last_night_;
   std::vector<std::array<int, sky::kNumBands>> dd_tonight_;

@@ -18,6 +18,10 @@ struct RegionRules {
   bool pairs = false;               // constraints 6 and 7 and the WFD/NES Phi2
   bool no_uy = false;               // constraint 9: no u or y at all
   bool no_uy_second_visit = false;  // constraint 8: no u or y once visited tonight
+  // Constraint night_gap: a cell's first visit of a night at least this many nights after the last night it
+  // was visited (1: any night). ZTF's public survey revisits its fields every third night (Bellm et al.
+  // 2019, PASP 131:018002): 3.
+  int min_gap_nights = 1;
 };
 
 struct DDStep {
