@@ -66,8 +66,8 @@ struct Moment {
   double mjd;
   json telescope;
 };
-inline Moment first_moment() {
-  const auto model = io::SurveyModel::build(io::Config());
+inline Moment first_moment(const io::Config& config = io::Config()) {
+  const auto model = io::SurveyModel::build(config);
   sim::Simulator s(*model, 1, io::sim_params_from(model->config));
   for (int n = 0;; ++n) {
     if (s.begin_night(n) && s.advance()) {

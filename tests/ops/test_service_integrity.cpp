@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <random>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -149,6 +150,47 @@ TEST(ServiceIntegrity, AnIdNamesOneVisitAndADecisionIdIsRecognisedAfterARestart)
               decided["kind"].get<std::string>());
   }
   expect_readable_by_every_reader(db);
+}
+
+// Issue 27: a telescope with bands of its own (the LCO example's Bessell B V R I) through the service: its
+// decisions name its bands, a decided visit reported back is stored under that name, and the service restarts
+// on its database and goes on deciding in the same bands.
+TEST(ServiceIntegrity, ABesselTelescopeRestartsOnItsOwnDatabase) {
+  const io::Config cfg = io::Config::from_file(std::string(FBSCHED_SOURCE_DIR) + "/config/lco1m.yaml");
+  const std::string db = fbsched::test::scratch("bvri.db");
+  const Moment m = first_moment(cfg);
+  const std::set<std::string> bessel = {"B", "V", "R", "I"};
+  json decided;
+  {
+    Running s(db, 1, cfg);
+    const auto [st, next] = s.post("/v1/next", next_body(m), nullptr);
+    ASSERT_EQ(st, 200) << next.dump();
+    decided = next["visit"];
+    ASSERT_FALSE(decided.is_null()) << next.dump();
+    EXPECT_TRUE(bessel.count(decided["band"].get<std::string>())) << decided.dump();
+    json r = report(
+        m, 60,
+        {{"fieldRA", decided["fieldRA"]}, {"fieldDec", decided["fieldDec"]}, {"band", decided["band"]}},
+        "bvri-1");
+    r["decision_id"] = decided["decision_id"];
+    const auto [st2, j] = s.post("/v1/observed", r.dump());
+    ASSERT_EQ(st2, 200) << j.dump();
+    // A band the telescope lacks is refused by name, and nothing is stored.
+    const auto [st3, j3] = s.post("/v1/observed", report(m, 120, {{"band", "u"}}, "bvri-2").dump());
+    EXPECT_EQ(st3, 400) << j3.dump();
+  }
+  EXPECT_EQ(rows(db, "SELECT filter FROM observations"),
+            (std::vector<std::string>{decided["band"].get<std::string>()}));
+  {
+    Running s(db, 1, cfg);  // restarted on its own database, with its own bands
+    const auto [st, next] = s.post("/v1/next", next_body(m, 200), nullptr);
+    ASSERT_EQ(st, 200) << next.dump();
+    ASSERT_FALSE(next["visit"].is_null()) << next.dump();
+    EXPECT_TRUE(bessel.count(next["visit"]["band"].get<std::string>())) << next.dump();
+  }
+  io::ReadOptions read;
+  read.band_names = sky::BandNames::from({"B", "V", "R", "I"});
+  EXPECT_EQ(io::read_visit_table(db, read).size(), 1u);
 }
 
 // Property: whatever a client manages to store (random reports, most of them refused), every reader reads.
