@@ -218,7 +218,7 @@ void add_plugins(py::module_& m) {
       .def_property_readonly(
           "slew_s",
           [](const C& c) {
-            return c.per_pair<float>([](const DecisionContext& x, int p) { return x.slew_s[p]; });
+            return c.per_pair<float>([](const DecisionContext& x, int p) { return x.slew_s(p); });
           },
           "float32 (n,): f1, the slew time from the telescope's state to each pair, filter change included, "
           "s")

@@ -215,8 +215,8 @@ __attribute__((target_clones("avx2", "default"))) void Observatory::move_all(
   }
 }
 
-void Observatory::slew_map(const TelescopeState& from, const float* alt_rad, const float* az_rad, int n,
-                           SlewMap& out) const {
+void Observatory::cell_moves(const TelescopeState& from, const float* alt_rad, const float* az_rad, int n,
+                             SlewMap& out) const {
   out.cell_reason.resize(n);
   out.base_s.resize(n);
   out.cumaz_rad.resize(n);
@@ -224,6 +224,11 @@ void Observatory::slew_map(const TelescopeState& from, const float* alt_rad, con
               cum1 = static_cast<float>(from.cumaz_rad);
   move_all(k_, alt1, az1, cum1, alt_rad, az_rad, n, out.base_s.data(), out.cumaz_rad.data(),
            out.cell_reason.data());
+}
+
+void Observatory::slew_map(const TelescopeState& from, const float* alt_rad, const float* az_rad, int n,
+                           SlewMap& out) const {
+  cell_moves(from, alt_rad, az_rad, n, out);
   for (int b = 0; b < sky::kNumBands; ++b) {
     std::vector<float>& t = out.slew_s[b];
     t.resize(n);
@@ -231,7 +236,7 @@ void Observatory::slew_map(const TelescopeState& from, const float* alt_rad, con
       std::fill(t.begin(), t.end(), kNaN);
       continue;
     }
-    const float add = from.band != kNoBand && b != from.band ? filter_change_ : 0.0f;
+    const float add = band_add_s(from, b);
     float* __restrict tb = t.data();
     const float* __restrict base = out.base_s.data();
     for (int c = 0; c < n; ++c) tb[c] = base[c] + add;

@@ -76,4 +76,53 @@ void AliveCells::refresh(std::span<const std::uint8_t> excluded, int num_cells, 
   alive.resize(w);
 }
 
+void AliveCells::collect(std::span<const std::uint8_t> excluded, int num_cells, int num_bands,
+                         std::vector<int>& alive, int code_lo, int code_hi, std::span<int> counts,
+                         std::vector<int>& pairs) {
+  if (code_hi != code_lo + 1 && code_hi != code_lo) {
+    // Several codes: the histogram refresh, then the pairs of the cells it leaves.
+    refresh(excluded, num_cells, num_bands, alive, code_lo, code_hi, counts);
+    pairs.clear();
+    for (int b = 0; b < num_bands; ++b) {
+      const std::uint8_t* e = excluded.data() + static_cast<std::size_t>(b) * num_cells;
+      for (int c : alive)
+        if (e[c] == 0) pairs.push_back(b * num_cells + c);
+    }
+    return;
+  }
+  if (code_lo < 0 || code_hi > 255 || static_cast<int>(counts.size()) < code_hi ||
+      excluded.size() < static_cast<std::size_t>(num_cells) * num_bands)
+    throw Error("alive cells: inconsistent collect arguments");
+  const std::size_t m = alive.size();
+  any_.assign(m, 0);
+  pairs.resize(m * static_cast<std::size_t>(num_bands));
+  std::uint8_t* __restrict any = any_.data();
+  const int* __restrict al = alive.data();
+  int* __restrict out = pairs.data();
+  // One code or none: count it (0 when none: code 0 is "feasible", never a constraint's) and write the
+  // feasible pairs without a branch (the slot is kept only when the pair is feasible).
+  const std::uint8_t code = code_hi == code_lo ? std::uint8_t{0} : static_cast<std::uint8_t>(code_hi);
+  const bool counting = code_hi != code_lo;
+  int count = 0;
+  std::size_t w = 0;
+  for (int b = 0; b < num_bands; ++b) {
+    const std::uint8_t* __restrict e = excluded.data() + static_cast<std::size_t>(b) * num_cells;
+    const int base = b * num_cells;
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::uint8_t v = e[al[i]];
+      const bool feasible = v == 0;
+      any[i] |= feasible;
+      count += counting && v == code;
+      out[w] = base + al[i];
+      w += feasible;
+    }
+  }
+  pairs.resize(w);
+  if (counting) counts[code_hi - 1] += count;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < m; ++i)
+    if (any[i]) alive[k++] = alive[i];
+  alive.resize(k);
+}
+
 }  // namespace fbsched::scheduler

@@ -15,7 +15,7 @@ class SlewCost final : public BasisFunction {
       : s1_per_s_(static_cast<float>(m.params.slew_scale_per_min / 60.0)) {}
   std::string name() const override { return "slew"; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
-    for (std::size_t i = 0; i < pairs.size(); ++i) out[i] = s1_per_s_ * ctx.slew_s[pairs[i]];
+    for (std::size_t i = 0; i < pairs.size(); ++i) out[i] = s1_per_s_ * ctx.slew_s(pairs[i]);
   }
 
  private:
@@ -147,12 +147,22 @@ class Quality final : public BasisFunction {
   void rebuild(const DecisionContext& ctx) {
     const sky::Conditions& cond = *ctx.cond;
     const int n = cond.size();
+    // Every pair not visible now is 1 (never feasible): the pairs of the last snapshot's visible cells are
+    // set back to 1, not all of them (a sixth of the sky is visible at a time).
+    const std::size_t np = static_cast<std::size_t>(n) * sky::kNumBands;
+    if (phi_.size() != np) {
+      phi_.assign(np, 1.0f);
+    } else {
+      for (int b = 0; b < sky::kNumBands; ++b) {
+        float* row = phi_.data() + static_cast<std::size_t>(b) * n;
+        for (int c : visible_) row[c] = 1.0f;
+      }
+    }
     // The pairs the ECDF runs over: above the airmass horizon (m5 is only computed there).
     visible_.clear();
     for (int c = 0; c < n; ++c)
       if (cond.airmass[c] <= airmass_max_) visible_.push_back(c);
-    phi_.assign(static_cast<std::size_t>(n) * sky::kNumBands, 1.0f);
-    std::vector<int> count(kBins);
+    std::vector<int>& count = count_;
     for (int b = 0; b < sky::kNumBands; ++b) {
       BandCdf& h = band_[b];
       if (!observatory::has_band(ctx.telescope.loaded, b)) {
@@ -196,6 +206,7 @@ class Quality final : public BasisFunction {
   std::array<BandCdf, sky::kNumBands> band_;
   std::vector<float> phi_;  // per pair of the snapshot
   std::vector<int> visible_;
+  std::vector<int> count_ = std::vector<int>(kBins);
 };
 
 // Phi5 = |HA| / 12 h: prefer fields near the meridian.

@@ -331,9 +331,15 @@ class MountLimits final : public Constraint {
   std::string name() const override { return "mount_limits"; }
   bool needs_slew() const override { return true; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
-    exclude_pairs(ctx, code, ex, [&](int c, int b) {
-      return ctx.slew_reason[static_cast<std::size_t>(b) * ctx.num_cells() + c] != 0;
-    });
+    // The cells the mount cannot reach, in every band; then the bands not loaded (their pairs excluded here
+    // when no loaded_filter constraint came first).
+    exclude_cells(ctx, code, ex, [&](int c) { return ctx.cell_slew_reason[c] != 0; });
+    const int n = ctx.num_cells();
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      if (!std::isnan(ctx.band_slew_add_s[b])) continue;
+      std::uint8_t* e = ex.data() + static_cast<std::size_t>(b) * n;
+      for (int c : ctx.alive_cells) e[c] = e[c] == 0 ? code : e[c];
+    }
   }
   std::string describe(const DecisionContext&) const override {
     return "outside the mount's altitude or cable-wrap limits";

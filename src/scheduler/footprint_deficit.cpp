@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "fbsched/scheduler/plugins.hpp"
 #include "fbsched/sky/footprint.hpp"
@@ -90,6 +91,7 @@ class FootprintTally {
   double region_share(int rb) const { return region_share_[rb]; }
   std::int64_t region_visits(int rb) const { return region_visits_[rb]; }
   int region_cells(int rb) const { return region_cells_[rb]; }
+  int num_region_bands() const { return static_cast<int>(region_cells_.size()); }
 
  private:
   void add(int rb, std::int64_t n) {
@@ -160,9 +162,17 @@ class FootprintDeficit final : public BasisFunction {
     std::array<float, sky::kNumBands> ratio;
     for (int b = 0; b < sky::kNumBands; ++b) ratio[b] = ctx.state->visits_per_flux(b);
     const float* flux = ctx.state->coadd().data();
+    // The band of a pair without an integer division per pair: the pairs come band-major (a decision's
+    // feasible pairs), so the band moves on only at a band's end; out of order, it is found afresh.
+    int b = 0, lo = 0, hi = cells_;
     for (std::size_t i = 0; i < pairs.size(); ++i) {
       const int p = pairs[i];
-      out[i] = (flux[p] * ratio[p / cells_] - tally_.share(p) * total) * inv_scale_;
+      if (p >= hi || p < lo) {
+        b = p / cells_;
+        lo = b * cells_;
+        hi = lo + cells_;
+      }
+      out[i] = (flux[p] * ratio[b] - tally_.share(p) * total) * inv_scale_;
     }
   }
 
@@ -186,18 +196,26 @@ class BandDeficit final : public BasisFunction {
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
     tally_.update(*ctx.state);
     const double total = static_cast<double>(tally_.total());
+    // One value per region-band (a few dozen), the same expression as per pair, then a gather.
+    const int groups = tally_.num_region_bands();
+    value_.resize(groups);
+    for (int rb = 0; rb < groups; ++rb)
+      value_[rb] = tally_.region_cells(rb) == 0
+                       ? 0.0f
+                       : static_cast<float>((static_cast<double>(tally_.region_visits(rb)) -
+                                             tally_.region_share(rb) * total) *
+                                            inv_scale_ / tally_.region_cells(rb));
+    const float* v = value_.data();
     for (std::size_t i = 0; i < pairs.size(); ++i) {
       const int rb = tally_.region_band(pairs[i]);
-      out[i] = rb < 0 ? 0.0f
-                      : static_cast<float>((static_cast<double>(tally_.region_visits(rb)) -
-                                            tally_.region_share(rb) * total) *
-                                           inv_scale_ / tally_.region_cells(rb));
+      out[i] = rb < 0 ? 0.0f : v[rb];
     }
   }
 
  private:
   FootprintTally tally_;
   double inv_scale_;
+  std::vector<float> value_;
 };
 
 }  // namespace

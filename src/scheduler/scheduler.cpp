@@ -55,7 +55,7 @@ std::array<float, kNumFeatures> DecisionContext::features(int p) const {
   const int c = cell_of(p), b = band_of(p);
   const double last = state->last_visit_mjd(c, b);
   const bool tonight = state->visits_tonight(c, b) > 0;
-  return {slew_s[p],
+  return {slew_s(p),
           static_cast<float>(state->visits_tonight(c, b)),
           tonight ? static_cast<float>((mjd - last) * 1440.0) : 0.0f,
           time_to_set_min[c],
@@ -163,10 +163,9 @@ void Scheduler::prepare(const DecisionInput& in) {
   ctx_.dome_open = in.dome_open;
   ctx_.time_to_set_min.resize(n);
   ctx_.since_last_tonight_min.resize(n);
-  const std::size_t np = static_cast<std::size_t>(n) * sky::kNumBands;
   // Written by compute_slews() for the cells that reach the slew stage, and read only for those: no reset.
-  ctx_.slew_s.resize(np, NAN);
-  ctx_.slew_reason.resize(np, 0);
+  ctx_.cell_slew_s.resize(n, NAN);
+  ctx_.cell_slew_reason.resize(n, 0);
 }
 
 void Scheduler::cell_features(const DecisionInput& in, std::span<const int> cells) {
@@ -191,7 +190,6 @@ void Scheduler::cell_features(const DecisionInput& in, std::span<const int> cell
 }
 
 void Scheduler::compute_slews(const std::vector<int>& cells) {
-  const int n = model_.grid->size();
   const int m = static_cast<int>(cells.size());
   alt_.resize(m);
   az_.resize(m);
@@ -199,18 +197,16 @@ void Scheduler::compute_slews(const std::vector<int>& cells) {
     alt_[i] = ctx_.cond->alt_rad[cells[i]];
     az_[i] = ctx_.cond->az_rad[cells[i]];
   }
-  model_.observatory->slew_map(ctx_.telescope, alt_.data(), az_.data(), m, slew_map_);
-  const std::uint8_t not_loaded = static_cast<std::uint8_t>(observatory::Unreachable::band_not_loaded);
-  for (int b = 0; b < sky::kNumBands; ++b) {
-    const float* t = slew_map_.slew_s[b].data();
-    const std::uint8_t* cr = slew_map_.cell_reason.data();
-    float* out_t = ctx_.slew_s.data() + static_cast<std::size_t>(b) * n;
-    std::uint8_t* out_r = ctx_.slew_reason.data() + static_cast<std::size_t>(b) * n;
-    for (int i = 0; i < m; ++i) {
-      const int c = cells[i];
-      out_t[c] = t[i];
-      out_r[c] = cr[i] != 0 ? cr[i] : (std::isnan(t[i]) ? not_loaded : std::uint8_t{0});
-    }
+  const observatory::Observatory& obs = *model_.observatory;
+  obs.cell_moves(ctx_.telescope, alt_.data(), az_.data(), m, slew_map_);
+  for (int b = 0; b < sky::kNumBands; ++b) ctx_.band_slew_add_s[b] = obs.band_add_s(ctx_.telescope, b);
+  const float* t = slew_map_.base_s.data();
+  const std::uint8_t* cr = slew_map_.cell_reason.data();
+  float* out_t = ctx_.cell_slew_s.data();
+  std::uint8_t* out_r = ctx_.cell_slew_reason.data();
+  for (int i = 0; i < m; ++i) {
+    out_t[cells[i]] = t[i];
+    out_r[cells[i]] = cr[i];
   }
 }
 
@@ -366,7 +362,7 @@ Decision Scheduler::decide(const DecisionInput& in) {
   if (twilight_near_sun(in, out)) return out;
   // Feasibility (paper Table 4 and the masks): what each constraint excluded goes into the explanation.
   apply_constraints(in, out.explanation);
-  collect_feasible();
+  collect_feasible(out.explanation);
   // The separate pair-tracking process of the Modified scheduler may narrow the choice to one due pair.
   if (track_pair(in)) {
     out.kind = DecisionKind::pair;
@@ -445,20 +441,20 @@ void Scheduler::apply_constraints(const DecisionInput& in, Explanation& ex) {
       slews_done_ = true;
     }
     constraints_[k]->apply(ctx_, static_cast<std::uint8_t>(k + 1), excluded_);
-    if (k == 0 || k == nc - 1) refresh(k + 1);
+    // The last constraint's count is taken by collect_feasible, in the pass that gathers the pairs.
+    if (k == 0 && k != nc - 1) refresh(k + 1);
   }
+  counted_ = counted;
 }
 
-void Scheduler::collect_feasible() {
+void Scheduler::collect_feasible(Explanation& ex) {
   const int n = model_.grid->size();
-  pairs_.clear();
-  for (int b = 0; b < sky::kNumBands; ++b)
-    for (int c : ctx_.alive_cells)
-      if (excluded_[static_cast<std::size_t>(b) * n + c] == 0) pairs_.push_back(b * n + c);
+  const int nc = static_cast<int>(constraints_.size());
+  alive_.collect(excluded_, n, sky::kNumBands, ctx_.alive_cells, counted_, nc, ex.excluded, pairs_);
   if (!slews_done_ && !pairs_.empty()) {
     compute_slews(ctx_.alive_cells);
     // Without a mount-limit constraint configured, unreachable pairs are still dropped.
-    std::erase_if(pairs_, [&](int p) { return ctx_.slew_reason[p] != 0; });
+    std::erase_if(pairs_, [&](int p) { return ctx_.slew_reason(p) != 0; });
   }
 }
 

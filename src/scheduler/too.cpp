@@ -152,13 +152,13 @@ bool Scheduler::too(const DecisionInput& in, Decision& out) {
             st.too_visits_since(static_cast<int>(k), c, b, since) >= ts.visits_in(b))
           continue;
         const std::size_t p = static_cast<std::size_t>(b) * n + c;
-        if (ctx_.slew_reason[p] != 0) continue;
+        if (ctx_.slew_reason(static_cast<int>(p)) != 0) continue;
         const bool in_beam = b == in.telescope.band;
         if (best_cell < 0 || (in_beam && !best_in_beam) ||
-            (in_beam == best_in_beam && ctx_.slew_s[p] < best_slew)) {
+            (in_beam == best_in_beam && ctx_.slew_s(static_cast<int>(p)) < best_slew)) {
           best_cell = c;
           best_band = b;
-          best_slew = ctx_.slew_s[p];
+          best_slew = ctx_.slew_s(static_cast<int>(p));
           best_in_beam = in_beam;
         }
       }

@@ -84,8 +84,8 @@ bool Scheduler::twilight_near_sun(const DecisionInput& in, Decision& out) {
   int best = -1;
   float best_slew = std::numeric_limits<float>::infinity();
   for (int c : twilight_pick_) {
-    const float s = ctx_.slew_s[static_cast<std::size_t>(band) * n + c];
-    if (ctx_.slew_reason[static_cast<std::size_t>(band) * n + c] != 0 || !(s < best_slew)) continue;
+    const float s = ctx_.slew_s(band * n + c);
+    if (ctx_.slew_reason(band * n + c) != 0 || !(s < best_slew)) continue;
     best = c;
     best_slew = s;
     if (repeat) break;  // the oldest reachable one

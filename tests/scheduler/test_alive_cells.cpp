@@ -55,6 +55,39 @@ TEST(AliveCells, MatchesReferenceOnRandomMasks) {
   }
 }
 
+// collect() is refresh() and then the feasible pairs of the cells left, band-major: on random masks, for
+// no code, one code and several.
+TEST(AliveCells, CollectIsRefreshThenTheFeasiblePairs) {
+  std::mt19937_64 rng(29);
+  AliveCells kernel;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % 700), bands = 1 + static_cast<int>(rng() % 6);
+    const int codes = 1 + static_cast<int>(rng() % 12);
+    const double p_excluded = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    std::vector<std::uint8_t> ex(static_cast<std::size_t>(n) * bands, 0);
+    for (auto& v : ex)
+      if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) < p_excluded)
+        v = static_cast<std::uint8_t>(1 + rng() % codes);
+    std::vector<int> alive;
+    for (int c = 0; c < n; ++c)
+      if (trial % 3 == 0 || rng() % 4 != 0) alive.push_back(c);
+    const int lo = static_cast<int>(rng() % codes);
+    const int kind = trial % 3;  // no code, one code, several
+    const int hi = kind == 0 ? lo : (kind == 1 ? lo + 1 : lo + static_cast<int>(rng() % (codes - lo + 1)));
+    std::vector<int> counts(codes, 3);
+    const Reference want = reference(ex, n, bands, alive, lo, hi, counts);
+    std::vector<int> want_pairs;
+    for (int b = 0; b < bands; ++b)
+      for (int c : want.alive)
+        if (ex[static_cast<std::size_t>(b) * n + c] == 0) want_pairs.push_back(b * n + c);
+    std::vector<int> pairs = {-1, -2};  // stale contents are replaced
+    kernel.collect(ex, n, bands, alive, lo, hi, counts, pairs);
+    ASSERT_EQ(alive, want.alive) << "trial " << trial;
+    ASSERT_EQ(counts, want.counts) << "trial " << trial << " codes (" << lo << ", " << hi << "]";
+    ASSERT_EQ(pairs, want_pairs) << "trial " << trial;
+  }
+}
+
 TEST(AliveCells, EveryPairExcludedLeavesNoCell) {
   AliveCells kernel;
   const int n = 50;

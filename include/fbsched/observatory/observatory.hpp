@@ -4,6 +4,7 @@
 // faithful to rubin_scheduler's KinemModel so the two can be compared move for move).
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,6 +77,16 @@ class Observatory {
   // with the rotator kept where it is. Bit-identical to slew() for each (target, band).
   void slew_map(const TelescopeState& from, const float* alt_rad, const float* az_rad, int n,
                 SlewMap& out) const;
+  // The per-cell part of slew_map(): base_s (NaN where unreachable), cumaz_rad and cell_reason of each
+  // target.
+  void cell_moves(const TelescopeState& from, const float* alt_rad, const float* az_rad, int n,
+                  SlewMap& out) const;
+  // What a band adds to a cell's move in slew_map(): the filter change, 0 for the band in the beam, NaN for a
+  // band not loaded (slew_s[band][c] = base_s[c] + this).
+  float band_add_s(const TelescopeState& from, int band) const {
+    if (!has_band(from.loaded, band)) return std::numeric_limits<float>::quiet_NaN();
+    return from.band != kNoBand && band != from.band ? filter_change_ : 0.0f;
+  }
 
   // The state after the move `s` to the target, before the exposure.
   TelescopeState arrive(const TelescopeState& from, const Slew& s, double alt_rad, double az_rad,

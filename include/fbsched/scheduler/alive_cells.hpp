@@ -20,6 +20,10 @@ class AliveCells {
   // cells carrying code k, for code_lo < k <= code_hi (codes up to code_lo were counted before).
   void refresh(std::span<const std::uint8_t> excluded, int num_cells, int num_bands, std::vector<int>& alive,
                int code_lo, int code_hi, std::span<int> counts);
+  // refresh() and then the feasible pairs (code 0) of the alive cells into pairs, band-major and by cell,
+  // in one pass: the end of a decision's feasibility pass.
+  void collect(std::span<const std::uint8_t> excluded, int num_cells, int num_bands, std::vector<int>& alive,
+               int code_lo, int code_hi, std::span<int> counts, std::vector<int>& pairs);
 
  private:
   std::vector<std::uint8_t> any_;

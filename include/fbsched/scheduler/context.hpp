@@ -3,6 +3,7 @@
 // parameters), the conditions, the feature state, the telescope, and the per-decision features that are
 // computed once and shared (paper Table 2). Pairs are indexed band * num_cells + cell, as Conditions::m5.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -54,8 +55,11 @@ struct DecisionContext {
   // Features computed once per decision and shared by the plug-ins.
   std::vector<float> time_to_set_min;         // f4 per cell: minutes until invisible (0 if invisible now)
   std::vector<float> since_last_tonight_min;  // per cell: minutes since its last visit tonight (inf if none)
-  std::vector<float> slew_s;                  // f1 per pair, valid for pairs that reached the slew stage
-  std::vector<std::uint8_t> slew_reason;      // observatory::Unreachable per pair (same validity)
+  // f1 as a cell's move and a band's addition (Observatory::slew_map's sum, kept apart so that a decision
+  // writes one value per cell, not one per pair): valid for the cells that reached the slew stage.
+  std::vector<float> cell_slew_s;              // per cell: the move, no filter change (NaN: unreachable)
+  std::vector<std::uint8_t> cell_slew_reason;  // per cell: observatory::Unreachable of the move
+  std::array<float, sky::kNumBands> band_slew_add_s{};  // per band: its filter change (NaN: not loaded)
   // Cells with at least one pair not yet excluded, in increasing order, kept up to date by the scheduler
   // between constraints: a constraint need only look at these.
   std::vector<int> alive_cells;
@@ -74,6 +78,19 @@ struct DecisionContext {
     return static_cast<int>((static_cast<std::uint64_t>(pair) * pair_div_magic) >> 40);
   }
   int cell_of(int pair) const { return pair - band_of(pair) * pair_div_cells; }
+  // f1 of a pair in s (NaN: unreachable), and why it cannot be reached (observatory::Unreachable, 0: it can).
+  float slew_s(int pair) const {
+    const int b = band_of(pair);
+    return cell_slew_s[pair - b * pair_div_cells] + band_slew_add_s[b];
+  }
+  std::uint8_t slew_reason(int pair) const {
+    const int b = band_of(pair);
+    const std::uint8_t r = cell_slew_reason[pair - b * pair_div_cells];
+    if (r != 0) return r;
+    return std::isnan(band_slew_add_s[b])
+               ? static_cast<std::uint8_t>(observatory::Unreachable::band_not_loaded)
+               : std::uint8_t{0};
+  }
   // Features f1..f7 of one pair (f1 s, f2 count, f3 min, f4 min, f5 reference visits, f6 mag, f7 h).
   std::array<float, kNumFeatures> features(int pair) const;
 };

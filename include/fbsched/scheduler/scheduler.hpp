@@ -127,7 +127,7 @@ class Scheduler {
   // when nothing is feasible; Phi and cost of every feasible pair and the index of the argmin; the
   // explanation of the choice.
   void apply_constraints(const DecisionInput& in, Explanation& ex);
-  void collect_feasible();
+  void collect_feasible(Explanation& ex);
   bool track_pair(const DecisionInput& in);
   std::string why_none(const Explanation& ex) const;
   std::size_t evaluate_policy();
@@ -149,6 +149,7 @@ class Scheduler {
   std::vector<int> twilight_pick_;   // scratch: one decision's candidates
   std::vector<std::vector<int>> too_tiles_;  // per event, the cells of its pointings
   int snapshot_prefix_ = 0;                  // the leading constraints that are snapshot_only()
+  int counted_ = 0;  // constraint codes up to this one counted in the explanation (apply_constraints)
 
   // The snapshot constraints' result, kept for the decisions of the same snapshot.
   struct SnapshotCache {
