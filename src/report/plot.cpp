@@ -483,6 +483,154 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
   s.save();
 }
 
+double graticule_step_deg(double span_deg) {
+  // Round steps, the first that leaves at most six lines across the span.
+  for (double step : {0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 15.0, 30.0})
+    if (span_deg / step <= 6.0) return step;
+  return 60.0;
+}
+
+void zoom_map(const std::string& path, const std::string& title, const std::string& unit,
+              const std::function<double(double, double)>& value,
+              const std::function<int(double, double)>& region, double vmin, double vmax,
+              const ZoomView& view, int width, Rgb (*colour)(double)) {
+  if (!(view.half_width_deg > 0.0 && view.half_width_deg < 80.0))
+    throw Error(fmt::format("zoom_map: half width {} deg out of (0, 80)", view.half_width_deg));
+  const int margin_l = 64, margin_r = 24, map_w = width - margin_l - margin_r, map_h = map_w;
+  const int height = map_h + 130;
+  const double top = 30;
+  const double a0 = view.ra0_rad, d0 = view.dec0_rad, sd0 = std::sin(d0), cd0 = std::cos(d0);
+  // Plane coordinates at the edge: tan of the half width (gnomonic: straight great circles).
+  const double edge = std::tan(view.half_width_deg * kPi / 180.0);
+  Surface s(path, width, height);
+  cairo_surface_t* raster = s.raster(width, height);
+  cairo_surface_flush(raster);
+  unsigned char* data = cairo_image_surface_get_data(raster);
+  const int stride = cairo_image_surface_get_stride(raster);
+  std::vector<int> reg(static_cast<std::size_t>(map_w) * map_h, -2);
+  for (int y = 0; y < map_h; ++y)
+    for (int x = 0; x < map_w; ++x) {
+      // East (RA increasing) to the left, north up.
+      const double xi = -((x + 0.5) / map_w * 2.0 - 1.0) * edge;
+      const double eta = (1.0 - (y + 0.5) / map_h * 2.0) * edge;
+      const double rho = std::hypot(xi, eta), c = std::atan(rho);
+      const double sc = std::sin(c), cc = std::cos(c);
+      const double lat = rho == 0.0 ? d0 : std::asin(std::clamp(cc * sd0 + eta * sc * cd0 / rho, -1.0, 1.0));
+      double lon = rho == 0.0 ? a0 : a0 + std::atan2(xi * sc, rho * cd0 * cc - eta * sd0 * sc);
+      lon = std::fmod(std::fmod(lon, 2 * kPi) + 2 * kPi, 2 * kPi);
+      const double v = value(lon, lat);
+      reg[static_cast<std::size_t>(y) * map_w + x] = region(lon, lat);
+      const Rgb col = std::isfinite(v) ? colour((v - vmin) / (vmax - vmin)) : Rgb{0.85, 0.85, 0.85};
+      unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * (margin_l + x);
+      px[0] = static_cast<unsigned char>(255 * col.b);
+      px[1] = static_cast<unsigned char>(255 * col.g);
+      px[2] = static_cast<unsigned char>(255 * col.r);
+    }
+  smooth_regions(reg, map_w, map_h, std::max(1, map_w / 300));
+  for (int y = 0; y + 1 < map_h; ++y)
+    for (int x = 0; x + 1 < map_w; ++x) {
+      const int r0 = reg[static_cast<std::size_t>(y) * map_w + x];
+      const int r1 = reg[static_cast<std::size_t>(y) * map_w + x + 1],
+                r2 = reg[static_cast<std::size_t>(y + 1) * map_w + x];
+      if (r1 != r0 || r2 != r0) {
+        unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * (margin_l + x);
+        px[0] = px[1] = px[2] = 255;
+      }
+    }
+  s.commit_raster();
+  // The graticule: (ra, dec) to the canvas, false behind the tangent point's hemisphere.
+  auto to_px = [&](double ra, double dec, double* px, double* py) {
+    const double cosc = sd0 * std::sin(dec) + cd0 * std::cos(dec) * std::cos(ra - a0);
+    if (cosc <= 1e-6) return false;
+    const double xi = std::cos(dec) * std::sin(ra - a0) / cosc;
+    const double eta = (cd0 * std::sin(dec) - sd0 * std::cos(dec) * std::cos(ra - a0)) / cosc;
+    *px = margin_l + (1.0 - xi / edge) * 0.5 * map_w;
+    *py = top + (1.0 - eta / edge) * 0.5 * map_h;
+    return true;
+  };
+  const double step = view.step_deg, deg = kPi / 180.0;
+  const double half = view.half_width_deg;
+  // RA lines are spaced by step / cos(dec0) in RA, so that they stand about step apart on the sky.
+  const double cosd = std::max(0.05, std::cos(d0));
+  const double ra_step = graticule_step_deg(2.0 * half / cosd);
+  const double dec_lo = std::max(-90.0, d0 / deg - 1.5 * half),
+               dec_hi = std::min(90.0, d0 / deg + 1.5 * half);
+  const bool pole = d0 / deg + 1.5 * half >= 90.0 || d0 / deg - 1.5 * half <= -90.0;
+  const double ra_span = pole ? 360.0 : std::min(360.0, 3.0 * half / cosd);
+  cairo_save(s.cr);
+  cairo_rectangle(s.cr, margin_l, top, map_w, map_h);
+  cairo_clip(s.cr);
+  cairo_set_source_rgba(s.cr, 1, 1, 1, 0.55);
+  cairo_set_line_width(s.cr, 0.8);
+  struct Label {
+    double x, y;
+    std::string text;
+  };
+  std::vector<Label> dec_labels, ra_labels;
+  for (double dec = std::ceil(dec_lo / step) * step; dec <= dec_hi + 1e-9; dec += step) {
+    if (std::fabs(dec) >= 90.0 - 1e-9) continue;
+    bool down = false;
+    double best_x = INFINITY, best_y = 0;
+    for (int k = 0; k <= 720; ++k) {
+      double px = 0, py = 0;
+      const double ra = a0 + (-0.5 + k / 720.0) * ra_span * deg;
+      if (!to_px(ra, dec * deg, &px, &py)) {
+        down = false;
+        continue;
+      }
+      down ? cairo_line_to(s.cr, px, py) : cairo_move_to(s.cr, px, py);
+      down = true;
+      if (px >= margin_l && py >= top && py <= top + map_h && px < best_x) {
+        best_x = px;
+        best_y = py;
+      }
+    }
+    cairo_stroke(s.cr);
+    if (std::isfinite(best_x) && best_x < margin_l + 2.0)
+      dec_labels.push_back({best_x, best_y, fmt::format("{:+g}\u00b0", dec)});
+  }
+  const double ra0_deg = a0 / deg;
+  for (double ra = std::ceil((ra0_deg - ra_span / 2) / ra_step) * ra_step; ra <= ra0_deg + ra_span / 2 + 1e-9;
+       ra += ra_step) {
+    bool down = false;
+    double best_y = -INFINITY, best_x = 0;
+    for (int k = 0; k <= 360; ++k) {
+      double px = 0, py = 0;
+      const double dec = dec_lo + (dec_hi - dec_lo) * k / 360.0;
+      if (!to_px(ra * deg, dec * deg, &px, &py)) {
+        down = false;
+        continue;
+      }
+      down ? cairo_line_to(s.cr, px, py) : cairo_move_to(s.cr, px, py);
+      down = true;
+      if (px >= margin_l && px <= margin_l + map_w && py <= top + map_h && py > best_y) {
+        best_y = py;
+        best_x = px;
+      }
+    }
+    cairo_stroke(s.cr);
+    if (std::isfinite(best_y) && best_y > top + map_h - 2.0)
+      ra_labels.push_back(
+          {best_x, best_y, fmt::format("{:g}\u00b0", std::fmod(std::fmod(ra, 360.0) + 360.0, 360.0))});
+  }
+  cairo_restore(s.cr);
+  cairo_set_source_rgb(s.cr, 0.3, 0.3, 0.3);
+  cairo_set_line_width(s.cr, 1);
+  cairo_rectangle(s.cr, margin_l, top, map_w, map_h);
+  cairo_stroke(s.cr);
+  for (const Label& l : dec_labels) text(s.cr, margin_l - 4, l.y + 4, l.text, 10, 1.0);
+  for (const Label& l : ra_labels) text(s.cr, l.x, top + map_h + 14, l.text, 10, 0.5);
+  text(s.cr, width - margin_r, top + map_h + 28, "RA", 10, 1.0);
+  text(s.cr, margin_l, top + map_h + 28,
+       fmt::format("gnomonic, {:.1f}\u00b0 wide, centred on RA {:.2f}\u00b0 Dec {:+.2f}\u00b0; RA increases "
+                   "to the left",
+                   2.0 * half, ra0_deg, d0 / deg),
+       9);
+  text(s.cr, width / 2.0, 20, title, 14, 0.5);
+  colour_bar(s.cr, width * 0.2, top + map_h + 40, width * 0.6, 14, vmin, vmax, unit, colour);
+  s.save();
+}
+
 std::pair<double, double> data_range(const std::vector<Series>& series, double pad, double fallback_lo,
                                      double fallback_hi) {
   double lo = INFINITY, hi = -INFINITY;

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <optional>
 
 #include "fbsched/io/opsim_db.hpp"
 #include "fbsched/metrics/paper.hpp"
@@ -26,6 +28,63 @@ std::pair<double, double> range_of(std::vector<double> v, double fallback_lo, do
   std::sort(v.begin(), v.end());
   const double lo = v[v.size() * 2 / 100], hi = v[v.size() * 98 / 100];
   return hi > lo ? std::make_pair(lo, hi) : std::make_pair(lo - 0.5, lo + 0.5);
+}
+
+// A footprint within 30 deg of its centre (a small telescope's field, the Magellanic Clouds) is a speck on a
+// whole-sky map: its maps are drawn on a gnomonic field around it instead, a quarter wider than its furthest
+// cell (and at least two evaluation cells).
+std::optional<ZoomView> footprint_view(const SurveyPage& p) {
+  double sx = 0, sy = 0, sz = 0;
+  int n = 0;
+  for (int c = 0; c < p.grid.size(); ++c)
+    if (p.m.region_of_cell[c] >= 0) {
+      const auto u = p.grid.unit(c);
+      sx += u[0];
+      sy += u[1];
+      sz += u[2];
+      ++n;
+    }
+  const double norm = std::sqrt(sx * sx + sy * sy + sz * sz);
+  if (n == 0 || !(norm > 0.0)) return std::nullopt;
+  sx /= norm;
+  sy /= norm;
+  sz /= norm;
+  double r_max_deg = 0.0;
+  for (int c = 0; c < p.grid.size(); ++c)
+    if (p.m.region_of_cell[c] >= 0) {
+      const auto u = p.grid.unit(c);
+      const double d = std::clamp(u[0] * sx + u[1] * sy + u[2] * sz, -1.0, 1.0);
+      r_max_deg = std::max(r_max_deg, std::acos(d) * 180.0 / M_PI);
+    }
+  if (r_max_deg > 30.0) return std::nullopt;
+  const double cell_deg = std::sqrt(41252.96 / p.grid.size());
+  ZoomView v;
+  v.ra0_rad = std::atan2(sy, sx);
+  if (v.ra0_rad < 0) v.ra0_rad += 2 * M_PI;
+  v.dec0_rad = std::asin(std::clamp(sz, -1.0, 1.0));
+  v.half_width_deg = std::max(1.25 * r_max_deg, r_max_deg + 2.0 * cell_deg);
+  v.step_deg = graticule_step_deg(2.0 * v.half_width_deg);
+  return v;
+}
+
+// A map of the survey: Mollweide over the whole sky, or the zoomed field of a small footprint.
+void sky_map(const SurveyPage& p, const std::string& name, const std::string& title, const std::string& unit,
+             const std::function<double(double, double)>& value, double lo, double hi) {
+  const auto region = [&](double lon, double lat) { return p.region_at(lon, lat); };
+  if (const auto v = footprint_view(p))
+    zoom_map(p.page.path(name), title, unit, value, region, lo, hi, *v);
+  else
+    mollweide_map(p.page.path(name), title, unit, value, region, lo, hi);
+}
+
+// The caption's words for sky_map()'s projection.
+std::string projection_note(const SurveyPage& p) {
+  if (const auto v = footprint_view(p))
+    return fmt::format(
+        "gnomonic field {:.1f} deg wide around the footprint (RA {:.2f}, Dec {:+.2f} deg), RA increasing to "
+        "the left, graticule every {:g} deg in Dec",
+        2.0 * v->half_width_deg, v->ra0_rad * 180.0 / M_PI, v->dec0_rad * 180.0 / M_PI, v->step_deg);
+  return "Mollweide, RA increasing to the left, graticule every 30 deg in Dec and 60 deg in RA";
 }
 
 }  // namespace
@@ -50,22 +109,19 @@ void add_depth_maps(const SurveyPage& p) {
     const std::vector<double> vals(m.coadd_map[b].begin(), m.coadd_map[b].end());
     const auto [lo, hi] = p.options.same_scale ? common : range_of(vals, 24.0, 27.0);
     const std::string name = fmt::format("coadd_{}{}", m.band_names[b], p.ext());
-    mollweide_map(
-        p.page.path(name), fmt::format("co-added depth, {} ({} visits)", m.band_names[b], m.bands[b].visits),
-        "mag",
+    sky_map(
+        p, name, fmt::format("co-added depth, {} ({} visits)", m.band_names[b], m.bands[b].visits), "mag",
         [&](double lon, double lat) {
           const float v = m.coadd_map[b][p.grid.cell_at(lon, lat)];
           return std::isfinite(v) ? static_cast<double>(v) : NAN;
         },
-        [&](double lon, double lat) { return p.region_at(lon, lat); }, lo, hi);
+        lo, hi);
     p.page.figure(
-        name,
-        fmt::format(
-            "Co-added 5-sigma depth in {} per cell (Mollweide, RA increasing to the left, graticule every 30 "
-            "deg in Dec and 60 deg in RA; white lines: region boundaries; grey: no visit). Colour scale "
-            "{:.2f}-{:.2f} mag{}.",
-            m.band_names[b], lo, hi,
-            p.options.same_scale ? ", the same for every band" : ", this band's 2nd-98th percentile"));
+        name, fmt::format(
+                  "Co-added 5-sigma depth in {} per cell ({}; white lines: region boundaries; grey: no "
+                  "visit). Colour scale {:.2f}-{:.2f} mag{}.",
+                  m.band_names[b], projection_note(p), lo, hi,
+                  p.options.same_scale ? ", the same for every band" : ", this band's 2nd-98th percentile"));
   }
 }
 
@@ -102,23 +158,23 @@ void add_depth_histograms(const SurveyPage& p) {
 void add_cadence(const SurveyPage& p) {
   const metrics::SurveyMetrics& m = p.m;
   p.page.raw("<h2>Cadence</h2>\n");
-  mollweide_map(
-      p.page.path("pair_fraction" + p.ext()),
+  sky_map(
+      p, "pair_fraction" + p.ext(),
       fmt::format("pair fraction (g, r, i visits with another {:g}-{:g} min away)", p.params.pair_min_min,
                   p.params.pair_max_min),
       "",
       [&](double lon, double lat) {
         return static_cast<double>(m.pair_fraction_map[p.grid.cell_at(lon, lat)]);
       },
-      [&](double lon, double lat) { return p.region_at(lon, lat); }, 0.0, 1.0);
+      0.0, 1.0);
   p.page.figure(
       "pair_fraction" + p.ext(),
       fmt::format("Pair fraction per cell: the share of its g, r, i visits with another visit of the cell "
                   "{:g}-{:g} min before or after it the same night (the metrics' window, "
                   "metrics.pair_window_min: MAF's convention; the scheduler pairs within its W1-W2, "
-                  "{:g}-{:g} min).",
+                  "{:g}-{:g} min; {}).",
                   p.params.pair_min_min, p.params.pair_max_min, p.params.scheduler_pair_window_min[0],
-                  p.params.scheduler_pair_window_min[1]));
+                  p.params.scheduler_pair_window_min[1], projection_note(p)));
   std::vector<double> per_night(m.visits_per_night.begin(), m.visits_per_night.end());
   // Night status from our `nights` table (a rubin_scheduler database has none: no shading then).
   std::vector<int> status(per_night.size(), 0);

@@ -48,6 +48,19 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
                    const std::function<int(double, double)>& region, double vmin, double vmax,
                    int width = 900, Rgb (*colour)(double) = viridis);
 
+// A map of a small footprint: the tangent point (ra0, dec0), the half width of the square field and the
+// graticule's step in Dec (graticule_step_deg of the width).
+struct ZoomView {
+  double ra0_rad = 0.0, dec0_rad = 0.0, half_width_deg = 10.0, step_deg = 5.0;
+};
+// A round graticule step for a field span_deg across: at most six lines.
+double graticule_step_deg(double span_deg);
+// As mollweide_map, on a gnomonic projection of the square field of view (RA increasing to the left).
+void zoom_map(const std::string& path, const std::string& title, const std::string& unit,
+              const std::function<double(double, double)>& value,
+              const std::function<int(double, double)>& region, double vmin, double vmax,
+              const ZoomView& view, int width = 700, Rgb (*colour)(double) = viridis);
+
 struct Series {
   std::string label;
   std::vector<double> values;
