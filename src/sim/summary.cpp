@@ -11,95 +11,106 @@
 
 namespace fbsched::sim {
 
-Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<sim::NightRow>& nights,
-                  const sim::SurveyModel& model) {
-  Summary s;
-  std::vector<double> airmass;
-  airmass.reserve(visits.size());
-  std::int64_t dd = 0;
-  s.band_names = model.observatory.params().band_names;
+SummaryBuilder::SummaryBuilder(const sim::SurveyModel& model)
+    : model_(&model),
+      wfd_(model.footprint.region_index("WFD")),
+      w1_(model.scheduler.w1_min / 1440.0),
+      w2_(model.scheduler.w2_min / 1440.0),
+      first_(model.grid.size(), -1.0),
+      paired_(model.grid.size(), 0) {
+  s_.band_names = model.observatory.params().band_names;
   const sky::Footprint& fp = model.footprint;
   for (int r = 0; r < fp.num_regions(); ++r) {
-    s.region_names.push_back(fp.region(r).name);
-    s.region_weights.push_back(fp.region(r).weights);
-    s.region_cells.push_back(fp.num_cells_in(r));
+    s_.region_names.push_back(fp.region(r).name);
+    s_.region_weights.push_back(fp.region(r).weights);
+    s_.region_cells.push_back(fp.num_cells_in(r));
   }
-  s.region_band_visits.assign(fp.num_regions(), {});
-  for (const sim::VisitRow& v : visits) {
-    if (v.program != "DD") {
-      const int r = fp.region_of(model.grid.cell_at(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg)));
-      if (r != sky::Footprint::kNone) s.region_band_visits[r][s.band_names.index(v.band)]++;
+  s_.region_band_visits.assign(fp.num_regions(), {});
+  s_.pair_w1_min = model.scheduler.w1_min;
+  s_.pair_w2_min = model.scheduler.w2_min;
+}
+
+void SummaryBuilder::close_night() {
+  for (int c : touched_) {
+    s_.wfd_paired += paired_[c];
+    first_[c] = -1.0;
+    paired_[c] = 0;
+  }
+  touched_.clear();
+}
+
+void SummaryBuilder::add_visit(const sim::VisitRow& v) {
+  const sim::SurveyModel& model = *model_;
+  const sky::Footprint& fp = model.footprint;
+  if (v.program != "DD") {
+    const int r = fp.region_of(model.grid.cell_at(astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg)));
+    if (r != sky::Footprint::kNone) s_.region_band_visits[r][s_.band_names.index(v.band)]++;
+  }
+  ++s_.visits;
+  s_.band_visits[s_.band_names.index(v.band)]++;
+  s_.exposure_s += v.exposure_s;
+  s_.slew_visit_s += v.slew_s + v.visit_s;
+  airmass_.push_back(v.airmass);
+  dd_ += v.program == "DD";
+  // WFD pairs, per decision cell as MAF counts them per pixel: the first visit of a night covering a WFD cell
+  // (its centre inside the field of view) is paired when another covering visit follows [W1, W2] later.
+  if (v.night != night_) {
+    close_night();
+    night_ = v.night;
+  }
+  if (wfd_ < 0 || v.program == "DD") return;
+  cells_.clear();
+  model.observatory.params().fov.cells(model.grid, astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg),
+                                       astro::deg2rad(v.rot_sky_deg), cells_);
+  for (int c : cells_) {
+    if (fp.region_of(c) != wfd_) continue;
+    if (first_[c] < 0.0) {
+      first_[c] = v.mjd;
+      touched_.push_back(c);
+      ++s_.wfd_first;
+    } else if (!paired_[c] && v.mjd - first_[c] >= w1_ && v.mjd - first_[c] <= w2_) {
+      paired_[c] = 1;
     }
-    ++s.visits;
-    s.band_visits[s.band_names.index(v.band)]++;
-    s.exposure_s += v.exposure_s;
-    s.slew_visit_s += v.slew_s + v.visit_s;
-    airmass.push_back(v.airmass);
-    dd += v.program == "DD";
   }
-  for (const sim::NightRow& n : nights) {
-    ++s.nights;
-    s.open_s += n.open_s;
-    if (n.status == "downtime")
-      ++s.nights_down;
-    else if (n.status == "cloudy")
-      ++s.nights_cloudy;
-    else if (n.visits > 0)
-      ++s.nights_observed;
-  }
+}
+
+void SummaryBuilder::add_night(const sim::NightRow& n) {
+  ++s_.nights;
+  s_.open_s += n.open_s;
+  if (n.status == "downtime")
+    ++s_.nights_down;
+  else if (n.status == "cloudy")
+    ++s_.nights_cloudy;
+  else if (n.visits > 0)
+    ++s_.nights_observed;
+}
+
+Summary SummaryBuilder::summary() const {
+  SummaryBuilder b = *this;  // the last night closed on a copy: the builder can go on
+  b.close_night();
+  Summary s = std::move(b.s_);
   s.open_shutter_fraction = s.slew_visit_s > 0 ? s.exposure_s / s.slew_visit_s : 0.0;
   s.exposure_per_open_dome = s.open_s > 0 ? s.exposure_s / s.open_s : 0.0;
-  s.field_area_deg2 = model.observatory.params().fov.area_deg2();
+  s.field_area_deg2 = model_->observatory.params().fov.area_deg2();
   s.survey_rate_deg2_per_h =
       s.slew_visit_s > 0 ? static_cast<double>(s.visits) * s.field_area_deg2 / (s.slew_visit_s / 3600.0)
                          : 0.0;
+  std::vector<double>& airmass = b.airmass_;
   if (!airmass.empty()) {
     std::nth_element(airmass.begin(), airmass.begin() + airmass.size() / 2, airmass.end());
     s.median_airmass = airmass[airmass.size() / 2];
   }
   s.visits_per_observed_night = s.nights_observed ? static_cast<double>(s.visits) / s.nights_observed : 0.0;
-  s.deep_drilling_fraction = s.visits ? static_cast<double>(dd) / s.visits : 0.0;
-  // WFD pairs, per decision cell as MAF counts them per pixel: the first visit of a night covering a WFD cell
-  // (its centre inside the field of view) is paired when another covering visit follows [W1, W2] later.
-  const int wfd = model.footprint.region_index("WFD");
-  const double w1 = model.scheduler.w1_min / 1440.0, w2 = model.scheduler.w2_min / 1440.0;
-  s.pair_w1_min = model.scheduler.w1_min;
-  s.pair_w2_min = model.scheduler.w2_min;
-  const sky::FieldOfView& fov = model.observatory.params().fov;
-  std::vector<double> first(model.grid.size(), -1.0);
-  std::vector<std::uint8_t> paired(model.grid.size(), 0);
-  std::vector<int> touched, cells;
-  int night = -1;
-  auto close_night = [&] {
-    for (int c : touched) {
-      s.wfd_paired += paired[c];
-      first[c] = -1.0;
-      paired[c] = 0;
-    }
-    touched.clear();
-  };
-  for (const sim::VisitRow& v : visits) {
-    if (v.night != night) {
-      close_night();
-      night = v.night;
-    }
-    if (wfd < 0 || v.program == "DD") continue;
-    cells.clear();
-    fov.cells(model.grid, astro::deg2rad(v.ra_deg), astro::deg2rad(v.dec_deg), astro::deg2rad(v.rot_sky_deg),
-              cells);
-    for (int c : cells) {
-      if (model.footprint.region_of(c) != wfd) continue;
-      if (first[c] < 0.0) {
-        first[c] = v.mjd;
-        touched.push_back(c);
-        ++s.wfd_first;
-      } else if (!paired[c] && v.mjd - first[c] >= w1 && v.mjd - first[c] <= w2) {
-        paired[c] = 1;
-      }
-    }
-  }
-  close_night();
+  s.deep_drilling_fraction = s.visits ? static_cast<double>(dd_) / s.visits : 0.0;
   return s;
+}
+
+Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<sim::NightRow>& nights,
+                  const sim::SurveyModel& model) {
+  SummaryBuilder b(model);
+  for (const sim::VisitRow& v : visits) b.add_visit(v);
+  for (const sim::NightRow& n : nights) b.add_night(n);
+  return b.summary();
 }
 
 double Summary::wfd_pair_success() const {

@@ -59,6 +59,11 @@ SurveyRun::SurveyRun(SurveyModel& model, SimParams params, RunOptions options, c
   sim_ = std::make_unique<Simulator>(model_, o_.seed, params);
   if (store) store_ = store(*sim_);
   first_ = next_ = store_ ? store_->first_night() : 0;
+  tally_ = std::make_unique<SummaryBuilder>(model_);
+  if (store_ && first_ > 0) {
+    for (const VisitRow& v : store_->stored_visits()) tally_->add_visit(v);
+    for (const NightRow& n : store_->stored_nights()) tally_->add_night(n);
+  }
 }
 
 const NightResult& SurveyRun::step() {
@@ -76,6 +81,8 @@ void SurveyRun::store(const NightResult& r) {
     kept_visits_.insert(kept_visits_.end(), r.visits.begin(), r.visits.end());
     kept_nights_.push_back(r.row);
   }
+  for (const VisitRow& v : r.visits) tally_->add_visit(v);
+  tally_->add_night(r.row);
   decisions_ += r.decisions;
   decide_s_ += r.decide_s;
   visits_ += static_cast<std::int64_t>(r.visits.size());
@@ -110,7 +117,7 @@ std::vector<NightRow> SurveyRun::night_rows() const {
 }
 
 Summary SurveyRun::summary() const {
-  return summarize(visits(), night_rows(), model_);
+  return tally_->summary();
 }
 
 TooEventRow SurveyRun::add_too_event(scheduler::TooEvent event, const std::string& definition) {

@@ -51,6 +51,29 @@ struct Summary {
   double footprint_balance() const;
 };
 
+// The summary built visit by visit and night by night (visits in time order), so that a run need not keep
+// or read back its records to summarise them; summarize() is the same over whole lists.
+class SummaryBuilder {
+ public:
+  explicit SummaryBuilder(const sim::SurveyModel& model);
+  void add_visit(const sim::VisitRow& v);
+  void add_night(const sim::NightRow& n);
+  Summary summary() const;  // of everything added so far
+
+ private:
+  void close_night();
+  const sim::SurveyModel* model_;
+  Summary s_;
+  int wfd_;
+  double w1_, w2_;
+  std::vector<double> airmass_;
+  std::int64_t dd_ = 0;
+  std::vector<double> first_;  // per cell: its first covering visit tonight (-1: none)
+  std::vector<std::uint8_t> paired_;
+  std::vector<int> touched_, cells_;
+  int night_ = -1;
+};
+
 Summary summarize(const std::vector<sim::VisitRow>& visits, const std::vector<sim::NightRow>& nights,
                   const sim::SurveyModel& model);
 std::string format_summary(const Summary& s);

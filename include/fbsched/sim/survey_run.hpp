@@ -112,6 +112,9 @@ class SurveyRun {
   NightResult last_;
   std::vector<VisitRow> kept_visits_;
   std::vector<NightRow> kept_nights_;
+  // The summary as the nights go (a resumed survey's stored nights first): a ten-year run is summarised
+  // without reading its two million visits back.
+  std::unique_ptr<SummaryBuilder> tally_;
   std::int64_t decisions_ = 0, visits_ = 0;
   double decide_s_ = 0.0;
 };
