@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <numeric>
 #include <set>
 
 #include "fbsched/io/opsim_db.hpp"
@@ -65,7 +66,7 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
   auto opt = [&](const char* c) { return cols.count(c) ? std::string(c) : std::string("NULL"); };
   const std::string sql = fmt::format(
       "SELECT rowid, fieldRA, fieldDec, observationStartMJD, visitExposureTime, {}, airmass, fiveSigmaDepth, "
-      "night, {}, {}, {}, {}, {}, {}, {}, {}, {} FROM observations ORDER BY observationStartMJD, rowid",
+      "night, {}, {}, {}, {}, {}, {}, {}, {}, {} FROM observations ORDER BY rowid",
       band_col, opt("seeingFwhmEff"), opt("altitude"), opt("azimuth"), opt("slewTime"), opt("visitTime"),
       opt("solarElong"), opt("observation_reason"), opt("target_name"), opt("rotSkyPos"));
   sqlite3_stmt* s = nullptr;
@@ -76,6 +77,25 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
     ~Finalizer() { sqlite3_finalize(s); }
   } finalizer{s};
   metrics::VisitTable t;
+  // Read in the table's order (no sorter over every column of every row: a ten-year survey's two million
+  // rows in a temporary B-tree took most of the read); put in time order below when it is not already.
+  {
+    sqlite3_stmt* c = nullptr;
+    if (sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM observations", -1, &c, nullptr) == SQLITE_OK &&
+        sqlite3_step(c) == SQLITE_ROW) {
+      const auto rows = static_cast<std::size_t>(std::max<sqlite3_int64>(0, sqlite3_column_int64(c, 0)));
+      for (auto* v : {&t.ra_deg, &t.rot_sky_deg, &t.dec_deg, &t.mjd, &t.exposure_s, &t.airmass, &t.m5,
+                      &t.fwhm_eff, &t.alt_deg, &t.az_deg, &t.slew_s, &t.visit_s, &t.solar_elong_deg})
+        v->reserve(rows);
+      t.band.reserve(rows);
+      t.night.reserve(rows);
+      t.twilight.reserve(rows);
+      t.too.reserve(rows);
+      t.dd.reserve(rows);
+      t.too_event.reserve(rows);
+    }
+    sqlite3_finalize(c);
+  }
   // The survey's targets of opportunity (fbsched's table too_events), read checked.
   std::map<std::string, int> event_of;
   {
@@ -87,14 +107,22 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
     }
   }
   RowReader row(s, path, "observations");
+  // The columns' rules, looked up once (by name: a search per row and column otherwise).
+  static const sim::ColumnRule &r_ra = sim::rule("fieldRA"), &r_dec = sim::rule("fieldDec"),
+                               &r_mjd = sim::rule("observationStartMJD"),
+                               &r_exp = sim::rule("visitExposureTime"), &r_airmass = sim::rule("airmass"),
+                               &r_m5 = sim::rule("fiveSigmaDepth"), &r_fwhm = sim::rule("seeingFwhmEff"),
+                               &r_alt = sim::rule("altitude"), &r_az = sim::rule("azimuth"),
+                               &r_slew = sim::rule("slewTime"), &r_visit = sim::rule("visitTime"),
+                               &r_elong = sim::rule("solarElong"), &r_rot = sim::rule("rotSkyPos");
   int rc;
   while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
     row.at_row(sqlite3_column_int64(s, 0));
     // Ranges: OpSim conventions (REFERENCE.md section 11); MJD as for dates everywhere in fbsched.
     try {
-      const double ra = row.real(1, sim::rule("fieldRA")), dec = row.real(2, sim::rule("fieldDec"));
-      const double mjd = row.real(3, sim::rule("observationStartMJD"));
-      const double exposure = row.real(4, sim::rule("visitExposureTime"));
+      const double ra = row.real(1, r_ra), dec = row.real(2, r_dec);
+      const double mjd = row.real(3, r_mjd);
+      const double exposure = row.real(4, r_exp);
       const std::string name = row.text(5, band_col.c_str(), false);
       int band = -1;
       try {
@@ -103,15 +131,15 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
         row.fail(band_col.c_str(),
                  fmt::format("unknown band '{:.20}' (the survey's are {})", name, options.band_names.list()));
       }
-      const double airmass = row.real(6, sim::rule("airmass"));
-      const double m5 = row.real(7, sim::rule("fiveSigmaDepth"));
+      const double airmass = row.real(6, r_airmass);
+      const double m5 = row.real(7, r_m5);
       const int night = row.integer32(8, "night", 0, 10000000);
-      const double fwhm = row.real(9, sim::rule("seeingFwhmEff"), true);
-      const double alt = row.real(10, sim::rule("altitude"), true);
-      const double az = row.real(11, sim::rule("azimuth"), true);
-      const double slew = row.real(12, sim::rule("slewTime"), true);
-      const double visit = row.real(13, sim::rule("visitTime"), true);
-      const double elong = row.real(14, sim::rule("solarElong"), true);
+      const double fwhm = row.real(9, r_fwhm, true);
+      const double alt = row.real(10, r_alt, true);
+      const double az = row.real(11, r_az, true);
+      const double slew = row.real(12, r_slew, true);
+      const double visit = row.real(13, r_visit, true);
+      const double elong = row.real(14, r_elong, true);
       const std::string reason = row.text(15, "observation_reason");
       const bool twilight = reason.find("twilight_near_sun") != std::string::npos;
       const bool too = reason.rfind("too", 0) == 0;
@@ -121,7 +149,7 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
         auto it = event_of.find(row.text(16, "target_name"));
         if (it != event_of.end()) event = it->second;
       }
-      const double rot_sky = row.real(17, sim::rule("rotSkyPos"), true);
+      const double rot_sky = row.real(17, r_rot, true);
       t.ra_deg.push_back(ra);
       t.rot_sky_deg.push_back(std::isfinite(rot_sky) ? rot_sky : 0.0);
       t.dec_deg.push_back(dec);
@@ -147,6 +175,29 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
     }
   }
   if (rc != SQLITE_DONE) throw Error(fmt::format("{}: corrupt database ({})", path, sqlite3_errstr(rc)));
+  // Time order, ties in table order (as ORDER BY observationStartMJD, rowid): fbsched writes its visits in
+  // time order, so this is only a check, but a service's reports or another scheduler's table may not be.
+  if (!std::is_sorted(t.mjd.begin(), t.mjd.end())) {
+    std::vector<std::size_t> order(t.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return t.mjd[a] < t.mjd[b]; });
+    auto permute = [&](auto& v) {
+      std::remove_reference_t<decltype(v)> out;
+      out.reserve(v.size());
+      for (std::size_t i : order) out.push_back(v[i]);
+      v.swap(out);
+    };
+    for (auto* v : {&t.ra_deg, &t.rot_sky_deg, &t.dec_deg, &t.mjd, &t.exposure_s, &t.airmass, &t.m5,
+                    &t.fwhm_eff, &t.alt_deg, &t.az_deg, &t.slew_s, &t.visit_s, &t.solar_elong_deg})
+      permute(*v);
+    permute(t.band);
+    permute(t.night);
+    permute(t.twilight);
+    permute(t.too);
+    permute(t.dd);
+    permute(t.too_event);
+  }
   return t;
 }
 

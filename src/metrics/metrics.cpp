@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "fbsched/astro/angles.hpp"
+#include "fbsched/metrics/stats.hpp"
 #include "fbsched/sky/grid.hpp"
 
 namespace fbsched::metrics {
@@ -13,34 +14,6 @@ namespace {
 // rotSkyPos of visit i (0 where the table has no such column: a table built by hand, an older reader).
 double rot_sky_deg_of(const VisitTable& t, std::size_t i) {
   return t.rot_sky_deg.size() == t.size() ? t.rot_sky_deg[i] : 0.0;
-}
-
-Distribution distribution(std::vector<double> v) {
-  Distribution d;
-  d.count = static_cast<int>(v.size());
-  if (v.empty()) return d;
-  std::sort(v.begin(), v.end());
-  auto q = [&](double f) {
-    // Linear interpolation between order statistics (numpy's default).
-    const double x = f * (v.size() - 1);
-    const std::size_t i = static_cast<std::size_t>(std::floor(x));
-    const std::size_t j = std::min(i + 1, v.size() - 1);
-    return v[i] + (x - i) * (v[j] - v[i]);
-  };
-  d.median = q(0.5);
-  d.p5 = q(0.05);
-  d.p95 = q(0.95);
-  const double mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
-  double var = 0.0;
-  for (double x : v) var += (x - mean) * (x - mean);
-  d.variance = var / v.size();
-  return d;
-}
-
-double median_of(std::vector<double> v) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  if (v.empty()) return NAN;
-  return distribution(std::move(v)).median;
 }
 
 // Targets of opportunity: the follow-up visits, and the events' outcomes when the table has them.
@@ -298,7 +271,10 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     if (d < static_cast<int>(p.dd_sequence_visits.size()))
       m.dd_sequence_visits[name] = p.dd_sequence_visits[d];
   }
-  std::vector<std::vector<double>> internight(n);
+  // Inter-night gaps (whole nights) per region, as counts per gap: a region's median without keeping every
+  // cell's gaps (a ten-year survey has tens of millions).
+  std::vector<std::vector<std::int64_t>> internight(m.region_names.size()),
+      internight_below(m.region_names.size());
   // Tonight's g/r/i visits per cell: when, and whether paired inside the metrics' window and inside the
   // scheduler's (W1-W2).
   struct Tonight {
@@ -354,7 +330,14 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
           two_band += last_band[c] != b;
         }
       } else if (last_night[c] >= 0) {
-        internight[c].push_back(night - last_night[c]);
+        const int r = m.region_of_cell[c];
+        if (r >= 0) {
+          const long long g = static_cast<long long>(night) - last_night[c];
+          auto& h = g >= 0 ? internight[r] : internight_below[r];
+          const auto gap = static_cast<std::size_t>(g >= 0 ? g : -g);
+          if (gap >= h.size()) h.resize(gap + 1, 0);
+          ++h[gap];
+        }
       }
       last_night[c] = night;
       last_mjd[c] = t.mjd[i];
@@ -434,7 +417,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   }
   for (int r = 0; r < static_cast<int>(m.region_names.size()); ++r) {
     RegionSummary rs;
-    std::vector<double> pf, pfs, gaps;
+    std::vector<double> pf, pfs;
     for (int c = 0; c < n; ++c) {
       if (m.region_of_cell[c] != r) continue;
       ++rs.cells;
@@ -442,7 +425,6 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
         pf.push_back(m.pair_fraction_map[c]);
         pfs.push_back(pair_fraction_sched[c]);
       }
-      gaps.insert(gaps.end(), internight[c].begin(), internight[c].end());
     }
     for (int b = 0; b < sky::kNumBands; ++b) {
       std::vector<double> depth, nv;
@@ -473,7 +455,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     }
     rs.pair_fraction_median = median_of(pf);
     rs.pair_fraction_scheduler_window_median = median_of(pfs);
-    rs.internight_gap_median_d = median_of(gaps);
+    rs.internight_gap_median_d = median_of_counts(internight[r], internight_below[r]);
     m.regions[m.region_names[r]] = rs;
   }
   if (p.rolling.enabled) m.rolling = rolling_figures(t, p, grid, fp, count, m);

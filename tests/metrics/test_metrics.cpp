@@ -1,11 +1,15 @@
 // Metrics on hand-built visit tables with known answers: co-added depth, field-of-view coverage, pair
 // fraction, open-shutter fraction and median airmass; reading other schedulers' databases.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <random>
 
+#include "common/db_rows.hpp"
 #include "common/scratch.hpp"
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/io/config.hpp"
@@ -134,6 +138,32 @@ std::string make_db(const std::string& name, const std::string& schema, const st
   sqlite3_exec(db, insert.c_str(), nullptr, nullptr, nullptr);
   sqlite3_close(db);
   return path;
+}
+
+// Rows stored out of time order (a service's reports, another scheduler's table) are read in time order,
+// ties in table order: the order ORDER BY observationStartMJD, rowid gives, over 300 shuffled rows.
+TEST(Metrics, ReadsRowsInTimeOrderTiesInTableOrder) {
+  std::mt19937_64 rng(8);
+  std::string insert = "INSERT INTO observations VALUES ";
+  for (int k = 0; k < 300; ++k) {
+    const double mjd = 60000.0 + static_cast<double>(rng() % 60) / 100.0;  // many ties
+    // The airmass names the row: 1 + rowid / 1000.
+    insert += fmt::format("{}({}, 10, -30, {:.2f}, 30, 'r', {:.3f}, 24.2, 0)", k ? ", " : "", k, mjd,
+                          1.0 + (k + 1) / 1000.0);
+  }
+  const std::string path =
+      make_db("shuffled.db",
+              "CREATE TABLE observations (observationId INT, fieldRA REAL, fieldDec REAL, "
+              "observationStartMJD REAL, visitExposureTime REAL, filter TEXT, airmass REAL, "
+              "fiveSigmaDepth REAL, night INT)",
+              insert);
+  const VisitTable t = io::read_visit_table(path);
+  ASSERT_EQ(t.size(), 300u);
+  const auto want =
+      fbsched::test::rows(path, "SELECT airmass FROM observations ORDER BY observationStartMJD, rowid");
+  ASSERT_EQ(want.size(), 300u);
+  for (std::size_t i = 0; i < t.size(); ++i) ASSERT_NEAR(t.airmass[i], std::stod(want[i]), 1e-9) << i;
+  EXPECT_TRUE(std::is_sorted(t.mjd.begin(), t.mjd.end()));
 }
 
 TEST(Metrics, ReadsOtherSchedulersDatabases) {
