@@ -20,7 +20,8 @@ namespace fbsched::io {
 metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions& options) {
   if (!std::filesystem::exists(path)) throw Error(fmt::format("{}: no such database", path));
   sqlite3* db = nullptr;
-  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+  // One thread reads this connection: no mutex around each of the tens of millions of column reads.
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {
     const std::string msg = db ? sqlite3_errmsg(db) : "cannot open";
     sqlite3_close(db);
     throw Error(fmt::format("cannot open database {}: {}", path, msg));
