@@ -7,9 +7,9 @@ cd "$(dirname "$0")/.."
 PACKAGES=(g++ cmake ninja-build pkg-config liberfa-dev libhealpix-cxx-dev libsqlite3-dev libcairo2-dev libyaml-cpp-dev libboost-dev
           libcli11-dev libfmt-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev
           openmpi-bin libpagmo-dev pybind11-dev python3-dev python3-numpy python3-pytest
-          libcpp-httplib-dev libjs-chart.js chromium python3-healpy python3-matplotlib)
+          libcpp-httplib-dev libjs-chart.js chromium python3-healpy python3-matplotlib sqlite3)
 # libjs-chart.js: the report's interactive charts; chromium: the test that opens the report in a browser;
-# python3-healpy and python3-matplotlib: examples/python.
+# python3-healpy and python3-matplotlib: examples/python; sqlite3: the bench scripts' queries.
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
