@@ -85,15 +85,7 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
     if (sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM observations", -1, &c, nullptr) == SQLITE_OK &&
         sqlite3_step(c) == SQLITE_ROW) {
       const auto rows = static_cast<std::size_t>(std::max<sqlite3_int64>(0, sqlite3_column_int64(c, 0)));
-      for (auto* v : {&t.ra_deg, &t.rot_sky_deg, &t.dec_deg, &t.mjd, &t.exposure_s, &t.airmass, &t.m5,
-                      &t.fwhm_eff, &t.alt_deg, &t.az_deg, &t.slew_s, &t.visit_s, &t.solar_elong_deg})
-        v->reserve(rows);
-      t.band.reserve(rows);
-      t.night.reserve(rows);
-      t.twilight.reserve(rows);
-      t.too.reserve(rows);
-      t.dd.reserve(rows);
-      t.too_event.reserve(rows);
+      t.for_each_column([&](auto& v) { v.reserve(rows); });
     }
     sqlite3_finalize(c);
   }
@@ -189,15 +181,7 @@ metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions&
       for (std::size_t i : order) out.push_back(v[i]);
       v.swap(out);
     };
-    for (auto* v : {&t.ra_deg, &t.rot_sky_deg, &t.dec_deg, &t.mjd, &t.exposure_s, &t.airmass, &t.m5,
-                    &t.fwhm_eff, &t.alt_deg, &t.az_deg, &t.slew_s, &t.visit_s, &t.solar_elong_deg})
-      permute(*v);
-    permute(t.band);
-    permute(t.night);
-    permute(t.twilight);
-    permute(t.too);
-    permute(t.dd);
-    permute(t.too_event);
+    t.for_each_column(permute);
   }
   return t;
 }

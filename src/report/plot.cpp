@@ -387,6 +387,35 @@ void smooth_regions(std::vector<int>& reg, int w, int h, int r) {
   reg.swap(out);
 }
 
+// A map's pixel (x, y) of the raster in the colour of v on [vmin, vmax] (grey: no data).
+void paint_value(unsigned char* data, int stride, int x, int y, double v, double vmin, double vmax,
+                 Rgb (*colour)(double)) {
+  const Rgb col = std::isfinite(v) ? colour((v - vmin) / (vmax - vmin)) : Rgb{0.85, 0.85, 0.85};
+  unsigned char* px = data + y * stride + 4 * x;
+  px[0] = static_cast<unsigned char>(255 * col.b);
+  px[1] = static_cast<unsigned char>(255 * col.g);
+  px[2] = static_cast<unsigned char>(255 * col.r);
+}
+
+// Region outlines on a map's raster, smoothed over about one evaluation cell: white where a pixel's right
+// or lower neighbour is in another region (-2: off the map, never an outline). The map's pixel (x, y) is the
+// raster's (left + x, top + y).
+void outline_regions(std::vector<int>& reg, int map_w, int map_h, unsigned char* data, int stride, int top,
+                     int left) {
+  smooth_regions(reg, map_w, map_h, std::max(1, map_w / 300));
+  for (int y = 0; y + 1 < map_h; ++y)
+    for (int x = 0; x + 1 < map_w; ++x) {
+      const int r0 = reg[static_cast<std::size_t>(y) * map_w + x];
+      if (r0 == -2) continue;
+      const int r1 = reg[static_cast<std::size_t>(y) * map_w + x + 1],
+                r2 = reg[static_cast<std::size_t>(y + 1) * map_w + x];
+      if ((r1 != -2 && r1 != r0) || (r2 != -2 && r2 != r0)) {
+        unsigned char* px = data + (top + y) * stride + 4 * (left + x);
+        px[0] = px[1] = px[2] = 255;
+      }
+    }
+}
+
 }  // namespace
 
 void mollweide_map(const std::string& path, const std::string& title, const std::string& unit,
@@ -418,26 +447,9 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
       lon = std::fmod(lon + 2 * kPi, 2 * kPi);
       const double v = value(lon, lat);
       reg[static_cast<std::size_t>(y) * map_w + x] = region(lon, lat);
-      Rgb col = std::isfinite(v) ? colour((v - vmin) / (vmax - vmin)) : Rgb{0.85, 0.85, 0.85};
-      unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * (margin + x);
-      px[0] = static_cast<unsigned char>(255 * col.b);
-      px[1] = static_cast<unsigned char>(255 * col.g);
-      px[2] = static_cast<unsigned char>(255 * col.r);
+      paint_value(data, stride, margin + x, static_cast<int>(top) + y, v, vmin, vmax, colour);
     }
-  // Region outlines, smoothed over about one evaluation cell: pixels whose right or lower neighbour is in
-  // another region.
-  smooth_regions(reg, map_w, map_h, std::max(1, map_w / 300));
-  for (int y = 0; y + 1 < map_h; ++y)
-    for (int x = 0; x + 1 < map_w; ++x) {
-      const int r0 = reg[static_cast<std::size_t>(y) * map_w + x];
-      if (r0 == -2) continue;
-      const int r1 = reg[static_cast<std::size_t>(y) * map_w + x + 1],
-                r2 = reg[static_cast<std::size_t>(y + 1) * map_w + x];
-      if ((r1 != -2 && r1 != r0) || (r2 != -2 && r2 != r0)) {
-        unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * (margin + x);
-        px[0] = px[1] = px[2] = 255;
-      }
-    }
+  outline_regions(reg, map_w, map_h, data, stride, static_cast<int>(top), margin);
   s.commit_raster();
   // Graticule every 30 deg in Dec and 60 deg in RA, labelled (RA under the map, Dec at the left limb).
   auto to_px = [&](double lon, double lat, double* px, double* py) {
@@ -520,23 +532,9 @@ void zoom_map(const std::string& path, const std::string& title, const std::stri
       lon = std::fmod(std::fmod(lon, 2 * kPi) + 2 * kPi, 2 * kPi);
       const double v = value(lon, lat);
       reg[static_cast<std::size_t>(y) * map_w + x] = region(lon, lat);
-      const Rgb col = std::isfinite(v) ? colour((v - vmin) / (vmax - vmin)) : Rgb{0.85, 0.85, 0.85};
-      unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * (margin_l + x);
-      px[0] = static_cast<unsigned char>(255 * col.b);
-      px[1] = static_cast<unsigned char>(255 * col.g);
-      px[2] = static_cast<unsigned char>(255 * col.r);
+      paint_value(data, stride, margin_l + x, static_cast<int>(top) + y, v, vmin, vmax, colour);
     }
-  smooth_regions(reg, map_w, map_h, std::max(1, map_w / 300));
-  for (int y = 0; y + 1 < map_h; ++y)
-    for (int x = 0; x + 1 < map_w; ++x) {
-      const int r0 = reg[static_cast<std::size_t>(y) * map_w + x];
-      const int r1 = reg[static_cast<std::size_t>(y) * map_w + x + 1],
-                r2 = reg[static_cast<std::size_t>(y + 1) * map_w + x];
-      if (r1 != r0 || r2 != r0) {
-        unsigned char* px = data + (static_cast<int>(top) + y) * stride + 4 * (margin_l + x);
-        px[0] = px[1] = px[2] = 255;
-      }
-    }
+  outline_regions(reg, map_w, map_h, data, stride, static_cast<int>(top), margin_l);
   s.commit_raster();
   // The graticule: (ra, dec) to the canvas, false behind the tangent point's hemisphere.
   auto to_px = [&](double ra, double dec, double* px, double* py) {

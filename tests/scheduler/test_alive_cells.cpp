@@ -30,21 +30,33 @@ Reference reference(const std::vector<std::uint8_t>& ex, int n, int bands, std::
   return r;
 }
 
+// A random mask: up to 700 cells, 1-6 bands, 1-12 codes, a random share of the pairs excluded; alive is
+// every cell or about three quarters of them.
+struct RandomMask {
+  int n, bands, codes;
+  std::vector<std::uint8_t> ex;
+  std::vector<int> alive;
+};
+RandomMask random_mask(std::mt19937_64& rng, bool all) {
+  RandomMask r;
+  r.n = 1 + static_cast<int>(rng() % 700);
+  r.bands = 1 + static_cast<int>(rng() % 6);
+  r.codes = 1 + static_cast<int>(rng() % 12);
+  const double p_excluded = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+  r.ex.assign(static_cast<std::size_t>(r.n) * r.bands, 0);
+  for (auto& v : r.ex)
+    if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) < p_excluded)
+      v = static_cast<std::uint8_t>(1 + rng() % r.codes);
+  for (int c = 0; c < r.n; ++c)
+    if (all || rng() % 4 != 0) r.alive.push_back(c);
+  return r;
+}
+
 TEST(AliveCells, MatchesReferenceOnRandomMasks) {
   std::mt19937_64 rng(12);
   AliveCells kernel;
   for (int trial = 0; trial < 300; ++trial) {
-    const int n = 1 + static_cast<int>(rng() % 700), bands = 1 + static_cast<int>(rng() % 6);
-    const int codes = 1 + static_cast<int>(rng() % 12);
-    const double p_excluded = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
-    std::vector<std::uint8_t> ex(static_cast<std::size_t>(n) * bands, 0);
-    for (auto& v : ex)
-      if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) < p_excluded)
-        v = static_cast<std::uint8_t>(1 + rng() % codes);
-    std::vector<int> alive;
-    const bool all = trial % 3 == 0;
-    for (int c = 0; c < n; ++c)
-      if (all || rng() % 4 != 0) alive.push_back(c);
+    auto [n, bands, codes, ex, alive] = random_mask(rng, trial % 3 == 0);
     const int lo = static_cast<int>(rng() % codes);
     const int hi = trial % 2 == 0 ? lo + 1 : lo + static_cast<int>(rng() % (codes - lo + 1));
     std::vector<int> counts(codes, 7);
@@ -61,16 +73,7 @@ TEST(AliveCells, CollectIsRefreshThenTheFeasiblePairs) {
   std::mt19937_64 rng(29);
   AliveCells kernel;
   for (int trial = 0; trial < 300; ++trial) {
-    const int n = 1 + static_cast<int>(rng() % 700), bands = 1 + static_cast<int>(rng() % 6);
-    const int codes = 1 + static_cast<int>(rng() % 12);
-    const double p_excluded = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
-    std::vector<std::uint8_t> ex(static_cast<std::size_t>(n) * bands, 0);
-    for (auto& v : ex)
-      if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) < p_excluded)
-        v = static_cast<std::uint8_t>(1 + rng() % codes);
-    std::vector<int> alive;
-    for (int c = 0; c < n; ++c)
-      if (trial % 3 == 0 || rng() % 4 != 0) alive.push_back(c);
+    auto [n, bands, codes, ex, alive] = random_mask(rng, trial % 3 == 0);
     const int lo = static_cast<int>(rng() % codes);
     const int kind = trial % 3;  // no code, one code, several
     const int hi = kind == 0 ? lo : (kind == 1 ? lo + 1 : lo + static_cast<int>(rng() % (codes - lo + 1)));

@@ -36,6 +36,20 @@ struct VisitTable {
   std::size_t skipped_rows = 0;
   std::string first_skipped;
   std::size_t size() const { return mjd.size(); }
+  // f(column) for every per-visit column (a vector of one value per visit), so that reserving or reordering
+  // the visits touches them all.
+  template <typename F>
+  void for_each_column(F&& f) {
+    for (auto* v : {&ra_deg, &dec_deg, &mjd, &exposure_s, &airmass, &m5, &fwhm_eff, &alt_deg, &az_deg,
+                    &slew_s, &visit_s, &rot_sky_deg, &solar_elong_deg})
+      f(*v);
+    f(band);
+    f(night);
+    f(twilight);
+    f(too);
+    f(dd);
+    f(too_event);
+  }
 };
 
 }  // namespace fbsched::metrics
