@@ -416,6 +416,29 @@ void outline_regions(std::vector<int>& reg, int map_w, int map_h, unsigned char*
     }
 }
 
+// A sky map's raster: each pixel of the map_w x map_h map at (left, top) on the canvas, inverse-projected by
+// inverse(x, y, &lon, &lat) (false: off the map), in the colour of its value, with the region outlines.
+void paint_sky(Surface& s, int width, int height, int left, int top, int map_w, int map_h,
+               const std::function<bool(int, int, double*, double*)>& inverse,
+               const std::function<double(double, double)>& value,
+               const std::function<int(double, double)>& region, double vmin, double vmax,
+               Rgb (*colour)(double)) {
+  cairo_surface_t* raster = s.raster(width, height);
+  cairo_surface_flush(raster);
+  unsigned char* data = cairo_image_surface_get_data(raster);
+  const int stride = cairo_image_surface_get_stride(raster);
+  std::vector<int> reg(static_cast<std::size_t>(map_w) * map_h, -2);
+  for (int y = 0; y < map_h; ++y)
+    for (int x = 0; x < map_w; ++x) {
+      double lon = 0.0, lat = 0.0;
+      if (!inverse(x, y, &lon, &lat)) continue;
+      reg[static_cast<std::size_t>(y) * map_w + x] = region(lon, lat);
+      paint_value(data, stride, left + x, top + y, value(lon, lat), vmin, vmax, colour);
+    }
+  outline_regions(reg, map_w, map_h, data, stride, top, left);
+  s.commit_raster();
+}
+
 }  // namespace
 
 void mollweide_map(const std::string& path, const std::string& title, const std::string& unit,
@@ -426,31 +449,23 @@ void mollweide_map(const std::string& path, const std::string& title, const std:
   // the map, off the data.
   const int margin = width / 22, map_w = width - 2 * margin, map_h = map_w / 2, height = map_h + 130;
   Surface s(path, width, height);
-  cairo_surface_t* raster = s.raster(width, height);
-  cairo_surface_flush(raster);
-  unsigned char* data = cairo_image_surface_get_data(raster);
-  const int stride = cairo_image_surface_get_stride(raster);
-  std::vector<int> reg(static_cast<std::size_t>(map_w) * map_h, -2);
   const double top = 30;
-  for (int y = 0; y < map_h; ++y)
-    for (int x = 0; x < map_w; ++x) {
-      // Inverse Mollweide: x = 2 sqrt2 lon cos(t) / pi, y = sqrt2 sin(t), 2t + sin 2t = pi sin(lat).
-      const double X = (x + 0.5 - map_w / 2.0) / (map_w / 2.0) * 2.0 * std::sqrt(2.0);
-      const double Y = (map_h / 2.0 - y - 0.5) / (map_h / 2.0) * std::sqrt(2.0);
-      if (X * X / 8.0 + Y * Y / 2.0 > 1.0) continue;
-      const double t = std::asin(std::clamp(Y / std::sqrt(2.0), -1.0, 1.0));
-      const double lat = std::asin(std::clamp((2 * t + std::sin(2 * t)) / kPi, -1.0, 1.0));
-      const double c = std::cos(t);
-      if (std::fabs(c) < 1e-12) continue;
-      // Astronomical convention: RA increases to the left, RA 0 at the centre... shown 0-360 right to left.
-      double lon = -kPi * X / (2.0 * std::sqrt(2.0) * c);
-      lon = std::fmod(lon + 2 * kPi, 2 * kPi);
-      const double v = value(lon, lat);
-      reg[static_cast<std::size_t>(y) * map_w + x] = region(lon, lat);
-      paint_value(data, stride, margin + x, static_cast<int>(top) + y, v, vmin, vmax, colour);
-    }
-  outline_regions(reg, map_w, map_h, data, stride, static_cast<int>(top), margin);
-  s.commit_raster();
+  paint_sky(
+      s, width, height, margin, static_cast<int>(top), map_w, map_h,
+      [&](int x, int y, double* lon, double* lat) {
+        // Inverse Mollweide: x = 2 sqrt2 lon cos(t) / pi, y = sqrt2 sin(t), 2t + sin 2t = pi sin(lat).
+        const double X = (x + 0.5 - map_w / 2.0) / (map_w / 2.0) * 2.0 * std::sqrt(2.0);
+        const double Y = (map_h / 2.0 - y - 0.5) / (map_h / 2.0) * std::sqrt(2.0);
+        if (X * X / 8.0 + Y * Y / 2.0 > 1.0) return false;
+        const double t = std::asin(std::clamp(Y / std::sqrt(2.0), -1.0, 1.0));
+        *lat = std::asin(std::clamp((2 * t + std::sin(2 * t)) / kPi, -1.0, 1.0));
+        const double c = std::cos(t);
+        if (std::fabs(c) < 1e-12) return false;
+        // Astronomical convention: RA increases to the left, shown 0-360 right to left.
+        *lon = std::fmod(-kPi * X / (2.0 * std::sqrt(2.0) * c) + 2 * kPi, 2 * kPi);
+        return true;
+      },
+      value, region, vmin, vmax, colour);
   // Graticule every 30 deg in Dec and 60 deg in RA, labelled (RA under the map, Dec at the left limb).
   auto to_px = [&](double lon, double lat, double* px, double* py) {
     const MollweideXY p = mollweide_xy(lon, lat);
@@ -515,27 +530,20 @@ void zoom_map(const std::string& path, const std::string& title, const std::stri
   // Plane coordinates at the edge: tan of the half width (gnomonic: straight great circles).
   const double edge = std::tan(view.half_width_deg * kPi / 180.0);
   Surface s(path, width, height);
-  cairo_surface_t* raster = s.raster(width, height);
-  cairo_surface_flush(raster);
-  unsigned char* data = cairo_image_surface_get_data(raster);
-  const int stride = cairo_image_surface_get_stride(raster);
-  std::vector<int> reg(static_cast<std::size_t>(map_w) * map_h, -2);
-  for (int y = 0; y < map_h; ++y)
-    for (int x = 0; x < map_w; ++x) {
-      // East (RA increasing) to the left, north up.
-      const double xi = -((x + 0.5) / map_w * 2.0 - 1.0) * edge;
-      const double eta = (1.0 - (y + 0.5) / map_h * 2.0) * edge;
-      const double rho = std::hypot(xi, eta), c = std::atan(rho);
-      const double sc = std::sin(c), cc = std::cos(c);
-      const double lat = rho == 0.0 ? d0 : std::asin(std::clamp(cc * sd0 + eta * sc * cd0 / rho, -1.0, 1.0));
-      double lon = rho == 0.0 ? a0 : a0 + std::atan2(xi * sc, rho * cd0 * cc - eta * sd0 * sc);
-      lon = std::fmod(std::fmod(lon, 2 * kPi) + 2 * kPi, 2 * kPi);
-      const double v = value(lon, lat);
-      reg[static_cast<std::size_t>(y) * map_w + x] = region(lon, lat);
-      paint_value(data, stride, margin_l + x, static_cast<int>(top) + y, v, vmin, vmax, colour);
-    }
-  outline_regions(reg, map_w, map_h, data, stride, static_cast<int>(top), margin_l);
-  s.commit_raster();
+  paint_sky(
+      s, width, height, margin_l, static_cast<int>(top), map_w, map_h,
+      [&](int x, int y, double* lon, double* lat) {
+        // East (RA increasing) to the left, north up.
+        const double xi = -((x + 0.5) / map_w * 2.0 - 1.0) * edge;
+        const double eta = (1.0 - (y + 0.5) / map_h * 2.0) * edge;
+        const double rho = std::hypot(xi, eta), c = std::atan(rho);
+        const double sc = std::sin(c), cc = std::cos(c);
+        *lat = rho == 0.0 ? d0 : std::asin(std::clamp(cc * sd0 + eta * sc * cd0 / rho, -1.0, 1.0));
+        const double l = rho == 0.0 ? a0 : a0 + std::atan2(xi * sc, rho * cd0 * cc - eta * sd0 * sc);
+        *lon = std::fmod(std::fmod(l, 2 * kPi) + 2 * kPi, 2 * kPi);
+        return true;
+      },
+      value, region, vmin, vmax, colour);
   // The graticule: (ra, dec) to the canvas, false behind the tangent point's hemisphere.
   auto to_px = [&](double ra, double dec, double* px, double* py) {
     const double cosc = sd0 * std::sin(dec) + cd0 * std::cos(dec) * std::cos(ra - a0);
