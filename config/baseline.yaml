@@ -82,40 +82,43 @@ deep_drilling:
   # section 12): ELAISS1, XMM_LSS and ECDFS ~23,000 visits in ten years, ~2,300 a season, more than the four
   # sequences (13 visits) every usable night give, so each every night; COSMOS ~45,600, twice the visits a
   # night; EDFS_a and EDFS_b ~11,800 each, every second night, observed together (EDFS_b right after
-  # EDFS_a). rubin pre-schedules its sequences at the times its filters are in the beam
-  # (lsst_ddf_presched.py); here a due sequence waits for one of its bands.
+  # EDFS_a). rubin takes g + i on even nights and r + z on odd ones (define_ddf_seq's even_odd), so that a
+  # field costs one filter change a night, not two: night_parity here, each of them with twice the visits
+  # of an every-night one so that the field's total stays the same (EDFS: rubin's 2 + 2, on alternate
+  # nights as its other sequences' second-night cadence). rubin pre-schedules its sequences at the times its
+  # filters are in the beam (lsst_ddf_presched.py); here a due sequence waits for one of its bands.
   wait_for_band: true
   fields:
     - name: ELAISS1
       sequences:
       - {steps: [{band: u, visits: 3}], cadence_nights: 1}
       - {steps: [{band: y, visits: 2}], cadence_nights: 1}
-      - {steps: [{band: g, visits: 2}, {band: i, visits: 2}], cadence_nights: 1}
-      - {steps: [{band: r, visits: 2}, {band: z, visits: 2}], cadence_nights: 1}
+      - {steps: [{band: g, visits: 4}, {band: i, visits: 4}], cadence_nights: 1, night_parity: even}
+      - {steps: [{band: r, visits: 4}, {band: z, visits: 4}], cadence_nights: 1, night_parity: odd}
     - name: XMM_LSS
       sequences:
       - {steps: [{band: u, visits: 3}], cadence_nights: 1}
       - {steps: [{band: y, visits: 2}], cadence_nights: 1}
-      - {steps: [{band: g, visits: 2}, {band: i, visits: 2}], cadence_nights: 1}
-      - {steps: [{band: r, visits: 2}, {band: z, visits: 2}], cadence_nights: 1}
+      - {steps: [{band: g, visits: 4}, {band: i, visits: 4}], cadence_nights: 1, night_parity: even}
+      - {steps: [{band: r, visits: 4}, {band: z, visits: 4}], cadence_nights: 1, night_parity: odd}
     - name: ECDFS
       sequences:
       - {steps: [{band: u, visits: 3}], cadence_nights: 1}
       - {steps: [{band: y, visits: 2}], cadence_nights: 1}
-      - {steps: [{band: g, visits: 2}, {band: i, visits: 2}], cadence_nights: 1}
-      - {steps: [{band: r, visits: 2}, {band: z, visits: 2}], cadence_nights: 1}
+      - {steps: [{band: g, visits: 4}, {band: i, visits: 4}], cadence_nights: 1, night_parity: even}
+      - {steps: [{band: r, visits: 4}, {band: z, visits: 4}], cadence_nights: 1, night_parity: odd}
     - name: COSMOS
       sequences:
       - {steps: [{band: u, visits: 6}], cadence_nights: 1}
       - {steps: [{band: y, visits: 4}], cadence_nights: 1}
-      - {steps: [{band: g, visits: 4}, {band: i, visits: 4}], cadence_nights: 1}
-      - {steps: [{band: r, visits: 4}, {band: z, visits: 4}], cadence_nights: 1}
+      - {steps: [{band: g, visits: 8}, {band: i, visits: 8}], cadence_nights: 1, night_parity: even}
+      - {steps: [{band: r, visits: 8}, {band: z, visits: 8}], cadence_nights: 1, night_parity: odd}
     - name: EDFS_a
       sequences:
       - {steps: [{band: u, visits: 3}], cadence_nights: 2}
       - {steps: [{band: y, visits: 2}], cadence_nights: 2}
-      - {steps: [{band: g, visits: 2}, {band: i, visits: 2}], cadence_nights: 2}
-      - {steps: [{band: r, visits: 2}, {band: z, visits: 2}], cadence_nights: 2}
+      - {steps: [{band: g, visits: 2}, {band: i, visits: 2}], cadence_nights: 1, night_parity: even}
+      - {steps: [{band: r, visits: 2}, {band: z, visits: 2}], cadence_nights: 1, night_parity: odd}
     - name: EDFS_b
       with: EDFS_a
       sequences:

@@ -388,7 +388,9 @@ deep_drilling:
   wait_margin_min: 30.0
   # Per-field plans (issue 25), by footprint.dd_fields name: a sequence of its own ({band, visits}, any band:
   # u and y too) and a cadence of its own, or "sequences": several, each {steps: [{band, visits}, ...],
-  # cadence_nights}, their bands disjoint (rubin's define_ddf_seq: u, y, g + i, r + z); and "with": a field
+  # cadence_nights, night_parity}, their bands disjoint (rubin's define_ddf_seq: u, y, g + i, r + z;
+  # night_parity even or odd: only on nights of that parity of the night index, rubin's even_odd, which takes
+  # g + i and r + z on alternate nights so that a field costs one filter change a night); and "with": a field
   # observed right after another (EDFS_b with EDFS_a, each sequence due when that one was observed tonight in
   # its bands). Fields not listed use the sequence and cadence above. config/baseline.yaml gives every field
   # rubin's four sequences.

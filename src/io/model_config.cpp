@@ -554,10 +554,19 @@ void dd_fields_from(const ConfigView& d, const sky::FootprintSpec& fp, scheduler
         for (const char* single : {"sequence", "cadence_nights"})
           if (f.given(single)) f.fail(single, "give either sequences or sequence and cadence_nights");
         std::array<bool, sky::kNumBands> used{};
-        for (const ConfigView& q : f.items("sequences", {"steps", "cadence_nights"})) {
+        for (const ConfigView& q : f.items("sequences", {"steps", "cadence_nights", "night_parity"})) {
           scheduler::DDSequence seq{dd_sequence_from(q, "steps"), 0};
           if (seq.steps.empty()) q.fail("steps", "a sequence needs at least one step");
           if (q.given("cadence_nights")) seq.cadence_nights = q.integer("cadence_nights", 1, 3650);
+          if (q.given("night_parity")) {
+            const std::string parity = q.text("night_parity");
+            if (parity != "even" && parity != "odd")
+              q.fail("night_parity", fmt::format("'{}' is not even or odd", parity));
+            if (f.given("with"))
+              q.fail("night_parity",
+                     "a field observed with another follows its nights, not a parity of its own");
+            seq.night_parity = parity == "even" ? 0 : 1;
+          }
           for (const scheduler::DDStep& st : seq.steps) {
             if (used[st.band])
               q.fail("steps", fmt::format("band {} is in another sequence of this field",

@@ -50,6 +50,7 @@ void SchedulerParams::validate() const {
     std::set<int> field_bands;
     for (const DDSequence& q : f.sequences) {
       if (q.cadence_nights < 0) fail("deep drilling cadence must be at least one night");
+      if (q.night_parity < -1 || q.night_parity > 1) fail("deep drilling night parity must be -1, 0 or 1");
       for (const DDStep& s : q.steps) {
         if (s.band < 0 || s.band >= sky::kNumBands)
           fail(fmt::format("deep drilling band {} out of range", s.band));

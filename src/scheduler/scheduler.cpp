@@ -290,9 +290,11 @@ bool Scheduler::deep_drilling(const DecisionInput& in, Decision& out) {
       }
       if (n.band < 0) continue;  // done tonight
       // A field observed with another is due once that one has been observed tonight; the others by cadence.
+      // A sequence with a night parity waits for a night of that parity (rubin's even_odd).
       n.due = with >= 0 ? leader_tonight
-                        : last_night == std::numeric_limits<int>::min() ||
-                              st.night_index() - last_night >= seqs[q].cadence_nights;
+                        : (seqs[q].night_parity < 0 || st.night_index() % 2 == seqs[q].night_parity) &&
+                              (last_night == std::numeric_limits<int>::min() ||
+                               st.night_index() - last_night >= seqs[q].cadence_nights);
       if (n.due || n.in_progress) due_rest_s += n.rest_s;
     }
     // How long the field stays well placed tonight: until its hour angle reaches airmass_max's.

@@ -132,11 +132,22 @@ TEST_F(Baseline, DeepDrillingFieldsFollowTheirOwnSequences) {
   ASSERT_FALSE(b_nights.empty());
   for (const std::string& n : b_nights)
     EXPECT_NE(std::find(a_nights.begin(), a_nights.end(), n), a_nights.end()) << "night " << n;
-  // EDFS_a every second night at most (cadence 2): consecutive observed nights differ by 2 or more.
-  for (std::size_t k = 1; k < a_nights.size(); ++k)
-    EXPECT_GE(std::stoi(a_nights[k]) - std::stoi(a_nights[k - 1]), 2);
-  // ELAISS1's sequence: u 3, g 2, r 2, i 2, z 2, y 2 a night at most.
-  const std::map<std::string, int> seq = {{"u", 3}, {"g", 2}, {"r", 2}, {"i", 2}, {"z", 2}, {"y", 2}};
+  // EDFS_a's u and y every second night at most (cadence 2): consecutive nights with u differ by 2 or more.
+  const auto a_u_nights =
+      test::rows(db(), "SELECT DISTINCT night FROM observations WHERE target_name = 'EDFS_a' AND band = 'u'");
+  for (std::size_t k = 1; k < a_u_nights.size(); ++k)
+    EXPECT_GE(std::stoi(a_u_nights[k]) - std::stoi(a_u_nights[k - 1]), 2);
+  // rubin's even_odd (night_parity): g + i only on even nights, r + z only on odd ones, at every field.
+  for (const std::string& r :
+       test::rows(db(),
+                  "SELECT target_name, band, night FROM observations WHERE observation_reason LIKE "
+                  "'deep_drilling%' AND band IN ('g', 'i', 'r', 'z')")) {
+    const int night = std::stoi(r.substr(r.rfind('|') + 1));
+    const char band = r[r.find('|') + 1];
+    EXPECT_EQ(night % 2, band == 'g' || band == 'i' ? 0 : 1) << r;
+  }
+  // ELAISS1's sequences: u 3, y 2 a night, g 4 + i 4 (even nights) and r 4 + z 4 (odd) at most.
+  const std::map<std::string, int> seq = {{"u", 3}, {"g", 4}, {"r", 4}, {"i", 4}, {"z", 4}, {"y", 2}};
   for (const std::string& r : test::rows(db(),
                                          "SELECT band, count(*) FROM observations WHERE target_name = "
                                          "'ELAISS1' GROUP BY night, band")) {

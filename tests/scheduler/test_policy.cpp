@@ -279,6 +279,43 @@ TEST(Policy, DeepDrillingSequencesWaitForTheirBandAndKeepTheirOwnCadence) {
   EXPECT_EQ(step(kR), kU);
 }
 
+// rubin's even_odd (lsst_ddf_gen.py): g + i on even nights, r + z on odd ones, whatever their cadence says.
+TEST(Policy, DeepDrillingSequencesKeepTheirNightParity) {
+  Fixture f;
+  sky::FootprintSpec spec = f.footprint->spec();
+  spec.dd_fields = {{"TEST", 30.0, -30.0}};  // field 2's centre
+  f.footprint = std::make_unique<sky::Footprint>(f.grid, spec);
+  f.state = std::make_unique<FeatureState>(8, f.m5_best, 1);
+  DeepDrillingParams& dd = f.params.deep_drilling;
+  dd.enabled = true;
+  DDFieldPlan plan;
+  plan.sequences = {{{{kG, 1}, {kI, 1}}, 1, 0}, {{{kR, 1}, {kZ, 1}}, 1, 1}};
+  dd.fields = {plan};
+  // The bands each night's deep drilling takes, until the policy resumes.
+  auto night = [&](int index) {
+    f.state->start_night(index, f.night_start + index);
+    f.visit(0, kR, f.mjd);  // the field last visited is never a new sequence's start
+    std::string bands;
+    for (int i = 0; i < 6; ++i) {
+      const Decision d = f.scheduler()->decide(f.input());
+      if (d.kind != DecisionKind::deep_drilling) break;
+      bands += "ugrizy"[d.band];
+      const int cells[1] = {d.cell};
+      f.state->add_visit(f.mjd, d.band, f.m5_best[d.band], cells, d.cell, 0);
+      f.mjd += 40.0 / 86400;
+    }
+    return bands;
+  };
+  EXPECT_EQ(night(0), "gi");
+  EXPECT_EQ(night(1), "rz");
+  EXPECT_EQ(night(2), "gi");
+  EXPECT_EQ(night(5), "rz");
+  // Without a parity both are due every night.
+  dd.fields[0].sequences[0].night_parity = -1;
+  dd.fields[0].sequences[1].night_parity = -1;
+  EXPECT_EQ(night(6), "girz");
+}
+
 TEST(Policy, PairsInAllRegionsOption) {
   Fixture f;
   f.visit(4, kR, f.mjd - 30.0 / 1440);  // SCP, visited once

@@ -35,6 +35,9 @@ struct DDStep {
 struct DDSequence {
   std::vector<DDStep> steps;
   int cadence_nights = 0;  // 0: the global cadence
+  // Only on nights of this parity of the night index (rubin's even_odd in lsst_ddf_gen.py: g + i on even
+  // nights, r + z on odd ones, so that a field costs one filter change a night): -1 any night, 0 even, 1 odd.
+  int night_parity = -1;
 };
 
 // One field's own plan (issue 25; rubin_scheduler example/lsst_ddf_gen.py gives each field its sequences).
