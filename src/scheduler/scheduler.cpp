@@ -471,13 +471,22 @@ bool Scheduler::track_pair(const DecisionInput& in) {
   const int beam = in.telescope.band;
   float oldest = 0.0f;
   bool oldest_in_beam = false;
+  // A run of seconds under way (the last visit a second, in the beam's band) goes on through every second in
+  // the beam's band inside the pair window, as the second half of rubin's blob runs through once begun: a
+  // run that caught up with the gap's front would otherwise hand the telescope to a first visit elsewhere
+  // and come back for each second as it falls due (a year of config/baseline.yaml: open-shutter fraction
+  // 0.691 to 0.705, the median gap 38.0 to 37.7 min).
+  const FeatureState& st = *in.state;
+  const bool run_on = colour && st.last_cell() >= 0 && st.last_visit_band() == beam &&
+                      st.cell_visits_tonight(st.last_cell()) == 2;
+  const float window_start = static_cast<float>(model_.params.w1_min);
   for (int p : pairs_) {
     const int c = ctx_.cell_of(p);
     const RegionRules* r = model_.rules(c);
     if (r == nullptr || !r->pairs || in.state->cell_visits_tonight(c) != 1) continue;
     const float age = ctx_.since_last_tonight_min[c];
-    if (age < gap) continue;
     const bool in_beam = colour && ctx_.band_of(p) == beam;
+    if (age < gap && !(run_on && in_beam && age >= window_start)) continue;
     if (due_cell < 0 || (in_beam && !oldest_in_beam) || (in_beam == oldest_in_beam && age > oldest)) {
       due_cell = c;
       oldest = age;

@@ -188,6 +188,34 @@ TEST(Policy, PairTrackingSchedulesTheDueSecondVisit) {
   EXPECT_EQ(f.scheduler()->decide(f.input()).cell, 0);
 }
 
+// With colour pairs a run of seconds, once begun, goes on with the seconds in the beam's band inside the pair
+// window (the second half of rubin's blob), not only those past the tracker's gap.
+TEST(Policy, ARunOfColourSecondsGoesOnInsideThePairWindow) {
+  auto decide = [](bool run_under_way) {
+    Fixture f;
+    f.params.pair_tracking = true;
+    f.params.pair_tracking_gap_min = 33.0;
+    f.params.pair_partner_weight[kG][kR] = 1.0f;
+    f.params.basis_functions = {"meridian"};  // left to itself the policy would take field 0 (HA 0)
+    f.params.theta = {1.0};
+    f.tel.band = kR;
+    if (run_under_way) f.visit(5, kG, f.mjd - 40.0 / 1440);
+    f.visit(3, kG, f.mjd - 20.0 / 1440);  // inside the window [15, 60] min, younger than the gap
+    if (run_under_way)
+      f.visit(5, kR, f.mjd - 1.0 / 1440);  // the last visit a second, in r
+    else
+      f.visit(7, kR, f.mjd - 1.0 / 1440);  // the last visit a first
+    return f.scheduler()->decide(f.input());
+  };
+  const Decision on = decide(true);
+  EXPECT_EQ(on.kind, DecisionKind::pair);
+  EXPECT_EQ(on.cell, 3);
+  EXPECT_EQ(on.band, kR);
+  const Decision off = decide(false);
+  EXPECT_NE(off.kind, DecisionKind::pair);
+  EXPECT_EQ(off.cell, 0);
+}
+
 TEST(Policy, DeepDrillingInterruptsThenThePolicyResumes) {
   Fixture f;
   sky::FootprintSpec spec = f.footprint->spec();
