@@ -54,6 +54,12 @@ footprint:
     - {name: SCP, dec_min_deg: -90.0, dec_max_deg: -60.0, abs_gal_lat_max_deg: 90.0, abs_ecl_lat_max_deg: 90.0,
        weights: [0.1, 0.175, 0.1, 0.135, 0.046, 0.047]}
 scheduler:
+  # The footprint deficit counts visits, as rubin's footprint basis function does (FootprintBasisFunction:
+  # desired = target share x visits so far, value = desired - visits), not co-added depth (the defaults'
+  # measure for the paper's depth-variance target): the SRD's figures count visits. Ten years: fONv 822 to
+  # 834, fOArea 8,824 to 10,171 deg2, the WFD's median co-added depths within 0.02 mag, their variance
+  # 0.004-0.009 to 0.010-0.020.
+  footprint_measure: visits
   constraints: [airmass_horizon, clouds, moon_avoidance, loaded_filter, footprint, quality, no_uy, night_cap,
                 not_last_field, first_visit_window, pair_window, pair_no_uy, pair_bands, mount_limits]
   # rubin's blobs (example/lsst_surveys.py generate_blobs): band1s u u g r i z y, band2s g r r i z y y; every
