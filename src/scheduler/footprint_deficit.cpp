@@ -37,8 +37,12 @@ class FootprintTally {
       weight_.resize(np);
     }
     // With rolling, each strip of the rolling region is a region-band group of its own (after the regions),
-    // so that the region-band deficit follows the strips' targets as the per-pair one does.
-    const int groups = regions_ + (rolling_ ? rolling_->nslice() : 0);
+    // so that the region-band deficit follows the strips' targets as the per-pair one does; and each strip
+    // in its two halves, the cells of one season rates each (rubin's make_rolling_footprints gives each
+    // slice two footprints: RA - sun RA in [270, 90] deg and the delayed [90, 270] one, a season apart).
+    // One group for a whole strip would mix cells in a high season with cells in a uniform one, and its
+    // deficit would be met by either.
+    const int groups = regions_ + (rolling_ ? 2 * rolling_->nslice() : 0);
     share_.assign(np, 0.0f);
     region_of_pair_.assign(np, -1);
     region_share_.assign(static_cast<std::size_t>(groups) * sky::kNumBands, 0.0);
@@ -58,8 +62,8 @@ class FootprintTally {
         if (m.weight[b][c] > 0.0f && r != sky::Footprint::kNone &&
             m.footprint->dd_of(c) == sky::Footprint::kNone) {
           const int strip = rolling_ ? rolling_->strip_of(c) : -1;
-          region_of_pair_[p] =
-              static_cast<std::int16_t>((strip >= 0 ? regions_ + strip : r) * sky::kNumBands + b);
+          const int group = strip >= 0 ? regions_ + 2 * strip + (rolling_->delayed(c) ? 1 : 0) : r;
+          region_of_pair_[p] = static_cast<std::int16_t>(group * sky::kNumBands + b);
           region_share_[region_of_pair_[p]] += share_[p];
           ++region_cells_[region_of_pair_[p]];
         }

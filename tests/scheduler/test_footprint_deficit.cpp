@@ -7,6 +7,7 @@
 #include <map>
 #include <random>
 
+#include "fbsched/sky/rolling.hpp"
 #include "fixture.hpp"
 
 namespace fbsched::scheduler {
@@ -100,6 +101,30 @@ TEST(FootprintDeficit, IncrementalTotalsEqualARecount) {
       ASSERT_FLOAT_EQ(c.phi[kBand], b.at(key).phi[kBand]) << k;
     }
   }
+}
+
+// Rolling: a strip's two halves (RA - Sun RA in [270, 90] deg and the delayed [90, 270]) are a season apart,
+// so each is a region-band group of its own (rubin's make_rolling_footprints: a footprint per slice and
+// half); in a rolling season the half in its high season is pulled harder than the other half of the same
+// strip.
+TEST(FootprintDeficit, RollingStripHalvesAreGroupsOfTheirOwn) {
+  Fixture f;
+  use_deficits(f);
+  sky::RollingParams& r = f.params.rolling;
+  r.enabled = true;
+  r.region = "WFD";
+  r.mjd_start = f.night_start - 2.0 * 365.25;  // two years in: season 2, a rolling one (rates 1, 1, U, ...)
+  r.sun_ra_start_rad = deg2rad(115.0);         // field 0 (RA 10) in the delayed half, field 2 (RA 30) not
+  const sky::RollingTargets targets(f.grid, *f.footprint, r);
+  ASSERT_EQ(targets.strip_of(0), targets.strip_of(2));
+  ASSERT_TRUE(targets.delayed(0));
+  ASSERT_FALSE(targets.delayed(2));
+  ASSERT_GT(targets.factor(2, f.night_start), targets.factor(0, f.night_start) + 0.5);  // U = 1.9 against 1
+  f.visit(4, kR, f.mjd - 0.01);  // one survey visit elsewhere: the deficits are the targets' shares
+  auto s = f.scheduler();
+  const auto e = evaluate(*s, f);
+  // Each half its own density target: (0 - share N) / (1 cell x scale), the high half's share larger.
+  EXPECT_LT(e.at({2, kR}).phi[kBand], e.at({0, kR}).phi[kBand] - 0.1);
 }
 
 TEST(FirstBand, NoFilterChangeBeforeTheFirstVisit) {
