@@ -56,9 +56,9 @@ footprint:
 scheduler:
   # The footprint deficit counts visits, as rubin's footprint basis function does (FootprintBasisFunction:
   # desired = target share x visits so far, value = desired - visits), not co-added depth (the defaults'
-  # measure for the paper's depth-variance target): the SRD's figures count visits. Ten years: fONv 822 to
-  # 834, fOArea 8,824 to 10,171 deg2, the WFD's median co-added depths within 0.02 mag, their variance
-  # 0.004-0.009 to 0.010-0.020.
+  # measure for the paper's depth-variance target): the SRD's figures count visits. Ten years (before the
+  # rolling strips' halves became groups of their own): fONv 822 to 834, fOArea 8,824 to 10,171 deg2, the
+  # WFD's median co-added depths within 0.02 mag, their variance 0.004-0.009 to 0.010-0.020.
   footprint_measure: visits
   constraints: [airmass_horizon, clouds, moon_avoidance, loaded_filter, footprint, quality, no_uy, night_cap,
                 not_last_field, first_visit_window, pair_window, pair_no_uy, pair_bands, mount_limits]
