@@ -216,12 +216,17 @@ TEST(Policy, ARunOfColourSecondsGoesOnInsideThePairWindow) {
   EXPECT_EQ(off.cell, 0);
 }
 
-TEST(Policy, DeepDrillingInterruptsThenThePolicyResumes) {
-  Fixture f;
+// One deep drilling field, centred on field 2, and a state that counts it.
+void one_dd_field(Fixture& f) {
   sky::FootprintSpec spec = f.footprint->spec();
-  spec.dd_fields = {{"TEST", 30.0, -30.0}};  // field 2's centre
+  spec.dd_fields = {{"TEST", 30.0, -30.0}};
   f.footprint = std::make_unique<sky::Footprint>(f.grid, spec);
   f.state = std::make_unique<FeatureState>(8, f.m5_best, 1);
+}
+
+TEST(Policy, DeepDrillingInterruptsThenThePolicyResumes) {
+  Fixture f;
+  one_dd_field(f);
   f.state->start_night(5, f.night_start);
   f.params.deep_drilling.enabled = true;
   f.params.deep_drilling.sequence = {{kG, 2}, {kR, 1}, {kY, 3}};  // y is not loaded: skipped
@@ -255,10 +260,7 @@ TEST(Policy, DeepDrillingInterruptsThenThePolicyResumes) {
 // wait_for_band a due sequence waits for one of its bands in the beam unless the field is about to set.
 TEST(Policy, DeepDrillingSequencesWaitForTheirBandAndKeepTheirOwnCadence) {
   Fixture f;
-  sky::FootprintSpec spec = f.footprint->spec();
-  spec.dd_fields = {{"TEST", 30.0, -30.0}};  // field 2's centre, hour angle +1 h
-  f.footprint = std::make_unique<sky::Footprint>(f.grid, spec);
-  f.state = std::make_unique<FeatureState>(8, f.m5_best, 1);
+  one_dd_field(f);  // hour angle +1 h
   f.state->start_night(0, f.night_start);
   DeepDrillingParams& dd = f.params.deep_drilling;
   dd.enabled = true;
@@ -310,10 +312,7 @@ TEST(Policy, DeepDrillingSequencesWaitForTheirBandAndKeepTheirOwnCadence) {
 // rubin's even_odd (lsst_ddf_gen.py): g + i on even nights, r + z on odd ones, whatever their cadence says.
 TEST(Policy, DeepDrillingSequencesKeepTheirNightParity) {
   Fixture f;
-  sky::FootprintSpec spec = f.footprint->spec();
-  spec.dd_fields = {{"TEST", 30.0, -30.0}};  // field 2's centre
-  f.footprint = std::make_unique<sky::Footprint>(f.grid, spec);
-  f.state = std::make_unique<FeatureState>(8, f.m5_best, 1);
+  one_dd_field(f);
   DeepDrillingParams& dd = f.params.deep_drilling;
   dd.enabled = true;
   DDFieldPlan plan;
