@@ -56,6 +56,19 @@ TEST(CliStrategy, TheDefaultSurveyIsUnchanged) {
             test::rows(dir + "/c.db", "SELECT * FROM observations"));
 }
 
+// The baseline's state across a resume: deep drilling's night parities, the colour-pair runs under way and
+// the rolling shares are functions of the visits, so 4 nights resumed to 6 are the unbroken 6 nights.
+TEST(CliStrategy, TheBaselineResumesToTheUnbrokenSurvey) {
+  const std::string dir = dir_for("baseline_resume");
+  const std::string cfg = "--config " + kBaseline + " simulate --quiet ";
+  ASSERT_EQ(test::run(cfg + "--nights 6 --out " + dir + "/whole.db").status, 0);
+  ASSERT_EQ(test::run(cfg + "--nights 4 --out " + dir + "/part.db").status, 0);
+  ASSERT_EQ(test::run(cfg + "--nights 6 --resume --out " + dir + "/part.db").status, 0);
+  const std::string sql = "SELECT * FROM observations ORDER BY observationId";
+  EXPECT_GT(test::rows(dir + "/whole.db", "SELECT night FROM observations WHERE night >= 4").size(), 100u);
+  EXPECT_EQ(table_hash(dir + "/part.db", sql), table_hash(dir + "/whole.db", sql));
+}
+
 // The baseline's footprint is config/footprint_baseline.yaml's, rule for rule.
 TEST(CliStrategy, TheBaselineCarriesTheBaselineFootprint) {
   const sky::FootprintSpec a = io::footprint_from(io::Config::from_file(kBaseline));
