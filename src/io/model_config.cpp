@@ -559,9 +559,7 @@ void dd_fields_from(const ConfigView& d, const sky::FootprintSpec& fp, scheduler
           if (seq.steps.empty()) q.fail("steps", "a sequence needs at least one step");
           if (q.given("cadence_nights")) seq.cadence_nights = q.integer("cadence_nights", 1, 3650);
           if (q.given("night_parity")) {
-            const std::string parity = q.text("night_parity");
-            if (parity != "even" && parity != "odd")
-              q.fail("night_parity", fmt::format("'{}' is not even or odd", parity));
+            const std::string parity = q.choice("night_parity", {"even", "odd"});
             if (f.given("with"))
               q.fail("night_parity",
                      "a field observed with another follows its nights, not a parity of its own");

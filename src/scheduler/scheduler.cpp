@@ -483,7 +483,7 @@ bool Scheduler::track_pair(const DecisionInput& in) {
   for (int p : pairs_) {
     const int c = ctx_.cell_of(p);
     const RegionRules* r = model_.rules(c);
-    if (r == nullptr || !r->pairs || in.state->cell_visits_tonight(c) != 1) continue;
+    if (r == nullptr || !r->pairs || st.cell_visits_tonight(c) != 1) continue;
     const float age = ctx_.since_last_tonight_min[c];
     const bool in_beam = colour && ctx_.band_of(p) == beam;
     if (age < gap && !(run_on && in_beam && age >= window_start)) continue;
@@ -507,7 +507,7 @@ bool Scheduler::track_pair(const DecisionInput& in) {
     }();
     for (int p : pairs_) {
       const int c = ctx_.cell_of(p);
-      if (ctx_.band_of(p) != band || in.state->cell_visits_tonight(c) != 1) continue;
+      if (ctx_.band_of(p) != band || st.cell_visits_tonight(c) != 1) continue;
       const RegionRules* r = model_.rules(c);
       due_in_band += r != nullptr && r->pairs && ctx_.since_last_tonight_min[c] >= gap;
     }
