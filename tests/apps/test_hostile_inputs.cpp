@@ -104,6 +104,8 @@ const std::vector<Case> kCases = {
   {"dd_sequence_without_steps", {{"c.yaml", "deep_drilling: {fields: [{name: COSMOS, sequences: [{cadence_nights: 2}]}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "steps"},
   {"dd_night_parity_bad", {{"c.yaml", "deep_drilling: {fields: [{name: COSMOS, sequences: [{steps: [{band: g, visits: 2}], night_parity: weekly}]}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "night_parity.*'weekly' is not one of: even, odd"},
   {"dd_night_parity_number", {{"c.yaml", "deep_drilling: {fields: [{name: COSMOS, sequences: [{steps: [{band: g, visits: 2}], night_parity: 0}]}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "night_parity.*'0' is not one of: even, odd"},
+  {"dd_night_parity_empty", {{"c.yaml", "deep_drilling: {fields: [{name: COSMOS, sequences: [{steps: [{band: g, visits: 2}], night_parity: \"\"}]}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "night_parity.*'' is not one of: even, odd"},
+  {"dd_night_parity_list", {{"c.yaml", "deep_drilling: {fields: [{name: COSMOS, sequences: [{steps: [{band: g, visits: 2}], night_parity: [even, odd]}]}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "night_parity"},
   {"dd_night_parity_follower", {{"c.yaml", "deep_drilling: {fields: [{name: EDFS_b, with: EDFS_a, sequences: [{steps: [{band: g, visits: 2}], night_parity: odd}]}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "night_parity.*follows its nights"},
   {"dd_wait_margin_negative", {{"c.yaml", "deep_drilling: {wait_margin_min: -5}\n"}}, nullptr, "--config {dir}/c.yaml config", "wait_margin_min"},
   {"twilight_unknown_band", {{"c.yaml", "twilight_near_sun: {enabled: true, bands: [r, q]}\n"}}, nullptr, "--config {dir}/c.yaml config", "twilight_near_sun.bands"},
