@@ -3,13 +3,13 @@
 # memory, fOArea and fONv (SRD), WFD co-added depth medians against the v5.0 baseline, the share of
 # same-night pairs in two bands and their median gap, deep drilling's share and bands per field, rolling's
 # high/low season ratios and the strips' depth spread, the rotator's spread, the open-shutter fraction.
-# Usage: bench/baseline.sh [OUT_DIR] [YEARS]   (build first: scripts/setup.sh or cmake --build build)
+# Usage: [FBSCHED_CONFIG=file.yaml] bench/baseline.sh [OUT_DIR] [YEARS]   (build first: scripts/setup.sh or cmake --build build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-bench/out/baseline}"
 years="${2:-10}"
 cli=build/fbsched
-cfg=config/baseline.yaml
+cfg="${FBSCHED_CONFIG:-config/baseline.yaml}"  # or another configuration, judged by the same figures
 mkdir -p "$out"
 /usr/bin/time -v "$cli" --config "$cfg" simulate --years "$years" --out "$out/baseline.db" --force --quiet \
   2> "$out/time.txt"

@@ -83,6 +83,23 @@ TEST(CliStrategy, TheBaselineCarriesTheBaselineFootprint) {
   }
 }
 
+// The baseline's moonlight colours are the Sun's colours over the dark sky's (config/baseline.yaml's
+// derivation): c_b = 10^(-0.4 [(M_sun,b - M_sun,V) - (m_dark,b - V_dark)]), recomputed here from the SDSS
+// DR16 solar colours and each band's configured dark sky, so that an edit of either shows.
+TEST(CliStrategy, TheBaselineMoonlightHasTheSunsColours) {
+  const sky::BandTable bands = io::bands_from(io::Config::from_file(kBaseline));
+  const double m_v = 4.82, v_dark = 21.587;  // the Sun's M_V; Krisciunas & Schaefer's 79 nL dark V sky
+  const double m_g = 5.12, m_u = m_g + 1.43, m_r = m_g - 0.44, m_i = m_r - 0.11, m_z = m_i - 0.03;
+  const double sun[sky::kNumBands] = {m_u, m_g, m_r, m_i, m_z, m_z};  // u g r i z y; z - y taken as 0
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    const double c = std::pow(10.0, -0.4 * ((sun[b] - m_v) - (bands[b].m_dark - v_dark)));
+    EXPECT_NEAR(bands[b].moon_colour, c, 0.001) << "band " << b;
+  }
+  // Red bands are lit far less by the Moon than the V-band model alone says; g more.
+  EXPECT_LT(bands[5].moon_colour, 0.1);
+  EXPECT_GT(bands[1].moon_colour, 1.3);
+}
+
 class Baseline : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
