@@ -251,7 +251,15 @@ void run_metrics(const GlobalOptions& global, const MetricsArgs& a) {
   }
   print_tables(runs, a.dbs);
   if (a.paper)
-    for (std::size_t i = 0; i < runs.size(); ++i) print_paper(runs[i]["paper"], a.dbs[i]);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      print_paper(runs[i]["paper"], a.dbs[i]);
+      if (!runs[i].value("paper_comparable", true))
+        fmt::print(
+            "  Note: the paper's tables describe an LSST survey of its own footprint (WFD, GP, SCP, NES, DD; "
+            "no\n"
+            "  rolling); this survey's telescope or footprint is another, so the differences above are not\n"
+            "  shortfalls of it.\n");
+    }
 }
 
 }  // namespace

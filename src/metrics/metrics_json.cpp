@@ -1,6 +1,8 @@
 #include "fbsched/metrics/metrics_json.hpp"
 
 #include <cmath>
+#include <set>
+#include <string>
 
 namespace fbsched::metrics {
 
@@ -69,7 +71,16 @@ nlohmann::json to_json(const SurveyMetrics& m) {
   j["reach"] = {{"site_lat_deg", num(m.site_lat_deg)}, {"airmass_max", num(m.airmass_max)}};
   j["telescope"] = m.site_name;
   j["band_names"] = m.band_names.list("");
-  j["paper_comparable"] = m.site_name == "LSST";
+  // The paper's Tables 5 and 6 describe an LSST survey of its own five regions (WFD, GP, SCP, NES and the DD
+  // fields) without rolling: a survey of another telescope, or of another footprint (the Rubin baseline's
+  // Magellanic Clouds, bulge and Virgo, its rolling strips), is not set beside them.
+  {
+    static const std::set<std::string> kPaperRegions = {"WFD", "GP", "SCP", "NES", "DD"};
+    bool paper_footprint = !m.rolling.has_value();
+    for (const std::string& r : m.region_names)
+      paper_footprint = paper_footprint && kPaperRegions.count(r) > 0;
+    j["paper_comparable"] = m.site_name == "LSST" && paper_footprint;
+  }
   {
     nlohmann::json bands = nlohmann::json::array();
     for (int b = 0; b < sky::kNumBands; ++b) {

@@ -51,11 +51,17 @@ Evaluation grid HEALPix nside {}; a visit counts for every cell whose centre lie
 )",
       html_escape(db_path), m.visits, m.visits_per_night.size(), fmt_num(j["open_shutter_fraction"]),
       fmt_num(j["median_airmass"]), fmt_num(j["median_fwhm_eff"]), m.nside, summary_html(p), table5_html(p),
-      table6_html(p), interruptions_html(p),
-      // The paper's tables stand beside a survey of the LSST only (issue 27).
-      m.site_name == "LSST"
+      table6_html(p), strategy_html(p) + interruptions_html(p),
+      // The paper's tables stand beside a survey of the LSST (issue 27) over the paper's footprint.
+      j.value("paper_comparable", false)
           ? "<h2>Beside the paper (Naghib et al. 2019, Tables 5 and 6, Modified Feature-Based)</h2>\n" +
                 paper_tables_html(p)
+      : m.site_name == "LSST"
+          ? std::string(
+                "<p>The paper's Tables 5 and 6 (Naghib et al. 2019) describe its own footprint (WFD, GP, "
+                "SCP, NES and the deep drilling fields by its rules, no rolling, 2 x 15 s visits); this "
+                "survey's footprint is another, so they are not set beside it (<code>fbsched metrics "
+                "--paper</code> prints them).</p>\n")
           : fmt::format("<p>The paper's tables (Naghib et al. 2019) describe the LSST; this survey is {}'s, "
                         "so they are not shown beside it.</p>\n",
                         html_escape(m.site_name)),

@@ -460,6 +460,124 @@ std::string interruptions_html(const SurveyPage& p) {
   return out.empty() ? out : "<h2>Interruptions</h2>\n" + out;
 }
 
+std::string strategy_html(const SurveyPage& p) {
+  const nlohmann::json& j = p.j;
+  const int nights = static_cast<int>(p.m.visits_per_night.size());
+  const bool lsst = p.m.site_name == "LSST";
+  const bool ten_years = nights >= 3600 && nights <= 3700;
+  auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
+  std::string out;
+  // The SRD's figures (LSST Science Requirements Document, LPM-17; REFERENCE.md section 12): its visit counts
+  // are for ten years of the LSST, so they are printed for a survey of the LSST only.
+  if (lsst && j.contains("srd")) {
+    const double area = number(j["srd"]["fo_area_deg2"]), nv = number(j["srd"]["fo_nv"]);
+    out += fmt::format(
+        "<h3>Science requirements (SRD)</h3>\n<table><tr><th>figure</th><th>this survey</th><th>design</th>"
+        "<th>minimum</th></tr>\n"
+        "<tr><td style=\"text-align:left\">fOArea: area with at least {:.0f} visits (deg&sup2;)</td>"
+        "<td{}>{}</td><td>18,000</td><td>16,000</td></tr>\n"
+        "<tr><td style=\"text-align:left\">fONv: median visits over the best {:.0f} deg&sup2;</td>"
+        "<td{}>{}</td><td>825</td><td>750</td></tr>\n</table>\n",
+        p.params.srd_visits, area < 16000.0 ? R"( style="background:#fdd")" : "",
+        fmt_num(j["srd"]["fo_area_deg2"], "{:.0f}"), p.params.srd_area_deg2,
+        nv < 750.0 ? R"( style="background:#fdd")" : "", fmt_num(j["srd"]["fo_nv"], "{:.0f}"));
+    if (!ten_years)
+      out += fmt::format(
+          "<p>The SRD's counts are for ten years (3,653 nights); this survey is {} nights long.</p>\n",
+          nights);
+  }
+  // The Rubin v5.0 baseline's WFD depths (REFERENCE.md section 12), beside an LSST survey of another
+  // footprint than the paper's (the paper's own comparison is its Table 6, below).
+  if (lsst && !j.value("paper_comparable", true) && j["regions"].contains("WFD")) {
+    static constexpr double kV50[sky::kNumBands] = {25.53, 26.81, 26.89, 26.39, 25.72, 24.76};
+    std::string head, ours, ref, diff;
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      if (!p.m.band_names.present(b)) continue;
+      const std::string k = p.m.band_names.str(b);
+      const double d = number(
+          j["regions"]["WFD"].value(k, nlohmann::json::object()).value("coadd_median", nlohmann::json()));
+      head += "<th>" + html_escape(k) + "</th>";
+      ours += fmt::format("<td{}>{}</td>", ten_years && d < kV50[b] ? R"( style="background:#fdd")" : "",
+                          std::isfinite(d) ? fmt::format("{:.2f}", d) : "&ndash;");
+      ref += fmt::format("<td>{:.2f}</td>", kV50[b]);
+      diff += std::isfinite(d) ? fmt::format("<td>{:+.2f}</td>", d - kV50[b]) : "<td>&ndash;</td>";
+    }
+    out += "<h3>Beside the Rubin v5.0 baseline</h3>\n<table><tr><th>WFD co-added depth median</th>" + head +
+           "</tr>\n<tr><td style=\"text-align:left\">this survey</td>" + ours +
+           "</tr>\n<tr><td style=\"text-align:left\">v5.0 baseline (ten years)</td>" + ref +
+           "</tr>\n<tr><td style=\"text-align:left\">difference</td>" + diff + "</tr>\n</table>\n";
+    out += ten_years ? std::string(
+                           "<p>Shaded: shallower than v5.0. Source: the SCOC's v5.0 summary (REFERENCE.md "
+                           "section 12); rubin's sky model and throughputs are not ours, so differences "
+                           "of a few hundredths of a magnitude say little.</p>\n")
+                     : fmt::format("<p>v5.0's depths are for ten years; this survey is {} nights long.</p>\n",
+                                   nights);
+  }
+  // Pairs in two bands: shown when the scheduler takes colour pairs (some pair in two bands).
+  const double two = number(j["pairs"].value("two_band_share", nlohmann::json()));
+  if (std::isfinite(two) && two > 0.0)
+    out += fmt::format(
+        "<h3>Pairs</h3>\n<p>Of the same-night revisits of an evaluation cell {1}-{2} min apart ({0}, counted "
+        "per cell), {3:.1f}% are in two different bands; their median gap is {4} min.</p>\n",
+        fmt_num(j["pairs"]["window_pairs"], "{:.0f}"), fmt_num(j["pairs"]["window_min"][0], "{:.0f}"),
+        fmt_num(j["pairs"]["window_min"][1], "{:.0f}"), 100.0 * two,
+        fmt_num(j["pairs"]["gap_median_min"], "{:.1f}"));
+  if (j.contains("rolling")) {
+    const auto& r = j["rolling"];
+    std::string strips;
+    for (const auto& d : r["strip_r_coadd_median"])
+      strips += (strips.empty() ? "" : ", ") + fmt_num(d, "{:.2f}");
+    out += fmt::format(
+        "<h3>Rolling cadence</h3>\n<table><tr><th>season of a strip's cell</th><th>visits per cell</th>"
+        "<th>per uniform season</th><th>inter-night gap, median (d)</th></tr>\n"
+        "<tr><td style=\"text-align:left\">high</td><td>{}</td><td>{}</td><td>{}</td></tr>\n"
+        "<tr><td style=\"text-align:left\">low</td><td>{}</td><td>{}</td><td>{}</td></tr>\n"
+        "<tr><td style=\"text-align:left\">uniform</td><td>{}</td><td>1</td><td></td></tr>\n</table>\n"
+        "<p>Per season and cell of the rolling region; rubin's baseline aims at about 125 / 75 = 1.67 and "
+        "25 / 75 = 0.33 (REFERENCE.md section 12). The strips' r co-added depth medians: {} (spread {} "
+        "mag).</p>\n",
+        fmt_num(r["high_season_visits_per_cell"], "{:.1f}"), fmt_num(r["high_to_uniform"], "{:.2f}"),
+        fmt_num(r["high_season_internight_gap_median_days"], "{:.1f}"),
+        fmt_num(r["low_season_visits_per_cell"], "{:.1f}"), fmt_num(r["low_to_uniform"], "{:.2f}"),
+        fmt_num(r["low_season_internight_gap_median_days"], "{:.1f}"),
+        fmt_num(r["uniform_season_visits_per_cell"], "{:.1f}"), strips,
+        fmt_num(r["strip_r_coadd_spread"], "{:.3f}"));
+  }
+  // Deep drilling visits by field and band (the visits the database names as deep drilling where it says,
+  // else every visit centred in the field).
+  if (j.contains("dd_visits") && !j["dd_visits"].empty()) {
+    std::string head;
+    for (int b = 0; b < sky::kNumBands; ++b)
+      if (p.m.band_names.present(b)) head += "<th>" + html_escape(p.m.band_names.str(b)) + "</th>";
+    std::string rows;
+    long all = 0;
+    for (auto f = j["dd_visits"].begin(); f != j["dd_visits"].end(); ++f) {
+      rows += "<tr><td style=\"text-align:left\">" + html_escape(f.key()) + "</td>";
+      const nlohmann::json seq = j.contains("dd_sequences")
+                                     ? j["dd_sequences"].value(f.key(), nlohmann::json::object())
+                                     : nlohmann::json::object();
+      long field_total = 0;
+      for (int b = 0; b < sky::kNumBands; ++b) {
+        if (!p.m.band_names.present(b)) continue;
+        const std::string k = p.m.band_names.str(b);
+        const nlohmann::json q = seq.value(k, nlohmann::json::object());
+        const long v = q.contains("visits") ? q.value("visits", 0L) : f.value().value(k, 0L);
+        field_total += v;
+        rows += fmt::format("<td{}>{}</td>", v == 0 ? R"( style="background:#fdd")" : "", v);
+      }
+      all += field_total;
+      rows += fmt::format("<td>{}</td></tr>\n", field_total);
+    }
+    out += "<h3>Deep drilling</h3>\n<table><tr><th>field</th>" + head + "<th>all</th></tr>\n" + rows +
+           fmt::format(
+               "</table>\n<p>{} deep drilling visits, {:.1f}% of all {} (rubin's v4/v5 baselines: about "
+               "6-7%). Shaded: a band the field never had.</p>\n",
+               all, p.m.visits > 0 ? 100.0 * static_cast<double>(all) / static_cast<double>(p.m.visits) : 0.0,
+               p.m.visits);
+  }
+  return out.empty() ? out : "<h2>Survey strategy</h2>\n" + out;
+}
+
 std::string summary_html(const SurveyPage& p) {
   const metrics::SurveyMetrics& m = p.m;
   // What looks wrong, in words, before any table.
@@ -479,7 +597,7 @@ std::string summary_html(const SurveyPage& p) {
     for (const auto& f : flags) summary += "<li>" + html_escape(f) + "</li>";
     summary += "</ul></div>\n";
   }
-  if (m.visits_per_night.size() < 3000 && m.site_name == "LSST")
+  if (m.visits_per_night.size() < 3000 && p.j.value("paper_comparable", false))
     summary += fmt::format(
         "<p>This survey is {} nights long; the paper's values are for ten years (3,653 nights), "
         "so depths are shallower by about 1.25 log10(3653 / nights) mag = {:.2f} mag.</p>\n",

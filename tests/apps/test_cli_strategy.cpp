@@ -11,6 +11,7 @@
 
 #include "cli_run.hpp"
 #include "common/db_rows.hpp"
+#include "common/files.hpp"
 #include "fbsched/io/model_config.hpp"
 
 namespace fbsched {
@@ -261,6 +262,37 @@ TEST(CliStrategyRolling, MetricsCarryTheStripsOfARollingSurvey) {
   // The default survey does not roll: no such figures.
   ASSERT_EQ(test::run("simulate --nights 1 --quiet --out " + dir + "/d.db").status, 0);
   EXPECT_FALSE(nlohmann::json::parse(test::run("metrics --json " + dir + "/d.db").out).contains("rolling"));
+}
+
+// The baseline's report shows today's strategy figures (the SRD's, the WFD beside v5.0, pairs in two bands,
+// rolling, deep drilling by field and band) and not the paper's tables, which describe another footprint;
+// the default survey's report keeps the paper's tables and shows no v5.0 comparison.
+TEST_F(Baseline, TheReportJudgesTheStrategyNotThePaper) {
+  EXPECT_FALSE((*metrics_)["paper_comparable"].get<bool>());
+  const auto r = test::run("--config " + kBaseline + " report " + db() + " --out " + *dir_ + "/report");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string html = test::slurp(*dir_ + "/report/index.html");
+  for (const char* s :
+       {"Survey strategy", "fOArea", "fONv", "Beside the Rubin v5.0 baseline", "in two different bands",
+        "Rolling cadence", "<h3>Deep drilling</h3>", "EDFS_b", "are not set beside it"})
+    EXPECT_NE(html.find(s), std::string::npos) << s;
+  EXPECT_EQ(html.find("Beside the paper (Naghib"), std::string::npos);
+  // The deep drilling table's total is the metrics' count of deep drilling visits.
+  long dd = 0;
+  for (const auto& f : (*metrics_)["dd_sequences"])
+    for (const auto& b : f) dd += b["visits"].get<long>();
+  EXPECT_NE(html.find(fmt::format("{} deep drilling visits", dd)), std::string::npos) << dd;
+
+  const std::string def = *dir_ + "/default.db";
+  ASSERT_EQ(test::run("simulate --nights 2 --quiet --out " + def).status, 0);
+  const auto m = test::run("metrics --json " + def);
+  ASSERT_EQ(m.status, 0);
+  EXPECT_TRUE(nlohmann::json::parse(m.out)["paper_comparable"].get<bool>());
+  ASSERT_EQ(test::run("report " + def + " --out " + *dir_ + "/report_default").status, 0);
+  const std::string page = test::slurp(*dir_ + "/report_default/index.html");
+  EXPECT_NE(page.find("Beside the paper (Naghib"), std::string::npos);
+  EXPECT_EQ(page.find("Rubin v5.0"), std::string::npos);
+  EXPECT_EQ(page.find("Rolling cadence"), std::string::npos);
 }
 
 }  // namespace

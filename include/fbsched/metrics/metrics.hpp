@@ -37,9 +37,9 @@ struct MetricsParams {
   // scheduler's airmass horizon (scheduler.airmass_max); a cell whose transit altitude stays below the
   // horizon's altitude, asin(1 / airmass_max), is never observable. NaN latitude: not checked.
   double site_lat_deg = NAN, airmass_max = 1.5;
-  // The telescope (site.name): the paper's tables and values stand beside a survey of the LSST only.
+  // The telescope (site.name): the paper's tables stand beside a survey of the LSST only (and of the paper's
+  // footprint: metrics_json.cpp paper_comparable).
   std::string site_name = "LSST";
-  bool paper_comparable() const { return site_name == "LSST"; }
   // Deep drilling: per footprint DD field (its order), the visits per band one of its sequences takes
   // (deep_drilling sequences, resolved per field; 0 where no sequence has the band). Empty: not known.
   std::vector<std::array<int, sky::kNumBands>> dd_sequence_visits;

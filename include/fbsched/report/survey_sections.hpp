@@ -46,6 +46,10 @@ std::string interactive_html(const SurveyPage& p);   // Chart.js versions of the
 // The interruptions' figures (issue 26): the twilight near-Sun survey and the targets of opportunity, by
 // kind (empty when the survey has neither).
 std::string interruptions_html(const SurveyPage& p);
+// Today's strategy figures (issue 25): the SRD's fOArea and fONv, the WFD beside the Rubin v5.0 baseline
+// (an LSST survey of another footprint than the paper's), pairs in two bands, rolling's seasons, deep
+// drilling by field and band; empty when the survey has none of them.
+std::string strategy_html(const SurveyPage& p);
 std::string summary_html(const SurveyPage& p);  // what looks wrong, in words
 
 }  // namespace fbsched::report
