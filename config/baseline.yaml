@@ -142,22 +142,20 @@ bands:
   # EXPTIME 30, U_EXPTIME 38; the v4/v5 baselines): one shutter open/close and no readout inside a visit.
   #
   # Moonlight's colour. Rubin's sky model (the ESO model its baselines run with) lights each band by scattered
-  # sunlight; our Krisciunas & Schaefer model is in V, and moon_colour c_b carries it to band b as the ratio
-  # (moon / dark sky in b) / (moon / dark sky in V) (REFERENCE.md section 5). Moonlight is sunlight, so
-  #   c_b = 10^(-0.4 [(M_sun,b - M_sun,V) - (m_dark,b - V_dark)])
-  # with the Sun's colours (SDSS DR16 "ugriz colors of Vega and the Sun": M_V 4.82, M_g 5.12, u-g 1.43,
-  # g-r 0.44, r-i 0.11, i-z 0.03; z-y taken as 0, the solar f_nu being flat past 850 nm, an assumption), the
-  # bands' dark zenith skies m_dark and K&S's dark V sky, 79 nL = 21.587 mag/arcsec2. The Moon's own
-  # reddening is neglected (it would raise the red factors a little). The band's scattering is already in
-  # the model's [1 - 10^(-0.4 k X)] term with its own k_atm. A check: the ING sky calculator's full-Moon
-  # table (TNG, La Palma) gives U 0.91, B 1.47, R 0.55, I 0.41 by the same ratio. The default configuration
-  # keeps c_b = 1 (REFERENCE.md "acceptable to start"), under which the paper's Table 6 was reproduced.
-  u: {exposure_s: 38.0, nexp: 1, moon_colour: 0.783}
-  g: {exposure_s: 30.0, nexp: 1, moon_colour: 1.402}
-  r: {exposure_s: 30.0, nexp: 1, moon_colour: 0.795}
-  i: {exposure_s: 30.0, nexp: 1, moon_colour: 0.447}
-  z: {exposure_s: 30.0, nexp: 1, moon_colour: 0.209}
-  y: {exposure_s: 30.0, nexp: 1, moon_colour: 0.083}
+  # sunlight; our Krisciunas & Schaefer model is in V, and each band's sun_mag carries it to the band by the
+  # Sun's colour over the dark sky's (config/defaults.yaml, bands; REFERENCE.md section 5): the Sun's
+  # magnitudes from SDSS DR16 "ugriz colors of Vega and the Sun" (M_V 4.82, M_g 5.12, u-g 1.43, g-r 0.44,
+  # r-i 0.11, i-z 0.03; z-y taken as 0, the solar f_nu being flat past 850 nm, an assumption). That gives
+  # moon_colour u 0.78, g 1.40, r 0.80, i 0.45, z 0.21, y 0.083 against the default's 1: the red bands are
+  # lit far less under the Moon than V. The Moon's own reddening is neglected (it would raise the red factors
+  # a little). A check: the ING sky calculator's full-Moon table (TNG, La Palma) gives U 0.91, B 1.47,
+  # R 0.55, I 0.41 by the same ratio. The default keeps c_b = 1, with which the paper's Table 6 was reproduced.
+  u: {exposure_s: 38.0, nexp: 1, sun_mag: 6.55}
+  g: {exposure_s: 30.0, nexp: 1, sun_mag: 5.12}
+  r: {exposure_s: 30.0, nexp: 1, sun_mag: 4.68}
+  i: {exposure_s: 30.0, nexp: 1, sun_mag: 4.57}
+  z: {exposure_s: 30.0, nexp: 1, sun_mag: 4.54}
+  y: {exposure_s: 30.0, nexp: 1, sun_mag: 4.54}
 sim:
   # rubin's CameraRotDetailer: a random rotator angle each night within -80 to +80 deg.
   rotator_dither: {mode: night, min_deg: -80.0, max_deg: 80.0}

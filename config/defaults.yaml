@@ -70,8 +70,11 @@ band_names: [u, g, r, i, z, y]
 bands:
   # Per band: flat-SED m5 coefficients Cm, dCm_inf, k_atm, zenith dark sky m_dark (mag/arcsec^2) and effective
   # wavelength (rubin_scheduler utils/m5_flat_sed.py, sys_eng_vals.py; REFERENCE.md section 4); the default
-  # exposure (2 x 15 s, the paper); the moonlight colour factor c_b (REFERENCE.md section 5, 1 to start); the
-  # twilight fit [r12, a, b, c] (rubin_sim skybrightness/twilight_func.py; i is the mean of Canon R and z).
+  # exposure (2 x 15 s, the paper); the moonlight colour factor c_b (REFERENCE.md section 5; null: 1, "to
+  # start", with which the paper's Table 6 was reproduced), or instead the Sun's absolute magnitude in the band, sun_mag, in
+  # the system of its m_dark, from which c_b follows as sunlight's colour over the dark sky's (see
+  # sky_brightness.sun_v_mag; config/baseline.yaml); the twilight fit [r12, a, b, c] (rubin_sim
+  # skybrightness/twilight_func.py; i is the mean of Canon R and z).
   # Another telescope may give zeropoint_mag instead (the AB magnitude giving 1 e-/s at airmass 1): Cm and
   # dCm_inf then follow from it, m_dark and the camera's detector noise (sky::flat_sed_from_zeropoint), and
   # the cm and dcm_inf given are not used. Or it may give its throughput (atmosphere at airmass 1, optics,
@@ -79,22 +82,22 @@ bands:
   # camera section's collecting area, 2.5 log10(5.48e10 photons/s/m2 (AB 0, per unit ln nu) x area x
   # throughput x ln(hi / lo)) (sky::zeropoint_from_throughput).
   u: {cm: 22.967681, dcm_inf: 0.543325, k_atm: 0.470116, m_dark: 23.051983, lambda_eff_nm: 372.35,
-      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [16.0, 22.962, 0.2859, 0.2999],
+      exposure_s: 15.0, nexp: 2, moon_colour: null, sun_mag: null, twilight: [16.0, 22.962, 0.2859, 0.2999],
       zeropoint_mag: null, throughput: null, band_nm: null}
   g: {cm: 24.582309, dcm_inf: 0.088310, k_atm: 0.212949, m_dark: 22.253839, lambda_eff_nm: 480.69,
-      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.3856, 22.931, 0.2977, 0.3164],
+      exposure_s: 15.0, nexp: 2, moon_colour: null, sun_mag: null, twilight: [2.3856, 22.931, 0.2977, 0.3164],
       zeropoint_mag: null, throughput: null, band_nm: null}
   r: {cm: 24.602134, dcm_inf: 0.043438, k_atm: 0.126369, m_dark: 21.197579, lambda_eff_nm: 622.15,
-      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [1.7550, 22.201, 0.2986, 0.3289],
+      exposure_s: 15.0, nexp: 2, moon_colour: null, sun_mag: null, twilight: [1.7550, 22.201, 0.2986, 0.3289],
       zeropoint_mag: null, throughput: null, band_nm: null}
   i: {cm: 24.541152, dcm_inf: 0.027510, k_atm: 0.095764, m_dark: 20.462795, lambda_eff_nm: 755.90,
-      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.02250, 23.1405, 0.2993, 0.31445],
+      exposure_s: 15.0, nexp: 2, moon_colour: null, sun_mag: null, twilight: [2.02250, 23.1405, 0.2993, 0.31445],
       zeropoint_mag: null, throughput: null, band_nm: null}
   z: {cm: 24.371077, dcm_inf: 0.018530, k_atm: 0.068417, m_dark: 19.606305, lambda_eff_nm: 867.97,
-      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.29, 24.08, 0.3, 0.3],
+      exposure_s: 15.0, nexp: 2, moon_colour: null, sun_mag: null, twilight: [2.29, 24.08, 0.3, 0.3],
       zeropoint_mag: null, throughput: null, band_nm: null}
   y: {cm: 23.840175, dcm_inf: 0.016283, k_atm: 0.171009, m_dark: 18.601512, lambda_eff_nm: 975.34,
-      exposure_s: 15.0, nexp: 2, moon_colour: 1.0, twilight: [2.0, 24.08, 0.3, 0.3],
+      exposure_s: 15.0, nexp: 2, moon_colour: null, sun_mag: null, twilight: [2.0, 24.08, 0.3, 0.3],
       zeropoint_mag: null, throughput: null, band_nm: null}
 
 observatory:
@@ -232,6 +235,9 @@ sky_brightness:
   ks_near_sep_deg: 10.0
   # Dark zenith sky in V, nanoLambert (V = 21.587): the moon-to-dark flux ratio is B_moon / this.
   dark_zenith_nl: 79.0
+  # The Sun's absolute V magnitude (SDSS DR16, "ugriz colors of Vega and the Sun"; Willmer 2018, ApJS 236:47,
+  # 4.81): with a band's sun_mag, its moonlight colour follows from the Sun's colour (bands, above).
+  sun_v_mag: 4.82
   # Twilight fits are valid for Sun altitude -20 to +15 deg and X <= 3: below -20 twilight is zero and the
   # airmass is clipped at 3.
   twilight_min_sun_alt_deg: -20.0

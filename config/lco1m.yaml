@@ -39,16 +39,20 @@ bands:
   # Dark sky at CTIO: B 22.7, V 21.8, R 20.9, I 19.9 mag/arcsec2 (Walker 1987, NOAO Newsletter 10:16).
   # Throughput: atmosphere at zenith (10^(-0.4 k): B 0.79, V 0.88, R 0.91, I 0.95) x two aluminium mirrors
   # (0.77) x corrector and window (0.95) x filter (0.90) x CCD QE (back-illuminated: 0.75 B, 0.85 V, 0.90 R,
-  # 0.75 I; assumed) = B 0.39, V 0.49, R 0.54, I 0.47. Moonlight colour and twilight: those of the LSST band
-  # nearest in wavelength (g, g, r, i). One 120 s exposure a visit (assumed, the survey's design).
+  # 0.75 I; assumed) = B 0.39, V 0.49, R 0.54, I 0.47. Moonlight with the Sun's colours: sun_mag, the Sun's
+  # Johnson-Cousins magnitudes (M_V 4.82, B-V 0.65, V-Rc 0.36, Rc-Ic 0.32: SDSS DR16 "ugriz colors of Vega and
+  # the Sun"), over this dark sky against the moonlight's V reference (sky_brightness.dark_zenith_nl, 79 nL,
+  # V 21.587): moon_colour B 1.53, V 1.22, R 0.74, I 0.40 (config/defaults.yaml, bands). The twilight fit:
+  # that of the LSST band nearest in wavelength (g, g, r, i). One 120 s exposure a visit (assumed, the
+  # survey's design).
   B: {throughput: 0.39, band_nm: [391.0, 489.0], lambda_eff_nm: 440.0, k_atm: 0.25, m_dark: 22.7,
-      exposure_s: 120.0, nexp: 1}
+      exposure_s: 120.0, nexp: 1, sun_mag: 5.47}
   V: {throughput: 0.49, band_nm: [501.0, 589.0], lambda_eff_nm: 545.0, k_atm: 0.14, m_dark: 21.8,
-      exposure_s: 120.0, nexp: 1}
+      exposure_s: 120.0, nexp: 1, sun_mag: 4.82}
   R: {throughput: 0.54, band_nm: [572.0, 710.0], lambda_eff_nm: 641.0, k_atm: 0.10, m_dark: 20.9,
-      exposure_s: 120.0, nexp: 1}
+      exposure_s: 120.0, nexp: 1, sun_mag: 4.46}
   I: {throughput: 0.47, band_nm: [724.0, 873.0], lambda_eff_nm: 798.0, k_atm: 0.06, m_dark: 19.9,
-      exposure_s: 120.0, nexp: 1}
+      exposure_s: 120.0, nexp: 1, sun_mag: 4.14}
 observatory:
   # Equatorial C-ring mount (Brown et al. 2013): no rotator; the axes below are declination (altitude_axis)
   # and hour angle (azimuth_axis). Slews of a few deg/s (assumed).

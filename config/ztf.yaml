@@ -48,10 +48,15 @@ bands:
   # atmosphere's transmission at zenith is 10^(-0.4 k): g 0.83, r 0.87, i 0.91, inside the throughputs.
   # Dark zenith sky: the LSST's (Cerro Pachon) 0.4 mag brighter, Palomar's light pollution (Garstang 1989,
   # PASP 101:306: Palomar V ~21.2 against Pachon's 21.6, assumed the same in every band). One 30 s exposure
-  # a visit (B19).
-  g: {throughput: 0.50, band_nm: [410.0, 555.0], k_atm: 0.20, m_dark: 21.85, exposure_s: 30.0, nexp: 1}
-  r: {throughput: 0.61, band_nm: [560.0, 730.0], k_atm: 0.15, m_dark: 20.80, exposure_s: 30.0, nexp: 1}
-  i: {throughput: 0.50, band_nm: [700.0, 870.0], k_atm: 0.10, m_dark: 20.06, exposure_s: 30.0, nexp: 1}
+  # a visit (B19). Moonlight with the Sun's colours (sun_mag: the Sun's AB magnitudes in SDSS g r i, SDSS
+  # DR16 "ugriz colors of Vega and the Sun"; ZTF's bands are close to SDSS's): moon_colour g 1.40, r 0.80,
+  # i 0.45 against the dark sky below (config/defaults.yaml, bands).
+  g: {throughput: 0.50, band_nm: [410.0, 555.0], k_atm: 0.20, m_dark: 21.85, exposure_s: 30.0, nexp: 1,
+      sun_mag: 5.12}
+  r: {throughput: 0.61, band_nm: [560.0, 730.0], k_atm: 0.15, m_dark: 20.80, exposure_s: 30.0, nexp: 1,
+      sun_mag: 4.68}
+  i: {throughput: 0.50, band_nm: [700.0, 870.0], k_atm: 0.10, m_dark: 20.06, exposure_s: 30.0, nexp: 1,
+      sun_mag: 4.57}
 sky_brightness:
   # The V dark sky that the Moon's light is compared with: 79 nL x 10^(0.4 x 0.4) (the same 0.4 mag).
   dark_zenith_nl: 114.5

@@ -119,6 +119,27 @@ std::optional<int> band_in_list(const ConfigView& v, const std::string& key, con
   return band_of(v, key, name);
 }
 
+// A band's configured moonlight colour c_b: moon_colour as given, or from the Sun's magnitude in the band
+// (sun_mag, in the system of its m_dark). Moonlight is sunlight, so the moon-to-dark flux ratio scales from V
+// by the Sun's colour over the dark sky's, c_b = 10^(-0.4 [(M_sun,b - M_sun,V) - (m_dark,b - V_dark)]), with
+// V_dark the V sky the Krisciunas & Schaefer moonlight is compared with (sky_brightness.dark_zenith_nl, by
+// their conversion V = 22.50 - 1.08574 ln(B / 34.08 nL)); the band's scattering is the model's own k_atm
+// term. Neither given: none.
+namespace {
+std::optional<double> moon_colour_of(const Config& c, const ConfigView& v, double m_dark) {
+  if (v.given("sun_mag")) {
+    if (v.given("moon_colour")) v.fail("moon_colour", "give a band's moon_colour or its sun_mag, not both");
+    const ConfigView sb = c["sky_brightness"];
+    const double v_dark = 22.50 - 1.08574 * std::log(sb.number("dark_zenith_nl", 1e-3, 1e6) / 34.08);
+    const double colour =
+        (v.number("sun_mag", -30.0, 30.0) - sb.number("sun_v_mag", -30.0, 30.0)) - (m_dark - v_dark);
+    return std::pow(10.0, -0.4 * colour);
+  }
+  if (v.given("moon_colour")) return v.number("moon_colour", 0.0, 100.0);
+  return std::nullopt;
+}
+}  // namespace
+
 sky::BandTable bands_from(const Config& c) {
   const ConfigView bands = c["bands"];
   const sky::BandNames names = band_names_from(c);
@@ -157,7 +178,12 @@ sky::BandTable bands_from(const Config& c) {
     p.m_dark = v.number("m_dark", 10.0, 30.0);
     p.exposure_s = (v.given("exposure_s") ? v : fallback).number("exposure_s", 0.1, 3600.0);
     p.nexp = (v.given("nexp") ? v : fallback).integer("nexp", 1, 100);
-    p.moon_colour = (v.given("moon_colour") ? v : fallback).number("moon_colour", 0.0, 100.0);
+    // The moonlight colour: the band's own (moon_colour or sun_mag), else for a band of its own that of the
+    // LSST band nearest in wavelength, else 1 (REFERENCE.md section 5: "1 to start").
+    const std::optional<double> colour = moon_colour_of(c, v, p.m_dark);
+    const std::optional<double> near =
+        own ? moon_colour_of(c, fallback, fallback.number("m_dark", 10.0, 30.0)) : std::nullopt;
+    p.moon_colour = colour ? *colour : (near ? *near : 1.0);
     const auto tw = (v.given("twilight") ? v : fallback).numbers("twilight", 4);
     for (int k = 0; k < 4; ++k) p.twilight[k] = tw[k];
     // A zero point instead of the fitted coefficients: Cm and dCm_inf follow from it and the detector.

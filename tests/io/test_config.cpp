@@ -1,5 +1,7 @@
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "fbsched/io/config.hpp"
@@ -110,6 +112,32 @@ const char* kBvri =
     "  dd_fields: []\n"
     "scheduler:\n"
     "  regions: [{region: WFD, nightly_cap: 2, pairs: true, no_uy: false, no_uy_second_visit: false}]\n";
+
+// Moonlight with the Sun's colour (sun_mag): c_b = 10^(-0.4 [(M_sun,b - M_sun,V) - (m_dark,b - V_dark)]),
+// V_dark = 22.50 - 1.08574 ln(dark_zenith_nl / 34.08). A band with the Sun's V colour and the V reference's
+// own dark sky is lit as V is (1); a band as bright in the Sun as V but 2.5 mag brighter in its dark sky is
+// lit 10 times less; the default LSST bands keep 1; a band without either takes 1.
+TEST(BandsConfig, MoonlightColourFromTheSunsMagnitude) {
+  const double v_dark = 22.50 - 1.08574 * std::log(79.0 / 34.08);  // 21.587
+  EXPECT_NEAR(v_dark, 21.587, 0.001);
+  const Config c = Config::from_text(fmt::format("bands:\n  r: {{sun_mag: 4.82, m_dark: {0}}}\n"
+                                                 "  i: {{sun_mag: 4.82, m_dark: {1}}}\n"
+                                                 "  z: {{sun_mag: 5.82, m_dark: {0}}}\n",
+                                                 v_dark, v_dark - 2.5),
+                                     "sun.yaml");
+  const sky::BandTable t = bands_from(c);
+  EXPECT_NEAR(t[2].moon_colour, 1.0, 1e-9);
+  EXPECT_NEAR(t[3].moon_colour, 0.1, 1e-9);
+  EXPECT_NEAR(t[4].moon_colour, std::pow(10.0, -0.4), 1e-9);  // a magnitude fainter Sun: 2.5 times less
+  for (const sky::BandParams& b : bands_from(Config())) EXPECT_DOUBLE_EQ(b.moon_colour, 1.0);
+  // The V reference moves with dark_zenith_nl: against a V sky 0.4 mag brighter, a band whose own dark sky
+  // stayed the same is lit 10^0.16 times more, relative to it.
+  const Config bright = Config::from_text(
+      fmt::format("bands:\n  r: {{sun_mag: 4.82, m_dark: {}}}\nsky_brightness: {{dark_zenith_nl: {}}}\n",
+                  v_dark, 79.0 * std::pow(10.0, 0.16)),
+      "bright.yaml");
+  EXPECT_NEAR(bands_from(bright)[2].moon_colour, std::pow(10.0, 0.16), 1e-5);  // 1.08574 ~ 2.5 / ln 10
+}
 
 TEST(BandNamesConfig, AnotherTelescopesBandsReadWithTheirOwnPhotometry) {
   const Config c = Config::from_text(kBvri, "bvri.yaml");
