@@ -66,11 +66,13 @@ struct Moment {
   double mjd;
   json telescope;
 };
-inline Moment first_moment(const io::Config& config = io::Config()) {
+// hours_left: the first moment with at least that much of the night still to come (a pair's first visit
+// needs its window before the night ends).
+inline Moment first_moment(const io::Config& config = io::Config(), double hours_left = 0.0) {
   const auto model = io::SurveyModel::build(config);
   sim::Simulator s(*model, 1, io::sim_params_from(model->config));
   for (int n = 0;; ++n) {
-    if (s.begin_night(n) && s.advance()) {
+    if (s.begin_night(n) && s.advance() && (s.night_end_mjd() - s.now_mjd()) * 24.0 >= hours_left) {
       const auto& t = s.telescope();
       Moment m{s.now_mjd(), {{"alt_rad", t.alt_rad}, {"az_rad", t.az_rad}, {"cum_az_rad", t.cumaz_rad}}};
       s.end_night();

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
@@ -18,6 +19,7 @@
 
 #include "common/db_rows.hpp"
 #include "common/scratch.hpp"
+#include "fbsched/astro/angles.hpp"
 #include "fbsched/io/explain.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/io/opsim_db.hpp"
@@ -152,14 +154,26 @@ TEST(ServiceIntegrity, AnIdNamesOneVisitAndADecisionIdIsRecognisedAfterARestart)
   expect_readable_by_every_reader(db);
 }
 
-// Issue 27: a telescope with bands of its own (the LCO example's Bessell B V R I) through the service: its
-// decisions name its bands, a decided visit reported back is stored under that name, and the service restarts
-// on its database and goes on deciding in the same bands.
-TEST(ServiceIntegrity, ABesselTelescopeRestartsOnItsOwnDatabase) {
-  const io::Config cfg = io::Config::from_file(std::string(FBSCHED_SOURCE_DIR) + "/config/lco1m.yaml");
-  const std::string db = fbsched::test::scratch("bvri.db");
-  const Moment m = first_moment(cfg);
-  const std::set<std::string> bessel = {"B", "V", "R", "I"};
+// Issue 27: another telescope through the service: its decisions name its bands, a decided visit reported
+// back is stored under that name, a band it lacks is refused, and the service restarts on its database and
+// goes on deciding in the same bands. On a fixed field grid (ZTF), every decision is one of the grid's
+// fields.
+void another_telescope_restarts_on_its_own_database(const std::string& config, const std::string& name,
+                                                    const std::set<std::string>& bands, const char* lacking) {
+  const io::Config cfg = io::Config::from_file(std::string(FBSCHED_SOURCE_DIR) + "/config/" + config);
+  const std::string db = fbsched::test::scratch(name + ".db");
+  const Moment m = first_moment(cfg, 3.0);
+  // The grid's pointings (a fixed list of fields, or HEALPix centres): a decision is one of them.
+  const sky::SkyGrid grid = io::grid_from(cfg);
+  auto on_grid = [&](const json& v) {
+    const double ra = v["fieldRA"].get<double>(), dec = v["fieldDec"].get<double>();
+    for (int c = 0; c < grid.size(); ++c)
+      if (std::abs(astro::rad2deg(grid.dec_rad(c)) - dec) < 1e-6 &&
+          std::abs(std::remainder(astro::rad2deg(grid.ra_rad(c)) - ra, 360.0)) < 1e-6)
+        return true;
+    return false;
+  };
+  const bool fixed = cfg["sky_grid"].text("type") == "fields";
   json decided;
   {
     Running s(db, 1, cfg);
@@ -167,16 +181,20 @@ TEST(ServiceIntegrity, ABesselTelescopeRestartsOnItsOwnDatabase) {
     ASSERT_EQ(st, 200) << next.dump();
     decided = next["visit"];
     ASSERT_FALSE(decided.is_null()) << next.dump();
-    EXPECT_TRUE(bessel.count(decided["band"].get<std::string>())) << decided.dump();
+    EXPECT_TRUE(bands.count(decided["band"].get<std::string>())) << decided.dump();
+    if (fixed) {
+      EXPECT_TRUE(on_grid(decided)) << decided.dump();
+    }
     json r = report(
         m, 60,
         {{"fieldRA", decided["fieldRA"]}, {"fieldDec", decided["fieldDec"]}, {"band", decided["band"]}},
-        "bvri-1");
+        (name + "-1").c_str());
     r["decision_id"] = decided["decision_id"];
     const auto [st2, j] = s.post("/v1/observed", r.dump());
     ASSERT_EQ(st2, 200) << j.dump();
     // A band the telescope lacks is refused by name, and nothing is stored.
-    const auto [st3, j3] = s.post("/v1/observed", report(m, 120, {{"band", "u"}}, "bvri-2").dump());
+    const auto [st3, j3] =
+        s.post("/v1/observed", report(m, 120, {{"band", lacking}}, (name + "-2").c_str()).dump());
     EXPECT_EQ(st3, 400) << j3.dump();
   }
   EXPECT_EQ(rows(db, "SELECT filter FROM observations"),
@@ -186,11 +204,24 @@ TEST(ServiceIntegrity, ABesselTelescopeRestartsOnItsOwnDatabase) {
     const auto [st, next] = s.post("/v1/next", next_body(m, 200), nullptr);
     ASSERT_EQ(st, 200) << next.dump();
     ASSERT_FALSE(next["visit"].is_null()) << next.dump();
-    EXPECT_TRUE(bessel.count(next["visit"]["band"].get<std::string>())) << next.dump();
+    EXPECT_TRUE(bands.count(next["visit"]["band"].get<std::string>())) << next.dump();
+    if (fixed) {
+      EXPECT_TRUE(on_grid(next["visit"])) << next.dump();
+    }
   }
   io::ReadOptions read;
-  read.band_names = sky::BandNames::from({"B", "V", "R", "I"});
+  read.band_names = sky::BandNames::from(std::vector<std::string>(bands.begin(), bands.end()));
   EXPECT_EQ(io::read_visit_table(db, read).size(), 1u);
+}
+
+// The LCO example's Bessell B V R I, bands of its own names.
+TEST(ServiceIntegrity, ABesselTelescopeRestartsOnItsOwnDatabase) {
+  another_telescope_restarts_on_its_own_database("lco1m.yaml", "bvri", {"B", "V", "R", "I"}, "u");
+}
+
+// ZTF: three LSST letters, a fixed field grid and an equatorial mount.
+TEST(ServiceIntegrity, ZtfRestartsOnItsOwnDatabase) {
+  another_telescope_restarts_on_its_own_database("ztf.yaml", "ztf", {"g", "r", "i"}, "z");
 }
 
 // Property: whatever a client manages to store (random reports, most of them refused), every reader reads.
