@@ -257,7 +257,12 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   std::vector<int> gri_visits(n, 0), gri_paired(n, 0), gri_paired_sched(n, 0);
   std::vector<int> last_night(n, -1), last_band(n, -1);
   std::vector<double> last_mjd(n, NAN);
-  std::vector<double> window_gaps;
+  // The pairs' gaps, counted in 0.001-min bins over the metrics' window rather than kept (a ten-year survey
+  // has millions; keeping them cost a tenth of the metrics' time): the median to 0.0005 min.
+  constexpr double kGapBinMin = 0.001;
+  std::vector<std::uint32_t> window_gap_bins(
+      static_cast<std::size_t>(std::max(0.0, (p.pair_max_min - p.pair_min_min) / kGapBinMin)) + 1, 0);
+  long window_pairs = 0;
   long two_band = 0;
   // Deep drilling per field: visits, the nights a band was begun in, and what one sequence takes.
   std::vector<std::array<int, sky::kNumBands>> dd_last_night(fp.num_dd_fields());
@@ -326,7 +331,9 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
             m.revisit_gap_edges_min.begin() - 1;
         ++m.revisit_gap_counts[std::max<long>(0, k)];
         if (gap_min >= p.pair_min_min && gap_min <= p.pair_max_min) {
-          window_gaps.push_back(gap_min);
+          const auto bin = static_cast<std::size_t>((gap_min - p.pair_min_min) / kGapBinMin);
+          ++window_gap_bins[std::min(bin, window_gap_bins.size() - 1)];
+          ++window_pairs;
           two_band += last_band[c] != b;
         }
       } else if (last_night[c] >= 0) {
@@ -393,9 +400,20 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
   for (int nt : t.night)
     if (nt >= 0) ++m.visits_per_night[nt];
 
-  m.window_pairs = static_cast<long>(window_gaps.size());
-  if (!window_gaps.empty()) m.two_band_pair_share = static_cast<double>(two_band) / window_gaps.size();
-  m.pair_gap_median_min = median_of(window_gaps);
+  m.window_pairs = window_pairs;
+  if (window_pairs > 0) {
+    m.two_band_pair_share = static_cast<double>(two_band) / static_cast<double>(window_pairs);
+    // The median of the binned gaps: the mean of the middle one or two bins' centres.
+    auto kth_bin = [&](long k) {  // the bin holding the k-th gap (0-based) in increasing order
+      long seen = 0;
+      for (std::size_t b = 0; b < window_gap_bins.size(); ++b)
+        if ((seen += window_gap_bins[b]) > k) return b;
+      return window_gap_bins.size() - 1;
+    };
+    auto centre = [&](std::size_t b) { return p.pair_min_min + (static_cast<double>(b) + 0.5) * kGapBinMin; };
+    const std::size_t lo = kth_bin((window_pairs - 1) / 2), hi = kth_bin(window_pairs / 2);
+    m.pair_gap_median_min = std::min(p.pair_max_min, 0.5 * (centre(lo) + centre(hi)));
+  }
   srd_figures(count, p, m);
   // Maps and per-band / per-region distributions.
   m.pair_fraction_map.assign(n, NAN);
