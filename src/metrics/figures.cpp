@@ -29,6 +29,10 @@ nlohmann::json num(double v) {
 Figures flatten_figures(const nlohmann::json& metrics) {
   Figures f;
   flatten_into(metrics, "", f);
+  // Whether the paper's tables stand beside the survey (metrics_json.cpp), as 1 or 0: an ensemble's mean is
+  // 1 only when every realisation is comparable.
+  if (metrics.contains("paper_comparable") && metrics["paper_comparable"].is_boolean())
+    f["paper_comparable"] = metrics["paper_comparable"].get<bool>() ? 1.0 : 0.0;
   return f;
 }
 

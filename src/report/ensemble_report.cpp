@@ -95,7 +95,14 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
   // The paper's values are for ten years (3,653 nights): beside an ensemble of another length they would
   // mislead, so they are shown only for ensembles of (about) ten years.
   const int nights = s.value("nights", 0);
-  const bool paper_length = nights >= 3600 && nights <= 3700;
+  // ... and beside a survey of the paper's footprint only (paper_comparable; an older summary without the
+  // figure: comparable).
+  auto comparable = [&](const nlohmann::json& figures) {
+    return !figures.contains("paper_comparable") || !figures["paper_comparable"]["mean"].is_number() ||
+           figures["paper_comparable"]["mean"].get<double>() == 1.0;
+  };
+  const bool paper_footprint = comparable(fa) && (!two || comparable(fb));
+  const bool paper_length = nights >= 3600 && nights <= 3700 && paper_footprint;
   auto paper_value_here = [&](const std::string& name) { return paper_length ? paper_value(name) : NAN; };
   table += paper_length ? "<th>paper (ten years)</th></tr>\n" : "</tr>\n";
   const std::vector<std::string> headline = metrics::headline_figures(fa);
@@ -126,7 +133,11 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
                           : std::string("</tr>\n");
   }
   table = "<div style=\"overflow-x:auto\">" + table + "</table></div>\n";
-  if (!paper_length)
+  if (!paper_footprint)
+    table +=
+        "<p>The paper's values describe an LSST survey of its own footprint (its five regions, no rolling); "
+        "this ensemble's footprint is another, so they are not shown beside it.</p>\n";
+  else if (!paper_length)
     table += fmt::format(
         "<p>The paper's values are for a ten-year survey (3,653 nights); this ensemble is {} nights long, so "
         "they are not shown beside it.</p>\n",
@@ -160,14 +171,16 @@ std::vector<std::string> write_ensemble_report(const std::string& dir, const std
     errorbar_plot(out("depth_intervals.png"),
                   "co-added depth median per region and band, mean and 95% interval", "mag", cells, series,
                   paper_length ? &paper : nullptr, std::max(700, 45 * static_cast<int>(cells.size())));
-    figure("depth_intervals.png",
-           fmt::format(
-               "Median co-added 5-sigma depth per region and band: the mean over {} realisations (dots) "
-               "and its 95 percent interval (bars){}{}.",
-               s["realisations"].get<int>(), two ? ", configuration A then B" : "",
-               paper_length ? "; open diamonds are the paper's ten-year Table 6"
-                            : "; the paper's ten-year values are not drawn beside an ensemble of another "
-                              "length"));
+    figure(
+        "depth_intervals.png",
+        fmt::format("Median co-added 5-sigma depth per region and band: the mean over {} realisations (dots) "
+                    "and its 95 percent interval (bars){}{}.",
+                    s["realisations"].get<int>(), two ? ", configuration A then B" : "",
+                    paper_length ? "; open diamonds are the paper's ten-year Table 6"
+                    : paper_footprint
+                        ? "; the paper's ten-year values are not drawn beside an ensemble of another "
+                          "length"
+                        : "; the paper's values, of another footprint, are not drawn"));
     if (two) {
       ErrorSeries d{"B - A", {}, {}, {}};
       for (const auto& name : cell_names) {

@@ -175,6 +175,25 @@ TEST(CliEnsemble, ProgressAndTable) {
   EXPECT_NE(r.out.find("A seed 2: "), std::string::npos);
   EXPECT_NE(r.out.find("regions.WFD.pair_fraction_median"), std::string::npos);
   EXPECT_NE(r.out.find("2 realisations (seeds [1,2]), student_t"), std::string::npos);
+  // The default survey is the paper's kind: every realisation comparable.
+  EXPECT_EQ(summary_of(d)["figures"]["paper_comparable"]["mean"].get<double>(), 1.0);
+}
+
+// An ensemble of config/baseline.yaml (another footprint, rolling) is not set beside the paper's values,
+// whatever its length, and its report says why.
+TEST(CliEnsemble, TheBaselinesEnsembleIsNotSetBesideThePaper) {
+  const std::string d = fbsched::test::scratch("ens_baseline");
+  auto r = run("--config " + std::string(FBSCHED_SOURCE_DIR) + "/config/baseline.yaml ensemble --out " + d +
+               " --seeds 1..2 --nights 2 --nside 16 --quiet");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(summary_of(d)["figures"]["paper_comparable"]["mean"].get<double>(), 0.0);
+  const std::string rep = fbsched::test::scratch("ens_baseline_report");
+  r = run("report --ensemble " + d + " --out " + rep);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string html = slurp(rep + "/index.html");
+  EXPECT_EQ(html.find("<th>paper"), std::string::npos);
+  EXPECT_NE(html.find("describe an LSST survey of its own footprint"), std::string::npos);
+  EXPECT_NE(html.find("of another footprint, are not drawn"), std::string::npos);
 }
 
 // Issue 23: a realisation record from another ensemble (another configuration) copied into a killed one is
