@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/sky/brightness.hpp"
 
@@ -41,6 +43,35 @@ TEST_F(Brightness, FullMoonThirtyDegreesAwayBrightensRByMoreThanOneMag) {
   const double d = mag(Band::r, dark, 60.0, 30.0, 90.0) - mag(Band::r, full, 60.0, 30.0, 90.0);
   EXPECT_GT(d, 1.0);
   EXPECT_LT(d, 5.0);
+}
+
+// Moonlight with the Sun's colours (config/baseline.yaml's sun_mag): the full Moon 45 deg away brightens the
+// blue sky far more than the red (sunlight is faint in y against the y airglow), as the ING sky calculator's
+// full-Moon table and rubin's sky model have it; with the default colour 1 every band brightens by the V
+// ratio, y as much as g.
+TEST_F(Brightness, SunColouredMoonlightBrightensBlueSkiesMoreThanRed) {
+  const io::Config baseline = io::Config::from_file(FBSCHED_SOURCE_DIR "/config/baseline.yaml");
+  const SkyBrightnessModel sun_coloured{io::sky_brightness_from(baseline), io::bands_from(baseline)};
+  const auto dark = geometry(-30.0, -20.0, 0.0);
+  const auto full = geometry(-30.0, 50.0, 0.0);
+  auto brightening = [&](const SkyBrightnessModel& m, Band b) {
+    return m.sky_mag(b, dark, deg2rad(60.0), deg2rad(45.0), deg2rad(90.0)) -
+           m.sky_mag(b, full, deg2rad(60.0), deg2rad(45.0), deg2rad(90.0));
+  };
+  double previous = INFINITY;
+  for (Band b : {Band::g, Band::r, Band::i, Band::z, Band::y}) {
+    const double d = brightening(sun_coloured, b);
+    EXPECT_LT(d, previous) << band_name(b);  // redder, less brightened
+    previous = d;
+  }
+  // The ING calculator's full Moon (14 days, La Palma's average over the sky) brightens B 3.7, V 3.3, R 2.7
+  // and I 2.4 mag: g between B and V, r and i near R and I (a half magnitude: another site and geometry).
+  EXPECT_GT(brightening(sun_coloured, Band::g), 3.0);
+  EXPECT_NEAR(brightening(sun_coloured, Band::r), 2.7, 0.5);
+  EXPECT_NEAR(brightening(sun_coloured, Band::i), 2.4, 0.5);
+  EXPECT_LT(brightening(sun_coloured, Band::y), 1.5);
+  // The default's colour 1: y brightens as much as g (over 3 mag), three times the sun-coloured 1.1.
+  EXPECT_GT(brightening(model, Band::y), 3.0);
 }
 
 TEST_F(Brightness, TwilightBrightensTowardsTheSun) {
