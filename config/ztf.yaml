@@ -120,7 +120,9 @@ scheduler:
   slew_scale_per_min: 3.044
   # Trained for ZTF by the eDE of the train section below (2 min 51 s on 2 threads, 208 evaluations):
   # 9.158 on its episodes; held out (14 nights from 2018-09-01, weather seed 101) theta0 (5, ..., 5) 8.887,
-  # the theta trained without volume_per_visit 9.520, this 9.656.
+  # the theta trained without volume_per_visit 9.520, this 9.656. Trained again with the Sun-coloured
+  # moonlight (sun_mag above; 1 min 23 s): 9.098 on its episodes against this theta's 9.065, but 9.484 held
+  # out against this one's 9.665, so this theta is kept.
   theta: [1, 6.87342, 0.05, 5.05617, 0.05169, 0.917779]
   # ZTF observes to airmass 2.5 (B19's scheduler limit; the fields' lowest row transits at airmass 2.3).
   airmass_max: 2.5
