@@ -90,15 +90,19 @@ scheduler:
   regions:
     - {region: SMC, nightly_cap: 4, pairs: false, no_uy: false, no_uy_second_visit: false}
   airmass_max: 2.0
+  # Trained for this telescope by the eDE of the train section below, with the Sun-coloured moonlight
+  # (sun_mag above; 1 min 8 s on 2 threads, 208 evaluations): 6.216 on its episodes; held out (14 nights from
+  # 2026-03-01, weather seed 101) 5.906, against the LSST's theta 5.869 and theta0 (5, ..., 5) 5.902.
+  theta: [1, 2.71133, 0.132154, 0.683225, 2.06278, 0.444226]
   dither: false
   dither_radius_deg: 0.1
 deep_drilling:
   enabled: false
 train:
-  # `build/fbsched --config config/lco1m.yaml train de --out theta_lco.yaml --threads 2` (1 min 22 s): 6.216
-  # on its episodes with (1, 9.45, 0.163, 0.614, 6.58, 14.4), but 5.923 held out (14 nights from 2026-03-01,
-  # when the SMC is low), below the LSST's theta (6.122) and theta0 (5.949): it did not generalise, so the
-  # scheduler keeps the LSST's theta. No pair term (the survey takes none).
+  # `build/fbsched --config config/lco1m.yaml train de --out theta_lco.yaml --threads 2` gives the theta
+  # above (scheduler.theta). Before the Sun-coloured moonlight, its theta (1, 9.45, 0.163, 0.614, 6.58, 14.4)
+  # held out 5.923, below the LSST's theta (6.122) and theta0 (5.949), and the LSST's was kept; now the
+  # trained one generalises best, by a little. No pair term (the survey takes none).
   objective: "footprint_balance:3,open_shutter_fraction:4"
   episodes: {start: "", nights: 28, hours: 0.0, seeds: [1, 2, 3]}
   holdout: {start: "2026-03-01", nights: 14, seeds: [101]}
