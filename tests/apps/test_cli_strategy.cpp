@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -104,13 +105,20 @@ TEST(CliStrategy, TheBaselineMoonlightHasTheSunsColours) {
 class Baseline : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new std::string(dir_for("baseline"));
+    // One survey for the suite, in a fresh directory of its own (removed after the suite), not a test's
+    // scratch directory, which goes when the first test ends (the suite run in one process).
+    std::string pattern = std::string(::testing::TempDir()) + "fbsched_baseline_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = new std::string(pattern);
     const auto r =
         test::run("--config " + kBaseline + " simulate --nights 12 --quiet --out " + *dir_ + "/b.db");
     ASSERT_EQ(r.status, 0) << r.out;
     const auto m = test::run("--config " + kBaseline + " metrics --json " + *dir_ + "/b.db");
     ASSERT_EQ(m.status, 0) << m.out;
     metrics_ = new nlohmann::json(nlohmann::json::parse(m.out));
+  }
+  static void TearDownTestSuite() {
+    if (dir_) std::filesystem::remove_all(*dir_);
   }
   static std::string db() { return *dir_ + "/b.db"; }
   static std::string* dir_;
