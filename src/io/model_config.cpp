@@ -133,7 +133,14 @@ std::optional<double> moon_colour_of(const Config& c, const ConfigView& v, doubl
     const double v_dark = 22.50 - 1.08574 * std::log(sb.number("dark_zenith_nl", 1e-3, 1e6) / 34.08);
     const double colour =
         (v.number("sun_mag", -30.0, 30.0) - sb.number("sun_v_mag", -30.0, 30.0)) - (m_dark - v_dark);
-    return std::pow(10.0, -0.4 * colour);
+    const double c_b = std::pow(10.0, -0.4 * colour);
+    // The range moon_colour itself takes: a Sun 10 mag off the dark sky's colour is a typing error.
+    if (!(c_b <= 100.0))
+      v.fail("sun_mag",
+             fmt::format("gives a moonlight colour of {:.3g} against this band's dark sky, outside "
+                         "[0, 100]: is it the Sun's magnitude in the band's own system?",
+                         c_b));
+    return c_b;
   }
   if (v.given("moon_colour")) return v.number("moon_colour", 0.0, 100.0);
   return std::nullopt;

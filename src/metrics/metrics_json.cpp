@@ -20,6 +20,15 @@ std::string band_letters(const nlohmann::json& metrics) {
   return std::string(sky::kBandNames.begin(), sky::kBandNames.end());
 }
 
+long dd_band_visits(const nlohmann::json& metrics, const std::string& field, const std::string& band) {
+  const nlohmann::json none = nlohmann::json::object();
+  const nlohmann::json& seq = metrics.contains("dd_sequences") ? metrics["dd_sequences"] : none;
+  if (seq.contains(field) && seq[field].contains(band) && seq[field][band].contains("visits"))
+    return seq[field][band].value("visits", 0L);
+  const nlohmann::json& all = metrics.contains("dd_visits") ? metrics["dd_visits"] : none;
+  return all.contains(field) ? all[field].value(band, 0L) : 0L;
+}
+
 nlohmann::json to_json(const SurveyMetrics& m) {
   nlohmann::json j;
   j["visits"] = m.visits;

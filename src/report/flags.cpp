@@ -115,9 +115,7 @@ std::vector<std::string> survey_flags(const nlohmann::json& m, int nights, std::
       for (char c : letters) {
         const std::string b(1, c);
         const auto& q = seq.value(b, nlohmann::json::object());
-        // The deep drilling visits themselves where the database says which they are (observation_reason),
-        // else every visit centred in the field.
-        const long visits = q.contains("visits") ? q.value("visits", 0L) : f.value().value(b, 0L);
+        const long visits = metrics::dd_band_visits(m, f.key(), b);
         const int per = q.value("visits_per_sequence", -1), begun = q.value("nights", 0);
         // A band the survey observes and the field never gets over a year: its sequences ask for it and it
         // never fitted, or they do not ask for it (said apart: a choice of the configuration, still one a

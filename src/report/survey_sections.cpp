@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "fbsched/io/opsim_db.hpp"
+#include "fbsched/metrics/metrics_json.hpp"
 #include "fbsched/metrics/paper.hpp"
 #include "fbsched/report/flags.hpp"
 #include "fbsched/report/plot.hpp"
@@ -543,8 +544,7 @@ std::string strategy_html(const SurveyPage& p) {
         fmt_num(r["uniform_season_visits_per_cell"], "{:.1f}"), strips,
         fmt_num(r["strip_r_coadd_spread"], "{:.3f}"));
   }
-  // Deep drilling visits by field and band (the visits the database names as deep drilling where it says,
-  // else every visit centred in the field).
+  // Deep drilling visits by field and band (metrics::dd_band_visits).
   if (j.contains("dd_visits") && !j["dd_visits"].empty()) {
     std::string head;
     for (int b = 0; b < sky::kNumBands; ++b)
@@ -553,15 +553,10 @@ std::string strategy_html(const SurveyPage& p) {
     long all = 0;
     for (auto f = j["dd_visits"].begin(); f != j["dd_visits"].end(); ++f) {
       rows += "<tr><td style=\"text-align:left\">" + html_escape(f.key()) + "</td>";
-      const nlohmann::json seq = j.contains("dd_sequences")
-                                     ? j["dd_sequences"].value(f.key(), nlohmann::json::object())
-                                     : nlohmann::json::object();
       long field_total = 0;
       for (int b = 0; b < sky::kNumBands; ++b) {
         if (!p.m.band_names.present(b)) continue;
-        const std::string k = p.m.band_names.str(b);
-        const nlohmann::json q = seq.value(k, nlohmann::json::object());
-        const long v = q.contains("visits") ? q.value("visits", 0L) : f.value().value(k, 0L);
+        const long v = metrics::dd_band_visits(j, f.key(), p.m.band_names.str(b));
         field_total += v;
         rows += fmt::format("<td{}>{}</td>", v == 0 ? R"( style="background:#fdd")" : "", v);
       }
