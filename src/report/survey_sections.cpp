@@ -469,7 +469,8 @@ std::string strategy_html(const SurveyPage& p) {
   auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
   std::string out;
   // The SRD's figures (LSST Science Requirements Document, LPM-17; REFERENCE.md section 12): its visit counts
-  // are for ten years of the LSST, so they are printed for a survey of the LSST only.
+  // are for ten years of the LSST, so they are printed for a survey of the LSST only, and shaded below the
+  // minimum only for a ten-year one.
   if (lsst && j.contains("srd")) {
     const double area = number(j["srd"]["fo_area_deg2"]), nv = number(j["srd"]["fo_nv"]);
     out += fmt::format(
@@ -479,9 +480,9 @@ std::string strategy_html(const SurveyPage& p) {
         "<td{}>{}</td><td>18,000</td><td>16,000</td></tr>\n"
         "<tr><td style=\"text-align:left\">fONv: median visits over the best {:.0f} deg&sup2;</td>"
         "<td{}>{}</td><td>825</td><td>750</td></tr>\n</table>\n",
-        p.params.srd_visits, area < 16000.0 ? R"( style="background:#fdd")" : "",
+        p.params.srd_visits, ten_years && area < 16000.0 ? R"( style="background:#fdd")" : "",
         fmt_num(j["srd"]["fo_area_deg2"], "{:.0f}"), p.params.srd_area_deg2,
-        nv < 750.0 ? R"( style="background:#fdd")" : "", fmt_num(j["srd"]["fo_nv"], "{:.0f}"));
+        ten_years && nv < 750.0 ? R"( style="background:#fdd")" : "", fmt_num(j["srd"]["fo_nv"], "{:.0f}"));
     if (!ten_years)
       out += fmt::format(
           "<p>The SRD's counts are for ten years (3,653 nights); this survey is {} nights long.</p>\n",
