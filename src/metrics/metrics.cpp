@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
+#include <span>
 
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/metrics/stats.hpp"
@@ -98,44 +100,56 @@ void srd_figures(const std::array<std::vector<int>, sky::kNumBands>& count, cons
 // uniform seasons, by each cell's own season (sky::RollingTargets; season k's visits are those of its
 // observable half, whose target rises by rates[k + 1]), complete seasons only, the first (which starts
 // mid-way for most cells) left out.
-SurveyMetrics::Rolling rolling_figures(const VisitTable& t, const MetricsParams& p, const sky::SkyGrid& grid,
-                                       const sky::Footprint& fp,
-                                       const std::array<std::vector<int>, sky::kNumBands>& count,
-                                       const SurveyMetrics& m) {
-  SurveyMetrics::Rolling out;
-  const sky::RollingTargets r(grid, fp, p.rolling);
-  const int n = grid.size();
-  double last_day = 0.0;
-  for (double mjd : t.mjd) last_day = std::max(last_day, mjd - p.rolling.mjd_start);
-  constexpr int kSeasons = 24;
-  std::vector<std::array<int, kSeasons>> per_season(n);
-  std::vector<std::array<double, kSeasons>> last_mjd(n);
-  for (auto& a : per_season) a.fill(0);
-  for (auto& a : last_mjd) a.fill(NAN);
-  std::vector<double> gaps_high, gaps_low;
-  std::vector<int> cells;
-  const sky::FieldOfView& fov = p.fov;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    cells.clear();
-    fov.cells(grid, astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i]),
-              astro::deg2rad(rot_sky_deg_of(t, i)), cells);
+class RollingTally {
+ public:
+  RollingTally(const sky::SkyGrid& grid, const sky::Footprint& fp, const MetricsParams& p)
+      : r_(grid, fp, p.rolling), p_(p), per_season_(grid.size()), last_mjd_(grid.size()) {
+    for (auto& a : per_season_) a.fill(0);
+    for (auto& a : last_mjd_) a.fill(NAN);
+  }
+  // One visit at mjd covering cells (the main pass's field-of-view query: one per visit).
+  void add(double mjd, std::span<const int> cells) {
+    last_day_ = std::max(last_day_, mjd - p_.rolling.mjd_start);
     for (int c : cells) {
-      const int s = r.strip_of(c);
+      const int s = r_.strip_of(c);
       if (s < 0) continue;
-      const int k = r.season_of(c, t.mjd[i]);
+      const int k = r_.season_of(c, mjd);
       if (k < 0 || k >= kSeasons) continue;
-      ++per_season[c][k];
-      double& prev = last_mjd[c][k];
-      if (std::isfinite(prev) && t.mjd[i] - prev > 0.5) {
+      ++per_season_[c][k];
+      double& prev = last_mjd_[c][k];
+      if (std::isfinite(prev) && mjd - prev > 0.5) {
         // Season k's observable half is when its target rises by the next rate (rubin's StepSlopes).
         const double rate =
-            r.rates(s, r.delayed(c))[std::min<std::size_t>(k + 1, r.rates(s, false).size() - 1)];
-        if (rate > 1.0) gaps_high.push_back(t.mjd[i] - prev);
-        if (rate < 1.0) gaps_low.push_back(t.mjd[i] - prev);
+            r_.rates(s, r_.delayed(c))[std::min<std::size_t>(k + 1, r_.rates(s, false).size() - 1)];
+        if (rate > 1.0) gaps_high_.push_back(mjd - prev);
+        if (rate < 1.0) gaps_low_.push_back(mjd - prev);
       }
-      prev = t.mjd[i];
+      prev = mjd;
     }
   }
+  SurveyMetrics::Rolling finish(const std::array<std::vector<int>, sky::kNumBands>& count,
+                                const SurveyMetrics& m);
+
+ private:
+  static constexpr int kSeasons = 24;
+  const sky::RollingTargets r_;
+  const MetricsParams& p_;
+  double last_day_ = 0.0;
+  std::vector<std::array<int, kSeasons>> per_season_;
+  std::vector<std::array<double, kSeasons>> last_mjd_;
+  std::vector<double> gaps_high_, gaps_low_;
+};
+
+SurveyMetrics::Rolling RollingTally::finish(const std::array<std::vector<int>, sky::kNumBands>& count,
+                                            const SurveyMetrics& m) {
+  SurveyMetrics::Rolling out;
+  const sky::RollingTargets& r = r_;
+  const MetricsParams& p = p_;
+  const int n = static_cast<int>(per_season_.size());
+  const double last_day = last_day_;
+  auto& per_season = per_season_;
+  auto& gaps_high = gaps_high_;
+  auto& gaps_low = gaps_low_;
   double sum[3] = {0, 0, 0};
   long num[3] = {0, 0, 0};
   for (int c = 0; c < n; ++c) {
@@ -308,6 +322,8 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     touched.clear();
   };
   std::vector<int> cells;
+  std::optional<RollingTally> rolling;
+  if (p.rolling.enabled) rolling.emplace(grid, fp, p);
   int max_night = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t.night[i] != night) {
@@ -320,6 +336,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     cells.clear();
     fov.cells(grid, astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i]),
               astro::deg2rad(rot_sky_deg_of(t, i)), cells);
+    if (rolling) rolling->add(t.mjd[i], cells);
     const bool gri = b >= 1 && b <= 3;
     for (int c : cells) {
       flux[b][c] += f;
@@ -476,7 +493,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     rs.internight_gap_median_d = median_of_counts(internight[r], internight_below[r]);
     m.regions[m.region_names[r]] = rs;
   }
-  if (p.rolling.enabled) m.rolling = rolling_figures(t, p, grid, fp, count, m);
+  if (rolling) m.rolling = rolling->finish(count, m);
   for (int b = 0; b < sky::kNumBands; ++b) {
     m.survey_band[b] = m.bands[b].visits > 0 && p.band_names.present(b);
     for (const auto& [name, rs] : m.regions)
