@@ -9,6 +9,7 @@
 #include "fbsched/astro/angles.hpp"
 #include "fbsched/metrics/stats.hpp"
 #include "fbsched/sky/grid.hpp"
+#include "fbsched/util/memory.hpp"
 
 namespace fbsched::metrics {
 namespace {
@@ -246,8 +247,14 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
 
   // Whole survey.
   double exp_sum = 0.0, time_sum = 0.0;
-  std::vector<double> airmass(t.airmass), fwhm(t.fwhm_eff);
+  // Copies for the medians (nth_element reorders), and the throughputs: huge pages, as the table's columns.
+  std::vector<double> airmass, fwhm;
+  util::reserve_huge(airmass, t.size());
+  util::reserve_huge(fwhm, t.size());
+  airmass.assign(t.airmass.begin(), t.airmass.end());
+  fwhm.assign(t.fwhm_eff.begin(), t.fwhm_eff.end());
   std::array<std::vector<double>, sky::kNumBands> throughput;
+  for (auto& v : throughput) util::reserve_huge(v, t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
     exp_sum += t.exposure_s[i];
     time_sum +=

@@ -166,6 +166,55 @@ TEST(Metrics, ReadsRowsInTimeOrderTiesInTableOrder) {
   EXPECT_TRUE(std::is_sorted(t.mjd.begin(), t.mjd.end()));
 }
 
+// A large table is read in two halves at once (issue 29): the same rows in the same order as one read, with
+// rowids that are neither contiguous nor positive, and the first bad row's error (the first half's before
+// the second's), or with skip_bad_rows both halves' skipped rows and the first one's message.
+TEST(Metrics, ALargeTableReadInHalvesIsOneRead) {
+  const std::string path = make_db(
+      "large.db",
+      "CREATE TABLE observations (fieldRA REAL, fieldDec REAL, observationStartMJD REAL, visitExposureTime "
+      "REAL, band TEXT, airmass REAL, fiveSigmaDepth REAL, night INT)",
+      "WITH RECURSIVE k(i) AS (SELECT 0 UNION ALL SELECT i + 1 FROM k WHERE i < 299999) "
+      "INSERT INTO observations (rowid, fieldRA, fieldDec, observationStartMJD, visitExposureTime, band, "
+      "airmass, fiveSigmaDepth, night) SELECT i * 3 - 100, i % 360, -30, 60000 + i * 1e-4, 30, "
+      "substr('ugrizy', 1 + i % 6, 1), 1 + (i % 997) / 1000.0, 24, i / 5000 FROM k");
+  const VisitTable t = io::read_visit_table(path);
+  ASSERT_EQ(t.size(), 300000u);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    ASSERT_NEAR(t.airmass[i], 1.0 + static_cast<double>(i % 997) / 1000.0, 1e-12) << i;
+    ASSERT_EQ(t.band[i], static_cast<int>(i % 6)) << i;
+    ASSERT_EQ(t.night[i], static_cast<int>(i / 5000)) << i;
+    ASSERT_NEAR(t.ra_deg[i], static_cast<double>(i % 360), 1e-12) << i;
+  }
+  EXPECT_TRUE(std::is_sorted(t.mjd.begin(), t.mjd.end()));
+  // Bad rows in both halves: i = 10 (rowid -70) and i = 250000 (rowid 749900).
+  sqlite3* db = nullptr;
+  sqlite3_open(path.c_str(), &db);
+  sqlite3_exec(db, "UPDATE observations SET airmass = NULL WHERE rowid IN (-70, 749900)", nullptr, nullptr,
+               nullptr);
+  auto error_of = [&] {
+    try {
+      io::read_visit_table(path);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error_of().find("row -70, column airmass"), std::string::npos) << error_of();
+  io::ReadOptions skip;
+  skip.skip_bad_rows = true;
+  const VisitTable s = io::read_visit_table(path, skip);
+  EXPECT_EQ(s.size(), 299998u);
+  EXPECT_EQ(s.skipped_rows, 2u);
+  EXPECT_NE(s.first_skipped.find("row -70,"), std::string::npos) << s.first_skipped;
+  sqlite3_exec(db, "UPDATE observations SET airmass = 1.5 WHERE rowid = -70", nullptr, nullptr, nullptr);
+  EXPECT_NE(error_of().find("row 749900, column airmass"), std::string::npos) << error_of();
+  const VisitTable s2 = io::read_visit_table(path, skip);
+  EXPECT_EQ(s2.skipped_rows, 1u);
+  EXPECT_NE(s2.first_skipped.find("row 749900,"), std::string::npos) << s2.first_skipped;
+  sqlite3_close(db);
+}
+
 TEST(Metrics, ReadsOtherSchedulersDatabases) {
   // rubin_scheduler-style: `filter` and no band column; extra columns are ignored.
   const std::string path = make_db(

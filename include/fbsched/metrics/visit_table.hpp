@@ -50,6 +50,29 @@ struct VisitTable {
     f(dd);
     f(too_event);
   }
+  // Appends other's visits after these (column by column; other's events and counts are left alone).
+  void append_columns(const VisitTable& other) {
+    auto add = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+    add(ra_deg, other.ra_deg);
+    add(dec_deg, other.dec_deg);
+    add(mjd, other.mjd);
+    add(exposure_s, other.exposure_s);
+    add(airmass, other.airmass);
+    add(m5, other.m5);
+    add(fwhm_eff, other.fwhm_eff);
+    add(alt_deg, other.alt_deg);
+    add(az_deg, other.az_deg);
+    add(slew_s, other.slew_s);
+    add(visit_s, other.visit_s);
+    add(rot_sky_deg, other.rot_sky_deg);
+    add(solar_elong_deg, other.solar_elong_deg);
+    add(band, other.band);
+    add(night, other.night);
+    add(twilight, other.twilight);
+    add(too, other.too);
+    add(dd, other.dd);
+    add(too_event, other.too_event);
+  }
 };
 
 }  // namespace fbsched::metrics
