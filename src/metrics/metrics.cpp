@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <numeric>
 #include <optional>
 #include <span>
@@ -222,6 +223,76 @@ std::optional<SurveyMetrics::Twilight> twilight_of(const VisitTable& t) {
   return w;
 }
 
+// Each visit's cells (the field of view's query, the largest part of the per-cell pass) and the cell it
+// points at, computed a block ahead on a second thread while this one tallies the block before (issue 29):
+// the same cells in the same order as one query a visit, asked for in visit order.
+class CellsAhead {
+ public:
+  CellsAhead(const VisitTable& t, const sky::SkyGrid& grid, const sky::FieldOfView& fov)
+      : t_(t), grid_(grid), fov_(fov) {
+    fill(blocks_[0], 0);
+    launch();
+  }
+  CellsAhead(const CellsAhead&) = delete;
+  CellsAhead& operator=(const CellsAhead&) = delete;
+  ~CellsAhead() {
+    if (next_.valid()) next_.wait();
+  }
+
+  // The cells visit i covers, and the cell at its pointing.
+  std::span<const int> cells(std::size_t i) {
+    const Block& b = block_of(i);
+    const std::size_t k = i - b.lo;
+    return {b.cells.data() + b.begin[k], b.begin[k + 1] - b.begin[k]};
+  }
+  int pointed_cell(std::size_t i) {
+    const Block& b = block_of(i);
+    return b.at[i - b.lo];
+  }
+
+ private:
+  static constexpr std::size_t kBlock = 65536;
+  struct Block {
+    std::size_t lo = 0, hi = 0;
+    std::vector<int> cells, at;
+    std::vector<std::uint32_t> begin;
+  };
+
+  void fill(Block& b, std::size_t lo) const {
+    b.lo = lo;
+    b.hi = std::min(t_.size(), lo + kBlock);
+    b.cells.clear();
+    b.at.clear();
+    b.begin.assign(1, 0);
+    for (std::size_t i = b.lo; i < b.hi; ++i) {
+      const double ra = astro::deg2rad(t_.ra_deg[i]), dec = astro::deg2rad(t_.dec_deg[i]);
+      fov_.cells(grid_, ra, dec, astro::deg2rad(rot_sky_deg_of(t_, i)), b.cells);
+      b.begin.push_back(static_cast<std::uint32_t>(b.cells.size()));
+      b.at.push_back(grid_.cell_at(ra, dec));
+    }
+  }
+  void launch() {
+    Block& b = blocks_[1 - cur_];
+    const std::size_t lo = blocks_[cur_].hi;
+    if (lo < t_.size()) next_ = std::async(std::launch::async, [this, &b, lo] { fill(b, lo); });
+  }
+  const Block& block_of(std::size_t i) {
+    if (i >= blocks_[cur_].hi) {
+      next_.get();
+      cur_ = 1 - cur_;
+      launch();
+    }
+    return blocks_[cur_];
+  }
+
+  const VisitTable& t_;
+  const sky::SkyGrid& grid_;
+  const sky::FieldOfView& fov_;
+  std::array<Block, 2> blocks_;
+  int cur_ = 0;
+  std::future<void> next_;
+};
+
 }  // namespace
 
 SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
@@ -328,7 +399,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     }
     touched.clear();
   };
-  std::vector<int> cells;
+  CellsAhead ahead(t, grid, fov);
   std::optional<RollingTally> rolling;
   if (p.rolling.enabled) rolling.emplace(grid, fp, p);
   int max_night = 0;
@@ -340,9 +411,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     max_night = std::max(max_night, t.night[i]);
     const int b = t.band[i];
     const double f = std::isfinite(t.m5[i]) ? std::pow(10.0, 0.8 * t.m5[i]) : 0.0;
-    cells.clear();
-    fov.cells(grid, astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i]),
-              astro::deg2rad(rot_sky_deg_of(t, i)), cells);
+    const std::span<const int> cells = ahead.cells(i);
     if (rolling) rolling->add(t.mjd[i], cells);
     const bool gri = b >= 1 && b <= 3;
     for (int c : cells) {
@@ -391,8 +460,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
         list.push_back({t.mjd[i], paired, paired_sched});
       }
     }
-    if (const int d = fp.dd_of(grid.cell_at(astro::deg2rad(t.ra_deg[i]), astro::deg2rad(t.dec_deg[i])));
-        d != sky::Footprint::kNone) {
+    if (const int d = fp.dd_of(ahead.pointed_cell(i)); d != sky::Footprint::kNone) {
       ++m.dd_visits[fp.dd_field(d).name][b];
       if (i < t.dd.size() && t.dd[i]) {
         ++m.dd_sequence_taken[fp.dd_field(d).name][b];

@@ -16,6 +16,7 @@
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/io/visit_table_reader.hpp"
 #include "fbsched/metrics/metrics.hpp"
+#include "fbsched/sky/footprint.hpp"
 #include "fbsched/sky/grid.hpp"
 #include "fbsched/util/error.hpp"
 
@@ -213,6 +214,59 @@ TEST(Metrics, ALargeTableReadInHalvesIsOneRead) {
   EXPECT_EQ(s2.skipped_rows, 1u);
   EXPECT_NE(s2.first_skipped.find("row 749900,"), std::string::npos) << s2.first_skipped;
   sqlite3_close(db);
+}
+
+// The per-cell pass takes each visit's cells from a block computed ahead on a second thread (65,536 visits
+// a block): over four blocks and a turned rectangle, every cell's co-added depth and every deep drilling
+// field's count are those of one field-of-view query a visit, made here independently.
+TEST(Metrics, CellsComputedAheadAreOneQueryAVisit) {
+  MetricsParams p = params();
+  p.fov.shape = sky::FovShape::rectangle;
+  p.fov.width_deg = 3.5;
+  p.fov.height_deg = 2.0;
+  const sky::SkyGrid g = sky::SkyGrid::healpix(p.nside);
+  const sky::Footprint fp(g, p.footprint);
+  ASSERT_GT(fp.num_dd_fields(), 0);
+  const double dd_ra = fp.dd_field(0).ra_deg, dd_dec = fp.dd_field(0).dec_deg;
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> ra(0.0, 360.0), sin_dec(-1.0, 0.3), rot(-180.0, 180.0),
+      m5(23.0, 25.0);
+  constexpr std::size_t kVisits = 220000;
+  std::vector<V> vs;
+  std::vector<double> rot_deg;
+  for (std::size_t i = 0; i < kVisits; ++i) {
+    const bool dd = i % 997 == 0;  // a deep drilling field now and then, in every block
+    vs.push_back({dd ? dd_ra : ra(rng), dd ? dd_dec : astro::rad2deg(std::asin(sin_dec(rng))),
+                  60000.0 + static_cast<double>(i) * 1e-4, 2, m5(rng), 1.2,
+                  static_cast<int>(static_cast<double>(i) * 1e-4)});
+    rot_deg.push_back(rot(rng));
+  }
+  VisitTable t = table(vs);
+  t.rot_sky_deg = rot_deg;
+  const SurveyMetrics m = compute_metrics(t, p);
+  std::vector<double> flux(static_cast<std::size_t>(g.size()), 0.0);
+  long dd_visits = 0;
+  std::vector<int> cells;
+  for (std::size_t i = 0; i < kVisits; ++i) {
+    const double ra_rad = astro::deg2rad(vs[i].ra), dec_rad = astro::deg2rad(vs[i].dec);
+    cells.clear();
+    p.fov.cells(g, ra_rad, dec_rad, astro::deg2rad(rot_deg[i]), cells);
+    for (int c : cells) flux[static_cast<std::size_t>(c)] += std::pow(10.0, 0.8 * vs[i].m5);
+    dd_visits += fp.dd_of(g.cell_at(ra_rad, dec_rad)) == 0;
+  }
+  int covered = 0;
+  for (int c = 0; c < g.size(); ++c) {
+    const double f = flux[static_cast<std::size_t>(c)];
+    if (f == 0.0) {
+      ASSERT_TRUE(std::isinf(m.coadd_map[2][c])) << "cell " << c;
+      continue;
+    }
+    ++covered;
+    ASSERT_NEAR(m.coadd_map[2][c], 1.25 * std::log10(f), 1e-4) << "cell " << c;
+  }
+  EXPECT_GT(covered, g.size() / 2);
+  EXPECT_GE(dd_visits, static_cast<long>(kVisits / 997));
+  EXPECT_EQ(m.dd_visits.at(fp.dd_field(0).name)[2], dd_visits);
 }
 
 TEST(Metrics, ReadsOtherSchedulersDatabases) {
