@@ -126,12 +126,19 @@ class Quality final : public BasisFunction {
   explicit Quality(const SchedulerModel& m) : airmass_max_(static_cast<float>(m.params.airmass_max)) {}
   std::string name() const override { return "quality"; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
-    if (ctx.snapshot_id == 0 || ctx.snapshot_id != snapshot_id_ || ctx.telescope.loaded != loaded_)
-      rebuild(ctx);
-    const float* __restrict q = phi_.data();
+    if (ctx.snapshot_id == 0 || ctx.snapshot_id != cur_.snapshot_id || ctx.telescope.loaded != cur_.loaded)
+      rebuild(ctx, cur_);
+    const float* __restrict q = cur_.phi.data();
     const int* __restrict pr = pairs.data();
     const std::size_t m = pairs.size();
     for (std::size_t i = 0; i < m; ++i) out[i] = q[pr[i]];
+  }
+  // The ECDF depends only on the snapshot and the loaded filters: built ahead into a second table.
+  void prepare_snapshot(const DecisionContext& next) override {
+    if (next.snapshot_id != 0) rebuild(next, ahead_);
+  }
+  void adopt_snapshot() override {
+    if (ahead_.snapshot_id != 0) std::swap(cur_, ahead_);
   }
 
  private:
@@ -144,34 +151,43 @@ class Quality final : public BasisFunction {
       return k < 0 ? 0 : (k >= kBins ? kBins - 1 : k);
     }
   };
-  void rebuild(const DecisionContext& ctx) {
+  // Phi4 of every pair of one snapshot.
+  struct Table {
+    std::uint64_t snapshot_id = 0;
+    observatory::BandMask loaded = 0;
+    std::array<BandCdf, sky::kNumBands> band;
+    std::vector<float> phi;  // per pair of the snapshot
+    std::vector<int> visible;
+    std::vector<int> count = std::vector<int>(kBins);
+  };
+  void rebuild(const DecisionContext& ctx, Table& t) const {
     const sky::Conditions& cond = *ctx.cond;
     const int n = cond.size();
-    // Every pair not visible now is 1 (never feasible): the pairs of the last snapshot's visible cells are
-    // set back to 1, not all of them (a sixth of the sky is visible at a time).
+    // Every pair not visible now is 1 (never feasible): the pairs of the table's last snapshot's visible
+    // cells are set back to 1, not all of them (a sixth of the sky is visible at a time).
     const std::size_t np = static_cast<std::size_t>(n) * sky::kNumBands;
-    if (phi_.size() != np) {
-      phi_.assign(np, 1.0f);
+    if (t.phi.size() != np) {
+      t.phi.assign(np, 1.0f);
     } else {
       for (int b = 0; b < sky::kNumBands; ++b) {
-        float* row = phi_.data() + static_cast<std::size_t>(b) * n;
-        for (int c : visible_) row[c] = 1.0f;
+        float* row = t.phi.data() + static_cast<std::size_t>(b) * n;
+        for (int c : t.visible) row[c] = 1.0f;
       }
     }
     // The pairs the ECDF runs over: above the airmass horizon (m5 is only computed there).
-    visible_.clear();
+    t.visible.clear();
     for (int c = 0; c < n; ++c)
-      if (cond.airmass[c] <= airmass_max_) visible_.push_back(c);
-    std::vector<int>& count = count_;
+      if (cond.airmass[c] <= airmass_max_) t.visible.push_back(c);
+    std::vector<int>& count = t.count;
     for (int b = 0; b < sky::kNumBands; ++b) {
-      BandCdf& h = band_[b];
+      BandCdf& h = t.band[b];
       if (!observatory::has_band(ctx.telescope.loaded, b)) {
         std::fill(h.deeper_than_bin.begin(), h.deeper_than_bin.end(), 0.0f);
         continue;
       }
       const float* m5 = cond.m5[b].data();
       float lo = INFINITY, hi = -INFINITY;
-      for (int c : visible_)
+      for (int c : t.visible)
         if (std::isfinite(m5[c])) {
           lo = std::min(lo, m5[c]);
           hi = std::max(hi, m5[c]);
@@ -181,7 +197,7 @@ class Quality final : public BasisFunction {
       h.scale = kBins / (hi - lo) * (1.0f - 1e-6f);
       std::fill(count.begin(), count.end(), 0);
       int total = 0;
-      for (int c : visible_)
+      for (int c : t.visible)
         if (std::isfinite(m5[c])) {
           ++count[h.bin(m5[c])];
           ++total;
@@ -192,21 +208,16 @@ class Quality final : public BasisFunction {
         deeper += count[k];
       }
       // Phi4 of every visible pair of the snapshot, so a decision only gathers (1 elsewhere: never feasible).
-      float* out = phi_.data() + static_cast<std::size_t>(b) * n;
-      for (int c : visible_)
+      float* out = t.phi.data() + static_cast<std::size_t>(b) * n;
+      for (int c : t.visible)
         if (std::isfinite(m5[c])) out[c] = h.deeper_than_bin[h.bin(m5[c])];
     }
-    snapshot_id_ = ctx.snapshot_id;
-    loaded_ = ctx.telescope.loaded;
+    t.snapshot_id = ctx.snapshot_id;
+    t.loaded = ctx.telescope.loaded;
   }
 
   float airmass_max_;
-  std::uint64_t snapshot_id_ = 0;
-  observatory::BandMask loaded_ = 0;
-  std::array<BandCdf, sky::kNumBands> band_;
-  std::vector<float> phi_;  // per pair of the snapshot
-  std::vector<int> visible_;
-  std::vector<int> count_ = std::vector<int>(kBins);
+  Table cur_, ahead_;
 };
 
 // Phi5 = |HA| / 12 h: prefer fields near the meridian.

@@ -416,11 +416,8 @@ void Scheduler::apply_constraints(const DecisionInput& in, Explanation& ex) {
     std::copy(snapshot_.counts.begin(), snapshot_.counts.end(), ex.excluded.begin());
     k0 = counted = snapshot_prefix_;
   } else if (reuse) {
-    start_fresh();
-    for (int k = 0; k < snapshot_prefix_; ++k) {
-      constraints_[k]->apply(ctx_, static_cast<std::uint8_t>(k + 1), excluded_);
-      if (k == 0 || k == snapshot_prefix_ - 1) refresh(k + 1);
-    }
+    snapshot_constraints(ctx_, alive_, excluded_, ex.excluded);
+    counted = snapshot_prefix_;
     snapshot_.id = in.snapshot_id;
     snapshot_.loaded = in.telescope.loaded;
     snapshot_.dome_open = in.dome_open;
@@ -447,6 +444,49 @@ void Scheduler::apply_constraints(const DecisionInput& in, Explanation& ex) {
     if (k == 0 && k != nc - 1) refresh(k + 1);
   }
   counted_ = counted;
+}
+
+void Scheduler::snapshot_constraints(DecisionContext& ctx, AliveCells& alive,
+                                     std::vector<std::uint8_t>& excluded, std::span<int> counts) const {
+  const int n = model_.grid->size();
+  excluded.assign(static_cast<std::size_t>(n) * sky::kNumBands, 0);
+  ctx.alive_cells.resize(n);
+  std::iota(ctx.alive_cells.begin(), ctx.alive_cells.end(), 0);
+  int counted = 0;
+  for (int k = 0; k < snapshot_prefix_; ++k) {
+    constraints_[k]->apply(ctx, static_cast<std::uint8_t>(k + 1), excluded);
+    // After the first (by default the airmass horizon, which cuts most of the sky) and at the end.
+    if (k == 0 || k == snapshot_prefix_ - 1) {
+      alive.refresh(excluded, n, sky::kNumBands, ctx.alive_cells, counted, k + 1, counts);
+      counted = k + 1;
+    }
+  }
+}
+
+void Scheduler::prepare_snapshot(const DecisionInput& in, SnapshotCache& out) {
+  out.id = 0;  // nothing to adopt unless completed
+  if (in.snapshot_id == 0 || in.conditions == nullptr || in.state == nullptr) return;
+  DecisionContext ctx;
+  ctx.model = &model_;
+  ctx.cond = in.conditions;
+  ctx.state = in.state;
+  ctx.telescope = in.telescope;
+  ctx.mjd = in.mjd;
+  ctx.night_end_mjd = in.night_end_mjd;
+  ctx.dome_open = in.dome_open;
+  ctx.snapshot_id = in.snapshot_id;
+  ctx.set_num_cells(model_.grid->size());
+  for (const auto& bf : bfs_) bf->prepare_snapshot(ctx);
+  if (snapshot_prefix_ == 0) return;
+  AliveCells alive;
+  std::vector<int> counts(constraints_.size(), 0);
+  ctx.alive_cells = std::move(out.alive_cells);
+  snapshot_constraints(ctx, alive, out.excluded, counts);
+  out.alive_cells = std::move(ctx.alive_cells);
+  out.counts.assign(counts.begin(), counts.begin() + snapshot_prefix_);
+  out.loaded = in.telescope.loaded;
+  out.dome_open = in.dome_open;
+  out.id = in.snapshot_id;
 }
 
 void Scheduler::collect_feasible(Explanation& ex) {

@@ -270,6 +270,7 @@ void Simulator::refresh_conditions() {
     if (n.pending.valid() && n.pending_t == tk) {
       n.pending.get();
       std::swap(cond_, next_cond_);
+      scheduler_.adopt_snapshot(next_snapshot_);
     } else {
       if (n.pending.valid()) n.pending.get();
       m_.conditions.compute(tk, weather_.fwhm500_arcsec(tk), weather_.cloud_fraction(tk), cond_,
@@ -283,8 +284,13 @@ void Simulator::refresh_conditions() {
   if (!cache_ && !sky_cache_ && params_.prefetch && n.next_refresh < n.end) {
     n.pending_t = n.next_refresh;
     const double fw = weather_.fwhm500_arcsec(n.pending_t), cl = weather_.cloud_fraction(n.pending_t);
-    n.pending = std::async(std::launch::async, [this, fw, cl, t_next = n.pending_t, airmass_limit] {
-      m_.conditions.compute(t_next, fw, cl, next_cond_, airmass_limit);
+    // The scheduler's work on that snapshot alone goes with it, for the telescope as it is now (were the
+    // filters to change before then, the first decision of the snapshot would redo it).
+    const scheduler::DecisionInput next{&next_cond_, &state_, n.tel,           n.pending_t,
+                                        n.end,       true,    snapshot_id_ + 1};
+    n.pending = std::async(std::launch::async, [this, fw, cl, next, airmass_limit] {
+      m_.conditions.compute(next.mjd, fw, cl, next_cond_, airmass_limit);
+      scheduler_.prepare_snapshot(next, next_snapshot_);
     });
   }
 }

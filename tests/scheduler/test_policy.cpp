@@ -35,6 +35,65 @@ TEST(Policy, ChoosesTheArgminAndExplainsIt) {
   EXPECT_EQ(total, 8 * sky::kNumBands);
 }
 
+// The snapshot constraints prepared ahead (the simulator does it on its prefetch core) and adopted give the
+// decision, the exclusions and the counts of a scheduler that computes them itself; and they are what the
+// decision uses: adopted from other conditions under the same id, they change it.
+TEST(Policy, ASnapshotPreparedAheadIsTheOneComputedInPlace) {
+  Fixture f;
+  f.params.explain_top_k = 100;
+  DecisionInput in = f.input();
+  in.snapshot_id = 7;
+  auto plain = f.scheduler();
+  const Decision want = plain->decide(in);
+  ASSERT_TRUE(want.ok());
+  auto ahead = f.scheduler();
+  Scheduler::SnapshotCache prepared;
+  ahead->prepare_snapshot(in, prepared);
+  EXPECT_EQ(prepared.id, 7u);
+  ahead->adopt_snapshot(prepared);
+  const Decision got = ahead->decide(in);
+  EXPECT_EQ(got.cell, want.cell);
+  EXPECT_EQ(got.band, want.band);
+  EXPECT_EQ(got.explanation.excluded, want.explanation.excluded);
+  EXPECT_EQ(got.explanation.feasible, want.explanation.feasible);
+  EXPECT_TRUE(std::ranges::equal(ahead->last_excluded(), plain->last_excluded()));
+  // Prepared from conditions where only the WFD fields are above the horizon, under the id of the real ones.
+  sky::Conditions low = f.cond;
+  for (int c = 4; c < f.grid.size(); ++c) low.airmass[c] = 9.0f;
+  DecisionInput other = in;
+  other.conditions = &low;
+  auto poisoned = f.scheduler();
+  poisoned->prepare_snapshot(other, prepared);
+  poisoned->adopt_snapshot(prepared);
+  const Decision fooled = poisoned->decide(in);
+  EXPECT_GT(fooled.explanation.excluded[0], want.explanation.excluded[0]);
+  // The quality basis function's table is built ahead too: prepared from conditions whose m5 differs from
+  // cell to cell (every m5 is the same in the real ones, so each Phi4 is 0 there), it is the one used.
+  const auto quality_phi_max = [](const Decision& d) {
+    float q = d.explanation.chosen.phi[3];
+    for (const Candidate& c : d.explanation.candidates) q = std::max(q, c.phi[3]);
+    return q;
+  };
+  ASSERT_EQ(f.params.basis_functions[3], "quality");
+  EXPECT_EQ(quality_phi_max(want), 0.0f);
+  sky::Conditions spread = f.cond;
+  for (int b = 0; b < sky::kNumBands; ++b)
+    for (int c = 0; c < f.grid.size(); ++c) spread.m5[b][c] -= 0.1f * static_cast<float>(c);
+  DecisionInput deeper = in;
+  deeper.conditions = &spread;
+  auto ranked = f.scheduler();
+  ranked->prepare_snapshot(deeper, prepared);
+  ranked->adopt_snapshot(prepared);
+  EXPECT_GT(quality_phi_max(ranked->decide(in)), 0.0f);
+  // A prepared result for other loaded filters is not used: the decision computes its own.
+  auto mismatch = f.scheduler();
+  DecisionInput fewer = other;
+  fewer.telescope.loaded = 0x0F;
+  mismatch->prepare_snapshot(fewer, prepared);
+  mismatch->adopt_snapshot(prepared);
+  EXPECT_EQ(mismatch->decide(in).explanation.excluded, want.explanation.excluded);
+}
+
 TEST(Policy, ScalingThetaChangesNoDecision) {
   auto model = io::SurveyModel::build(io::Config());
   for (double scale : {0.1, 3.0, 1000.0}) {

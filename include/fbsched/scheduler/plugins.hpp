@@ -18,6 +18,13 @@ class BasisFunction {
   virtual std::string name() const = 0;
   // out[i] = Phi(pairs[i]) for the feasible pairs of this decision.
   virtual void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) = 0;
+  // What a basis function builds once per conditions snapshot may be built ahead (issue 29): the simulator
+  // calls prepare_snapshot with the next snapshot's context (its conditions, id and loaded filters; no
+  // feature state beyond its size) on its prefetch core while evaluate() runs for the current snapshot on
+  // the other, so it must write only state that evaluate() does not read; adopt_snapshot(), between
+  // decisions, makes that state current, for evaluate() to use when the ids and filters match.
+  virtual void prepare_snapshot(const DecisionContext& /*next*/) {}
+  virtual void adopt_snapshot() {}
 };
 
 // A feasibility rule (paper Table 4). apply() sets excluded[p] = code for every pair it rules out among those

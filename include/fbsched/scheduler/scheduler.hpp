@@ -103,6 +103,31 @@ class Scheduler {
   std::span<const std::uint8_t> last_excluded() const { return excluded_; }
   const DecisionContext& last_context() const { return ctx_; }
 
+  // The result of the leading constraints that depend only on the conditions snapshot (snapshot_only()):
+  // the exclusions, alive cells and per-constraint counts every decision of that snapshot starts from.
+  struct SnapshotCache {
+    std::uint64_t id = 0;
+    observatory::BandMask loaded{};
+    bool dome_open = false;
+    std::vector<std::uint8_t> excluded;
+    std::vector<int> alive_cells;
+    std::vector<int> counts;
+  };
+  // That result, and what the basis functions build once per snapshot (BasisFunction::prepare_snapshot), for
+  // a snapshot not yet decided on (issue 29: the simulator computes it on the prefetch core with the next
+  // snapshot's conditions, while decide() runs on the current one). It reads only the constraints and the
+  // model, both fixed, and writes only out and the basis functions' ahead state, so it may run beside
+  // decide(), never beside another prepare_snapshot or adopt_snapshot. in names the snapshot (its
+  // conditions, id, loaded filters and dome); its state is used for its size.
+  void prepare_snapshot(const DecisionInput& in, SnapshotCache& out);
+  // Hands a prepared result over (swapped with the one kept), between decisions: the decisions of its
+  // snapshot start from it when their id, loaded filters and dome match it, as if the first of them had
+  // computed it.
+  void adopt_snapshot(SnapshotCache& prepared) {
+    std::swap(snapshot_, prepared);
+    for (const auto& bf : bfs_) bf->adopt_snapshot();
+  }
+
  private:
   void prepare(const DecisionInput& in);
   // The per-cell features f4 and minutes since the last visit tonight, for these cells only.
@@ -127,6 +152,10 @@ class Scheduler {
   // when nothing is feasible; Phi and cost of every feasible pair and the index of the argmin; the
   // explanation of the choice.
   void apply_constraints(const DecisionInput& in, Explanation& ex);
+  // The snapshot constraints from every cell alive: exclusions, alive cells and counts (codes 1 to
+  // snapshot_prefix_) into ctx, excluded and counts, with alive's scratch.
+  void snapshot_constraints(DecisionContext& ctx, AliveCells& alive, std::vector<std::uint8_t>& excluded,
+                            std::span<int> counts) const;
   void collect_feasible(Explanation& ex);
   bool track_pair(const DecisionInput& in);
   std::string why_none(const Explanation& ex) const;
@@ -152,14 +181,7 @@ class Scheduler {
   int counted_ = 0;  // constraint codes up to this one counted in the explanation (apply_constraints)
 
   // The snapshot constraints' result, kept for the decisions of the same snapshot.
-  struct SnapshotCache {
-    std::uint64_t id = 0;
-    observatory::BandMask loaded{};
-    bool dome_open = false;
-    std::vector<std::uint8_t> excluded;
-    std::vector<int> alive_cells;
-    std::vector<int> counts;
-  } snapshot_;
+  SnapshotCache snapshot_;
 
   // Scratch reused across decisions.
   DecisionContext ctx_;

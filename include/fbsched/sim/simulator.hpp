@@ -158,7 +158,9 @@ class Simulator {
   weather::Weather weather_;
   scheduler::Scheduler scheduler_;
   scheduler::FeatureState state_;
-  sky::Conditions cond_, next_cond_;     // the snapshot in use, and the next one (computed ahead)
+  sky::Conditions cond_, next_cond_;  // the snapshot in use, and the next one (computed ahead)
+  // The next snapshot's constraints that depend only on it, computed ahead with its conditions.
+  scheduler::Scheduler::SnapshotCache next_snapshot_;
   std::uint64_t snapshot_id_ = 0;        // changes with cond_ (the scheduler reuses per-snapshot work)
   const sky::Conditions* cur_ = &cond_;  // the snapshot in use (cond_ or a cached one)
   std::shared_ptr<ConditionsCache> cache_;
