@@ -112,6 +112,7 @@ std::vector<Realisation> Runner::run(int rank, int ranks) {
   std::vector<Realisation> records;
   std::vector<std::unique_ptr<io::SurveyModel>> models(strategies_.size());
   std::vector<std::shared_ptr<sim::SkyCache>> caches(strategies_.size());
+  std::vector<std::shared_ptr<sim::NightCache>> nights(strategies_.size());
   std::vector<Live> live;
   const int n_seeds = static_cast<int>(o_.seeds.size());
   for (int i = rank; i < size(); i += ranks) {
@@ -136,6 +137,7 @@ std::vector<Realisation> Runner::run(int rank, int ranks) {
       models[k] = io::SurveyModel::build(s.config);
       if (o_.start_mjd) models[k]->start_mjd = *o_.start_mjd;
       caches[k] = std::make_shared<sim::SkyCache>();
+      nights[k] = std::make_shared<sim::NightCache>();
     }
     Live l;
     l.strategy = k;
@@ -151,6 +153,7 @@ std::vector<Realisation> Runner::run(int rank, int ranks) {
     l.run = std::make_unique<sim::SurveyRun>(*models[k], io::sim_params_from(s.config), ro,
                                              io::database_store(l.db, s.config, *models[k], seed, oo));
     l.run->simulator().use_sky_cache(caches[k]);
+    l.run->simulator().use_night_cache(nights[k]);
     if (o_.resume && l.run->first_night() > 0)
       say(fmt::format("{} seed {}: resumed at night {}", s.label, seed, l.run->first_night()));
     live.push_back(std::move(l));

@@ -106,17 +106,11 @@ Simulator::Simulator(const sim::SurveyModel& model, std::uint64_t seed, SimParam
 }
 
 astro::NightTimes Simulator::night_times(int night) const {
-  // An almanac night scans a day of ephemerides (milliseconds): the service asks for the same few nights
-  // at every request, so the last ones are kept.
-  {
-    std::lock_guard lock(night_cache_mutex_);
-    for (const auto& [n, t] : night_cache_)
-      if (n == night) return t;
-  }
-  const astro::NightTimes t = almanac_.night_containing(clock_.window_start(night) + 0.01);
-  std::lock_guard lock(night_cache_mutex_);
-  night_cache_[night_cache_next_++ % night_cache_.size()] = {night, t};
-  return t;
+  // An almanac night scans a day of ephemerides (milliseconds): each is computed once, by whichever asks
+  // first (the service asks for the same few nights at every request; an ensemble's realisations share it).
+  return *nights_->get(static_cast<double>(night), [&](astro::NightTimes& t) {
+    t = almanac_.night_containing(clock_.window_start(night) + 0.01);
+  });
 }
 
 void Simulator::replay(const std::vector<sim::VisitRow>& visits, const std::vector<sim::ExplanationRow>& ex) {

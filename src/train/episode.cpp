@@ -18,6 +18,7 @@ EpisodeRunner::EpisodeRunner(const io::SurveyModel& model, scheduler::SchedulerP
     if (!(e.hours >= 0.0) || e.hours > 24.0 * e.nights)
       throw Error(fmt::format("training: episode hours {} out of range", e.hours));
     caches_.push_back(share_conditions ? std::make_shared<sim::ConditionsCache>() : nullptr);
+    nights_.push_back(std::make_shared<sim::NightCache>());
   }
 }
 
@@ -36,6 +37,7 @@ EpisodeResult EpisodeRunner::run(std::size_t i, const std::vector<double>& theta
   policy.theta = theta;
   sim::Simulator sim(m_, e.seed, sp, policy);
   if (caches_[i]) sim.use_conditions_cache(caches_[i]);
+  sim.use_night_cache(nights_[i]);  // every candidate runs the episode's nights
   EpisodeResult r;
   r.episode = e;
   sim.on_visit([&](const scheduler::Decision& d, const sim::VisitRow& v) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "fbsched/astro/almanac.hpp"
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/io/survey_model.hpp"
 #include "fbsched/sim/simulator.hpp"
@@ -104,6 +105,34 @@ TEST(Stepping, AVisitObservedInsteadIsRecordedAndTheNightGoesOnFromIt) {
   EXPECT_GT(r.visits.size(), 300u);
   EXPECT_EQ(r.visits.front().reason, "observed");
   EXPECT_THROW(s.next_decision(d), Error);  // no night begun
+}
+
+// The almanac's nights, computed once by index and shared (issue 29): a second simulation given the same
+// cache takes a night from it and adds those it lacks, the times are the almanac's, and a night run on the
+// shared cache is the one a simulation with its own runs.
+TEST(Stepping, TheAlmanacsNightsAreComputedOnceAndShared) {
+  const int night = observed_night();
+  auto nights = std::make_shared<NightCache>();
+  Simulator a(model(), 1, sim_params_from(model().config));
+  a.use_night_cache(nights);
+  const NightResult first = a.run_night(night);
+  const astro::NightTimes t = a.night_times(night + 1);  // computed ahead, or now
+  EXPECT_EQ(nights->size(), 2u);                         // tonight and tomorrow
+  const astro::NightTimes want = astro::Almanac(model().site, model().almanac)
+                                     .night_containing(a.night_times(night).noon_start_mjd + 0.01);
+  EXPECT_EQ(a.night_times(night).sunset_mjd, want.sunset_mjd);
+  EXPECT_EQ(a.night_times(night).evening_night_mjd, want.evening_night_mjd);
+  EXPECT_EQ(a.night_times(night).morning_twilight18_mjd, want.morning_twilight18_mjd);
+  Simulator b(model(), 2, sim_params_from(model().config));
+  b.use_night_cache(nights);
+  EXPECT_EQ(b.night_times(night + 1).sunrise_mjd, t.sunrise_mjd);
+  EXPECT_EQ(nights->size(), 2u);  // taken from the cache
+  (void)b.night_times(night + 5);
+  EXPECT_EQ(nights->size(), 3u);  // and added to it
+  Simulator c(model(), 1, sim_params_from(model().config));
+  const NightResult own = c.run_night(night);
+  ASSERT_EQ(own.visits.size(), first.visits.size());
+  for (std::size_t i = 0; i < own.visits.size(); ++i) EXPECT_EQ(own.visits[i].mjd, first.visits[i].mjd) << i;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <memory>
 #include <mutex>
 
+#include "fbsched/astro/almanac.hpp"
 #include "fbsched/sky/conditions.hpp"
 
 namespace fbsched::sim {
@@ -75,5 +76,7 @@ class SnapshotCache {
 
 using ConditionsCache = SnapshotCache<sky::Conditions>;
 using SkyCache = SnapshotCache<sky::SkySnapshot>;
+// The almanac's nights, keyed by night index: simulations of the same site and survey start share them.
+using NightCache = SnapshotCache<astro::NightTimes>;
 
 }  // namespace fbsched::sim

@@ -65,6 +65,9 @@ class Simulator {
   // same nights under other weather (an ensemble, issue 16); this simulation adds its own weather. The
   // visits are the same as without it, bit for bit. No prefetch then (the other cores run the others).
   void use_sky_cache(std::shared_ptr<SkyCache> cache) { sky_cache_ = std::move(cache); }
+  // The almanac's nights (sunset, twilights, sunrise by night index), shared by simulations of the same site
+  // and start: an ensemble's realisations compute each night once (issue 29) instead of once each.
+  void use_night_cache(std::shared_ptr<NightCache> cache) { nights_ = std::move(cache); }
   // Called after every visit, before the next decision (training updates theta here).
   using VisitHook = std::function<void(const scheduler::Decision&, const sim::VisitRow&)>;
   void on_visit(VisitHook hook) { hook_ = std::move(hook); }
@@ -171,10 +174,8 @@ class Simulator {
   std::vector<int> fov_;
   std::vector<std::uint8_t> too_outlooked_;  // per event of too.events: its outlook stored
   Night night_;
-  mutable std::mutex night_cache_mutex_;
-  mutable std::array<std::pair<int, astro::NightTimes>, 4> night_cache_{
-      {{INT32_MIN, {}}, {INT32_MIN, {}}, {INT32_MIN, {}}, {INT32_MIN, {}}}};
-  mutable std::size_t night_cache_next_ = 0;
+  // The almanac's nights by index, computed once (shared with the other simulations of an ensemble).
+  std::shared_ptr<NightCache> nights_ = std::make_shared<NightCache>();
   friend class Operations;  // the operations side (operations.hpp) decides on this state
 };
 

@@ -49,6 +49,7 @@ class EpisodeRunner {
   scheduler::SchedulerParams policy_;
   std::vector<Episode> episodes_;
   std::vector<std::shared_ptr<sim::ConditionsCache>> caches_;
+  std::vector<std::shared_ptr<sim::NightCache>> nights_;  // per episode: its almanac, whatever the theta
 };
 
 }  // namespace fbsched::train
