@@ -262,6 +262,8 @@ void Simulator::refresh_conditions() {
     ++snapshot_id_;
   } else {
     if (n.pending.valid() && n.pending_t == tk) {
+      // Waiting for it: the scheduler's part, if not begun, is left to the first decision here.
+      n.waiting->store(true, std::memory_order_relaxed);
       n.pending.get();
       std::swap(cond_, next_cond_);
       scheduler_.adopt_snapshot(next_snapshot_);
@@ -282,9 +284,15 @@ void Simulator::refresh_conditions() {
     // filters to change before then, the first decision of the snapshot would redo it).
     const scheduler::DecisionInput next{&next_cond_, &state_, n.tel,           n.pending_t,
                                         n.end,       true,    snapshot_id_ + 1};
-    n.pending = std::async(std::launch::async, [this, fw, cl, next, airmass_limit] {
+    // When this core is already waiting for the conditions, the scheduler's part is left to it (the first
+    // decision of the snapshot computes the same): this core is the busier one.
+    n.waiting->store(false, std::memory_order_relaxed);
+    n.pending = std::async(std::launch::async, [this, fw, cl, next, airmass_limit, waiting = n.waiting] {
       m_.conditions.compute(next.mjd, fw, cl, next_cond_, airmass_limit);
-      scheduler_.prepare_snapshot(next, next_snapshot_);
+      if (waiting->load(std::memory_order_relaxed))
+        next_snapshot_.id = 0;
+      else
+        scheduler_.prepare_snapshot(next, next_snapshot_);
     });
   }
 }

@@ -4,6 +4,7 @@
 // closed or nothing is feasible. Every random input is a function of (seed, time), so a night depends only on
 // the feature state it starts with: the state is rebuilt from a database's visits to resume a run.
 #include <array>
+#include <atomic>
 #include <climits>
 #include <cmath>
 #include <cstdint>
@@ -138,6 +139,8 @@ class Simulator {
     observatory::TelescopeState tel;
     bool have_cond = false, any_open = false;
     std::future<void> pending;
+    // Set while this thread waits for pending (shared: the task may outlive a Night moved from).
+    std::shared_ptr<std::atomic<bool>> waiting = std::make_shared<std::atomic<bool>>(false);
     double pending_t = NAN;
     double prev_ra = NAN, prev_dec = NAN;
     double rot_target_rad = 0.0;  // the rotator angle the slews go to (rotator dithers)
