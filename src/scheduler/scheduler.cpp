@@ -148,19 +148,28 @@ void Scheduler::set_theta(const std::vector<double>& theta) {
   }
 }
 
+namespace {
+
+// What a decision's context takes from its input (a decision, or a snapshot prepared ahead).
+void set_input(DecisionContext& ctx, const DecisionInput& in) {
+  ctx.cond = in.conditions;
+  ctx.snapshot_id = in.snapshot_id;
+  ctx.state = in.state;
+  ctx.telescope = in.telescope;
+  ctx.mjd = in.mjd;
+  ctx.night_end_mjd = in.night_end_mjd;
+  ctx.dome_open = in.dome_open;
+}
+
+}  // namespace
+
 void Scheduler::prepare(const DecisionInput& in) {
   if (in.conditions == nullptr || in.state == nullptr)
     throw Error("scheduler: decision without conditions or state");
   const int n = model_.grid->size();
   if (in.conditions->size() != n || in.state->num_cells() != n)
     throw Error("scheduler: conditions or feature state do not match the grid");
-  ctx_.cond = in.conditions;
-  ctx_.snapshot_id = in.snapshot_id;
-  ctx_.state = in.state;
-  ctx_.telescope = in.telescope;
-  ctx_.mjd = in.mjd;
-  ctx_.night_end_mjd = in.night_end_mjd;
-  ctx_.dome_open = in.dome_open;
+  set_input(ctx_, in);
   ctx_.time_to_set_min.resize(n);
   ctx_.since_last_tonight_min.resize(n);
   // Written by compute_slews() for the cells that reach the slew stage, and read only for those: no reset.
@@ -465,17 +474,14 @@ void Scheduler::snapshot_constraints(DecisionContext& ctx, AliveCells& alive,
 
 void Scheduler::prepare_snapshot(const DecisionInput& in, SnapshotCache& out) {
   out.id = 0;  // nothing to adopt unless completed
-  if (in.snapshot_id == 0 || in.conditions == nullptr || in.state == nullptr) return;
+  const int n = model_.grid->size();
+  if (in.snapshot_id == 0 || in.conditions == nullptr || in.state == nullptr || in.conditions->size() != n ||
+      in.state->num_cells() != n)
+    return;  // nothing prepared: the decisions of that snapshot compute it (and say what is wrong)
   DecisionContext ctx;
   ctx.model = &model_;
-  ctx.cond = in.conditions;
-  ctx.state = in.state;
-  ctx.telescope = in.telescope;
-  ctx.mjd = in.mjd;
-  ctx.night_end_mjd = in.night_end_mjd;
-  ctx.dome_open = in.dome_open;
-  ctx.snapshot_id = in.snapshot_id;
-  ctx.set_num_cells(model_.grid->size());
+  ctx.set_num_cells(n);
+  set_input(ctx, in);
   for (const auto& bf : bfs_) bf->prepare_snapshot(ctx);
   if (snapshot_prefix_ == 0) return;
   AliveCells alive;

@@ -263,7 +263,7 @@ void Simulator::refresh_conditions() {
   } else {
     if (n.pending.valid() && n.pending_t == tk) {
       // Waiting for it: the scheduler's part, if not begun, is left to the first decision here.
-      n.waiting->store(true, std::memory_order_relaxed);
+      waiting_for_next_.store(true, std::memory_order_relaxed);
       n.pending.get();
       std::swap(cond_, next_cond_);
       scheduler_.adopt_snapshot(next_snapshot_);
@@ -286,10 +286,10 @@ void Simulator::refresh_conditions() {
                                         n.end,       true,    snapshot_id_ + 1};
     // When this core is already waiting for the conditions, the scheduler's part is left to it (the first
     // decision of the snapshot computes the same): this core is the busier one.
-    n.waiting->store(false, std::memory_order_relaxed);
-    n.pending = std::async(std::launch::async, [this, fw, cl, next, airmass_limit, waiting = n.waiting] {
+    waiting_for_next_.store(false, std::memory_order_relaxed);
+    n.pending = std::async(std::launch::async, [this, fw, cl, next, airmass_limit] {
       m_.conditions.compute(next.mjd, fw, cl, next_cond_, airmass_limit);
-      if (waiting->load(std::memory_order_relaxed))
+      if (waiting_for_next_.load(std::memory_order_relaxed))
         next_snapshot_.id = 0;
       else
         scheduler_.prepare_snapshot(next, next_snapshot_);

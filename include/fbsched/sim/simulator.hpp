@@ -139,8 +139,6 @@ class Simulator {
     observatory::TelescopeState tel;
     bool have_cond = false, any_open = false;
     std::future<void> pending;
-    // Set while this thread waits for pending (shared: the task may outlive a Night moved from).
-    std::shared_ptr<std::atomic<bool>> waiting = std::make_shared<std::atomic<bool>>(false);
     double pending_t = NAN;
     double prev_ra = NAN, prev_dec = NAN;
     double rot_target_rad = 0.0;  // the rotator angle the slews go to (rotator dithers)
@@ -165,8 +163,10 @@ class Simulator {
   scheduler::Scheduler scheduler_;
   scheduler::FeatureState state_;
   sky::Conditions cond_, next_cond_;  // the snapshot in use, and the next one (computed ahead)
-  // The next snapshot's constraints that depend only on it, computed ahead with its conditions.
+  // The next snapshot's constraints that depend only on it, computed ahead with its conditions, unless this
+  // thread is already waiting for them (set while it waits for night_.pending).
   scheduler::Scheduler::SnapshotCache next_snapshot_;
+  std::atomic<bool> waiting_for_next_{false};
   std::uint64_t snapshot_id_ = 0;        // changes with cond_ (the scheduler reuses per-snapshot work)
   const sky::Conditions* cur_ = &cond_;  // the snapshot in use (cond_ or a cached one)
   std::shared_ptr<ConditionsCache> cache_;
