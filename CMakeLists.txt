@@ -138,9 +138,10 @@ if(FBSCHED_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-# The per-time-step kernels: no errno from math functions so sqrt and friends inline and vectorise.
+# The per-time-step kernels: no errno from math functions so sqrt and friends inline and vectorise; the sky
+# brightness kernel also has an AVX2 clone, and no FMA contraction keeps both clones' bits the same.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/sky/brightness.cpp ${CMAKE_SOURCE_DIR}/src/sky/conditions.cpp
-                            PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
+                            PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math;-fopenmp-simd;-ffp-contract=off")
 # The slew kernel also has an AVX2 clone; no FMA contraction so that it and the scalar path agree bit for bit.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/observatory/observatory.cpp PROPERTIES COMPILE_OPTIONS
                             "-O3;-fno-math-errno;-fno-trapping-math;-fopenmp-simd;-ffp-contract=off")

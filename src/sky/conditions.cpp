@@ -59,7 +59,11 @@ void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditio
   apply_weather(sky, fwhm500, cloud, out);
 }
 
-void ConditionsModel::compute_sky(double mjd, SkySnapshot& out, float airmass_limit) const {
+// The per-cell loops (positions, hour angles, Moon distances; three atan2s a cell) are the conditions core's
+// busiest kernel: compiled for AVX2 as well as the baseline and chosen at run time (issue 29). No FMA
+// contraction in this file (CMakeLists.txt), so both clones give the same bits.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void ConditionsModel::compute_sky(
+    double mjd, SkySnapshot& out, float airmass_limit) const {
   const int n = grid_->size();
   out.mjd = mjd;
   out.frame = astro::make_frame(params_.site, mjd, params_.dut1_s);
@@ -163,8 +167,8 @@ void ConditionsModel::compute_sky(double mjd, SkySnapshot& out, float airmass_li
       mag_ptr, &ratio_ptr);
 }
 
-void ConditionsModel::apply_weather(const SkySnapshot& sky, double fwhm500, double cloud,
-                                    Conditions& out) const {
+__attribute__((target_clones("avx512f", "avx2", "default"))) void ConditionsModel::apply_weather(
+    const SkySnapshot& sky, double fwhm500, double cloud, Conditions& out) const {
   const int n = static_cast<int>(sky.alt_rad.size());
   out.mjd = sky.mjd;
   out.frame = sky.frame;
