@@ -49,6 +49,7 @@ void run_simulate(const GlobalOptions& global, const SimArgs& a) {
   ro.seed = a.seed;
   ro.explain_top_k = a.explain;
   if (a.start) ro.start_mjd = astro::parse_time_mjd(*a.start);
+  ro.background_store = true;  // the database written on the second core while the next night runs
   if (const std::string e = ro.validate("--"); !e.empty()) throw Error(e);
   if (a.out.empty()) throw Error("--out is required");
   if (a.adjust && !a.resume) throw Error("--adjust needs --resume");

@@ -76,7 +76,14 @@ const NightResult& SurveyRun::step() {
 void SurveyRun::store(const NightResult& r) {
   if (r.row.night != next_)
     throw Error(fmt::format("night {} stored where night {} is next", r.row.night, next_));
-  if (store_) store_->write_night(r);
+  if (store_ && o_.background_store) {
+    settle();  // one night in flight: the nights go in in order, and a failed one stops the next
+    written_ = std::make_unique<NightResult>(r);
+    writing_ = std::async(std::launch::async,
+                          [store = store_.get(), night = written_.get()] { store->write_night(*night); });
+  } else if (store_) {
+    store_->write_night(r);
+  }
   if (o_.keep_records) {
     kept_visits_.insert(kept_visits_.end(), r.visits.begin(), r.visits.end());
     kept_nights_.push_back(r.row);
@@ -100,18 +107,31 @@ void SurveyRun::run(const std::function<void(const RunProgress&)>& progress) {
   finish();
 }
 
+void SurveyRun::settle() const {
+  if (writing_.valid()) writing_.get();
+}
+
 void SurveyRun::finish() {
   if (finished_) return;
+  settle();
   if (store_) store_->finish();
   finished_ = true;
 }
 
+void SurveyRun::release_store() {
+  // The night being written goes in first; its error, if any, is the caller's.
+  settle();
+  store_.reset();
+}
+
 std::vector<VisitRow> SurveyRun::visits() const {
+  settle();
   if (store_ && (first_ > 0 || !o_.keep_records)) return store_->stored_visits();
   return kept_visits_;
 }
 
 std::vector<NightRow> SurveyRun::night_rows() const {
+  settle();
   if (store_ && (first_ > 0 || !o_.keep_records)) return store_->stored_nights();
   return kept_nights_;
 }
@@ -123,6 +143,7 @@ Summary SurveyRun::summary() const {
 TooEventRow SurveyRun::add_too_event(scheduler::TooEvent event, const std::string& definition) {
   const int k = sim_->add_too_event(std::move(event));
   TooEventRow row = sim_->too_event_row(k, definition);
+  settle();
   if (store_) store_->write_too_events({row});
   return row;
 }

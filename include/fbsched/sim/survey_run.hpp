@@ -5,6 +5,7 @@
 // of ceres' Solver::Options / Summary: RunOptions validates itself, the Summary comes back at the end.
 #include <cstdint>
 #include <functional>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -44,6 +45,10 @@ struct RunOptions {
   // The survey has no set length (the next-visit service, which stores what the telescope reports): nights is
   // an upper bound, not a plan, so no memory is set aside for it.
   bool open_ended = false;
+  // Each night written on another thread while the next one is simulated, one night at a time and in order
+  // (issue 29: the simulate command). A write's error surfaces at the next night's store or at finish(), and
+  // the store still holds every night before it, each whole; every access to the store waits for the write.
+  bool background_store = false;
 
   // "" when valid, else the problem in one line (arguments named by `prefix`, "--" for the command line).
   std::string validate(const std::string& prefix = "") const;
@@ -85,7 +90,7 @@ class SurveyRun {
   void finish();
   // The store closed and let go (its database's lock with it), finished or not: a database keeps the nights
   // stored so far (resumable). The run can still summarise what it kept.
-  void release_store() { store_.reset(); }
+  void release_store();
 
   // The whole survey's summary (a resumed run's earlier nights included).
   Summary summary() const;
@@ -94,7 +99,11 @@ class SurveyRun {
   std::vector<NightRow> night_rows() const;
 
   Simulator& simulator() { return *sim_; }
-  SurveyStore* store() { return store_.get(); }
+  // The store, its night being written (background_store) finished first.
+  SurveyStore* store() {
+    settle();
+    return store_.get();
+  }
   std::int64_t decisions() const { return decisions_; }
   double decide_s() const { return decide_s_; }
   std::int64_t visits_this_run() const { return visits_; }
@@ -117,6 +126,11 @@ class SurveyRun {
   std::unique_ptr<SummaryBuilder> tally_;
   std::int64_t decisions_ = 0, visits_ = 0;
   double decide_s_ = 0.0;
+  // The night being written on the other thread (background_store), and its copy.
+  mutable std::future<void> writing_;
+  std::unique_ptr<NightResult> written_;
+  // Waits for that write; rethrows its error.
+  void settle() const;
 };
 
 }  // namespace fbsched::sim
