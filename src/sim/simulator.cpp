@@ -187,7 +187,18 @@ bool Simulator::begin_night(int night, double stop_mjd) {
   night_ = Night{};
   night_.active = true;
   NightResult& r = night_.r;
+  if (night_ahead_.valid()) night_ahead_.get();
   const astro::NightTimes nt = night_times(night);
+  if (params_.prefetch && !cache_ && !sky_cache_) {
+    // Tomorrow's almanac (a day of ephemerides, ~3 ms) on the second core. A failure is kept by the cache
+    // and reported when that night is asked for, as it would be without this.
+    night_ahead_ = std::async(std::launch::async, [this, night] {
+      try {
+        (void)night_times(night + 1);
+      } catch (...) {
+      }
+    });
+  }
   const double start = nt.evening_night_mjd, end = std::min(nt.morning_night_mjd, stop_mjd);
   r.row.night = night;
   r.row.start_mjd = start;

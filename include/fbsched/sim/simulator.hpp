@@ -68,7 +68,10 @@ class Simulator {
   void use_sky_cache(std::shared_ptr<SkyCache> cache) { sky_cache_ = std::move(cache); }
   // The almanac's nights (sunset, twilights, sunrise by night index), shared by simulations of the same site
   // and start: an ensemble's realisations compute each night once (issue 29) instead of once each.
-  void use_night_cache(std::shared_ptr<NightCache> cache) { nights_ = std::move(cache); }
+  void use_night_cache(std::shared_ptr<NightCache> cache) {
+    if (night_ahead_.valid()) night_ahead_.wait();  // a night computed ahead into the cache it replaces
+    nights_ = std::move(cache);
+  }
   // Called after every visit, before the next decision (training updates theta here).
   using VisitHook = std::function<void(const scheduler::Decision&, const sim::VisitRow&)>;
   void on_visit(VisitHook hook) { hook_ = std::move(hook); }
@@ -180,6 +183,9 @@ class Simulator {
   // The almanac's nights by index, computed once (shared with the other simulations of an ensemble).
   std::shared_ptr<NightCache> nights_ = std::make_shared<NightCache>();
   friend class Operations;  // the operations side (operations.hpp) decides on this state
+  // The next night's almanac, computed on the second core while this night runs (a single simulation); last,
+  // so that it is joined before the almanac and the cache it writes go.
+  std::future<void> night_ahead_;
 };
 
 // The explanation row of a decision, for visit visit_id (one conversion for the simulator and the service):
