@@ -595,10 +595,27 @@ std::size_t Scheduler::evaluate_policy() {
     const float t = theta_[k];
     for (std::size_t i = 0; i < m; ++i) cost_[i] += t * phi[i];
   }
-  // argmin, ties to the lowest pair index (band-major): deterministic.
+  return first_argmin(cost_.data(), m);
+}
+
+std::size_t first_argmin(const float* cost, std::size_t m) {
+  // The first index of the lowest cost (ties to the lowest pair index, band-major: deterministic), as the
+  // scan "best = i if cost[i] < cost[best]" finds it: NaN costs are never chosen unless the first one is
+  // NaN, which then stays chosen. In two passes, so that the first vectorises: the lowest value, in 8
+  // running minima (a select per lane, no reduction across lanes inside the loop), then its first index.
+  if (m == 0 || std::isnan(cost[0])) return 0;
+  constexpr std::size_t kLanes = 8;
+  float lane[kLanes];
+  for (float& v : lane) v = cost[0];
+  std::size_t i = 0;
+  for (; i + kLanes <= m; i += kLanes)
+    for (std::size_t l = 0; l < kLanes; ++l) lane[l] = cost[i + l] < lane[l] ? cost[i + l] : lane[l];
+  float low = lane[0];
+  for (std::size_t l = 1; l < kLanes; ++l) low = lane[l] < low ? lane[l] : low;
+  for (; i < m; ++i) low = cost[i] < low ? cost[i] : low;
+  // -0 and +0 are equal here as in the scan, which keeps the first of either.
   std::size_t best = 0;
-  for (std::size_t i = 1; i < m; ++i)
-    if (cost_[i] < cost_[best]) best = i;
+  while (!(cost[best] == low)) ++best;
   return best;
 }
 

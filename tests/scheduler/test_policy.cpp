@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
 
 #include "fbsched/io/survey_model.hpp"
 #include "fixture.hpp"
@@ -494,6 +498,34 @@ TEST(Policy, ConditionsRefilledInPlaceAreNeverStale) {
   EXPECT_EQ(a.cell, b.cell);
   EXPECT_EQ(a.band, b.band);
   EXPECT_EQ(a.explanation.chosen.phi, b.explanation.chosen.phi);
+}
+
+// The argmin's two-pass form (issue 29) against the scan it replaces, over random costs with many ties (a
+// few distinct values), signed zeros, NaNs (first or not) and infinities, at every length around its 8 lanes.
+TEST(Policy, TheArgminIsTheFirstStrictlyLowestAsTheScanFindsIt) {
+  auto scan = [](const std::vector<float>& c) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < c.size(); ++i)
+      if (c[i] < c[best]) best = i;
+    return best;
+  };
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const std::vector<float> values = {0.0f, -0.0f, 1.0f, -1.0f, 2.5f, -2.5f, nan, inf, -inf, 1e-30f};
+  std::mt19937 rng(29);
+  int with_nan_first = 0, ties = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const std::size_t m = 1 + rng() % 40;
+    const int distinct = 1 + static_cast<int>(rng() % values.size());
+    std::vector<float> c(m);
+    for (float& v : c) v = values[rng() % distinct];
+    const std::size_t want = scan(c), got = fbsched::scheduler::first_argmin(c.data(), m);
+    ASSERT_EQ(got, want) << "trial " << trial << " m " << m;
+    with_nan_first += std::isnan(c[0]);
+    ties += std::count(c.begin(), c.end(), c[want]) > 1;
+  }
+  EXPECT_GT(with_nan_first, 100);  // the cases that matter were drawn
+  EXPECT_GT(ties, 1000);
+  EXPECT_EQ(fbsched::scheduler::first_argmin(nullptr, 0), 0u);
 }
 
 }  // namespace

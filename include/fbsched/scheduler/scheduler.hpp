@@ -71,6 +71,10 @@ std::array<double, sky::kNumBands> reference_m5(const sky::ConditionsParams& par
 // The pointings (cells) that cover a target of opportunity's disc: the fewest a greedy set cover finds.
 std::vector<int> too_tiles_for(const sky::SkyGrid& grid, const TooEvent& event, double fov_radius_deg);
 
+// The policy's argmin over m costs: the first index of the lowest (NaN never chosen, unless cost[0] is NaN:
+// then 0), as a scan keeping the first strictly lower one finds it; 0 for none.
+std::size_t first_argmin(const float* cost, std::size_t m);
+
 class Scheduler {
  public:
   // grid, footprint and observatory must outlive the scheduler. seed drives the dithering.
