@@ -3,6 +3,7 @@
 // fails stops the run with its own error and leaves every earlier night in the store.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -27,10 +28,13 @@ struct Written {
 
 class RecordingStore final : public SurveyStore {
  public:
-  RecordingStore(std::shared_ptr<Written> out, int fail_at) : out_(std::move(out)), fail_at_(fail_at) {}
+  RecordingStore(std::shared_ptr<Written> out, int fail_at, int write_ms = 0)
+      : out_(std::move(out)), fail_at_(fail_at), write_ms_(write_ms) {}
   int first_night() const override { return 0; }
   void write_night(const NightResult& r) override {
     if (r.row.night == fail_at_) throw Error("disk full");
+    std::this_thread::sleep_for(std::chrono::milliseconds(write_ms_));
+    EXPECT_GT(r.visits.size(), 0u);  // the night's copy is still alive while it is written
     std::lock_guard lock(out_->mutex);
     out_->nights.push_back(r.row);
     out_->visits.push_back(r.visits);
@@ -46,7 +50,7 @@ class RecordingStore final : public SurveyStore {
 
  private:
   std::shared_ptr<Written> out_;
-  int fail_at_;
+  int fail_at_, write_ms_;
 };
 
 std::shared_ptr<Written> run_survey(bool background, int nights, int fail_at, std::string* error = nullptr) {
@@ -104,6 +108,24 @@ TEST(BackgroundStore, AFailedWriteStopsTheRunAndKeepsTheNightsBeforeIt) {
   const auto v = run_survey(false, 8, 2, &inline_error);
   EXPECT_EQ(inline_error, "disk full");
   EXPECT_EQ(v->nights.size(), 2u);
+}
+
+// A run let go while its night is still being written waits for the write, which reads the run's copy of
+// the night to the end (under the sanitizers, a copy freed first is an error).
+TEST(BackgroundStore, ARunLetGoWhileANightIsWrittenWaitsForTheWrite) {
+  auto model = io::SurveyModel::build(io::Config());
+  auto written = std::make_shared<Written>();
+  RunOptions ro;
+  ro.nights = 3;
+  ro.background_store = true;
+  {
+    SurveyRun run(*model, io::sim_params_from(model->config), ro,
+                  [&](Simulator&) { return std::make_unique<RecordingStore>(written, -1, 300); });
+    run.step();  // night 0 goes to the other thread, which takes 300 ms over it
+  }
+  ASSERT_EQ(written->nights.size(), 1u);
+  EXPECT_EQ(written->nights[0].night, 0);
+  EXPECT_GT(written->visits[0].size(), 0u);
 }
 
 }  // namespace

@@ -126,9 +126,10 @@ class SurveyRun {
   std::unique_ptr<SummaryBuilder> tally_;
   std::int64_t decisions_ = 0, visits_ = 0;
   double decide_s_ = 0.0;
-  // The night being written on the other thread (background_store), and its copy.
-  mutable std::future<void> writing_;
+  // The night being written on the other thread (background_store): its copy, and the write, which is
+  // declared after the copy so that it is joined (its future's destructor waits) before the copy goes.
   std::unique_ptr<NightResult> written_;
+  mutable std::future<void> writing_;
   // Waits for that write; rethrows its error.
   void settle() const;
 };
