@@ -52,13 +52,6 @@ ConditionsModel::ConditionsModel(const SkyGrid& grid, ConditionsParams params)
   }
 }
 
-void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditions& out,
-                              float airmass_limit) const {
-  thread_local SkySnapshot sky;
-  compute_sky(mjd, sky, airmass_limit);
-  apply_weather(sky, fwhm500, cloud, out);
-}
-
 // The per-cell loops (positions, hour angles, Moon distances; three atan2s a cell) are the conditions core's
 // busiest kernel: compiled for AVX2 as well as the baseline and chosen at run time (issue 29). No FMA
 // contraction in this file (CMakeLists.txt), so both clones give the same bits.
@@ -214,6 +207,14 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void ConditionsMode
       out_m5[sky.idx[i]] = m5[i];
     }
   }
+}
+
+// After the two kernels: clang makes a function multiversioned only before its first use.
+void ConditionsModel::compute(double mjd, double fwhm500, double cloud, Conditions& out,
+                              float airmass_limit) const {
+  thread_local SkySnapshot sky;
+  compute_sky(mjd, sky, airmass_limit);
+  apply_weather(sky, fwhm500, cloud, out);
 }
 
 PointConditions ConditionsModel::at(double mjd, double ra_rad, double dec_rad, double fwhm500,
