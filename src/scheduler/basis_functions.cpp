@@ -43,11 +43,13 @@ class Revisit final : public BasisFunction {
   std::string name() const override { return "revisit"; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
     const SchedulerModel& m = *ctx.model;
+    const std::uint8_t* tonight = ctx.state->cell_visits_tonight().data();
     for (std::size_t i = 0; i < pairs.size(); ++i) {
       const int c = ctx.cell_of(pairs[i]);
-      const int n = ctx.state->cell_visits_tonight(c);
-      const RegionRules* rules = m.rules(c);
-      if (rules != nullptr && rules->pairs && n == 1) {
+      const int n = tonight[c];
+      // The region's rules only for a cell visited once tonight (most are not: no lookup for them).
+      const RegionRules* rules = n == 1 ? m.rules(c) : nullptr;
+      if (rules != nullptr && rules->pairs) {
         const float f3 = ctx.since_last_tonight_min[c];
         const float phi_pair = f3 < 0.5f * w2_min_ ? std::exp(-f3 / w2_min_) : 0.0f;
         out[i] = ctx.time_to_set_min[c] > w2_min_ ? phi_pair : 0.0f;

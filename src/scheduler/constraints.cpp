@@ -151,9 +151,12 @@ class NightCap final : public Constraint {
   std::string name() const override { return "night_cap"; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     const SchedulerModel& m = *ctx.model;
+    // Caps are at least 1: a cell not visited tonight needs no look-up of its region's rules.
     exclude_cells(ctx, code, ex, [&](int c) {
+      const int n = ctx.state->cell_visits_tonight(c);
+      if (n == 0) return false;
       const RegionRules* r = m.rules(c);
-      return r != nullptr && ctx.state->cell_visits_tonight(c) >= r->nightly_cap;
+      return r != nullptr && n >= r->nightly_cap;
     });
   }
   std::string describe(const DecisionContext&) const override {
@@ -230,10 +233,11 @@ class FirstVisitWindow final : public Constraint {
   std::string name() const override { return "first_visit_window"; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     const SchedulerModel& m = *ctx.model;
+    // The time left first: most cells have it, and need no look-up of their region's rules.
     exclude_cells(ctx, code, ex, [&](int c) {
+      if (ctx.time_to_set_min[c] > need_min_ || ctx.state->cell_visits_tonight(c) != 0) return false;
       const RegionRules* r = m.rules(c);
-      return r != nullptr && r->pairs && ctx.state->cell_visits_tonight(c) == 0 &&
-             !(ctx.time_to_set_min[c] > need_min_);
+      return r != nullptr && r->pairs;
     });
   }
   std::string describe(const DecisionContext&) const override {
@@ -253,8 +257,9 @@ class PairWindow final : public Constraint {
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     const SchedulerModel& m = *ctx.model;
     exclude_cells(ctx, code, ex, [&](int c) {
+      if (ctx.state->cell_visits_tonight(c) == 0) return false;  // most cells: no look-up of the rules
       const RegionRules* r = m.rules(c);
-      if (r == nullptr || !r->pairs || ctx.state->cell_visits_tonight(c) == 0) return false;
+      if (r == nullptr || !r->pairs) return false;
       const float dt = ctx.since_last_tonight_min[c];
       return !(dt >= w1_ && dt <= w2_);
     });
@@ -275,9 +280,9 @@ class PairNoUY final : public Constraint {
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     const SchedulerModel& m = *ctx.model;
     exclude_pairs(ctx, code, ex, [&](int c, int b) {
-      if (b != kU && b != kY) return false;
+      if ((b != kU && b != kY) || ctx.state->cell_visits_tonight(c) == 0) return false;
       const RegionRules* r = m.rules(c);
-      return r != nullptr && r->no_uy_second_visit && ctx.state->cell_visits_tonight(c) > 0;
+      return r != nullptr && r->no_uy_second_visit;
     });
   }
   std::string describe(const DecisionContext&) const override { return "u or y for a second visit"; }

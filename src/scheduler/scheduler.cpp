@@ -528,8 +528,9 @@ bool Scheduler::track_pair(const DecisionInput& in) {
   const float window_start = static_cast<float>(model_.params.w1_min);
   for (int p : pairs_) {
     const int c = ctx_.cell_of(p);
+    if (st.cell_visits_tonight(c) != 1) continue;  // most pairs: no look-up of the region's rules
     const RegionRules* r = model_.rules(c);
-    if (r == nullptr || !r->pairs || st.cell_visits_tonight(c) != 1) continue;
+    if (r == nullptr || !r->pairs) continue;
     const float age = ctx_.since_last_tonight_min[c];
     const bool in_beam = colour && ctx_.band_of(p) == beam;
     if (age < gap && !(run_on && in_beam && age >= window_start)) continue;
