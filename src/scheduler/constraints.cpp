@@ -279,11 +279,16 @@ class PairNoUY final : public Constraint {
   std::string name() const override { return "pair_no_uy"; }
   void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
     const SchedulerModel& m = *ctx.model;
-    exclude_pairs(ctx, code, ex, [&](int c, int b) {
-      if ((b != kU && b != kY) || ctx.state->cell_visits_tonight(c) == 0) return false;
-      const RegionRules* r = m.rules(c);
-      return r != nullptr && r->no_uy_second_visit;
-    });
+    // Only the u and y pairs can be excluded: the other four bands are not looked at.
+    const int n = ctx.num_cells();
+    for (const int b : {kU, kY}) {
+      std::uint8_t* e = ex.data() + static_cast<std::size_t>(b) * n;
+      for (int c : ctx.alive_cells) {
+        if (e[c] != 0 || ctx.state->cell_visits_tonight(c) == 0) continue;
+        const RegionRules* r = m.rules(c);
+        if (r != nullptr && r->no_uy_second_visit) e[c] = code;
+      }
+    }
   }
   std::string describe(const DecisionContext&) const override { return "u or y for a second visit"; }
 };
