@@ -189,7 +189,7 @@ bool Simulator::begin_night(int night, double stop_mjd) {
   NightResult& r = night_.r;
   if (night_ahead_.valid()) night_ahead_.get();
   const astro::NightTimes nt = night_times(night);
-  if (params_.prefetch && !cache_ && !sky_cache_) {
+  if (prefetching()) {
     // Tomorrow's almanac (a day of ephemerides, ~3 ms) on the second core. A failure is kept by the cache
     // and reported when that night is asked for, as it would be without this.
     night_ahead_ = std::async(std::launch::async, [this, night] {
@@ -288,7 +288,7 @@ void Simulator::refresh_conditions() {
   }
   n.have_cond = true;
   n.next_refresh = n.start + static_cast<double>(k + 1) * step;
-  if (!cache_ && !sky_cache_ && params_.prefetch && n.next_refresh < n.end) {
+  if (prefetching() && n.next_refresh < n.end) {
     n.pending_t = n.next_refresh;
     const double fw = weather_.fwhm500_arcsec(n.pending_t), cl = weather_.cloud_fraction(n.pending_t);
     // The scheduler's work on that snapshot alone goes with it, for the telescope as it is now (were the

@@ -151,6 +151,9 @@ class Simulator {
   double draw_rotator_rad(int night, int k) const;
   void outlook_too_events(int night, std::vector<TooEventRow>& rows);
   void refresh_conditions();
+  // Work computed ahead on the second core (the next snapshot, tomorrow's almanac): for a simulation with the
+  // machine to itself, prefetch on and no snapshots shared with others (whose cores are busy with them).
+  bool prefetching() const { return params_.prefetch && !cache_ && !sky_cache_; }
   void wait_for_next();
   sim::VisitRow visit_row(const scheduler::Decision& d, const observatory::Slew& s, double t_start,
                           double visit_s);
