@@ -60,8 +60,13 @@ scheduler:
   # rolling strips' halves became groups of their own): fONv 822 to 834, fOArea 8,824 to 10,171 deg2, the
   # WFD's median co-added depths within 0.02 mag, their variance 0.004-0.009 to 0.010-0.020.
   footprint_measure: visits
-  constraints: [airmass_horizon, clouds, moon_avoidance, loaded_filter, footprint, quality, no_uy, night_cap,
-                not_last_field, first_visit_window, pair_window, pair_no_uy, pair_bands, mount_limits]
+  # rubin's blob surveys mask the sky above 76 deg and what will pass it within 2 pair_time + pair_pad = 71 min
+  # (generate_blobs max_alt 76, AltAzShadowMaskBasisFunction; the defaults' zenith_shadow keys): a pair's
+  # seconds, taken oldest first, otherwise cross the zenith, where a few degrees on the sky are a long swing
+  # of the azimuth and the dome (ten years, before this: open-shutter fraction 0.695, fOArea 10,107 deg2,
+  # fONv 834, the strips' r spread 0.021; after: 0.701, 11,288 deg2, 843, 0.018; WFD r 26.86 to 26.84).
+  constraints: [airmass_horizon, clouds, moon_avoidance, zenith_shadow, loaded_filter, footprint, quality, no_uy,
+                night_cap, not_last_field, first_visit_window, pair_window, pair_no_uy, pair_bands, mount_limits]
   # rubin's blobs (example/lsst_surveys.py generate_blobs): band1s u u g r i z y, band2s g r r i z y y; every
   # pair the same weight (each blob survey has the same basis-function weights there).
   pairs:

@@ -346,6 +346,12 @@ scheduler:
   moon_avoidance_deg: 30.0
   # Constraint 4: m5 at most this much shallower than the band's reference m5 (zenith, dark, median seeing).
   quality_margin_mag: 1.5
+  # Constraint zenith_shadow (not in the list above; config/baseline.yaml uses it): no cell above alt_max_deg
+  # now or within the next `minutes`, rubin's zenith mask for its blob surveys (example/lsst_surveys.py
+  # generate_blobs: max_alt 76 deg; AltAzShadowMaskBasisFunction with shadow_minutes = 2 pair_time + pair_pad
+  # = 2 x 33 + 5 = 71 min), so that neither a first visit nor its second is taken near the zenith, where a
+  # short move on the sky is a long swing of the azimuth and the dome.
+  zenith_shadow: {alt_max_deg: 76.0, minutes: 71.0}
   # Per-region rules (REFERENCE.md section 8): nightly caps 3 in WFD and NES, 1 in GP and SCP; pairs in WFD and
   # NES; no u/y second visits in WFD; no u/y in NES. Optional, min_gap_nights (with the constraint night_gap):
   # a cell's next night of visits at least this many nights after its last (left out: any night).

@@ -753,6 +753,9 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
   p.airmass_max = s.number("airmass_max", 1.0, 10.0);
   p.moon_avoidance_deg = s.number("moon_avoidance_deg", 0.0, 180.0);
   p.quality_margin_mag = s.number("quality_margin_mag", 0.0, 20.0);
+  const ConfigView zs = s["zenith_shadow"];
+  p.zenith_alt_max_deg = zs.number("alt_max_deg", 0.0, 90.0);
+  p.zenith_shadow_min = zs.number("minutes", 0.0, 720.0);
   const sky::FootprintSpec fp = footprint_from(c);
   for (const ConfigView& r : s.items("regions")) {
     scheduler::RegionRules rules;

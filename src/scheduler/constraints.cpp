@@ -136,6 +136,52 @@ class AirmassHorizon final : public Constraint {
   float x_max_;
 };
 
+// rubin's zenith mask for its blob surveys (example/lsst_surveys.py generate_blobs: max_alt 76 deg, with an
+// AltAzShadowMaskBasisFunction of shadow_minutes = 2 pair_time + pair_pad): a cell above the altitude now or
+// at any time in the next shadow minutes is excluded. Over an hour-angle interval [h, h + dh] the altitude
+// peaks at transit (h = 0) if the interval holds it, else at the end nearer it: sin alt = A + B cos h with
+// A = sin(lat) sin(dec), B = cos(lat) cos(dec). Cells whose transit stays below the altitude never are.
+class ZenithShadow final : public Constraint {
+ public:
+  explicit ZenithShadow(const SchedulerModel& m)
+      : sin_alt_max_(static_cast<float>(std::sin(astro::deg2rad(m.params.zenith_alt_max_deg)))),
+        dh_rad_(
+            static_cast<float>(m.params.zenith_shadow_min * 60.0 / astro::kSiderealDay_s * astro::kTwoPi)),
+        alt_max_deg_(m.params.zenith_alt_max_deg),
+        minutes_(m.params.zenith_shadow_min) {
+    const int n = m.grid->size();
+    a_.resize(n);
+    b_.resize(n);
+    const double phi = m.latitude_rad;
+    for (int c = 0; c < n; ++c) {
+      const double dec = m.grid->dec_rad(c);
+      a_[c] = static_cast<float>(std::sin(phi) * std::sin(dec));
+      b_[c] = static_cast<float>(std::cos(phi) * std::cos(dec));
+    }
+  }
+  std::string name() const override { return "zenith_shadow"; }
+  bool snapshot_only() const override { return true; }
+  void apply(const DecisionContext& ctx, std::uint8_t code, std::vector<std::uint8_t>& ex) const override {
+    const float* ha = ctx.cond->ha_rad.data();
+    exclude_cells(ctx, code, ex, [&](int c) {
+      if (!(a_[c] + b_[c] > sin_alt_max_)) return false;  // never that high
+      const float h0 = ha[c], h1 = h0 + dh_rad_;
+      const float h = h0 >= 0.0f ? h0 : (h1 >= 0.0f ? 0.0f : h1);
+      return a_[c] + b_[c] * std::cos(h) > sin_alt_max_;
+    });
+  }
+  std::string describe(const DecisionContext&) const override {
+    return fmt::format("above {:g} deg altitude now or within {:g} min (zenith shadow)", alt_max_deg_,
+                       minutes_);
+  }
+
+ private:
+  float sin_alt_max_;
+  float dh_rad_;
+  double alt_max_deg_, minutes_;
+  std::vector<float> a_, b_;
+};
+
 // Table 4 (2): not temporarily masked, here by the Moon (its centre closer than the avoidance radius while it
 // is up); clouds close the dome instead (constraint "clouds").
 class MoonAvoidance final : public Constraint {
@@ -389,6 +435,7 @@ void register_builtin_constraints() {
   register_constraint("footprint", factory<Footprint>());
   register_constraint("airmass_horizon", factory<AirmassHorizon>());
   register_constraint("moon_avoidance", factory<MoonAvoidance>());
+  register_constraint("zenith_shadow", factory<ZenithShadow>());
   register_constraint("night_cap", factory<NightCap>());
   register_constraint("quality", factory<QualityThreshold>());
   register_constraint("not_last_field", factory<NotLastField>());

@@ -66,6 +66,8 @@ const std::vector<Case> kCases = {
   {"unknown_constraint", {{"c.yaml", "scheduler: {constraints: [nope]}\n"}}, nullptr, "--config {dir}/c.yaml config", "scheduler.constraints.*unknown name 'nope'"},
   {"zero_axis_speed", {{"c.yaml", "observatory: {altitude_axis: {speed_deg_s: 0, accel_deg_s2: 3.5, jerk_deg_s3: 14.0}}\n"}}, nullptr, "--config {dir}/c.yaml config", "altitude_axis.speed_deg_s.*out of range"},
   {"reversed_pair_window", {{"c.yaml", "scheduler: {pair_window_min: [60, 15]}\n"}}, nullptr, "--config {dir}/c.yaml config", "pair_window_min"},
+  {"zenith_shadow_altitude_above_zenith", {{"c.yaml", "scheduler: {zenith_shadow: {alt_max_deg: 91}}\n"}}, nullptr, "--config {dir}/c.yaml config", "zenith_shadow.alt_max_deg"},
+  {"zenith_shadow_negative_minutes", {{"c.yaml", "scheduler: {zenith_shadow: {minutes: -5}}\n"}}, nullptr, "--config {dir}/c.yaml config", "zenith_shadow.minutes"},
   {"empty_filter_list", {{"c.yaml", "observatory: {bright_moon_filters: []}\n"}}, nullptr, "--config {dir}/c.yaml config", "bright_moon_filters.*empty"},
   {"unknown_key_in_free_list", {{"c.yaml", "downtime: {scheduled: [{night: 1, nights: 2, foo: 3}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "downtime.scheduled.*unknown key 'foo'"},
   {"dither_beyond_field_of_view", {{"c.yaml", "scheduler: {dither_radius_deg: 5}\n"}}, nullptr, "--config {dir}/c.yaml config", "dither_radius_deg.*out of range \\[0, 1.75\\]"},

@@ -59,6 +59,37 @@ TEST(Constraints, AirmassHorizonAndMoon) {
   EXPECT_TRUE(has(feasible(f, {"moon_avoidance"}), 3, kR));
 }
 
+// rubin's zenith mask (generate_blobs: max_alt 76, shadow 71 min): the site is at latitude -30.24, so the
+// dec -30 fields pass within 0.25 deg of the zenith; altitudes worked out by hand from
+// sin alt = sin(lat) sin(dec) + cos(lat) cos(dec) cos(h), 71 min being 1.187 h of hour angle.
+TEST(Constraints, ZenithShadowMasksWhatIsOrWillBeNearTheZenith) {
+  Fixture f;
+  f.params.zenith_alt_max_deg = 76.0;
+  f.params.zenith_shadow_min = 71.0;
+  auto ha_h = [&](int c, double hours) { f.cond.ha_rad[c] = static_cast<float>(deg2rad(15.0 * hours)); };
+  ha_h(0, 0.0);   // at transit, alt 89.8: out
+  ha_h(1, 1.0);   // setting at alt 77.0: out
+  ha_h(2, 1.5);   // setting at alt 70.5: in
+  ha_h(3, -2.5);  // rising, alt 72.9 in 71 min: in
+  ha_h(4, 0.0);   // dec -70 transits at alt 50.2: in
+  Decision d;
+  auto s = feasible(f, {"loaded_filter", "zenith_shadow"}, &d);
+  EXPECT_FALSE(has(s, 0, kR));
+  EXPECT_FALSE(has(s, 1, kR));
+  EXPECT_TRUE(has(s, 2, kR));
+  EXPECT_TRUE(has(s, 3, kR));
+  EXPECT_TRUE(has(s, 4, kR));
+  EXPECT_EQ(d.explanation.excluded, (std::vector<int>{8, 10}));  // y everywhere; 2 fields x 5 bands
+  ha_h(3, -1.5);                                                 // rising, alt 85.9 in 71 min: out
+  EXPECT_FALSE(has(feasible(f, {"zenith_shadow"}), 3, kR));
+  f.params.zenith_shadow_min = 0.0;  // no shadow: only what is above 76 deg now
+  s = feasible(f, {"zenith_shadow"});
+  EXPECT_TRUE(has(s, 3, kR));
+  EXPECT_FALSE(has(s, 1, kR));
+  f.params.zenith_alt_max_deg = 78.0;  // 77.0 is under it
+  EXPECT_TRUE(has(feasible(f, {"zenith_shadow"}), 1, kR));
+}
+
 TEST(Constraints, NightCapsGpAndScpTakeOneVisitANight) {
   Fixture f;
   f.visit(4, kR, f.mjd - 0.05);                                          // SCP

@@ -172,6 +172,9 @@ struct SchedulerParams {
   double airmass_max = 1.5;                // the airmass horizon (REFERENCE.md section 2)
   double moon_avoidance_deg = 30.0;
   double quality_margin_mag = 1.5;  // constraint 4: m5 >= best m5 of the band - this
+  // Constraint zenith_shadow: no cell above this altitude now or within the next shadow minutes.
+  double zenith_alt_max_deg = 76.0;
+  double zenith_shadow_min = 71.0;
   std::vector<RegionRules> regions;
   bool pairs_in_all_regions = false;  // the Modified scheduler option (paper section 6)
   bool dither = true;                 // random pointing offsets within the field of view (seeded)
