@@ -25,9 +25,21 @@ class SlewCost final : public BasisFunction {
     for (std::size_t j = 0; j < pairs.size(); ++j)
       cost[j] += theta * (s1_per_s_ * (cell_s[cells[j]] + band_s[bands[j]]));  // slew_s(pair)
   }
+  // The shortest slew to any alive cell (once a decision), plus the band's filter change.
+  void begin_cost(const DecisionContext& ctx) override {
+    const float* cell_s = ctx.cell_slew_s.data();
+    float low = INFINITY;
+    for (int c : ctx.alive_cells) low = cell_s[c] < low ? cell_s[c] : low;
+    shortest_s_ = low;
+  }
+  bool phi_lower_bound(const DecisionContext& ctx, int band, std::span<const int>, float& phi_min) override {
+    phi_min = s1_per_s_ * (shortest_s_ + ctx.band_slew_add_s[band]);
+    return true;
+  }
 
  private:
   float s1_per_s_;
+  float shortest_s_ = 0.0f;
 };
 
 // Phi2 by the cell's visits tonight (all bands): 0.5 if none, 1 if two, 0 otherwise. In regions that take
@@ -62,6 +74,11 @@ class Revisit final : public BasisFunction {
     const std::uint8_t* tonight = ctx.state->cell_visits_tonight().data();
     for (std::size_t j = 0; j < pairs.size(); ++j)
       cost[j] += theta * value(ctx, tonight[cells[j]], cells[j], bands[j]);
+  }
+  // Every value below is at least 0.
+  bool phi_lower_bound(const DecisionContext&, int, std::span<const int>, float& phi_min) override {
+    phi_min = 0.0f;
+    return true;
   }
 
  private:
@@ -104,6 +121,11 @@ class Coverage final : public BasisFunction {
                 float theta, float* cost, float*) override {
     for (std::size_t j = 0; j < pairs.size(); ++j)
       cost[j] += theta * value(ctx, pairs[j], cells[j], bands[j]);
+  }
+  // Co-added flux over a positive weight, or 1: at least 0.
+  bool phi_lower_bound(const DecisionContext&, int, std::span<const int>, float& phi_min) override {
+    phi_min = 0.0f;
+    return true;
   }
   // The maximum of f5 / w, brought up to the state.
   void begin_cost(const DecisionContext& ctx) override {
@@ -172,6 +194,11 @@ class Quality final : public BasisFunction {
                 float* cost, float*) override {
     const float* __restrict q = cur_.phi.data();
     for (std::size_t j = 0; j < pairs.size(); ++j) cost[j] += theta * q[pairs[j]];
+  }
+  // A share of pairs, at least 0.
+  bool phi_lower_bound(const DecisionContext&, int, std::span<const int>, float& phi_min) override {
+    phi_min = 0.0f;
+    return true;
   }
   // The ECDF depends only on the snapshot and the loaded filters: built ahead into a second table.
   void prepare_snapshot(const DecisionContext& next) override {
@@ -274,6 +301,11 @@ class Meridian final : public BasisFunction {
                 float theta, float* cost, float*) override {
     const float* ha = ctx.cond->ha_rad.data();
     for (std::size_t j = 0; j < pairs.size(); ++j) cost[j] += theta * (std::fabs(ha[cells[j]]) * kPerRad);
+  }
+  // |HA| is at least 0.
+  bool phi_lower_bound(const DecisionContext&, int, std::span<const int>, float& phi_min) override {
+    phi_min = 0.0f;
+    return true;
   }
 
  private:

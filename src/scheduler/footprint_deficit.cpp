@@ -12,6 +12,7 @@
 // Both are costs: negative (a reward) when behind the target.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -165,6 +166,19 @@ class FootprintDeficit final : public BasisFunction {
                 float theta, float* cost, float*) override {
     for (std::size_t j = 0; j < pairs.size(); ++j) cost[j] += theta * value(ctx, pairs[j], bands[j]);
   }
+  // Without a pass over the pairs: the band's lowest value over every cell, taken once a night (when the
+  // shares and the visits per flux change), less what the visits since can have lowered it. A visit only
+  // raises n, and the total N lowers each value by share x the rise of N, so the lowest value falls by at
+  // most the band's highest share times that rise (less a float margin).
+  bool phi_lower_bound(const DecisionContext& ctx, int band, std::span<const int>, float& phi_min) override {
+    const FeatureState& st = *ctx.state;
+    if (&st != bound_state_ || st.night_index() != bound_night_ || st.coadd_version() < bound_version_ ||
+        ratio_ != bound_ratio_ || total_ < bound_total_)
+      take_bounds(ctx);
+    const float low = bound_low_[band] - bound_share_[band] * (total_ - bound_total_) * inv_scale_;
+    phi_min = low - 1e-4f * (1.0f + std::fabs(low));
+    return true;
+  }
 
  private:
   // Phi of pair p (in band b), with begin_cost()'s total and visits per flux.
@@ -174,11 +188,38 @@ class FootprintDeficit final : public BasisFunction {
     return (n - tally_.share(p) * total_) * inv_scale_;
   }
 
+  void take_bounds(const DecisionContext& ctx) {
+    const int n = ctx.num_cells();
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      float low = INFINITY, share = 0.0f;
+      for (int p = b * n; p < (b + 1) * n; ++p) {
+        const float v = value(ctx, p, b);
+        low = v < low ? v : low;
+        share = std::max(share, tally_.share(p));
+      }
+      bound_low_[b] = low;
+      bound_share_[b] = share;
+    }
+    bound_state_ = ctx.state;
+    bound_night_ = ctx.state->night_index();
+    bound_version_ = ctx.state->coadd_version();
+    bound_ratio_ = ratio_;
+    bound_total_ = total_;
+  }
+
   FootprintTally tally_;
   float inv_scale_;
   bool by_depth_;
   float total_ = 0.0f;
   std::array<float, sky::kNumBands> ratio_{};
+  // phi_lower_bound's per-band lowest value and highest share, as of the state, night, visits per flux and
+  // total they were taken at.
+  std::array<float, sky::kNumBands> bound_low_{}, bound_share_{};
+  const FeatureState* bound_state_ = nullptr;
+  int bound_night_ = -1;
+  std::uint64_t bound_version_ = 0;
+  std::array<float, sky::kNumBands> bound_ratio_{};
+  float bound_total_ = 0.0f;
 };
 
 // band_deficit: (n(R, b) - share(R, b) N) / (cells(R) scale) for the pair's region R and band b, n(R, b) its
@@ -199,6 +240,14 @@ class BandDeficit final : public BasisFunction {
   void add_cost(const DecisionContext&, std::span<const int> pairs, const int*, const int*, float theta,
                 float* cost, float*) override {
     for (std::size_t j = 0; j < pairs.size(); ++j) cost[j] += theta * value(pairs[j]);
+  }
+  // The lowest value of the band's region-bands, or 0 (outside the footprint): no pass over the pairs.
+  bool phi_lower_bound(const DecisionContext&, int band, std::span<const int>, float& phi_min) override {
+    float low = 0.0f;
+    for (int rb = band; rb < static_cast<int>(value_.size()); rb += sky::kNumBands)
+      low = value_[rb] < low ? value_[rb] : low;
+    phi_min = low;
+    return true;
   }
   void begin_cost(const DecisionContext& ctx) override {
     tally_.update(*ctx.state);

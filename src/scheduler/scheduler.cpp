@@ -595,25 +595,15 @@ std::size_t Scheduler::evaluate_policy() {
   const std::size_t m = pairs_.size(), nb = bfs_.size();
   cost_.assign(m, 0.0f);
   if (fused_ && !keep_phi_) {
-    // Block by block (L1-sized), each pair's cell and band worked out once for every term: the same sums
-    // in the same order as below, without a pass over all the pairs per basis function. Phi itself is
-    // recomputed for the explained candidates only.
+    // Phi itself is recomputed for the explained candidates only.
     phi_.clear();
     for (const auto& bf : bfs_) bf->begin_cost(ctx_);
-    constexpr std::size_t kBlock = 256;
-    std::array<int, kBlock> cells, bands;
-    std::array<float, kBlock> scratch;
-    const int n = ctx_.num_cells();
-    for (std::size_t i0 = 0; i0 < m; i0 += kBlock) {
-      const std::span<const int> block(pairs_.data() + i0, std::min(kBlock, m - i0));
-      for (std::size_t j = 0; j < block.size(); ++j) {
-        bands[j] = ctx_.band_of(block[j]);
-        cells[j] = block[j] - bands[j] * n;
-      }
-      for (std::size_t k = 0; k < nb; ++k)
-        bfs_[k]->add_cost(ctx_, block, cells.data(), bands.data(), theta_[k], cost_.data() + i0,
-                          scratch.data());
-    }
+    // Bands are skipped only when no other candidate is kept and every theta is >= 0 (so that a lower
+    // bound of each Phi bounds the cost).
+    if (model_.params.explain_top_k == 0 &&
+        std::all_of(theta_.begin(), theta_.end(), [](float t) { return t >= 0.0f; }))
+      return fused_pass_by_band();
+    fused_pass(0, m);
     return first_argmin(cost_.data(), m);
   }
   phi_.resize(m * nb);
@@ -622,6 +612,90 @@ std::size_t Scheduler::evaluate_policy() {
     bfs_[k]->evaluate(ctx_, pairs_, phi);
     const float t = theta_[k];
     for (std::size_t i = 0; i < m; ++i) cost_[i] += t * phi[i];
+  }
+  return first_argmin(cost_.data(), m);
+}
+
+// Block by block (L1-sized), each pair's cell and band worked out once for every term: the same sums in
+// the same order as one basis function at a time, without a pass over all the pairs per basis function.
+void Scheduler::fused_pass(std::size_t begin, std::size_t end) {
+  constexpr std::size_t kBlock = 256;
+  std::array<int, kBlock> cells, bands;
+  std::array<float, kBlock> scratch;
+  const int n = ctx_.num_cells();
+  for (std::size_t i0 = begin; i0 < end; i0 += kBlock) {
+    const std::span<const int> block(pairs_.data() + i0, std::min(kBlock, end - i0));
+    for (std::size_t j = 0; j < block.size(); ++j) {
+      bands[j] = ctx_.band_of(block[j]);
+      cells[j] = block[j] - bands[j] * n;
+    }
+    for (std::size_t k = 0; k < bfs_.size(); ++k)
+      bfs_[k]->add_cost(ctx_, block, cells.data(), bands.data(), theta_[k], cost_.data() + i0,
+                        scratch.data());
+  }
+}
+
+// The fused pass band by band (the pairs are band-major): the beam's band first, then each other band in
+// the order of its lower bound, sum_k theta_k min Phi_k over its pairs (every theta_k >= 0), skipped when
+// that bound is above the best cost found so far: none of its pairs could be chosen, and their costs are
+// set to +inf. The bound is summed in the costs' order, float rounding being monotone, and compared with a
+// margin far above the rounding of a fused multiply-add, so the argmin is the one of the full pass, bit for
+// bit. The first pair is always costed (first_argmin keeps a NaN there).
+std::size_t Scheduler::fused_pass_by_band() {
+  const std::size_t m = pairs_.size();
+  const int n = ctx_.num_cells();
+  std::array<std::size_t, sky::kNumBands + 1> start{};
+  {
+    std::size_t i = 0;
+    for (int b = 0; b < sky::kNumBands; ++b) {
+      start[b] = i;
+      while (i < m && pairs_[i] < (b + 1) * n) ++i;
+    }
+    start[sky::kNumBands] = i;
+    if (i != m) {  // not band-major after all: the whole pass
+      fused_pass(0, m);
+      return first_argmin(cost_.data(), m);
+    }
+  }
+  auto range = [&](int b) { return std::span<const int>(pairs_.data() + start[b], start[b + 1] - start[b]); };
+  auto range_min = [&](int b) {
+    float low = INFINITY;
+    for (std::size_t i = start[b]; i < start[b + 1]; ++i) low = cost_[i] < low ? cost_[i] : low;
+    return low;
+  };
+  const int beam = ctx_.telescope.band;
+  float best = INFINITY;
+  if (beam >= 0 && beam < sky::kNumBands && start[beam + 1] > start[beam]) {
+    fused_pass(start[beam], start[beam + 1]);
+    best = range_min(beam);
+  }
+  std::array<std::pair<float, int>, sky::kNumBands> order{};
+  int others = 0;
+  for (int b = 0; b < sky::kNumBands; ++b) {
+    if (b == beam || start[b + 1] == start[b]) continue;
+    float bound = 0.0f;
+    bool bounded = true;
+    for (std::size_t k = 0; k < bfs_.size() && bounded; ++k) {
+      float phi_min = 0.0f;
+      bounded = bfs_[k]->phi_lower_bound(ctx_, b, range(b), phi_min);
+      bound += theta_[k] * phi_min;
+    }
+    order[others++] = {bounded ? bound : -INFINITY, b};
+  }
+  for (int o = 1; o < others; ++o)  // insertion sort of at most five bands by bound, then band
+    for (int q = o; q > 0 && order[q] < order[q - 1]; --q) std::swap(order[q], order[q - 1]);
+  for (int o = 0; o < others; ++o) {
+    const auto [bound, b] = order[o];
+    if (bound > best + 1e-3f * (1.0f + std::fabs(best))) {
+      std::fill(cost_.begin() + static_cast<std::ptrdiff_t>(start[b]),
+                cost_.begin() + static_cast<std::ptrdiff_t>(start[b + 1]), INFINITY);
+      if (start[b] == 0) fused_pass(0, 1);
+      ++bands_skipped_;
+      continue;
+    }
+    fused_pass(start[b], start[b + 1]);
+    const float low = range_min(b);
+    best = low < best ? low : best;
   }
   return first_argmin(cost_.data(), m);
 }

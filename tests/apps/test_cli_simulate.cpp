@@ -214,10 +214,11 @@ TEST(CliSimulate, ResumeReadsColumnsByName) {
 
 TEST(CliSimulate, KilledRunResumesToTheSameSurvey) {
   const std::string killed = tmp("killed.db"), full = tmp("whole.db");
-  const std::string args = " simulate --nights 8 --seed 4 --quiet --out ";
+  // Enough nights that the kill lands before the end: a night takes ~40 ms in a Release build.
+  const std::string args = " simulate --nights 30 --seed 4 --quiet --out ";
   const pid_t pid = fork();
   if (pid == 0) {
-    execl(FBSCHED_CLI, FBSCHED_CLI, "simulate", "--nights", "8", "--seed", "4", "--quiet", "--out",
+    execl(FBSCHED_CLI, FBSCHED_CLI, "simulate", "--nights", "30", "--seed", "4", "--quiet", "--out",
           killed.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
@@ -244,7 +245,7 @@ TEST(CliSimulate, KilledRunResumesToTheSameSurvey) {
   waitpid(pid, &status, 0);
   const auto done = rows(killed, "SELECT count(*) FROM nights");
   ASSERT_FALSE(done.empty());
-  EXPECT_LT(std::stoi(done[0]), 8) << "the run finished before it was killed";
+  EXPECT_LT(std::stoi(done[0]), 30) << "the run finished before it was killed";
   // Only whole nights are in the database.
   EXPECT_EQ(
       rows(killed, "SELECT count(*) FROM observations WHERE night NOT IN (SELECT night FROM nights)")[0],

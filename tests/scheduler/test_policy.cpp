@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <string>
@@ -200,6 +202,57 @@ TEST(Policy, TheFusedPassIsOneBasisFunctionAtATime) {
       night.observe(da);
     }
     EXPECT_GT(evaluated, 200);
+  }
+}
+
+// The fused pass band by band (issue 29): a band whose lower bound cannot beat the best pair so far is
+// skipped, and the choice is the full pass's, with the same chosen Phi and cost, over 400 decisions with
+// their visits of each configuration; every pair costed is costed bit for bit as in the full pass, and every
+// skipped pair costs more in the full pass than the chosen one. It fails if no band is ever skipped.
+TEST(Policy, SkippedBandsLeaveTheChoiceOfTheFullPass) {
+  for (const std::string& file :
+       {std::string(), std::string("config/theta_paper_de.yaml"), std::string("config/baseline.yaml")}) {
+    SCOPED_TRACE(file.empty() ? "defaults" : file);
+    const io::Config config =
+        file.empty() ? io::Config() : io::Config::from_file(std::string(FBSCHED_SOURCE_DIR) + "/" + file);
+    auto model = io::SurveyModel::build(config);
+    SchedulerParams p = model->scheduler;
+    p.explain_top_k = 0;
+    p.deep_drilling.enabled = false;
+    Scheduler by_band(model->grid, model->footprint, model->observatory, p, model->site.latitude_deg,
+                      model->m5_ref, 1);
+    Scheduler plain(model->grid, model->footprint, model->observatory, p, model->site.latitude_deg,
+                    model->m5_ref, 1);
+    plain.keep_phi(true);  // the pass over every pair, one basis function at a time
+    SteppedNight night(*model);
+    int evaluated = 0;
+    for (int i = 0; i < 400 && night.t < SteppedNight::kEnd; ++i) {
+      const DecisionInput in = night.input();
+      const Decision da = by_band.decide(in), db = plain.decide(in);
+      ASSERT_EQ(da.ok(), db.ok());
+      if (!da.ok()) break;
+      ASSERT_EQ(da.cell, db.cell) << "decision " << i;
+      ASSERT_EQ(da.band, db.band) << "decision " << i;
+      if (by_band.last_evaluated()) {
+        ++evaluated;
+        EXPECT_EQ(da.explanation.chosen.phi, db.explanation.chosen.phi);
+        EXPECT_EQ(da.explanation.chosen.cost, db.explanation.chosen.cost);
+        const auto ca = by_band.last_cost(), cb = plain.last_cost();
+        ASSERT_EQ(ca.size(), cb.size());
+        const float chosen = *std::min_element(cb.begin(), cb.end());
+        for (std::size_t j = 0; j < ca.size(); ++j) {
+          if (std::isinf(ca[j]) && !std::isinf(cb[j]))
+            ASSERT_GT(cb[j], chosen) << "decision " << i << ", pair " << j;
+          else
+            ASSERT_EQ(std::bit_cast<std::uint32_t>(ca[j]), std::bit_cast<std::uint32_t>(cb[j]))
+                << "decision " << i << ", pair " << j;
+        }
+      }
+      night.observe(da);
+    }
+    EXPECT_GT(evaluated, 200);
+    EXPECT_GT(by_band.bands_skipped(), 100u);
+    EXPECT_EQ(plain.bands_skipped(), 0u);
   }
 }
 

@@ -86,6 +86,8 @@ class Scheduler {
   // New weights, one per basis function, from the next decision on (training); the parameters keep theta.
   void set_theta(const std::vector<double>& theta);
   const std::vector<float>& theta() const { return theta_; }
+  // Bands the policy's pass skipped so far because their lower bound could not beat the best pair found.
+  std::uint64_t bands_skipped() const { return bands_skipped_; }
 
   const SchedulerModel& model() const { return model_; }
   // A target of opportunity received while the survey runs (the service's POST /v1/too, Python's add_too):
@@ -166,6 +168,8 @@ class Scheduler {
   bool track_pair(const DecisionInput& in);
   std::string why_none(const Explanation& ex) const;
   std::size_t evaluate_policy();
+  void fused_pass(std::size_t begin, std::size_t end);
+  std::size_t fused_pass_by_band();
   void explain(std::size_t best, Explanation& ex);
   Candidate candidate(int pair);
   void dither(int cell, Decision& d) const;
@@ -198,8 +202,9 @@ class Scheduler {
   bool evaluated_ = false;
   std::vector<float> alt_, az_, phi_, cost_;
   float phi_one_ = 0.0f;
-  bool fused_ = false;     // every basis function is fused(): the cost is summed block by block
-  bool keep_phi_ = false;  // keep every pair's Phi (last_phi()) even so
+  bool fused_ = false;               // every basis function is fused(): the cost is summed block by block
+  bool keep_phi_ = false;            // keep every pair's Phi (last_phi()) even so
+  std::uint64_t bands_skipped_ = 0;  // by fused_pass_by_band (a figure for the benchmarks)
   observatory::SlewMap slew_map_;
 };
 
