@@ -242,9 +242,19 @@ class Quality final : public BasisFunction {
       }
     }
     // The pairs the ECDF runs over: above the airmass horizon (m5 is only computed there).
-    t.visible.clear();
-    for (int c = 0; c < n; ++c)
-      if (cond.airmass[c] <= airmass_max_) t.visible.push_back(c);
+    // Branch-free: each cell written, the count advanced where it is visible (a branch per cell mispredicts
+    // along the horizon's edges).
+    t.visible.resize(n);
+    {
+      int* __restrict out = t.visible.data();
+      const float* __restrict x = cond.airmass.data();
+      std::size_t w = 0;
+      for (int c = 0; c < n; ++c) {
+        out[w] = c;
+        w += x[c] <= airmass_max_ ? 1 : 0;
+      }
+      t.visible.resize(w);
+    }
     std::vector<int>& count = t.count;
     for (int b = 0; b < sky::kNumBands; ++b) {
       BandCdf& h = t.band[b];
@@ -269,9 +279,14 @@ class Quality final : public BasisFunction {
           ++count[h.bin(m5[c])];
           ++total;
         }
+      // deeper / total in float, by a multiply with total's reciprocal in double, the same float bit for
+      // bit: for integers 0 <= a <= b < 2^24 the exact quotient is never a float's rounding midpoint and is
+      // relatively at least 2^-24 / b away from one, far beyond the double product's error of 2^-52 (test
+      // QualityEcdf.ReciprocalMultiplyIsTheFloatDivision). A float division per bin cost ~30 us a rebuild.
+      const double inv_total = total > 0 ? 1.0 / total : 0.0;
       int deeper = 0;
       for (int k = kBins - 1; k >= 0; --k) {
-        h.deeper_than_bin[k] = total > 0 ? static_cast<float>(deeper) / total : 0.0f;
+        h.deeper_than_bin[k] = static_cast<float>(deeper * inv_total);
         deeper += count[k];
       }
       // Phi4 of every visible pair of the snapshot, so a decision only gathers (1 elsewhere: never feasible).

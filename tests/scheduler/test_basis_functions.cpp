@@ -1,7 +1,10 @@
 // Phi1..Phi5 and the pair-aware Phi2 on hand-built states, each against its formula worked out here.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <map>
+#include <random>
 
 #include "fixture.hpp"
 
@@ -28,6 +31,25 @@ Evaluated evaluate(Fixture& f, std::vector<std::string> constraints = {"loaded_f
 }
 
 constexpr int kSlew = 0, kRevisit = 1, kCoverage = 2, kQuality = 3, kMeridian = 4;
+
+// Quality's ECDF takes deeper / total (integers) as a multiply by total's reciprocal in double, which must be
+// the float division bit for bit: every pair with total up to 2048, and a million random ones below 2^24.
+TEST(QualityEcdf, ReciprocalMultiplyIsTheFloatDivision) {
+  auto same = [](int a, int b) {
+    const float div = static_cast<float>(a) / static_cast<float>(b);
+    const float mul = static_cast<float>(a * (1.0 / b));
+    return std::bit_cast<std::uint32_t>(div) == std::bit_cast<std::uint32_t>(mul);
+  };
+  for (int b = 1; b <= 2048; ++b)
+    for (int a = 0; a <= b; ++a) ASSERT_TRUE(same(a, b)) << a << " / " << b;
+  std::mt19937_64 rng(29);
+  std::uniform_int_distribution<int> total(1, (1 << 24) - 1);
+  for (int i = 0; i < 1000000; ++i) {
+    const int b = total(rng);
+    const int a = std::uniform_int_distribution<int>(0, b)(rng);
+    ASSERT_TRUE(same(a, b)) << a << " / " << b;
+  }
+}
 
 TEST(BasisFunctions, Phi1IsScaledSlewMinutes) {
   Fixture f;
