@@ -212,6 +212,7 @@ class Quality final : public BasisFunction {
   static constexpr int kBins = 4096;
   struct BandCdf {
     float lo = 0.0f, scale = 1.0f;
+    std::vector<float> deeper_than_bin = std::vector<float>(kBins, 0.0f);
     int bin(float v) const {
       const int k = static_cast<int>((v - lo) * scale);
       return k < 0 ? 0 : (k >= kBins ? kBins - 1 : k);
@@ -225,7 +226,6 @@ class Quality final : public BasisFunction {
     std::vector<float> phi;  // per pair of the snapshot
     std::vector<int> visible;
     std::vector<int> count = std::vector<int>(kBins);
-    std::vector<int> bin_of;  // per visible cell, its bin in the band at hand (-1: no m5)
   };
   void rebuild(const DecisionContext& ctx, Table& t) const {
     const sky::Conditions& cond = *ctx.cond;
@@ -258,7 +258,10 @@ class Quality final : public BasisFunction {
     std::vector<int>& count = t.count;
     for (int b = 0; b < sky::kNumBands; ++b) {
       BandCdf& h = t.band[b];
-      if (!observatory::has_band(ctx.telescope.loaded, b)) continue;  // its pairs stay 1
+      if (!observatory::has_band(ctx.telescope.loaded, b)) {
+        std::fill(h.deeper_than_bin.begin(), h.deeper_than_bin.end(), 0.0f);
+        continue;
+      }
       const float* m5 = cond.m5[b].data();
       float lo = INFINITY, hi = -INFINITY;
       for (int c : t.visible)
@@ -270,35 +273,26 @@ class Quality final : public BasisFunction {
       h.lo = lo;
       h.scale = kBins / (hi - lo) * (1.0f - 1e-6f);
       std::fill(count.begin(), count.end(), 0);
-      t.bin_of.resize(t.visible.size());
       int total = 0;
-      for (std::size_t i = 0; i < t.visible.size(); ++i) {
-        const float v = m5[t.visible[i]];
-        const int k = std::isfinite(v) ? h.bin(v) : -1;
-        t.bin_of[i] = k;
-        if (k >= 0) {
-          ++count[k];
+      for (int c : t.visible)
+        if (std::isfinite(m5[c])) {
+          ++count[h.bin(m5[c])];
           ++total;
         }
-      }
       // deeper / total in float, by a multiply with total's reciprocal in double, the same float bit for
       // bit: for integers 0 <= a <= b < 2^24 the exact quotient is never a float's rounding midpoint and is
       // relatively at least 2^-24 / b away from one, far beyond the double product's error of 2^-52 (test
-      // QualityEcdf.ReciprocalMultiplyIsTheFloatDivision). A float division for each of the 4096 bins cost
-      // ~30 us a rebuild.
-      // Only the bins that hold a visible pair are turned into a share: count[k] becomes the pairs deeper
-      // than bin k (in the bins above it).
+      // QualityEcdf.ReciprocalMultiplyIsTheFloatDivision). A float division per bin cost ~30 us a rebuild.
       const double inv_total = total > 0 ? 1.0 / total : 0.0;
       int deeper = 0;
       for (int k = kBins - 1; k >= 0; --k) {
-        const int here = count[k];
-        count[k] = deeper;
-        deeper += here;
+        h.deeper_than_bin[k] = static_cast<float>(deeper * inv_total);
+        deeper += count[k];
       }
       // Phi4 of every visible pair of the snapshot, so a decision only gathers (1 elsewhere: never feasible).
       float* out = t.phi.data() + static_cast<std::size_t>(b) * n;
-      for (std::size_t i = 0; i < t.visible.size(); ++i)
-        if (t.bin_of[i] >= 0) out[t.visible[i]] = static_cast<float>(count[t.bin_of[i]] * inv_total);
+      for (int c : t.visible)
+        if (std::isfinite(m5[c])) out[c] = h.deeper_than_bin[h.bin(m5[c])];
     }
     t.snapshot_id = ctx.snapshot_id;
     t.loaded = ctx.telescope.loaded;
