@@ -32,7 +32,7 @@ class SlewCost final : public BasisFunction {
     for (int c : ctx.alive_cells) low = cell_s[c] < low ? cell_s[c] : low;
     shortest_s_ = low;
   }
-  bool phi_lower_bound(const DecisionContext& ctx, int band, std::span<const int>, float& phi_min) override {
+  bool phi_lower_bound(const DecisionContext& ctx, int band, float& phi_min) override {
     phi_min = s1_per_s_ * (shortest_s_ + ctx.band_slew_add_s[band]);
     return true;
   }
@@ -76,7 +76,7 @@ class Revisit final : public BasisFunction {
       cost[j] += theta * value(ctx, tonight[cells[j]], cells[j], bands[j]);
   }
   // Every value below is at least 0.
-  bool phi_lower_bound(const DecisionContext&, int, std::span<const int>, float& phi_min) override {
+  bool phi_lower_bound(const DecisionContext&, int, float& phi_min) override {
     phi_min = 0.0f;
     return true;
   }
@@ -123,7 +123,7 @@ class Coverage final : public BasisFunction {
       cost[j] += theta * value(ctx, pairs[j], cells[j], bands[j]);
   }
   // Co-added flux over a positive weight, or 1: at least 0.
-  bool phi_lower_bound(const DecisionContext&, int, std::span<const int>, float& phi_min) override {
+  bool phi_lower_bound(const DecisionContext&, int, float& phi_min) override {
     phi_min = 0.0f;
     return true;
   }
@@ -196,7 +196,7 @@ class Quality final : public BasisFunction {
     for (std::size_t j = 0; j < pairs.size(); ++j) cost[j] += theta * q[pairs[j]];
   }
   // A share of pairs, at least 0.
-  bool phi_lower_bound(const DecisionContext&, int, std::span<const int>, float& phi_min) override {
+  bool phi_lower_bound(const DecisionContext&, int, float& phi_min) override {
     phi_min = 0.0f;
     return true;
   }
@@ -318,7 +318,7 @@ class Meridian final : public BasisFunction {
     for (std::size_t j = 0; j < pairs.size(); ++j) cost[j] += theta * (std::fabs(ha[cells[j]]) * kPerRad);
   }
   // |HA| is at least 0.
-  bool phi_lower_bound(const DecisionContext&, int, std::span<const int>, float& phi_min) override {
+  bool phi_lower_bound(const DecisionContext&, int, float& phi_min) override {
     phi_min = 0.0f;
     return true;
   }

@@ -170,7 +170,7 @@ class FootprintDeficit final : public BasisFunction {
   // shares and the visits per flux change), less what the visits since can have lowered it. A visit only
   // raises n, and the total N lowers each value by share x the rise of N, so the lowest value falls by at
   // most the band's highest share times that rise (less a float margin).
-  bool phi_lower_bound(const DecisionContext& ctx, int band, std::span<const int>, float& phi_min) override {
+  bool phi_lower_bound(const DecisionContext& ctx, int band, float& phi_min) override {
     const FeatureState& st = *ctx.state;
     if (&st != bound_state_ || st.night_index() != bound_night_ || st.coadd_version() < bound_version_ ||
         ratio_ != bound_ratio_ || total_ < bound_total_)
@@ -242,7 +242,7 @@ class BandDeficit final : public BasisFunction {
     for (std::size_t j = 0; j < pairs.size(); ++j) cost[j] += theta * value(pairs[j]);
   }
   // The lowest value of the band's region-bands, or 0 (outside the footprint): no pass over the pairs.
-  bool phi_lower_bound(const DecisionContext&, int band, std::span<const int>, float& phi_min) override {
+  bool phi_lower_bound(const DecisionContext&, int band, float& phi_min) override {
     float low = 0.0f;
     for (int rb = band; rb < static_cast<int>(value_.size()); rb += sky::kNumBands)
       low = value_[rb] < low ? value_[rb] : low;

@@ -657,7 +657,6 @@ std::size_t Scheduler::fused_pass_by_band() {
       return first_argmin(cost_.data(), m);
     }
   }
-  auto range = [&](int b) { return std::span<const int>(pairs_.data() + start[b], start[b + 1] - start[b]); };
   auto range_min = [&](int b) {
     float low = INFINITY;
     for (std::size_t i = start[b]; i < start[b + 1]; ++i) low = cost_[i] < low ? cost_[i] : low;
@@ -677,7 +676,7 @@ std::size_t Scheduler::fused_pass_by_band() {
     bool bounded = true;
     for (std::size_t k = 0; k < bfs_.size() && bounded; ++k) {
       float phi_min = 0.0f;
-      bounded = bfs_[k]->phi_lower_bound(ctx_, b, range(b), phi_min);
+      bounded = bfs_[k]->phi_lower_bound(ctx_, b, phi_min);
       bound += theta_[k] * phi_min;
     }
     order[others++] = {bounded ? bound : -INFINITY, b};

@@ -68,6 +68,8 @@ const std::vector<Case> kCases = {
   {"reversed_pair_window", {{"c.yaml", "scheduler: {pair_window_min: [60, 15]}\n"}}, nullptr, "--config {dir}/c.yaml config", "pair_window_min"},
   {"zenith_shadow_altitude_above_zenith", {{"c.yaml", "scheduler: {zenith_shadow: {alt_max_deg: 91}}\n"}}, nullptr, "--config {dir}/c.yaml config", "zenith_shadow.alt_max_deg"},
   {"zenith_shadow_negative_minutes", {{"c.yaml", "scheduler: {zenith_shadow: {minutes: -5}}\n"}}, nullptr, "--config {dir}/c.yaml config", "zenith_shadow.minutes"},
+  {"zenith_shadow_nan_altitude", {{"c.yaml", "scheduler: {zenith_shadow: {alt_max_deg: .nan}}\n"}}, nullptr, "--config {dir}/c.yaml config", "zenith_shadow.alt_max_deg.*expected a number"},
+  {"zenith_shadow_unknown_key", {{"c.yaml", "scheduler: {zenith_shadow: {alt_max_deg: 76, extra: 1}}\n"}}, nullptr, "--config {dir}/c.yaml config", "unknown config key .scheduler.zenith_shadow.extra"},
   {"empty_filter_list", {{"c.yaml", "observatory: {bright_moon_filters: []}\n"}}, nullptr, "--config {dir}/c.yaml config", "bright_moon_filters.*empty"},
   {"unknown_key_in_free_list", {{"c.yaml", "downtime: {scheduled: [{night: 1, nights: 2, foo: 3}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "downtime.scheduled.*unknown key 'foo'"},
   {"dither_beyond_field_of_view", {{"c.yaml", "scheduler: {dither_radius_deg: 5}\n"}}, nullptr, "--config {dir}/c.yaml config", "dither_radius_deg.*out of range \\[0, 1.75\\]"},

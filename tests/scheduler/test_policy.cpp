@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -157,25 +159,38 @@ TEST(Policy, ScalingThetaChangesNoDecision) {
   }
 }
 
+// The configurations the policy-pass tests step through: the defaults (footprint by depth), the paper's basis
+// functions (coverage) and config/baseline.yaml (colour pairs, rolling, footprint by visits, region-band
+// strips).
+const std::array<std::string, 3> kPolicyConfigs = {"", "config/theta_paper_de.yaml", "config/baseline.yaml"};
+
+std::unique_ptr<io::SurveyModel> policy_model(const std::string& file) {
+  return io::SurveyModel::build(
+      file.empty() ? io::Config() : io::Config::from_file(std::string(FBSCHED_SOURCE_DIR) + "/" + file));
+}
+
+// A scheduler of the model for its policy's decisions (no deep drilling interruptions) that explains top_k
+// other candidates; keep_phi: the pass over every pair, one basis function at a time.
+std::unique_ptr<Scheduler> policy_scheduler(const io::SurveyModel& model, int top_k, bool keep_phi) {
+  SchedulerParams p = model.scheduler;
+  p.explain_top_k = top_k;
+  p.deep_drilling.enabled = false;
+  auto s = std::make_unique<Scheduler>(model.grid, model.footprint, model.observatory, p,
+                                       model.site.latitude_deg, model.m5_ref, 1);
+  s->keep_phi(keep_phi);
+  return s;
+}
+
 // The fused policy pass (every built-in basis function, issue 29) sums the same costs as one basis function
 // at a time over every pair, bit for bit, and explains the same candidates with the same Phi: over 400
 // decisions with their visits of the default (footprint by depth), the paper's basis functions (coverage)
 // and config/baseline.yaml (colour pairs, rolling, footprint by visits, region-band strips).
 TEST(Policy, TheFusedPassIsOneBasisFunctionAtATime) {
-  for (const std::string& file :
-       {std::string(), std::string("config/theta_paper_de.yaml"), std::string("config/baseline.yaml")}) {
+  for (const std::string& file : kPolicyConfigs) {
     SCOPED_TRACE(file.empty() ? "defaults" : file);
-    const io::Config config =
-        file.empty() ? io::Config() : io::Config::from_file(std::string(FBSCHED_SOURCE_DIR) + "/" + file);
-    auto model = io::SurveyModel::build(config);
-    SchedulerParams p = model->scheduler;
-    p.explain_top_k = 5;
-    p.deep_drilling.enabled = false;  // the policy's decisions, not the sequences' interruptions
-    Scheduler fused(model->grid, model->footprint, model->observatory, p, model->site.latitude_deg,
-                    model->m5_ref, 1);
-    Scheduler plain(model->grid, model->footprint, model->observatory, p, model->site.latitude_deg,
-                    model->m5_ref, 1);
-    plain.keep_phi(true);
+    const auto model = policy_model(file);
+    const auto fused_ptr = policy_scheduler(*model, 5, false), plain_ptr = policy_scheduler(*model, 5, true);
+    Scheduler &fused = *fused_ptr, &plain = *plain_ptr;
     SteppedNight night(*model);
     int evaluated = 0;
     for (int i = 0; i < 400 && night.t < SteppedNight::kEnd; ++i) {
@@ -189,7 +204,8 @@ TEST(Policy, TheFusedPassIsOneBasisFunctionAtATime) {
       if (fused.last_evaluated()) {
         ++evaluated;
         EXPECT_TRUE(fused.last_phi().empty());  // the fused pass keeps no Phi
-        ASSERT_EQ(plain.last_phi().size(), plain.last_pairs().size() * p.basis_functions.size());
+        ASSERT_EQ(plain.last_phi().size(),
+                  plain.last_pairs().size() * model->scheduler.basis_functions.size());
         ASSERT_TRUE(std::ranges::equal(fused.last_cost(), plain.last_cost())) << "decision " << i;
         EXPECT_EQ(da.explanation.chosen.phi, db.explanation.chosen.phi);
         EXPECT_EQ(da.explanation.chosen.cost, db.explanation.chosen.cost);
@@ -210,20 +226,12 @@ TEST(Policy, TheFusedPassIsOneBasisFunctionAtATime) {
 // their visits of each configuration; every pair costed is costed bit for bit as in the full pass, and every
 // skipped pair costs more in the full pass than the chosen one. It fails if no band is ever skipped.
 TEST(Policy, SkippedBandsLeaveTheChoiceOfTheFullPass) {
-  for (const std::string& file :
-       {std::string(), std::string("config/theta_paper_de.yaml"), std::string("config/baseline.yaml")}) {
+  for (const std::string& file : kPolicyConfigs) {
     SCOPED_TRACE(file.empty() ? "defaults" : file);
-    const io::Config config =
-        file.empty() ? io::Config() : io::Config::from_file(std::string(FBSCHED_SOURCE_DIR) + "/" + file);
-    auto model = io::SurveyModel::build(config);
-    SchedulerParams p = model->scheduler;
-    p.explain_top_k = 0;
-    p.deep_drilling.enabled = false;
-    Scheduler by_band(model->grid, model->footprint, model->observatory, p, model->site.latitude_deg,
-                      model->m5_ref, 1);
-    Scheduler plain(model->grid, model->footprint, model->observatory, p, model->site.latitude_deg,
-                    model->m5_ref, 1);
-    plain.keep_phi(true);  // the pass over every pair, one basis function at a time
+    const auto model = policy_model(file);
+    const auto by_band_ptr = policy_scheduler(*model, 0, false),
+               plain_ptr = policy_scheduler(*model, 0, true);
+    Scheduler &by_band = *by_band_ptr, &plain = *plain_ptr;
     SteppedNight night(*model);
     int evaluated = 0;
     for (int i = 0; i < 400 && night.t < SteppedNight::kEnd; ++i) {

@@ -37,12 +37,11 @@ class BasisFunction {
     evaluate(ctx, pairs, scratch);
     for (std::size_t j = 0; j < pairs.size(); ++j) cost[j] += theta * scratch[j];
   }
-  // A lower bound of Phi over some pairs of one band (after begin_cost): phi_min <= Phi(p) for every p in
-  // pairs. With bounds from every basis function, the fused pass skips a band whose pairs cannot beat the
-  // best pair found so far (issue 29: a filter change costs ~20 in Phi1, so most decisions stay in the
-  // beam's band). false: no bound, and no band is skipped (the default, for plug-ins).
-  virtual bool phi_lower_bound(const DecisionContext& /*ctx*/, int /*band*/, std::span<const int> /*pairs*/,
-                               float& /*phi_min*/) {
+  // A lower bound of Phi over the feasible pairs of one band in this decision (after begin_cost): phi_min <=
+  // Phi(p) for each. With bounds from every basis function, the fused pass skips a band whose pairs cannot
+  // beat the best pair found so far (issue 29: a filter change costs ~20 in Phi1, so most decisions stay in
+  // the beam's band). false: no bound, and no band is skipped (the default, for plug-ins).
+  virtual bool phi_lower_bound(const DecisionContext& /*ctx*/, int /*band*/, float& /*phi_min*/) {
     return false;
   }
 };
