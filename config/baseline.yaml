@@ -60,6 +60,10 @@ scheduler:
   # rolling strips' halves became groups of their own): fONv 822 to 834, fOArea 8,824 to 10,171 deg2, the
   # WFD's median co-added depths within 0.02 mag, their variance 0.004-0.009 to 0.010-0.020.
   footprint_measure: visits
+  # The grid spun each night, as rubin spins its field tessellation (the defaults' dither_mode): with 0.7 deg
+  # discs around the nside-32 centres, ten years gave the centres 754 visits against 838 for the SRD metric's
+  # median nside-64 cell, a spread no footprint weight could see.
+  dither_mode: spin
   # rubin's blob surveys mask the sky above 76 deg and what will pass it within 2 pair_time + pair_pad = 71 min
   # (generate_blobs max_alt 76, AltAzShadowMaskBasisFunction; the defaults' zenith_shadow keys): a pair's
   # seconds, taken oldest first, otherwise cross the zenith, where a few degrees on the sky are a long swing

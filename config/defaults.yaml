@@ -366,6 +366,12 @@ scheduler:
   pairs_in_all_regions: false
   dither: true
   dither_radius_deg: 0.7
+  # Where a dither puts the pointing: disc (per night and cell, uniform within dither_radius_deg of the cell's
+  # centre) or spin (a HEALPix grid only): the grid turned to a uniformly random orientation each night and a
+  # cell observed at the turned grid's centre nearest to it, as rubin spins its field tessellation each night
+  # and observes a chosen healpix at its nearest field (BaseMarkovSurvey._spin_fields, dither "night"). Over a
+  # survey a cell's pointing then falls anywhere around it, and the coverage is even between the centres.
+  dither_mode: disc
   pair_tracking: false
   pair_tracking_gap_min: 33.0
   # Colour pairs (issue 25): band pairs as "b1b2" (a cell first visited tonight in b1 is revisited in b2, the

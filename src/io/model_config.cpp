@@ -780,6 +780,23 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
   // A dither moves the pointing within the field of view (rubin: 0.7 deg of a 1.75 deg radius); beyond
   // the radius the cell would no longer be in its own visit.
   p.dither_radius_deg = s.number("dither_radius_deg", 0.0, fov_radius_deg_from(c));
+  if (s.choice("dither_mode", {"disc", "spin"}) == "spin") {
+    p.dither_mode = scheduler::SchedulerParams::DitherMode::spin;
+    const ConfigView g = c["sky_grid"];
+    if (g.text("type") != "healpix")
+      s.fail("dither_mode", "spin needs a HEALPix grid (sky_grid.type: healpix): a field list is not turned");
+    // The spun grid's nearest centre is within a cell of the cell's centre: the cell's equal-area radius must
+    // be inside the field of view, or most pointings would fall back to the centre (nside 32: 1.03 deg
+    // against LSST's 1.75; nside 16: 2.07, refused).
+    const int nside = g.integer("nside", 1, limits::kMaxGridNside);
+    const double r_deg = std::sqrt(41252.96124941928 / (12.0 * nside * nside) / astro::kPi);
+    p.spin_reach_deg = fov_radius_deg_from(c);
+    if (r_deg > p.spin_reach_deg)
+      s.fail("dither_mode",
+             fmt::format("spin: a cell of nside {} is {:.2f} deg in equal-area radius, more than "
+                         "the field of view's {:.2f} deg (take a larger sky_grid.nside)",
+                         nside, r_deg, p.spin_reach_deg));
+  }
   p.pair_tracking = s.flag("pair_tracking");
   p.pair_tracking_gap_min = s.number("pair_tracking_gap_min", 0.0, 720.0);
   if (p.pair_tracking && p.pair_tracking_gap_min >= p.w2_min)

@@ -80,12 +80,9 @@ std::optional<SurveyMetrics::Too> too_of(const VisitTable& t) {
 namespace {
 
 // The SRD's fOArea and fONv (LSST SRD LPM-17; MAF's fO metrics) over every cell's visits in all bands.
-void srd_figures(const std::array<std::vector<int>, sky::kNumBands>& count, const MetricsParams& p,
-                 SurveyMetrics& m) {
-  const int n = static_cast<int>(count[0].size());
-  std::vector<double> total(n, 0.0);
-  for (int b = 0; b < sky::kNumBands; ++b)
-    for (int c = 0; c < n; ++c) total[c] += count[b][c];
+void srd_figures(const std::vector<int>& srd_count, const MetricsParams& p, SurveyMetrics& m) {
+  const int n = static_cast<int>(srd_count.size());
+  std::vector<double> total(srd_count.begin(), srd_count.end());
   const double cell_deg2 = 129600.0 / astro::kPi / n;  // 4 pi sr in deg2 over the cells
   long above = 0;
   for (double v : total) above += v >= p.srd_visits;
@@ -347,6 +344,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     count[b].assign(n, 0);
   }
   std::vector<int> gri_visits(n, 0), gri_paired(n, 0), gri_paired_sched(n, 0);
+  std::vector<int> srd_count(n, 0);  // all bands, as MAF's fO metrics count (MetricsParams::srd_min_exp_s)
   std::vector<int> last_night(n, -1), last_band(n, -1);
   std::vector<double> last_mjd(n, NAN);
   // The pairs' gaps, counted in 0.001-min bins over the metrics' window rather than kept (a ten-year survey
@@ -414,9 +412,14 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     const std::span<const int> cells = ahead.cells(i);
     if (rolling) rolling->add(t.mjd[i], cells);
     const bool gri = b >= 1 && b <= 3;
+    // numpy's round, as MAF's: half to even (the default rounding mode).
+    const int srd_visits = t.exposure_s[i] < p.srd_min_exp_s
+                               ? 0
+                               : static_cast<int>(std::nearbyint(t.exposure_s[i] / p.srd_expected_exp_s));
     for (int c : cells) {
       flux[b][c] += f;
       ++count[b][c];
+      srd_count[c] += srd_visits;
       if (last_night[c] == night) {
         const double gap_min = (t.mjd[i] - last_mjd[c]) * 1440.0;
         const auto k =
@@ -506,7 +509,7 @@ SurveyMetrics compute_metrics(const VisitTable& t, const MetricsParams& p) {
     const std::size_t lo = kth_bin((window_pairs - 1) / 2), hi = kth_bin(window_pairs / 2);
     m.pair_gap_median_min = std::min(p.pair_max_min, 0.5 * (centre(lo) + centre(hi)));
   }
-  srd_figures(count, p, m);
+  srd_figures(srd_count, p, m);
   // Maps and per-band / per-region distributions.
   m.pair_fraction_map.assign(n, NAN);
   std::vector<float> pair_fraction_sched(n, NAN);

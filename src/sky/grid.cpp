@@ -131,4 +131,10 @@ int SkyGrid::cell_at(double ra_rad, double dec_rad) const {
   return best;
 }
 
+astro::Vec3 SkyGrid::turned_centre(int cell, const astro::Mat3& rot) const {
+  double lon = 0.0, lat = 0.0;
+  astro::to_spherical(astro::mul_transpose(rot, unit_[cell]), &lon, &lat);
+  return astro::mul(rot, unit_[cell_at(lon, lat)]);
+}
+
 }  // namespace fbsched::sky

@@ -2,8 +2,10 @@
 #include <erfam.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
+#include "fbsched/astro/angles.hpp"
 #include "fbsched/astro/ephemeris.hpp"
 #include "fbsched/astro/frame.hpp"
 #include "fbsched/util/error.hpp"
@@ -122,6 +124,37 @@ TEST(Frame, AdvancedFrameMatchesAFreshOneWithinMilliarcseconds) {
         EXPECT_NEAR(std::remainder(x.az_rad - y.az_rad, 2 * M_PI) * std::cos(x.alt_rad), 0.0, 5e-8);
       }
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.observer_tod_au[k], b.observer_tod_au[k], 1e-12);
+  }
+}
+
+// Shoemake's rotations: orthonormal with determinant +1, and uniform over SO(3), so that the image of any
+// axis is uniform on the sphere: each of its components has mean 0 and mean square 1/3.
+TEST(Angles, UniformRotationIsARotationSpreadOverTheSphere) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  constexpr int kDraws = 40000;
+  std::array<double, 3> mean{}, mean_sq{};
+  for (int i = 0; i < kDraws; ++i) {
+    const fbsched::astro::Mat3 r = fbsched::astro::uniform_rotation(u(rng), u(rng), u(rng));
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        const double rrt = r[a][0] * r[b][0] + r[a][1] * r[b][1] + r[a][2] * r[b][2];
+        ASSERT_NEAR(rrt, a == b ? 1.0 : 0.0, 1e-12);
+      }
+    const double det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) -
+                       r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
+                       r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+    ASSERT_NEAR(det, 1.0, 1e-12);
+    const fbsched::astro::Vec3 z = fbsched::astro::mul(r, fbsched::astro::Vec3{0.0, 0.0, 1.0});
+    for (int a = 0; a < 3; ++a) {
+      mean[a] += z[a] / kDraws;
+      mean_sq[a] += z[a] * z[a] / kDraws;
+    }
+  }
+  // Standard errors: 1/sqrt(3 N) = 0.003 for the means, sqrt(4/45 / N) = 0.0015 for the mean squares.
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(mean[a], 0.0, 0.012);
+    EXPECT_NEAR(mean_sq[a], 1.0 / 3.0, 0.006);
   }
 }
 

@@ -105,5 +105,84 @@ TEST(SkyGrid, FieldListFromCsvAndErrors) {
   std::remove(path.c_str());
 }
 
+// A nightly spun grid (rubin's field tessellation, turned each night): a cell is observed at the turned
+// centre whose cell holds its own centre. Over many nights the coverage of a 1.75 deg field of view is then
+// even between the cells' centres, which a 0.7 deg disc around fixed centres 1.8 deg apart is not.
+TEST(SkyGrid, ATurnedGridEvensTheCoverageBetweenTheCentres) {
+  const SkyGrid g = SkyGrid::healpix(32);
+  const astro::Mat3 identity{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  for (int c = 0; c < g.size(); c += 97)
+    EXPECT_LT(astro::separation(g.turned_centre(c, identity), g.unit(c)), 1e-12);
+
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  // Every pointing is a centre of the turned grid, within a cell of the cell's own centre.
+  const astro::Mat3 r = astro::uniform_rotation(u(rng), u(rng), u(rng));
+  for (int c = 0; c < g.size(); c += 13) {
+    const astro::Vec3 p = g.turned_centre(c, r);
+    const astro::Vec3 back = astro::mul_transpose(r, p);
+    double lon = 0.0, lat = 0.0;
+    astro::to_spherical(back, &lon, &lat);
+    EXPECT_LT(astro::separation(back, g.unit(g.cell_at(lon, lat))), 1e-9);
+    EXPECT_LT(astro::separation(p, g.unit(c)), deg2rad(2.0));  // nside 32's largest cell radius is 1.90 deg
+  }
+
+  // Sample points within 2 deg of (30, -30): the cells' centres there and points between them. Each night
+  // every cell within 6 deg is visited once; a point's coverage is the mean number of those visits whose
+  // field of view holds it. Even coverage is the field's area over a cell's, 2 pi (1 - cos 1.75 deg) / (4 pi
+  // / N).
+  const double fov = deg2rad(1.75);
+  const std::vector<int> cells = g.query_disc(deg2rad(30), deg2rad(-30), deg2rad(6.0));
+  std::vector<astro::Vec3> points;
+  for (int c : g.query_disc(deg2rad(30), deg2rad(-30), deg2rad(2.0))) points.push_back(g.unit(c));
+  const std::size_t centres = points.size();
+  while (points.size() < centres + 300) {
+    const astro::Vec3 v =
+        astro::unit_vector(deg2rad(30) + deg2rad(4) * (u(rng) - 0.5) / std::cos(deg2rad(30)),
+                           deg2rad(-30) + deg2rad(4) * (u(rng) - 0.5));
+    if (astro::separation(v, astro::unit_vector(deg2rad(30), deg2rad(-30))) <= deg2rad(2.0))
+      points.push_back(v);
+  }
+  const double even = (1.0 - std::cos(fov)) / 2.0 * g.size();
+  constexpr int kNights = 3000;
+  std::vector<double> spun(points.size(), 0.0), disc(points.size(), 0.0);
+  for (int night = 0; night < kNights; ++night) {
+    const astro::Mat3 rot = astro::uniform_rotation(u(rng), u(rng), u(rng));
+    for (int c : cells) {
+      const astro::Vec3 p = g.turned_centre(c, rot);
+      // The disc of 0.7 deg around the centre, uniform in area (the default dither_mode).
+      const double rr = deg2rad(0.7) * std::sqrt(u(rng)), pa = 2.0 * astro::kPi * u(rng);
+      const double dec = g.dec_rad(c) + rr * std::cos(pa);
+      const astro::Vec3 q = astro::unit_vector(g.ra_rad(c) + rr * std::sin(pa) / std::cos(dec), dec);
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        spun[i] += astro::separation(points[i], p) <= fov;
+        disc[i] += astro::separation(points[i], q) <= fov;
+      }
+    }
+  }
+  // Per point, coverage over even; the centres' mean and the others', and the root-mean-square departure.
+  auto summary = [&](const std::vector<double>& count, double& at_centres, double& between, double& rms) {
+    at_centres = between = rms = 0.0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double f = count[i] / kNights / even;
+      (i < centres ? at_centres : between) += f;
+      rms += (f - 1.0) * (f - 1.0);
+    }
+    at_centres /= static_cast<double>(centres);
+    between /= static_cast<double>(points.size() - centres);
+    rms = std::sqrt(rms / static_cast<double>(points.size()));
+  };
+  double spun_centres, spun_between, spun_rms, disc_centres, disc_between, disc_rms;
+  summary(spun, spun_centres, spun_between, spun_rms);
+  summary(disc, disc_centres, disc_between, disc_rms);
+  // Measured: spun 0.962 at the centres, 1.001 between, 1.6 percent rms; the disc 0.881, 1.005, 8.5 percent
+  // (the counting noise of 3,000 nights is 0.5 percent). The spun offsets are the cell's shape spread over
+  // every orientation, not the cell itself, so a little of the grid's pattern is left.
+  EXPECT_GT(spun_centres, 0.95 * spun_between);
+  EXPECT_LT(spun_rms, 0.025);
+  EXPECT_LT(disc_centres, 0.92 * disc_between);
+  EXPECT_GT(disc_rms, 0.06);
+}
+
 }  // namespace
 }  // namespace fbsched::sky

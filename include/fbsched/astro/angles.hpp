@@ -60,6 +60,17 @@ inline Mat3 mul(const Mat3& a, const Mat3& b) {
     for (int j = 0; j < 3; ++j) r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
   return r;
 }
+// A rotation drawn uniformly over SO(3) from three uniforms in [0, 1) (Shoemake 1992, "Uniform random
+// rotations", Graphics Gems III: the unit quaternion (sqrt(1-u1) sin 2pi u2, sqrt(1-u1) cos 2pi u2,
+// sqrt(u1) sin 2pi u3, sqrt(u1) cos 2pi u3) is uniform on the 3-sphere).
+inline Mat3 uniform_rotation(double u1, double u2, double u3) {
+  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+  const double x = a * std::sin(2.0 * kPi * u2), y = a * std::cos(2.0 * kPi * u2);
+  const double z = b * std::sin(2.0 * kPi * u3), w = b * std::cos(2.0 * kPi * u3);
+  return Mat3{{{1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - z * w), 2.0 * (x * z + y * w)},
+               {2.0 * (x * y + z * w), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - x * w)},
+               {2.0 * (x * z - y * w), 2.0 * (y * z + x * w), 1.0 - 2.0 * (x * x + y * y)}}};
+}
 // Longitude in [0, 2 pi) and latitude of a vector.
 inline void to_spherical(const Vec3& v, double* lon_rad, double* lat_rad) {
   *lon_rad = wrap_2pi(std::atan2(v[1], v[0]));

@@ -29,6 +29,10 @@ struct MetricsParams {
   std::array<double, 2> scheduler_pair_window_min{15.0, 60.0};
   // The SRD's fO (REFERENCE.md section 12): 825 visits over 18,000 deg2 (design).
   double srd_visits = 825.0, srd_area_deg2 = 18000.0;
+  // The SRD figures count a visit as MAF's CountExplimMetric does: round(exposure / srd_expected_exp_s),
+  // nothing below srd_min_exp_s (rubin_sim maf/metrics/simple_metrics.py; fOBatch in
+  // maf/batches/srd_batch.py), so a 38 s u visit is one and a 15 s twilight visit none.
+  double srd_min_exp_s = 20.0, srd_expected_exp_s = 30.0;
   // The survey's rolling (footprint.rolling, with its start and the Sun's RA then): per-strip season figures.
   sky::RollingParams rolling;
   sky::FootprintSpec footprint;                  // regions (and DD fields) on the evaluation grid
@@ -105,8 +109,8 @@ struct SurveyMetrics {
   long window_pairs = 0;
   double two_band_pair_share = NAN, pair_gap_median_min = NAN;
   // The SRD's figures (LSST SRD, LPM-17, table 22; MAF's fOArea / fONv): the area with at least
-  // srd_visits visits (all bands), and the median visits over the best srd_area_deg2 (cells ranked by
-  // visits).
+  // srd_visits visits (all bands, counted by exposure as MAF counts them: MetricsParams::srd_min_exp_s), and
+  // the median visits over the best srd_area_deg2 (cells ranked by visits).
   double fo_area_deg2 = NAN, fo_nv = NAN;
   // Rolling (when configured): mean visits per cell of the rolling region in its high, low and uniform
   // seasons (complete seasons after the first, by each cell's own season), their ratios, and the co-added

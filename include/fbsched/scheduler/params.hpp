@@ -179,6 +179,14 @@ struct SchedulerParams {
   bool pairs_in_all_regions = false;  // the Modified scheduler option (paper section 6)
   bool dither = true;                 // random pointing offsets within the field of view (seeded)
   double dither_radius_deg = 0.7;
+  // disc: uniform within dither_radius_deg of the cell's centre; spin: the grid turned to a random
+  // orientation each night and each cell observed at the turned grid's centre nearest to it (rubin's nightly
+  // spun field tessellation, BaseMarkovSurvey._spin_fields; a HEALPix grid). spin_reach_deg: the field of
+  // view's radius, beyond which a spun pointing would leave the cell out of its own visit (the cell's centre
+  // is taken).
+  enum class DitherMode { disc, spin };
+  DitherMode dither_mode = DitherMode::disc;
+  double spin_reach_deg = 1.75;
   bool pair_tracking = false;           // second visits scheduled by their own process (paper section 6)
   double pair_tracking_gap_min = 33.0;  // ... when the first visit is at least this old
   // Colour pairs (issue 25; rubin_scheduler example/lsst_surveys.py generate_blobs: u+g, u+r, g+r, r+i, i+z,

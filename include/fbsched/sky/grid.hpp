@@ -41,6 +41,9 @@ class SkyGrid {
   std::vector<int> query_disc(double ra_rad, double dec_rad, double radius_rad) const;
   // The cell containing (HEALPix) or nearest to (fields) a direction.
   int cell_at(double ra_rad, double dec_rad) const;
+  // The grid turned by rot: its centre whose cell holds this grid's centre of cell, R u(c') with c' the cell
+  // holding R^T u(cell) (a nightly spun field tessellation observes a chosen cell at its nearest field).
+  astro::Vec3 turned_centre(int cell, const astro::Mat3& rot) const;
 
  private:
   void fill_coordinates();
