@@ -5,10 +5,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "fbsched/io/model_config.hpp"
 #include "fbsched/io/survey_model.hpp"
@@ -159,31 +163,91 @@ std::vector<Realisation> Runner::run(int rank, int ranks) {
     live.push_back(std::move(l));
   }
 
-  // Night by night, every live realisation on the threads; the night's sky snapshots are then dropped.
+  // Night by night on the threads, each realisation as far as kSlackNights ahead of the slowest: a thread
+  // that finishes a night takes the live realisation furthest behind that may go on, so that the threads do
+  // not wait at the end of each night for its slowest realisation (with a barrier a night, 4 realisations
+  // of 60 nights kept 2 cores 159 percent busy). The sky snapshots before the slowest realisation's night
+  // are dropped as it advances, so the caches hold a night or two.
+  constexpr int kSlackNights = 1;
   int first = o_.nights;
   for (const Live& l : live) first = std::min(first, l.run->first_night());
   const int every = std::max(1, (o_.nights - first) / 20);
-  for (int n = first; n < o_.nights; ++n) {
-    std::vector<Live*> active;
-    for (Live& l : live)
-      if (l.run->next_night() == n) active.push_back(&l);
-    util::parallel_map(static_cast<int>(active.size()), o_.threads, [&](int j) {
-      Live& l = *active[static_cast<std::size_t>(j)];
-      l.visits += static_cast<long>(l.run->step().visits.size());
-      return 0.0;
-    });
+  {
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::vector<char> busy(live.size(), 0);
+    std::vector<double> done_until(live.size(), -INFINITY);  // the end of each one's last night (MJD)
+    std::exception_ptr error;
+    int slowest = first;  // the night the slowest live realisation is on
+    auto slowest_night = [&] {
+      int n = o_.nights;
+      for (const Live& l : live) n = std::min(n, l.run->next_night());
+      return n;
+    };
+    auto worker = [&] {
+      std::unique_lock<std::mutex> lock(mutex);
+      for (;;) {
+        std::size_t pick = live.size();
+        bool any_left = false;
+        for (std::size_t j = 0; j < live.size(); ++j) {
+          if (live[j].run->done()) continue;
+          any_left = true;
+          if (busy[j] || live[j].run->next_night() > slowest + kSlackNights) continue;
+          if (pick == live.size() || live[j].run->next_night() < live[pick].run->next_night()) pick = j;
+        }
+        if (!any_left || error) return;
+        if (pick == live.size()) {
+          changed.wait(lock);
+          continue;
+        }
+        busy[pick] = 1;
+        Live& l = live[pick];
+        lock.unlock();
+        double until = -INFINITY;
+        try {
+          const sim::NightResult& r = l.run->step();
+          l.visits += static_cast<long>(r.visits.size());
+          until = r.row.end_mjd;
+        } catch (...) {
+          lock.lock();
+          if (!error) error = std::current_exception();
+          busy[pick] = 0;
+          changed.notify_all();
+          return;
+        }
+        lock.lock();
+        busy[pick] = 0;
+        done_until[pick] = until;
+        const int now = slowest_night();
+        if (now != slowest) {
+          slowest = now;
+          double keep_from = INFINITY;
+          for (std::size_t j = 0; j < live.size(); ++j)
+            if (!live[j].run->done()) keep_from = std::min(keep_from, done_until[j]);
+          for (auto& c : caches)
+            if (c) c->erase_before(keep_from);
+          const int finished = slowest - first, total = o_.nights - first;
+          if (finished > 0 && (finished % every == 0 || slowest == o_.nights)) {
+            const double el = std::chrono::duration<double>(Clock::now() - wall0).count();
+            long visits = 0;
+            for (const Live& v : live) visits += v.visits;
+            say(fmt::format(
+                "night {}/{}: {} realisations running, {:.0f} visits each, {:.0f} s elapsed, ETA {:.0f} s",
+                slowest, o_.nights, live.size(),
+                live.empty() ? 0.0 : static_cast<double>(visits) / live.size(), el,
+                el / finished * (total - finished) * 1.05));
+          }
+        }
+        changed.notify_all();
+      }
+    };
+    std::vector<std::thread> pool;
+    const int threads = std::clamp(o_.threads, 1, std::max(1, static_cast<int>(live.size())));
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (std::thread& t : pool) t.join();
+    if (error) std::rethrow_exception(error);
     for (auto& c : caches)
       if (c) c->erase_before(INFINITY);
-    const int done = n - first + 1, total = o_.nights - first;
-    if (done % every == 0 || n + 1 == o_.nights) {
-      const double el = std::chrono::duration<double>(Clock::now() - wall0).count();
-      long visits = 0;
-      for (const Live& l : live) visits += l.visits;
-      say(fmt::format(
-          "night {}/{}: {} realisations running, {:.0f} visits each, {:.0f} s elapsed, ETA {:.0f} s", n + 1,
-          o_.nights, live.size(), live.empty() ? 0.0 : static_cast<double>(visits) / live.size(), el,
-          el / done * (total - done) * 1.05));
-    }
   }
   for (Live& l : live) {
     l.run->finish();

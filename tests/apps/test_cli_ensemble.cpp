@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "apps/cli_run.hpp"
+#include "common/db_rows.hpp"
 #include "common/files.hpp"
 #include "common/scratch.hpp"
 
@@ -70,6 +71,27 @@ TEST(CliEnsemble, SummaryMeanIsTheMeanOfSimulateRunsAndThreadsDoNotMatter) {
   const auto& ci = s["figures"]["visits"]["ci95"];
   EXPECT_LT(ci[0].get<double>(), s["figures"]["visits"]["mean"].get<double>());
   EXPECT_GT(ci[1].get<double>(), s["figures"]["visits"]["mean"].get<double>());
+}
+
+// Three realisations on two threads: a thread that finishes a night goes on with another realisation up to a
+// night ahead of the slowest (no barrier each night), so the realisations run out of step; each is still
+// the survey it is alone.
+TEST(CliEnsemble, RealisationsOutOfStepAreTheSurveysTheyAreAlone) {
+  const std::string d1 = fbsched::test::scratch("ens_step1"), d2 = fbsched::test::scratch("ens_step2");
+  const std::string args = " --seeds 3,5,8 --nights 6 --nside 32 --keep-db --quiet";
+  auto r = run("ensemble --out " + d1 + " --threads 1" + args);
+  ASSERT_EQ(r.status, 0) << r.out;
+  r = run("ensemble --out " + d2 + " --threads 2" + args);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(slurp(d1 + "/realisations.csv"), slurp(d2 + "/realisations.csv"));
+  for (const char* seed : {"3", "5", "8"}) {
+    const std::string db = std::string("/db/A_seed") + seed + ".db";
+    EXPECT_EQ(fbsched::test::rows(
+                  d1 + db, "SELECT count(*), sum(observationStartMJD), sum(fieldRA) FROM observations"),
+              fbsched::test::rows(
+                  d2 + db, "SELECT count(*), sum(observationStartMJD), sum(fieldRA) FROM observations"))
+        << seed;
+  }
 }
 
 TEST(CliEnsemble, MpiRanksGiveTheSameSummary) {
