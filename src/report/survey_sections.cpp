@@ -483,6 +483,11 @@ std::string strategy_html(const SurveyPage& p) {
         p.params.srd_visits, ten_years && area < 16000.0 ? R"( style="background:#fdd")" : "",
         fmt_num(j["srd"]["fo_area_deg2"], "{:.0f}"), p.params.srd_area_deg2,
         ten_years && nv < 750.0 ? R"( style="background:#fdd")" : "", fmt_num(j["srd"]["fo_nv"], "{:.0f}"));
+    out += fmt::format(
+        "<p>Visits are counted as MAF's fO metrics count them: each visit as its exposure over {:.0f} s, "
+        "rounded, and none shorter than {:.0f} s (a 15 s twilight visit counts for none), where the field "
+        "of view holds each nside-{} cell's centre.</p>\n",
+        p.params.srd_expected_exp_s, p.params.srd_min_exp_s, p.params.nside);
     if (!ten_years)
       out += fmt::format(
           "<p>The SRD's counts are for ten years (3,653 nights); this survey is {} nights long.</p>\n",
