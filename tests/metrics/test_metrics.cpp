@@ -93,6 +93,35 @@ TEST(Metrics, CoaddedDepthAndVisitCountsInsideTheFieldOfView) {
   EXPECT_TRUE(std::isinf(m.coadd_map[0][c]));
 }
 
+// The SRD figures count a visit as MAF's CountExplimMetric does: round(exposure / 30 s) with numpy's half to
+// even, and none under 20 s. At one pointing: 15 and 19.9 s count 0; 20, 30 and 38 s count 1; 45 s (1.5) and
+// 60 s count 2; 75 s (2.5) counts 2. So every cell in the field of view has 9, and fOArea at 9 visits is
+// exactly the area of those cells.
+TEST(Metrics, SrdFiguresCountVisitsByExposureAsMafDoes) {
+  const sky::SkyGrid g = sky::SkyGrid::healpix(64);
+  const int c = wfd_cell(g);
+  const double ra = astro::rad2deg(g.ra_rad(c)), dec = astro::rad2deg(g.dec_rad(c));
+  const std::vector<double> exposures = {15.0, 19.9, 20.0, 30.0, 38.0, 45.0, 60.0, 75.0};
+  std::vector<V> vs;
+  for (std::size_t k = 0; k < exposures.size(); ++k) vs.push_back({ra, dec, 60000.1 + 0.01 * k, 2, 24.0});
+  VisitTable t = table(vs);
+  t.exposure_s = exposures;
+  int covered = 0;
+  for (int k = 0; k < g.size(); ++k)
+    covered += astro::separation(g.unit(k), g.unit(c)) <= astro::deg2rad(1.75);
+  const double cell_deg2 = 129600.0 / astro::kPi / g.size();
+  MetricsParams p = params();
+  p.srd_area_deg2 = cell_deg2;  // the best cell alone
+  p.srd_visits = 9.0;
+  SurveyMetrics m = compute_metrics(t, p);
+  EXPECT_NEAR(m.fo_area_deg2, covered * cell_deg2, 1e-9);
+  EXPECT_EQ(m.fo_nv, 9.0);
+  p.srd_visits = 10.0;
+  m = compute_metrics(t, p);
+  EXPECT_EQ(m.fo_area_deg2, 0.0);
+  EXPECT_EQ(m.bands[2].visits, 8);  // the band's visits are every visit
+}
+
 TEST(Metrics, PairFraction) {
   const sky::SkyGrid g = sky::SkyGrid::healpix(64);
   const int c = wfd_cell(g);
