@@ -247,7 +247,11 @@ std::vector<Realisation> Runner::run(int rank, int ranks) {
     for (std::thread& t : pool) t.join();
     if (error) std::rethrow_exception(error);
     for (auto& c : caches)
-      if (c) c->erase_before(INFINITY);
+      if (c) {
+        sky_computed_ += c->computed();
+        sky_held_max_ = std::max(sky_held_max_, c->peak_size());
+        c->erase_before(INFINITY);
+      }
   }
   for (Live& l : live) {
     l.run->finish();

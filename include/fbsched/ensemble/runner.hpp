@@ -54,6 +54,10 @@ class Runner {
   nlohmann::json manifest() const;
   // A hash of the manifest: what a realisation record must carry to be resumed into this ensemble.
   std::string fingerprint() const;
+  // After run(): the sky snapshots computed, and the most one configuration's cache held at once (the
+  // snapshots before the slowest realisation's night are dropped, so a night or two of them).
+  std::uint64_t sky_snapshots_computed() const { return sky_computed_; }
+  std::size_t sky_snapshots_held_max() const { return sky_held_max_; }
 
  private:
   std::string record_path(const Strategy& s, std::uint64_t seed) const;
@@ -62,6 +66,8 @@ class Runner {
   RunOptions o_;
   std::vector<Configuration> configurations_;
   double start_mjd_ = 0.0;
+  std::uint64_t sky_computed_ = 0;
+  std::size_t sky_held_max_ = 0;
 };
 
 }  // namespace fbsched::ensemble

@@ -7,6 +7,7 @@
 //   the same weather).
 // - SkyCache: the weather-independent part, shared by the realisations of an ensemble (issue 16), which
 //   differ only in their weather.
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <future>
@@ -40,6 +41,7 @@ class SnapshotCache {
         e.id = ++next_id_;
         if (id) *id = e.id;
         entries_.emplace(mjd, e);
+        peak_ = std::max(peak_, entries_.size());
       }
     }
     if (value.valid()) return value.get();
@@ -58,6 +60,15 @@ class SnapshotCache {
     std::lock_guard<std::mutex> lock(mutex_);
     return entries_.size();
   }
+  // The most snapshots held at once, and how many were computed (a bound on what erase_before keeps).
+  std::size_t peak_size() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return peak_;
+  }
+  std::uint64_t computed() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return next_id_;
+  }
   // Forgets the snapshots before mjd (those still in use stay alive with their users).
   void erase_before(double mjd) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -72,6 +83,7 @@ class SnapshotCache {
   mutable std::mutex mutex_;
   std::map<double, Entry> entries_;
   std::uint64_t next_id_ = 0;
+  std::size_t peak_ = 0;
 };
 
 using ConditionsCache = SnapshotCache<sky::Conditions>;
