@@ -39,24 +39,23 @@ struct Surveys {
   std::string dir, a, b;
 };
 
-const Surveys& surveys() {
-  static const Surveys s = [] {
-    Surveys x;
-    x.dir = fbsched::test::scratch("compare");
-    std::filesystem::create_directories(x.dir);
-    x.a = x.dir + "/a.db";
-    x.b = x.dir + "/b.db";
-    EXPECT_EQ(run("simulate --nights 2 --quiet --out " + x.a).status, 0);
-    EXPECT_EQ(run("simulate --nights 2 --quiet --seed 5 --out " + x.b).status, 0);
-    return x;
-  }();
-  return s;
+// Two short surveys in the calling test's own scratch directory, made for each test: the directory goes when
+// the test ends, so surveys kept for the whole process would be gone for the next test run in it.
+Surveys surveys() {
+  Surveys x;
+  x.dir = fbsched::test::scratch("compare");
+  std::filesystem::create_directories(x.dir);
+  x.a = x.dir + "/a.db";
+  x.b = x.dir + "/b.db";
+  EXPECT_EQ(run("simulate --nights 2 --quiet --out " + x.a).status, 0);
+  EXPECT_EQ(run("simulate --nights 2 --quiet --seed 5 --out " + x.b).status, 0);
+  return x;
 }
 
 }  // namespace
 
 TEST(CompareReport, ASurveyComparedWithItselfShowsZeroEverywhere) {
-  const Surveys& s = surveys();
+  const Surveys s = surveys();
   const std::string out = s.dir + "/self";
   const auto r = run("report " + s.a + " --compare " + s.a + " --out " + out);
   ASSERT_EQ(r.status, 0) << r.out;
@@ -77,7 +76,7 @@ TEST(CompareReport, ASurveyComparedWithItselfShowsZeroEverywhere) {
 }
 
 TEST(CompareReport, AnotherSeedDiffers) {
-  const Surveys& s = surveys();
+  const Surveys s = surveys();
   const std::string out = s.dir + "/other";
   ASSERT_EQ(run("report " + s.a + " --compare " + s.b + " --out " + out).status, 0);
   const nlohmann::json c = nlohmann::json::parse(slurp(out + "/compare.json"));
@@ -86,7 +85,7 @@ TEST(CompareReport, AnotherSeedDiffers) {
 }
 
 TEST(Report, SameScaleGivesEveryBandsDepthMapOneColourScale) {
-  const Surveys& s = surveys();
+  const Surveys s = surveys();
   auto scales = [&](const std::string& flag) {
     const std::string out = s.dir + "/scale" + flag;
     EXPECT_EQ(run("report " + s.a + " --out " + out + " " + flag).status, 0);
@@ -102,7 +101,7 @@ TEST(Report, SameScaleGivesEveryBandsDepthMapOneColourScale) {
 }
 
 TEST(Report, VectorFiguresAreOneOptionAway) {
-  const Surveys& s = surveys();
+  const Surveys s = surveys();
   for (const std::string fmt : {"svg", "pdf"}) {
     const std::string out = s.dir + "/vector_" + fmt;
     ASSERT_EQ(run("report " + s.a + " --out " + out + " --format " + fmt).status, 0);
@@ -122,7 +121,7 @@ TEST(Report, VectorFiguresAreOneOptionAway) {
 TEST(ReportInBrowser, LoadsEveryImageWithNoConsoleErrorAndIsNotBlank) {
   if (std::system("command -v chromium > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "chromium not found (scripts/setup.sh installs it)";
-  const Surveys& s = surveys();
+  const Surveys s = surveys();
   const std::string out = s.dir + "/browser";
   ASSERT_EQ(run("report " + s.a + " --out " + out).status, 0);
   // A copy of the page that, once loaded, writes into its title how many images it has and how many broke.
