@@ -789,7 +789,8 @@ scheduler::SchedulerParams scheduler_params_from(const Config& c) {
     // be inside the field of view, or most pointings would fall back to the centre (nside 32: 1.03 deg
     // against LSST's 1.75; nside 16: 2.07, refused).
     const int nside = g.integer("nside", 1, limits::kMaxGridNside);
-    const double r_deg = std::sqrt(41252.96124941928 / (12.0 * nside * nside) / astro::kPi);
+    const double r_deg =
+        std::sqrt(129600.0 / astro::kPi / (12.0 * nside * nside) / astro::kPi);  // 4 pi sr in deg2
     p.spin_reach_deg = fov_radius_deg_from(c);
     if (r_deg > p.spin_reach_deg)
       s.fail("dither_mode",

@@ -238,17 +238,11 @@ void Scheduler::dither(int cell, Decision& d) const {
   d.ra_rad = model_.grid->ra_rad(cell);
   d.dec_rad = model_.grid->dec_rad(cell);
   if (!model_.params.dither) return;
-  // Uniform over a disc of the dither radius, keyed by (night, cell): reproducible and memoryless, and the
-  // same offset for every visit of a cell in one night (as rubin's per-night translational dithers), so the
-  // second visit of a pair covers exactly the cells of the first.
-  const std::int64_t index = (static_cast<std::int64_t>(ctx_.state->night_index()) + 1) *
-                                 static_cast<std::int64_t>(model_.grid->size()) +
-                             cell;
   if (model_.params.dither_mode == SchedulerParams::DitherMode::spin) {
     // The night's grid is this one turned by a uniformly random rotation R; the cell is observed at the
     // turned centre nearest to it, R u(c') with c' the cell holding R^-1 u(c). Within a night the pointings
-    // keep the grid's spacing (slews as without dithers) and a pair's two visits share one; over the nights a
-    // cell's pointing falls anywhere in a cell around it, so the coverage is even between the centres. A disc
+    // keep the grid's spacing and a pair's two visits share one; over the nights a cell's pointing falls
+    // anywhere in a cell around it, so the coverage is even between the centres. A disc
     // of 0.7 deg around fixed centres 1.8 deg apart (nside 32) is not: the centres, which only their own
     // pointing reaches, got 754 visits in ten years of config/baseline.yaml against 838 for the median
     // nside-64 cell the SRD metric counts, a spread no footprint weight could see.
@@ -262,6 +256,12 @@ void Scheduler::dither(int cell, Decision& d) const {
       astro::to_spherical(p, &d.ra_rad, &d.dec_rad);
     return;
   }
+  // Uniform over a disc of the dither radius, keyed by (night, cell): reproducible and memoryless, and the
+  // same offset for every visit of a cell in one night (as rubin's per-night translational dithers), so the
+  // second visit of a pair covers exactly the cells of the first.
+  const std::int64_t index = (static_cast<std::int64_t>(ctx_.state->night_index()) + 1) *
+                                 static_cast<std::int64_t>(model_.grid->size()) +
+                             cell;
   const double u = util::key_uniform(util::stream_key(seed_, util::Stream::kDither, 2 * index));
   const double v = util::key_uniform(util::stream_key(seed_, util::Stream::kDither, 2 * index + 1));
   const double r = astro::deg2rad(model_.params.dither_radius_deg) * std::sqrt(u);

@@ -135,6 +135,26 @@ TEST(Policy, ASnapshotPreparedAheadIsTheOneComputedInPlace) {
   EXPECT_EQ(mismatch->decide(in).explanation.excluded, want.explanation.excluded);
 }
 
+// Up to max decisions of a stepped night by two schedulers of one model, each given the same input and the
+// first one's choice observed: both must take the same cell and band, and then check(i, da, db) compares
+// what else the test asks. Stops at the night's end, at the first decision without a choice, or at the first
+// fatal failure (in check too).
+template <typename Check>
+void decide_side_by_side(const io::SurveyModel& model, Scheduler& a, Scheduler& b, int max, Check check) {
+  SteppedNight night(model);
+  for (int i = 0; i < max && night.t < SteppedNight::kEnd; ++i) {
+    const DecisionInput in = night.input();
+    const Decision da = a.decide(in), db = b.decide(in);
+    ASSERT_EQ(da.ok(), db.ok());
+    if (!da.ok()) return;
+    ASSERT_EQ(da.cell, db.cell) << "decision " << i;
+    ASSERT_EQ(da.band, db.band) << "decision " << i;
+    check(i, da, db);
+    if (::testing::Test::HasFatalFailure()) return;
+    night.observe(da);
+  }
+}
+
 TEST(Policy, ScalingThetaChangesNoDecision) {
   auto model = io::SurveyModel::build(io::Config());
   for (double scale : {0.1, 3.0, 1000.0}) {
@@ -146,16 +166,8 @@ TEST(Policy, ScalingThetaChangesNoDecision) {
                 1);
     Scheduler b(model->grid, model->footprint, model->observatory, q, model->site.latitude_deg, model->m5_ref,
                 1);
-    SteppedNight night(*model);
-    for (int i = 0; i < 60; ++i) {
-      const DecisionInput in = night.input();
-      const Decision da = a.decide(in), db = b.decide(in);
-      ASSERT_EQ(da.ok(), db.ok());
-      if (!da.ok()) break;
-      ASSERT_EQ(da.cell, db.cell) << "decision " << i << " scale " << scale;
-      ASSERT_EQ(da.band, db.band);
-      night.observe(da);
-    }
+    SCOPED_TRACE(scale);
+    decide_side_by_side(*model, a, b, 60, [](int, const Decision&, const Decision&) {});
   }
 }
 
@@ -191,15 +203,8 @@ TEST(Policy, TheFusedPassIsOneBasisFunctionAtATime) {
     const auto model = policy_model(file);
     const auto fused_ptr = policy_scheduler(*model, 5, false), plain_ptr = policy_scheduler(*model, 5, true);
     Scheduler &fused = *fused_ptr, &plain = *plain_ptr;
-    SteppedNight night(*model);
     int evaluated = 0;
-    for (int i = 0; i < 400 && night.t < SteppedNight::kEnd; ++i) {
-      const DecisionInput in = night.input();
-      const Decision da = fused.decide(in), db = plain.decide(in);
-      ASSERT_EQ(da.ok(), db.ok());
-      if (!da.ok()) break;
-      ASSERT_EQ(da.cell, db.cell) << "decision " << i;
-      ASSERT_EQ(da.band, db.band) << "decision " << i;
+    decide_side_by_side(*model, fused, plain, 400, [&](int i, const Decision& da, const Decision& db) {
       ASSERT_EQ(fused.last_evaluated(), plain.last_evaluated());
       if (fused.last_evaluated()) {
         ++evaluated;
@@ -215,8 +220,8 @@ TEST(Policy, TheFusedPassIsOneBasisFunctionAtATime) {
           EXPECT_EQ(da.explanation.candidates[k].phi, db.explanation.candidates[k].phi);
         }
       }
-      night.observe(da);
-    }
+    });
+    if (HasFatalFailure()) return;
     EXPECT_GT(evaluated, 200);
   }
 }
@@ -232,15 +237,8 @@ TEST(Policy, SkippedBandsLeaveTheChoiceOfTheFullPass) {
     const auto by_band_ptr = policy_scheduler(*model, 0, false),
                plain_ptr = policy_scheduler(*model, 0, true);
     Scheduler &by_band = *by_band_ptr, &plain = *plain_ptr;
-    SteppedNight night(*model);
     int evaluated = 0;
-    for (int i = 0; i < 400 && night.t < SteppedNight::kEnd; ++i) {
-      const DecisionInput in = night.input();
-      const Decision da = by_band.decide(in), db = plain.decide(in);
-      ASSERT_EQ(da.ok(), db.ok());
-      if (!da.ok()) break;
-      ASSERT_EQ(da.cell, db.cell) << "decision " << i;
-      ASSERT_EQ(da.band, db.band) << "decision " << i;
+    decide_side_by_side(*model, by_band, plain, 400, [&](int i, const Decision& da, const Decision& db) {
       if (by_band.last_evaluated()) {
         ++evaluated;
         EXPECT_EQ(da.explanation.chosen.phi, db.explanation.chosen.phi);
@@ -256,8 +254,8 @@ TEST(Policy, SkippedBandsLeaveTheChoiceOfTheFullPass) {
                 << "decision " << i << ", pair " << j;
         }
       }
-      night.observe(da);
-    }
+    });
+    if (HasFatalFailure()) return;
     EXPECT_GT(evaluated, 200);
     EXPECT_GT(by_band.bands_skipped(), 100u);
     EXPECT_EQ(plain.bands_skipped(), 0u);
