@@ -74,6 +74,8 @@ const std::vector<Case> kCases = {
   {"unknown_key_in_free_list", {{"c.yaml", "downtime: {scheduled: [{night: 1, nights: 2, foo: 3}]}\n"}}, nullptr, "--config {dir}/c.yaml config", "downtime.scheduled.*unknown key 'foo'"},
   {"dither_beyond_field_of_view", {{"c.yaml", "scheduler: {dither_radius_deg: 5}\n"}}, nullptr, "--config {dir}/c.yaml config", "dither_radius_deg.*out of range \\[0, 1.75\\]"},
   {"dither_mode_unknown", {{"c.yaml", "scheduler: {dither_mode: hexagon}\n"}}, nullptr, "--config {dir}/c.yaml config", "dither_mode.*hexagon"},
+  {"dither_mode_empty", {{"c.yaml", "scheduler: {dither_mode: \"\"}\n"}}, nullptr, "--config {dir}/c.yaml config", "dither_mode.*'' is not one of: disc, spin"},
+  {"dither_mode_a_list", {{"c.yaml", "scheduler: {dither_mode: [spin, disc]}\n"}}, nullptr, "--config {dir}/c.yaml config", "dither_mode.*expected text, got a list"},
   {"dither_spin_on_a_field_list", {{"c.yaml", "sky_grid: {type: fields, fields_csv: {dir}/f.csv}\nscheduler: {dither_mode: spin}\n"}, {"f.csv", "id,ra_deg,dec_deg\n1,10,-30\n2,20,-30\n"}}, nullptr, "--config {dir}/c.yaml simulate --nights 1 --out {dir}/x.db", "dither_mode.*HEALPix grid"},
   {"dither_spin_cells_beyond_the_field", {{"c.yaml", "sky_grid: {nside: 16}\nscheduler: {dither_mode: spin}\n"}}, nullptr, "--config {dir}/c.yaml simulate --nights 1 --out {dir}/x.db", "dither_mode.*nside 16.*2.07 deg"},
   {"pair_tracking_gap_above_w2", {{"c.yaml", "scheduler: {pair_tracking: true, pair_tracking_gap_min: 70}\n"}}, nullptr, "--config {dir}/c.yaml config", "pair_tracking_gap_min.*not below"},
