@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
 #include <string_view>
 
 #include "fbsched/io/row_reader.hpp"
@@ -82,6 +83,16 @@ struct Stmt {
 
 }  // namespace
 
+// SQLite keeps allocation statistics by default, under one process-wide mutex taken by every allocation
+// of every connection: the realisations of an ensemble, each writing its own database on its own thread,
+// then wait for each other (futex waits in sqlite3VdbeExec). fbsched reads no statistics. This must come
+// before SQLite's initialisation; if another part of the process has initialised it already (a host's
+// Python, say), the call is refused with SQLITE_MISUSE and nothing changes.
+void OpsimDb::configure_sqlite() {
+  static std::once_flag once;
+  std::call_once(once, [] { (void)sqlite3_config(SQLITE_CONFIG_MEMSTATUS, 0); });
+}
+
 OpsimDb::OpsimDb(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
 
 OpsimDb::OpsimDb(OpsimDb&& o) noexcept
@@ -109,6 +120,7 @@ void OpsimDb::exec(const char* sql) const {
 
 OpsimDb OpsimDb::create(const std::string& path, bool wal) {
   if (std::filesystem::exists(path)) throw Error(fmt::format("{} already exists", path));
+  configure_sqlite();
   sqlite3* db = nullptr;
   const int rc = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
   if (rc != SQLITE_OK) {
@@ -137,6 +149,7 @@ OpsimDb OpsimDb::create(const std::string& path, bool wal) {
 
 OpsimDb OpsimDb::open(const std::string& path, bool writable) {
   if (!std::filesystem::exists(path)) throw Error(fmt::format("{}: no such database", path));
+  configure_sqlite();
   sqlite3* db = nullptr;
   const int rc =
       sqlite3_open_v2(path.c_str(), &db, writable ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY, nullptr);

@@ -138,6 +138,7 @@ void read_rows(sqlite3* db, const Query& q, sqlite3_int64 lo, sqlite3_int64 hi, 
 
 metrics::VisitTable read_visit_table(const std::string& path, const ReadOptions& options) {
   if (!std::filesystem::exists(path)) throw Error(fmt::format("{}: no such database", path));
+  OpsimDb::configure_sqlite();
   sqlite3* db = nullptr;
   // One thread reads this connection: no mutex around each of the tens of millions of column reads.
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {

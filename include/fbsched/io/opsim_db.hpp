@@ -25,6 +25,8 @@ class OpsimDb {
   // Creates a new database at path (which must not exist) or opens an existing one for resuming or reading.
   // wal false: a rollback journal, for a database built under a temporary name and renamed into place.
   static OpsimDb create(const std::string& path, bool wal = true);
+  // Process-wide SQLite settings, once, before its first use (create and open call it).
+  static void configure_sqlite();
   static OpsimDb open(const std::string& path, bool writable);
   OpsimDb(OpsimDb&& other) noexcept;
   OpsimDb& operator=(OpsimDb&&) = delete;
