@@ -179,20 +179,28 @@ class Quality final : public BasisFunction {
   std::string name() const override { return "quality"; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
     begin_cost(ctx);
-    const float* __restrict q = cur_.phi.data();
+    const float* __restrict q = phi_;
     const int* __restrict pr = pairs.data();
     const std::size_t m = pairs.size();
     for (std::size_t i = 0; i < m; ++i) out[i] = q[pr[i]];
   }
   bool fused() const override { return true; }
-  // The table brought up to the snapshot and the loaded filters.
+  // The snapshot's ranking: the sky snapshot's, shared, when it ranked the cells this scheduler's airmass
+  // limit keeps; otherwise this one's own table, from the conditions' m5, brought up to the snapshot and
+  // the loaded filters. (The shared ranking also ranks the bands not loaded, whose pairs are never
+  // feasible: their slews are NaN.)
   void begin_cost(const DecisionContext& ctx) override {
+    if (const sky::DepthShare* shared = usable(ctx)) {
+      phi_ = shared->deeper.data();
+      return;
+    }
     if (ctx.snapshot_id == 0 || ctx.snapshot_id != cur_.snapshot_id || ctx.telescope.loaded != cur_.loaded)
       rebuild(ctx, cur_);
+    phi_ = cur_.phi.data();
   }
   void add_cost(const DecisionContext&, std::span<const int> pairs, const int*, const int*, float theta,
                 float* cost, float*) override {
-    const float* __restrict q = cur_.phi.data();
+    const float* __restrict q = phi_;
     for (std::size_t j = 0; j < pairs.size(); ++j) cost[j] += theta * q[pairs[j]];
   }
   // A share of pairs, at least 0.
@@ -200,32 +208,29 @@ class Quality final : public BasisFunction {
     phi_min = 0.0f;
     return true;
   }
-  // The ECDF depends only on the snapshot and the loaded filters: built ahead into a second table.
+  // Without a shared ranking, the ECDF depends only on the snapshot and the loaded filters: built ahead
+  // into a second table.
   void prepare_snapshot(const DecisionContext& next) override {
-    if (next.snapshot_id != 0) rebuild(next, ahead_);
+    if (next.snapshot_id != 0 && usable(next) == nullptr) rebuild(next, ahead_);
   }
   void adopt_snapshot() override {
     if (ahead_.snapshot_id != 0) std::swap(cur_, ahead_);
   }
 
  private:
-  static constexpr int kBins = 4096;
-  struct BandCdf {
-    float lo = 0.0f, scale = 1.0f;
-    std::vector<float> deeper_than_bin = std::vector<float>(kBins, 0.0f);
-    int bin(float v) const {
-      const int k = static_cast<int>((v - lo) * scale);
-      return k < 0 ? 0 : (k >= kBins ? kBins - 1 : k);
-    }
-  };
-  // Phi4 of every pair of one snapshot.
+  const sky::DepthShare* usable(const DecisionContext& ctx) const {
+    const sky::DepthShare* s = ctx.cond->depth_share.get();
+    const std::size_t np = static_cast<std::size_t>(ctx.cond->size()) * sky::kNumBands;
+    return s != nullptr && s->airmass_limit == airmass_max_ && s->deeper.size() == np ? s : nullptr;
+  }
+  // Phi4 of every pair of one snapshot, ranked from the conditions' m5.
   struct Table {
     std::uint64_t snapshot_id = 0;
     observatory::BandMask loaded = 0;
-    std::array<BandCdf, sky::kNumBands> band;
     std::vector<float> phi;  // per pair of the snapshot
     std::vector<int> visible;
-    std::vector<int> count = std::vector<int>(kBins);
+    std::vector<float> m5_visible;
+    sky::DepthRanker ranker;  // each table its own: the one ahead is built on the snapshot worker's thread
   };
   void rebuild(const DecisionContext& ctx, Table& t) const {
     const sky::Conditions& cond = *ctx.cond;
@@ -255,44 +260,12 @@ class Quality final : public BasisFunction {
       }
       t.visible.resize(w);
     }
-    std::vector<int>& count = t.count;
+    t.m5_visible.resize(t.visible.size());
     for (int b = 0; b < sky::kNumBands; ++b) {
-      BandCdf& h = t.band[b];
-      if (!observatory::has_band(ctx.telescope.loaded, b)) {
-        std::fill(h.deeper_than_bin.begin(), h.deeper_than_bin.end(), 0.0f);
-        continue;
-      }
+      if (!observatory::has_band(ctx.telescope.loaded, b)) continue;
       const float* m5 = cond.m5[b].data();
-      float lo = INFINITY, hi = -INFINITY;
-      for (int c : t.visible)
-        if (std::isfinite(m5[c])) {
-          lo = std::min(lo, m5[c]);
-          hi = std::max(hi, m5[c]);
-        }
-      if (!(hi > lo)) hi = lo + 1.0f;
-      h.lo = lo;
-      h.scale = kBins / (hi - lo) * (1.0f - 1e-6f);
-      std::fill(count.begin(), count.end(), 0);
-      int total = 0;
-      for (int c : t.visible)
-        if (std::isfinite(m5[c])) {
-          ++count[h.bin(m5[c])];
-          ++total;
-        }
-      // deeper / total in float, by a multiply with total's reciprocal in double, the same float bit for
-      // bit: for integers 0 <= a <= b < 2^24 the exact quotient is never a float's rounding midpoint and is
-      // relatively at least 2^-24 / b away from one, far beyond the double product's error of 2^-52 (test
-      // QualityEcdf.ReciprocalMultiplyIsTheFloatDivision). A float division per bin cost ~30 us a rebuild.
-      const double inv_total = total > 0 ? 1.0 / total : 0.0;
-      int deeper = 0;
-      for (int k = kBins - 1; k >= 0; --k) {
-        h.deeper_than_bin[k] = static_cast<float>(deeper * inv_total);
-        deeper += count[k];
-      }
-      // Phi4 of every visible pair of the snapshot, so a decision only gathers (1 elsewhere: never feasible).
-      float* out = t.phi.data() + static_cast<std::size_t>(b) * n;
-      for (int c : t.visible)
-        if (std::isfinite(m5[c])) out[c] = h.deeper_than_bin[h.bin(m5[c])];
+      for (std::size_t i = 0; i < t.visible.size(); ++i) t.m5_visible[i] = m5[t.visible[i]];
+      t.ranker.rank(t.visible, t.m5_visible.data(), t.phi.data() + static_cast<std::size_t>(b) * n);
     }
     t.snapshot_id = ctx.snapshot_id;
     t.loaded = ctx.telescope.loaded;
@@ -300,6 +273,7 @@ class Quality final : public BasisFunction {
 
   float airmass_max_;
   Table cur_, ahead_;
+  const float* phi_ = nullptr;  // the ranking begin_cost chose, per pair
 };
 
 // Phi5 = |HA| / 12 h: prefer fields near the meridian.

@@ -3,15 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "fbsched/util/fastmath.hpp"
 
 namespace fbsched::sky {
 namespace {
 
-// Per-band constants of the m5 formula that do not depend on the cell (REFERENCE.md section 4).
+// Per-band constants of the m5 formula that do not depend on the cell (REFERENCE.md section 4), split into
+// the part the weather sets (base: the zenith seeing and the clouds) and the rest.
 struct M5Constants {
-  float base;  // Cm + 0.5 (m_dark - 21) + 2.5 log10(0.7) - 2.5 log10(FWHMeff at X = 1) + exposure terms + k
   float readnoise;  // 10^(0.8 dCm_inf) - 1
   float t_over_30;  // exposure / 30 s
   float k_atm;
@@ -19,20 +20,23 @@ struct M5Constants {
   float airmass_log_slope;  // FWHMeff ~ X^0.6, so 2.5 log10(0.7/FWHMeff) = const - 2.5 * 0.6 log10(X)
 };
 
-M5Constants m5_constants(const BandParams& b, const SeeingParams& s, double fwhm500, double cloud_mag) {
+M5Constants m5_cell_constants(const BandParams& b, const SeeingParams& s) {
   M5Constants c;
-  const double fwhm_zenith = fwhm_eff_arcsec(s, fwhm500, b.lambda_eff_nm, 1.0);
-  const double t = b.exposure_s;
-  double base = b.cm + 0.5 * (b.m_dark - 21.0) + 2.5 * std::log10(0.7 / fwhm_zenith) +
-                1.25 * std::log10(t / 30.0) - cloud_mag + b.k_atm;
-  if (b.nexp > 1) base += 1.25 * std::log10(static_cast<double>(b.nexp));
-  c.base = static_cast<float>(base);
   c.readnoise = static_cast<float>(std::pow(10.0, 0.8 * b.dcm_inf) - 1.0);
-  c.t_over_30 = static_cast<float>(t / 30.0);
+  c.t_over_30 = static_cast<float>(b.exposure_s / 30.0);
   c.k_atm = static_cast<float>(b.k_atm);
   c.dcm_inf = static_cast<float>(b.dcm_inf);
   c.airmass_log_slope = static_cast<float>(2.5 * s.airmass_exponent);
   return c;
+}
+
+// Cm + 0.5 (m_dark - 21) + 2.5 log10(0.7) - 2.5 log10(FWHMeff at X = 1) + exposure terms + k - clouds.
+float m5_weather_base(const BandParams& b, const SeeingParams& s, double fwhm500, double cloud_mag) {
+  const double fwhm_zenith = fwhm_eff_arcsec(s, fwhm500, b.lambda_eff_nm, 1.0);
+  double base = b.cm + 0.5 * (b.m_dark - 21.0) + 2.5 * std::log10(0.7 / fwhm_zenith) +
+                1.25 * std::log10(b.exposure_s / 30.0) - cloud_mag + b.k_atm;
+  if (b.nexp > 1) base += 1.25 * std::log10(static_cast<double>(b.nexp));
+  return static_cast<float>(base);
 }
 
 }  // namespace
@@ -135,29 +139,67 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void ConditionsMode
   for (int c = 0; c < n; ++c)
     if (airmass[c] <= airmass_limit) idx.push_back(c);
   const int m = static_cast<int>(idx.size());
-  for (auto* v : {&out.c_sin_alt, &out.c_log_x, &out.c_airmass}) v->resize(m);
-  thread_local std::vector<float> c_cm, c_ms, c_cas;
-  for (auto* v : {&c_cm, &c_ms, &c_cas}) v->resize(m);
+  out.c_sin_alt.resize(m);
+  thread_local std::vector<float> c_cm, c_ms, c_cas, c_log_x, c_airmass;
+  for (auto* v : {&c_cm, &c_ms, &c_cas, &c_log_x, &c_airmass}) v->resize(m);
   for (int i = 0; i < m; ++i) {
     const int c = idx[i];
     out.c_sin_alt[i] = sa[c];
     c_cm[i] = cmo[c];
     c_ms[i] = msep[c];
     c_cas[i] = cas[c];
-    out.c_log_x[i] = lx[c];
-    out.c_airmass[i] = airmass[c];
+    c_log_x[i] = lx[c];
+    c_airmass[i] = airmass[c];
   }
+  thread_local std::array<std::vector<float>, kNumBands> c_ratio;  // sky flux / dark zenith flux
   std::array<float*, kNumBands> mag_ptr{}, ratio_ptr{};
   for (int b = 0; b < kNumBands; ++b) {
-    out.c_ratio[b].resize(m);
+    c_ratio[b].resize(m);
     out.c_sky_mag[b].resize(m);
     mag_ptr[b] = out.c_sky_mag[b].data();
-    ratio_ptr[b] = out.c_ratio[b].data();
+    ratio_ptr[b] = c_ratio[b].data();
   }
   sky_.evaluate(
       out.sun_moon,
       SkyPoints{static_cast<std::size_t>(m), out.c_sin_alt.data(), c_cm.data(), c_ms.data(), c_cas.data()},
       mag_ptr, &ratio_ptr);
+
+  // Each cell's part of m5, which the weather does not set (apply_weather adds the band's constant of the
+  // seeing and clouds); NaN below the horizon, where the depth is -inf.
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int b = 0; b < kNumBands; ++b) {
+    const M5Constants k = m5_cell_constants(params_.bands[b], params_.seeing);
+    out.c_m5_rel[b].resize(m);
+    float* __restrict rel = out.c_m5_rel[b].data();
+    const float* __restrict mag = out.c_sky_mag[b].data();
+    const float* __restrict rat = c_ratio[b].data();
+    const float* __restrict am = c_airmass.data();
+    const float* __restrict lxs = c_log_x.data();
+    const float* __restrict up = out.c_sin_alt.data();
+    const float m_dark = static_cast<float>(params_.bands[b].m_dark);
+#pragma omp simd
+    for (int i = 0; i < m; ++i) {
+      // tscale = (t/30) 10^(-0.4 (m_sky - m_dark)) = (t/30) x (sky flux / dark zenith flux).
+      const float tscale = k.t_over_30 * rat[i];
+      const float dcm = k.dcm_inf - 1.25f * util::fast_log10(1.0f + k.readnoise / tscale);
+      const float v = dcm + 0.5f * (mag[i] - m_dark) - k.airmass_log_slope * lxs[i] - k.k_atm * am[i];
+      rel[i] = up[i] > 0.0f ? v : nan;
+    }
+  }
+  // Phi4's ranking of the depths, from that part: the weather's constant does not change it.
+  if (!out.depth_share || out.depth_share.use_count() > 1) out.depth_share = std::make_shared<DepthShare>();
+  DepthShare& share = *out.depth_share;
+  const std::size_t np = static_cast<std::size_t>(n) * kNumBands;
+  if (share.deeper.size() != np)
+    share.deeper.assign(np, 1.0f);
+  else
+    for (int b = 0; b < kNumBands; ++b)
+      for (int c : share.ranked) share.deeper[static_cast<std::size_t>(b) * n + c] = 1.0f;
+  share.airmass_limit = airmass_limit;
+  share.ranked = idx;
+  thread_local DepthRanker ranker;
+  for (int b = 0; b < kNumBands; ++b)
+    ranker.rank(idx, out.c_m5_rel[b].data(), share.deeper.data() + static_cast<std::size_t>(b) * n);
 }
 
 __attribute__((target_clones("avx512f", "avx2", "default"))) void ConditionsModel::apply_weather(
@@ -173,29 +215,18 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void ConditionsMode
   out.airmass = sky.airmass;
   out.ha_rad = sky.ha_rad;
   out.moon_sep_rad = sky.moon_sep_rad;
+  out.depth_share = sky.depth_share;
   const int m = static_cast<int>(sky.idx.size());
   const float inf = std::numeric_limits<float>::infinity();
   const double cloud_mag = params_.cloud_extinction_mag_per_unit * cloud;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  thread_local std::vector<float> c_m5;
-  c_m5.resize(m);
   for (int b = 0; b < kNumBands; ++b) {
     out.sky_mag[b].resize(n);
     out.m5[b].resize(n);
-    const M5Constants k = m5_constants(params_.bands[b], params_.seeing, fwhm500, cloud_mag);
+    // m5 = the band's constant of the seeing and clouds + the cell's part (compute_sky).
+    const float base = m5_weather_base(params_.bands[b], params_.seeing, fwhm500, cloud_mag);
     const float* mag = sky.c_sky_mag[b].data();
-    const float* rat = sky.c_ratio[b].data();
-    float* m5 = c_m5.data();
-    const float* am = sky.c_airmass.data();
-    const float* lxs = sky.c_log_x.data();
-    const float m_dark = static_cast<float>(params_.bands[b].m_dark);
-#pragma omp simd
-    for (int i = 0; i < m; ++i) {
-      // tscale = (t/30) 10^(-0.4 (m_sky - m_dark)) = (t/30) x (sky flux / dark zenith flux).
-      const float tscale = k.t_over_30 * rat[i];
-      const float dcm = k.dcm_inf - 1.25f * util::fast_log10(1.0f + k.readnoise / tscale);
-      m5[i] = k.base + dcm + 0.5f * (mag[i] - m_dark) - k.airmass_log_slope * lxs[i] - k.k_atm * am[i];
-    }
+    const float* rel = sky.c_m5_rel[b].data();
     float* out_mag = out.sky_mag[b].data();
     float* out_m5 = out.m5[b].data();
     std::fill(out_mag, out_mag + n, nan);
@@ -204,7 +235,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void ConditionsMode
       // Below the horizon (airmass +inf, only reachable with an infinite limit) the depth stays -inf.
       if (!(sky.c_sin_alt[i] > 0.0f)) continue;
       out_mag[sky.idx[i]] = mag[i];
-      out_m5[sky.idx[i]] = m5[i];
+      out_m5[sky.idx[i]] = base + rel[i];
     }
   }
 }

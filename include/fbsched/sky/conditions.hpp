@@ -3,12 +3,14 @@
 // (DESIGN.md data flow). Structure of arrays, float where the precision allows.
 #include <array>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "fbsched/astro/ephemeris.hpp"
 #include "fbsched/astro/frame.hpp"
 #include "fbsched/sky/brightness.hpp"
 #include "fbsched/sky/depth.hpp"
+#include "fbsched/sky/depth_share.hpp"
 #include "fbsched/sky/grid.hpp"
 
 namespace fbsched::sky {
@@ -23,6 +25,9 @@ struct Conditions {
   std::vector<float> alt_rad, az_rad, airmass, ha_rad, moon_sep_rad;
   // Per band, per cell.
   std::array<std::vector<float>, kNumBands> sky_mag, m5;
+  // Phi4's ranking of the depths (shared with the sky snapshot these conditions were made from; null for
+  // conditions made otherwise, whose ranking the scheduler computes from m5).
+  std::shared_ptr<const DepthShare> depth_share;
   int size() const { return static_cast<int>(alt_rad.size()); }
 };
 
@@ -36,8 +41,11 @@ struct SkySnapshot {
   astro::SunMoon sun_moon;
   std::vector<float> alt_rad, az_rad, airmass, ha_rad, moon_sep_rad;  // per cell
   std::vector<int> idx;
-  std::vector<float> c_sin_alt, c_log_x, c_airmass;
-  std::array<std::vector<float>, kNumBands> c_sky_mag, c_ratio;  // ratio: sky flux / dark zenith flux
+  std::vector<float> c_sin_alt;
+  // m5_rel: each cell's part of m5 that the weather does not set (m5 = the band's constant of the seeing
+  // and clouds + m5_rel); NaN below the horizon.
+  std::array<std::vector<float>, kNumBands> c_sky_mag, c_m5_rel;
+  std::shared_ptr<DepthShare> depth_share;  // Phi4's ranking of the depths, from m5_rel
 };
 
 // Conditions at one direction, with every band's seeing and depth (for `fbsched sky` and visit records).
