@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <future>
@@ -29,18 +30,42 @@ double deg(double rad) {
 
 namespace {
 
+// A JSON array of the floats exactly as nlohmann::json's dump() writes one (each number widened to double
+// and written by its to_chars, shortest round-trip digits by Grisu2; null where not finite), without
+// building the json value first: an explanation row holds two or three such arrays per visit, and building
+// them cost a few percent of a decision's time (test Explanations.ArraysAreWrittenAsTheJsonLibraryWrites).
 std::string json_array(const float* v, std::size_t n) {
-  nlohmann::json j = nlohmann::json::array();
-  for (std::size_t i = 0; i < n; ++i)
-    j.push_back(std::isfinite(v[i]) ? nlohmann::json(v[i]) : nlohmann::json(nullptr));
-  return j.dump();
+  std::string out = "[";
+  char buf[64];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) out += ',';
+    if (!std::isfinite(v[i])) {
+      out += "null";
+      continue;
+    }
+    const char* end = nlohmann::detail::to_chars(buf, buf + sizeof buf, static_cast<double>(v[i]));
+    out.append(buf, static_cast<std::size_t>(end - buf));
+  }
+  out += ']';
+  return out;
+}
+
+std::string json_array(const std::vector<int>& v) {
+  std::string out = "[";
+  char buf[16];
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i > 0) out += ',';
+    const auto r = std::to_chars(buf, buf + sizeof buf, v[i]);
+    out.append(buf, static_cast<std::size_t>(r.ptr - buf));
+  }
+  out += ']';
+  return out;
 }
 
 nlohmann::json candidate_json(const scheduler::Candidate& c, const sky::BandNames& names) {
-  return {{"cell", c.cell},
-          {"band", names.str(c.band)},
-          {"phi", nlohmann::json::parse(json_array(c.phi.data(), c.phi.size()))},
-          {"cost", c.cost}};
+  nlohmann::json phi = nlohmann::json::array();
+  for (float x : c.phi) phi.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
+  return {{"cell", c.cell}, {"band", names.str(c.band)}, {"phi", std::move(phi)}, {"cost", c.cost}};
 }
 
 }  // namespace
@@ -56,7 +81,7 @@ ExplanationRow explanation_row(const scheduler::Decision& d, std::int64_t visit_
   if (details) {
     e.phi = json_array(d.explanation.chosen.phi.data(), d.explanation.chosen.phi.size());
     e.features = json_array(d.explanation.chosen.features.data(), d.explanation.chosen.features.size());
-    e.excluded = nlohmann::json(d.explanation.excluded).dump();
+    e.excluded = json_array(d.explanation.excluded);
     if (!d.explanation.candidates.empty()) {
       nlohmann::json c = nlohmann::json::array();
       for (const scheduler::Candidate& x : d.explanation.candidates) c.push_back(candidate_json(x, names));
