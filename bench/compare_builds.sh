@@ -7,7 +7,8 @@
 #                `cmake -S /tmp/base -B /tmp/base/build -G Ninja -DCMAKE_BUILD_TYPE=Release
 #                 -DFBSCHED_BUILD_TESTS=OFF -DFBSCHED_BUILD_PYTHON=OFF && ninja -C /tmp/base/build fbsched`
 #   NEW_FBSCHED  default build/fbsched;  RUNS  runs of each, default 7
-#   JOB          nights90 (default: `simulate --nights 90`), years10, or ensemble (4 realisations x 60 nights)
+#   JOB          nights90 (default: `simulate --nights 90`), years10, ensemble (4 realisations x 60 nights),
+#                or ensemble16 (16 realisations x 1 year, issue 29's ensemble figure: ~7 min a pair of runs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 old="${1:?usage: bench/compare_builds.sh OLD_FBSCHED [NEW_FBSCHED] [RUNS] [JOB]}"
@@ -22,7 +23,8 @@ case "$job" in
   nights90) args=(simulate --nights 90 --quiet --force --out) ;;
   years10) args=(simulate --years 10 --quiet --force --out) ;;
   ensemble) args=(ensemble --realisations 4 --nights 60 --out) ;;
-  *) echo "compare_builds: JOB is nights90, years10 or ensemble, not '$job'" >&2; exit 2 ;;
+  ensemble16) args=(ensemble --realisations 16 --years 1 --out) ;;
+  *) echo "compare_builds: JOB is nights90, years10, ensemble or ensemble16, not '$job'" >&2; exit 2 ;;
 esac
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -35,14 +37,14 @@ for ((k = 0; k < runs; ++k)); do
     out="$work/$which"
     rm -rf "$out" "$out.db"
     target="$out.db"
-    [[ $job == ensemble ]] && target="$out"
+    [[ $job == ensemble* ]] && target="$out"
     /usr/bin/time -f "$which,%e,%U %S,%M" -o "$work/t" "$bin" "${args[@]}" "$target" > /dev/null 2> "$work/err" ||
       { echo "compare_builds: the $which build failed: $(tail -1 "$work/err")" >&2; exit 1; }
     awk -F, '{split($3, c, " "); print $1 "," $2 "," c[1] + c[2] "," $4}' "$work/t" >> "$times"
   done
 done
 same="differ"
-if [[ $job == ensemble ]]; then
+if [[ $job == ensemble* ]]; then
   cmp -s "$work/old/summary.json" "$work/new/summary.json" && same="identical (summary.json)"
 else
   cmp -s "$work/old.db" "$work/new.db" && same="identical"
