@@ -179,28 +179,20 @@ class Quality final : public BasisFunction {
   std::string name() const override { return "quality"; }
   void evaluate(const DecisionContext& ctx, std::span<const int> pairs, float* out) override {
     begin_cost(ctx);
-    const float* __restrict q = phi_;
+    const float* __restrict q = cur_.phi.data();
     const int* __restrict pr = pairs.data();
     const std::size_t m = pairs.size();
     for (std::size_t i = 0; i < m; ++i) out[i] = q[pr[i]];
   }
   bool fused() const override { return true; }
-  // The snapshot's ranking: the sky snapshot's, shared, when it ranked the cells this scheduler's airmass
-  // limit keeps; otherwise this one's own table, from the conditions' m5, brought up to the snapshot and
-  // the loaded filters. (The shared ranking also ranks the bands not loaded, whose pairs are never
-  // feasible: their slews are NaN.)
+  // The table brought up to the snapshot and the loaded filters.
   void begin_cost(const DecisionContext& ctx) override {
-    if (const sky::DepthShare* shared = usable(ctx)) {
-      phi_ = shared->deeper.data();
-      return;
-    }
     if (ctx.snapshot_id == 0 || ctx.snapshot_id != cur_.snapshot_id || ctx.telescope.loaded != cur_.loaded)
       rebuild(ctx, cur_);
-    phi_ = cur_.phi.data();
   }
   void add_cost(const DecisionContext&, std::span<const int> pairs, const int*, const int*, float theta,
                 float* cost, float*) override {
-    const float* __restrict q = phi_;
+    const float* __restrict q = cur_.phi.data();
     for (std::size_t j = 0; j < pairs.size(); ++j) cost[j] += theta * q[pairs[j]];
   }
   // A share of pairs, at least 0.
@@ -208,30 +200,32 @@ class Quality final : public BasisFunction {
     phi_min = 0.0f;
     return true;
   }
-  // Without a shared ranking, the ECDF depends only on the snapshot and the loaded filters: built ahead
-  // into a second table.
+  // The table depends only on the snapshot and the loaded filters: built ahead into a second table.
   void prepare_snapshot(const DecisionContext& next) override {
-    if (next.snapshot_id != 0 && usable(next) == nullptr) rebuild(next, ahead_);
+    if (next.snapshot_id != 0) rebuild(next, ahead_);
   }
   void adopt_snapshot() override {
     if (ahead_.snapshot_id != 0) std::swap(cur_, ahead_);
   }
 
  private:
-  const sky::DepthShare* usable(const DecisionContext& ctx) const {
-    const sky::DepthShare* s = ctx.cond->depth_share.get();
-    const std::size_t np = static_cast<std::size_t>(ctx.cond->size()) * sky::kNumBands;
-    return s != nullptr && s->airmass_limit == airmass_max_ && s->deeper.size() == np ? s : nullptr;
-  }
-  // Phi4 of every pair of one snapshot, ranked from the conditions' m5.
+  // Phi4 of every pair of one snapshot.
   struct Table {
     std::uint64_t snapshot_id = 0;
     observatory::BandMask loaded = 0;
     std::vector<float> phi;  // per pair of the snapshot
     std::vector<int> visible;
-    std::vector<float> m5_visible;
+    std::vector<float> m5_visible, share_visible;
     sky::DepthRanker ranker;  // each table its own: the one ahead is built on the snapshot worker's thread
   };
+  // The sky snapshot's ranking, when it ranked the cells this scheduler's airmass limit keeps.
+  const sky::DepthShare* shared(const DecisionContext& ctx) const {
+    const sky::DepthShare* s = ctx.cond->depth_share.get();
+    return s != nullptr && s->airmass_limit == airmass_max_ &&
+                   s->deeper.size() == s->ranked.size() * sky::kNumBands
+               ? s
+               : nullptr;
+  }
   void rebuild(const DecisionContext& ctx, Table& t) const {
     const sky::Conditions& cond = *ctx.cond;
     const int n = cond.size();
@@ -246,9 +240,24 @@ class Quality final : public BasisFunction {
         for (int c : t.visible) row[c] = 1.0f;
       }
     }
-    // The pairs the ECDF runs over: above the airmass horizon (m5 is only computed there).
-    // Branch-free: each cell written, the count advanced where it is visible (a branch per cell mispredicts
-    // along the horizon's edges).
+    t.snapshot_id = ctx.snapshot_id;
+    t.loaded = ctx.telescope.loaded;
+    if (const sky::DepthShare* s = shared(ctx)) {
+      // The sky snapshot's ranking, the same under any weather (sky/depth_share.hpp): spread over the pairs.
+      t.visible = s->ranked;
+      const std::size_t m = s->ranked.size();
+      for (int b = 0; b < sky::kNumBands; ++b) {
+        if (!observatory::has_band(ctx.telescope.loaded, b)) continue;
+        float* __restrict row = t.phi.data() + static_cast<std::size_t>(b) * n;
+        const float* __restrict share = s->deeper.data() + static_cast<std::size_t>(b) * m;
+        const int* __restrict cells = s->ranked.data();
+        for (std::size_t i = 0; i < m; ++i) row[cells[i]] = share[i];
+      }
+      return;
+    }
+    // Otherwise (conditions made without a sky snapshot) the conditions' own m5, ranked over the pairs above
+    // the airmass horizon. Branch-free: each cell written, the count advanced where it is visible (a branch
+    // per cell mispredicts along the horizon's edges).
     t.visible.resize(n);
     {
       int* __restrict out = t.visible.data();
@@ -260,20 +269,21 @@ class Quality final : public BasisFunction {
       }
       t.visible.resize(w);
     }
-    t.m5_visible.resize(t.visible.size());
+    const std::size_t m = t.visible.size();
+    t.m5_visible.resize(m);
     for (int b = 0; b < sky::kNumBands; ++b) {
       if (!observatory::has_band(ctx.telescope.loaded, b)) continue;
       const float* m5 = cond.m5[b].data();
-      for (std::size_t i = 0; i < t.visible.size(); ++i) t.m5_visible[i] = m5[t.visible[i]];
-      t.ranker.rank(t.visible, t.m5_visible.data(), t.phi.data() + static_cast<std::size_t>(b) * n);
+      for (std::size_t i = 0; i < m; ++i) t.m5_visible[i] = m5[t.visible[i]];
+      t.share_visible.assign(m, 1.0f);
+      t.ranker.rank(t.m5_visible, t.share_visible.data());
+      float* row = t.phi.data() + static_cast<std::size_t>(b) * n;
+      for (std::size_t i = 0; i < m; ++i) row[t.visible[i]] = t.share_visible[i];
     }
-    t.snapshot_id = ctx.snapshot_id;
-    t.loaded = ctx.telescope.loaded;
   }
 
   float airmass_max_;
   Table cur_, ahead_;
-  const float* phi_ = nullptr;  // the ranking begin_cost chose, per pair
 };
 
 // Phi5 = |HA| / 12 h: prefer fields near the meridian.

@@ -189,17 +189,12 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void ConditionsMode
   // Phi4's ranking of the depths, from that part: the weather's constant does not change it.
   if (!out.depth_share || out.depth_share.use_count() > 1) out.depth_share = std::make_shared<DepthShare>();
   DepthShare& share = *out.depth_share;
-  const std::size_t np = static_cast<std::size_t>(n) * kNumBands;
-  if (share.deeper.size() != np)
-    share.deeper.assign(np, 1.0f);
-  else
-    for (int b = 0; b < kNumBands; ++b)
-      for (int c : share.ranked) share.deeper[static_cast<std::size_t>(b) * n + c] = 1.0f;
   share.airmass_limit = airmass_limit;
   share.ranked = idx;
+  share.deeper.assign(static_cast<std::size_t>(m) * kNumBands, 1.0f);
   thread_local DepthRanker ranker;
   for (int b = 0; b < kNumBands; ++b)
-    ranker.rank(idx, out.c_m5_rel[b].data(), share.deeper.data() + static_cast<std::size_t>(b) * n);
+    ranker.rank(out.c_m5_rel[b], share.deeper.data() + static_cast<std::size_t>(b) * m);
 }
 
 __attribute__((target_clones("avx512f", "avx2", "default"))) void ConditionsModel::apply_weather(

@@ -5,8 +5,9 @@
 
 namespace fbsched::sky {
 
-void DepthRanker::rank(std::span<const int> cells, const float* m5, float* out_row) {
-  const std::size_t m = cells.size();
+void DepthRanker::rank(std::span<const float> values, float* out) {
+  const std::size_t m = values.size();
+  const float* m5 = values.data();
   bins_.resize(m);
   int* __restrict bins = bins_.data();
   int* __restrict count = count_.data();
@@ -47,7 +48,7 @@ void DepthRanker::rank(std::span<const int> cells, const float* m5, float* out_r
   float* __restrict dtb = deeper_than_bin_.data();
   for (int k = 0; k < kBins; ++k) dtb[k] = static_cast<float>(deeper[k] * inv_total);
   for (std::size_t i = 0; i < m; ++i)
-    if (bins[i] >= 0) out_row[cells[i]] = dtb[bins[i]];
+    if (bins[i] >= 0) out[i] = dtb[bins[i]];
 }
 
 }  // namespace fbsched::sky

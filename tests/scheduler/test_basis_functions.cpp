@@ -125,12 +125,13 @@ TEST(BasisFunctions, Phi4ReadsTheSkySnapshotsRankingOfItsOwnCells) {
   Fixture f;
   auto share = std::make_shared<sky::DepthShare>();
   share->airmass_limit = static_cast<float>(f.params.airmass_max);
-  share->deeper.assign(8 * sky::kNumBands, 1.0f);
+  share->ranked = {0, 1, 2, 3, 4, 5, 6, 7};
+  share->deeper.assign(8 * sky::kNumBands, 0.5f);
   for (int c = 0; c < 8; ++c) share->deeper[kR * 8 + c] = 0.1f * static_cast<float>(c);
   f.cond.depth_share = share;
   Evaluated e = evaluate(f);
   for (int c = 0; c < 8; ++c) EXPECT_FLOAT_EQ(e.at(c, kR).phi[kQuality], 0.1f * static_cast<float>(c)) << c;
-  EXPECT_FLOAT_EQ(e.at(2, kG).phi[kQuality], 1.0f);
+  EXPECT_FLOAT_EQ(e.at(2, kG).phi[kQuality], 0.5f);
   // Ranked for another airmass limit: not these cells; the conditions' equal m5 gives 0 everywhere.
   share->airmass_limit = static_cast<float>(f.params.airmass_max) + 0.5f;
   e = evaluate(f);

@@ -17,7 +17,7 @@ namespace fbsched::sky {
 namespace {
 
 // Values far enough apart to fall in bins of their own: the share is the count of larger values over the
-// count of finite ones, exactly; non-finite entries and the entries of unlisted cells are left alone.
+// count of finite ones, exactly; the entries of non-finite values are left alone.
 TEST(DepthRanker, SharesAreTheFractionOfFiniteValuesDeeper) {
   std::mt19937_64 g(5);
   const int m = 500;
@@ -26,32 +26,28 @@ TEST(DepthRanker, SharesAreTheFractionOfFiniteValuesDeeper) {
   std::shuffle(v.begin(), v.end(), g);
   v[17] = std::numeric_limits<float>::quiet_NaN();
   v[230] = -std::numeric_limits<float>::infinity();
-  std::vector<int> cells(m);
-  for (int i = 0; i < m; ++i) cells[i] = 2 * i + 1;  // every other cell of a row of 1000
-  std::vector<float> row(1000, 7.0f);
+  std::vector<float> out(m, 7.0f);
   DepthRanker ranker;
-  ranker.rank(cells, v.data(), row.data());
+  ranker.rank(v, out.data());
   const int finite = m - 2;
   for (int i = 0; i < m; ++i) {
     if (!std::isfinite(v[i])) {
-      EXPECT_EQ(row[cells[i]], 7.0f) << i;
+      EXPECT_EQ(out[i], 7.0f) << i;
       continue;
     }
     int deeper = 0;
     for (int j = 0; j < m; ++j) deeper += std::isfinite(v[j]) && v[j] > v[i];
-    EXPECT_FLOAT_EQ(row[cells[i]], static_cast<float>(deeper) / finite) << i;
+    EXPECT_FLOAT_EQ(out[i], static_cast<float>(deeper) / finite) << i;
   }
-  for (int c = 0; c < 1000; c += 2) EXPECT_EQ(row[c], 7.0f) << c;
-  // The deepest is 0, the shallowest (finite-1) / finite.
-  EXPECT_EQ(*std::min_element(row.begin(), row.end()), 0.0f);
+  // The deepest is 0.
+  EXPECT_EQ(*std::min_element(out.begin(), out.end()), 0.0f);
 }
 
 TEST(DepthRanker, ValuesInOneBinCountAsEqualAndNothingFiniteRanksNothing) {
   DepthRanker ranker;
-  const std::vector<int> cells = {0, 1, 2, 3};
   const std::vector<float> v = {24.0f, 24.00001f, 26.0f, 25.0f};  // bins of 2 mag / 4096
   std::vector<float> row(4, -1.0f);
-  ranker.rank(cells, v.data(), row.data());
+  ranker.rank(v, row.data());
   EXPECT_FLOAT_EQ(row[0], 0.5f);  // 26 and 25 deeper; 24.00001 in its bin
   EXPECT_FLOAT_EQ(row[1], 0.5f);
   EXPECT_FLOAT_EQ(row[2], 0.0f);
@@ -59,11 +55,11 @@ TEST(DepthRanker, ValuesInOneBinCountAsEqualAndNothingFiniteRanksNothing) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const std::vector<float> none = {nan, nan, -std::numeric_limits<float>::infinity(), nan};
   std::vector<float> untouched(4, 3.0f);
-  ranker.rank(cells, none.data(), untouched.data());
+  ranker.rank(none, untouched.data());
   EXPECT_EQ(untouched, std::vector<float>(4, 3.0f));
   // One finite value: nothing deeper.
   const std::vector<float> one = {nan, 24.0f, nan, nan};
-  ranker.rank(cells, one.data(), untouched.data());
+  ranker.rank(one, untouched.data());
   EXPECT_EQ(untouched[1], 0.0f);
 }
 
@@ -92,34 +88,31 @@ TEST(Conditions, TheDepthRankingIsTheSameUnderAnyWeather) {
     model.apply_weather(sky, 1.4, 0.6, b);
     EXPECT_EQ(a.depth_share.get(), b.depth_share.get());
     EXPECT_EQ(a.depth_share->deeper, good.depth_share->deeper);
+    // The ranked cells are those at or below the limit.
     std::vector<int> visible;
     for (int c = 0; c < n; ++c)
       if (poor.airmass[c] <= limit) visible.push_back(c);
     ASSERT_GT(visible.size(), 500u);
+    EXPECT_EQ(poor.depth_share->ranked, visible);
+    ASSERT_EQ(poor.depth_share->deeper.size(), visible.size() * kNumBands);
     DepthRanker ranker;
     for (int band = 0; band < kNumBands; ++band) {
       EXPECT_GT(good.m5[band][visible[0]], poor.m5[band][visible[0]] + 0.5f);  // the weather matters to m5
       std::vector<float> m5(visible.size());
       for (std::size_t i = 0; i < visible.size(); ++i) m5[i] = poor.m5[band][visible[i]];
-      std::vector<float> own(n, 1.0f);
-      ranker.rank(visible, m5.data(), own.data());
-      const float* shared = poor.depth_share->deeper.data() + static_cast<std::size_t>(band) * n;
-      for (int c = 0; c < n; ++c) {
-        if (poor.airmass[c] > limit) {
-          EXPECT_EQ(shared[c], 1.0f);
-        }
-      }
+      std::vector<float> own(visible.size(), 1.0f);
+      ranker.rank(m5, own.data());
+      const float* shared = poor.depth_share->deeper.data() + band * visible.size();
       // A cell's two shares differ by at most the cells within two bins of its depth (bin edges, and the
       // range they divide, move by rounding with the weather's constant).
       const auto [lo, hi] = std::minmax_element(m5.begin(), m5.end());
       const float width = (*hi - *lo) / DepthRanker::kBins;
       for (std::size_t i = 0; i < visible.size(); ++i) {
-        const int c = visible[i];
         ++compared;
-        equal += shared[c] == own[c];
+        equal += shared[i] == own[i];
         int near = 0;
         for (float x : m5) near += std::fabs(x - m5[i]) <= 2.0f * width;
-        EXPECT_LE(std::fabs(shared[c] - own[c]), (near + 0.5) / visible.size()) << band << " " << c;
+        EXPECT_LE(std::fabs(shared[i] - own[i]), (near + 0.5) / visible.size()) << band << " " << i;
       }
     }
   }

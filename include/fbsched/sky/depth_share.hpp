@@ -5,30 +5,28 @@
 #include <span>
 #include <vector>
 
-#include "fbsched/sky/bands.hpp"
-
 namespace fbsched::sky {
 
-// Per band and cell (band-major, as the scheduler's pairs: band b, cell c at b n + c): the share of the
-// ranked cells (at or below airmass_limit, with a finite depth) whose depth in that band is deeper; 1 for a
-// cell not ranked. A visit's m5 is a constant of the time and the
-// weather (the zenith seeing and the clouds) plus a part of the cell's own (sky, airmass), so the ranking
-// does not depend on the weather: the table is computed once per sky snapshot from that part, and shared
-// by every weather realisation of the snapshot (an ensemble's, a training population's).
+// The ranked cells (at or below airmass_limit) and, per band, the share of them with a finite depth in that
+// band that is deeper than each one's (band-major over the ranked cells: band b, ranked cell i at b m + i;
+// 1 where the cell's own depth is not finite). Compact, so that a training population's cache of
+// snapshots grows by a tenth, not by half. A visit's m5 is a constant of the time and the weather (the
+// zenith seeing and the clouds) plus a part of the cell's own (sky, airmass), so the ranking does not
+// depend on the weather: it is computed once per sky snapshot from that part, and shared by every weather
+// realisation of the snapshot (an ensemble's, a training population's).
 struct DepthShare {
   float airmass_limit = 0.0f;
-  std::vector<float> deeper;  // per pair
-  std::vector<int> ranked;    // the cells the last ranking wrote (the rest are 1)
+  std::vector<int> ranked;    // the cells, in the sky snapshot's order
+  std::vector<float> deeper;  // per band and ranked cell
 };
 
 // The ranking's histogram and scratch, kept between calls so that a ranking allocates nothing.
 class DepthRanker {
  public:
   static constexpr int kBins = 4096;
-  // out_row[cells[i]] = the share of the finite values among m5[0 .. cells.size()) deeper than m5[i]: an
-  // ECDF in kBins bins between their extremes (values in one bin count as equal). Entries of a non-finite
-  // m5, and every entry not in cells, are left as they are.
-  void rank(std::span<const int> cells, const float* m5, float* out_row);
+  // out[i] = the share of the finite values of m5 deeper than m5[i]: an ECDF in kBins bins between their
+  // extremes (values in one bin count as equal). The entries of a non-finite m5 are left as they are.
+  void rank(std::span<const float> m5, float* out);
 
  private:
   std::vector<int> bins_, deeper_;
