@@ -748,10 +748,12 @@ std::size_t Scheduler::fused_pass_by_band() {
       return first_argmin(cost_.data(), m);
     }
   }
+  // Each band's lowest cost (+inf for a band skipped, or empty), for the bound test and the argmin.
+  std::array<float, sky::kNumBands> low{};
+  low.fill(INFINITY);
   auto range_min = [&](int b) {
-    float low = INFINITY;
-    for (std::size_t i = start[b]; i < start[b + 1]; ++i) low = cost_[i] < low ? cost_[i] : low;
-    return low;
+    low[b] = lowest_cost(cost_.data() + start[b], start[b + 1] - start[b]);
+    return low[b];
   };
   const int beam = ctx_.telescope.band;
   float best = INFINITY;
@@ -779,35 +781,66 @@ std::size_t Scheduler::fused_pass_by_band() {
     if (bound > best + 1e-3f * (1.0f + std::fabs(best))) {
       std::fill(cost_.begin() + static_cast<std::ptrdiff_t>(start[b]),
                 cost_.begin() + static_cast<std::ptrdiff_t>(start[b + 1]), INFINITY);
-      if (start[b] == 0) fused_pass(0, 1);
+      if (start[b] == 0) {
+        fused_pass(0, 1);
+        low[b] = lowest_cost(cost_.data(), 1);
+      }
       ++bands_skipped_;
       continue;
     }
     fused_pass(start[b], start[b + 1]);
-    const float low = range_min(b);
-    best = low < best ? low : best;
+    const float band_low = range_min(b);
+    best = band_low < best ? band_low : best;
   }
-  return first_argmin(cost_.data(), m);
+  return first_argmin_by_range(cost_.data(), start, low);
 }
 
 std::size_t first_argmin(const float* cost, std::size_t m) {
   // The first index of the lowest cost (ties to the lowest pair index, band-major: deterministic), as the
   // scan "best = i if cost[i] < cost[best]" finds it: NaN costs are never chosen unless the first one is
-  // NaN, which then stays chosen. In two passes, so that the first vectorises: the lowest value, in 8
-  // running minima (a select per lane, no reduction across lanes inside the loop), then its first index.
+  // NaN, which then stays chosen. In two passes, so that the first vectorises (lowest_cost), then its first
+  // index.
   if (m == 0 || std::isnan(cost[0])) return 0;
+  const float low = lowest_cost(cost, m);
+  // -0 and +0 are equal here as in the scan, which keeps the first of either. cost[0] is a number, so low
+  // is one of the costs.
+  std::size_t best = 0;
+  while (!(cost[best] == low)) ++best;
+  return best;
+}
+
+float lowest_cost(const float* cost, std::size_t m) {
+  // 8 running minima (a select per lane, no reduction across lanes inside the loop); a NaN never wins the
+  // select. Which of -0 and +0 is kept may differ from a scan's, and they compare equal.
   constexpr std::size_t kLanes = 8;
   float lane[kLanes];
-  for (float& v : lane) v = cost[0];
+  for (float& v : lane) v = INFINITY;
   std::size_t i = 0;
   for (; i + kLanes <= m; i += kLanes)
     for (std::size_t l = 0; l < kLanes; ++l) lane[l] = cost[i + l] < lane[l] ? cost[i + l] : lane[l];
   float low = lane[0];
   for (std::size_t l = 1; l < kLanes; ++l) low = lane[l] < low ? lane[l] : low;
   for (; i < m; ++i) low = cost[i] < low ? cost[i] : low;
-  // -0 and +0 are equal here as in the scan, which keeps the first of either.
+  return low;
+}
+
+std::size_t first_argmin_by_range(const float* cost, std::span<const std::size_t> start,
+                                  std::span<const float> low) {
+  if (start.size() != low.size() + 1) throw Error("first_argmin_by_range: ranges and their lows differ");
+  const std::size_t m = start.back();
+  if (m == 0 || std::isnan(cost[0])) return 0;
+  float lowest = INFINITY;
+  for (float v : low) lowest = v < lowest ? v : lowest;
+  // The first range holding the lowest: no cost before it equals it (each earlier range's lowest is
+  // higher). When the lowest is +inf a range of NaNs may hold it by its initial value; the search then runs
+  // on, and ends at the first +inf, which cost[0] (a number, at most the lowest) guarantees.
   std::size_t best = 0;
-  while (!(cost[best] == low)) ++best;
+  for (std::size_t r = 0; r < low.size(); ++r)
+    if (start[r + 1] > start[r] && low[r] == lowest) {
+      best = start[r];
+      break;
+    }
+  while (!(cost[best] == lowest)) ++best;
   return best;
 }
 

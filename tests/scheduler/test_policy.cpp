@@ -684,6 +684,44 @@ TEST(Policy, TheArgminIsTheFirstStrictlyLowestAsTheScanFindsIt) {
   EXPECT_EQ(fbsched::scheduler::first_argmin(nullptr, 0), 0u);
 }
 
+// The band-by-band pass's argmin (issue 29): from each range's lowest cost, the scan's index, over the same
+// random costs cut into up to six ranges (empty ones included), as fused_pass_by_band cuts its pairs by band.
+TEST(Policy, TheArgminByRangeIsTheScansFromEachRangesLowest) {
+  auto scan = [](const std::vector<float>& c) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < c.size(); ++i)
+      if (c[i] < c[best]) best = i;
+    return best;
+  };
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const std::vector<float> values = {0.0f, -0.0f, 1.0f, -1.0f, 2.5f, -2.5f, nan, inf, -inf, 1e-30f};
+  std::mt19937 rng(31);
+  int empty_ranges = 0, all_nan_ranges = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const std::size_t m = 1 + rng() % 60;
+    const int distinct = 1 + static_cast<int>(rng() % values.size());
+    std::vector<float> c(m);
+    for (float& v : c) v = values[rng() % distinct];
+    std::vector<std::size_t> cut = {0, m};
+    for (int k = 0; k < 5; ++k) cut.push_back(rng() % (m + 1));
+    std::sort(cut.begin(), cut.end());
+    std::vector<float> low(cut.size() - 1);
+    for (std::size_t r = 0; r + 1 < cut.size(); ++r) {
+      low[r] = fbsched::scheduler::lowest_cost(c.data() + cut[r], cut[r + 1] - cut[r]);
+      empty_ranges += cut[r + 1] == cut[r];
+      all_nan_ranges += cut[r + 1] > cut[r] && std::all_of(c.begin() + cut[r], c.begin() + cut[r + 1],
+                                                           [](float v) { return std::isnan(v); });
+    }
+    ASSERT_EQ(fbsched::scheduler::first_argmin_by_range(c.data(), cut, low), scan(c))
+        << "trial " << trial << " m " << m;
+  }
+  EXPECT_GT(empty_ranges, 1000);
+  EXPECT_GT(all_nan_ranges, 100);
+  const std::vector<std::size_t> two = {0, 1, 2};
+  const std::vector<float> one = {0.0f};
+  EXPECT_THROW(fbsched::scheduler::first_argmin_by_range(nullptr, two, one), std::exception);
+}
+
 }  // namespace
 
 namespace {

@@ -75,6 +75,13 @@ std::vector<int> too_tiles_for(const sky::SkyGrid& grid, const TooEvent& event, 
 // The policy's argmin over m costs: the first index of the lowest (NaN never chosen, unless cost[0] is NaN:
 // then 0), as a scan keeping the first strictly lower one finds it; 0 for none.
 std::size_t first_argmin(const float* cost, std::size_t m);
+// The lowest of m costs, NaN ignored (+inf for none), vectorised as first_argmin's first pass.
+float lowest_cost(const float* cost, std::size_t m);
+// first_argmin(cost, start.back()) from the lowest cost (lowest_cost) of each of the consecutive ranges
+// [start[r], start[r + 1]) that tile it, low[r]: the same index, found by a look into one range instead of a
+// pass over every cost (fused_pass_by_band has each band's lowest already).
+std::size_t first_argmin_by_range(const float* cost, std::span<const std::size_t> start,
+                                  std::span<const float> low);
 
 class Scheduler {
  public:
