@@ -684,8 +684,10 @@ std::string Scheduler::why_none(const Explanation& ex) const {
 
 std::size_t Scheduler::evaluate_policy() {
   const std::size_t m = pairs_.size(), nb = bfs_.size();
-  cost_.assign(m, 0.0f);
   if (fused_ && !keep_phi_) {
+    // fused_pass sets each cost it sums (the pairs of a band skipped are set to +inf instead): no zeroing
+    // pass over every pair first.
+    cost_.resize(m);
     // Phi itself is recomputed for the explained candidates only.
     phi_.clear();
     for (const auto& bf : bfs_) bf->begin_cost(ctx_);
@@ -697,6 +699,7 @@ std::size_t Scheduler::evaluate_policy() {
     fused_pass(0, m);
     return first_argmin(cost_.data(), m);
   }
+  cost_.assign(m, 0.0f);
   phi_.resize(m * nb);
   for (std::size_t k = 0; k < nb; ++k) {
     float* phi = phi_.data() + k * m;
@@ -716,6 +719,7 @@ void Scheduler::fused_pass(std::size_t begin, std::size_t end) {
   const int n = ctx_.num_cells();
   for (std::size_t i0 = begin; i0 < end; i0 += kBlock) {
     const std::span<const int> block(pairs_.data() + i0, std::min(kBlock, end - i0));
+    std::fill_n(cost_.data() + i0, block.size(), 0.0f);  // the block's sums start from 0, as evaluate()'s
     for (std::size_t j = 0; j < block.size(); ++j) {
       bands[j] = ctx_.band_of(block[j]);
       cells[j] = block[j] - bands[j] * n;

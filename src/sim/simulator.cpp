@@ -17,6 +17,7 @@
 #include "fbsched/sim/record_rules.hpp"
 #include "fbsched/sky/depth.hpp"
 #include "fbsched/util/error.hpp"
+#include "fbsched/util/idle_priority.hpp"
 #include "fbsched/util/random.hpp"
 
 namespace fbsched::sim {
@@ -215,9 +216,11 @@ bool Simulator::begin_night(int night, double stop_mjd) {
   if (night_ahead_.valid()) night_ahead_.get();
   const astro::NightTimes nt = night_times(night);
   if (prefetching()) {
-    // Tomorrow's almanac (a day of ephemerides, ~3 ms) on the second core. A failure is kept by the cache
-    // and reported when that night is asked for, as it would be without this.
+    // Tomorrow's almanac (a day of ephemerides, ~3 ms) in the time a core would idle, on a thread of its
+    // own. A failure is kept by the cache and reported when that night is asked for, as it would be
+    // without this.
     night_ahead_ = std::async(std::launch::async, [this, night] {
+      util::run_at_idle_priority();
       try {
         (void)night_times(night + 1);
       } catch (...) {
@@ -325,12 +328,32 @@ void Simulator::refresh_conditions() {
     waiting_for_next_.store(false, std::memory_order_relaxed);
     if (!snapshot_worker_) snapshot_worker_ = std::make_unique<util::TaskThread>();
     n.pending = snapshot_worker_->post([this, fw, cl, next, airmass_limit] {
-      m_.conditions.compute(next.mjd, fw, cl, next_cond_, airmass_limit);
+      // Its conditions were computed ahead by the task before (in order on this thread) unless the night's
+      // times jumped (the dome closed, another programme's block) or it is the night's first.
+      if (ahead_t_ == next.mjd) {
+        std::swap(next_cond_, ahead_cond_);
+      } else {
+        m_.conditions.compute(next.mjd, fw, cl, next_cond_, airmass_limit);
+      }
+      ahead_t_ = NAN;
       if (waiting_for_next_.load(std::memory_order_relaxed))
         next_snapshot_.id = 0;
       else
         scheduler_.prepare_snapshot(next, next_snapshot_);
     });
+    // And the conditions of the snapshot after it, so that a snapshot of few decisions (a deep drilling
+    // sequence's, a short one at the night's end) does not leave this core waiting for the next: with one
+    // snapshot ahead, the default's 90 nights waited 0.27 s of 3.2 s, in 18 percent of the snapshots.
+    const double t2 = n.start + static_cast<double>(k + 2) * step;  // as next_refresh will be then
+    if (t2 < n.end) {
+      const double fw2 = weather_.fwhm500_arcsec(t2), cl2 = weather_.cloud_fraction(t2);
+      (void)snapshot_worker_->post([this, t2, fw2, cl2, airmass_limit] {
+        ahead_t_ =
+            NAN;  // until computed: a failure leaves none (the next task computes its own and reports it)
+        m_.conditions.compute(t2, fw2, cl2, ahead_cond_, airmass_limit);
+        ahead_t_ = t2;
+      });
+    }
   }
 }
 

@@ -135,5 +135,35 @@ TEST(Stepping, TheAlmanacsNightsAreComputedOnceAndShared) {
   for (std::size_t i = 0; i < own.visits.size(); ++i) EXPECT_EQ(own.visits[i].mjd, first.visits[i].mjd) << i;
 }
 
+// Snapshots computed ahead (issue 29: the next one's conditions and constraints, and the conditions of the
+// one after it, on the second core) are the snapshots computed when needed: nights with prefetch and
+// without give the same visits, bit for bit, including nights whose times jump (clouds closing the dome
+// skip snapshots, so the one computed ahead is not the one needed).
+TEST(Stepping, SnapshotsComputedAheadAreTheOnesComputedWhenNeeded) {
+  SimParams with = sim_params_from(model().config), without = with;
+  with.prefetch = true;
+  without.prefetch = false;
+  Simulator a(model(), 3, with), b(model(), 3, without);
+  std::size_t visits = 0;
+  int closed = 0;
+  for (int night = 0; night < 6; ++night) {
+    const NightResult ra = a.run_night(night), rb = b.run_night(night);
+    ASSERT_EQ(ra.visits.size(), rb.visits.size()) << "night " << night;
+    for (std::size_t i = 0; i < ra.visits.size(); ++i) {
+      ASSERT_EQ(ra.visits[i].mjd, rb.visits[i].mjd) << "night " << night << " visit " << i;
+      ASSERT_EQ(ra.visits[i].ra_deg, rb.visits[i].ra_deg) << "night " << night << " visit " << i;
+      ASSERT_EQ(ra.visits[i].band, rb.visits[i].band) << "night " << night << " visit " << i;
+      ASSERT_EQ(ra.visits[i].m5, rb.visits[i].m5) << "night " << night << " visit " << i;
+    }
+    EXPECT_EQ(ra.row.open_s, rb.row.open_s) << "night " << night;
+    visits += ra.visits.size();
+    // Time the dome stood closed inside an observed night: the snapshots ahead were skipped over.
+    closed +=
+        ra.row.status == "observed" && ra.row.open_s < 0.98 * (ra.row.end_mjd - ra.row.start_mjd) * 86400.0;
+  }
+  EXPECT_GT(visits, 2000u);
+  EXPECT_GT(closed, 0) << "no night of seed 3 had its snapshots skipped over by clouds";
+}
+
 }  // namespace
 }  // namespace fbsched::sim

@@ -173,6 +173,11 @@ class Simulator {
   scheduler::Scheduler scheduler_;
   scheduler::FeatureState state_;
   sky::Conditions cond_, next_cond_;  // the snapshot in use, and the next one (computed ahead)
+  // The conditions of the snapshot after the next, computed ahead of it on the second core, and their time
+  // (NaN: none). Only the worker's tasks touch them: the task that prepares the next snapshot takes them
+  // when they are its time's, and computes its conditions itself when not.
+  sky::Conditions ahead_cond_;
+  double ahead_t_ = NAN;
   // The next snapshot's constraints that depend only on it, computed ahead with its conditions, unless this
   // thread is already waiting for them (set while it waits for night_.pending).
   scheduler::Scheduler::SnapshotCache next_snapshot_;
