@@ -656,25 +656,33 @@ TEST(Policy, ConditionsRefilledInPlaceAreNeverStale) {
   EXPECT_EQ(a.explanation.chosen.phi, b.explanation.chosen.phi);
 }
 
+// The argmin as the policy's scan finds it: the first strictly lower cost wins.
+std::size_t scan_argmin(const std::vector<float>& c) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < c.size(); ++i)
+    if (c[i] < c[best]) best = i;
+  return best;
+}
+
+// m costs drawn from a few distinct values (many ties) among signed zeros, NaNs, infinities and numbers.
+std::vector<float> awkward_costs(std::mt19937& rng, std::size_t m) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const std::vector<float> values = {0.0f, -0.0f, 1.0f, -1.0f, 2.5f, -2.5f, nan, inf, -inf, 1e-30f};
+  const int distinct = 1 + static_cast<int>(rng() % values.size());
+  std::vector<float> c(m);
+  for (float& v : c) v = values[rng() % distinct];
+  return c;
+}
+
 // The argmin's two-pass form (issue 29) against the scan it replaces, over random costs with many ties (a
 // few distinct values), signed zeros, NaNs (first or not) and infinities, at every length around its 8 lanes.
 TEST(Policy, TheArgminIsTheFirstStrictlyLowestAsTheScanFindsIt) {
-  auto scan = [](const std::vector<float>& c) {
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < c.size(); ++i)
-      if (c[i] < c[best]) best = i;
-    return best;
-  };
-  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-  const std::vector<float> values = {0.0f, -0.0f, 1.0f, -1.0f, 2.5f, -2.5f, nan, inf, -inf, 1e-30f};
   std::mt19937 rng(29);
   int with_nan_first = 0, ties = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     const std::size_t m = 1 + rng() % 40;
-    const int distinct = 1 + static_cast<int>(rng() % values.size());
-    std::vector<float> c(m);
-    for (float& v : c) v = values[rng() % distinct];
-    const std::size_t want = scan(c), got = fbsched::scheduler::first_argmin(c.data(), m);
+    const std::vector<float> c = awkward_costs(rng, m);
+    const std::size_t want = scan_argmin(c), got = fbsched::scheduler::first_argmin(c.data(), m);
     ASSERT_EQ(got, want) << "trial " << trial << " m " << m;
     with_nan_first += std::isnan(c[0]);
     ties += std::count(c.begin(), c.end(), c[want]) > 1;
@@ -687,21 +695,11 @@ TEST(Policy, TheArgminIsTheFirstStrictlyLowestAsTheScanFindsIt) {
 // The band-by-band pass's argmin (issue 29): from each range's lowest cost, the scan's index, over the same
 // random costs cut into up to six ranges (empty ones included), as fused_pass_by_band cuts its pairs by band.
 TEST(Policy, TheArgminByRangeIsTheScansFromEachRangesLowest) {
-  auto scan = [](const std::vector<float>& c) {
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < c.size(); ++i)
-      if (c[i] < c[best]) best = i;
-    return best;
-  };
-  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-  const std::vector<float> values = {0.0f, -0.0f, 1.0f, -1.0f, 2.5f, -2.5f, nan, inf, -inf, 1e-30f};
   std::mt19937 rng(31);
   int empty_ranges = 0, all_nan_ranges = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     const std::size_t m = 1 + rng() % 60;
-    const int distinct = 1 + static_cast<int>(rng() % values.size());
-    std::vector<float> c(m);
-    for (float& v : c) v = values[rng() % distinct];
+    const std::vector<float> c = awkward_costs(rng, m);
     std::vector<std::size_t> cut = {0, m};
     for (int k = 0; k < 5; ++k) cut.push_back(rng() % (m + 1));
     std::sort(cut.begin(), cut.end());
@@ -712,7 +710,7 @@ TEST(Policy, TheArgminByRangeIsTheScansFromEachRangesLowest) {
       all_nan_ranges += cut[r + 1] > cut[r] && std::all_of(c.begin() + cut[r], c.begin() + cut[r + 1],
                                                            [](float v) { return std::isnan(v); });
     }
-    ASSERT_EQ(fbsched::scheduler::first_argmin_by_range(c.data(), cut, low), scan(c))
+    ASSERT_EQ(fbsched::scheduler::first_argmin_by_range(c.data(), cut, low), scan_argmin(c))
         << "trial " << trial << " m " << m;
   }
   EXPECT_GT(empty_ranges, 1000);
