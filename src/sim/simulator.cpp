@@ -216,7 +216,7 @@ bool Simulator::begin_night(int night, double stop_mjd) {
   if (night_ahead_.valid()) night_ahead_.get();
   const astro::NightTimes nt = night_times(night);
   if (prefetching()) {
-    // Tomorrow's almanac (a day of ephemerides, ~3 ms) in the time a core would idle, on a thread of its
+    // Tomorrow's almanac (a day of ephemerides, 2.7 ms) in the time a core would idle, on a thread of its
     // own. A failure is kept by the cache and reported when that night is asked for, as it would be
     // without this.
     night_ahead_ = std::async(std::launch::async, [this, night] {
@@ -342,14 +342,14 @@ void Simulator::refresh_conditions() {
         scheduler_.prepare_snapshot(next, next_snapshot_);
     });
     // And the conditions of the snapshot after it, so that a snapshot of few decisions (a deep drilling
-    // sequence's, a short one at the night's end) does not leave this core waiting for the next: with one
-    // snapshot ahead, the default's 90 nights waited 0.27 s of 3.2 s, in 18 percent of the snapshots.
+    // sequence's, a short one at the night's end) leaves this core waiting less for the next (issue 29: the
+    // default's 90 nights in 0.98 of the time with one snapshot ahead).
     const double t2 = n.start + static_cast<double>(k + 2) * step;  // as next_refresh will be then
     if (t2 < n.end) {
       const double fw2 = weather_.fwhm500_arcsec(t2), cl2 = weather_.cloud_fraction(t2);
       (void)snapshot_worker_->post([this, t2, fw2, cl2, airmass_limit] {
-        ahead_t_ =
-            NAN;  // until computed: a failure leaves none (the next task computes its own and reports it)
+        // None until computed: a failure leaves none (the next task computes its own and reports it).
+        ahead_t_ = NAN;
         m_.conditions.compute(t2, fw2, cl2, ahead_cond_, airmass_limit);
         ahead_t_ = t2;
       });

@@ -584,15 +584,28 @@ TEST(Policy, PairsInAllRegionsOption) {
 
 namespace {
 
+// The default model, its conditions at t0 (dark time, Moon up, seeing 0.7", clear) and its scheduler
+// parameters with deep drilling off (policy decisions only): the set-up of the snapshot tests below.
+struct DarkTime {
+  std::unique_ptr<fbsched::io::SurveyModel> model = fbsched::io::SurveyModel::build(fbsched::io::Config());
+  double t0 = 60981.10;
+  fbsched::sky::Conditions cond;
+  fbsched::scheduler::SchedulerParams p;
+  DarkTime() {
+    model->conditions.compute(t0, 0.7, 0.0, cond, static_cast<float>(model->scheduler.airmass_max));
+    p = model->scheduler;
+    p.deep_drilling.enabled = false;
+  }
+};
+
 // The snapshot constraints' result, reused by the decisions of one conditions snapshot, gives the decisions
 // and exclusion counts of a scheduler that recomputes everything.
 TEST(Policy, SnapshotReuseChangesNoDecision) {
-  const auto model = fbsched::io::SurveyModel::build(fbsched::io::Config());
-  const double t0 = 60981.10;  // dark time, Moon up
-  fbsched::sky::Conditions cond;
-  model->conditions.compute(t0, 0.7, 0.0, cond, static_cast<float>(model->scheduler.airmass_max));
-  fbsched::scheduler::SchedulerParams p = model->scheduler;
-  p.deep_drilling.enabled = false;  // policy decisions only
+  DarkTime dark;
+  const auto& model = dark.model;
+  const double t0 = dark.t0;
+  fbsched::sky::Conditions& cond = dark.cond;
+  const fbsched::scheduler::SchedulerParams& p = dark.p;
   fbsched::scheduler::Scheduler reuse(model->grid, model->footprint, model->observatory, p,
                                       model->site.latitude_deg, model->m5_ref, 1);
   fbsched::scheduler::Scheduler fresh(model->grid, model->footprint, model->observatory, p,
@@ -628,16 +641,15 @@ namespace {
 // service's case) must get decisions from the new values. The quality basis function once cached by the
 // object's address and time and kept the old ones.
 TEST(Policy, ConditionsRefilledInPlaceAreNeverStale) {
-  const auto model = fbsched::io::SurveyModel::build(fbsched::io::Config());
-  const double t0 = 60981.10;
-  fbsched::sky::Conditions cond;
-  model->conditions.compute(t0, 0.7, 0.0, cond, static_cast<float>(model->scheduler.airmass_max));
+  DarkTime dark;
+  const auto& model = dark.model;
+  const double t0 = dark.t0;
+  fbsched::sky::Conditions& cond = dark.cond;
   // Measured conditions that differ cell by cell (a patchy sky): the ranking of m5 within each band changes.
   fbsched::sky::Conditions other = cond;
   for (int b = 0; b < fbsched::sky::kNumBands; ++b)
     for (int c = 0; c < other.size(); ++c) other.m5[b][c] -= 0.3f * static_cast<float>((c * 7919) % 11);
-  fbsched::scheduler::SchedulerParams p = model->scheduler;
-  p.deep_drilling.enabled = false;
+  const fbsched::scheduler::SchedulerParams& p = dark.p;
   fbsched::scheduler::Scheduler kept(model->grid, model->footprint, model->observatory, p,
                                      model->site.latitude_deg, model->m5_ref, 1);
   fbsched::scheduler::FeatureState state(model->grid.size(), model->m5_ref, model->footprint.num_dd_fields());
@@ -728,12 +740,11 @@ namespace {
 // policy weighs (f1) is the move to that pointing, not to the cell's centre up to spin_reach_deg away (the
 // centre was costed before, and a run of neighbours on the turned grid was not the run of shortest moves).
 TEST(Policy, SpinPointingsAreWhereTheSlewIsCostedTo) {
-  const auto model = fbsched::io::SurveyModel::build(fbsched::io::Config());
-  const double t0 = 60981.10;
-  fbsched::sky::Conditions cond;
-  model->conditions.compute(t0, 0.7, 0.0, cond, static_cast<float>(model->scheduler.airmass_max));
-  fbsched::scheduler::SchedulerParams p = model->scheduler;
-  p.deep_drilling.enabled = false;
+  DarkTime dark;
+  const auto& model = dark.model;
+  const double t0 = dark.t0;
+  fbsched::sky::Conditions& cond = dark.cond;
+  fbsched::scheduler::SchedulerParams p = dark.p;
   p.dither = true;
   p.dither_mode = fbsched::scheduler::SchedulerParams::DitherMode::spin;
   p.spin_reach_deg = 1.75;

@@ -3,8 +3,8 @@
 // thread is given Linux's SCHED_IDLE policy, so that it runs when a core would otherwise idle (the decisions
 // waiting for a snapshot, the snapshot worker between snapshots) rather than taking a core from the two
 // threads the simulation's time is spent on (issue 29: at the normal priority, the 90 nights' decisions
-// waited 0.27 s of 3.2 s for snapshots, 0.10 s without it). Elsewhere, and if refused, nothing changes: a
-// matter of speed, never of results.
+// waited 0.27-0.30 s of 3.2 s for snapshots; at idle priority 0.23-0.25 s, the run 0.96 of the time with
+// the two-ahead snapshots). Elsewhere, and if refused, nothing changes: a matter of speed, never of results.
 #if defined(__linux__)
 #include <sched.h>
 #endif
